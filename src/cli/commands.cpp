@@ -1,0 +1,15 @@
+#include "cli/commands.hpp"
+
+namespace stickslip::cli {
+
+const std::vector<AddCommand>& all_commands() {
+    static const std::vector<AddCommand> commands = {
+        add_simulate_command,
+#ifdef STICKSLIP_HAVE_RENDER
+        add_report_command, add_video_command, add_frame_command,
+#endif
+    };
+    return commands;
+}
+
+}  // namespace stickslip::cli

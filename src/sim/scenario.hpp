@@ -1,0 +1,80 @@
+#pragma once
+// A validated scenario: everything one simulation needs, in SI units.
+// Built by the JSON loader (src/io) or in code; the simulator never reads JSON.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plant.hpp"
+
+namespace stickslip {
+
+/// Damping-optimum design of the bit-speed observer (SPEC §2).
+struct ObserverParams {
+    double D_2 = 0.5;   ///< damping-optimum ratio, -
+    double D_3 = 0.5;   ///< damping-optimum ratio, -
+    double D_4 = 0.5;   ///< damping-optimum ratio, -
+    double T_e = 0.2;   ///< equivalent time constant, s
+};
+
+struct PidGains {
+    double K_p = 0.0;   ///< proportional gain, N m s/rad
+    double K_i = 0.0;   ///< integral gain, N m/rad
+    double K_d = 0.0;   ///< derivative gain, N m s²/rad
+    double N = 20.0;    ///< derivative filter bandwidth, 1/s
+};
+
+struct SmcGains {
+    double lambda = 0.0;    ///< sliding-surface integral weight, 1/s
+    double epsilon = 0.0;   ///< switching gain, rad/s²
+    double eta = 0.0;       ///< proportional reaching gain, 1/s
+    double boundary = 1.0;  ///< boundary-layer width Phi of sat(s/Phi), rad/s
+};
+
+enum class ControllerKind { OpenLoop, Pid, Smc, TfSmc, TfSmcPid };
+
+/// One controller to run, with its gains (only the parts its kind uses matter).
+struct ControllerSpec {
+    ControllerKind kind = ControllerKind::OpenLoop;
+    PidGains pid;
+    SmcGains smc;
+};
+
+/// Name used in scenario JSON and on the command line ("open-loop", "pid", "smc", "tf-smc", "tf-smc-pid").
+const char* controller_name(ControllerKind kind);
+/// Inverse of controller_name; nullopt for an unknown name.
+std::optional<ControllerKind> controller_from_name(const std::string& name);
+/// All names, in the paper's order.
+const std::vector<std::string>& controller_names();
+
+struct InitialState {
+    double omega_r = 0.0;  ///< top-drive speed, rad/s
+    double omega_b = 0.0;  ///< bit speed, rad/s
+    double twist = 0.0;    ///< string twist phi_r - phi_b, rad
+};
+
+/// How the top drive is driven: a speed reference for the controllers, or a fixed torque.
+struct Drive {
+    bool open_loop = false;          ///< true: constant torque, the only controller is open-loop
+    double omega_ref = 0.0;          ///< closed loop: target speed, rad/s
+    double ramp_s = 0.0;             ///< closed loop: reference ramps linearly from 0 over this time, s
+    double torque_Nm = 0.0;          ///< open loop: constant top-drive torque, N m
+    std::optional<double> target_torque_Nm;  ///< closed loop: omega_ref was solved from this (eq 21)
+};
+
+struct Scenario {
+    std::string name;                ///< short identifier, used in file names
+    std::string title;               ///< human title for pages and videos
+    double duration_s = 60.0;        ///< simulated time, s
+    PlantParams plant;
+    InitialState initial;
+    Drive drive;
+    ObserverParams observer;
+    std::vector<ControllerSpec> controllers;  ///< in file order
+    std::optional<double> torque_limit_Nm;    ///< |T_m| clamp, N m
+    int steps_per_second = 600;      ///< integrator step is 1/steps_per_second s
+    double output_rate_hz = 100.0;   ///< trace sample rate; a whole divisor of steps_per_second
+    double metrics_window_s = 20.0;  ///< metrics window at the end of the run, s
+};
+
+}  // namespace stickslip

@@ -1,0 +1,78 @@
+#pragma once
+// Fixed-step simulation of one controller on one scenario.
+#include <array>
+#include <complex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace stickslip {
+
+/// Samples of one run at a fixed rate; sample i is at t = i / rate_hz.
+struct Trace {
+    double rate_hz = 0.0;
+    std::vector<double> t_s;          ///< time, s
+    std::vector<double> omega_r;      ///< top-drive speed, rad/s
+    std::vector<double> omega_b;      ///< bit speed, rad/s
+    std::vector<double> twist;        ///< phi_r - phi_b, rad
+    std::vector<double> phi_r;        ///< top-drive angle, rad
+    std::vector<double> phi_b;        ///< bit angle, rad
+    std::vector<double> T_m;          ///< top-drive torque, N m
+    std::vector<double> T_f;          ///< bit friction torque, N m
+    std::vector<double> omega_b_hat;  ///< observer's bit speed, rad/s
+    std::vector<double> T_f_hat;      ///< observer's friction torque, N m
+    std::vector<double> omega_ref;    ///< speed reference (omega_ref(t); open loop: 0), rad/s
+    std::vector<unsigned char> stuck; ///< 1 while the bit sticks
+
+    std::size_t size() const { return t_s.size(); }
+};
+
+/// SPEC §6, on the true states, evaluated at every integrator step.
+struct Metrics {
+    double ssi = 0.0;                        ///< (max - min) / (2 mean) of omega_b over the window, -
+    double p2p_rad_s = 0.0;                  ///< max - min of omega_b over the window, rad/s
+    double overshoot_pct = 0.0;              ///< max(0, max omega_b - ref) / ref * 100, %
+    std::optional<double> settling_time_s;   ///< 5 % band entered for good; nullopt if never
+    double stick_fraction = 0.0;             ///< share of the window with |omega_b| < D_v, -
+    int stick_events = 0;                    ///< entries into stick over the run
+    double torque_max_Nm = 0.0;              ///< max |T_m| over the run, N m
+    double torque_rms_Nm = 0.0;              ///< RMS of T_m over the run, N m
+    double itae = 0.0;                       ///< integral of t |ref - omega_b| dt, rad
+    double observer_rmse_rad_s = 0.0;        ///< RMS of omega_b_hat - omega_b, rad/s
+    bool suppressed = false;                 ///< ssi < 0.05
+    double reference_rad_s = 0.0;            ///< the speed the metrics compare with, rad/s
+};
+
+struct ObserverDesign {
+    std::array<double, 4> gains{};                  ///< K1..K4
+    std::vector<std::complex<double>> poles;        ///< eigenvalues of A - K C
+};
+
+struct RunResult {
+    ControllerKind controller = ControllerKind::OpenLoop;
+    ObserverDesign observer;
+    Metrics metrics;
+    Trace trace;
+};
+
+/// A run that blew up (non-finite or runaway state): a runtime failure, exit code 1.
+struct SimulationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct SimulateOptions {
+    std::optional<double> output_rate_hz;  ///< overrides the scenario's rate
+    bool keep_trace = true;                ///< false: metrics only (for sweeps)
+};
+
+/// Runs one controller of the scenario from its initial state to duration_s.
+RunResult simulate(const Scenario& scenario, const ControllerSpec& controller,
+                   const SimulateOptions& options = {});
+
+/// Observer gains placing the poles of A - K C on the damping-optimum polynomial (SPEC §2).
+ObserverDesign design_observer(const PlantParams& plant, const ObserverParams& observer);
+
+}  // namespace stickslip

@@ -1,0 +1,22 @@
+# One test executable per source folder; tests mirror src/.
+function(stickslip_test_dir dir)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT test_sources)
+    return()
+  endif()
+  add_executable(test_${dir} ${test_sources})
+  target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(test_${dir} PRIVATE
+    STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STICKSLIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stickslip_test_dir(sim stickslip_sim)
+stickslip_test_dir(io stickslip_io)
+stickslip_test_dir(cli stickslip_io)
+if(STICKSLIP_RENDER)
+  stickslip_test_dir(render stickslip_render)
+  stickslip_test_dir(video stickslip_video)
+  stickslip_test_dir(report stickslip_report)
+endif()
