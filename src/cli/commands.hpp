@@ -26,3 +26,7 @@ void add_frame_command(CLI::App& app, std::function<int()>& action);     // cmd_
 void add_report_command(CLI::App& app, std::function<int()>& action);    // cmd_report.cpp
 #endif
 }  // namespace stickslip::cli
+
+namespace stickslip::cli {
+void add_tune_command(CLI::App& app, std::function<int()>& action);      // cmd_tune.cpp
+}  // namespace stickslip::cli

@@ -35,7 +35,8 @@ inline double string_torque(const PlantParams& p, double omega_r, double omega_b
 double karnopp_friction(const PlantParams& p, double omega_r, double omega_b, double twist);
 
 /// Top-drive speed of the steady state for a constant top-drive torque (eq 21 with the
-/// Stribeck term, solved by iteration), rad/s.
+/// Stribeck term, solved on the rising branch), rad/s; NaN if the torque cannot hold any
+/// steady slip.
 double steady_speed_for_torque(const PlantParams& p, double top_torque);
 
 /// Top-drive torque that holds a steady speed (the inverse of eq 21), N m.

@@ -72,7 +72,7 @@ struct Scenario {
     ObserverParams observer;
     std::vector<ControllerSpec> controllers;  ///< in file order
     std::optional<double> torque_limit_Nm;    ///< |T_m| clamp, N m
-    int steps_per_second = 600;      ///< integrator step is 1/steps_per_second s
+    int steps_per_second = 300;      ///< integrator step is 1/steps_per_second s (see README: step choice)
     double output_rate_hz = 100.0;   ///< trace sample rate; a whole divisor of steps_per_second
     double metrics_window_s = 20.0;  ///< metrics window at the end of the run, s
 };

@@ -1,0 +1,60 @@
+// stickslip simulate SCENARIO.json [--controller NAME]... [--json FILE] [--csv FILE] [--rate HZ]
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/metrics_table.hpp"
+#include "io/results.hpp"
+#include "io/scenario_json.hpp"
+
+namespace stickslip::cli {
+namespace {
+
+struct SimulateArgs {
+    std::string scenario;
+    std::vector<std::string> controllers;
+    std::string json, csv;
+    double rate_hz = 0.0;
+};
+
+int run_simulate(const SimulateArgs& a) {
+    const Scenario scenario = load_scenario(a.scenario);
+    const auto specs = select_controllers(scenario, a.controllers, a.scenario);
+    SimulateOptions options;
+    if (a.rate_hz != 0.0) {
+        const double per_sample = scenario.steps_per_second / a.rate_hz;
+        if (!(a.rate_hz > 0.0) || per_sample < 1.0 || std::abs(per_sample - std::round(per_sample)) > 1e-9 * per_sample)
+            throw InputError("--rate " + format_exact(a.rate_hz) + ": the output rate must divide the step rate of " +
+                             std::to_string(scenario.steps_per_second) + " steps/s (e.g. 100, 50, 10 Hz)");
+        options.output_rate_hz = a.rate_hz;
+    }
+    if (!a.json.empty()) check_output_path(a.json, "--json");
+    if (!a.csv.empty()) check_output_path(a.csv, "--csv");
+    options.keep_trace = !a.json.empty() || !a.csv.empty();
+
+    const auto runs = run_controllers(scenario, specs, options);
+    std::fputs(metrics_table(scenario, runs).c_str(), stdout);
+    if (!a.json.empty()) write_file_atomically(a.json, dump_json(results_to_json(scenario, specs, runs, true)));
+    if (!a.csv.empty()) write_file_atomically(a.csv, results_to_csv(runs));
+    return 0;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, std::function<int()>& action) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* cmd = app.add_subcommand("simulate", "Simulate a scenario's controllers and print their metrics (SPEC §6)");
+    cmd->add_option("scenario", args->scenario, "Scenario file (JSON)")->required();
+    cmd->add_option("--controller", args->controllers,
+                    "Run only this controller (repeatable): open-loop, pid, smc, tf-smc, tf-smc-pid");
+    cmd->add_option("--json", args->json, "Write metrics, observer design and traces to FILE (JSON)");
+    cmd->add_option("--csv", args->csv, "Write the traces to FILE (CSV, long format: one row per controller and sample)");
+    cmd->add_option("--rate", args->rate_hz, "Trace sample rate, Hz (default: the scenario's output.rate_hz)");
+    cmd->callback([args, &action] { action = [args] { return run_simulate(*args); }; });
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,23 @@
+#pragma once
+// Pieces shared by the subcommands.
+#include <string>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::cli {
+
+/// The scenario's controllers, or the named subset in the order given. InputError for a
+/// name that is unknown or has no gains in the scenario.
+std::vector<ControllerSpec> select_controllers(const Scenario& scenario, const std::vector<std::string>& names,
+                                               const std::string& scenario_file);
+
+/// Runs each controller (in parallel; results in the given order, identical to a serial run).
+std::vector<RunResult> run_controllers(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
+                                       const SimulateOptions& options);
+
+/// True when stderr is a terminal (progress lines are printed only then).
+bool stderr_is_terminal();
+
+}  // namespace stickslip::cli

@@ -1,0 +1,19 @@
+#pragma once
+// Output files appear complete or not at all: written under a temporary name in the same
+// folder, then renamed over the final name.
+#include <filesystem>
+#include <string_view>
+
+namespace stickslip {
+
+/// Refuses (InputError) an output path whose folder is missing or not writable, or which
+/// names a folder. Call before any work so a refused run costs nothing.
+void check_output_path(const std::filesystem::path& path, std::string_view what);
+
+/// Temporary sibling name for `path`, unique to this process.
+std::filesystem::path temporary_sibling(const std::filesystem::path& path);
+
+/// Writes `content` to `path` atomically; RuntimeFailure on any I/O error.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace stickslip

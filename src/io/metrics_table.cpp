@@ -1,0 +1,50 @@
+#include "io/metrics_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace stickslip {
+namespace {
+std::string cell(double v, const char* format) {
+    if (!std::isfinite(v)) return "-";
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return b;
+}
+}  // namespace
+
+std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>& runs) {
+    std::string out;
+    char line[512];
+    if (scenario.drive.open_loop)
+        std::snprintf(line, sizeof line, "%s: %s (open loop, T_m = %.0f N m, %.0f s; metrics over the last %.0f s)\n",
+                      scenario.name.c_str(), scenario.title.c_str(), scenario.drive.torque_Nm,
+                      scenario.duration_s, scenario.metrics_window_s);
+    else
+        std::snprintf(line, sizeof line, "%s: %s (omega_ref = %.3f rad/s, W_ob = %.0f N, %.0f s; metrics over the last %.0f s)\n",
+                      scenario.name.c_str(), scenario.title.c_str(), scenario.drive.omega_ref,
+                      scenario.plant.W_ob, scenario.duration_s, scenario.metrics_window_s);
+    out += line;
+    std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", "controller",
+                  "SSI", "p2p", "overshoot", "settling", "stick", "sticks", "T_m max", "T_m rms", "ITAE",
+                  "obs RMSE", "stick-slip");
+    out += line;
+    std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", "", "-", "rad/s", "%",
+                  "s", "%", "count", "N m", "N m", "rad", "rad/s");
+    out += line;
+    for (const RunResult& r : runs) {
+        const Metrics& m = r.metrics;
+        std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6d %10s %10s %9s %9s  %s\n",
+                      controller_name(r.controller), cell(m.ssi, "%.4f").c_str(), cell(m.p2p_rad_s, "%.3f").c_str(),
+                      cell(m.overshoot_pct, "%.1f").c_str(),
+                      m.settling_time_s ? cell(*m.settling_time_s, "%.2f").c_str() : "never",
+                      cell(100.0 * m.stick_fraction, "%.1f").c_str(), m.stick_events,
+                      cell(m.torque_max_Nm, "%.0f").c_str(), cell(m.torque_rms_Nm, "%.0f").c_str(),
+                      cell(m.itae, "%.1f").c_str(), cell(m.observer_rmse_rad_s, "%.4f").c_str(),
+                      m.suppressed ? "suppressed" : "PRESENT");
+        out += line;
+    }
+    return out;
+}
+
+}  // namespace stickslip

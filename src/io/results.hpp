@@ -1,0 +1,34 @@
+#pragma once
+// Result files of `stickslip simulate` (and the report's data/): JSON and long-format CSV.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/simulate.hpp"
+
+namespace stickslip {
+
+/// SPEC §6 keys; non-finite values and a missing settling time are null.
+nlohmann::ordered_json metrics_to_json(const Metrics& m);
+
+/// {"gains": [K1..K4], "poles": [[re, im], ...]}
+nlohmann::ordered_json observer_to_json(const ObserverDesign& d);
+
+/// The gains the controller ran with (only the parts it uses).
+nlohmann::ordered_json controller_gains_to_json(const ControllerSpec& spec);
+
+/// {"scenario", "omega_ref_rad_s", "results": [{"controller", "observer", "metrics", "trace"?}]}
+nlohmann::ordered_json results_to_json(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
+                                       const std::vector<RunResult>& runs, bool with_trace);
+
+/// Serialises JSON with numbers that read back exactly (shortest round-trip form).
+std::string dump_json(const nlohmann::ordered_json& j);
+
+/// One row per sample and controller: controller,t_s,omega_r,... (header included).
+std::string results_to_csv(const std::vector<RunResult>& runs);
+
+/// Shortest text that reads back as exactly `value` ("nan"/"inf" are not produced: callers
+/// pass finite numbers).
+std::string format_exact(double value);
+
+}  // namespace stickslip

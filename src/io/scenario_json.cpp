@@ -1,0 +1,308 @@
+#include "io/scenario_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "sim/plant.hpp"
+
+namespace stickslip {
+namespace {
+
+using json::Object;
+using json::Range;
+using json::format_number;
+namespace lim = scenario_limits;
+
+const std::vector<std::string> closed_loop_names = {"pid", "smc", "tf-smc", "tf-smc-pid"};
+
+void read_name(Object& root, Scenario& s) {
+    s.name = root.string("name", 1 << 16);
+    const std::string expected = "1 to " + std::to_string(lim::max_name_length) +
+                                 " characters from a-z 0-9 _ -, starting with a letter or digit (it becomes a file name)";
+    const bool chars_ok = std::all_of(s.name.begin(), s.name.end(), [](char ch) {
+        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+    });
+    if (s.name.empty() || s.name.size() > lim::max_name_length || !chars_ok || s.name[0] == '-' || s.name[0] == '_')
+        root.fail("name", json::Json(s.name).dump(-1, ' ', true, json::Json::error_handler_t::replace) +
+                              " is not a valid name", expected);
+
+    s.title = root.optional_string("title", lim::max_title_length).value_or(s.name);
+    for (const unsigned char ch : s.title)
+        if (ch < 0x20 || ch == 0x7f) root.fail("title", "the title contains a control character", "a single line of text");
+}
+
+void read_plant(Object& root, PlantParams& p) {
+    auto obj = root.optional_object("plant");
+    if (!obj) return;
+    obj->allow_only({"J_r", "J_b", "c", "k", "c_r", "c_b", "W_ob", "R_b", "mu_cb", "mu_sb", "gamma_b", "v_f", "D_v"});
+    p.J_r = obj->number_or("J_r", p.J_r, Range::positive("kg m^2"));
+    p.J_b = obj->number_or("J_b", p.J_b, Range::positive("kg m^2"));
+    p.c = obj->number_or("c", p.c, Range::non_negative("N m s/rad"));
+    p.k = obj->number_or("k", p.k, Range::positive("N m/rad"));
+    p.c_r = obj->number_or("c_r", p.c_r, Range::non_negative("N m s/rad"));
+    p.c_b = obj->number_or("c_b", p.c_b, Range::non_negative("N m s/rad"));
+    p.W_ob = obj->number_or("W_ob", p.W_ob, Range::positive("N"));
+    p.R_b = obj->number_or("R_b", p.R_b, Range::positive("m"));
+    p.mu_cb = obj->number_or("mu_cb", p.mu_cb, Range::non_negative(""));
+    p.mu_sb = obj->number_or("mu_sb", p.mu_sb, Range::non_negative(""));
+    p.gamma_b = obj->number_or("gamma_b", p.gamma_b, Range::non_negative(""));
+    p.v_f = obj->number_or("v_f", p.v_f, Range::positive("rad/s"));
+    p.D_v = obj->number_or("D_v", p.D_v, Range::positive("rad/s"));
+    if (p.mu_cb > p.mu_sb)
+        obj->fail(obj->has("mu_cb") ? "mu_cb" : "mu_sb",
+                  "mu_cb = " + format_number(p.mu_cb) + " is greater than mu_sb = " + format_number(p.mu_sb),
+                  "0 <= mu_cb <= mu_sb: kinetic friction does not exceed static friction");
+}
+
+void read_initial(Object& root, InitialState& x) {
+    auto obj = root.optional_object("initial");
+    if (!obj) return;
+    obj->allow_only({"omega_r", "omega_b", "twist"});
+    const Range speed = Range::between(-lim::max_speed_rad_s, lim::max_speed_rad_s, "rad/s");
+    x.omega_r = obj->number_or("omega_r", 0.0, speed);
+    x.omega_b = obj->number_or("omega_b", 0.0, speed);
+    x.twist = obj->number_or("twist", 0.0, Range::between(-1000.0, 1000.0, "rad"));
+}
+
+/// solver.dt_s -> steps_per_second: 1/dt_s must be a whole number (integer time, DESIGN §4).
+void read_solver(Object& root, Scenario& s) {
+    auto obj = root.optional_object("solver");
+    if (!obj) return;
+    obj->allow_only({"dt_s"});
+    const auto dt = obj->optional_number("dt_s", Range::positive("s"));
+    if (!dt) return;
+    const std::string expected = "1/N s for a whole number N from " + std::to_string(lim::min_steps_per_second) +
+                                 " to " + std::to_string(lim::max_steps_per_second) + ", e.g. 0.01, 0.002, 0.001";
+    const double steps = 1.0 / *dt;
+    if (!(steps >= lim::min_steps_per_second - 0.5 && steps <= lim::max_steps_per_second + 0.5))
+        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is " + format_number(steps) + " steps per second",
+                  expected);
+    const long long n = std::llround(steps);
+    if (std::abs(static_cast<double>(n) * *dt - 1.0) > 1e-9 || n < lim::min_steps_per_second ||
+        n > lim::max_steps_per_second)
+        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is not 1/N for a whole number N",
+                  expected + "; nearest: 1/" + std::to_string(n) + " = " + format_number(1.0 / static_cast<double>(n)));
+    s.steps_per_second = static_cast<int>(n);
+}
+
+std::string whole_divisors(int n) {
+    std::vector<int> low, high;
+    for (int d = 1; d * d <= n; ++d)
+        if (n % d == 0) {
+            low.push_back(d);
+            if (d != n / d) high.insert(high.begin(), n / d);
+        }
+    low.insert(low.end(), high.begin(), high.end());
+    std::string s;
+    for (int d : low) s += (s.empty() ? "" : ", ") + std::to_string(d);
+    return s;
+}
+
+/// output.rate_hz: a whole number of integrator steps per trace sample.
+void read_output(Object& root, Scenario& s) {
+    auto obj = root.optional_object("output");
+    if (!obj) return;
+    obj->allow_only({"rate_hz"});
+    const auto rate = obj->optional_number("rate_hz", Range::positive("Hz"));
+    if (!rate) return;
+    const double sps = s.steps_per_second;
+    const double per_sample = sps / *rate;
+    const double n = std::round(per_sample);
+    if (!(n >= 1.0 && n <= lim::max_steps) || std::abs(n * *rate - sps) > 1e-9 * sps)
+        obj->fail("rate_hz", format_number(*rate) + " Hz is not a whole divisor of " + format_number(sps) +
+                                 " steps per second",
+                  format_number(sps) + " / n Hz for a whole number n; whole-number rates: " +
+                      whole_divisors(s.steps_per_second));
+    s.output_rate_hz = *rate;
+}
+
+/// Refuses runs whose trace would not fit in memory or whose step count is absurd.
+void check_budget(Object& root, const Scenario& s) {
+    const double samples = s.duration_s * s.output_rate_hz;
+    if (samples > lim::max_trace_samples)
+        root.fail(root.has("output") ? "output" : "duration_s",
+                  format_number(s.duration_s) + " s at " + format_number(s.output_rate_hz) + " Hz is " +
+                      format_number(samples) + " trace samples",
+                  "at most " + format_number(lim::max_trace_samples) + " samples: shorten duration_s or lower output.rate_hz");
+    const double steps = s.duration_s * s.steps_per_second;
+    if (steps > lim::max_steps)
+        root.fail(root.has("solver") ? "solver" : "duration_s",
+                  format_number(s.duration_s) + " s at " + std::to_string(s.steps_per_second) + " steps per second is " +
+                      format_number(steps) + " steps",
+                  "at most " + format_number(lim::max_steps) + " steps: shorten duration_s or raise solver.dt_s");
+}
+
+void read_metrics(Object& root, Scenario& s) {
+    // The window is the last 20 s (SPEC §6), or the whole of a shorter run.
+    s.metrics_window_s = std::min(20.0, s.duration_s);
+    auto obj = root.optional_object("metrics");
+    if (!obj) return;
+    obj->allow_only({"window_s"});
+    s.metrics_window_s = obj->number_or("window_s", s.metrics_window_s, Range::positive("s").at_most(s.duration_s));
+}
+
+void read_drive(Object& root, Scenario& s) {
+    Object d = root.object("drive");
+    d.allow_only({"omega_ref", "ramp_s", "target_torque_Nm", "torque_Nm"});
+    const std::string forms = "exactly one of omega_ref (rad/s), target_torque_Nm (N m) or torque_Nm (N m)";
+    std::vector<std::string> given;
+    for (const char* key : {"omega_ref", "target_torque_Nm", "torque_Nm"})
+        if (d.has(key)) given.emplace_back(key);
+    if (given.empty()) d.fail("no drive form given", forms);
+    if (given.size() > 1) d.fail(given[1], "both '" + given[0] + "' and '" + given[1] + "' given", forms);
+
+    const Range torque = Range::positive("N m").at_most(lim::max_torque_Nm);
+    Drive& drive = s.drive;
+    if (given[0] == "torque_Nm") {
+        if (d.has("ramp_s"))
+            d.fail("ramp_s", "ramp_s given with a torque drive",
+                   "ramp_s only with omega_ref or target_torque_Nm: an open-loop torque is constant");
+        drive.open_loop = true;
+        drive.torque_Nm = d.number("torque_Nm", torque);
+        return;
+    }
+    if (given[0] == "omega_ref") {
+        drive.omega_ref = d.number("omega_ref", Range::positive("rad/s").at_most(lim::max_speed_rad_s));
+    } else {
+        const double T = d.number("target_torque_Nm", torque);
+        double w = std::nan("");
+        std::string why;
+        try {
+            w = steady_speed_for_torque(s.plant, T);
+        } catch (const std::exception& e) {
+            why = std::string(": ") + e.what();
+        }
+        if (!(std::isfinite(w) && w > 0.0 && w <= lim::max_speed_rad_s))
+            d.fail("target_torque_Nm",
+                   format_number(T) + " N m gives no steady speed in (0, " + format_number(lim::max_speed_rad_s) +
+                       "] rad/s" + why,
+                   "a torque that holds a steady slip speed up to " + format_number(lim::max_speed_rad_s) +
+                       " rad/s; the static breakaway torque mu_sb W_ob R_b is " +
+                       format_number(breakaway_torque(s.plant)) + " N m");
+        drive.omega_ref = w;
+        drive.target_torque_Nm = T;
+    }
+    drive.ramp_s = d.number_or("ramp_s", 0.0, Range::non_negative("s").below(s.duration_s));
+}
+
+void read_observer(Object& root, ObserverParams& o) {
+    auto obj = root.optional_object("observer");
+    if (!obj) return;
+    obj->allow_only({"D_2", "D_3", "D_4", "T_e"});
+    o.D_2 = obj->number_or("D_2", o.D_2, Range::positive(""));
+    o.D_3 = obj->number_or("D_3", o.D_3, Range::positive(""));
+    o.D_4 = obj->number_or("D_4", o.D_4, Range::positive(""));
+    o.T_e = obj->number_or("T_e", o.T_e, Range::positive("s"));
+}
+
+// Gains are required: a forgotten gain must not silently become zero.
+void read_pid(Object& g, PidGains& pid) {
+    pid.K_p = g.number("K_p", Range::non_negative("N m s/rad"));
+    pid.K_i = g.number("K_i", Range::non_negative("N m/rad"));
+    pid.K_d = g.number("K_d", Range::non_negative("N m s^2/rad"));
+    pid.N = g.number_or("N", pid.N, Range::positive("1/s"));
+}
+
+void read_smc(Object& g, SmcGains& smc) {
+    smc.lambda = g.number("lambda", Range::non_negative("1/s"));
+    smc.epsilon = g.number("epsilon", Range::non_negative("rad/s^2"));
+    smc.eta = g.number("eta", Range::non_negative("1/s"));
+    smc.boundary = g.number_or("boundary", smc.boundary, Range::positive("rad/s"));
+}
+
+void read_open_loop_controllers(Object& root, Scenario& s) {
+    s.controllers = {ControllerSpec{ControllerKind::OpenLoop, {}, {}}};
+    auto obj = root.optional_object("controllers");
+    if (!obj) return;
+    const std::string expected = "no \"controllers\" or exactly {\"open-loop\": {}} with a torque drive";
+    const auto keys = obj->keys();
+    if (keys.empty()) obj->fail("an empty object", expected);
+    for (const auto& key : keys) {
+        if (key == "open-loop") continue;
+        if (controller_from_name(key))
+            obj->fail(key, key + " given with a torque drive (drive.torque_Nm)",
+                      expected + "; to run " + key + ", drive by speed: drive.omega_ref or drive.target_torque_Nm");
+        obj->allow_only({"open-loop"});  // reports the unknown name with a suggestion
+    }
+    Object o = obj->object("open-loop");
+    o.allow_only({});
+}
+
+void read_closed_loop_controllers(Object& root, Scenario& s) {
+    const std::string expected = "an object with one or more of pid, smc, tf-smc, tf-smc-pid";
+    Object obj = root.object("controllers");
+    const auto keys = obj.keys();
+    if (keys.empty()) obj.fail("an empty object: no controller to run", expected);
+    for (const auto& key : keys) {
+        if (key == "open-loop")
+            obj.fail(key, "open-loop given with a speed drive",
+                     expected + "; open-loop runs a constant torque: give drive.torque_Nm in a scenario of its own");
+        const auto kind = controller_from_name(key);
+        if (!kind) {
+            std::string what = "unknown controller '" + key + "'";
+            if (const auto near = json::nearest(key, closed_loop_names)) what += "; did you mean '" + *near + "'?";
+            obj.fail(key, what, expected);
+        }
+        ControllerSpec spec;
+        spec.kind = *kind;
+        Object g = obj.object(key);
+        switch (*kind) {
+            case ControllerKind::Pid:
+                g.allow_only({"K_p", "K_i", "K_d", "N"});
+                read_pid(g, spec.pid);
+                break;
+            case ControllerKind::Smc:
+            case ControllerKind::TfSmc:
+                g.allow_only({"lambda", "epsilon", "eta", "boundary"});
+                read_smc(g, spec.smc);
+                break;
+            case ControllerKind::TfSmcPid:
+                g.allow_only({"lambda", "epsilon", "eta", "boundary", "K_p", "K_i", "K_d", "N"});
+                read_smc(g, spec.smc);
+                read_pid(g, spec.pid);
+                break;
+            case ControllerKind::OpenLoop:
+                break;  // refused above
+        }
+        s.controllers.push_back(spec);
+    }
+}
+
+Scenario read_scenario(const json::Document& doc) {
+    Object root = doc.root();
+    root.allow_only({"name", "title", "duration_s", "plant", "initial", "drive", "observer", "controllers",
+                     "torque_limit_Nm", "solver", "output", "metrics"});
+    Scenario s;
+    read_name(root, s);
+    s.duration_s = root.number_or("duration_s", s.duration_s, Range::positive("s").at_most(lim::max_duration_s));
+    read_plant(root, s.plant);
+    read_initial(root, s.initial);
+    read_solver(root, s);
+    read_output(root, s);
+    check_budget(root, s);
+    read_metrics(root, s);
+    read_drive(root, s);
+    read_observer(root, s.observer);
+    if (s.drive.open_loop)
+        read_open_loop_controllers(root, s);
+    else
+        read_closed_loop_controllers(root, s);
+    s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
+    root.finish();
+    return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& file) { return read_scenario(json::Document::load(file)); }
+
+Scenario parse_scenario(std::string_view text, std::string_view file_name) {
+    return read_scenario(json::Document::parse(text, file_name));
+}
+
+}  // namespace stickslip

@@ -1,0 +1,30 @@
+#pragma once
+// Scenario files: JSON -> validated Scenario (format and ranges: docs-scenario-format.md).
+#include <filesystem>
+#include <string_view>
+
+#include "sim/scenario.hpp"
+
+namespace stickslip {
+
+/// Limits a scenario file must respect (beyond the physical ranges of each field).
+namespace scenario_limits {
+inline constexpr double max_duration_s = 3600.0;
+inline constexpr double max_speed_rad_s = 100.0;        ///< omega_ref and initial speeds
+inline constexpr double max_torque_Nm = 1.0e6;          ///< drive torques
+inline constexpr int min_steps_per_second = 10;
+inline constexpr int max_steps_per_second = 1'000'000;
+inline constexpr double max_trace_samples = 1.0e7;      ///< duration_s * rate_hz (memory)
+inline constexpr double max_steps = 1.0e9;              ///< duration_s * steps per second (time; fits an int)
+inline constexpr std::size_t max_name_length = 64;
+inline constexpr std::size_t max_title_length = 200;
+}  // namespace scenario_limits
+
+/// Reads and validates a scenario file. Throws InputError (exit code 2) with the file
+/// name and JSON path of the first problem.
+Scenario load_scenario(const std::filesystem::path& file);
+
+/// The same for text already in memory; file_name is only used in messages.
+Scenario parse_scenario(std::string_view text, std::string_view file_name);
+
+}  // namespace stickslip

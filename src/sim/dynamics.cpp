@@ -1,0 +1,79 @@
+#include "sim/dynamics.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace stickslip {
+
+Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::array<double, 4>& gains)
+    : plant_(s.plant),
+      controller_(controller),
+      gains_(gains),
+      open_loop_(s.drive.open_loop),
+      omega_target_(s.drive.open_loop ? 0.0 : s.drive.omega_ref),
+      ramp_s_(s.drive.ramp_s),
+      torque_limit_(s.torque_limit_Nm.value_or(std::numeric_limits<double>::infinity())),
+      breakaway_(breakaway_torque(s.plant)) {}
+
+Reference Dynamics::reference(double t) const {
+    if (open_loop_) return {};
+    if (ramp_s_ > 0.0 && t < ramp_s_) return {omega_target_ * t / ramp_s_, omega_target_ / ramp_s_};
+    return {omega_target_, 0.0};
+}
+
+ControlInput Dynamics::control_input(double t, const State& x) const {
+    const Reference ref = reference(t);
+    return {t, ref.value, ref.rate, x[kOmegaR],
+            {x[kHatOmegaR], x[kHatOmegaB], x[kHatTwist], x[kHatFriction]}};
+}
+
+static ControllerMemory memory_of(const State& x) {
+    return {x[kPidIntegral], x[kPidFilter], x[kSmcSigma]};
+}
+
+Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
+    const PlantParams& p = plant_;
+    Torques q;
+    q.unclamped = controller_.torque(control_input(t, x), memory_of(x));
+    q.top = std::clamp(q.unclamped, -torque_limit_, torque_limit_);
+    q.resisted = string_torque(p, x[kOmegaR], x[kOmegaB], x[kTwist]) - p.c_b * x[kOmegaB];
+    q.friction = mode.stuck ? q.resisted : mode.direction * kinetic_friction(p, x[kOmegaB]);
+    return q;
+}
+
+void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
+    const PlantParams& p = plant_;
+    const ControlInput in = control_input(t, x);
+    const ControllerMemory memory = memory_of(x);
+    const double unclamped = controller_.torque(in, memory);
+    const double top = std::clamp(unclamped, -torque_limit_, torque_limit_);
+    const int saturation = unclamped > torque_limit_ ? 1 : (unclamped < -torque_limit_ ? -1 : 0);
+
+    const double w_r = x[kOmegaR], w_b = x[kOmegaB];
+    const double carried = string_torque(p, w_r, w_b, x[kTwist]);
+    const double friction = mode.stuck ? carried - p.c_b * w_b : mode.direction * kinetic_friction(p, w_b);
+
+    dx[kOmegaR] = (top - p.c_r * w_r - carried) / p.J_r;
+    dx[kOmegaB] = mode.stuck ? 0.0 : (carried - p.c_b * w_b - friction) / p.J_b;
+    dx[kTwist] = w_r - w_b;
+    dx[kPhiR] = w_r;
+    dx[kPhiB] = w_b;
+
+    const ObserverEstimate d = observer_rates(p, gains_, in.estimate, w_r, top);
+    dx[kHatOmegaR] = d.omega_r;
+    dx[kHatOmegaB] = d.omega_b;
+    dx[kHatTwist] = d.twist;
+    dx[kHatFriction] = d.friction;
+
+    ControllerMemory dm;
+    controller_.memory_rates(in, memory, saturation, dm);
+    dx[kPidIntegral] = dm.pid_integral;
+    dx[kPidFilter] = dm.pid_filter;
+    dx[kSmcSigma] = dm.smc_sigma;
+
+    const double relative = w_r - w_b;
+    dx[kWorkIn] = top * w_r;
+    dx[kWorkLost] = p.c_r * w_r * w_r + p.c_b * w_b * w_b + p.c * relative * relative + friction * w_b;
+}
+
+}  // namespace stickslip

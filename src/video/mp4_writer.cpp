@@ -1,0 +1,253 @@
+#include "video/mp4_writer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <mutex>
+#include <string_view>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "video/av_util.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace stickslip::video {
+namespace {
+
+namespace fs = std::filesystem;
+
+// x264's preset names (x264_preset_names); checked here so a typo is refused
+// before any file exists rather than deep inside avcodec_open2.
+constexpr std::array<std::string_view, 10> kX264Presets = {
+    "ultrafast", "superfast", "veryfast", "faster", "fast",
+    "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+constexpr int kMinSide = 16;
+constexpr int kMaxWidth = 7680;
+constexpr int kMaxHeight = 4320;
+
+fs::path temporary_name(const fs::path& path) {
+    // Same folder, so the final rename is atomic; hidden and pid-tagged, so a
+    // left-over file is recognisable and two processes never share one.
+    std::string name = ".";  // appended, not "." + string: GCC 12 -Wrestrict false positive
+    name += path.filename().string();
+    name += ".partial-";
+    name += std::to_string(::getpid());
+    return path.parent_path() / name;
+}
+
+}  // namespace
+
+struct Mp4Writer::Impl {
+    Settings settings;
+    fs::path path;
+    fs::path temp_path;
+    AVCodecContext* encoder = nullptr;
+    AVFormatContext* format = nullptr;
+    AVStream* stream = nullptr;
+    SwsContext* scaler = nullptr;
+    AVFrame* frame = nullptr;
+    AVPacket* packet = nullptr;
+    int frames = 0;
+    bool file_created = false;
+    bool finished = false;
+
+    ~Impl() {
+        release();
+        if (file_created && !finished) {
+            std::error_code ignored;
+            fs::remove(temp_path, ignored);
+        }
+    }
+
+    void release() {
+        sws_freeContext(scaler);
+        scaler = nullptr;
+        av_frame_free(&frame);
+        av_packet_free(&packet);
+        avcodec_free_context(&encoder);
+        if (format != nullptr) {
+            if (format->pb != nullptr) avio_closep(&format->pb);
+            avformat_free_context(format);
+            format = nullptr;
+        }
+    }
+
+    void check(int err, std::string_view what) const { av_check(err, what, path); }
+
+    void open_encoder() {
+        const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+        if (codec == nullptr)
+            throw std::runtime_error("video '" + path.string() +
+                                     "': this libavcodec has no libx264 encoder");
+        encoder = avcodec_alloc_context3(codec);
+        if (encoder == nullptr) check(AVERROR(ENOMEM), "allocating the encoder");
+        encoder->width = settings.width;
+        encoder->height = settings.height;
+        encoder->pix_fmt = AV_PIX_FMT_YUV420P;
+        encoder->time_base = AVRational{1, settings.fps};
+        encoder->framerate = AVRational{settings.fps, 1};
+        encoder->sample_aspect_ratio = AVRational{1, 1};
+        encoder->color_primaries = AVCOL_PRI_BT709;
+        encoder->color_trc = AVCOL_TRC_BT709;
+        encoder->colorspace = AVCOL_SPC_BT709;
+        encoder->color_range = AVCOL_RANGE_MPEG;
+        encoder->thread_count = settings.threads;
+        // MP4 keeps SPS/PPS in the avcC box, not in the stream.
+        encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+
+        AVDictionary* options = nullptr;
+        av_dict_set(&options, "preset", settings.preset.c_str(), 0);
+        av_dict_set_int(&options, "crf", settings.crf, 0);
+        const int err = avcodec_open2(encoder, codec, &options);
+        av_dict_free(&options);
+        check(err, "opening the libx264 encoder");
+    }
+
+    void open_scaler() {
+        // RGB is full range; the video is BT.709 limited range, as tagged.
+        scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24,
+                                settings.width, settings.height, AV_PIX_FMT_YUV420P,
+                                SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP,
+                                nullptr, nullptr, nullptr);
+        if (scaler == nullptr) check(AVERROR(EINVAL), "creating the RGB to YUV converter");
+        const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+        if (sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0)
+            check(AVERROR(ENOTSUP), "setting the BT.709 conversion");
+
+        frame = av_frame_alloc();
+        packet = av_packet_alloc();
+        if (frame == nullptr || packet == nullptr) check(AVERROR(ENOMEM), "allocating a frame");
+        frame->format = AV_PIX_FMT_YUV420P;
+        frame->width = settings.width;
+        frame->height = settings.height;
+        frame->color_primaries = encoder->color_primaries;
+        frame->color_trc = encoder->color_trc;
+        frame->colorspace = encoder->colorspace;
+        frame->color_range = encoder->color_range;
+        check(av_frame_get_buffer(frame, 0), "allocating a frame");
+    }
+
+    void open_file() {
+        // The format is named explicitly: the temporary name does not end in .mp4.
+        check(avformat_alloc_output_context2(&format, nullptr, "mp4", temp_path.c_str()),
+              "creating the MP4 muxer");
+        stream = avformat_new_stream(format, nullptr);
+        if (stream == nullptr) check(AVERROR(ENOMEM), "creating the video stream");
+        stream->time_base = encoder->time_base;
+        stream->avg_frame_rate = encoder->framerate;
+        check(avcodec_parameters_from_context(stream->codecpar, encoder),
+              "copying the encoder parameters");
+
+        check(avio_open(&format->pb, temp_path.c_str(), AVIO_FLAG_WRITE),
+              "creating " + temp_path.string());
+        file_created = true;
+
+        // faststart: the muxer moves the index (moov) before the data at the
+        // end, so a player can start before the whole file is read.
+        AVDictionary* options = nullptr;
+        av_dict_set(&options, "movflags", "+faststart", 0);
+        const int err = avformat_write_header(format, &options);
+        av_dict_free(&options);
+        check(err, "writing the MP4 header");
+    }
+
+    // Sends a frame (nullptr = flush) and writes every packet the encoder has ready.
+    void encode(const AVFrame* input) {
+        check(avcodec_send_frame(encoder, input), "encoding a frame");
+        for (;;) {
+            const int err = avcodec_receive_packet(encoder, packet);
+            if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
+            check(err, "encoding a frame");
+            // Constant frame rate: every frame lasts one tick. Without this the
+            // last frame has no duration and the file is one frame short.
+            packet->duration = 1;
+            av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
+            packet->stream_index = stream->index;
+            check(av_interleaved_write_frame(format, packet), "writing a frame");
+        }
+    }
+};
+
+void Mp4Writer::validate(const Settings& s) {
+    auto refuse = [](const std::string& why) {
+        throw EncoderSettingsError("video settings: " + why);
+    };
+    const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
+    if (s.width < kMinSide || s.height < kMinSide || s.width > kMaxWidth || s.height > kMaxHeight)
+        refuse("size " + size + " is outside 16x16 .. 7680x4320");
+    // yuv420p halves chroma in both directions, so both sides must be even.
+    if (s.width % 2 != 0 || s.height % 2 != 0) refuse("size " + size + " must have even sides");
+    if (s.fps < 1 || s.fps > 240)
+        refuse("fps " + std::to_string(s.fps) + " is outside 1 .. 240");
+    if (s.crf < 0 || s.crf > 51)
+        refuse("crf " + std::to_string(s.crf) + " is outside 0 .. 51");
+    if (std::find(kX264Presets.begin(), kX264Presets.end(), s.preset) == kX264Presets.end())
+        refuse("unknown x264 preset '" + s.preset +
+               "' (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, "
+               "veryslow, placebo)");
+    if (s.threads < 0 || s.threads > 64)
+        refuse("threads " + std::to_string(s.threads) + " is outside 0 (auto) .. 64");
+}
+
+Mp4Writer::Mp4Writer(const fs::path& path, const Settings& settings)
+    : impl_(std::make_unique<Impl>()) {
+    validate(settings);
+    if (!path.has_filename())
+        throw std::invalid_argument("video output '" + path.string() + "' is not a file name");
+    quiet_libav_logging();
+    impl_->settings = settings;
+    impl_->path = path;
+    impl_->temp_path = temporary_name(path);
+    // Encoder first: whatever can fail without touching the disk fails first.
+    impl_->open_encoder();
+    impl_->open_scaler();
+    impl_->open_file();
+}
+
+Mp4Writer::~Mp4Writer() = default;
+
+void Mp4Writer::write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride) {
+    Impl& m = *impl_;
+    if (m.finished) throw std::logic_error("Mp4Writer::write_frame after finish");
+    // Negative strides are allowed: they read bottom-up memory (glReadPixels) top-down.
+    if (rgb == nullptr || std::abs(stride) < std::ptrdiff_t{3} * m.settings.width)
+        throw std::invalid_argument("Mp4Writer::write_frame: null pixels or stride < 3*width");
+    // The encoder may still hold a reference to the previous frame's buffer.
+    m.check(av_frame_make_writable(m.frame), "allocating a frame");
+    const std::uint8_t* const planes[1] = {rgb};
+    const int strides[1] = {static_cast<int>(stride)};
+    sws_scale(m.scaler, planes, strides, 0, m.settings.height, m.frame->data, m.frame->linesize);
+    m.frame->pts = m.frames;
+    m.encode(m.frame);
+    ++m.frames;
+}
+
+void Mp4Writer::finish() {
+    Impl& m = *impl_;
+    if (m.finished) throw std::logic_error("Mp4Writer::finish called twice");
+    m.encode(nullptr);
+    m.check(av_write_trailer(m.format), "writing the MP4 index");
+    m.check(avio_closep(&m.format->pb), "closing " + m.temp_path.string());
+    std::error_code ec;
+    fs::rename(m.temp_path, m.path, ec);
+    if (ec)
+        throw std::runtime_error("video '" + m.path.string() + "': renaming " +
+                                 m.temp_path.string() + ": " + ec.message());
+    m.finished = true;
+    m.release();
+}
+
+const Mp4Writer::Settings& Mp4Writer::settings() const { return impl_->settings; }
+const fs::path& Mp4Writer::path() const { return impl_->path; }
+const fs::path& Mp4Writer::temporary_path() const { return impl_->temp_path; }
+int Mp4Writer::frames_written() const { return impl_->frames; }
+
+}  // namespace stickslip::video

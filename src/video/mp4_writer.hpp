@@ -1,0 +1,62 @@
+#pragma once
+// H.264/MP4 writer: RGB24 frames in, a complete MP4 file out (or no file at all).
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace stickslip::video {
+
+/// Refused encoder settings (size, fps, crf, preset). Thrown before any file is created.
+struct EncoderSettingsError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Writes H.264 (libx264, yuv420p, BT.709 limited range) into MP4 with the index
+/// at the front (faststart). Frame i has pts i in time base 1/fps, so a file of
+/// N frames lasts exactly N/fps seconds.
+///
+/// The file is written under a temporary name in the destination folder and
+/// renamed by finish(); destroying the writer without finish() deletes it, so
+/// the final name only ever holds a complete file. Not thread-safe: use one
+/// writer from one thread at a time.
+class Mp4Writer {
+public:
+    struct Settings {
+        int width = 0;
+        int height = 0;
+        int fps = 30;
+        int crf = 20;                  ///< x264 constant rate factor, 0..51 (lower = better)
+        std::string preset = "medium"; ///< x264 preset name
+        int threads = 0;               ///< x264 threads; 0 = auto (output may then depend on the core count)
+    };
+
+    /// Throws EncoderSettingsError if `settings` cannot be encoded.
+    static void validate(const Settings& settings);
+
+    /// Validates, then opens `path`'s temporary file and the encoder.
+    /// Throws EncoderSettingsError or std::runtime_error (libav message and file name).
+    Mp4Writer(const std::filesystem::path& path, const Settings& settings);
+    ~Mp4Writer();
+    Mp4Writer(const Mp4Writer&) = delete;
+    Mp4Writer& operator=(const Mp4Writer&) = delete;
+
+    /// Encodes one frame: width*height RGB24 pixels, rows top-down, `stride` bytes apart.
+    void write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride);
+
+    /// Flushes the encoder, writes the index and renames the file to its final name.
+    void finish();
+
+    const Settings& settings() const;
+    const std::filesystem::path& path() const;          ///< final name
+    const std::filesystem::path& temporary_path() const; ///< name while being written
+    int frames_written() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stickslip::video

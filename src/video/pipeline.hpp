@@ -1,0 +1,37 @@
+#pragma once
+// Render-and-encode loop: frames are rendered on the calling thread (which owns
+// the OpenGL context) while a worker thread encodes the previous ones.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+#include "video/mp4_writer.hpp"
+
+namespace stickslip::video {
+
+/// The encode was cancelled through its cancel flag; no file was left behind.
+struct Interrupted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Fills `rgb` (already sized width*height*3, RGB24, rows top-down) with frame
+/// `frame_index`. The buffer is reused: every pixel must be written. Must not resize it.
+using RenderFn = std::function<void(int frame_index, std::vector<std::uint8_t>& rgb)>;
+
+/// Called on the calling thread after each rendered frame and once at the end
+/// (frames_done == frame_count) with the number of frames encoded so far.
+using ProgressFn = std::function<void(int frames_done, int frame_count, double elapsed_seconds)>;
+
+/// Renders and encodes frames 0 .. frame_count-1 into `path`. On success the
+/// file is complete under its final name. On any failure (settings, libav,
+/// an exception from `render` or `progress`) or on cancellation (`*cancel`
+/// becomes true: throws Interrupted) the worker is joined, the partial file is
+/// removed and the exception reaches the caller.
+void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::path& path,
+                  int frame_count, const RenderFn& render, const ProgressFn& progress = {},
+                  const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace stickslip::video

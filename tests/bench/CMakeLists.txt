@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark); figures go in the README.

@@ -1,0 +1,184 @@
+#include "video/mp4_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "video/mp4_reader.hpp"
+#include "video_test_util.hpp"
+
+namespace stickslip::video {
+namespace {
+
+namespace fs = std::filesystem;
+using test::pattern;
+
+class Mp4WriterTest : public test::ScratchDir {
+protected:
+    // Encodes `frames` frames of the test pattern and returns the output path.
+    fs::path encode(const Mp4Writer::Settings& s, int frames, const std::string& name = "out.mp4") {
+        const fs::path out = dir / name;
+        Mp4Writer writer(out, s);
+        for (int i = 0; i < frames; ++i) {
+            const auto rgb = pattern(i, s.width, s.height);
+            writer.write_frame(rgb.data(), std::ptrdiff_t{3} * s.width);
+        }
+        writer.finish();
+        return out;
+    }
+};
+
+Mp4Writer::Settings small() {
+    Mp4Writer::Settings s;
+    s.width = 320;
+    s.height = 180;
+    s.fps = 30;
+    return s;  // crf 20, preset medium: the defaults
+}
+
+TEST_F(Mp4WriterTest, TwoSecondsAt30FpsDecodeBackExactly) {
+    const fs::path out = encode(small(), 60);
+    EXPECT_EQ(entries(), std::vector<std::string>{"out.mp4"});  // temp file renamed away
+
+    const Mp4Reader video(out);
+    EXPECT_EQ(video.codec(), "h264");
+    EXPECT_EQ(video.width(), 320);
+    EXPECT_EQ(video.height(), 180);
+    EXPECT_EQ(video.pixel_format(), "yuv420p");
+    EXPECT_DOUBLE_EQ(video.fps(), 30.0);
+    EXPECT_NEAR(video.duration_seconds(), 2.0, 1e-9);  // pts = index, last frame has a duration
+    EXPECT_EQ(video.container_frame_count(), 60);
+    EXPECT_EQ(video.count_frames(), 60);
+    EXPECT_EQ(video.color_primaries(), "bt709");
+    EXPECT_EQ(video.color_transfer(), "bt709");
+    EXPECT_EQ(video.color_space(), "bt709");
+    EXPECT_EQ(video.color_range(), "tv");
+}
+
+TEST_F(Mp4WriterTest, IndexComesBeforeData) {
+    const auto boxes = test::top_level_boxes(encode(small(), 10));
+    const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+    const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+    ASSERT_NE(moov, boxes.end());
+    ASSERT_NE(mdat, boxes.end());
+    EXPECT_LT(moov, mdat) << "no faststart: moov after mdat";
+}
+
+TEST_F(Mp4WriterTest, DecodedFramesMatchTheSource) {
+    const fs::path out = encode(small(), 60);
+    const Mp4Reader video(out);
+    int seen = 0;
+    video.for_each_frame([&](int i, const std::vector<std::uint8_t>& rgb) {
+        const double db = test::psnr(rgb, pattern(i, 320, 180));
+        EXPECT_GT(db, 35.0) << "frame " << i;
+        ++seen;
+    });
+    EXPECT_EQ(seen, 60);
+    EXPECT_GT(test::psnr(video.frame_rgb(59), pattern(59, 320, 180)), 35.0);
+    EXPECT_THROW(video.frame_rgb(60), std::out_of_range);
+}
+
+TEST_F(Mp4WriterTest, Hd720Short) {
+    Mp4Writer::Settings s;
+    s.width = 1280;
+    s.height = 720;
+    s.fps = 25;
+    s.preset = "veryfast";  // keeps the test quick; medium is covered above
+    const Mp4Reader video(encode(s, 5));
+    EXPECT_EQ(video.width(), 1280);
+    EXPECT_EQ(video.height(), 720);
+    EXPECT_EQ(video.count_frames(), 5);
+    EXPECT_NEAR(video.duration_seconds(), 5.0 / 25.0, 1e-9);
+    EXPECT_GT(test::psnr(video.frame_rgb(4), pattern(4, 1280, 720)), 35.0);
+}
+
+TEST_F(Mp4WriterTest, RefusesBadSettingsBeforeCreatingAFile) {
+    auto refused = [&](Mp4Writer::Settings s) {
+        EXPECT_THROW(Mp4Writer(dir / "bad.mp4", s), EncoderSettingsError);
+        EXPECT_TRUE(entries().empty());
+    };
+    auto with = [](auto change) {
+        Mp4Writer::Settings s = small();
+        change(s);
+        return s;
+    };
+    refused(with([](auto& s) { s.width = 321; }));
+    refused(with([](auto& s) { s.height = 181; }));
+    refused(with([](auto& s) { s.width = 14; }));
+    refused(with([](auto& s) { s.width = 7682; }));
+    refused(with([](auto& s) { s.height = 4322; }));
+    refused(with([](auto& s) { s.fps = 0; }));
+    refused(with([](auto& s) { s.fps = 241; }));
+    refused(with([](auto& s) { s.crf = -1; }));
+    refused(with([](auto& s) { s.crf = 52; }));
+    refused(with([](auto& s) { s.preset = "medum"; }));
+    refused(with([](auto& s) { s.threads = -1; }));
+    // The message says what is wrong.
+    try {
+        Mp4Writer::validate(with([](auto& s) { s.preset = "medum"; }));
+        FAIL();
+    } catch (const EncoderSettingsError& e) {
+        EXPECT_NE(std::string(e.what()).find("medum"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(Mp4Writer::validate(with([](auto& s) { s.width = 7680; s.height = 4320; })));
+}
+
+TEST_F(Mp4WriterTest, UnfinishedFileIsRemoved) {
+    {
+        Mp4Writer writer(dir / "out.mp4", small());
+        const auto rgb = pattern(0, 320, 180);
+        writer.write_frame(rgb.data(), 3 * 320);
+        EXPECT_TRUE(fs::exists(writer.temporary_path()));
+        EXPECT_EQ(writer.temporary_path().parent_path(), dir);
+        EXPECT_FALSE(fs::exists(dir / "out.mp4"));
+    }  // no finish(): as on an exception or an interrupt
+    EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(Mp4WriterTest, UnwritableFolderNamesTheFile) {
+    try {
+        Mp4Writer writer(dir / "missing" / "out.mp4", small());
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("out.mp4"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(Mp4WriterTest, SameFramesGiveSameBytes) {
+    Mp4Writer::Settings s = small();
+    s.threads = 2;
+    const auto first = test::read_bytes(encode(s, 30, "a.mp4"));
+    const auto second = test::read_bytes(encode(s, 30, "b.mp4"));
+    EXPECT_FALSE(first.empty());
+    EXPECT_TRUE(first == second);
+}
+
+TEST_F(Mp4WriterTest, BottomUpRowsWithNegativeStride) {
+    // Rows stored bottom-up (as glReadPixels gives them) and read with a
+    // negative stride from the last row give the same video as top-down rows.
+    Mp4Writer::Settings s = small();
+    s.threads = 1;
+    const fs::path top_down = encode(s, 5, "top.mp4");
+    {
+        Mp4Writer writer(dir / "bottom.mp4", s);
+        const std::ptrdiff_t row = 3 * 320;
+        for (int i = 0; i < 5; ++i) {
+            const auto rgb = pattern(i, 320, 180);
+            std::vector<std::uint8_t> flipped(rgb.size());
+            for (int y = 0; y < 180; ++y)
+                std::copy_n(rgb.begin() + y * row, row, flipped.begin() + (179 - y) * row);
+            writer.write_frame(flipped.data() + 179 * row, -row);
+        }
+        writer.finish();
+    }
+    EXPECT_TRUE(test::read_bytes(top_down) == test::read_bytes(dir / "bottom.mp4"));
+}
+
+TEST_F(Mp4WriterTest, ReplacesAnExistingFile) {
+    { std::ofstream(dir / "out.mp4") << "old"; }
+    const Mp4Reader video(encode(small(), 3));
+    EXPECT_EQ(video.count_frames(), 3);
+}
+
+}  // namespace
+}  // namespace stickslip::video
