@@ -123,7 +123,16 @@ public:
 
     bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
         // nlohmann counts the offending character as read: it is at position - 1.
-        const std::size_t at = position == 0 ? 0 : position - 1;
+        std::size_t at = position == 0 ? 0 : position - 1;
+        const bool bad_string = std::string_view(ex.what()).find("invalid string") != std::string_view::npos;
+        // An unexpected string token is reported at its closing quote; point at its start.
+        if (!bad_string && at < text_.size() && text_[at] == '"') {
+            for (std::size_t i = at; i-- > 0;)
+                if (text_[i] == '"' && (i == 0 || text_[i - 1] != '\\')) {
+                    at = i;
+                    break;
+                }
+        }
         const auto [line, column] = line_column(text_, at);
 
         std::string what = ex.what();
@@ -138,8 +147,9 @@ public:
             what.erase(p, end == std::string::npos ? std::string::npos : end + 1 - p);
         }
         std::string expected = "valid JSON";
-        const std::string_view word = word_at(text_, at);
+        const std::string_view word = bad_string || ex.id == 406 ? std::string_view() : word_at(text_, at);
         if (!word.empty()) what += " near '" + std::string(word) + "'";
+        if (what.find("UTF-8") != std::string::npos) expected = "UTF-8 text";
         std::string lower(word);
         std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
         if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
@@ -210,8 +220,12 @@ private:
 // ---- Helpers ----------------------------------------------------------------------------
 
 std::string format_number(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    // Plain digits in the range people write by hand ("100000", not "1e+05").
+    char buf[400];
+    const double a = std::abs(v);
+    const bool plain = a == 0.0 || (a >= 1e-5 && a < 1e16);
+    const auto r = plain ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                         : std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
 }
 

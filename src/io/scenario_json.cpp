@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
@@ -20,10 +21,17 @@ namespace lim = scenario_limits;
 
 const std::vector<std::string> closed_loop_names = {"pid", "smc", "tf-smc", "tf-smc-pid"};
 
+/// Computed values in messages: a few digits are enough.
+std::string approx(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
 void read_name(Object& root, Scenario& s) {
-    s.name = root.string("name", 1 << 16);
-    const std::string expected = "1 to " + std::to_string(lim::max_name_length) +
-                                 " characters from a-z 0-9 _ -, starting with a letter or digit (it becomes a file name)";
+    const std::string expected = "a string of 1 to " + std::to_string(lim::max_name_length) +
+                                 " characters from a-z 0-9 _ -, starting with a letter or digit; it becomes a file name";
+    s.name = root.require("name", expected).string(1 << 16);
     const bool chars_ok = std::all_of(s.name.begin(), s.name.end(), [](char ch) {
         return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
     });
@@ -80,7 +88,7 @@ void read_solver(Object& root, Scenario& s) {
                                  " to " + std::to_string(lim::max_steps_per_second) + ", e.g. 0.01, 0.002, 0.001";
     const double steps = 1.0 / *dt;
     if (!(steps >= lim::min_steps_per_second - 0.5 && steps <= lim::max_steps_per_second + 0.5))
-        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is " + format_number(steps) + " steps per second",
+        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is " + approx(steps) + " steps per second",
                   expected);
     const long long n = std::llround(steps);
     if (std::abs(static_cast<double>(n) * *dt - 1.0) > 1e-9 || n < lim::min_steps_per_second ||
@@ -127,14 +135,14 @@ void check_budget(Object& root, const Scenario& s) {
     if (samples > lim::max_trace_samples)
         root.fail(root.has("output") ? "output" : "duration_s",
                   format_number(s.duration_s) + " s at " + format_number(s.output_rate_hz) + " Hz is " +
-                      format_number(samples) + " trace samples",
-                  "at most " + format_number(lim::max_trace_samples) + " samples: shorten duration_s or lower output.rate_hz");
+                      approx(samples) + " trace samples",
+                  "at most " + approx(lim::max_trace_samples) + " samples: shorten duration_s or lower output.rate_hz");
     const double steps = s.duration_s * s.steps_per_second;
     if (steps > lim::max_steps)
         root.fail(root.has("solver") ? "solver" : "duration_s",
                   format_number(s.duration_s) + " s at " + std::to_string(s.steps_per_second) + " steps per second is " +
-                      format_number(steps) + " steps",
-                  "at most " + format_number(lim::max_steps) + " steps: shorten duration_s or raise solver.dt_s");
+                      approx(steps) + " steps",
+                  "at most " + approx(lim::max_steps) + " steps: shorten duration_s or raise solver.dt_s");
 }
 
 void read_metrics(Object& root, Scenario& s) {
@@ -147,9 +155,9 @@ void read_metrics(Object& root, Scenario& s) {
 }
 
 void read_drive(Object& root, Scenario& s) {
-    Object d = root.object("drive");
-    d.allow_only({"omega_ref", "ramp_s", "target_torque_Nm", "torque_Nm"});
     const std::string forms = "exactly one of omega_ref (rad/s), target_torque_Nm (N m) or torque_Nm (N m)";
+    Object d = root.require("drive", "an object with " + forms).object();
+    d.allow_only({"omega_ref", "ramp_s", "target_torque_Nm", "torque_Nm"});
     std::vector<std::string> given;
     for (const char* key : {"omega_ref", "target_torque_Nm", "torque_Nm"})
         if (d.has(key)) given.emplace_back(key);
@@ -183,7 +191,7 @@ void read_drive(Object& root, Scenario& s) {
                        "] rad/s" + why,
                    "a torque that holds a steady slip speed up to " + format_number(lim::max_speed_rad_s) +
                        " rad/s; the static breakaway torque mu_sb W_ob R_b is " +
-                       format_number(breakaway_torque(s.plant)) + " N m");
+                       approx(breakaway_torque(s.plant)) + " N m");
         drive.omega_ref = w;
         drive.target_torque_Nm = T;
     }
@@ -225,7 +233,7 @@ void read_open_loop_controllers(Object& root, Scenario& s) {
     for (const auto& key : keys) {
         if (key == "open-loop") continue;
         if (controller_from_name(key))
-            obj->fail(key, key + " given with a torque drive (drive.torque_Nm)",
+            obj->fail(key, key + " given with drive.torque_Nm",
                       expected + "; to run " + key + ", drive by speed: drive.omega_ref or drive.target_torque_Nm");
         obj->allow_only({"open-loop"});  // reports the unknown name with a suggestion
     }

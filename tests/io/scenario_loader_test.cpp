@@ -112,7 +112,7 @@ TEST(ScenarioLoader, MinimalDocumentGetsTable1Defaults) {
     EXPECT_EQ(s.controllers[0].pid.K_d, 0.0);
     EXPECT_EQ(s.controllers[0].pid.N, 20.0);
     EXPECT_FALSE(s.torque_limit_Nm);
-    EXPECT_EQ(s.steps_per_second, 600);
+    EXPECT_EQ(s.steps_per_second, Scenario{}.steps_per_second);  // the solver default lives in scenario.hpp
     EXPECT_EQ(s.output_rate_hz, 100.0);
     EXPECT_EQ(s.metrics_window_s, 20.0);
 }
@@ -202,7 +202,9 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
     if (!fs::exists(nominal)) GTEST_SKIP() << nominal << " not written yet";
     const Scenario s = load_scenario(nominal);
     EXPECT_EQ(s.name, "nominal");
-    EXPECT_FALSE(s.controllers.empty());
+    EXPECT_EQ(s.drive.omega_ref, 9.32);
+    EXPECT_EQ(s.controllers.size(), 4u);
+    EXPECT_EQ(s.plant.W_ob, PlantParams{}.W_ob);
     for (const auto& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".json") continue;
         SCOPED_TRACE(entry.path().string());
@@ -221,7 +223,7 @@ TEST(ScenarioLoaderBad, MissingCommaBetweenMembers) {
 }
 
 TEST(ScenarioLoaderBad, TrailingGarbage) {
-    refused(doc() + "oops", {"bad.json:10:1:", "$", "expected end of input"});
+    refused(doc() + "oops", {"bad.json:6:1:", "$:", "expected end of input"});
 }
 
 TEST(ScenarioLoaderBad, EmptyFile) {
@@ -333,9 +335,10 @@ TEST(ScenarioLoaderBad, StepNotOneOverN) {
 }
 
 TEST(ScenarioLoaderBad, RateNotDividingSteps) {
-    refused(doc(R"("output": {"rate_hz": 70})"),
-            {"bad.json: $.output.rate_hz:", "70 Hz", "whole-number rates: 1, 2, 3", "100, 120", "600"});
-    refused(doc(R"("output": {"rate_hz": 1000})"), {"bad.json: $.output.rate_hz:"});
+    refused(doc(R"("solver": {"dt_s": 0.002}, "output": {"rate_hz": 70})"),
+            {"bad.json: $.output.rate_hz:", "70 Hz", "whole-number rates: 1, 2, 4, 5, 10", "100, 125, 250, 500)"});
+    refused(doc(R"("solver": {"dt_s": 0.002}, "output": {"rate_hz": 1000})"), {"bad.json: $.output.rate_hz:"});
+    refused(doc(R"("output": {"rate_hz": 1e-300})"), {"bad.json: $.output.rate_hz:"});
 }
 
 TEST(ScenarioLoaderBad, WindowLongerThanRun) {
@@ -375,7 +378,7 @@ TEST(ScenarioLoaderBad, DuplicateKey) {
 }
 
 TEST(ScenarioLoaderBad, NotUtf8) {
-    refused("{\"name\": \"t\xff\"}", {"bad.json:1:11:", "$.name", "UTF-8"});
+    refused("{\"name\": \"t\xff\"}", {"bad.json:1:12:", "$.name", "UTF-8"});
     refused("\xef\xbb\xbf{\"name\": 5}", {"bad.json: $.name:"});  // a BOM is fine, the 5 is not
     refused("\x89PNG\r\n\x1a\n", {"bad.json:1:1:", "$"});
 }
@@ -449,6 +452,9 @@ TEST(JsonReader, RangeDescriptions) {
     EXPECT_EQ(json::Range::between(0, 1, "").describe(), "a number >= 0 and <= 1, dimensionless");
     EXPECT_EQ(json::format_number(0.1), "0.1");
     EXPECT_EQ(json::format_number(600), "600");
+    EXPECT_EQ(json::format_number(1e5), "100000");
+    EXPECT_EQ(json::format_number(-2.5e-7), "-2.5e-07");
+    EXPECT_EQ(json::format_number(1.0 / 600), "0.0016666666666666668");
 }
 
 }  // namespace

@@ -1,0 +1,173 @@
+#pragma once
+// The 2-D drawing layer shared by video frames and report pages: filled and rounded rects,
+// anti-aliased lines and polylines of any pixel width, dashes, circles, text, clipping, and
+// 3-D rig scenes placed in rectangles. A Canvas records into a DrawList (plain vertex and
+// command arrays, no GL); the GL back end draws a DrawList. Coordinates are pixels, origin at
+// the top left, y down; a pixel's centre is at (x + 0.5, y + 0.5).
+//
+// Anti-aliasing is analytic (a one-pixel alpha fringe around every shape, as Dear ImGui does),
+// so 2-D content needs no multisampling; the 3-D scenes are multisampled.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/font.hpp"
+#include "render/scene.hpp"
+#include "render/types.hpp"
+
+namespace stickslip::render {
+
+enum class HAlign { Left, Center, Right };
+enum class VAlign {
+    Baseline,  ///< y is the baseline
+    Top,       ///< y is the top of the tallest glyphs (ascent)
+    Middle,    ///< y is half the cap height above the baseline: centres text on a line
+    Bottom,    ///< y is the bottom of descenders
+};
+
+struct TextStyle {
+    float size = 14.0f;                       ///< em size, px
+    Color color = Color::hex(0x1F2933);
+    FontFace face = FontFace::Regular;
+    HAlign halign = HAlign::Left;
+    VAlign valign = VAlign::Baseline;
+    bool subscripts = false;                  ///< "T_m", "ω_{ref}" draw the part after '_' lowered and smaller
+};
+
+struct Stroke {
+    float width = 1.0f;     ///< px
+    Color color = Color::hex(0x1F2933);
+    float dash = 0.0f;      ///< dash length, px; 0 draws a solid line
+    float gap = 0.0f;       ///< gap between dashes, px
+};
+
+struct DrawVertex {
+    float x, y;             ///< px
+    float u, v;             ///< atlas texture coordinates
+    std::uint8_t r, g, b, a;
+};
+
+/// A 3-D rig drawn into a rectangle of the canvas.
+struct SceneItem {
+    Rect viewport;
+    SceneState state;
+    SceneStyle style;
+};
+
+/// What a canvas recorded: triangles with per-vertex colour and atlas coordinates, in
+/// commands drawn in order.
+struct DrawList {
+    struct Command {
+        enum class Kind : std::uint8_t { Triangles, Scene, Clip };
+        Kind kind = Kind::Triangles;
+        std::uint32_t first_index = 0;  ///< Triangles
+        std::uint32_t index_count = 0;  ///< Triangles
+        int reveal = -1;                ///< Triangles: index into reveals, or -1 for always all
+        int scene = -1;                 ///< Scene: index into scenes
+        bool clip_enabled = false;      ///< Clip
+        Rect clip;                      ///< Clip
+    };
+    /// A run of triangles drawn only up to a key (the time axis of a live plot): `marks[i]`
+    /// indices are drawn once the key reaches `keys[i]`.
+    struct Reveal {
+        std::vector<float> keys;
+        std::vector<std::uint32_t> index_counts;
+        /// Indices to draw for a key (0 before the first mark).
+        std::uint32_t count_at(float key) const;
+    };
+    /// Where a string was drawn, for layout tests (overlap, clipping).
+    struct TextRun {
+        Rect bounds;
+        std::string text;
+    };
+
+    std::vector<DrawVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    std::vector<Command> commands;
+    std::vector<Reveal> reveals;
+    std::vector<SceneItem> scenes;
+    std::vector<TextRun> texts;
+};
+
+class Canvas {
+public:
+    /// A canvas of the given size in pixels using the shared glyph atlas.
+    Canvas(float width, float height);
+    Canvas(float width, float height, FontAtlas& fonts);
+
+    float width() const { return width_; }
+    float height() const { return height_; }
+    Rect bounds() const { return {0, 0, width_, height_}; }
+    FontAtlas& fonts() const { return *fonts_; }
+
+    /// Empties the recording, keeping its storage (no allocation when a frame is redrawn).
+    void clear();
+    /// Whether text runs are recorded in the DrawList (for tests); on by default.
+    void set_record_text(bool on) { record_text_ = on; }
+
+    // Shapes. Fills with straight edges on whole pixels stay crisp.
+    void fill_rect(const Rect& r, Color c);
+    void fill_rect_gradient(const Rect& r, Color top, Color bottom);
+    void fill_rounded_rect(const Rect& r, float radius, Color c);
+    void stroke_rect(const Rect& r, float width, Color c);
+    void stroke_rounded_rect(const Rect& r, float radius, float width, Color c);
+    void fill_circle(Vec2 centre, float radius, Color c);
+    void stroke_circle(Vec2 centre, float radius, float width, Color c);
+    /// A convex polygon, points in either winding.
+    void fill_convex(std::span<const Vec2> points, Color c);
+
+    /// A straight line, butt ends; a 1 px line on a pixel centre (x + 0.5) is one pixel wide.
+    void line(Vec2 a, Vec2 b, const Stroke& stroke);
+    /// An open polyline with mitred joins (bevelled past a limit). With `reveal_keys` (one per
+    /// point, non-decreasing) inside begin_reveal/end_reveal, segment i is drawn once the key
+    /// reaches reveal_keys[i + 1].
+    void polyline(std::span<const Vec2> points, const Stroke& stroke, std::span<const float> reveal_keys = {});
+
+    // Text, UTF-8. Returns the advance width, px. The baseline is snapped to whole pixels.
+    float text(Vec2 at, std::string_view utf8, const TextStyle& style);
+    float text_width(std::string_view utf8, const TextStyle& style) const;
+    FontMetrics font_metrics(const TextStyle& style) const;
+    /// The box the text would occupy if drawn at `at` (ascent to descent, advance width).
+    Rect text_bounds(Vec2 at, std::string_view utf8, const TextStyle& style) const;
+
+    /// Clip everything that follows to `r` (intersected with the current clip) until pop_clip.
+    void push_clip(const Rect& r);
+    void pop_clip();
+
+    /// A 3-D rig scene filling `viewport` (drawn over what is below, under what follows).
+    void scene(const Rect& viewport, const SceneState& state, const SceneStyle& style);
+
+    /// Triangles recorded between begin_reveal and end_reveal draw progressively (see polyline).
+    void begin_reveal();
+    void end_reveal();
+
+    const DrawList& list() const { return list_; }
+
+private:
+    void flush_command();
+    std::uint32_t vertex(Vec2 p, Color c);
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+    void fill_convex_aa(std::span<const Vec2> points, Color c);
+    void stroke_closed(std::span<const Vec2> points, float width, Color c);
+    void stroke_polyline(std::span<const Vec2> points, float width, Color c, bool closed,
+                         std::span<const float> keys);
+    void rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& out) const;
+    void set_clip_command();
+
+    float width_, height_;
+    FontAtlas* fonts_;
+    DrawList list_;
+    std::uint32_t command_start_ = 0;  // first index not yet in a command
+    int open_reveal_ = -1;
+    bool record_text_ = true;
+    std::vector<Rect> clip_stack_;
+    // Scratch buffers reused across calls.
+    std::vector<Vec2> path_, normals_, dash_points_;
+    std::vector<float> dash_keys_;
+    std::vector<GlyphQuad> glyphs_;
+    float white_u_, white_v_;
+};
+
+}  // namespace stickslip::render

@@ -1,0 +1,109 @@
+#include "render/image.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <unistd.h>
+
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_NO_STDIO
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-but-set-variable"
+#include <stb_image.h>
+#include <stb_image_write.h>
+#pragma GCC diagnostic pop
+
+namespace stickslip::render {
+
+namespace {
+void append_bytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+    const auto* bytes = static_cast<const std::uint8_t*>(data);
+    out->insert(out->end(), bytes, bytes + size);
+}
+
+void check_shape(const Image& image) {
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
+        throw std::invalid_argument("image is empty or its pixel buffer does not match " +
+                                    std::to_string(image.width) + "x" + std::to_string(image.height));
+    }
+}
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const Image& image) {
+    check_shape(image);
+    std::vector<std::uint8_t> png;
+    png.reserve(image.rgb.size() / 4);
+    // stb's encoder has no clock, no randomness and a fixed compression level: same bytes each time.
+    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, image.rgb.data(),
+                                image.width * 3)) {
+        throw ImageIoError("PNG encoding failed");
+    }
+    return png;
+}
+
+void write_png(const std::string& path, const Image& image) {
+    const std::vector<std::uint8_t> png = encode_png(image);
+    const std::string temp = path + ".tmp." + std::to_string(::getpid());
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw ImageIoError("cannot create " + temp + ": " + std::strerror(errno));
+        out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+        out.close();
+        if (!out) {
+            std::remove(temp.c_str());
+            throw ImageIoError("cannot write " + temp);
+        }
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::remove(temp.c_str());
+        throw ImageIoError("cannot rename " + temp + " to " + path + ": " + why);
+    }
+}
+
+Image read_png(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ImageIoError("cannot open " + path);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                                static_cast<int>(bytes.size()), &w, &h, &channels, 3);
+    if (!data) throw ImageIoError("cannot decode PNG " + path + ": " + stbi_failure_reason());
+    Image image(w, h);
+    std::memcpy(image.rgb.data(), data, image.rgb.size());
+    stbi_image_free(data);
+    return image;
+}
+
+Image downsample(const Image& image, int factor) {
+    check_shape(image);
+    if (factor < 1 || image.width % factor != 0 || image.height % factor != 0) {
+        throw std::invalid_argument("downsample factor must divide the image size");
+    }
+    Image out(image.width / factor, image.height / factor);
+    const int area = factor * factor;
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int dy = 0; dy < factor; ++dy)
+                    for (int dx = 0; dx < factor; ++dx) sum += image.pixel(x * factor + dx, y * factor + dy)[c];
+                out.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + area / 2) / area);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace stickslip::render

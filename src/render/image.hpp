@@ -1,0 +1,43 @@
+#pragma once
+// RGB24 images (top row first) and their PNG files.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stickslip::render {
+
+/// An 8-bit RGB image, rows top to bottom, no padding: pixel (x, y) is at 3 (y width + x).
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0) {}
+    std::uint8_t* pixel(int x, int y) { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
+    const std::uint8_t* pixel(int x, int y) const {
+        return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3;
+    }
+    bool operator==(const Image&) const = default;
+};
+
+/// Reading or writing an image file failed (a runtime fault, not bad input).
+struct ImageIoError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// PNG bytes of the image; the same image always gives the same bytes.
+std::vector<std::uint8_t> encode_png(const Image& image);
+
+/// Writes the image as PNG atomically: to a temporary name beside `path`, then renamed, so a
+/// failure never leaves a half-written file under the final name. Throws ImageIoError.
+void write_png(const std::string& path, const Image& image);
+
+/// Reads an 8-bit PNG (grey, RGB or RGBA; alpha is dropped). Throws ImageIoError.
+Image read_png(const std::string& path);
+
+/// Box-filter reduction by an integer factor (width and height must divide by it).
+Image downsample(const Image& image, int factor);
+
+}  // namespace stickslip::render

@@ -1,0 +1,93 @@
+#pragma once
+// The 3-D rig as data: what one instant of a run shows (SceneState), how it is styled, and the
+// static meshes. Pure functions; nothing here touches GL, so it is tested without a context.
+#include <cstdint>
+#include <vector>
+
+#include "render/types.hpp"
+#include "sim/plant.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::render {
+
+/// One instant of one run, as the rig scene draws it.
+struct SceneState {
+    double time_s = 0.0;             ///< s
+    double phi_r = 0.0;              ///< top-drive angle, rad
+    double phi_b = 0.0;              ///< bit angle, rad
+    double omega_r = 0.0;            ///< top-drive speed, rad/s
+    double omega_b = 0.0;            ///< bit speed, rad/s
+    double twist = 0.0;              ///< phi_r - phi_b, rad
+    double string_torque_Nm = 0.0;   ///< T_t = c (w_r - w_b) + k twist, N m
+    double top_torque_Nm = 0.0;      ///< T_m, N m
+    double bit_torque_Nm = 0.0;      ///< T_f, N m
+    bool stuck = false;              ///< the bit sticks
+};
+
+/// Sample `index` of the trace (clamped to the last sample). The string torque comes from the
+/// plant's stiffness and damping.
+SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant);
+
+/// Colour range and backdrop of the rig scene.
+struct SceneStyle {
+    double torque_min_Nm = 0.0;       ///< string colour map: lowest torque, N m
+    double torque_max_Nm = 15000.0;   ///< string colour map: highest torque, N m
+    Color background = Color::hex(0xFFFFFF);  ///< cleared behind the rig (the card colour)
+    float zoom = 1.0f;                ///< > 1 moves the camera closer
+};
+
+/// The string's colour map (also drawn as the colour bar): pale steel at low torque to deep
+/// crimson at high torque. `t` in [0, 1].
+Color torque_colormap(float t);
+/// The colour of a string torque within the style's range.
+Color torque_color(double torque_Nm, const SceneStyle& style);
+
+/// Colours the scene shares with the plots: top drive orange, bit blue.
+namespace palette {
+inline constexpr Color top_drive = Color::hex(0xD9731F);
+inline constexpr Color bit = Color::hex(0x1F5FA8);
+inline constexpr Color stick = Color::hex(0xC0392B);
+inline constexpr Color slip = Color::hex(0x2E8B57);
+}  // namespace palette
+
+/// Which rigid body a vertex moves with.
+enum class SceneGroup : std::uint8_t { Static = 0, TopDrive = 1, Bit = 2, String = 3 };
+/// How the fragment shader colours a vertex's surface.
+enum class SceneMaterial : std::uint8_t { Paint = 0, Pipe = 1, Rock = 2, Metal = 3 };
+
+struct SceneVertex {
+    float position[3];     ///< scene units, y up, the string on the y axis
+    float normal[3];
+    std::uint8_t color[4]; ///< base colour (Pipe takes the torque colour instead)
+    float group;           ///< SceneGroup
+    float along;           ///< String: 0 at the bit end, 1 at the top drive
+    float angle;           ///< Pipe: angle around the axis in the body frame, rad in [-pi, pi]
+    float material;        ///< SceneMaterial
+};
+
+struct SceneMesh {
+    std::vector<SceneVertex> vertices;
+    std::vector<std::uint32_t> indices;  ///< triangles
+    float bounds_min[3] = {0, 0, 0};
+    float bounds_max[3] = {0, 0, 0};
+};
+
+/// The rig: rock block, bit with blades and cutters, collar, drill pipe with tool joints, top
+/// drive with its housing. Index marks (bit blade, top-drive flag) sit at body angle 0, where
+/// the pipe's stripe is, so the stripe's helix joins them: twist = phi_r - phi_b, to scale.
+SceneMesh build_rig_mesh();
+
+/// Column-major 4x4 view-projection matrix framing the rig in a viewport of this aspect
+/// (width / height).
+std::vector<float> rig_camera(float aspect, float zoom = 1.0f);
+
+/// Body angles the vertex shader turns each group by (the string interpolates linearly from
+/// the bit to the top drive), reduced to [0, 2 pi) in double precision before going to float.
+struct SceneAngles {
+    float top_drive = 0;  ///< rad
+    float bit = 0;        ///< rad
+    float twist = 0;      ///< rad, added along the string
+};
+SceneAngles scene_angles(const SceneState& state);
+
+}  // namespace stickslip::render
