@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
+add_subdirectory(src/tune)
 if(STICKSLIP_RENDER)
   add_subdirectory(src/render)
   add_subdirectory(src/video)

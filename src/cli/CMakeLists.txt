@@ -2,6 +2,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(stickslip ${cli_sources})
 target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threads)
+target_link_libraries(stickslip PRIVATE stickslip_tune)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
 if(STICKSLIP_RENDER)
   target_link_libraries(stickslip PRIVATE stickslip_render stickslip_video stickslip_report)

@@ -1,5 +1,126 @@
-// placeholder: the gain search is being written (helper G)
+// stickslip tune SCENARIO.json... [--controller NAME]... [--budget N] [--threads N] [--out FILE.json]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <thread>
+
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/results.hpp"
+#include "io/scenario_json.hpp"
+#include "tune/report.hpp"
+#include "tune/search.hpp"
+
 namespace stickslip::cli {
-void add_tune_command(CLI::App&, std::function<int()>&) {}
+namespace {
+
+constexpr int kMinBudget = 10;
+constexpr int kMaxBudget = 1'000'000;
+constexpr int kDefaultBudget = 1200;
+
+struct TuneArgs {
+    std::vector<std::string> scenarios;
+    std::vector<std::string> controllers;
+    int budget = kDefaultBudget;
+    int threads = 0;
+    std::string out;
+};
+
+std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& names) {
+    const std::vector<ControllerKind> all = {ControllerKind::Pid, ControllerKind::Smc, ControllerKind::TfSmc,
+                                             ControllerKind::TfSmcPid};
+    if (names.empty()) return all;
+    std::vector<ControllerKind> kinds;
+    for (const auto& name : names) {
+        const auto kind = controller_from_name(name);
+        if (!kind)
+            throw InputError("--controller: unknown controller '" + name + "' (known: pid, smc, tf-smc, tf-smc-pid)");
+        if (*kind == ControllerKind::OpenLoop)
+            throw InputError("--controller open-loop: open loop has no gains to tune (choose pid, smc, tf-smc, tf-smc-pid)");
+        if (std::find(kinds.begin(), kinds.end(), *kind) != kinds.end())
+            throw InputError("--controller " + name + ": given twice");
+        kinds.push_back(*kind);
+    }
+    return kinds;
+}
+
+int run_tune(const TuneArgs& a) {
+    if (a.budget < kMinBudget || a.budget > kMaxBudget)
+        throw InputError("--budget " + std::to_string(a.budget) + ": expected " + std::to_string(kMinBudget) + " to " +
+                         std::to_string(kMaxBudget) + " evaluations per controller");
+    if (a.threads < 0 || a.threads > 256)
+        throw InputError("--threads " + std::to_string(a.threads) + ": expected 0 (all cores) to 256");
+    const auto kinds = chosen_controllers(a.controllers);
+    std::vector<Scenario> scenarios;
+    std::set<std::string> names;
+    for (const auto& file : a.scenarios) {
+        Scenario s = load_scenario(file);
+        if (s.drive.open_loop)
+            throw InputError(file + ": scenario '" + s.name +
+                             "' is open loop (drive.torque_Nm); tune needs speed-driven scenarios");
+        if (!names.insert(s.name).second) throw InputError(file + ": scenario '" + s.name + "' given twice");
+        scenarios.push_back(std::move(s));
+    }
+    if (!a.out.empty()) check_output_path(a.out, "--out");
+
+    tune::SearchOptions options;
+    options.budget = a.budget;
+    options.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const bool show = stderr_is_terminal();
+    if (show)
+        options.progress = [](const tune::Progress& p) {
+            std::fprintf(stderr, "\r%-11s %-6s %5d/%d evaluations, best %.4f   ", controller_name(p.kind), p.phase,
+                         p.evaluations, p.budget, p.best);
+            std::fflush(stderr);
+        };
+
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<tune::SearchResult> results;
+    for (const ControllerKind kind : kinds) {
+        results.push_back(tune::search_gains(kind, scenarios, options));
+        if (show) std::fputs("\n", stderr);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    std::string header = "Scenarios:";
+    for (const auto& s : scenarios) header += " " + s.name;
+    std::printf("%s; budget %d evaluations per controller (each runs every scenario); %.1f s on %d threads\n\n",
+                header.c_str(), a.budget, seconds, options.threads);
+    std::fputs(tune::results_text(results).c_str(), stdout);
+    const std::string snippet = dump_json(tune::controllers_snippet(results));
+    std::printf("\n%s", snippet.c_str());
+    if (!a.out.empty()) write_file_atomically(a.out, snippet);
+    return 0;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app, std::function<int()>& action) {
+    auto args = std::make_shared<TuneArgs>();
+    const std::string description =
+        "Search one gain set per controller that serves all the scenarios given, with the same objective and the same "
+        "budget for every controller.\n\n" +
+        tune::describe_objective() +
+        "\n\nSearch (deterministic, no randomness): half the budget on a Halton sequence over the log-scaled gain "
+        "box (pid: K_p 10..1e5, K_i 1..1e5, K_d 1..1e4; smc/tf-smc: lambda 0.01..10, epsilon 0.001..10, eta "
+        "0.001..100; tf-smc-pid: both; N = 20 1/s and boundary = 1 rad/s fixed), then compass search in log space "
+        "from the 3 best well-separated points, halving the step down to 0.01 decade. Gains are rounded to 3 "
+        "significant digits before they are run. The scenarios' own gains are ignored. Prints the winners' "
+        "objective terms and a \"controllers\" block to paste into the scenario files.";
+    CLI::App* cmd = app.add_subcommand("tune", description);
+    cmd->add_option("scenarios", args->scenarios, "Closed-loop scenario files (JSON) the gains must serve together")
+        ->required();
+    cmd->add_option("--controller", args->controllers,
+                    "Tune only this controller (repeatable): pid, smc, tf-smc, tf-smc-pid (default: all four)");
+    cmd->add_option("--budget", args->budget,
+                    "Distinct gain sets scored per controller (default " + std::to_string(kDefaultBudget) + ")");
+    cmd->add_option("--threads", args->threads, "Worker threads (default 0: all cores); results do not depend on it");
+    cmd->add_option("--out", args->out, "Write the winning gains to FILE as a scenario \"controllers\" block (JSON)");
+    cmd->callback([args, &action] { action = [args] { return run_tune(*args); }; });
+}
+
 }  // namespace stickslip::cli

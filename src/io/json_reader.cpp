@@ -70,9 +70,9 @@ std::string join(const std::vector<std::string>& items) {
 std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t at) {
     at = std::min(at, text.size());
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
-    const std::size_t nl = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t column = (nl == std::string_view::npos || (at == 0)) ? at + 1 : at - nl;
-    return {line, column};
+    const std::size_t nl = at == 0 ? std::string_view::npos : text.rfind('\n', at - 1);
+    const std::size_t line_start = nl == std::string_view::npos ? 0 : nl + 1;
+    return {line, at - line_start + 1};
 }
 
 /// The word (literal, number) around byte `at`, to quote in a syntax error.
@@ -115,7 +115,7 @@ public:
         Frame& f = frames_.back();
         f.key = k;
         if (!f.keys.insert(k).second) {
-            error = message(path(), "duplicate key '" + k + "'", "each key at most once in an object");
+            error = message(path(), "duplicate key " + quote_key(k), "each key at most once in an object");
             return false;
         }
         return true;

@@ -30,7 +30,7 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
                   "obs RMSE", "stick-slip");
     out += line;
     std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", "", "-", "rad/s", "%",
-                  "s", "%", "count", "N m", "N m", "rad", "rad/s");
+                  "s", "%", "count", "N m", "N m", "rad s", "rad/s");
     out += line;
     for (const RunResult& r : runs) {
         const Metrics& m = r.metrics;

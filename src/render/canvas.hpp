@@ -69,8 +69,8 @@ struct DrawList {
         bool clip_enabled = false;      ///< Clip
         Rect clip;                      ///< Clip
     };
-    /// A run of triangles drawn only up to a key (the time axis of a live plot): `marks[i]`
-    /// indices are drawn once the key reaches `keys[i]`.
+    /// Triangles drawn only up to a key (the time axis of a live plot): the first
+    /// `index_counts[i]` indices are drawn once the key reaches `keys[i]`.
     struct Reveal {
         std::vector<float> keys;
         std::vector<std::uint32_t> index_counts;
@@ -93,9 +93,8 @@ struct DrawList {
 
 class Canvas {
 public:
-    /// A canvas of the given size in pixels using the shared glyph atlas.
+    /// A canvas of the given size in pixels; text uses FontAtlas::shared().
     Canvas(float width, float height);
-    Canvas(float width, float height, FontAtlas& fonts);
 
     float width() const { return width_; }
     float height() const { return height_; }
@@ -120,9 +119,9 @@ public:
 
     /// A straight line, butt ends; a 1 px line on a pixel centre (x + 0.5) is one pixel wide.
     void line(Vec2 a, Vec2 b, const Stroke& stroke);
-    /// An open polyline with mitred joins (bevelled past a limit). With `reveal_keys` (one per
-    /// point, non-decreasing) inside begin_reveal/end_reveal, segment i is drawn once the key
-    /// reaches reveal_keys[i + 1].
+    /// An open polyline with mitred joins (clipped past a limit). With `reveal_keys` (one per
+    /// point, non-decreasing) it is recorded as its own Reveal: segment i is drawn once the
+    /// renderer's reveal key reaches reveal_keys[i + 1] (a live plot's history up to "now").
     void polyline(std::span<const Vec2> points, const Stroke& stroke, std::span<const float> reveal_keys = {});
 
     // Text, UTF-8. Returns the advance width, px. The baseline is snapped to whole pixels.
@@ -139,10 +138,6 @@ public:
     /// A 3-D rig scene filling `viewport` (drawn over what is below, under what follows).
     void scene(const Rect& viewport, const SceneState& state, const SceneStyle& style);
 
-    /// Triangles recorded between begin_reveal and end_reveal draw progressively (see polyline).
-    void begin_reveal();
-    void end_reveal();
-
     const DrawList& list() const { return list_; }
 
 private:
@@ -150,7 +145,6 @@ private:
     std::uint32_t vertex(Vec2 p, Color c);
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
     void fill_convex_aa(std::span<const Vec2> points, Color c);
-    void stroke_closed(std::span<const Vec2> points, float width, Color c);
     void stroke_polyline(std::span<const Vec2> points, float width, Color c, bool closed,
                          std::span<const float> keys);
     void rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& out) const;
@@ -160,12 +154,13 @@ private:
     FontAtlas* fonts_;
     DrawList list_;
     std::uint32_t command_start_ = 0;  // first index not yet in a command
-    int open_reveal_ = -1;
     bool record_text_ = true;
     std::vector<Rect> clip_stack_;
     // Scratch buffers reused across calls.
     std::vector<Vec2> path_, normals_, dash_points_;
     std::vector<float> dash_keys_;
+    std::vector<Vec2> stroke_points_, stroke_normals_;
+    std::vector<float> stroke_keys_;
     std::vector<GlyphQuad> glyphs_;
     float white_u_, white_v_;
 };

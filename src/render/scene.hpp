@@ -1,6 +1,7 @@
 #pragma once
 // The 3-D rig as data: what one instant of a run shows (SceneState), how it is styled, and the
 // static meshes. Pure functions; nothing here touches GL, so it is tested without a context.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -79,7 +80,18 @@ SceneMesh build_rig_mesh();
 
 /// Column-major 4x4 view-projection matrix framing the rig in a viewport of this aspect
 /// (width / height).
-std::vector<float> rig_camera(float aspect, float zoom = 1.0f);
+std::array<float, 16> rig_camera(float aspect, float zoom = 1.0f);
+
+/// Where a scene-space point lands in a viewport (pixels, y down), for 2-D labels on the rig.
+Vec2 project_to_viewport(const std::array<float, 16>& camera, const Rect& viewport, float x, float y, float z);
+
+/// Named points of the rig (scene units) that labels point at.
+namespace rig_points {
+inline constexpr float top_drive[3] = {0.95f, 9.9f, 0.0f};
+inline constexpr float string_mid[3] = {0.2f, 5.5f, 0.0f};
+inline constexpr float bit[3] = {0.7f, 0.35f, 0.0f};
+inline constexpr float rock[3] = {2.3f, -0.8f, 0.0f};
+}  // namespace rig_points
 
 /// Body angles the vertex shader turns each group by (the string interpolates linearly from
 /// the bit to the top drive), reduced to [0, 2 pi) in double precision before going to float.

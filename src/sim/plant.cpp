@@ -2,16 +2,9 @@
 
 #include <cmath>
 
-#include "sim/portable_exp.hpp"
-
 namespace stickslip {
 
 double breakaway_torque(const PlantParams& p) { return p.mu_sb * p.W_ob * p.R_b; }
-
-double kinetic_friction(const PlantParams& p, double bit_speed) {
-    const double mu = p.mu_cb + (p.mu_sb - p.mu_cb) * portable_exp_nonpositive(-p.gamma_b * std::abs(bit_speed) / p.v_f);
-    return mu * p.W_ob * p.R_b;
-}
 
 double karnopp_friction(const PlantParams& p, double omega_r, double omega_b, double twist) {
     const double resisted = string_torque(p, omega_r, omega_b, twist) - p.c_b * omega_b;  // T_eb

@@ -1,6 +1,10 @@
 #pragma once
 // Two-mass torsional pendulum with Karnopp/Stribeck bit friction (SPEC §1).
 
+#include <cmath>
+
+#include "sim/portable_exp.hpp"
+
 namespace stickslip {
 
 /// Drill-string parameters, SI units, defaults from the paper's Table 1.
@@ -24,7 +28,11 @@ struct PlantParams {
 double breakaway_torque(const PlantParams& p);
 
 /// Kinetic friction torque magnitude mu_b(|w|) W_ob R_b on the Stribeck curve, N m.
-double kinetic_friction(const PlantParams& p, double bit_speed);
+/// Inline: it is the hottest function of a run.
+inline double kinetic_friction(const PlantParams& p, double bit_speed) {
+    const double decay = portable_exp_nonpositive(-p.gamma_b * std::abs(bit_speed) / p.v_f);
+    return (p.mu_cb + (p.mu_sb - p.mu_cb) * decay) * p.W_ob * p.R_b;
+}
 
 /// Torque carried by the string, T_t = c (w_r - w_b) + k twist, N m.
 inline double string_torque(const PlantParams& p, double omega_r, double omega_b, double twist) {

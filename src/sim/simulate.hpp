@@ -40,7 +40,7 @@ struct Metrics {
     int stick_events = 0;                    ///< entries into stick over the run
     double torque_max_Nm = 0.0;              ///< max |T_m| over the run, N m
     double torque_rms_Nm = 0.0;              ///< RMS of T_m over the run, N m
-    double itae = 0.0;                       ///< integral of t |ref - omega_b| dt, rad
+    double itae = 0.0;                       ///< integral of t |ref - omega_b| dt, rad s
     double observer_rmse_rad_s = 0.0;        ///< RMS of omega_b_hat - omega_b, rad/s
     bool suppressed = false;                 ///< ssi < 0.05
     double reference_rad_s = 0.0;            ///< the speed the metrics compare with, rad/s

@@ -1,8 +1,6 @@
 #include "video/mp4_writer.hpp"
 
 #include <algorithm>
-#include <cstring>
-#include <cstdio>
 #include <array>
 #include <cstdlib>
 #include <mutex>
@@ -135,7 +133,6 @@ struct Mp4Writer::Impl {
         frame->colorspace = encoder->colorspace;
         frame->color_range = encoder->color_range;
         check(av_frame_get_buffer(frame, 0), "allocating a frame");
-        for (int p = 0; p < 3; ++p) memset(frame->data[p], 0, frame->linesize[p] * (p ? settings.height/2 : settings.height)); // EXPERIMENT
     }
 
     void open_file() {
@@ -229,12 +226,6 @@ void Mp4Writer::write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride) {
     const int strides[1] = {static_cast<int>(stride)};
     sws_scale(m.scaler, planes, strides, 0, m.settings.height, m.frame->data, m.frame->linesize);
     m.frame->pts = m.frames;
-    if (const char* dump = std::getenv("YUVDUMP")) { // EXPERIMENT
-        FILE* f = std::fopen(dump, "ab");
-        for (int p = 0; p < 3; ++p) { int w = p ? m.settings.width/2 : m.settings.width; int h = p ? m.settings.height/2 : m.settings.height;
-            for (int y = 0; y < h; ++y) std::fwrite(m.frame->data[p] + y * m.frame->linesize[p], 1, w, f); }
-        std::fclose(f);
-    }
     m.encode(m.frame);
     ++m.frames;
 }

@@ -22,6 +22,13 @@ struct EncoderSettingsError : std::invalid_argument {
 /// renamed by finish(); destroying the writer without finish() deletes it, so
 /// the final name only ever holds a complete file. Not thread-safe: use one
 /// writer from one thread at a time.
+///
+/// Determinism: the same frames and settings give the same bytes on the same
+/// machine and libav/x264 build, provided `threads` is the same (0 = auto picks
+/// it from the core count) and, on CPUs with AVX-512, the width is a multiple
+/// of 128 pixels (1280, 1920, 3840, ...): for other widths x264 0.164's AVX-512
+/// lookahead code reads uninitialised memory and the output can change from run
+/// to run (still a valid video). Different CPUs (SIMD paths) may give different bytes.
 class Mp4Writer {
 public:
     struct Settings {
@@ -30,7 +37,7 @@ public:
         int fps = 30;
         int crf = 20;                  ///< x264 constant rate factor, 0..51 (lower = better)
         std::string preset = "medium"; ///< x264 preset name
-        int threads = 0;               ///< x264 threads; 0 = auto (output may then depend on the core count)
+        int threads = 0;               ///< x264 frame threads, 0 .. 64; 0 = auto (1.5 x cores)
     };
 
     /// Throws EncoderSettingsError if `settings` cannot be encoded.

@@ -88,3 +88,19 @@ TEST(SteadyState, ClosedLoopRunSettlesOnTheReference) {
 
 }  // namespace
 }  // namespace stickslip
+
+namespace stickslip {
+namespace {
+TEST(PortableExp, MatchesLibmWithinTwoUlp) {
+    double worst = 0.0;
+    for (int i = 0; i <= 200000; ++i) {
+        const double x = -40.0 * i / 200000.0;
+        const double reference = std::exp(x);
+        worst = std::max(worst, std::abs(portable_exp_nonpositive(x) - reference) / reference);
+    }
+    EXPECT_LT(worst, 4.5e-16);
+    EXPECT_EQ(portable_exp_nonpositive(0.0), 1.0);
+    EXPECT_EQ(portable_exp_nonpositive(-1000.0), 0.0);
+}
+}  // namespace
+}  // namespace stickslip

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <csignal>
 #include <thread>
 
@@ -14,12 +16,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A width of 128*k pixels: x264's AVX-512 code makes other widths depend on
+// uninitialised memory, which breaks the byte comparisons (see Mp4Writer::Settings).
+constexpr int kWidth = 384;
+constexpr int kHeight = 216;
+
 class PipelineTest : public test::ScratchDir {};
 
 Mp4Writer::Settings settings() {
     Mp4Writer::Settings s;
-    s.width = 320;
-    s.height = 180;
+    s.width = kWidth;
+    s.height = kHeight;
     s.fps = 30;
     s.preset = "veryfast";
     s.threads = 2;
@@ -27,7 +34,7 @@ Mp4Writer::Settings settings() {
 }
 
 void render_pattern(int i, std::vector<std::uint8_t>& rgb) {
-    test::draw_pattern(i, 320, 180, rgb.data(), 3 * 320);
+    test::draw_pattern(i, kWidth, kHeight, rgb.data(), 3 * kWidth);
 }
 
 TEST_F(PipelineTest, EncodesAllFramesInOrder) {
@@ -49,7 +56,7 @@ TEST_F(PipelineTest, EncodesAllFramesInOrder) {
     // Each decoded frame is the one rendered for its index (no reordering, no
     // buffer overwritten while it was being encoded).
     video.for_each_frame([](int i, const std::vector<std::uint8_t>& rgb) {
-        EXPECT_GT(test::psnr(rgb, test::pattern(i, 320, 180)), 35.0) << "frame " << i;
+        EXPECT_GT(test::psnr(rgb, test::pattern(i, kWidth, kHeight)), 35.0) << "frame " << i;
     });
 }
 
@@ -57,8 +64,8 @@ TEST_F(PipelineTest, SameBytesAsTheWriterWhateverTheTiming) {
     {
         Mp4Writer writer(dir / "direct.mp4", settings());
         for (int i = 0; i < 30; ++i) {
-            const auto rgb = test::pattern(i, 320, 180);
-            writer.write_frame(rgb.data(), 3 * 320);
+            const auto rgb = test::pattern(i, kWidth, kHeight);
+            writer.write_frame(rgb.data(), 3 * kWidth);
         }
         writer.finish();
     }
@@ -78,6 +85,30 @@ TEST_F(PipelineTest, RenderExceptionLeavesNoFile) {
                                   render_pattern(i, rgb);
                               }),
                  RenderFailed);
+    EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(PipelineTest, WriteErrorOnTheEncoderThreadLeavesNoFile) {
+    // A 4 KB file size limit makes the muxer's writes fail (EFBIG) once its
+    // 32 KB buffer flushes, i.e. in write_frame on the encoder thread.
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit saved{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+    rlimit small = saved;
+    small.rlim_cur = 4096;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    Mp4Writer::Settings s = settings();
+    s.preset = "ultrafast";  // big packets, written as they come (no lookahead)
+    std::string message;
+    try {
+        encode_video(s, dir / "out.mp4", 60, render_pattern);
+    } catch (const std::runtime_error& e) {
+        message = e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, SIG_DFL);
+    EXPECT_NE(message.find("out.mp4"), std::string::npos) << message;
+    EXPECT_NE(message.find("writing a frame"), std::string::npos) << message;
     EXPECT_TRUE(entries().empty());
 }
 

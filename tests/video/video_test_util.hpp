@@ -18,30 +18,46 @@ namespace fs = std::filesystem;
 
 /// Smooth colour gradients plus a soft-edged disc and a bar that move with
 /// `frame`: content an encoder can code well, with motion to estimate.
+/// Gradients are separable, so the trigonometry is per row/column (fast even
+/// in sanitizer builds).
 inline void draw_pattern(int frame, int width, int height, std::uint8_t* rgb, std::ptrdiff_t stride) {
+    constexpr double kTwoPi = 6.283185307179586;
     const double t = frame / 30.0;
     const double cx = width * (0.2 + 0.6 * (0.5 + 0.5 * std::sin(2.0 * t)));
     const double cy = height * (0.5 + 0.3 * std::cos(3.0 * t));
     const double radius = height * 0.15;
-    const int bar = static_cast<int>(frame * 4) % width;
+    const int bar = (frame * 4) % width;
+    auto byte = [](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))); };
+
+    std::vector<double> red(width);
+    for (int x = 0; x < width; ++x) red[x] = 128 + 80 * std::sin(kTwoPi * x / width + t);
+    std::vector<double> blue(static_cast<std::size_t>(width) + height);
+    for (int k = 0; k < width + height; ++k) blue[k] = 90 + 60 * std::cos(kTwoPi * k / (width + height) - t);
     for (int y = 0; y < height; ++y) {
         std::uint8_t* row = rgb + y * stride;
+        const double green = 40 + 170.0 * y / height;
         for (int x = 0; x < width; ++x) {
-            double r = 128 + 80 * std::sin(6.2831853 * x / width + t);
-            double g = 40 + 170.0 * y / height;
-            double b = 90 + 60 * std::cos(6.2831853 * (x + y) / (width + height) - t);
-            // Disc with a 3-pixel ramp at its edge (anti-aliased, like a renderer's).
-            const double d = std::hypot(x - cx, y - cy) - radius;
-            const double cover = std::clamp(0.5 - d / 3.0, 0.0, 1.0);
-            r += (250 - r) * cover;
-            g += (240 - g) * cover;
-            b += (60 - b) * cover;
-            if (std::abs(x - bar) < 3) r = g = b = 20;
-            row[3 * x + 0] = static_cast<std::uint8_t>(std::lround(std::clamp(r, 0.0, 255.0)));
-            row[3 * x + 1] = static_cast<std::uint8_t>(std::lround(std::clamp(g, 0.0, 255.0)));
-            row[3 * x + 2] = static_cast<std::uint8_t>(std::lround(std::clamp(b, 0.0, 255.0)));
+            row[3 * x + 0] = byte(red[x]);
+            row[3 * x + 1] = byte(green);
+            row[3 * x + 2] = byte(blue[x + y]);
         }
     }
+    // Disc with a 3-pixel ramp at its edge (anti-aliased, like a renderer's).
+    const int x0 = std::max(0, static_cast<int>(cx - radius - 3));
+    const int x1 = std::min(width - 1, static_cast<int>(cx + radius + 3));
+    const int y0 = std::max(0, static_cast<int>(cy - radius - 3));
+    const int y1 = std::min(height - 1, static_cast<int>(cy + radius + 3));
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const double cover = std::clamp(0.5 - (std::hypot(x - cx, y - cy) - radius) / 3.0, 0.0, 1.0);
+            std::uint8_t* p = rgb + y * stride + 3 * x;
+            p[0] = byte(p[0] + (250 - p[0]) * cover);
+            p[1] = byte(p[1] + (240 - p[1]) * cover);
+            p[2] = byte(p[2] + (60 - p[2]) * cover);
+        }
+    for (int y = 0; y < height; ++y)
+        for (int x = std::max(0, bar - 2); x <= std::min(width - 1, bar + 2); ++x)
+            std::fill_n(rgb + y * stride + 3 * x, 3, std::uint8_t{20});
 }
 
 inline std::vector<std::uint8_t> pattern(int frame, int width, int height) {

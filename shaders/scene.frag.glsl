@@ -1,0 +1,78 @@
+#version 330 core
+// Rig scene shading: soft key and fill lights with a sky/ground ambient; procedural rock
+// strata; the drill pipe takes the torque colour and carries a stripe at body angle 0.
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_color;
+in vec3 v_params;  // along, angle, material
+uniform vec3 u_pipe_color;
+out vec4 frag_color;
+
+const vec3 kKey = normalize(vec3(-0.45, 0.75, 0.55));
+const vec3 kFill = normalize(vec3(0.8, 0.15, 0.35));
+const vec3 kStripe = vec3(0.14, 0.17, 0.21);
+// Towards the camera (azimuth 28 deg, elevation 13 deg, as rig_camera in scene.cpp).
+const vec3 kView = vec3(0.4574, 0.2250, 0.8603);
+
+float hash(vec2 p) {
+    p = fract(p * vec2(123.34, 456.21));
+    p += dot(p, p + 45.32);
+    return fract(p.x * p.y);
+}
+float noise(vec2 p) {
+    vec2 i = floor(p), f = fract(p);
+    vec2 u = f * f * (3.0 - 2.0 * f);
+    return mix(mix(hash(i), hash(i + vec2(1, 0)), u.x), mix(hash(i + vec2(0, 1)), hash(i + vec2(1, 1)), u.x), u.y);
+}
+
+vec3 rock(vec3 p, vec3 n) {
+    // Horizontal strata, gently warped; the top face speckled.
+    float warp = noise(vec2(p.x + p.z, 0.0) * 1.3) * 0.18;
+    float layer = (p.y + warp) * 3.2;
+    float band = fract(layer);
+    float id = floor(layer);
+    vec3 sand = vec3(0.76, 0.68, 0.55), shale = vec3(0.55, 0.50, 0.46), lime = vec3(0.82, 0.79, 0.72);
+    float pick = hash(vec2(id, 3.0));
+    vec3 base = pick < 0.4 ? sand : (pick < 0.7 ? shale : lime);
+    base *= 0.92 + 0.08 * smoothstep(0.0, 0.08, band) * smoothstep(1.0, 0.92, band);
+    float grain = noise((p.xz + p.yy) * 14.0) * 0.06 + noise((p.xy + p.zz) * 5.0) * 0.05;
+    if (n.y > 0.5) {
+        base = vec3(0.70, 0.63, 0.53) * (0.94 + noise(p.xz * 9.0) * 0.1);
+        // Contact shade around the borehole.
+        float r = length(p.xz);
+        base *= mix(0.72, 1.0, smoothstep(0.6, 1.6, r));
+    }
+    return base * (0.97 + grain - 0.05);
+}
+
+void main() {
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    int material = int(v_params.z + 0.5);
+    vec3 base = v_color.rgb;
+    float shininess = 24.0, spec_strength = 0.12;
+    if (material == 1) {
+        base = u_pipe_color;
+        float a = abs(v_params.y);
+        float w = fwidth(v_params.y) * 0.75 + 1e-4;
+        float stripe = 1.0 - smoothstep(0.30 - w, 0.30 + w, a);
+        base = mix(base, kStripe, stripe);
+        spec_strength = 0.30;
+        shininess = 40.0;
+    } else if (material == 2) {
+        base = rock(v_world, n);
+        spec_strength = 0.02;
+    } else if (material == 3) {
+        spec_strength = 0.35;
+        shininess = 48.0;
+    }
+    vec3 view = kView;
+    float key = max(dot(n, kKey), 0.0);
+    float fill = max(dot(n, kFill), 0.0);
+    float sky = 0.5 + 0.5 * n.y;
+    vec3 ambient = mix(vec3(0.46, 0.44, 0.42), vec3(0.62, 0.66, 0.72), sky);
+    vec3 h = normalize(kKey + view);
+    float spec = pow(max(dot(n, h), 0.0), shininess) * spec_strength;
+    vec3 color = base * (ambient + key * vec3(0.62, 0.60, 0.57) + fill * vec3(0.16, 0.18, 0.22)) + vec3(spec);
+    frag_color = vec4(color, 1.0);
+}

@@ -1,0 +1,415 @@
+#include "render/canvas.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace stickslip::render {
+
+namespace {
+constexpr float kPi = 3.14159265358979323846f;
+constexpr float kMiterLimit = 4.0f;  // longest miter, in half-widths
+
+Vec2 normalized(Vec2 v) {
+    const float len = std::sqrt(v.x * v.x + v.y * v.y);
+    return len > 0 ? Vec2{v.x / len, v.y / len} : Vec2{0, 0};
+}
+float length(Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
+Color transparent(Color c) { return {c.r, c.g, c.b, 0}; }
+}  // namespace
+
+std::uint32_t DrawList::Reveal::count_at(float key) const {
+    const auto it = std::upper_bound(keys.begin(), keys.end(), key);
+    if (it == keys.begin()) return 0;
+    return index_counts[static_cast<std::size_t>(it - keys.begin() - 1)];
+}
+
+Canvas::Canvas(float width, float height)
+    : width_(width),
+      height_(height),
+      fonts_(&FontAtlas::shared()),
+      white_u_(fonts_->white_u()),
+      white_v_(fonts_->white_v()) {}
+
+void Canvas::clear() {
+    list_.vertices.clear();
+    list_.indices.clear();
+    list_.commands.clear();
+    list_.reveals.clear();
+    list_.scenes.clear();
+    list_.texts.clear();
+    clip_stack_.clear();
+    command_start_ = 0;
+}
+
+void Canvas::flush_command() {
+    const auto end = static_cast<std::uint32_t>(list_.indices.size());
+    if (end > command_start_) {
+        DrawList::Command cmd;
+        cmd.kind = DrawList::Command::Kind::Triangles;
+        cmd.first_index = command_start_;
+        cmd.index_count = end - command_start_;
+        list_.commands.push_back(cmd);
+    }
+    command_start_ = end;
+}
+
+std::uint32_t Canvas::vertex(Vec2 p, Color c) {
+    list_.vertices.push_back({p.x, p.y, white_u_, white_v_, c.r, c.g, c.b, c.a});
+    return static_cast<std::uint32_t>(list_.vertices.size() - 1);
+}
+
+void Canvas::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    list_.indices.push_back(a);
+    list_.indices.push_back(b);
+    list_.indices.push_back(c);
+}
+
+// Convex fill with a one-pixel fringe straddling the edge: inner ring at edge - 0.5 px (opaque),
+// outer ring at edge + 0.5 px (transparent), which box-filters axis-aligned edges exactly.
+void Canvas::fill_convex_aa(std::span<const Vec2> pts, Color c) {
+    const std::size_t n = pts.size();
+    if (n < 3 || c.a == 0) return;
+    float area = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 a = pts[i], b = pts[(i + 1) % n];
+        area += a.x * b.y - b.x * a.y;
+    }
+    if (area == 0) return;
+    const float outward = area > 0 ? 1.0f : -1.0f;  // y down: positive area is clockwise on screen
+    normals_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 d = normalized(pts[(i + 1) % n] - pts[i]);
+        normals_[i] = Vec2{d.y, -d.x} * outward;
+    }
+    const auto first = static_cast<std::uint32_t>(list_.vertices.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 n0 = normals_[(i + n - 1) % n], n1 = normals_[i];
+        Vec2 dm = (n0 + n1) * 0.5f;
+        const float d2 = dm.x * dm.x + dm.y * dm.y;
+        if (d2 > 1e-6f) dm = dm * std::min(1.0f / d2, 100.0f);
+        vertex(pts[i] - dm * 0.5f, c);
+        vertex(pts[i] + dm * 0.5f, transparent(c));
+    }
+    for (std::uint32_t i = 2; i < n; ++i) triangle(first, first + (i - 1) * 2, first + i * 2);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t j = static_cast<std::uint32_t>((i + 1) % n);
+        const std::uint32_t ii = first + i * 2, jj = first + j * 2;
+        triangle(ii, ii + 1, jj + 1);
+        triangle(ii, jj + 1, jj);
+    }
+}
+
+void Canvas::fill_rect(const Rect& r, Color c) {
+    if (r.w <= 0 || r.h <= 0) return;
+    const Vec2 pts[4] = {{r.x, r.y}, {r.right(), r.y}, {r.right(), r.bottom()}, {r.x, r.bottom()}};
+    fill_convex_aa(pts, c);
+}
+
+void Canvas::fill_rect_gradient(const Rect& r, Color top, Color bottom) {
+    if (r.w <= 0 || r.h <= 0) return;
+    const auto first = static_cast<std::uint32_t>(list_.vertices.size());
+    fill_rect(r, top);
+    for (std::size_t i = first; i < list_.vertices.size(); ++i) {
+        DrawVertex& v = list_.vertices[i];
+        const Color m = mix(top, bottom, (v.y - r.y) / r.h);
+        v.r = m.r;
+        v.g = m.g;
+        v.b = m.b;
+    }
+}
+
+void Canvas::rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& out) const {
+    out.clear();
+    radius = std::clamp(radius, 0.0f, std::min(r.w, r.h) * 0.5f);
+    if (radius < 0.5f) {
+        out = {{r.x, r.y}, {r.right(), r.y}, {r.right(), r.bottom()}, {r.x, r.bottom()}};
+        return;
+    }
+    const int steps = std::clamp(static_cast<int>(std::ceil(radius * 0.7f)), 3, 16);
+    const Vec2 centres[4] = {{r.right() - radius, r.y + radius},
+                             {r.right() - radius, r.bottom() - radius},
+                             {r.x + radius, r.bottom() - radius},
+                             {r.x + radius, r.y + radius}};
+    for (int corner = 0; corner < 4; ++corner) {
+        const float a0 = -kPi * 0.5f + corner * kPi * 0.5f;
+        for (int s = 0; s <= steps; ++s) {
+            const float a = a0 + (kPi * 0.5f) * float(s) / float(steps);
+            out.push_back({centres[corner].x + radius * std::cos(a), centres[corner].y + radius * std::sin(a)});
+        }
+    }
+}
+
+void Canvas::fill_rounded_rect(const Rect& r, float radius, Color c) {
+    if (r.w <= 0 || r.h <= 0) return;
+    std::vector<Vec2>& path = path_;
+    rounded_rect_path(r, radius, path);
+    fill_convex_aa(path, c);
+}
+
+void Canvas::stroke_rect(const Rect& r, float width, Color c) {
+    // Centred on the rectangle inset by half the width, so the stroke lies inside `r`.
+    const float h = width * 0.5f;
+    const Vec2 pts[4] = {{r.x + h, r.y + h}, {r.right() - h, r.y + h}, {r.right() - h, r.bottom() - h},
+                         {r.x + h, r.bottom() - h}};
+    stroke_polyline(pts, width, c, true, {});
+}
+
+void Canvas::stroke_rounded_rect(const Rect& r, float radius, float width, Color c) {
+    std::vector<Vec2>& path = path_;
+    const float h = width * 0.5f;
+    rounded_rect_path(r.inset(h), std::max(0.0f, radius - h), path);
+    stroke_polyline(path, width, c, true, {});
+}
+
+void Canvas::fill_circle(Vec2 centre, float radius, Color c) {
+    if (radius <= 0) return;
+    std::vector<Vec2>& path = path_;
+    path.clear();
+    const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * radius / 2.5f)), 12, 128);
+    for (int i = 0; i < n; ++i) {
+        const float a = 2 * kPi * float(i) / float(n);
+        path.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+    }
+    fill_convex_aa(path, c);
+}
+
+void Canvas::stroke_circle(Vec2 centre, float radius, float width, Color c) {
+    if (radius <= 0) return;
+    std::vector<Vec2>& path = path_;
+    path.clear();
+    const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * radius / 2.5f)), 12, 128);
+    for (int i = 0; i < n; ++i) {
+        const float a = 2 * kPi * float(i) / float(n);
+        path.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+    }
+    stroke_polyline(path, width, c, true, {});
+}
+
+void Canvas::fill_convex(std::span<const Vec2> points, Color c) { fill_convex_aa(points, c); }
+
+void Canvas::line(Vec2 a, Vec2 b, const Stroke& stroke) {
+    const Vec2 pts[2] = {a, b};
+    polyline(pts, stroke, {});
+}
+
+void Canvas::polyline(std::span<const Vec2> points, const Stroke& stroke, std::span<const float> keys) {
+    if (points.size() < 2 || stroke.color.a == 0 || stroke.width <= 0) return;
+    const bool revealed = !keys.empty();
+    assert(!revealed || keys.size() == points.size());
+    if (revealed) {
+        flush_command();
+        list_.reveals.emplace_back();
+    }
+    if (stroke.dash > 0 && stroke.gap > 0) {
+        // Split into dashes by arc length; every dash is an open polyline of its own.
+        float along = 0;             // arc length at the start of the current segment
+        float next = stroke.dash;    // arc length of the next on/off switch
+        bool on = true;
+        dash_points_.assign(1, points[0]);
+        dash_keys_.clear();
+        if (revealed) dash_keys_.push_back(keys[0]);
+        const auto flush_dash = [&] {
+            if (dash_points_.size() >= 2) stroke_polyline(dash_points_, stroke.width, stroke.color, false, dash_keys_);
+            dash_points_.clear();
+            dash_keys_.clear();
+        };
+        for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+            const Vec2 a = points[i], b = points[i + 1];
+            const float seg = length(b - a);
+            while (next <= along + seg) {
+                const float t = (next - along) / seg;
+                const Vec2 p = a + (b - a) * t;
+                if (!on) dash_points_.clear(), dash_keys_.clear();
+                dash_points_.push_back(p);
+                if (revealed) dash_keys_.push_back(keys[i] + (keys[i + 1] - keys[i]) * t);
+                if (on) flush_dash();
+                on = !on;
+                next += on ? stroke.dash : stroke.gap;
+            }
+            along += seg;
+            if (on) {
+                dash_points_.push_back(b);
+                if (revealed) dash_keys_.push_back(keys[i + 1]);
+            }
+        }
+        if (on) flush_dash();
+    } else {
+        stroke_polyline(points, stroke.width, stroke.color, false, keys);
+    }
+    if (revealed) {
+        const auto end = static_cast<std::uint32_t>(list_.indices.size());
+        DrawList::Command cmd;
+        cmd.kind = DrawList::Command::Kind::Triangles;
+        cmd.first_index = command_start_;
+        cmd.index_count = end - command_start_;
+        cmd.reveal = static_cast<int>(list_.reveals.size() - 1);
+        DrawList::Reveal& reveal = list_.reveals.back();
+        for (auto& count : reveal.index_counts) count -= command_start_;
+        if (cmd.index_count > 0) list_.commands.push_back(cmd);
+        command_start_ = end;
+    }
+}
+
+// Thick anti-aliased polyline in the manner of Dear ImGui: per point an averaged (mitred)
+// normal, a core of width - 1 px at full alpha and a one-pixel fringe fading to zero each side.
+void Canvas::stroke_polyline(std::span<const Vec2> in, float width, Color c, bool closed,
+                             std::span<const float> keys) {
+    // Drop repeated points (zero-length segments have no direction).
+    std::vector<Vec2>& pts = stroke_points_;
+    std::vector<float>& kept_keys = stroke_keys_;
+    pts.clear();
+    kept_keys.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        if (!pts.empty() && std::abs(in[i].x - pts.back().x) < 1e-4f && std::abs(in[i].y - pts.back().y) < 1e-4f) {
+            if (!keys.empty()) kept_keys.back() = keys[i];
+            continue;
+        }
+        pts.push_back(in[i]);
+        if (!keys.empty()) kept_keys.push_back(keys[i]);
+    }
+    if (closed && pts.size() > 2 && std::abs(pts.front().x - pts.back().x) < 1e-4f &&
+        std::abs(pts.front().y - pts.back().y) < 1e-4f) {
+        pts.pop_back();
+    }
+    const std::size_t n = pts.size();
+    if (n < 2) return;
+    const std::size_t segments = closed ? n : n - 1;
+
+    float alpha_scale = 1.0f;
+    float core = (width - 1.0f) * 0.5f;
+    if (width < 1.0f) {
+        alpha_scale = width;
+        core = 0;
+    }
+    const Color opaque{c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(c.a * alpha_scale))};
+    const Color clear = transparent(c);
+
+    std::vector<Vec2>& normal = stroke_normals_;
+    normal.resize(segments);
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Vec2 d = normalized(pts[(i + 1) % n] - pts[i]);
+        normal[i] = {-d.y, d.x};
+    }
+    const auto base = static_cast<std::uint32_t>(list_.vertices.size());
+    const std::uint32_t per_point = core > 0 ? 4 : 3;
+    const float outer = core + 1.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec2 dm;
+        if (!closed && i == 0) {
+            dm = normal[0];
+        } else if (!closed && i == n - 1) {
+            dm = normal[segments - 1];
+        } else {
+            const Vec2 n0 = normal[(i + segments - 1) % segments], n1 = normal[i % segments];
+            dm = (n0 + n1) * 0.5f;
+            const float d2 = dm.x * dm.x + dm.y * dm.y;
+            if (d2 > 1e-6f) dm = dm * std::min(1.0f / d2, kMiterLimit);
+        }
+        const Vec2 p = pts[i];
+        vertex(p + dm * outer, clear);
+        if (per_point == 4) {
+            vertex(p + dm * core, opaque);
+            vertex(p - dm * core, opaque);
+        } else {
+            vertex(p, opaque);
+        }
+        vertex(p - dm * outer, clear);
+    }
+    DrawList::Reveal* reveal = keys.empty() ? nullptr : &list_.reveals.back();
+    for (std::size_t i = 0; i < segments; ++i) {
+        const std::uint32_t a = base + static_cast<std::uint32_t>(i) * per_point;
+        const std::uint32_t b = base + static_cast<std::uint32_t>((i + 1) % n) * per_point;
+        for (std::uint32_t k = 0; k + 1 < per_point; ++k) {
+            triangle(a + k, a + k + 1, b + k + 1);
+            triangle(a + k, b + k + 1, b + k);
+        }
+        if (reveal) {
+            reveal->keys.push_back(kept_keys[i + 1]);
+            reveal->index_counts.push_back(static_cast<std::uint32_t>(list_.indices.size()));
+        }
+    }
+}
+
+FontMetrics Canvas::font_metrics(const TextStyle& style) const { return fonts_->metrics(style.face, style.size); }
+
+float Canvas::text_width(std::string_view utf8, const TextStyle& style) const {
+    return fonts_->text_width(utf8, style.face, style.size, style.subscripts);
+}
+
+Rect Canvas::text_bounds(Vec2 at, std::string_view utf8, const TextStyle& style) const {
+    const FontMetrics m = font_metrics(style);
+    const float w = text_width(utf8, style);
+    float x = at.x;
+    if (style.halign == HAlign::Center) x -= w * 0.5f;
+    if (style.halign == HAlign::Right) x -= w;
+    float baseline = at.y;
+    switch (style.valign) {
+        case VAlign::Baseline: break;
+        case VAlign::Top: baseline += m.ascent; break;
+        case VAlign::Middle: baseline += m.cap_height * 0.5f; break;
+        case VAlign::Bottom: baseline -= m.descent; break;
+    }
+    x = std::round(x);
+    baseline = std::round(baseline);
+    return {x, baseline - m.ascent, w, m.ascent + m.descent};
+}
+
+float Canvas::text(Vec2 at, std::string_view utf8, const TextStyle& style) {
+    if (utf8.empty()) return 0;
+    const Rect box = text_bounds(at, utf8, style);
+    const float baseline = box.y + fonts_->metrics(style.face, style.size).ascent;
+    glyphs_.clear();
+    const float advance =
+        fonts_->layout(utf8, style.face, style.size, box.x, std::round(baseline), style.subscripts, glyphs_);
+    const Color c = style.color;
+    for (const GlyphQuad& q : glyphs_) {
+        const auto i = static_cast<std::uint32_t>(list_.vertices.size());
+        list_.vertices.push_back({q.x0, q.y0, q.u0, q.v0, c.r, c.g, c.b, c.a});
+        list_.vertices.push_back({q.x1, q.y0, q.u1, q.v0, c.r, c.g, c.b, c.a});
+        list_.vertices.push_back({q.x1, q.y1, q.u1, q.v1, c.r, c.g, c.b, c.a});
+        list_.vertices.push_back({q.x0, q.y1, q.u0, q.v1, c.r, c.g, c.b, c.a});
+        triangle(i, i + 1, i + 2);
+        triangle(i, i + 2, i + 3);
+    }
+    if (record_text_) list_.texts.push_back({box, std::string(utf8)});
+    return advance;
+}
+
+void Canvas::set_clip_command() {
+    flush_command();
+    DrawList::Command cmd;
+    cmd.kind = DrawList::Command::Kind::Clip;
+    cmd.clip_enabled = !clip_stack_.empty();
+    if (cmd.clip_enabled) cmd.clip = clip_stack_.back();
+    list_.commands.push_back(cmd);
+}
+
+void Canvas::push_clip(const Rect& r) {
+    Rect c = r;
+    if (!clip_stack_.empty()) {
+        const Rect& t = clip_stack_.back();
+        const float x0 = std::max(c.x, t.x), y0 = std::max(c.y, t.y);
+        const float x1 = std::min(c.right(), t.right()), y1 = std::min(c.bottom(), t.bottom());
+        c = {x0, y0, std::max(0.0f, x1 - x0), std::max(0.0f, y1 - y0)};
+    }
+    clip_stack_.push_back(c);
+    set_clip_command();
+}
+
+void Canvas::pop_clip() {
+    assert(!clip_stack_.empty());
+    clip_stack_.pop_back();
+    set_clip_command();
+}
+
+void Canvas::scene(const Rect& viewport, const SceneState& state, const SceneStyle& style) {
+    flush_command();
+    list_.scenes.push_back({viewport, state, style});
+    DrawList::Command cmd;
+    cmd.kind = DrawList::Command::Kind::Scene;
+    cmd.scene = static_cast<int>(list_.scenes.size() - 1);
+    list_.commands.push_back(cmd);
+}
+
+}  // namespace stickslip::render

@@ -1,0 +1,579 @@
+#include "render/frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace stickslip::render {
+
+namespace {
+
+// Design tokens (a calm, light theme; top drive orange and bit blue as in the scene).
+namespace ui {
+constexpr Color page = Color::hex(0xEEF1F5);
+constexpr Color card = Color::hex(0xFFFFFF);
+constexpr Color card_border = Color::hex(0xD8DEE6);
+constexpr Color header = Color::hex(0x1F2D3D);
+constexpr Color header_text = Color::hex(0xFFFFFF);
+constexpr Color header_muted = Color::hex(0xB8C4D1);
+constexpr Color progress_track = Color::hex(0x2F4154);
+constexpr Color progress_fill = Color::hex(0x5FA8D3);
+constexpr Color text = Color::hex(0x1F2933);
+constexpr Color text_secondary = Color::hex(0x52606D);
+constexpr Color muted = Color::hex(0x7B8794);
+constexpr Color cursor = Color::hex(0x1F2D3D, 150);
+constexpr Color reference = Color::hex(0x5B6770);
+constexpr Color observer = Color::hex(0x7FA8D8);
+}  // namespace ui
+
+constexpr float kDesignWidth = 1280, kDesignHeight = 720;
+
+double value_at(const std::vector<double>& v, std::size_t i) {
+    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : v[std::min(i, v.size() - 1)];
+}
+
+void extend(double& lo, double& hi, const std::vector<double>& v) {
+    for (double x : v) {
+        if (!std::isfinite(x)) continue;
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+    }
+}
+
+const Trace& trace_of(const View& view, std::size_t tile) { return view.runs[tile]->trace; }
+
+// "12.34" into a caller's buffer with a true minus sign; no allocation.
+std::string_view format_into(char (&buf)[48], double value, int decimals) {
+    const bool negative = value < 0 && std::abs(value) >= 0.5 * std::pow(10.0, -decimals);
+    int n = std::snprintf(buf, sizeof buf, "%s%.*f", negative ? "\xE2\x88\x92" : "", decimals, std::abs(value));
+    return {buf, static_cast<std::size_t>(std::max(0, n))};
+}
+
+Rect round_rect(Rect r) {
+    const float x0 = std::round(r.x), y0 = std::round(r.y);
+    return {x0, y0, std::round(r.right()) - x0, std::round(r.bottom()) - y0};
+}
+
+void draw_card(Canvas& c, const Rect& r, float u) {
+    // A soft shadow line below, then the card with a hairline border.
+    c.fill_rounded_rect({r.x, r.y + 1, r.w, r.h}, 8 * u, Color::hex(0xC9D1DB, 120));
+    c.fill_rounded_rect(r, 8 * u, ui::card_border);
+    c.fill_rounded_rect(r.inset(1), 8 * u - 1, ui::card);
+}
+
+}  // namespace
+
+const char* controller_display_name(ControllerKind kind) {
+    switch (kind) {
+        case ControllerKind::OpenLoop: return "Open loop";
+        case ControllerKind::Pid: return "PID";
+        case ControllerKind::Smc: return "SMC";
+        case ControllerKind::TfSmc: return "TF-SMC";
+        case ControllerKind::TfSmcPid: return "TF-SMC-PID";
+    }
+    return "?";
+}
+
+void validate_view(const View& view) {
+    if (!view.scenario) throw InvalidView("view has no scenario");
+    if (view.layout == Layout::Single && view.runs.size() != 1) {
+        throw InvalidView("single layout needs exactly one run, got " + std::to_string(view.runs.size()));
+    }
+    if (view.layout == Layout::Quad && (view.runs.empty() || view.runs.size() > 4)) {
+        throw InvalidView("quad layout needs one to four runs, got " + std::to_string(view.runs.size()));
+    }
+    for (std::size_t i = 0; i < view.runs.size(); ++i) {
+        const RunResult* run = view.runs[i];
+        if (!run) throw InvalidView("run " + std::to_string(i) + " is null");
+        const Trace& t = run->trace;
+        const std::size_t n = t.size();
+        if (n == 0) throw InvalidView("run " + std::to_string(i) + " has an empty trace (keep_trace off?)");
+        for (const std::vector<double>* v : {&t.omega_r, &t.omega_b, &t.twist, &t.phi_r, &t.phi_b, &t.T_m, &t.T_f}) {
+            if (v->size() != n) throw InvalidView("run " + std::to_string(i) + ": trace columns differ in length");
+        }
+    }
+}
+
+FrameScales frame_scales(const View& view) {
+    validate_view(view);
+    FrameScales s;
+    double speed_lo = 0, speed_hi = 0, torque_lo = 0, torque_hi = 0, string_lo = 0, string_hi = 0;
+    for (const RunResult* run : view.runs) {
+        const Trace& t = run->trace;
+        s.end_time_s = std::max(s.end_time_s, t.t_s.back());
+        extend(speed_lo, speed_hi, t.omega_b);
+        extend(speed_lo, speed_hi, t.omega_r);
+        extend(speed_lo, speed_hi, t.omega_ref);
+        extend(torque_lo, torque_hi, t.T_m);
+        extend(torque_lo, torque_hi, t.T_f);
+        const PlantParams& p = view.scenario->plant;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const double tt = string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
+            if (!std::isfinite(tt)) continue;
+            string_lo = std::min(string_lo, tt);
+            string_hi = std::max(string_hi, tt);
+        }
+    }
+    s.time.range = nice_axis(0.0, s.end_time_s, 6);
+    s.time.unit = "s";
+    s.time.label = "time";
+    s.speed.range = nice_axis(speed_lo, speed_hi, 5);
+    s.speed.unit = "rad/s";
+    const double torque_extent = std::max(std::abs(torque_lo), std::abs(torque_hi));
+    if (torque_extent >= 2000) {
+        s.torque_scale = 1000;
+        s.torque_unit = "kN m";
+    }
+    s.torque.range = nice_axis(torque_lo, torque_hi, 5);
+    s.torque.scale = s.torque_scale;
+    s.torque.unit = s.torque_unit;
+    s.string_torque = nice_axis(string_lo, string_hi, 3);
+    return s;
+}
+
+FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
+    FrameLayout L;
+    L.layout = layout;
+    L.width = width;
+    L.height = height;
+    const float u = std::min(width / kDesignWidth, height / kDesignHeight);
+    L.unit = u;
+    const float m = std::round(16 * u);
+    if (layout == Layout::Single) {
+        L.header = round_rect({0, 0, width, 60 * u});
+        L.progress = round_rect({0, L.header.bottom(), width, 3 * u});
+        const float top = L.progress.bottom() + std::round(13 * u);
+        TileLayout t;
+        t.card = round_rect({m, top, 400 * u, height - top - m});
+        const Rect& c = t.card;
+        t.title_at = {c.x + 16 * u, c.y + 27 * u};
+        t.badge_anchor = round_rect({c.x, c.y + 10 * u, c.w - 14 * u, 24 * u});
+        t.readouts = round_rect({c.x + 16 * u, c.bottom() - 138 * u, c.w - 32 * u, 108 * u});
+        t.scene = round_rect({c.x + 10 * u, c.y + 42 * u, c.w - 20 * u - 74 * u, t.readouts.y - c.y - 50 * u});
+        t.colorbar = round_rect({t.scene.right() + 14 * u, t.scene.y + 44 * u, 12 * u, t.scene.h - 100 * u});
+        const float px = c.right() + m;
+        const float pw = width - px - m;
+        const float gap = std::round(12 * u);
+        const float ph = std::floor((c.h - gap) * 0.5f);
+        t.speed_card = round_rect({px, top, pw, ph});
+        t.torque_card = round_rect({px, top + ph + gap, pw, c.h - ph - gap});
+        t.speed_plot = round_rect({t.speed_card.x + 14 * u, t.speed_card.y + 44 * u, t.speed_card.w - 28 * u,
+                                   t.speed_card.h - 52 * u});
+        t.torque_plot = round_rect({t.torque_card.x + 14 * u, t.torque_card.y + 44 * u, t.torque_card.w - 28 * u,
+                                    t.torque_card.h - 52 * u});
+        L.tiles.push_back(t);
+        return L;
+    }
+    L.header = round_rect({0, 0, width, 52 * u});
+    L.progress = round_rect({0, L.header.bottom(), width, 3 * u});
+    L.legend = round_rect({m, L.progress.bottom() + 6 * u, width - 2 * m, 26 * u});
+    L.colorbar = round_rect({L.legend.right() - 150 * u, L.legend.y + 5 * u, 110 * u, 9 * u});
+    const float top = L.legend.bottom() + std::round(6 * u);
+    const float gap = std::round(10 * u);
+    const float tw = std::floor((width - 2 * m - gap) * 0.5f);
+    const float th = std::floor((height - top - m - gap) * 0.5f);
+    for (int i = 0; i < std::clamp(tiles, 1, 4); ++i) {
+        TileLayout t;
+        const float x = m + (i % 2) * (tw + gap), y = top + float(i / 2) * (th + gap);
+        t.card = round_rect({x, y, tw, th});
+        const Rect& c = t.card;
+        t.title_at = {c.x + 12 * u, c.y + 23 * u};
+        t.badge_anchor = round_rect({c.x, c.y + 7 * u, c.w - 10 * u, 22 * u});
+        t.readouts = round_rect({c.x + 150 * u, c.y + 7 * u, c.w - 150 * u - 82 * u, 22 * u});
+        t.scene = round_rect({c.x + 4 * u, c.y + 34 * u, 124 * u, c.h - 38 * u});
+        const float px = t.scene.right() + 2 * u;
+        const float pw = c.right() - 8 * u - px;
+        const float avail = c.h - 34 * u - 6 * u;
+        const float speed_h = std::floor(avail * 0.47f);
+        t.speed_plot = round_rect({px, c.y + 34 * u, pw, speed_h});
+        t.torque_plot = round_rect({px, t.speed_plot.bottom(), pw, c.bottom() - 6 * u - t.speed_plot.bottom()});
+        L.tiles.push_back(t);
+    }
+    return L;
+}
+
+FramePlan plan_frame(const Canvas& canvas, const View& view) {
+    FramePlan plan;
+    plan.scales = frame_scales(view);
+    plan.layout = frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()));
+    const float u = plan.layout.unit;
+    const Scenario& sc = *view.scenario;
+    plan.title = sc.title.empty() ? sc.name : sc.title;
+    char buf[160];
+    if (sc.drive.open_loop) {
+        std::snprintf(buf, sizeof buf, "constant top-drive torque %.1f kN m", sc.drive.torque_Nm / 1000.0);
+    } else {
+        std::snprintf(buf, sizeof buf, "speed reference %.2f rad/s", sc.drive.omega_ref);
+    }
+    std::string drive = buf;
+    std::snprintf(buf, sizeof buf, "weight on bit %.1f kN", sc.plant.W_ob / 1000.0);
+    const std::string wob = buf;
+    if (view.layout == Layout::Single) {
+        plan.subtitle = std::string(controller_display_name(view.runs[0]->controller)) + " controller  \xC2\xB7  " +
+                        drive + "  \xC2\xB7  " + wob;
+    } else {
+        plan.subtitle = "Controllers compared in sync  \xC2\xB7  " + drive + "  \xC2\xB7  " + wob;
+    }
+    for (const RunResult* run : view.runs) plan.run_titles.emplace_back(controller_display_name(run->controller));
+
+    plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
+    plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
+    plan.scene_style.background = ui::card;
+
+    PlotStyle style;
+    const bool quad = view.layout == Layout::Quad;
+    style.tick_font_size = std::round((quad ? 11.0f : 12.0f) * u * 2) / 2;
+    style.label_font_size = style.tick_font_size;
+    style.tick_length = std::round(4 * u);
+    style.line_width = std::max(1.0f, std::round(u));
+    style.margin_top = std::round((quad ? 16 : 20) * u);
+    style.margin_right = std::round((quad ? 22 : 10) * u);
+    style.x_title_inline = quad;
+    AxisSpec speed = plan.scales.speed, torque = plan.scales.torque, time = plan.scales.time;
+    if (quad) time.label.clear();
+    AxisSpec time_hidden = time;
+    time_hidden.tick_labels = false;
+    const float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
+    style.margin_left = left;
+    for (const TileLayout& t : plan.layout.tiles) {
+        PlotStyle speed_style = style, torque_style = style;
+        if (quad) speed_style.margin_bottom = std::round(6 * u);
+        plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
+        plan.torque_plots.emplace_back(canvas, t.torque_plot, time, torque, torque_style);
+    }
+    return plan;
+}
+
+namespace {
+
+std::vector<LegendEntry> speed_legend(float u) {
+    return {{"Bit speed \xCF\x89_b", {2 * u, palette::bit}, false},
+            {"observer", {1.5f * u, ui::observer, 5 * u, 3 * u}, false},
+            {"Top drive \xCF\x89_r", {2 * u, palette::top_drive}, false},
+            {"reference", {1.5f * u, ui::reference, 5 * u, 3 * u}, false}};
+}
+std::vector<LegendEntry> torque_legend(float u) {
+    return {{"Top-drive torque T_m", {2 * u, palette::top_drive}, false},
+            {"Bit friction torque T_f", {2 * u, palette::bit}, false}};
+}
+
+void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
+    const FrameLayout& L = plan.layout;
+    const float u = L.unit;
+    c.fill_rect(L.header, ui::header);
+    c.fill_rect(L.progress, ui::progress_track);
+    TextStyle title;
+    title.size = std::round((quad ? 19 : 21) * u);
+    title.face = FontFace::Bold;
+    title.color = ui::header_text;
+    const float x = std::round(16 * u) + std::round(8 * u);
+    c.text({x, L.header.y + std::round((quad ? 23 : 27) * u)}, plan.title, title);
+    TextStyle sub;
+    sub.size = std::round(13 * u);
+    sub.color = ui::header_muted;
+    c.text({x, L.header.y + std::round((quad ? 42 : 48) * u)}, plan.subtitle, sub);
+}
+
+void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& t) {
+    const float u = plan.layout.unit;
+    const Rect& r = t.colorbar;
+    const NiceAxis& a = plan.scales.string_torque;
+    const int slices = std::max(8, static_cast<int>(r.h / 4));
+    for (int i = 0; i < slices; ++i) {
+        const float t0 = float(i) / slices, t1 = float(i + 1) / slices;
+        const float y0 = r.bottom() - r.h * t1, y1 = r.bottom() - r.h * t0;
+        c.fill_rect_gradient({r.x, std::floor(y0), r.w, std::ceil(y1) - std::floor(y0)}, torque_colormap(t1),
+                             torque_colormap(t0));
+    }
+    c.stroke_rect(r.inset(-1), 1, ui::card_border);
+    TextStyle ts;
+    ts.size = std::round(11 * u * 2) / 2;
+    ts.color = ui::text_secondary;
+    ts.valign = VAlign::Middle;
+    const double scale = plan.scales.torque_scale;
+    const double step = a.step / scale;
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+    for (double v : a.ticks) {
+        const float y = std::floor(r.bottom() - float((v - a.min) / (a.max - a.min)) * r.h) + 0.5f;
+        c.line({r.right(), y}, {r.right() + 3 * u, y}, {1, ui::muted});
+        c.text({r.right() + 5 * u, y}, format_number(v / scale, decimals), ts);
+    }
+    TextStyle title = ts;
+    title.valign = VAlign::Baseline;
+    title.halign = HAlign::Center;
+    title.color = ui::text_secondary;
+    title.subscripts = true;
+    const float cx = r.x + r.w * 0.5f + 6 * u;
+    c.text({cx, r.y - 24 * u}, "String", title);
+    c.text({cx, r.y - 11 * u}, "torque", title);
+    title.color = ui::muted;
+    c.text({cx, r.bottom() + 20 * u}, plan.scales.torque_unit, title);
+}
+
+void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan) {
+    const float u = plan.layout.unit;
+    const Rect& r = plan.layout.colorbar;
+    const NiceAxis& a = plan.scales.string_torque;
+    const int slices = std::max(8, static_cast<int>(r.w / 2));
+    for (int i = 0; i < slices; ++i) {
+        const float x0 = r.x + r.w * float(i) / slices, x1 = r.x + r.w * float(i + 1) / slices;
+        c.fill_rect({std::floor(x0), r.y, std::ceil(x1) - std::floor(x0), r.h}, torque_colormap((i + 0.5f) / slices));
+    }
+    c.stroke_rect(r.inset(-1), 1, ui::card_border);
+    TextStyle ts;
+    ts.size = std::round(11 * u * 2) / 2;
+    ts.color = ui::text_secondary;
+    ts.valign = VAlign::Middle;
+    const double scale = plan.scales.torque_scale;
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(a.step / scale) + 1e-9)));
+    const float cy = r.y + r.h * 0.5f;
+    ts.halign = HAlign::Right;
+    c.text({r.x - 5 * u, cy}, format_number(a.min / scale, decimals), ts);
+    ts.halign = HAlign::Left;
+    c.text({r.right() + 5 * u, cy}, format_number(a.max / scale, decimals) + " " + plan.scales.torque_unit, ts);
+    ts.halign = HAlign::Right;
+    const float label_x = r.x - 5 * u - c.text_width(format_number(a.min / scale, decimals), ts) - 8 * u;
+    c.text({label_x, cy}, "String torque", ts);
+}
+
+}  // namespace
+
+void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
+    const FrameLayout& L = plan.layout;
+    const float u = L.unit;
+    const bool quad = view.layout == Layout::Quad;
+    c.fill_rect(c.bounds(), ui::page);
+    draw_header(c, plan, quad);
+
+    TextStyle card_title;
+    card_title.size = std::round(15 * u);
+    card_title.face = FontFace::Bold;
+    card_title.color = ui::text;
+    const float legend_font = std::round(12 * u * 2) / 2;
+    if (!quad) {
+        const TileLayout& t = L.tiles[0];
+        draw_card(c, t.card, u);
+        draw_card(c, t.speed_card, u);
+        draw_card(c, t.torque_card, u);
+        c.text(t.title_at, "Rig", card_title);
+        TextStyle note = card_title;
+        note.face = FontFace::Regular;
+        note.size = std::round(12 * u);
+        note.color = ui::muted;
+        c.text({t.title_at.x + c.text_width("Rig", card_title) + 8 * u, t.title_at.y}, "schematic", note);
+        draw_colorbar_vertical(c, plan, t);
+        // Readout labels (values are dynamic).
+        TextStyle label;
+        label.size = std::round(12 * u);
+        label.color = ui::text_secondary;
+        label.subscripts = true;
+        const char* names[4] = {"Bit speed \xCF\x89_b", "Top-drive speed \xCF\x89_r", "String torque T_t",
+                                "Bit friction torque T_f"};
+        const Color chips[4] = {palette::bit, palette::top_drive, torque_colormap(0.8f), palette::bit};
+        const Rect& r = t.readouts;
+        c.line({r.x, std::floor(r.y) - 8 * u + 0.5f}, {r.right(), std::floor(r.y) - 8 * u + 0.5f}, {1, ui::card_border});
+        for (int i = 0; i < 4; ++i) {
+            const float cx = r.x + (i % 2) * (r.w * 0.5f), cy = r.y + (i / 2) * (r.h * 0.5f);
+            c.fill_rounded_rect({cx, cy + 4 * u, 4 * u, 40 * u}, 2 * u, chips[i]);
+            c.text({cx + 12 * u, cy + 15 * u}, names[i], label);
+        }
+        TextStyle caption;
+        caption.size = std::round(11 * u * 2) / 2;
+        caption.color = ui::muted;
+        c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
+               "Schematic: string shortened (real ones are km long); twist to scale.", caption);
+        c.text({t.speed_card.x + 16 * u, t.speed_card.y + 27 * u}, "Speeds", card_title);
+        c.text({t.torque_card.x + 16 * u, t.torque_card.y + 27 * u}, "Torques", card_title);
+        const auto sl = speed_legend(u);
+        const auto tl = torque_legend(u);
+        Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + 22 * u}, sl, legend_font,
+                          ui::text_secondary, HAlign::Right);
+        Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + 22 * u}, tl, legend_font,
+                          ui::text_secondary, HAlign::Right);
+    } else {
+        auto entries = speed_legend(u);
+        for (auto& e : torque_legend(u)) entries.push_back(e);
+        entries[4].label = "T_m";
+        entries[5].label = "T_f";
+        entries[4].stroke.width = entries[5].stroke.width = 1.5f * u;
+        Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
+                          ui::text_secondary, HAlign::Left);
+        draw_colorbar_horizontal(c, plan);
+        for (std::size_t i = 0; i < L.tiles.size(); ++i) {
+            const TileLayout& t = L.tiles[i];
+            draw_card(c, t.card, u);
+            c.text(t.title_at, plan.run_titles[i], card_title);
+        }
+    }
+    for (std::size_t i = 0; i < L.tiles.size(); ++i) {
+        plan.speed_plots[i].draw_axes(c);
+        plan.torque_plots[i].draw_axes(c);
+    }
+}
+
+void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
+    const float u = plan.layout.unit;
+    const bool quad = view.layout == Layout::Quad;
+    const float main = (quad ? 1.5f : 2.0f) * u, thin = (quad ? 1.25f : 1.5f) * u;
+    for (std::size_t i = 0; i < plan.layout.tiles.size(); ++i) {
+        const Trace& t = trace_of(view, i);
+        const Plot& sp = plan.speed_plots[i];
+        const Plot& tp = plan.torque_plots[i];
+        if (!t.omega_ref.empty()) sp.draw_series(c, t.t_s, t.omega_ref, {thin, ui::reference, 5 * u, 3 * u}, true);
+        sp.draw_series(c, t.t_s, t.omega_r, {main, palette::top_drive}, true);
+        if (!t.omega_b_hat.empty()) sp.draw_series(c, t.t_s, t.omega_b_hat, {thin, ui::observer, 5 * u, 3 * u}, true);
+        sp.draw_series(c, t.t_s, t.omega_b, {main, palette::bit}, true);
+        tp.draw_series(c, t.t_s, t.T_m, {main, palette::top_drive}, true);
+        tp.draw_series(c, t.t_s, t.T_f, {main, palette::bit}, true);
+    }
+}
+
+float reveal_key(const View& view, std::size_t sample) {
+    const Trace& t = view.runs.front()->trace;
+    return static_cast<float>(t.t_s[std::min(sample, t.size() - 1)]);
+}
+
+namespace {
+
+void draw_badge(Canvas& c, const Rect& anchor, bool stuck, float u, float font) {
+    TextStyle ts;
+    ts.size = font;
+    ts.face = FontFace::Bold;
+    ts.color = Color::hex(0xFFFFFF);
+    ts.valign = VAlign::Middle;
+    ts.halign = HAlign::Center;
+    const char* label = stuck ? "STICK" : "SLIP";
+    // Fixed width (that of STICK) so the badge does not jump.
+    const float w = std::round(c.text_width("STICK", ts) + 20 * u);
+    const float h = std::round(font * 1.6f);
+    const Rect r{anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
+    c.fill_rounded_rect(r, h * 0.5f, stuck ? palette::stick : palette::slip);
+    c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
+}
+
+void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u) {
+    const double now = t.t_s[k];
+    sp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
+    tp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
+    const float r = 3.0f * u;
+    sp.draw_marker(c, now, value_at(t.omega_r, k), palette::top_drive, r);
+    sp.draw_marker(c, now, value_at(t.omega_b, k), palette::bit, r);
+    tp.draw_marker(c, now, value_at(t.T_m, k), palette::top_drive, r);
+    tp.draw_marker(c, now, value_at(t.T_f, k), palette::bit, r);
+}
+
+}  // namespace
+
+void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std::size_t sample) {
+    const FrameLayout& L = plan.layout;
+    const float u = L.unit;
+    const bool quad = view.layout == Layout::Quad;
+    const Trace& first = trace_of(view, 0);
+    const std::size_t k0 = std::min(sample, first.size() - 1);
+    const double now = first.t_s[k0];
+    char buf[48];
+
+    // Time and progress.
+    TextStyle time_style;
+    time_style.size = std::round((quad ? 20 : 24) * u);
+    time_style.face = FontFace::Bold;
+    time_style.color = ui::header_text;
+    time_style.halign = HAlign::Right;
+    const float right = L.width - std::round(24 * u);
+    const float unit_w = std::round(c.text_width(" s", time_style));
+    const float time_y = L.header.y + std::round((quad ? 25 : 29) * u);
+    c.text({right, time_y}, " s", time_style);
+    c.text({right - unit_w, time_y}, format_into(buf, now, 1), time_style);
+    // Digits are tabular, so "t =" stays put as long as the digit count does.
+    const float num_w = c.text_width("00.0", time_style);
+    c.text({right - unit_w - num_w - std::round(6 * u), time_y}, "t =", time_style);
+    TextStyle of = time_style;
+    of.size = std::round(12 * u);
+    of.face = FontFace::Regular;
+    of.color = ui::header_muted;
+    char total[48];
+    std::snprintf(total, sizeof total, "of %.1f s", plan.scales.end_time_s);
+    c.text({right, L.header.y + std::round((quad ? 44 : 50) * u)}, total, of);
+    const double fraction = plan.scales.end_time_s > 0 ? std::clamp(now / plan.scales.end_time_s, 0.0, 1.0) : 0.0;
+    c.fill_rect({L.progress.x, L.progress.y, std::round(float(L.progress.w * fraction)), L.progress.h}, ui::progress_fill);
+
+    for (std::size_t i = 0; i < L.tiles.size(); ++i) {
+        const TileLayout& tile = L.tiles[i];
+        const Trace& t = trace_of(view, i);
+        const std::size_t k = std::min(sample, t.size() - 1);
+        const SceneState state = scene_state(t, k, view.scenario->plant);
+        c.scene(tile.scene, state, plan.scene_style);
+        draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u);
+        draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
+        const double tscale = plan.scales.torque_scale;
+        if (!quad) {
+            // Readout values under their labels.
+            TextStyle value;
+            value.size = std::round(20 * u);
+            value.face = FontFace::Bold;
+            value.color = ui::text;
+            TextStyle unit_style;
+            unit_style.size = std::round(12 * u);
+            unit_style.color = ui::muted;
+            const double values[4] = {state.omega_b, state.omega_r, state.string_torque_Nm / tscale,
+                                      state.bit_torque_Nm / tscale};
+            const char* units[4] = {"rad/s", "rad/s", plan.scales.torque_unit.c_str(), plan.scales.torque_unit.c_str()};
+            const Rect& r = tile.readouts;
+            for (int j = 0; j < 4; ++j) {
+                const float cx = r.x + (j % 2) * (r.w * 0.5f), cy = r.y + (j / 2) * (r.h * 0.5f);
+                const float w = c.text({cx + 12 * u, cy + 40 * u}, format_into(buf, values[j], 2), value);
+                c.text({cx + 12 * u + w + 5 * u, cy + 40 * u}, units[j], unit_style);
+            }
+            // Colour bar marker at the string torque.
+            const Rect& cb = tile.colorbar;
+            const NiceAxis& a = plan.scales.string_torque;
+            const float f = std::clamp(float((state.string_torque_Nm - a.min) / (a.max - a.min)), 0.0f, 1.0f);
+            const float y = cb.bottom() - f * cb.h;
+            const Vec2 tri[3] = {{cb.x - 2 * u, y}, {cb.x - 9 * u, y - 5 * u}, {cb.x - 9 * u, y + 5 * u}};
+            c.fill_convex(tri, ui::text);
+            // Part labels with leader lines, over the scene.
+            const auto cam = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
+            TextStyle part;
+            part.size = std::round(12 * u);
+            part.color = ui::text_secondary;
+            part.valign = VAlign::Middle;
+            struct Label {
+                const char* text;
+                const float* point;
+            };
+            const Label labels[] = {{"Top drive", rig_points::top_drive},
+                                    {"Drill string", rig_points::string_mid},
+                                    {"Bit", rig_points::bit},
+                                    {"Rock", rig_points::rock}};
+            for (const Label& lb : labels) {
+                const Vec2 p = project_to_viewport(cam, tile.scene, lb.point[0], lb.point[1], lb.point[2]);
+                const float lx = tile.scene.right() - 2 * u;
+                part.halign = HAlign::Right;
+                const float w = c.text_width(lb.text, part);
+                const float ly = std::round(p.y);
+                c.text({lx, ly}, lb.text, part);
+                c.line({p.x + 3 * u, ly + 0.5f}, {lx - w - 5 * u, ly + 0.5f}, {std::max(1.0f, u), Color::hex(0x9AA5B1)});
+                c.fill_circle({p.x + 2 * u, ly + 0.5f}, 2 * u, Color::hex(0x52606D));
+            }
+        } else {
+            TextStyle ts;
+            ts.size = std::round(12 * u);
+            ts.color = ui::text_secondary;
+            ts.valign = VAlign::Middle;
+            ts.halign = HAlign::Right;
+            ts.subscripts = true;
+            const Rect& r = tile.readouts;
+            const float cy = r.y + r.h * 0.5f;
+            // Right to left: torque, then bit speed.
+            char line[96];
+            std::snprintf(line, sizeof line, "T_m %s %s", std::string(format_into(buf, state.top_torque_Nm / tscale, 1)).c_str(),
+                          plan.scales.torque_unit.c_str());
+            const float w1 = c.text({r.right(), cy}, line, ts);
+            std::snprintf(line, sizeof line, "\xCF\x89_b %s rad/s", std::string(format_into(buf, state.omega_b, 2)).c_str());
+            c.text({r.right() - w1 - 14 * u, cy}, line, ts);
+        }
+    }
+}
+
+}  // namespace stickslip::render

@@ -1,0 +1,84 @@
+#pragma once
+// Video frames as data: the layout of a view (Single or Quad), its fixed scales, and the three
+// layers a frame is drawn in: static (drawn once per view), series (the plot lines, drawn once
+// and revealed up to "now"), dynamic (scene, cursor, readouts: drawn per frame). Pure
+// functions on a Canvas; no GL.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "render/canvas.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/plot.hpp"
+
+namespace stickslip::render {
+
+/// Scales fixed for a whole video, from the whole traces of every run (so tiles compare).
+struct FrameScales {
+    AxisSpec time;            ///< s
+    AxisSpec speed;           ///< rad/s: bit, top drive and reference (the observer is clipped)
+    AxisSpec torque;          ///< N m, labelled in torque_unit: T_m and T_f
+    NiceAxis string_torque;   ///< N m: the string's colour map range and the colour bar's ticks
+    double torque_scale = 1.0;     ///< 1000 when torques are labelled in kN m
+    std::string torque_unit = "N m";
+    double end_time_s = 0.0;
+};
+
+/// Throws InvalidView if the view cannot be drawn.
+void validate_view(const View& view);
+
+FrameScales frame_scales(const View& view);
+
+/// Display name of a controller: "PID", "SMC", "TF-SMC", "TF-SMC-PID", "Open loop".
+const char* controller_display_name(ControllerKind kind);
+
+/// Where the parts of one run go.
+struct TileLayout {
+    Rect card;          ///< the tile's (single: the rig card's) background
+    Rect scene;         ///< the 3-D viewport
+    Rect badge_anchor;  ///< STICK/SLIP badge: right end at x + w, centred on y + h/2
+    Rect colorbar;      ///< single only: the vertical colour bar
+    Rect readouts;      ///< single: 2x2 readout grid; quad: the header row's right part
+    Rect speed_card, torque_card;  ///< single only: the plot cards
+    Rect speed_plot, torque_plot;  ///< plot frames (axes and labels inside)
+    Vec2 title_at;      ///< baseline start of the run's title
+};
+
+struct FrameLayout {
+    Layout layout = Layout::Single;
+    float width = 0, height = 0;
+    float unit = 1;     ///< px per design unit (the design is 1280 x 720)
+    Rect header;
+    Rect progress;      ///< thin bar under the header showing t / duration
+    Rect legend;        ///< quad only: shared legend strip
+    Rect colorbar;      ///< quad only: horizontal colour bar in the legend strip
+    std::vector<TileLayout> tiles;
+};
+
+/// Layout for `tiles` runs at this size.
+FrameLayout frame_layout(Layout layout, float width, float height, int tiles);
+
+/// Everything about a view that stays the same from frame to frame.
+struct FramePlan {
+    FrameLayout layout;
+    FrameScales scales;
+    std::vector<Plot> speed_plots, torque_plots;  ///< per tile
+    SceneStyle scene_style;
+    std::string title, subtitle;
+    std::vector<std::string> run_titles;          ///< per tile
+};
+
+/// Builds the plan (validating the view). The canvas gives the size and measures text.
+FramePlan plan_frame(const Canvas& canvas, const View& view);
+
+/// Backgrounds, header, cards, axes, legends, colour bars, captions.
+void draw_static_layer(Canvas& canvas, const View& view, const FramePlan& plan);
+/// Every plot line over the whole run, recorded as reveals keyed by time.
+void draw_series_layer(Canvas& canvas, const View& view, const FramePlan& plan);
+/// Scenes, STICK/SLIP badges, cursors, series heads, readouts, time and progress at `sample`.
+void draw_dynamic_layer(Canvas& canvas, const View& view, const FramePlan& plan, std::size_t sample);
+
+/// Time of a sample, s (the series layer's reveal key for that frame).
+float reveal_key(const View& view, std::size_t sample);
+
+}  // namespace stickslip::render

@@ -1,0 +1,171 @@
+#include "render/frame_renderer.hpp"
+
+#include <limits>
+#include <optional>
+
+#include "render/frame.hpp"
+#include "render/gl_context.hpp"
+#include "render/gl_renderer.hpp"
+
+namespace stickslip::render {
+
+void check_frame_size(int width, int height) {
+    const auto bad = [&](const std::string& why) {
+        throw InvalidFrameSize("frame size " + std::to_string(width) + "x" + std::to_string(height) + " refused: " + why);
+    };
+    if (width < kMinFrameSize || height < kMinFrameSize) bad("below " + std::to_string(kMinFrameSize) + " px");
+    if (width > kMaxFrameSize || height > kMaxFrameSize) bad("above " + std::to_string(kMaxFrameSize) + " px");
+    if (width % 2 || height % 2) bad("width and height must be even (4:2:0 video)");
+}
+
+namespace {
+// Identifies a view's contents cheaply; a changed trace (other data at the same address)
+// changes its size, data pointers or end values.
+struct ViewKey {
+    const Scenario* scenario = nullptr;
+    Layout layout = Layout::Single;
+    std::vector<const void*> pointers;
+    std::vector<double> values;
+
+    static ViewKey of(const View& v) {
+        ViewKey k;
+        k.scenario = v.scenario;
+        k.layout = v.layout;
+        for (const RunResult* r : v.runs) {
+            k.pointers.push_back(r);
+            if (!r) continue;
+            const Trace& t = r->trace;
+            k.pointers.push_back(t.t_s.data());
+            k.pointers.push_back(t.omega_b.data());
+            k.values.push_back(double(t.size()));
+            if (t.size()) {
+                k.values.push_back(t.t_s.back());
+                k.values.push_back(t.omega_b.back());
+                k.values.push_back(t.T_m.back());
+            }
+        }
+        return k;
+    }
+    bool operator==(const ViewKey&) const = default;
+};
+}  // namespace
+
+struct FrameRenderer::Impl {
+    std::unique_ptr<GlContext> context;
+    std::unique_ptr<GlRenderer> gl;
+    GlTarget frame, static_layer;
+    GlBuffers static_buffers, series_buffers, dynamic_buffers;
+    Canvas static_canvas, series_canvas, dynamic_canvas;
+    std::optional<ViewKey> cached;
+    std::optional<FramePlan> plan;
+
+    Impl(int w, int h)
+        : static_canvas(float(w), float(h)), series_canvas(float(w), float(h)), dynamic_canvas(float(w), float(h)) {
+        context = create_gl_context();
+        gl = std::make_unique<GlRenderer>(*context);
+        frame = gl->create_target(w, h);
+        static_layer = gl->create_target(w, h);
+        static_buffers = gl->create_buffers();
+        series_buffers = gl->create_buffers();
+        dynamic_buffers = gl->create_buffers();
+        dynamic_canvas.set_record_text(false);
+    }
+    ~Impl() {
+        context->make_current();
+        gl->destroy_target(frame);
+        gl->destroy_target(static_layer);
+        gl->destroy_buffers(static_buffers);
+        gl->destroy_buffers(series_buffers);
+        gl->destroy_buffers(dynamic_buffers);
+        gl.reset();
+    }
+
+    void prepare(const View& view) {
+        ViewKey key = ViewKey::of(view);
+        if (cached && *cached == key) return;
+        validate_view(view);
+        plan.reset();
+        cached.reset();
+        plan = plan_frame(static_canvas, view);
+        static_canvas.clear();
+        draw_static_layer(static_canvas, view, *plan);
+        series_canvas.clear();
+        draw_series_layer(series_canvas, view, *plan);
+        // The static layer is drawn once into its own target and copied under every frame.
+        gl->upload(static_canvas.list(), static_buffers);
+        gl->clear(static_layer, Color::hex(0xFFFFFF));
+        gl->draw(static_layer, static_canvas.list(), static_buffers, std::numeric_limits<float>::infinity());
+        gl->upload(series_canvas.list(), series_buffers);
+        cached = std::move(key);
+    }
+};
+
+FrameRenderer::FrameRenderer(int width, int height) : width_(width), height_(height) {
+    check_frame_size(width, height);
+    impl_ = std::make_unique<Impl>(width, height);
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+Image FrameRenderer::render(const View& view, int sample_index) {
+    Image out;
+    render(view, sample_index, out);
+    return out;
+}
+
+void FrameRenderer::render(const View& view, int sample_index, Image& out) {
+    out.width = width_;
+    out.height = height_;
+    out.rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+    render_rgb(view, sample_index, out.rgb.data());
+}
+
+void FrameRenderer::render_rgb(const View& view, int sample_index, std::uint8_t* rgb) {
+    Impl& m = *impl_;
+    m.context->make_current();
+    m.prepare(view);
+    std::size_t longest = 0;
+    for (const RunResult* r : view.runs) longest = std::max(longest, r->trace.size());
+    if (sample_index < 0 || static_cast<std::size_t>(sample_index) >= longest) {
+        throw std::out_of_range("sample index " + std::to_string(sample_index) + " outside the trace (0.." +
+                                std::to_string(longest - 1) + ")");
+    }
+    const auto k = static_cast<std::size_t>(sample_index);
+    m.gl->copy(m.static_layer, m.frame);
+    m.gl->draw(m.frame, m.series_canvas.list(), m.series_buffers, reveal_key(view, k));
+    m.dynamic_canvas.clear();
+    draw_dynamic_layer(m.dynamic_canvas, view, *m.plan, k);
+    m.gl->upload(m.dynamic_canvas.list(), m.dynamic_buffers);
+    m.gl->draw(m.frame, m.dynamic_canvas.list(), m.dynamic_buffers, std::numeric_limits<float>::infinity());
+    m.gl->read(m.frame, rgb);
+}
+
+Image FrameRenderer::render(const Canvas& canvas) {
+    Image out;
+    render(canvas, out);
+    return out;
+}
+
+void FrameRenderer::render(const Canvas& canvas, Image& out) {
+    if (static_cast<int>(canvas.width()) != width_ || static_cast<int>(canvas.height()) != height_) {
+        throw std::invalid_argument("canvas size differs from the renderer's");
+    }
+    Impl& m = *impl_;
+    m.context->make_current();
+    m.gl->clear(m.frame, Color::hex(0xFFFFFF));
+    m.gl->upload(canvas.list(), m.dynamic_buffers);
+    m.gl->draw(m.frame, canvas.list(), m.dynamic_buffers, std::numeric_limits<float>::infinity());
+    out.width = width_;
+    out.height = height_;
+    out.rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+    m.gl->read(m.frame, out.rgb.data());
+}
+
+void FrameRenderer::invalidate_cache() {
+    impl_->cached.reset();
+    impl_->plan.reset();
+}
+
+std::string FrameRenderer::gl_description() const { return impl_->context->description(); }
+
+}  // namespace stickslip::render

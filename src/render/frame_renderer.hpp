@@ -1,0 +1,84 @@
+#pragma once
+// Public entry point of the renderer: frames of a run (or four) and canvas pages as RGB images.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/canvas.hpp"
+#include "render/image.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::render {
+
+/// An image size the renderer refuses (odd, tiny or huge); thrown before any GL work.
+struct InvalidFrameSize : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+/// A view that cannot be drawn (no scenario, wrong number of runs, empty traces).
+struct InvalidView : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+enum class Layout {
+    Single,  ///< one run: rig scene on the left, speed and torque plots on the right
+    Quad,    ///< up to four runs of one scenario in a 2x2 grid, in sync, shared scales
+};
+
+/// What a video shows. The pointers must outlive the render calls; the renderer caches the
+/// static parts (axes, labels, the plot lines' geometry) per view and rebuilds them when the
+/// view changes.
+struct View {
+    const Scenario* scenario = nullptr;
+    std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to four
+    Layout layout = Layout::Single;
+};
+
+/// Sizes FrameRenderer accepts: even (for 4:2:0 video), 64 .. 8192 px each way.
+inline constexpr int kMinFrameSize = 64;
+inline constexpr int kMaxFrameSize = 8192;
+/// Throws InvalidFrameSize unless the size is acceptable.
+void check_frame_size(int width, int height);
+
+/// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each
+/// call makes its context current on the calling thread).
+class FrameRenderer {
+public:
+    /// Throws InvalidFrameSize (before creating any context) or GlError.
+    FrameRenderer(int width, int height);
+    ~FrameRenderer();
+    FrameRenderer(const FrameRenderer&) = delete;
+    FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    /// Frame at trace sample `sample_index` (the same for every run of the view). Throws
+    /// InvalidView, or std::out_of_range for an index outside the traces.
+    Image render(const View& view, int sample_index);
+    /// The same into an existing image (no allocation once it has the right size).
+    void render(const View& view, int sample_index, Image& out);
+    /// The same into a caller's buffer of width * height * 3 bytes (RGB24, top row first).
+    void render_rgb(const View& view, int sample_index, std::uint8_t* rgb);
+
+    /// A page drawn on a canvas of this renderer's size (report pages, stills). Throws
+    /// std::invalid_argument if the canvas size differs.
+    Image render(const Canvas& canvas);
+    void render(const Canvas& canvas, Image& out);
+
+    /// Drops the cached static layer (also done automatically when the view changes).
+    void invalidate_cache();
+
+    /// The GL implementation in use, for logs.
+    std::string gl_description() const;
+
+private:
+    struct Impl;
+    int width_, height_;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stickslip::render

@@ -1,0 +1,354 @@
+#include "render/gl_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "render/embedded.hpp"
+
+namespace stickslip::render {
+
+namespace {
+constexpr int kSceneSamples = 4;
+
+GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char* name) {
+    const GLuint shader = gl.CreateShader(type);
+    const GLchar* text = source.data();
+    const GLint length = static_cast<GLint>(source.size());
+    gl.ShaderSource(shader, 1, &text, &length);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+        gl.DeleteShader(shader);
+        throw GlError(std::string("cannot compile shader ") + name + ": " + log);
+    }
+    return shader;
+}
+
+GLuint link(const GlApi& gl, const char* vertex, const char* fragment) {
+    const GLuint vs = compile(gl, GL_VERTEX_SHADER, embedded::text_asset(vertex), vertex);
+    const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, embedded::text_asset(fragment), fragment);
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, vs);
+    gl.AttachShader(program, fs);
+    gl.LinkProgram(program);
+    gl.DeleteShader(vs);
+    gl.DeleteShader(fs);
+    GLint ok = 0;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+        gl.DeleteProgram(program);
+        throw GlError(std::string("cannot link ") + vertex + " + " + fragment + ": " + log);
+    }
+    return program;
+}
+
+void check_framebuffer(const GlApi& gl, const char* what) {
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw GlError(std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+    }
+}
+
+const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+}  // namespace
+
+GlRenderer::GlRenderer(GlContext& context) : context_(context) {
+    context_.make_current();
+    gl_.load(context_);
+    canvas_program_ = link(gl_, "canvas.vert.glsl", "canvas.frag.glsl");
+    scene_program_ = link(gl_, "scene.vert.glsl", "scene.frag.glsl");
+    canvas_target_size_ = gl_.GetUniformLocation(canvas_program_, "u_target_size");
+    canvas_atlas_ = gl_.GetUniformLocation(canvas_program_, "u_atlas");
+    scene_view_projection_ = gl_.GetUniformLocation(scene_program_, "u_view_projection");
+    scene_angles_ = gl_.GetUniformLocation(scene_program_, "u_angles");
+    scene_pipe_color_ = gl_.GetUniformLocation(scene_program_, "u_pipe_color");
+
+    gl_.GenTextures(1, &atlas_texture_);
+    gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, FontAtlas::kSize, FontAtlas::kSize, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // The rig never changes shape: one mesh in GL buffers for the renderer's lifetime.
+    const SceneMesh mesh = build_rig_mesh();
+    gl_.GenVertexArrays(1, &scene_vertex_array_);
+    gl_.BindVertexArray(scene_vertex_array_);
+    gl_.GenBuffers(1, &scene_vertex_buffer_);
+    gl_.GenBuffers(1, &scene_index_buffer_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, scene_vertex_buffer_);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(SceneVertex)),
+                   mesh.vertices.data(), GL_STATIC_DRAW);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, scene_index_buffer_);
+    gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                   mesh.indices.data(), GL_STATIC_DRAW);
+    constexpr GLsizei stride = sizeof(SceneVertex);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(SceneVertex, position)));
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(SceneVertex, normal)));
+    gl_.EnableVertexAttribArray(2);
+    gl_.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, offset(offsetof(SceneVertex, color)));
+    gl_.EnableVertexAttribArray(3);
+    gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(SceneVertex, group)));
+    gl_.BindVertexArray(0);
+    scene_index_count_ = static_cast<GLsizei>(mesh.indices.size());
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+}
+
+GlRenderer::~GlRenderer() {
+    context_.make_current();
+    gl_.DeleteProgram(canvas_program_);
+    gl_.DeleteProgram(scene_program_);
+    gl_.DeleteTextures(1, &atlas_texture_);
+    gl_.DeleteVertexArrays(1, &scene_vertex_array_);
+    gl_.DeleteBuffers(1, &scene_vertex_buffer_);
+    gl_.DeleteBuffers(1, &scene_index_buffer_);
+    if (scene_framebuffer_) {
+        gl_.DeleteFramebuffers(1, &scene_framebuffer_);
+        gl_.DeleteRenderbuffers(1, &scene_color_);
+        gl_.DeleteRenderbuffers(1, &scene_depth_);
+    }
+}
+
+GlTarget GlRenderer::create_target(int width, int height) {
+    GlTarget t;
+    t.width = width;
+    t.height = height;
+    gl_.GenTextures(1, &t.texture);
+    gl_.BindTexture(GL_TEXTURE_2D, t.texture);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_.GenFramebuffers(1, &t.framebuffer);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
+    check_framebuffer(gl_, "colour target");
+    return t;
+}
+
+void GlRenderer::destroy_target(GlTarget& t) {
+    if (t.framebuffer) gl_.DeleteFramebuffers(1, &t.framebuffer);
+    if (t.texture) gl_.DeleteTextures(1, &t.texture);
+    t = {};
+}
+
+GlBuffers GlRenderer::create_buffers() {
+    GlBuffers b;
+    gl_.GenVertexArrays(1, &b.vertex_array);
+    gl_.BindVertexArray(b.vertex_array);
+    gl_.GenBuffers(1, &b.vertex_buffer);
+    gl_.GenBuffers(1, &b.index_buffer);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, b.vertex_buffer);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.index_buffer);
+    constexpr GLsizei stride = sizeof(DrawVertex);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(DrawVertex, x)));
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(DrawVertex, u)));
+    gl_.EnableVertexAttribArray(2);
+    gl_.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, offset(offsetof(DrawVertex, r)));
+    gl_.BindVertexArray(0);
+    return b;
+}
+
+void GlRenderer::destroy_buffers(GlBuffers& b) {
+    if (b.vertex_array) gl_.DeleteVertexArrays(1, &b.vertex_array);
+    if (b.vertex_buffer) gl_.DeleteBuffers(1, &b.vertex_buffer);
+    if (b.index_buffer) gl_.DeleteBuffers(1, &b.index_buffer);
+    b = {};
+}
+
+void GlRenderer::upload(const DrawList& list, GlBuffers& b) {
+    gl_.BindVertexArray(b.vertex_array);
+    const std::size_t vbytes = list.vertices.size() * sizeof(DrawVertex);
+    const std::size_t ibytes = list.indices.size() * sizeof(std::uint32_t);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, b.vertex_buffer);
+    if (vbytes > b.vertex_capacity) {
+        b.vertex_capacity = std::max<std::size_t>(vbytes, b.vertex_capacity * 3 / 2);
+        gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.vertex_capacity), nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (vbytes) gl_.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vbytes), list.vertices.data());
+    if (ibytes > b.index_capacity) {
+        b.index_capacity = std::max<std::size_t>(ibytes, b.index_capacity * 3 / 2);
+        gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.index_capacity), nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (ibytes) gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(ibytes), list.indices.data());
+    gl_.BindVertexArray(0);
+}
+
+void GlRenderer::sync_atlas() {
+    FontAtlas& atlas = FontAtlas::shared();
+    if (atlas.version() == atlas_version_) return;
+    atlas.with_texels([&](const FontAtlas::Snapshot& snap) {
+        gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
+        gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, FontAtlas::kSize, FontAtlas::kSize, GL_RED, GL_UNSIGNED_BYTE,
+                          snap.texels);
+        atlas_version_ = snap.version;
+    });
+}
+
+void GlRenderer::begin_canvas(const GlTarget& target, const GlBuffers& buffers) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    gl_.Viewport(0, 0, target.width, target.height);
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.UseProgram(canvas_program_);
+    gl_.Uniform2f(canvas_target_size_, float(target.width), float(target.height));
+    gl_.Uniform1i(canvas_atlas_, 0);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
+    gl_.BindVertexArray(buffers.vertex_array);
+}
+
+void GlRenderer::draw(const GlTarget& target, const DrawList& list, const GlBuffers& buffers, float reveal_key) {
+    sync_atlas();
+    begin_canvas(target, buffers);
+    bool clip_on = false;
+    Rect clip;
+    const auto apply_clip = [&] {
+        if (!clip_on) {
+            gl_.Disable(GL_SCISSOR_TEST);
+            return;
+        }
+        const int x0 = static_cast<int>(std::floor(clip.x)), x1 = static_cast<int>(std::ceil(clip.right()));
+        const int y0 = static_cast<int>(std::floor(clip.y)), y1 = static_cast<int>(std::ceil(clip.bottom()));
+        gl_.Enable(GL_SCISSOR_TEST);
+        gl_.Scissor(x0, target.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    };
+    for (const DrawList::Command& cmd : list.commands) {
+        switch (cmd.kind) {
+            case DrawList::Command::Kind::Triangles: {
+                const std::uint32_t count =
+                    cmd.reveal >= 0 ? list.reveals[static_cast<std::size_t>(cmd.reveal)].count_at(reveal_key)
+                                    : cmd.index_count;
+                if (count) {
+                    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                                     offset(cmd.first_index * sizeof(std::uint32_t)));
+                }
+                break;
+            }
+            case DrawList::Command::Kind::Clip:
+                clip_on = cmd.clip_enabled;
+                clip = cmd.clip;
+                apply_clip();
+                break;
+            case DrawList::Command::Kind::Scene:
+                draw_scene(target, list.scenes[static_cast<std::size_t>(cmd.scene)]);
+                begin_canvas(target, buffers);
+                apply_clip();
+                break;
+        }
+    }
+    gl_.BindVertexArray(0);
+}
+
+void GlRenderer::ensure_scene_target(int width, int height) {
+    if (scene_framebuffer_ && width <= scene_width_ && height <= scene_height_) return;
+    width = std::max(width, scene_width_);
+    height = std::max(height, scene_height_);
+    if (!scene_framebuffer_) {
+        gl_.GenFramebuffers(1, &scene_framebuffer_);
+        gl_.GenRenderbuffers(1, &scene_color_);
+        gl_.GenRenderbuffers(1, &scene_depth_);
+    }
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, scene_color_);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_RGBA8, width, height);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_DEPTH_COMPONENT24, width, height);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scene_color_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+    check_framebuffer(gl_, "4x multisampled scene");
+    scene_width_ = width;
+    scene_height_ = height;
+}
+
+// The rig is drawn 4x multisampled into its own framebuffer the size of the viewport, then
+// resolved by a blit into the target: only the scene's pixels pay for multisampling.
+void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
+    const int x0 = static_cast<int>(std::lround(item.viewport.x));
+    const int y0 = static_cast<int>(std::lround(item.viewport.y));
+    const int x1 = static_cast<int>(std::lround(item.viewport.right()));
+    const int y1 = static_cast<int>(std::lround(item.viewport.bottom()));
+    const int w = x1 - x0, h = y1 - y0;
+    if (w <= 0 || h <= 0) return;
+    ensure_scene_target(w, h);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_);
+    gl_.Viewport(0, 0, w, h);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(0, 0, w, h);
+    const Color bg = item.style.background;
+    gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+    gl_.ClearDepth(1.0);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.UseProgram(scene_program_);
+    const std::array<float, 16> camera = rig_camera(float(w) / float(h), item.style.zoom);
+    gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, camera.data());
+    const SceneAngles angles = scene_angles(item.state);
+    gl_.Uniform3f(scene_angles_, angles.top_drive, angles.bit, angles.twist);
+    const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
+    gl_.Uniform3f(scene_pipe_color_, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
+    gl_.BindVertexArray(scene_vertex_array_);
+    gl_.DrawElements(GL_TRIANGLES, scene_index_count_, GL_UNSIGNED_INT, nullptr);
+    gl_.BindVertexArray(0);
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, scene_framebuffer_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    gl_.BlitFramebuffer(0, 0, w, h, x0, target.height - y1, x1, target.height - y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void GlRenderer::clear(const GlTarget& target, Color c) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.ClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void GlRenderer::copy(const GlTarget& from, const GlTarget& to) {
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
+    gl_.BlitFramebuffer(0, 0, from.width, from.height, 0, 0, to.width, to.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void GlRenderer::read(const GlTarget& target, std::uint8_t* rgb) {
+    const std::size_t w = static_cast<std::size_t>(target.width), h = static_cast<std::size_t>(target.height);
+    readback_.resize(w * h * 4);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    gl_.Finish();
+    // RGBA is llvmpipe's native layout (a plain copy); RGB conversion and the flip from GL's
+    // bottom-up rows happen here in one pass.
+    gl_.ReadPixels(0, 0, target.width, target.height, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
+    for (std::size_t y = 0; y < h; ++y) {
+        const std::uint8_t* src = readback_.data() + (h - 1 - y) * w * 4;
+        std::uint8_t* dst = rgb + y * w * 3;
+        for (std::size_t x = 0; x < w; ++x) {
+            dst[0] = src[0];
+            dst[1] = src[1];
+            dst[2] = src[2];
+            src += 4;
+            dst += 3;
+        }
+    }
+}
+
+}  // namespace stickslip::render

@@ -1,0 +1,73 @@
+#pragma once
+// Draws DrawLists and rig scenes with GL. Internal to src/render: the public entry points are
+// FrameRenderer and PageRenderer. Everything here needs the context current.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/canvas.hpp"
+#include "render/gl_api.hpp"
+#include "render/image.hpp"
+
+namespace stickslip::render {
+
+/// A single-sample RGBA8 colour target.
+struct GlTarget {
+    GLuint framebuffer = 0;
+    GLuint texture = 0;
+    int width = 0;
+    int height = 0;
+};
+
+/// A DrawList's vertices and indices in GL buffers; reusable for lists of any size.
+struct GlBuffers {
+    GLuint vertex_array = 0;
+    GLuint vertex_buffer = 0;
+    GLuint index_buffer = 0;
+    std::size_t vertex_capacity = 0;  // bytes
+    std::size_t index_capacity = 0;   // bytes
+};
+
+class GlRenderer {
+public:
+    explicit GlRenderer(GlContext& context);
+    ~GlRenderer();
+    GlRenderer(const GlRenderer&) = delete;
+    GlRenderer& operator=(const GlRenderer&) = delete;
+
+    GlTarget create_target(int width, int height);
+    void destroy_target(GlTarget& target);
+    GlBuffers create_buffers();
+    void destroy_buffers(GlBuffers& buffers);
+
+    /// Uploads a list's geometry (growing the buffers only when they are too small).
+    void upload(const DrawList& list, GlBuffers& buffers);
+    /// Draws an uploaded list into the target; revealed runs up to `reveal_key`.
+    void draw(const GlTarget& target, const DrawList& list, const GlBuffers& buffers, float reveal_key);
+    void clear(const GlTarget& target, Color color);
+    /// Copies all of `from` onto `to` (same size).
+    void copy(const GlTarget& from, const GlTarget& to);
+    /// Waits for GL and reads the target as RGB24, top row first, into width * height * 3 bytes.
+    void read(const GlTarget& target, std::uint8_t* rgb);
+
+private:
+    void draw_scene(const GlTarget& target, const SceneItem& item);
+    void ensure_scene_target(int width, int height);
+    void sync_atlas();
+    void begin_canvas(const GlTarget& target, const GlBuffers& buffers);
+
+    GlContext& context_;
+    GlApi gl_;
+    GLuint canvas_program_ = 0, scene_program_ = 0;
+    GLint canvas_target_size_ = -1, canvas_atlas_ = -1;
+    GLint scene_view_projection_ = -1, scene_angles_ = -1, scene_pipe_color_ = -1;
+    GLuint atlas_texture_ = 0;
+    std::uint64_t atlas_version_ = 0;
+    GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
+    GLsizei scene_index_count_ = 0;
+    GLuint scene_framebuffer_ = 0, scene_color_ = 0, scene_depth_ = 0;
+    int scene_width_ = 0, scene_height_ = 0;
+    std::vector<std::uint8_t> readback_;
+};
+
+}  // namespace stickslip::render

@@ -1,0 +1,6 @@
+# Gain search: one gain set per controller for a set of closed-loop scenarios, by a
+# deterministic, equal-budget search on a drilling-performance objective (docs-gains.md).
+file(GLOB tune_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(stickslip_tune STATIC ${tune_sources})
+target_include_directories(stickslip_tune PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(stickslip_tune PUBLIC stickslip_sim stickslip_io PRIVATE Threads::Threads)

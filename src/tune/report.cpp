@@ -1,0 +1,55 @@
+#include "tune/report.hpp"
+
+#include <cstdio>
+
+#include "io/results.hpp"
+
+namespace stickslip::tune {
+
+nlohmann::ordered_json controllers_snippet(const std::vector<SearchResult>& results) {
+    nlohmann::ordered_json block = nlohmann::ordered_json::object();
+    for (const auto& r : results) block[controller_name(r.kind)] = controller_gains_to_json(r.best.spec);
+    nlohmann::ordered_json j;
+    j["controllers"] = std::move(block);
+    return j;
+}
+
+namespace {
+
+std::string terms_row(const char* label, const ObjectiveTerms& t) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-12s %9.3f %10.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", label, t.total(),
+                  t.stick_slip, t.settling, t.overshoot, t.p2p, t.itae, t.torque, t.diverged);
+    return line;
+}
+
+}  // namespace
+
+std::string results_text(const std::vector<SearchResult>& results) {
+    std::string out;
+    char line[512];
+    for (const auto& r : results) {
+        std::snprintf(line, sizeof line, "%s: objective %.4f after %d evaluations (%d global, %d local)\n",
+                      controller_name(r.kind), r.best.total(), r.evaluations, r.global_evaluations,
+                      r.local_evaluations);
+        out += line;
+        out += "  gains:";
+        for (std::size_t i = 0; i < r.space.size(); ++i) {
+            std::snprintf(line, sizeof line, " %s = %s %s%s", r.space[i].name.c_str(),
+                          format_exact(r.best_values[i]).c_str(), r.space[i].unit.c_str(),
+                          i + 1 < r.space.size() ? ";" : "");
+            out += line;
+        }
+        out += "\n";
+        std::snprintf(line, sizeof line, "  %-12s %9s %10s %9s %9s %9s %9s %9s %9s\n", "scenario", "total",
+                      "stick-slip", "settling", "overshoot", "p2p", "itae", "torque", "diverged");
+        out += line;
+        for (const auto& s : r.best.scenarios) out += terms_row(s.scenario.c_str(), s.terms);
+        out += terms_row("sum", r.best.terms);
+        for (const auto& s : r.best.scenarios)
+            if (!s.error.empty()) out += "  " + s.scenario + ": " + s.error + "\n";
+    }
+    return out;
+}
+
+}  // namespace stickslip::tune

@@ -1,0 +1,278 @@
+#include "tune/search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace stickslip::tune {
+namespace {
+
+// Log10 ranges wide enough to hold "effectively off" at the low end and "beyond what the
+// torque budget allows" at the high end. J_r = 2122 kg m², so K_p = 2122 N m s/rad is a
+// 1 rad/s top-drive bandwidth and J_r x 10 rad/s² = 21 kN m of switching torque.
+const std::vector<Parameter> kPid = {
+    {"K_p", 10.0, 1.0e5, "N m s/rad"},
+    {"K_i", 1.0, 1.0e5, "N m/rad"},
+    {"K_d", 1.0, 1.0e4, "N m s^2/rad"},
+};
+const std::vector<Parameter> kSmc = {
+    {"lambda", 0.01, 10.0, "1/s"},
+    {"epsilon", 0.001, 10.0, "rad/s^2"},
+    {"eta", 0.001, 100.0, "1/s"},
+};
+
+constexpr std::array<unsigned, 8> kPrimes = {2, 3, 5, 7, 11, 13, 17, 19};
+
+bool has_smc(ControllerKind k) {
+    return k == ControllerKind::Smc || k == ControllerKind::TfSmc || k == ControllerKind::TfSmcPid;
+}
+bool has_pid(ControllerKind k) { return k == ControllerKind::Pid || k == ControllerKind::TfSmcPid; }
+
+/// Exact powers of ten 10^0 .. 10^22 (all representable).
+double exact_pow10(int e) {
+    double p = 1.0;
+    for (int i = 0; i < e; ++i) p *= 10.0;
+    return p;
+}
+
+struct Point {
+    std::vector<double> values;  ///< snapped gains
+    std::vector<double> logs;    ///< log10 of the snapped gains
+};
+
+class Searcher {
+public:
+    Searcher(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& o)
+        : kind_(kind), scenarios_(scenarios), o_(o), space_(search_space(kind)) {
+        for (const auto& p : space_) {
+            lo_.push_back(std::log10(p.low));
+            hi_.push_back(std::log10(p.high));
+        }
+    }
+
+    Point point_at(std::vector<double> logs) const {
+        Point p;
+        for (std::size_t i = 0; i < logs.size(); ++i) {
+            const double x = std::clamp(logs[i], lo_[i], hi_[i]);
+            const double v = std::clamp(snap3(std::pow(10.0, x)), space_[i].low, space_[i].high);
+            p.values.push_back(v);
+            p.logs.push_back(std::log10(v));
+        }
+        return p;
+    }
+
+    /// Scores the points not seen before (at most `allowance` of them, in order); returns
+    /// the index into evals_ of each point, or -1 for one left out by the allowance.
+    std::vector<long> score(const std::vector<Point>& points, int allowance, const char* phase) {
+        std::vector<long> index(points.size(), -1);
+        std::vector<ControllerSpec> fresh;
+        std::vector<std::size_t> fresh_of;
+        std::map<std::vector<double>, std::size_t> pending;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (auto it = seen_.find(points[i].values); it != seen_.end()) {
+                index[i] = static_cast<long>(it->second);
+                continue;
+            }
+            if (pending.count(points[i].values)) continue;
+            if (static_cast<int>(fresh.size()) >= allowance) continue;
+            pending[points[i].values] = fresh.size();
+            fresh.push_back(make_spec(kind_, points[i].values));
+            fresh_of.push_back(i);
+        }
+        auto results = evaluate_all(fresh, scenarios_, o_.threads, o_.weights);
+        for (std::size_t j = 0; j < results.size(); ++j) {
+            const std::size_t at = evals_.size();
+            seen_[points[fresh_of[j]].values] = at;
+            evals_.push_back({points[fresh_of[j]], std::move(results[j])});
+            if (best_ < 0 || evals_[at].second.total() < evals_[static_cast<std::size_t>(best_)].second.total())
+                best_ = static_cast<long>(at);
+        }
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (index[i] < 0)
+                if (auto it = seen_.find(points[i].values); it != seen_.end()) index[i] = static_cast<long>(it->second);
+        if (o_.progress && !fresh.empty())
+            o_.progress({kind_, static_cast<int>(evals_.size()), o_.budget, evals_[static_cast<std::size_t>(best_)].second.total(), phase});
+        return index;
+    }
+
+    SearchResult run() {
+        const std::size_t d = space_.size();
+        const int budget = std::max(o_.budget, 1);
+        const int global = std::clamp(static_cast<int>(std::lround(budget * o_.global_share)), 1, budget);
+
+        // 1. Halton points over the log box, in batches so progress can be shown.
+        std::vector<Point> halton;
+        for (int i = 1; static_cast<int>(halton.size()) < global; ++i) {
+            std::vector<double> logs(d);
+            for (std::size_t k = 0; k < d; ++k)
+                logs[k] = lo_[k] + radical_inverse(static_cast<unsigned long>(i), kPrimes[k]) * (hi_[k] - lo_[k]);
+            halton.push_back(point_at(logs));
+        }
+        constexpr std::size_t kBatch = 64;
+        for (std::size_t b = 0; b < halton.size(); b += kBatch) {
+            const std::vector<Point> chunk(halton.begin() + static_cast<long>(b),
+                                           halton.begin() + static_cast<long>(std::min(halton.size(), b + kBatch)));
+            score(chunk, global - static_cast<int>(evals_.size()), "global");
+        }
+        const int global_done = static_cast<int>(evals_.size());
+
+        // 2. Starts: best global points, each at least min_separation from those picked.
+        std::vector<std::size_t> order(evals_.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return evals_[a].second.total() < evals_[b].second.total();
+        });
+        std::vector<std::size_t> starts;
+        for (std::size_t i : order) {
+            if (static_cast<int>(starts.size()) >= o_.starts) break;
+            bool far = true;
+            for (std::size_t s : starts) {
+                double dist = 0.0;
+                for (std::size_t k = 0; k < d; ++k)
+                    dist = std::max(dist, std::abs(evals_[i].first.logs[k] - evals_[s].first.logs[k]) / (hi_[k] - lo_[k]));
+                far = far && dist >= o_.min_separation;
+            }
+            if (far) starts.push_back(i);
+        }
+
+        // 3. Compass search from each start; unused allowance passes to the next start.
+        int left = budget - global_done;
+        for (std::size_t n = 0; n < starts.size(); ++n) {
+            const int share = left / static_cast<int>(starts.size() - n);
+            left -= share;
+            left += refine(starts[n], share);
+        }
+
+        SearchResult r;
+        r.kind = kind_;
+        r.space = space_;
+        r.best_values = evals_[static_cast<std::size_t>(best_)].first.values;
+        r.best = evals_[static_cast<std::size_t>(best_)].second;
+        r.evaluations = static_cast<int>(evals_.size());
+        r.global_evaluations = global_done;
+        r.local_evaluations = r.evaluations - global_done;
+        return r;
+    }
+
+private:
+    /// Compass search from evals_[start] with at most `allowance` new evaluations; returns
+    /// the allowance it did not use.
+    int refine(std::size_t start, int allowance) {
+        const std::size_t d = space_.size();
+        std::size_t at = start;
+        std::vector<double> step(d);
+        for (std::size_t k = 0; k < d; ++k) step[k] = o_.initial_step * (hi_[k] - lo_[k]);
+        while (allowance > 0) {
+            if (*std::max_element(step.begin(), step.end()) < o_.min_step_decades) break;
+            std::vector<Point> poll;
+            for (std::size_t k = 0; k < d; ++k) {
+                if (step[k] < o_.min_step_decades) continue;
+                for (const double sign : {+1.0, -1.0}) {
+                    std::vector<double> logs = evals_[at].first.logs;
+                    logs[k] += sign * step[k];
+                    Point p = point_at(logs);
+                    if (p.values != evals_[at].first.values) poll.push_back(std::move(p));
+                }
+            }
+            const int before = static_cast<int>(evals_.size());
+            const auto index = score(poll, allowance, "local");
+            allowance -= static_cast<int>(evals_.size()) - before;
+            std::size_t next = at;
+            for (const long i : index)
+                if (i >= 0 && evals_[static_cast<std::size_t>(i)].second.total() < evals_[next].second.total())
+                    next = static_cast<std::size_t>(i);
+            if (next != at) {
+                at = next;
+            } else {
+                bool complete = true;  // halve only after a full poll, not one cut by the budget
+                for (const long i : index) complete = complete && i >= 0;
+                if (!complete) break;
+                for (double& s : step) s *= 0.5;
+            }
+        }
+        return allowance;
+    }
+
+    ControllerKind kind_;
+    const std::vector<Scenario>& scenarios_;
+    SearchOptions o_;
+    std::vector<Parameter> space_;
+    std::vector<double> lo_, hi_;
+    std::vector<std::pair<Point, Evaluation>> evals_;
+    std::map<std::vector<double>, std::size_t> seen_;
+    long best_ = -1;
+};
+
+}  // namespace
+
+std::vector<Parameter> search_space(ControllerKind kind) {
+    if (kind == ControllerKind::OpenLoop) throw std::invalid_argument("open-loop has no gains to search");
+    std::vector<Parameter> space;
+    if (has_smc(kind)) space.insert(space.end(), kSmc.begin(), kSmc.end());
+    if (has_pid(kind)) space.insert(space.end(), kPid.begin(), kPid.end());
+    return space;
+}
+
+ControllerSpec make_spec(ControllerKind kind, const std::vector<double>& values) {
+    const auto space = search_space(kind);
+    if (values.size() != space.size()) throw std::invalid_argument("make_spec: wrong number of gains");
+    ControllerSpec spec;
+    spec.kind = kind;
+    std::size_t i = 0;
+    if (has_smc(kind)) {
+        spec.smc.lambda = values[i++];
+        spec.smc.epsilon = values[i++];
+        spec.smc.eta = values[i++];
+    }
+    if (has_pid(kind)) {
+        spec.pid.K_p = values[i++];
+        spec.pid.K_i = values[i++];
+        spec.pid.K_d = values[i++];
+    }
+    return spec;
+}
+
+std::vector<double> spec_values(const ControllerSpec& spec) {
+    std::vector<double> v;
+    if (has_smc(spec.kind))
+        for (const double g : {spec.smc.lambda, spec.smc.epsilon, spec.smc.eta}) v.push_back(g);
+    if (has_pid(spec.kind))
+        for (const double g : {spec.pid.K_p, spec.pid.K_i, spec.pid.K_d}) v.push_back(g);
+    return v;
+}
+
+double snap3(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument("snap3: needs a positive finite number");
+    // Find e with 100 <= v * 10^e < 1000 using exact powers of ten; then round the mantissa.
+    int e = 0;
+    double scaled = v;
+    while (scaled < 99.95 && e < 22) scaled = v * exact_pow10(++e);
+    while (scaled >= 999.5 && e > -22) {
+        --e;
+        scaled = e >= 0 ? v * exact_pow10(e) : v / exact_pow10(-e);
+    }
+    const double mantissa = std::round(scaled);
+    return e >= 0 ? mantissa / exact_pow10(e) : mantissa * exact_pow10(-e);
+}
+
+double radical_inverse(unsigned long index, unsigned base) {
+    double result = 0.0, scale = 1.0 / base;
+    while (index > 0) {
+        result += static_cast<double>(index % base) * scale;
+        index /= base;
+        scale /= base;
+    }
+    return result;
+}
+
+SearchResult search_gains(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& options) {
+    if (scenarios.empty()) throw std::invalid_argument("search_gains: no scenarios");
+    for (const auto& s : scenarios)
+        if (s.drive.open_loop) throw std::invalid_argument("search_gains: scenario '" + s.name + "' is open loop");
+    Searcher searcher(kind, scenarios, options);
+    return searcher.run();
+}
+
+}  // namespace stickslip::tune

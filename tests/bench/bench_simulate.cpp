@@ -1,0 +1,47 @@
+// One 60-s run of each controller at the default step, and all four of a scenario.
+// Goal (issue 2): the four controllers of one scenario in under 20 ms on one core.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "io/scenario_json.hpp"
+#include "sim/simulate.hpp"
+
+namespace {
+using namespace stickslip;
+
+const Scenario& scenario(const std::string& name) {
+    static const Scenario nominal = load_scenario(STICKSLIP_SOURCE_DIR "/scenarios/nominal.json");
+    static const Scenario low = load_scenario(STICKSLIP_SOURCE_DIR "/scenarios/low-speed.json");
+    static const Scenario open = load_scenario(STICKSLIP_SOURCE_DIR "/scenarios/open-loop.json");
+    return name == "nominal" ? nominal : name == "low-speed" ? low : open;
+}
+
+void run_one(benchmark::State& state, const std::string& name, std::size_t index) {
+    const Scenario& s = scenario(name);
+    for (auto _ : state) benchmark::DoNotOptimize(simulate(s, s.controllers.at(index), {.keep_trace = false}));
+    state.SetLabel(controller_name(s.controllers.at(index).kind));
+}
+
+void run_all_four(benchmark::State& state, const std::string& name) {
+    const Scenario& s = scenario(name);
+    for (auto _ : state)
+        for (const auto& c : s.controllers) benchmark::DoNotOptimize(simulate(s, c, {.keep_trace = false}));
+}
+
+void run_all_four_with_trace(benchmark::State& state) {
+    const Scenario& s = scenario("nominal");
+    for (auto _ : state)
+        for (const auto& c : s.controllers) benchmark::DoNotOptimize(simulate(s, c));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(run_one, open_loop, std::string("open-loop"), 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_one, nominal_pid, std::string("nominal"), 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_one, nominal_smc, std::string("nominal"), 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_one, nominal_tf_smc, std::string("nominal"), 2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_one, nominal_tf_smc_pid, std::string("nominal"), 3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_all_four, nominal, std::string("nominal"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_all_four, low_speed, std::string("low-speed"))->Unit(benchmark::kMillisecond);
+BENCHMARK(run_all_four_with_trace)->Unit(benchmark::kMillisecond);

@@ -1,0 +1,166 @@
+// The command-line tool end to end: exit codes, output files, exact read-back, determinism.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "io/scenario_json.hpp"
+#include "sim/simulate.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCli = STICKSLIP_BINARY_DIR "/src/cli/stickslip";
+const std::string kScenarios = STICKSLIP_SOURCE_DIR "/scenarios/";
+
+struct Outcome {
+    int exit_code;
+    std::string out;  // stdout and stderr together
+};
+
+Outcome run(const std::string& args) {
+    const std::string command = kCli + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::path(STICKSLIP_BINARY_DIR) / "test-cli" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    std::string file(const std::string& name) { return (dir / name).string(); }
+    std::string write(const std::string& name, const std::string& text) {
+        std::ofstream(dir / name) << text;
+        return file(name);
+    }
+    fs::path dir;
+};
+
+TEST_F(Cli, HelpAndVersion) {
+    EXPECT_EQ(run("--help").exit_code, 0);
+    const Outcome v = run("--version");
+    EXPECT_EQ(v.exit_code, 0);
+    EXPECT_NE(v.out.find("stickslip"), std::string::npos);
+    const Outcome h = run("simulate --help");
+    EXPECT_EQ(h.exit_code, 0);
+    EXPECT_NE(h.out.find("--csv"), std::string::npos);
+}
+
+TEST_F(Cli, NoSubcommandOrUnknownFlagIsBadInput) {
+    EXPECT_EQ(run("").exit_code, 2);
+    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --frobnicate").exit_code, 2);
+    EXPECT_EQ(run("simulate").exit_code, 2);
+    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --rate abc").exit_code, 2);
+}
+
+TEST_F(Cli, PrintsOneRowPerController) {
+    const Outcome o = run("simulate " + kScenarios + "nominal.json");
+    ASSERT_EQ(o.exit_code, 0) << o.out;
+    for (const char* name : {"pid ", "smc ", "tf-smc ", "tf-smc-pid "}) EXPECT_NE(o.out.find(name), std::string::npos) << name;
+    EXPECT_NE(o.out.find("rad/s"), std::string::npos);
+}
+
+TEST_F(Cli, JsonReadsBackExactlyAndMatchesTheLibrary) {
+    const Outcome o = run("simulate " + kScenarios + "low-speed.json --controller tf-smc --json " + file("r.json"));
+    ASSERT_EQ(o.exit_code, 0) << o.out;
+    const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
+    EXPECT_EQ(j["scenario"], "low-speed");
+    EXPECT_EQ(j["omega_ref_rad_s"].get<double>(), 5.5);
+    ASSERT_EQ(j["results"].size(), 1u);
+    const auto& r = j["results"][0];
+    EXPECT_EQ(r["controller"], "tf-smc");
+    EXPECT_EQ(r["observer"]["gains"].size(), 4u);
+    EXPECT_EQ(r["observer"]["poles"].size(), 4u);
+    for (const char* key : {"ssi", "p2p_rad_s", "overshoot_pct", "settling_time_s", "stick_fraction", "stick_events",
+                            "torque_max_Nm", "torque_rms_Nm", "itae", "observer_rmse_rad_s", "suppressed"})
+        EXPECT_TRUE(r["metrics"].contains(key)) << key;
+
+    const stickslip::Scenario s = stickslip::load_scenario(kScenarios + "low-speed.json");
+    const stickslip::RunResult lib = stickslip::simulate(s, s.controllers[2]);
+    const auto& t = r["trace"];
+    EXPECT_EQ(t["rate_hz"].get<double>(), 100.0);
+    ASSERT_EQ(t["omega_b"].size(), lib.trace.size());
+    for (std::size_t i = 0; i < lib.trace.size(); ++i) {
+        ASSERT_EQ(t["omega_b"][i].get<double>(), lib.trace.omega_b[i]) << i;  // bit-exact
+        ASSERT_EQ(t["T_f_hat"][i].get<double>(), lib.trace.T_f_hat[i]) << i;
+    }
+    EXPECT_EQ(r["metrics"]["itae"].get<double>(), lib.metrics.itae);
+}
+
+TEST_F(Cli, CsvIsLongFormat) {
+    ASSERT_EQ(run("simulate " + kScenarios + "nominal.json --rate 10 --csv " + file("t.csv")).exit_code, 0);
+    std::istringstream csv(slurp(dir / "t.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("controller,t_s,omega_r,omega_b,twist,phi_r,phi_b,T_m,T_f,omega_b_hat,T_f_hat", 0), 0u) << header;
+    int rows = 0;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, 4 * 601);  // four controllers, 60 s at 10 Hz plus t = 0
+}
+
+TEST_F(Cli, SameInputSameBytes) {
+    for (const char* name : {"a", "b"})
+        ASSERT_EQ(run("simulate " + kScenarios + "high-wob.json --json " + file(std::string(name) + ".json") +
+                      " --csv " + file(std::string(name) + ".csv")).exit_code, 0);
+    EXPECT_EQ(slurp(dir / "a.json"), slurp(dir / "b.json"));
+    EXPECT_EQ(slurp(dir / "a.csv"), slurp(dir / "b.csv"));
+}
+
+TEST_F(Cli, RefusedRunsWriteNothing) {
+    const std::string out = " --json " + file("out.json") + " --csv " + file("out.csv");
+    struct Case { std::string args; const char* expect; };
+    const Case cases[] = {
+        {"simulate " + kScenarios + "nominal.json --controller pidd", "unknown controller"},
+        {"simulate " + kScenarios + "nominal.json --controller open-loop", "has no 'open-loop'"},
+        {"simulate " + kScenarios + "nominal.json --rate 7", "--rate"},
+        {"simulate " + kScenarios + "nominal.json --rate -100", "--rate"},
+        {"simulate " + file("missing.json"), "missing.json"},
+        {"simulate " + write("typo.json", R"({"name": "x", "drive": {"omega_rf": 5}, "controllers": {"pid": {"K_p": 1, "K_i": 1, "K_d": 0}}})"),
+         "omega_ref"},
+    };
+    for (const Case& c : cases) {
+        const Outcome o = run(c.args + out);
+        EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.out;
+        EXPECT_NE(o.out.find(c.expect), std::string::npos) << o.out;
+        EXPECT_EQ(o.out.find("terminate called"), std::string::npos);
+        EXPECT_FALSE(fs::exists(dir / "out.json"));
+        EXPECT_FALSE(fs::exists(dir / "out.csv"));
+    }
+    const Outcome unwritable = run("simulate " + kScenarios + "nominal.json --json /nonexistent-dir/x.json");
+    EXPECT_EQ(unwritable.exit_code, 2) << unwritable.out;
+    EXPECT_NE(unwritable.out.find("/nonexistent-dir"), std::string::npos);
+    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --csv " + dir.string()).exit_code, 2);
+}
+
+TEST_F(Cli, DivergenceIsARuntimeFailureNamingTimeAndController) {
+    const std::string path = write("wild.json", R"({"name": "wild", "drive": {"omega_ref": 9.32},
+        "controllers": {"pid": {"K_p": 1e9, "K_i": 0, "K_d": 0}}})");
+    const Outcome o = run("simulate " + path + " --json " + file("out.json"));
+    EXPECT_EQ(o.exit_code, 1) << o.out;
+    EXPECT_NE(o.out.find("pid"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("t = "), std::string::npos) << o.out;
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+}  // namespace
