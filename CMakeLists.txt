@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Link-time optimisation lets the integrator's inner loop inline the controller parts.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT stickslip_ipo OUTPUT stickslip_ipo_error)
+if(stickslip_ipo)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
+
 option(STICKSLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STICKSLIP_RENDER "Build the renderer, video encoder and report (OSMesa, FFmpeg)" ON)
 option(STICKSLIP_TESTS "Build the tests" ON)

@@ -5,7 +5,9 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
 in vec3 v_params;  // along, angle, material
+
 uniform vec3 u_pipe_color;
+uniform vec3 u_angles;  // top drive, bit, twist (rad)
 out vec4 frag_color;
 
 const vec3 kKey = normalize(vec3(-0.45, 0.75, 0.55));
@@ -35,9 +37,9 @@ vec3 rock(vec3 p, vec3 n) {
     float pick = hash(vec2(id, 3.0));
     vec3 base = pick < 0.4 ? sand : (pick < 0.7 ? shale : lime);
     base *= 0.92 + 0.08 * smoothstep(0.0, 0.08, band) * smoothstep(1.0, 0.92, band);
-    float grain = noise((p.xz + p.yy) * 14.0) * 0.06 + noise((p.xy + p.zz) * 5.0) * 0.05;
+    float grain = noise((p.xz + p.yy) * 9.0) * 0.09;
     if (n.y > 0.5) {
-        base = vec3(0.70, 0.63, 0.53) * (0.94 + noise(p.xz * 9.0) * 0.1);
+        base = vec3(0.70, 0.63, 0.53);
         // Contact shade around the borehole.
         float r = length(p.xz);
         base *= mix(0.72, 1.0, smoothstep(0.6, 1.6, r));
@@ -53,8 +55,14 @@ void main() {
     float shininess = 24.0, spec_strength = 0.12;
     if (material == 1) {
         base = u_pipe_color;
-        float a = abs(v_params.y);
-        float w = fwidth(v_params.y) * 0.75 + 1e-4;
+        // Body angle from the world position, exact whatever the ring count: the stripe at
+        // body angle 0 winds as a helix from the bit's angle to the top drive's.
+        float turn = u_angles.y + v_params.x * u_angles.z;
+        float body = atan(v_world.z, v_world.x) - turn;
+        body = body - 6.28318530718 * floor((body + 3.14159265359) / 6.28318530718);
+        float a = abs(body);
+        float w = fwidth(body) * 0.75 + 1e-4;
+        if (w > 1.0) w = 0.05;
         float stripe = 1.0 - smoothstep(0.30 - w, 0.30 + w, a);
         base = mix(base, kStripe, stripe);
         spec_strength = 0.30;

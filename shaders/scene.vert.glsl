@@ -1,6 +1,6 @@
 #version 330 core
-// Rig scene: each vertex turns about the string axis with its body (static, top drive, bit,
-// or the string, whose angle runs linearly from the bit's to the top drive's).
+// Rig scene: each vertex turns about the string axis with its body (top drive or bit). The
+// string is round, so its vertices stay put; the fragment shader winds its stripe instead.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
@@ -16,7 +16,6 @@ void main() {
     float turn = 0.0;
     if (group == 1) turn = u_angles.x;
     else if (group == 2) turn = u_angles.y;
-    else if (group == 3) turn = u_angles.y + a_params.y * u_angles.z;
     // Clockwise seen from above, as a drill string turns.
     float c = cos(turn), s = sin(turn);
     mat3 rot = mat3(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c);

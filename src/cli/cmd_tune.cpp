@@ -20,7 +20,7 @@ namespace {
 
 constexpr int kMinBudget = 10;
 constexpr int kMaxBudget = 1'000'000;
-constexpr int kDefaultBudget = 1200;
+constexpr int kDefaultBudget = 2400;
 
 struct TuneArgs {
     std::vector<std::string> scenarios;

@@ -42,7 +42,7 @@ void Canvas::clear() {
     command_start_ = 0;
 }
 
-void Canvas::flush_command() {
+void Canvas::flush_command() const {
     const auto end = static_cast<std::uint32_t>(list_.indices.size());
     if (end > command_start_) {
         DrawList::Command cmd;
@@ -52,6 +52,11 @@ void Canvas::flush_command() {
         list_.commands.push_back(cmd);
     }
     command_start_ = end;
+}
+
+const DrawList& Canvas::list() const {
+    flush_command();
+    return list_;
 }
 
 std::uint32_t Canvas::vertex(Vec2 p, Color c) {
@@ -251,8 +256,9 @@ void Canvas::polyline(std::span<const Vec2> points, const Stroke& stroke, std::s
     }
 }
 
-// Thick anti-aliased polyline in the manner of Dear ImGui: per point an averaged (mitred)
-// normal, a core of width - 1 px at full alpha and a one-pixel fringe fading to zero each side.
+// Anti-aliased polyline as one strip, two vertices per point on the mitred normal. The
+// fragment shader turns the interpolated across-coordinate into box-filtered coverage (see
+// canvas.frag.glsl), so a segment costs two triangles whatever the width.
 void Canvas::stroke_polyline(std::span<const Vec2> in, float width, Color c, bool closed,
                              std::span<const float> keys) {
     // Drop repeated points (zero-length segments have no direction).
@@ -276,14 +282,11 @@ void Canvas::stroke_polyline(std::span<const Vec2> in, float width, Color c, boo
     if (n < 2) return;
     const std::size_t segments = closed ? n : n - 1;
 
-    float alpha_scale = 1.0f;
-    float core = (width - 1.0f) * 0.5f;
-    if (width < 1.0f) {
-        alpha_scale = width;
-        core = 0;
-    }
-    const Color opaque{c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(c.a * alpha_scale))};
-    const Color clear = transparent(c);
+    // Lines thinner than a pixel are drawn one pixel wide and proportionally fainter.
+    const float alpha_scale = width < 1.0f ? width : 1.0f;
+    const float w = std::max(width, 1.0f);
+    const float extent = w * 0.5f + 0.5f;  // half-width of the strip: coverage reaches 0 there
+    const Color col{c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(c.a * alpha_scale))};
 
     std::vector<Vec2>& normal = stroke_normals_;
     normal.resize(segments);
@@ -292,8 +295,6 @@ void Canvas::stroke_polyline(std::span<const Vec2> in, float width, Color c, boo
         normal[i] = {-d.y, d.x};
     }
     const auto base = static_cast<std::uint32_t>(list_.vertices.size());
-    const std::uint32_t per_point = core > 0 ? 4 : 3;
-    const float outer = core + 1.0f;
     for (std::size_t i = 0; i < n; ++i) {
         Vec2 dm;
         if (!closed && i == 0) {
@@ -307,23 +308,17 @@ void Canvas::stroke_polyline(std::span<const Vec2> in, float width, Color c, boo
             if (d2 > 1e-6f) dm = dm * std::min(1.0f / d2, kMiterLimit);
         }
         const Vec2 p = pts[i];
-        vertex(p + dm * outer, clear);
-        if (per_point == 4) {
-            vertex(p + dm * core, opaque);
-            vertex(p - dm * core, opaque);
-        } else {
-            vertex(p, opaque);
-        }
-        vertex(p - dm * outer, clear);
+        const Vec2 a = p + dm * extent, b = p - dm * extent;
+        // u: -1 .. 1 across the line; v < 0 marks a line vertex and carries -extent.
+        list_.vertices.push_back({a.x, a.y, 1.0f, -extent, col.r, col.g, col.b, col.a});
+        list_.vertices.push_back({b.x, b.y, -1.0f, -extent, col.r, col.g, col.b, col.a});
     }
     DrawList::Reveal* reveal = keys.empty() ? nullptr : &list_.reveals.back();
     for (std::size_t i = 0; i < segments; ++i) {
-        const std::uint32_t a = base + static_cast<std::uint32_t>(i) * per_point;
-        const std::uint32_t b = base + static_cast<std::uint32_t>((i + 1) % n) * per_point;
-        for (std::uint32_t k = 0; k + 1 < per_point; ++k) {
-            triangle(a + k, a + k + 1, b + k + 1);
-            triangle(a + k, b + k + 1, b + k);
-        }
+        const std::uint32_t a = base + static_cast<std::uint32_t>(i) * 2;
+        const std::uint32_t b = base + static_cast<std::uint32_t>((i + 1) % n) * 2;
+        triangle(a, a + 1, b + 1);
+        triangle(a, b + 1, b);
         if (reveal) {
             reveal->keys.push_back(kept_keys[i + 1]);
             reveal->index_counts.push_back(static_cast<std::uint32_t>(list_.indices.size()));

@@ -138,10 +138,11 @@ public:
     /// A 3-D rig scene filling `viewport` (drawn over what is below, under what follows).
     void scene(const Rect& viewport, const SceneState& state, const SceneStyle& style);
 
-    const DrawList& list() const { return list_; }
+    /// The recording so far (pending triangles are closed into a command first).
+    const DrawList& list() const;
 
 private:
-    void flush_command();
+    void flush_command() const;
     std::uint32_t vertex(Vec2 p, Color c);
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
     void fill_convex_aa(std::span<const Vec2> points, Color c);
@@ -152,8 +153,8 @@ private:
 
     float width_, height_;
     FontAtlas* fonts_;
-    DrawList list_;
-    std::uint32_t command_start_ = 0;  // first index not yet in a command
+    mutable DrawList list_;
+    mutable std::uint32_t command_start_ = 0;  // first index not yet in a command
     bool record_text_ = true;
     std::vector<Rect> clip_stack_;
     // Scratch buffers reused across calls.

@@ -62,6 +62,10 @@ void draw_card(Canvas& c, const Rect& r, float u) {
     c.fill_rounded_rect(r.inset(1), 8 * u - 1, ui::card);
 }
 
+AxisSpec make_axis(NiceAxis range, double scale, const char* unit, const char* label) {
+    return AxisSpec{std::move(range), scale, std::string(unit), std::string(label), true, false};
+}
+
 }  // namespace
 
 const char* controller_display_name(ControllerKind kind) {
@@ -115,19 +119,14 @@ FrameScales frame_scales(const View& view) {
             string_hi = std::max(string_hi, tt);
         }
     }
-    s.time.range = nice_axis(0.0, s.end_time_s, 6);
-    s.time.unit = "s";
-    s.time.label = "time";
-    s.speed.range = nice_axis(speed_lo, speed_hi, 5);
-    s.speed.unit = "rad/s";
     const double torque_extent = std::max(std::abs(torque_lo), std::abs(torque_hi));
     if (torque_extent >= 2000) {
         s.torque_scale = 1000;
         s.torque_unit = "kN m";
     }
-    s.torque.range = nice_axis(torque_lo, torque_hi, 5);
-    s.torque.scale = s.torque_scale;
-    s.torque.unit = s.torque_unit;
+    s.time = make_axis(nice_axis(0.0, s.end_time_s, 6), 1.0, "s", "time");
+    s.speed = make_axis(nice_axis(speed_lo, speed_hi, 5), 1.0, "rad/s", "");
+    s.torque = make_axis(nice_axis(torque_lo, torque_hi, 5), s.torque_scale, s.torque_unit, "");
     s.string_torque = nice_axis(string_lo, string_hi, 3);
     return s;
 }
@@ -168,7 +167,7 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
     L.header = round_rect({0, 0, width, 52 * u});
     L.progress = round_rect({0, L.header.bottom(), width, 3 * u});
     L.legend = round_rect({m, L.progress.bottom() + 6 * u, width - 2 * m, 26 * u});
-    L.colorbar = round_rect({L.legend.right() - 150 * u, L.legend.y + 5 * u, 110 * u, 9 * u});
+    L.colorbar = round_rect({L.legend.right() - 172 * u, L.legend.y + 9 * u, 110 * u, 9 * u});
     const float top = L.legend.bottom() + std::round(6 * u);
     const float gap = std::round(10 * u);
     const float tw = std::floor((width - 2 * m - gap) * 0.5f);
@@ -452,8 +451,13 @@ void draw_badge(Canvas& c, const Rect& anchor, bool stuck, float u, float font) 
     c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
 }
 
-void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u) {
+void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u, bool quad) {
     const double now = t.t_s[k];
+    const float main = (quad ? 1.5f : 2.0f) * u;
+    sp.draw_series_tail(c, t.t_s, t.omega_r, {main, palette::top_drive}, k);
+    sp.draw_series_tail(c, t.t_s, t.omega_b, {main, palette::bit}, k);
+    tp.draw_series_tail(c, t.t_s, t.T_m, {main, palette::top_drive}, k);
+    tp.draw_series_tail(c, t.t_s, t.T_f, {main, palette::bit}, k);
     sp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
     tp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
     const float r = 3.0f * u;
@@ -504,7 +508,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const std::size_t k = std::min(sample, t.size() - 1);
         const SceneState state = scene_state(t, k, view.scenario->plant);
         c.scene(tile.scene, state, plan.scene_style);
-        draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u);
+        draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
         draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {
@@ -518,7 +522,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             unit_style.color = ui::muted;
             const double values[4] = {state.omega_b, state.omega_r, state.string_torque_Nm / tscale,
                                       state.bit_torque_Nm / tscale};
-            const char* units[4] = {"rad/s", "rad/s", plan.scales.torque_unit.c_str(), plan.scales.torque_unit.c_str()};
+            const char* units[4] = {"rad/s", "rad/s", plan.scales.torque_unit, plan.scales.torque_unit};
             const Rect& r = tile.readouts;
             for (int j = 0; j < 4; ++j) {
                 const float cx = r.x + (j % 2) * (r.w * 0.5f), cy = r.y + (j / 2) * (r.h * 0.5f);
@@ -568,7 +572,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             // Right to left: torque, then bit speed.
             char line[96];
             std::snprintf(line, sizeof line, "T_m %s %s", std::string(format_into(buf, state.top_torque_Nm / tscale, 1)).c_str(),
-                          plan.scales.torque_unit.c_str());
+                          plan.scales.torque_unit);
             const float w1 = c.text({r.right(), cy}, line, ts);
             std::snprintf(line, sizeof line, "\xCF\x89_b %s rad/s", std::string(format_into(buf, state.omega_b, 2)).c_str());
             c.text({r.right() - w1 - 14 * u, cy}, line, ts);

@@ -20,7 +20,7 @@ struct FrameScales {
     AxisSpec torque;          ///< N m, labelled in torque_unit: T_m and T_f
     NiceAxis string_torque;   ///< N m: the string's colour map range and the colour bar's ticks
     double torque_scale = 1.0;     ///< 1000 when torques are labelled in kN m
-    std::string torque_unit = "N m";
+    const char* torque_unit = "N m";
     double end_time_s = 0.0;
 };
 

@@ -1,5 +1,7 @@
 #include "render/frame_renderer.hpp"
 
+#include <malloc.h>
+
 #include <limits>
 #include <optional>
 
@@ -102,6 +104,16 @@ struct FrameRenderer::Impl {
 
 FrameRenderer::FrameRenderer(int width, int height) : width_(width), height_(height) {
     check_frame_size(width, height);
+    // llvmpipe allocates and frees its vertex buffers on every draw; with glibc's default
+    // thresholds each frame then maps and faults in fresh pages (thousands of page faults a
+    // frame, a third of the render time). Keep freed memory in the heap instead (process-wide;
+    // it only changes when memory goes back to the kernel).
+    static const bool tuned = [] {
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 64 << 20);
+        return true;
+    }();
+    (void)tuned;
     impl_ = std::make_unique<Impl>(width, height);
 }
 

@@ -11,6 +11,7 @@ namespace stickslip::render {
 
 namespace {
 constexpr int kSceneSamples = 4;
+constexpr int kFullDetailHeight = 360;  // px; below, the reduced mesh
 
 GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char* name) {
     const GLuint shader = gl.CreateShader(type);
@@ -78,8 +79,16 @@ GlRenderer::GlRenderer(GlContext& context) : context_(context) {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
-    // The rig never changes shape: one mesh in GL buffers for the renderer's lifetime.
-    const SceneMesh mesh = build_rig_mesh();
+    // The rig never changes shape: its meshes (full and reduced detail, one after the other)
+    // stay in GL buffers for the renderer's lifetime.
+    SceneMesh mesh = build_rig_mesh(SceneDetail::Full);
+    const SceneMesh reduced = build_rig_mesh(SceneDetail::Reduced);
+    scene_full_count_ = static_cast<GLsizei>(mesh.indices.size());
+    scene_reduced_first_ = mesh.indices.size();
+    scene_reduced_count_ = static_cast<GLsizei>(reduced.indices.size());
+    const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    mesh.vertices.insert(mesh.vertices.end(), reduced.vertices.begin(), reduced.vertices.end());
+    for (std::uint32_t i : reduced.indices) mesh.indices.push_back(base + i);
     gl_.GenVertexArrays(1, &scene_vertex_array_);
     gl_.BindVertexArray(scene_vertex_array_);
     gl_.GenBuffers(1, &scene_vertex_buffer_);
@@ -100,7 +109,6 @@ GlRenderer::GlRenderer(GlContext& context) : context_(context) {
     gl_.EnableVertexAttribArray(3);
     gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(SceneVertex, group)));
     gl_.BindVertexArray(0);
-    scene_index_count_ = static_cast<GLsizei>(mesh.indices.size());
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
 }
@@ -276,8 +284,9 @@ void GlRenderer::ensure_scene_target(int width, int height) {
     scene_height_ = height;
 }
 
-// The rig is drawn 4x multisampled into its own framebuffer the size of the viewport, then
-// resolved by a blit into the target: only the scene's pixels pay for multisampling.
+// The rig is drawn 4x multisampled into its own framebuffer, then resolved by blits into the
+// target. Only the screen rectangles of the rig's parts are cleared and resolved: the rest of
+// the viewport keeps what is below (the card, of the same colour as the scene's background).
 void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     const int x0 = static_cast<int>(std::lround(item.viewport.x));
     const int y0 = static_cast<int>(std::lround(item.viewport.y));
@@ -285,35 +294,73 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     const int y1 = static_cast<int>(std::lround(item.viewport.bottom()));
     const int w = x1 - x0, h = y1 - y0;
     if (w <= 0 || h <= 0) return;
-    ensure_scene_target(w, h);
+    const std::array<float, 16> camera = rig_camera(float(w) / float(h), item.style.zoom);
+    std::array<Rect, 2> parts = rig_screen_rects(camera, float(w), float(h));
+    // The framebuffer covers the union of the parts; viewport offset keeps the projection.
+    int ux0 = w, uy0 = h, ux1 = 0, uy1 = 0;
+    for (const Rect& r : parts) {
+        if (r.w <= 0 || r.h <= 0) continue;
+        ux0 = std::min(ux0, int(r.x));
+        uy0 = std::min(uy0, int(r.y));
+        ux1 = std::max(ux1, int(r.right()));
+        uy1 = std::max(uy1, int(r.bottom()));
+    }
+    const int uw = ux1 - ux0, uh = uy1 - uy0;
+    if (uw <= 0 || uh <= 0) return;
+    // Two regions only pay off when they save real area (each costs a clear and a resolve).
+    const float saved = float(uw) * float(uh) - (parts[0].w * parts[0].h + parts[1].w * parts[1].h);
+    if (saved < 0.25f * float(uw) * float(uh)) {
+        parts[0] = {float(ux0), float(uy0), float(uw), float(uh)};
+        parts[1] = {};
+    }
+    ensure_scene_target(uw, uh);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_);
-    gl_.Viewport(0, 0, w, h);
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(0, 0, w, h);
+    // GL rows go up: the union's bottom edge (uy1, y down) is framebuffer row 0.
+    gl_.Viewport(-ux0, uy1 - h, w, h);
     const Color bg = item.style.background;
     gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
     gl_.ClearDepth(1.0);
     gl_.DepthMask(GL_TRUE);
-    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl_.Enable(GL_SCISSOR_TEST);
+    for (const Rect& r : parts) {
+        if (r.w <= 0 || r.h <= 0) continue;
+        gl_.Scissor(int(r.x) - ux0, uy1 - int(r.bottom()), int(r.w), int(r.h));
+        gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    gl_.Scissor(0, 0, uw, uh);
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LESS);
     gl_.Disable(GL_BLEND);
-    gl_.Disable(GL_CULL_FACE);
+    // Every part is closed and wound counter-clockwise outside (scene_test checks it).
+    gl_.Enable(GL_CULL_FACE);
     gl_.UseProgram(scene_program_);
-    const std::array<float, 16> camera = rig_camera(float(w) / float(h), item.style.zoom);
     gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, camera.data());
     const SceneAngles angles = scene_angles(item.state);
     gl_.Uniform3f(scene_angles_, angles.top_drive, angles.bit, angles.twist);
     const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
     gl_.Uniform3f(scene_pipe_color_, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
     gl_.BindVertexArray(scene_vertex_array_);
-    gl_.DrawElements(GL_TRIANGLES, scene_index_count_, GL_UNSIGNED_INT, nullptr);
+    // Small viewports get the reduced mesh: fewer triangles, the same look at that size.
+    if (h >= kFullDetailHeight) {
+        gl_.DrawElements(GL_TRIANGLES, scene_full_count_, GL_UNSIGNED_INT, nullptr);
+    } else {
+        gl_.DrawElements(GL_TRIANGLES, scene_reduced_count_, GL_UNSIGNED_INT,
+                         offset(scene_reduced_first_ * sizeof(std::uint32_t)));
+    }
     gl_.BindVertexArray(0);
     gl_.Disable(GL_DEPTH_TEST);
+    gl_.Disable(GL_CULL_FACE);
     gl_.Disable(GL_SCISSOR_TEST);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, scene_framebuffer_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-    gl_.BlitFramebuffer(0, 0, w, h, x0, target.height - y1, x1, target.height - y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    for (const Rect& r : parts) {
+        if (r.w <= 0 || r.h <= 0) continue;
+        const int sx0 = int(r.x) - ux0, sy0 = uy1 - int(r.bottom());
+        const int sx1 = sx0 + int(r.w), sy1 = sy0 + int(r.h);
+        const int dx0 = x0 + int(r.x), dy0 = target.height - (y0 + int(r.bottom()));
+        gl_.BlitFramebuffer(sx0, sy0, sx1, sy1, dx0, dy0, dx0 + int(r.w), dy0 + int(r.h), GL_COLOR_BUFFER_BIT,
+                            GL_NEAREST);
+    }
 }
 
 void GlRenderer::clear(const GlTarget& target, Color c) {
@@ -341,13 +388,16 @@ void GlRenderer::read(const GlTarget& target, std::uint8_t* rgb) {
     for (std::size_t y = 0; y < h; ++y) {
         const std::uint8_t* src = readback_.data() + (h - 1 - y) * w * 4;
         std::uint8_t* dst = rgb + y * w * 3;
-        for (std::size_t x = 0; x < w; ++x) {
-            dst[0] = src[0];
-            dst[1] = src[1];
-            dst[2] = src[2];
+        // Four-byte stores, each overwriting the next pixel's first byte; the last pixel of
+        // the row is copied byte by byte so nothing is written past the row.
+        for (std::size_t x = 0; x + 1 < w; ++x) {
+            std::memcpy(dst, src, 4);
             src += 4;
             dst += 3;
         }
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
     }
 }
 

@@ -64,7 +64,8 @@ private:
     GLuint atlas_texture_ = 0;
     std::uint64_t atlas_version_ = 0;
     GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
-    GLsizei scene_index_count_ = 0;
+    GLsizei scene_full_count_ = 0, scene_reduced_count_ = 0;
+    std::size_t scene_reduced_first_ = 0;
     GLuint scene_framebuffer_ = 0, scene_color_ = 0, scene_depth_ = 0;
     int scene_width_ = 0, scene_height_ = 0;
     std::vector<std::uint8_t> readback_;

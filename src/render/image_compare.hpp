@@ -13,7 +13,7 @@ namespace stickslip::render {
 /// levels between CPU models, a real regression moves many pixels by a lot.
 struct CompareTolerance {
     int channel_threshold = 16;         ///< a pixel counts as different when a channel moves more, levels (0-255)
-    double max_fraction_over = 0.001;   ///< share of pixels allowed over the threshold, -
+    double max_fraction_over = 0.0005;  ///< share of pixels allowed over the threshold, -
 };
 
 struct CompareResult {

@@ -66,3 +66,11 @@ std::unique_ptr<GlContext> create_osmesa_context(int major, int minor) {
 std::unique_ptr<GlContext> create_gl_context() { return create_osmesa_context(3, 3); }
 
 }  // namespace stickslip::render
+
+#if defined(__SANITIZE_ADDRESS__)
+// OSMesa keeps a few small allocations per context made current (its framebuffer records)
+// until exit; they are Mesa's, not ours. LeakSanitizer reads this hook at start-up.
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libOSMesa.so\nleak:libgallium\nleak:libLLVM\n";
+}
+#endif

@@ -55,6 +55,38 @@ std::string format_number(double value, int decimals) {
     return out;
 }
 
+void simplify_polyline(std::span<const Vec2> points, std::span<const float> keys, float tolerance,
+                       float max_segment, std::vector<Vec2>& out, std::vector<float>& out_keys) {
+    out.clear();
+    out_keys.clear();
+    const std::size_t n = points.size();
+    if (n == 0) return;
+    const bool with_keys = keys.size() == n;
+    const auto keep = [&](std::size_t i) {
+        out.push_back(points[i]);
+        if (with_keys) out_keys.push_back(keys[i]);
+    };
+    keep(0);
+    std::size_t anchor = 0;
+    for (std::size_t i = 2; i < n; ++i) {
+        // Can the chord anchor -> i stand for every point in between?
+        const Vec2 a = points[anchor], b = points[i];
+        const Vec2 d = b - a;
+        const float len = std::sqrt(d.x * d.x + d.y * d.y);
+        bool fits = len <= max_segment;
+        for (std::size_t j = anchor + 1; fits && j < i; ++j) {
+            const Vec2 p = points[j] - a;
+            const float dist = len > 0 ? std::abs(p.x * d.y - p.y * d.x) / len : std::sqrt(p.x * p.x + p.y * p.y);
+            fits = dist <= tolerance;
+        }
+        if (!fits) {
+            anchor = i - 1;
+            keep(anchor);
+        }
+    }
+    if (n > 1) keep(n - 1);
+}
+
 namespace {
 float crisp(float v) { return std::floor(v) + 0.5f; }
 int tick_decimals(const AxisSpec& axis) {
@@ -155,7 +187,8 @@ void Plot::draw_axes(Canvas& canvas) const {
             }
         }
     }
-    // Axis titles: y unit above the tick labels, x title centred under them.
+    // Axis titles: y unit just above the top of the y axis (clear of the tick labels), x title
+    // centred under the x tick labels.
     TextStyle title;
     title.size = style_.label_font_size;
     title.color = style_.text;
@@ -164,7 +197,7 @@ void Plot::draw_axes(Canvas& canvas) const {
     if (!y_title.empty()) {
         title.valign = VAlign::Baseline;
         title.halign = HAlign::Left;
-        canvas.text({frame_.x, area_.y - 6}, y_title, title);
+        canvas.text({area_.x + 4, area_.y - 5}, y_title, title);
     }
     const std::string x_title = axis_title(x_);
     if (!x_title.empty() && x_.tick_labels && style_.x_title_inline && !x_.range.ticks.empty()) {
@@ -189,11 +222,14 @@ void Plot::draw_series(Canvas& canvas, std::span<const double> xs, std::span<con
                        bool reveal) const {
     const std::size_t n = std::min(xs.size(), ys.size());
     if (n == 0) return;
-    std::vector<Vec2> pts;
-    std::vector<float> keys;
+    std::vector<Vec2> pts, kept_pts;
+    std::vector<float> keys, kept_keys;
     pts.reserve(std::min<std::size_t>(n, static_cast<std::size_t>(area_.w) * 4 + 8));
     const auto flush = [&] {
-        if (pts.size() >= 2) canvas.polyline(pts, stroke, reveal ? std::span<const float>(keys) : std::span<const float>());
+        simplify_polyline(pts, keys, kSimplifyTolerance, kMaxSegment, kept_pts, kept_keys);
+        if (kept_pts.size() >= 2) {
+            canvas.polyline(kept_pts, stroke, reveal ? std::span<const float>(kept_keys) : std::span<const float>());
+        }
         pts.clear();
         keys.clear();
     };
@@ -236,6 +272,32 @@ void Plot::draw_series(Canvas& canvas, std::span<const double> xs, std::span<con
     }
     close_column();
     flush();
+    canvas.pop_clip();
+}
+
+void Plot::draw_series_tail(Canvas& canvas, std::span<const double> xs, std::span<const double> ys,
+                            const Stroke& stroke, std::size_t now) const {
+    const std::size_t n = std::min(xs.size(), ys.size());
+    if (n == 0) return;
+    now = std::min(now, n - 1);
+    // Back far enough to cover the longest segment a revealed line can lag behind by.
+    const double span = double(kMaxSegment + 1.5f) / area_.w * (x_.range.max - x_.range.min);
+    std::size_t start = now;
+    while (start > 0 && xs[start - 1] >= xs[now] - span) --start;
+    if (start > 0) --start;
+    Vec2 pts[64];
+    std::size_t count = 0;
+    const std::size_t step = std::max<std::size_t>(1, (now - start) / 63 + 1);
+    for (std::size_t i = start; i <= now && count < 63; i += step) {
+        if (!std::isfinite(xs[i]) || !std::isfinite(ys[i])) return;
+        pts[count++] = {to_px_x(xs[i]), to_px_y(ys[i])};
+    }
+    if (count == 0 || !(pts[count - 1] == Vec2{to_px_x(xs[now]), to_px_y(ys[now])})) {
+        pts[count++] = {to_px_x(xs[now]), to_px_y(ys[now])};
+    }
+    if (count < 2) return;
+    canvas.push_clip({area_.x, area_.y - stroke.width, area_.w, area_.h + 2 * stroke.width});
+    canvas.polyline(std::span<const Vec2>(pts, count), stroke);
     canvas.pop_clip();
 }
 

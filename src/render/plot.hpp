@@ -54,8 +54,17 @@ struct LegendEntry {
     bool swatch = false;        ///< draw a filled square (bars) instead of a line sample
 };
 
+/// Drops points that lie within `tolerance` px of the chord between their neighbours kept,
+/// never making a segment longer than `max_segment` px (so a revealed line stays close to
+/// "now"). Keys follow their points.
+void simplify_polyline(std::span<const Vec2> points, std::span<const float> keys, float tolerance, float max_segment,
+                       std::vector<Vec2>& out, std::vector<float>& out_keys);
+
 class Plot {
 public:
+    static constexpr float kSimplifyTolerance = 0.15f;  ///< px
+    static constexpr float kMaxSegment = 4.0f;          ///< px
+
     /// The data area is `frame` less the margins (tick labels below and left, the y unit above).
     Plot(const Canvas& canvas, const Rect& frame, AxisSpec x, AxisSpec y, PlotStyle style = {});
 
@@ -78,6 +87,11 @@ public:
     /// drawn progressively with x as the key (a live plot: up to "now"). NaN breaks the line.
     void draw_series(Canvas& canvas, std::span<const double> x, std::span<const double> y, const Stroke& stroke,
                      bool reveal = false) const;
+
+    /// The last few samples up to `now` drawn directly: the revealed line ends at its last
+    /// whole segment (at most kMaxSegment px back); this joins it to the sample itself.
+    void draw_series_tail(Canvas& canvas, std::span<const double> x, std::span<const double> y, const Stroke& stroke,
+                          std::size_t now) const;
 
     /// Vertical "now" line across the data area.
     void draw_cursor(Canvas& canvas, double x, Color color, float width = 1.0f) const;

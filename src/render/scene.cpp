@@ -18,6 +18,9 @@ double at(const std::vector<double>& v, std::size_t i) { return i < v.size() ? v
 
 // Rig dimensions, scene units (schematic, not to scale).
 constexpr float kRockTop = 0.0f;
+constexpr float kRockBottom = -1.3f;
+constexpr float kRockHalfX = 2.0f;
+constexpr float kRockHalfZ = 1.5f;
 constexpr float kPipeBottom = 2.35f;
 constexpr float kPipeTop = 8.65f;
 constexpr float kPipeRadius = 0.2f;
@@ -181,14 +184,16 @@ SceneAngles scene_angles(const SceneState& state) {
     return a;
 }
 
-SceneMesh build_rig_mesh() {
+SceneMesh build_rig_mesh(SceneDetail detail) {
     MeshBuilder b;
+    const bool full = detail == SceneDetail::Full;
+    const auto seg = [full](int n) { return full ? n : std::max(8, n / 2); };
     const Color steel = Color::hex(0x9AA5B1), steel_dark = Color::hex(0x6B7785), cutter = Color::hex(0x2A2F36);
-    const Color housing = Color::hex(0x4B5B6B), motor = Color::hex(0x3E4C5A);
+    const Color housing = Color::hex(0x5A6B7C), motor = Color::hex(0x47576A);
 
     // Rock: a cut-away block whose top the bit drills into, and the borehole's rim.
     {
-        const float x0 = -2.3f, x1 = 2.3f, y0 = -1.5f, y1 = kRockTop, z0 = -1.7f, z1 = 1.7f;
+        const float x0 = -kRockHalfX, x1 = kRockHalfX, y0 = kRockBottom, y1 = kRockTop, z0 = -kRockHalfZ, z1 = kRockHalfZ;
         const Color rock = Color::hex(0xB9A58A);
         const auto face = [&](glm::vec3 a, glm::vec3 bb, glm::vec3 c, glm::vec3 d, glm::vec3 n) {
             const std::uint32_t base = b.next();
@@ -200,12 +205,12 @@ SceneMesh build_rig_mesh() {
         face({x1, y0, z1}, {x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {1, 0, 0});
         face({x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, {-1, 0, 0});
         face({x1, y0, z0}, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {0, 0, -1});
-        b.lathe({{0.8f, kRockTop + 0.003f}, {0.6f, kRockTop + 0.003f}}, 64, Color::hex(0x4A3F35), SceneGroup::Static,
+        b.lathe({{0.8f, kRockTop + 0.003f}, {0.6f, kRockTop + 0.003f}}, seg(64), Color::hex(0x4A3F35), SceneGroup::Static,
                 SceneMaterial::Paint);
     }
 
     // Bit: body, five blades (blade 0 painted as the index mark), three cutters per blade.
-    b.lathe({{0.0f, 0.02f}, {0.5f, 0.02f}, {0.6f, 0.12f}, {0.6f, 0.55f}, {0.36f, 0.85f}, {0.36f, 0.9f}}, 48,
+    b.lathe({{0.0f, 0.02f}, {0.5f, 0.02f}, {0.6f, 0.12f}, {0.6f, 0.55f}, {0.36f, 0.85f}, {0.36f, 0.9f}}, seg(48),
             steel_dark, SceneGroup::Bit, SceneMaterial::Metal);
     for (int k = 0; k < 5; ++k) {
         const float angle = 2 * kPi * float(k) / 5.0f;
@@ -219,52 +224,54 @@ SceneMesh build_rig_mesh() {
             const glm::vec3 centre(r * ca, y, r * sa);
             const glm::vec3 radial(ca, 0, sa), tangent(-sa, 0, ca), up(0, 1, 0);
             const auto to_world = [=](glm::vec3 p) {
-                // Local lathe frame: axis y -> tangent, x -> radial, z -> up.
-                return centre + tangent * (p.y + 0.085f) + radial * p.x + up * p.z;
+                // Local lathe frame: axis y -> tangent, x -> radial, z -> down (a rotation, so
+                // the winding stays counter-clockwise outside).
+                return centre + tangent * (p.y + 0.085f) + radial * p.x - up * p.z;
             };
-            const auto to_world_n = [=](glm::vec3 n) { return tangent * n.y + radial * n.x + up * n.z; };
-            b.lathe({{0.0f, 0.0f}, {0.065f, 0.0f}, {0.065f, 0.05f}, {0.0f, 0.05f}}, 16, cutter, SceneGroup::Bit,
+            const auto to_world_n = [=](glm::vec3 n) { return tangent * n.y + radial * n.x - up * n.z; };
+            b.lathe({{0.0f, 0.0f}, {0.065f, 0.0f}, {0.065f, 0.05f}, {0.0f, 0.05f}}, seg(16), cutter, SceneGroup::Bit,
                     SceneMaterial::Metal, 0, to_world, to_world_n);
         }
     }
     // Collar (bottom-hole assembly) with a painted stripe continuing the bit's mark.
-    b.lathe({{0.36f, 0.9f}, {0.36f, 2.2f}, {kPipeRadius + 0.02f, kPipeBottom}, {kPipeRadius, kPipeBottom}}, 48, steel,
+    b.lathe({{0.36f, 0.9f}, {0.36f, 2.2f}, {kPipeRadius + 0.02f, kPipeBottom}, {kPipeRadius, kPipeBottom}}, seg(48), steel,
             SceneGroup::Bit, SceneMaterial::Metal);
     b.box(0.345f, 0.375f, 0.9f, 2.2f, 0.06f, 0.0f, palette::bit, SceneGroup::Bit, SceneMaterial::Paint);
 
-    // Drill pipe: fine rings so the twisted stripe reads as a smooth helix; tool joints.
+    // Drill pipe with tool joints; the stripe's helix is computed per fragment.
     {
         const float joint_half = 0.1f;
         std::vector<float> joints;
         for (int k = 1; k <= 4; ++k) joints.push_back(kPipeBottom + (kPipeTop - kPipeBottom) * float(k) / 5.0f);
         float y = kPipeBottom;
         for (float j : joints) {
-            b.lathe({{kPipeRadius, y}, {kPipeRadius, j - joint_half}}, 40, steel, SceneGroup::String,
-                    SceneMaterial::Pipe, 40);
+            b.lathe({{kPipeRadius, y}, {kPipeRadius, j - joint_half}}, seg(40), steel, SceneGroup::String,
+                    SceneMaterial::Pipe);
             b.lathe({{kPipeRadius, j - joint_half},
                      {kPipeRadius + 0.055f, j - joint_half + 0.04f},
                      {kPipeRadius + 0.055f, j + joint_half - 0.04f},
                      {kPipeRadius, j + joint_half}},
-                    40, steel, SceneGroup::String, SceneMaterial::Metal, 40);
+                    seg(40), steel, SceneGroup::String, SceneMaterial::Metal);
             y = j + joint_half;
         }
-        b.lathe({{kPipeRadius, y}, {kPipeRadius, kPipeTop}}, 40, steel, SceneGroup::String, SceneMaterial::Pipe, 40);
+        b.lathe({{kPipeRadius, y}, {kPipeRadius, kPipeTop}}, seg(40), steel, SceneGroup::String, SceneMaterial::Pipe);
     }
 
     // Top drive: quill and flange turning with phi_r, an orange flag as its index mark, the
     // housing and motor standing still.
-    b.lathe({{kPipeRadius, kPipeTop}, {0.24f, kPipeTop + 0.05f}, {0.24f, 9.0f}}, 40, steel, SceneGroup::TopDrive,
+    b.lathe({{kPipeRadius, kPipeTop}, {0.24f, kPipeTop + 0.05f}, {0.24f, 9.0f}}, seg(40), steel, SceneGroup::TopDrive,
             SceneMaterial::Metal);
     b.box(0.232f, 0.262f, kPipeTop + 0.05f, 9.0f, 0.05f, 0.0f, palette::top_drive, SceneGroup::TopDrive,
           SceneMaterial::Paint);
-    b.lathe({{0.24f, 9.0f}, {0.8f, 9.0f}, {0.8f, 9.2f}, {0.0f, 9.2f}}, 56, steel, SceneGroup::TopDrive,
+    b.lathe({{0.24f, 9.0f}, {0.8f, 9.0f}, {0.8f, 9.2f}, {0.0f, 9.2f}}, seg(56), steel, SceneGroup::TopDrive,
             SceneMaterial::Metal);
-    b.box(0.7f, 1.12f, 9.01f, 9.19f, 0.1f, 0.0f, palette::top_drive, SceneGroup::TopDrive, SceneMaterial::Paint);
+    b.box(0.7f, 1.3f, 9.0f, 9.2f, 0.09f, 0.0f, palette::top_drive, SceneGroup::TopDrive, SceneMaterial::Paint);
     b.box(-0.95f, 0.95f, 9.26f, 10.5f, 0.75f, 0.0f, housing, SceneGroup::Static, SceneMaterial::Paint);
     {
-        const auto along_z = [](glm::vec3 p) { return glm::vec3(p.x, p.z + 10.92f, p.y - 0.65f); };
-        const auto along_z_n = [](glm::vec3 n) { return glm::vec3(n.x, n.z, n.y); };
-        b.lathe({{0.0f, 0.0f}, {0.42f, 0.0f}, {0.42f, 1.3f}, {0.0f, 1.3f}}, 40, motor, SceneGroup::Static,
+        // Axis y -> z by a rotation about x (keeps the winding).
+        const auto along_z = [](glm::vec3 p) { return glm::vec3(p.x, -p.z + 10.92f, p.y - 0.65f); };
+        const auto along_z_n = [](glm::vec3 n) { return glm::vec3(n.x, -n.z, n.y); };
+        b.lathe({{0.0f, 0.0f}, {0.42f, 0.0f}, {0.42f, 1.3f}, {0.0f, 1.3f}}, seg(40), motor, SceneGroup::Static,
                 SceneMaterial::Paint, 0, along_z, along_z_n);
         b.box(-0.6f, 0.6f, 10.5f, 10.62f, 0.55f, 0.0f, motor, SceneGroup::Static, SceneMaterial::Paint);
     }
@@ -288,8 +295,8 @@ constexpr float kFovY = 22.0f * kPi / 180.0f;
 constexpr float kAzimuth = 28.0f * kPi / 180.0f;
 constexpr float kElevation = 13.0f * kPi / 180.0f;
 // Rig extent (matches build_rig_mesh; fixed so the camera needs no mesh).
-constexpr float kBoundsMin[3] = {-2.3f, -1.5f, -1.7f};
-constexpr float kBoundsMax[3] = {2.3f, 11.34f, 1.7f};
+constexpr float kBoundsMin[3] = {-kRockHalfX, kRockBottom, -kRockHalfZ};
+constexpr float kBoundsMax[3] = {kRockHalfX, 11.34f, kRockHalfZ};
 
 glm::mat4 camera_for(float aspect, float distance) {
     const glm::vec3 target(0.0f, (kBoundsMin[1] + kBoundsMax[1]) * 0.5f, 0.0f);
@@ -321,6 +328,30 @@ std::array<float, 16> rig_camera(float aspect, float zoom) {
     std::array<float, 16> out{};
     const float* p = glm::value_ptr(m);
     std::copy(p, p + 16, out.begin());
+    return out;
+}
+
+std::array<Rect, 2> rig_screen_rects(const std::array<float, 16>& camera, float width, float height) {
+    std::array<Rect, 2> out{};
+    const glm::mat4 m = glm::make_mat4(camera.data());
+    for (int b = 0; b < 2; ++b) {
+        const float* box = rig_part_boxes[b];
+        float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec4 q = m * glm::vec4(box[c & 1 ? 3 : 0], box[c & 2 ? 4 : 1], box[c & 4 ? 5 : 2], 1.0f);
+            const float px = (q.x / q.w * 0.5f + 0.5f) * width, py = (0.5f - q.y / q.w * 0.5f) * height;
+            x0 = std::min(x0, px);
+            x1 = std::max(x1, px);
+            y0 = std::min(y0, py);
+            y1 = std::max(y1, py);
+        }
+        // Whole pixels, a pixel of margin for anti-aliasing, inside the viewport.
+        x0 = std::clamp(std::floor(x0) - 1, 0.0f, width);
+        y0 = std::clamp(std::floor(y0) - 1, 0.0f, height);
+        x1 = std::clamp(std::ceil(x1) + 1, 0.0f, width);
+        y1 = std::clamp(std::ceil(y1) + 1, 0.0f, height);
+        out[b] = {x0, y0, x1 - x0, y1 - y0};
+    }
     return out;
 }
 

@@ -76,7 +76,18 @@ struct SceneMesh {
 /// The rig: rock block, bit with blades and cutters, collar, drill pipe with tool joints, top
 /// drive with its housing. Index marks (bit blade, top-drive flag) sit at body angle 0, where
 /// the pipe's stripe is, so the stripe's helix joins them: twist = phi_r - phi_b, to scale.
-SceneMesh build_rig_mesh();
+enum class SceneDetail { Full, Reduced };
+SceneMesh build_rig_mesh(SceneDetail detail = SceneDetail::Full);
+
+/// Parts of the rig as boxes in scene units {min xyz, max xyz}: everything lies inside their
+/// union, so only their screen rectangles need clearing and resolving.
+inline constexpr float rig_part_boxes[2][6] = {
+    {-2.0f, -1.3f, -1.5f, 2.0f, 0.75f, 1.5f},     // rock and bit
+    {-1.31f, 0.0f, -1.31f, 1.31f, 11.34f, 1.31f}, // bit to top drive (flag swept round)
+};
+
+/// Pixel rectangles (relative to the viewport, y down) that contain the rig's parts.
+std::array<Rect, 2> rig_screen_rects(const std::array<float, 16>& camera, float width, float height);
 
 /// Column-major 4x4 view-projection matrix framing the rig in a viewport of this aspect
 /// (width / height).
@@ -90,7 +101,7 @@ namespace rig_points {
 inline constexpr float top_drive[3] = {0.95f, 9.9f, 0.0f};
 inline constexpr float string_mid[3] = {0.2f, 5.5f, 0.0f};
 inline constexpr float bit[3] = {0.7f, 0.35f, 0.0f};
-inline constexpr float rock[3] = {2.3f, -0.8f, 0.0f};
+inline constexpr float rock[3] = {2.0f, -0.7f, 0.0f};
 }  // namespace rig_points
 
 /// Body angles the vertex shader turns each group by (the string interpolates linearly from

@@ -12,6 +12,7 @@ namespace rules = claim_rules;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string fmt(double v, const char* format = "%.4g") {
+    if (std::abs(v) < 1e-9) v = 0.0;  // rounding noise such as 1e-14 % reads as 0
     char b[64];
     std::snprintf(b, sizeof b, format, v);
     return b;
@@ -125,10 +126,6 @@ ClaimCheck faster_check(std::string name, const std::vector<const RunResult*>& f
     return c;
 }
 
-struct Crossings {
-    std::vector<double> times;
-};
-
 /// mean interval and max relative deviation of the intervals between event times.
 void intervals(const std::vector<double>& t, std::optional<double>& period, std::optional<double>& spread) {
     if (t.size() < 2) return;
@@ -218,7 +215,6 @@ ClaimResult evaluate_c1(const ClaimInputs& in) {
     const RunResult& r = *runs[0];
     if (r.trace.size() == 0) return not_evaluated(c, "the open-loop run has no trace (run it with keep_trace)");
     const LimitCycle lc = analyse_limit_cycle(r.trace);
-    const std::string pct = "%";
 
     ClaimCheck present;
     present.name = "stick-slip present";
@@ -253,7 +249,9 @@ ClaimResult evaluate_c1(const ClaimInputs& in) {
     ClaimCheck top;
     top.name = "the top-drive speed oscillates";
     top.rule = "(max - min) / (2 mean) of omega_r over the window >= " + fmt(rules::top_oscillation_min);
-    top.measured = {number("top-drive mean speed", lc.top_mean, "rad/s"), number("top-drive swing", lc.top_swing)};
+    top.measured = {number("top-drive mean speed", lc.top_mean, "rad/s"),
+                    number("top-drive peak-to-peak", 2.0 * lc.top_swing * lc.top_mean, "rad/s"),
+                    number("top-drive swing", lc.top_swing)};
     top.passed = lc.top_swing >= rules::top_oscillation_min;
     c.checks.push_back(top);
 
@@ -308,7 +306,7 @@ ClaimResult evaluate_c2(const ClaimInputs& in) {
     worse.rule = "pid ITAE >= " + fmt(rules::pid_itae_ratio) + " x the largest ITAE of smc, tf-smc, tf-smc-pid";
     const double others = std::max({smc->metrics.itae, tf->metrics.itae, tfp->metrics.itae});
     const double ratio = others > 0.0 ? pid->metrics.itae / others : (pid->metrics.itae > 0.0 ? kInf : std::nan(""));
-    worse.measured = {number("pid ITAE", pid->metrics.itae, "rad"), number("largest other ITAE", others, "rad"),
+    worse.measured = {number("pid ITAE", pid->metrics.itae, "rad s"), number("largest other ITAE", others, "rad s"),
                       number("ratio", ratio)};
     worse.passed = ratio >= rules::pid_itae_ratio;
     c.checks.push_back(worse);

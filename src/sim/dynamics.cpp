@@ -7,6 +7,9 @@ namespace stickslip {
 
 Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::array<double, 4>& gains)
     : plant_(s.plant),
+      stribeck_(s.plant),
+      inv_J_r_(1.0 / s.plant.J_r),
+      inv_J_b_(1.0 / s.plant.J_b),
       controller_(controller),
       gains_(gains),
       open_loop_(s.drive.open_loop),
@@ -37,8 +40,12 @@ Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
     q.unclamped = controller_.torque(control_input(t, x), memory_of(x));
     q.top = std::clamp(q.unclamped, -torque_limit_, torque_limit_);
     q.resisted = string_torque(p, x[kOmegaR], x[kOmegaB], x[kTwist]) - p.c_b * x[kOmegaB];
-    q.friction = mode.stuck ? q.resisted : mode.direction * kinetic_friction(p, x[kOmegaB]);
+    q.friction = mode.stuck ? q.resisted : mode.direction * stribeck_(x[kOmegaB]);
     return q;
+}
+
+double Dynamics::top_torque(double t, const State& x) const {
+    return std::clamp(controller_.torque(control_input(t, x), memory_of(x)), -torque_limit_, torque_limit_);
 }
 
 void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
@@ -51,10 +58,10 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
 
     const double w_r = x[kOmegaR], w_b = x[kOmegaB];
     const double carried = string_torque(p, w_r, w_b, x[kTwist]);
-    const double friction = mode.stuck ? carried - p.c_b * w_b : mode.direction * kinetic_friction(p, w_b);
+    const double friction = mode.stuck ? carried - p.c_b * w_b : mode.direction * stribeck_(w_b);
 
-    dx[kOmegaR] = (top - p.c_r * w_r - carried) / p.J_r;
-    dx[kOmegaB] = mode.stuck ? 0.0 : (carried - p.c_b * w_b - friction) / p.J_b;
+    dx[kOmegaR] = (top - p.c_r * w_r - carried) * inv_J_r_;
+    dx[kOmegaB] = mode.stuck ? 0.0 : (carried - p.c_b * w_b - friction) * inv_J_b_;
     dx[kTwist] = w_r - w_b;
     dx[kPhiR] = w_r;
     dx[kPhiB] = w_b;

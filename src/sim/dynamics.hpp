@@ -47,12 +47,16 @@ public:
     Reference reference(double t) const;
     ControlInput control_input(double t, const State& x) const;
     Torques torques(double t, const State& x, const BitMode& mode) const;
+    /// Applied top-drive torque alone (no friction evaluation), N m.
+    double top_torque(double t, const State& x) const;
     void rates(double t, const State& x, const BitMode& mode, State& dx) const;
     const PlantParams& plant() const { return plant_; }
     double breakaway() const { return breakaway_; }
 
 private:
     PlantParams plant_;
+    StribeckCurve stribeck_;
+    double inv_J_r_, inv_J_b_;  // the inner loop multiplies instead of dividing
     const Controller& controller_;
     std::array<double, 4> gains_;
     bool open_loop_;

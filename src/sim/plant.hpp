@@ -27,12 +27,21 @@ struct PlantParams {
 /// Static break-away torque T_sb = mu_sb W_ob R_b, N m.
 double breakaway_torque(const PlantParams& p);
 
+/// The Stribeck curve with its constants folded, for the integrator's inner loop.
+struct StribeckCurve {
+    explicit StribeckCurve(const PlantParams& p)
+        : coulomb(p.mu_cb * p.W_ob * p.R_b), drop((p.mu_sb - p.mu_cb) * p.W_ob * p.R_b), decay(p.gamma_b / p.v_f) {}
+    /// Kinetic friction torque magnitude mu_b(|w|) W_ob R_b, N m.
+    double operator()(double bit_speed) const {
+        return coulomb + drop * portable_exp_nonpositive(-decay * std::abs(bit_speed));
+    }
+    double coulomb;  ///< mu_cb W_ob R_b, N m
+    double drop;     ///< (mu_sb - mu_cb) W_ob R_b, N m
+    double decay;    ///< gamma_b / v_f, s/rad
+};
+
 /// Kinetic friction torque magnitude mu_b(|w|) W_ob R_b on the Stribeck curve, N m.
-/// Inline: it is the hottest function of a run.
-inline double kinetic_friction(const PlantParams& p, double bit_speed) {
-    const double decay = portable_exp_nonpositive(-p.gamma_b * std::abs(bit_speed) / p.v_f);
-    return (p.mu_cb + (p.mu_sb - p.mu_cb) * decay) * p.W_ob * p.R_b;
-}
+inline double kinetic_friction(const PlantParams& p, double bit_speed) { return StribeckCurve(p)(bit_speed); }
 
 /// Torque carried by the string, T_t = c (w_r - w_b) + k twist, N m.
 inline double string_torque(const PlantParams& p, double omega_r, double omega_b, double twist) {

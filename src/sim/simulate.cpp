@@ -93,13 +93,13 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
 
     for (long k = 0;; ++k) {
         const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
-        const Torques q = dynamics.torques(t, x, mode);
-        check_state(x, q.top, t, spec.kind);
+        const double top = dynamics.top_torque(t, x);
+        check_state(x, top, t, spec.kind);
         series.omega_b.push_back(x[kOmegaB]);
-        series.top_torque.push_back(q.top);
+        series.top_torque.push_back(top);
         series.omega_b_hat.push_back(x[kHatOmegaB]);
         if (options.keep_trace && k % steps_per_sample == 0)
-            record(trace, t, x, q, dynamics.reference(t), mode.stuck);
+            record(trace, t, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
         if (k == steps) break;
         stepper.step(t, dt, x, mode);
     }

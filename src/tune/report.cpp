@@ -1,6 +1,7 @@
 #include "tune/report.hpp"
 
 #include <cstdio>
+#include <optional>
 
 #include "io/results.hpp"
 
@@ -16,11 +17,17 @@ nlohmann::ordered_json controllers_snippet(const std::vector<SearchResult>& resu
 
 namespace {
 
-std::string terms_row(const char* label, const ObjectiveTerms& t) {
-    char line[256];
-    std::snprintf(line, sizeof line, "  %-12s %9.3f %10.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", label, t.total(),
-                  t.stick_slip, t.settling, t.overshoot, t.p2p, t.itae, t.torque, t.diverged);
-    return line;
+std::string terms_row(const char* label, const ObjectiveTerms& t, const std::optional<Metrics>& m = std::nullopt) {
+    char line[320];
+    int n = std::snprintf(line, sizeof line, "  %-12s %9.3f %10.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f", label,
+                          t.total(), t.stick_slip, t.settling, t.overshoot, t.p2p, t.itae, t.torque, t.diverged);
+    if (m) {
+        char settle[32] = "never";
+        if (m->settling_time_s) std::snprintf(settle, sizeof settle, "%.2f", *m->settling_time_s);
+        std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), "  | %8.4f %8s %8.1f %9.0f", m->ssi, settle,
+                      m->overshoot_pct, m->torque_max_Nm);
+    }
+    return std::string(line) + "\n";
 }
 
 }  // namespace
@@ -41,13 +48,21 @@ std::string results_text(const std::vector<SearchResult>& results) {
             out += line;
         }
         out += "\n";
-        std::snprintf(line, sizeof line, "  %-12s %9s %10s %9s %9s %9s %9s %9s %9s\n", "scenario", "total",
-                      "stick-slip", "settling", "overshoot", "p2p", "itae", "torque", "diverged");
+        std::snprintf(line, sizeof line, "  %-12s %9s %10s %9s %9s %9s %9s %9s %9s  | %8s %8s %8s %9s\n", "scenario",
+                      "total", "stick-slip", "settling", "overshoot", "p2p", "itae", "torque", "diverged", "ssi",
+                      "settle s", "over. %", "T_m max");
         out += line;
-        for (const auto& s : r.best.scenarios) out += terms_row(s.scenario.c_str(), s.terms);
+        for (const auto& s : r.best.scenarios) out += terms_row(s.scenario.c_str(), s.terms, s.metrics);
         out += terms_row("sum", r.best.terms);
         for (const auto& s : r.best.scenarios)
             if (!s.error.empty()) out += "  " + s.scenario + ": " + s.error + "\n";
+        out += "  global samples that suppress stick-slip:";
+        for (std::size_t k = 0; k < r.global_suppressed.size() && k < r.best.scenarios.size(); ++k) {
+            std::snprintf(line, sizeof line, " %s %d,", r.best.scenarios[k].scenario.c_str(), r.global_suppressed[k]);
+            out += line;
+        }
+        std::snprintf(line, sizeof line, " all at once %d (of %d)\n", r.global_suppressed_all, r.global_evaluations);
+        out += line;
     }
     return out;
 }

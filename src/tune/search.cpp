@@ -153,6 +153,17 @@ public:
         r.evaluations = static_cast<int>(evals_.size());
         r.global_evaluations = global_done;
         r.local_evaluations = r.evaluations - global_done;
+        r.global_suppressed.assign(scenarios_.size(), 0);
+        for (int i = 0; i < global_done; ++i) {
+            bool all = true;
+            const auto& parts = evals_[static_cast<std::size_t>(i)].second.scenarios;
+            for (std::size_t k = 0; k < parts.size(); ++k) {
+                const bool ok = parts[k].metrics && parts[k].metrics->suppressed;
+                r.global_suppressed[k] += ok ? 1 : 0;
+                all = all && ok;
+            }
+            r.global_suppressed_all += all ? 1 : 0;
+        }
         return r;
     }
 

@@ -47,7 +47,7 @@ struct Progress {
 };
 
 struct SearchOptions {
-    int budget = 1200;            ///< distinct gain sets scored per controller (each runs every scenario)
+    int budget = 2400;            ///< distinct gain sets scored per controller (each runs every scenario)
     double global_share = 0.5;    ///< share of the budget for the Halton phase
     int starts = 3;               ///< local refinements, from the best well-separated global points
     double min_separation = 0.15; ///< between starts: Chebyshev distance in log space / range
@@ -66,6 +66,10 @@ struct SearchResult {
     int evaluations = 0;         ///< distinct gain sets scored
     int global_evaluations = 0;
     int local_evaluations = 0;
+    /// How forgiving the controller is to tune: of the global (Halton) samples, how many
+    /// suppress stick-slip in each scenario (in scenario order) and in all of them at once.
+    std::vector<int> global_suppressed;
+    int global_suppressed_all = 0;
 };
 
 /// Searches the gains of one controller on the scenarios (all closed loop).

@@ -158,6 +158,28 @@ std::vector<std::uint8_t> Mp4Reader::frame_rgb(int index) const {
     return rgb;
 }
 
+std::vector<std::uint8_t> Mp4Reader::frame_yuv420p(int index) const {
+    if (index < 0) throw std::out_of_range("video '" + path_.string() + "': negative frame index");
+    std::vector<std::uint8_t> yuv;
+    decode(path_, [&](int i, const AVFrame& frame) {
+        if (i < index) return true;
+        if (frame.format != AV_PIX_FMT_YUV420P)
+            throw std::runtime_error("video '" + path_.string() + "': frames are not yuv420p");
+        for (int plane = 0; plane < 3; ++plane) {
+            const int w = plane == 0 ? frame.width : (frame.width + 1) / 2;
+            const int h = plane == 0 ? frame.height : (frame.height + 1) / 2;
+            for (int y = 0; y < h; ++y) {
+                const std::uint8_t* row = frame.data[plane] + static_cast<std::ptrdiff_t>(y) * frame.linesize[plane];
+                yuv.insert(yuv.end(), row, row + w);
+            }
+        }
+        return false;
+    });
+    if (yuv.empty())
+        throw std::out_of_range("video '" + path_.string() + "': no frame " + std::to_string(index));
+    return yuv;
+}
+
 void Mp4Reader::for_each_frame(
     const std::function<void(int, const std::vector<std::uint8_t>&)>& on_frame) const {
     decode(path_, [&](int i, const AVFrame& frame) {

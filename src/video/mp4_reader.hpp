@@ -36,6 +36,10 @@ public:
     /// top-down, width*3 bytes apart. Throws std::out_of_range past the end.
     std::vector<std::uint8_t> frame_rgb(int index) const;
 
+    /// Decodes frame `index` as stored: Y, then Cb, then Cr planes, tightly packed
+    /// (yuv420p videos only). For checking the colour matrix without converting back.
+    std::vector<std::uint8_t> frame_yuv420p(int index) const;
+
     /// Calls `on_frame(index, rgb)` for every frame in order, RGB24 as above.
     void for_each_frame(const std::function<void(int, const std::vector<std::uint8_t>&)>& on_frame) const;
 

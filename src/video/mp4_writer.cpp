@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
-#include <mutex>
 #include <string_view>
 #include <system_error>
 
@@ -14,7 +13,6 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
-#include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
 
@@ -217,7 +215,6 @@ Mp4Writer::~Mp4Writer() = default;
 void Mp4Writer::write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride) {
     Impl& m = *impl_;
     if (m.finished) throw std::logic_error("Mp4Writer::write_frame after finish");
-    // Negative strides are allowed: they read bottom-up memory (glReadPixels) top-down.
     if (rgb == nullptr || std::abs(stride) < std::ptrdiff_t{3} * m.settings.width)
         throw std::invalid_argument("Mp4Writer::write_frame: null pixels or stride < 3*width");
     // The encoder may still hold a reference to the previous frame's buffer.

@@ -50,7 +50,9 @@ public:
     Mp4Writer(const Mp4Writer&) = delete;
     Mp4Writer& operator=(const Mp4Writer&) = delete;
 
-    /// Encodes one frame: width*height RGB24 pixels, rows top-down, `stride` bytes apart.
+    /// Encodes one frame: width*height RGB24 pixels, rows top-down, `stride` bytes
+    /// apart (|stride| >= 3*width). For bottom-up memory (glReadPixels) pass the
+    /// last row's address and a negative stride.
     void write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride);
 
     /// Flushes the encoder, writes the index and renames the file to its final name.

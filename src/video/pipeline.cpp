@@ -87,8 +87,9 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
         if (cancel != nullptr && cancel->load())
             throw Interrupted("video '" + path.string() + "': interrupted");
     };
+    Handoff h;
     // Waits until `ready` holds or the encoder failed; returns false on failure.
-    auto wait_until = [&](std::unique_lock<std::mutex>& lock, Handoff& h, auto ready) {
+    auto wait_until = [&](std::unique_lock<std::mutex>& lock, auto ready) {
         while (!h.changed.wait_for(lock, kCancelPoll, [&] { return ready() || h.encoder_error; }))
             check_cancel();
         return !h.encoder_error;
@@ -101,7 +102,6 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
     Buffers buffers;
     for (auto& b : buffers) b.assign(frame_bytes, 0);
 
-    Handoff h;
     std::thread worker(encode_frames, std::ref(h), std::ref(writer), std::cref(buffers), frame_count);
     JoinOnExit join_on_exit{h, worker};
 
@@ -111,7 +111,7 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
         int done = 0;
         {
             std::unique_lock lock(h.mutex);
-            encoder_ok = wait_until(lock, h, [&] { return i - h.encoded < kBuffers; });
+            encoder_ok = wait_until(lock, [&] { return i - h.encoded < kBuffers; });
             done = h.encoded;
         }
         if (!encoder_ok) break;
@@ -128,7 +128,7 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
     }
     {
         std::unique_lock lock(h.mutex);
-        encoder_ok = wait_until(lock, h, [&] { return h.encoded == frame_count; });
+        encoder_ok = wait_until(lock, [&] { return h.encoded == frame_count; });
     }
     worker.join();
     if (!encoder_ok) std::rethrow_exception(h.encoder_error);

@@ -29,7 +29,9 @@ using ProgressFn = std::function<void(int frames_done, int frame_count, double e
 /// file is complete under its final name. On any failure (settings, libav,
 /// an exception from `render` or `progress`) or on cancellation (`*cancel`
 /// becomes true: throws Interrupted) the worker is joined, the partial file is
-/// removed and the exception reaches the caller.
+/// removed and the exception reaches the caller. The flag is polled between
+/// frames (and every 20 ms while waiting), not during the final encoder flush:
+/// a cancel that arrives then finds the video complete and is left to the caller.
 void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::path& path,
                   int frame_count, const RenderFn& render, const ProgressFn& progress = {},
                   const std::atomic<bool>* cancel = nullptr);

@@ -2,3 +2,8 @@
 add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE stickslip_io benchmark::benchmark_main)
 target_compile_definitions(bench_simulate PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(STICKSLIP_RENDER)
+  add_executable(bench_video bench_video.cpp)
+  target_link_libraries(bench_video PRIVATE stickslip_video benchmark::benchmark_main)
+endif()

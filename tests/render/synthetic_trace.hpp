@@ -30,10 +30,12 @@ struct SyntheticGains {
 inline SyntheticGains synthetic_gains(ControllerKind kind) {
     switch (kind) {
         case ControllerKind::OpenLoop: return {12000.0, 0.0, 0.0, 0.0};
-        case ControllerKind::Pid: return {0.0, 900.0, 500.0, 0.0};
-        case ControllerKind::Smc: return {0.0, 1500.0, 700.0, 2500.0};
-        case ControllerKind::TfSmc: return {8000.0, 2500.0, 900.0, 3500.0};
-        case ControllerKind::TfSmcPid: return {8500.0, 3500.0, 1200.0, 4500.0};
+        // Made up to give the four tiles different stories: persistent stick-slip, slow,
+        // faster and fastest convergence.
+        case ControllerKind::Pid: return {0.0, 5000.0, 2000.0, 0.0};
+        case ControllerKind::Smc: return {0.0, 900.0, 500.0, 0.0};
+        case ControllerKind::TfSmc: return {0.0, 3000.0, 1500.0, 0.0};
+        case ControllerKind::TfSmcPid: return {8000.0, 2000.0, 1000.0, 0.0};
     }
     return {};
 }

@@ -64,6 +64,46 @@ TEST_F(Mp4WriterTest, TwoSecondsAt30FpsDecodeBack) {
     EXPECT_THROW(video.frame_rgb(60), std::out_of_range);
 }
 
+TEST_F(Mp4WriterTest, ConvertsWithTheBt709LimitedRangeMatrix) {
+    // Flat colour bars; the stored Y'CbCr must be BT.709's, not BT.601's (a
+    // round trip through RGB would hide a matrix used wrongly both ways).
+    // BT.709 limited: Y = 16 + 219*(0.2126 R + 0.7152 G + 0.0722 B), etc.
+    struct Bar {
+        std::uint8_t r, g, b;
+        int y, cb, cr;
+    };
+    const Bar bars[] = {{255, 0, 0, 63, 102, 240},   // red (BT.601 would give Y 81)
+                        {0, 255, 0, 173, 42, 26},    // green
+                        {0, 0, 255, 32, 240, 118},   // blue
+                        {255, 255, 255, 235, 128, 128},
+                        {0, 0, 0, 16, 128, 128}};
+    const int w = 320, h = 180, bar_w = 64;
+    std::vector<std::uint8_t> rgb(w * h * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Bar& c = bars[x / bar_w];
+            std::uint8_t* p = &rgb[(y * w + x) * 3];
+            p[0] = c.r, p[1] = c.g, p[2] = c.b;
+        }
+    Mp4Writer::Settings s = small();
+    s.crf = 0;  // lossless x264: what is read back is what the converter produced
+    s.preset = "ultrafast";
+    {
+        Mp4Writer writer(dir / "bars.mp4", s);
+        writer.write_frame(rgb.data(), 3 * w);
+        writer.finish();
+    }
+    const auto yuv = Mp4Reader(dir / "bars.mp4").frame_yuv420p(0);
+    const std::size_t cb_plane = w * h, cr_plane = cb_plane + (w / 2) * (h / 2);
+    for (int i = 0; i < 5; ++i) {
+        const int x = i * bar_w + bar_w / 2, y = h / 2;  // middle of a bar, away from edges
+        const std::size_t chroma = (y / 2) * (w / 2) + x / 2;
+        EXPECT_NEAR(yuv[y * w + x], bars[i].y, 1) << "bar " << i;
+        EXPECT_NEAR(yuv[cb_plane + chroma], bars[i].cb, 1) << "bar " << i;
+        EXPECT_NEAR(yuv[cr_plane + chroma], bars[i].cr, 1) << "bar " << i;
+    }
+}
+
 TEST_F(Mp4WriterTest, IndexComesBeforeData) {
     const auto boxes = test::top_level_boxes(encode(small(), 10));
     const auto moov = std::find(boxes.begin(), boxes.end(), "moov");

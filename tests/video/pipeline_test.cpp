@@ -89,8 +89,9 @@ TEST_F(PipelineTest, RenderExceptionLeavesNoFile) {
 }
 
 TEST_F(PipelineTest, WriteErrorOnTheEncoderThreadLeavesNoFile) {
-    // A 4 KB file size limit makes the muxer's writes fail (EFBIG) once its
-    // 32 KB buffer flushes, i.e. in write_frame on the encoder thread.
+    // A 4 KB file size limit makes the muxer's writes fail (EFBIG) from its
+    // second 32 KB buffer flush on (the first is cut short), which with 300
+    // frames happens in write_frame on the encoder thread.
     std::signal(SIGXFSZ, SIG_IGN);
     rlimit saved{};
     ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
@@ -101,7 +102,7 @@ TEST_F(PipelineTest, WriteErrorOnTheEncoderThreadLeavesNoFile) {
     s.preset = "ultrafast";  // big packets, written as they come (no lookahead)
     std::string message;
     try {
-        encode_video(s, dir / "out.mp4", 60, render_pattern);
+        encode_video(s, dir / "out.mp4", 300, render_pattern);
     } catch (const std::runtime_error& e) {
         message = e.what();
     }

@@ -1,0 +1,316 @@
+// Cover: the rig model, Table 1 and the controllers with their gains.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/json_reader.hpp"
+#include "render/scene.hpp"
+#include "report/pages_detail.hpp"
+
+namespace stickslip::report::detail {
+
+namespace {
+
+std::string num(double v) { return json::format_number(v); }
+
+/// The run whose still the cover shows: the open loop at its highest string torque in the
+/// metrics window (mid stick-slip), else the first run at its end.
+struct Still {
+    const Scenario* scenario = nullptr;
+    const Trace* trace = nullptr;
+    std::size_t index = 0;
+};
+
+Still pick_still(const std::vector<ScenarioRuns>& all) {
+    Still s;
+    for (const ScenarioRuns& r : all) {
+        if (!r.scenario().drive.open_loop || r.runs.empty()) continue;
+        const Trace& t = r.runs.front().trace;
+        if (t.size() == 0) continue;
+        const std::size_t first = t.size() - std::min(t.size(), static_cast<std::size_t>(r.scenario().metrics_window_s * t.rate_hz));
+        double best = -1e300;
+        for (std::size_t i = first; i < t.size(); ++i) {
+            const double tt = string_torque_of(r.scenario().plant, t, i);
+            if (tt > best) {
+                best = tt;
+                s.index = i;
+            }
+        }
+        s.scenario = &r.scenario();
+        s.trace = &t;
+        return s;
+    }
+    if (!all.empty() && !all.front().runs.empty()) {
+        s.scenario = &all.front().scenario();
+        s.trace = &all.front().runs.front().trace;
+        s.index = s.trace->size() ? s.trace->size() - 1 : 0;
+    }
+    return s;
+}
+
+void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, "The rig model", "two-mass torsional pendulum");
+    const Still still = pick_still(*ctx.runs);
+    if (!still.trace || still.trace->size() == 0) return;
+    // String torque colour range over every run, as in the videos.
+    double lo = 0, hi = 0;
+    for (const ScenarioRuns& r : *ctx.runs)
+        for (const RunResult& run : r.runs)
+            for (std::size_t i = 0; i < run.trace.size(); ++i) {
+                const double tt = string_torque_of(r.scenario().plant, run.trace, i);
+                if (std::isfinite(tt)) {
+                    lo = std::min(lo, tt);
+                    hi = std::max(hi, tt);
+                }
+            }
+    const NiceAxis range = render::nice_axis(lo, hi, 3);
+    render::SceneStyle style;
+    style.torque_min_Nm = range.min;
+    style.torque_max_Nm = range.max;
+    style.background = theme::card;
+    const float caption_h = std::round(190 * u);
+    // The rig on the left, its labels right of it.
+    TextStyle part = text_style(c, type::body, theme::text_secondary);
+    part.valign = VAlign::Middle;
+    TextStyle detail = text_style(c, type::small, theme::muted);
+    detail.valign = VAlign::Middle;
+    struct Label {
+        const char* text;
+        const char* detail;
+        const float* point;
+    };
+    const Label labels[] = {{"Top drive", "J_r, driven by T_m", render::rig_points::top_drive},
+                            {"Drill string", "stiffness k, damping c", render::rig_points::string_mid},
+                            {"Bit", "J_b, friction T_f", render::rig_points::bit},
+                            {"Rock", "W_{ob} presses the bit", render::rig_points::rock}};
+    float label_w = 0;
+    for (const Label& lb : labels) label_w = std::max({label_w, c.text_width(lb.text, part), c.text_width(lb.detail, detail)});
+    const Rect scene{inner.x, inner.y, std::round(inner.w - label_w - 40 * u), inner.h - caption_h};
+    const render::SceneState state = render::scene_state(*still.trace, still.index, still.scenario->plant);
+    c.scene(scene, state, style);
+
+    // Part labels with leader lines.
+    const auto cam = render::rig_camera(scene.w / scene.h, style.zoom);
+    const float lx = scene.right() + 12 * u;
+    for (const Label& lb : labels) {
+        const Vec2 p = render::project_to_viewport(cam, scene, lb.point[0], lb.point[1], lb.point[2]);
+        const float ly = std::round(p.y);
+        c.line({p.x + 3 * u, ly + 0.5f}, {lx - 8 * u, ly + 0.5f}, {std::max(1.0f, u), Color::hex(0x9AA5B1)});
+        c.fill_circle({p.x + 2 * u, ly + 0.5f}, 3 * u, Color::hex(0x52606D));
+        c.text({lx, ly - 10 * u}, lb.text, part);
+        c.text({lx, ly + 12 * u}, lb.detail, detail);
+    }
+
+    // Colour bar of the string torque.
+    const float bar_y = scene.bottom() + 22 * u;
+    const Rect bar{inner.x + 4 * u, bar_y, inner.w - 8 * u, std::round(12 * u)};
+    const int slices = std::max(8, static_cast<int>(bar.w / 3));
+    for (int i = 0; i < slices; ++i) {
+        const float x0 = bar.x + bar.w * float(i) / slices, x1 = bar.x + bar.w * float(i + 1) / slices;
+        c.fill_rect({std::floor(x0), bar.y, std::ceil(x1) - std::floor(x0), bar.h}, render::torque_colormap((i + 0.5f) / slices));
+    }
+    TextStyle tick = text_style(c, type::small, theme::text_secondary);
+    tick.halign = HAlign::Center;
+    tick.valign = VAlign::Top;
+    for (double v : range.ticks) {
+        const float x = bar.x + float((v - range.min) / (range.max - range.min)) * bar.w;
+        c.text({x, bar.bottom() + 6 * u}, render::format_number(v / 1000.0, range.step >= 1000 ? 0 : 1), tick);
+    }
+    TextStyle bt = text_style(c, type::small, theme::text_secondary);
+    c.text({bar.x, bar.y - 8 * u}, "String torque T_t (kN m): the pipe's colour", bt);
+    TextStyle cap = text_style(c, type::small, theme::muted);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "Still: %s at t = %.1f s. The string is shortened (real ones are km long); the stripe's helix shows "
+                  "the twist \xCE\x94\xCF\x86 to scale.",
+                  still.scenario->name.c_str(), state.time_s);
+    draw_wrapped(c, {inner.x, bar.bottom() + 58 * u}, buf, cap, inner.w, 22 * u);
+}
+
+void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, "Table 1", "plant parameters (SI)");
+    const auto& entries = ctx.spec->scenarios;
+    const PlantParams& p = entries.front().scenario.plant;
+    struct Param {
+        const char* symbol;
+        const char* quantity;
+        double PlantParams::*field;
+        const char* unit;
+    };
+    const Param params[] = {
+        {"J_r", "top-drive inertia", &PlantParams::J_r, "kg m\xC2\xB2"},
+        {"J_b", "bit (BHA) inertia", &PlantParams::J_b, "kg m\xC2\xB2"},
+        {"k", "string stiffness", &PlantParams::k, "N m/rad"},
+        {"c", "string damping", &PlantParams::c, "N m s/rad"},
+        {"c_r", "top-drive damping", &PlantParams::c_r, "N m s/rad"},
+        {"c_b", "bit damping", &PlantParams::c_b, "N m s/rad"},
+        {"W_{ob}", "weight on bit", &PlantParams::W_ob, "N"},
+        {"R_b", "bit radius", &PlantParams::R_b, "m"},
+        {"\xCE\xBC_{cb}", "Coulomb friction coefficient", &PlantParams::mu_cb, "\xE2\x80\x93"},
+        {"\xCE\xBC_{sb}", "static friction coefficient", &PlantParams::mu_sb, "\xE2\x80\x93"},
+        {"\xCE\xB3_b", "Stribeck decay", &PlantParams::gamma_b, "\xE2\x80\x93"},
+        {"v_f", "Stribeck velocity", &PlantParams::v_f, "rad/s"},
+        {"D_v", "Karnopp stick band", &PlantParams::D_v, "rad/s"},
+    };
+    std::vector<TableColumn> cols = {{"Symbol", "", HAlign::Left, 0},
+                                     {"Quantity", "", HAlign::Left, 0},
+                                     {"Value", "", HAlign::Right, 0},
+                                     {"Unit", "", HAlign::Left, 0}};
+    std::vector<std::vector<TableCell>> rows;
+    std::string differences;
+    for (const Param& prm : params) {
+        std::vector<TableCell> row(4);
+        row[0].text = prm.symbol;
+        row[0].bold = true;
+        row[1].text = prm.quantity;
+        row[2].text = num(p.*prm.field);
+        row[3].text = prm.unit;
+        rows.push_back(row);
+        for (const auto& e : entries) {
+            const double v = e.scenario.plant.*prm.field;
+            if (v != p.*prm.field)
+                differences += (differences.empty() ? "" : "; ") + e.scenario.name + ": " + prm.symbol + " = " + num(v) + " " + prm.unit;
+        }
+    }
+    TableStyle ts;
+    ts.row_height = 36;
+    ts.header_height = 40;
+    const float h = draw_table(c, {inner.x, inner.y}, inner.w, cols, rows, ts);
+    TextStyle note = text_style(c, type::small, theme::text_secondary);
+    float y = inner.y + h + 32 * u;
+    const Scenario& s0 = entries.front().scenario;
+    char buf[220];
+    std::snprintf(buf, sizeof buf, "%s", differences.empty() ? "Every scenario uses these values."
+                                                              : ("Every scenario uses these values, except " + differences + ".").c_str());
+    y = draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
+    std::snprintf(buf, sizeof buf,
+                  "Integrator step 1/%d s (Karnopp band kept), traces at %g Hz, start from rest unless a scenario says "
+                  "otherwise.",
+                  s0.steps_per_second, s0.output_rate_hz);
+    y = draw_wrapped(c, {inner.x, y + 4 * u}, buf, note, inner.w, 22 * u);
+
+    // The observer every run carries.
+    const ScenarioRuns* closed = nullptr;
+    for (const ScenarioRuns& r : *ctx.runs)
+        if (!r.scenario().drive.open_loop) {
+            closed = &r;
+            break;
+        }
+    const ScenarioRuns& any = closed ? *closed : ctx.runs->front();
+    const Scenario& so = any.scenario();
+    const ObserverDesign& d = any.runs.front().observer;
+    TextStyle head = text_style(c, type::body, theme::text, render::FontFace::Bold);
+    y += 16 * u;
+    c.fill_rect({inner.x, std::round(y - 22 * u), inner.w, std::max(1.0f, std::round(u))}, theme::rule);
+    y += 8 * u;
+    c.text({inner.x, y}, "Bit-speed observer (every run)", head);
+    y += 28 * u;
+    std::snprintf(buf, sizeof buf,
+                  "PI observer from \xCF\x89_r and T_m, poles on the damping optimum: T_e = %s s, D_2 = D_3 = D_4 = %s; "
+                  "K_1 = %s 1/s, K_2 = %s 1/s, K_3 = %s, K_4 = %s N m/rad.",
+                  num(so.observer.T_e).c_str(), num(so.observer.D_2).c_str(), sig(d.gains[0], 4).c_str(),
+                  sig(d.gains[1], 4).c_str(), sig(d.gains[2], 4).c_str(), sig(d.gains[3], 4).c_str());
+    draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
+}
+
+std::string smc_gains(const SmcGains& g) {
+    return "\xCE\xBB = " + num(g.lambda) + " 1/s" + kMiddleDot + "\xCE\xB5 = " + num(g.epsilon) + " rad/s\xC2\xB2" + kMiddleDot +
+           "\xCE\xB7 = " + num(g.eta) + " 1/s" + kMiddleDot + "\xCE\xA6 = " + num(g.boundary) + " rad/s";
+}
+std::string pid_gains(const PidGains& g) {
+    return "K_p = " + num(g.K_p) + " N m s/rad" + kMiddleDot + "K_i = " + num(g.K_i) + " N m/rad" + kMiddleDot +
+           "K_d = " + num(g.K_d) + " N m s\xC2\xB2/rad" + kMiddleDot + "N = " + num(g.N) + " 1/s";
+}
+
+bool same_gains(const ControllerSpec& a, const ControllerSpec& b) {
+    return a.smc.lambda == b.smc.lambda && a.smc.epsilon == b.smc.epsilon && a.smc.eta == b.smc.eta &&
+           a.smc.boundary == b.smc.boundary && a.pid.K_p == b.pid.K_p && a.pid.K_i == b.pid.K_i &&
+           a.pid.K_d == b.pid.K_d && a.pid.N == b.pid.N;
+}
+
+void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, "Controllers", "gains as run; one set serves every scenario");
+    const ScenarioRuns* closed = nullptr;
+    for (const ScenarioRuns& r : *ctx.runs)
+        if (!r.scenario().drive.open_loop) {
+            closed = &r;
+            break;
+        }
+    TextStyle name = text_style(c, type::body + 2, theme::text, render::FontFace::Bold);
+    TextStyle blurb = text_style(c, type::body, theme::text_secondary);
+    TextStyle gains = text_style(c, type::small, theme::muted);
+    float y = inner.y + 14 * u;
+    const float text_x = inner.x + 28 * u;
+    const float step = std::round(30 * u);
+    const auto entry = [&](ControllerKind kind, const std::vector<std::string>& lines) {
+        c.fill_rounded_rect({inner.x, std::round(y - 16 * u), 14 * u, 14 * u}, 3 * u, controller_color(kind));
+        c.text({text_x, y}, display_name(kind), name);
+        y += step;
+        y = draw_wrapped(c, {text_x, y}, controller_blurb(kind), blurb, inner.w - 28 * u, 26 * u);
+        for (const std::string& l : lines) y = draw_wrapped(c, {text_x, y}, l, gains, inner.w - 28 * u, 24 * u);
+        y += 18 * u;
+    };
+    bool any_open = false;
+    for (const ScenarioRuns& r : *ctx.runs) any_open |= r.scenario().drive.open_loop;
+    if (any_open) {
+        for (const ScenarioRuns& r : *ctx.runs)
+            if (r.scenario().drive.open_loop) {
+                entry(ControllerKind::OpenLoop, {"T_m = " + num(r.scenario().drive.torque_Nm) + " N m (" + r.scenario().name + ")"});
+                break;
+            }
+    }
+    if (!closed) return;
+    for (const ControllerSpec& spec : closed->specs) {
+        std::vector<std::string> lines;
+        if (spec.kind != ControllerKind::Pid) lines.push_back(smc_gains(spec.smc));
+        if (spec.kind == ControllerKind::Pid || spec.kind == ControllerKind::TfSmcPid) lines.push_back(pid_gains(spec.pid));
+        bool differs = false;
+        for (const ScenarioRuns& r : *ctx.runs)
+            for (const ControllerSpec& other : r.specs)
+                if (other.kind == spec.kind && !same_gains(other, spec)) differs = true;
+        if (differs) lines.push_back("(" + closed->scenario().name + "; other scenarios use other gains: see data/metrics.json)");
+        entry(spec.kind, lines);
+    }
+}
+
+void draw_scenario_list(Canvas& c, const ReportContext& ctx, const Rect& card) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, "Scenarios", "one page and one video each");
+    const auto& all = *ctx.runs;
+    const float rh = std::min(42 * u, std::floor(inner.h / static_cast<float>(std::max<std::size_t>(all.size(), 1))));
+    TextStyle name = text_style(c, type::body * std::min(1.0f, rh / (42 * u)), theme::text, render::FontFace::Bold);
+    TextStyle detail = text_style(c, type::small * std::min(1.0f, rh / (42 * u)), theme::text_secondary);
+    name.valign = detail.valign = VAlign::Middle;
+    float name_w = 0;
+    for (const ScenarioRuns& r : all) name_w = std::max(name_w, c.text_width(r.scenario().name, name));
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const float cy = inner.y + rh * (static_cast<float>(i) + 0.5f);
+        c.text({inner.x, cy}, all[i].scenario().name, name);
+        c.text({inner.x + name_w + 20 * u, cy}, scenario_summary(all[i].scenario(), false), detail);
+        if (i + 1 < all.size())
+            c.fill_rect({inner.x, std::round(inner.y + rh * static_cast<float>(i + 1)), inner.w, std::max(1.0f, std::round(u))}, theme::rule);
+    }
+}
+
+}  // namespace
+
+void draw_cover(Canvas& c, const ReportContext& ctx, const Rect& content) {
+    const float u = unit_of(c);
+    const float gap = std::round(24 * u);
+    const float w1 = std::round(content.w * 0.27f), w2 = std::round(content.w * 0.325f);
+    const Rect rig{content.x, content.y, w1, content.h};
+    const Rect params{content.x + w1 + gap, content.y, w2, content.h};
+    const float x3 = params.right() + gap, w3 = content.right() - x3;
+    const float list_h = std::round(std::min(content.h * 0.36f, (58 + 20 + 42 * float(ctx.runs->size())) * u));
+    const Rect ctrl{x3, content.y, w3, content.h - list_h - gap};
+    const Rect list{x3, ctrl.bottom() + gap, w3, list_h};
+    draw_rig(c, ctx, rig);
+    draw_parameters(c, ctx, params);
+    draw_controllers(c, ctx, ctrl);
+    draw_scenario_list(c, ctx, list);
+}
+
+}  // namespace stickslip::report::detail

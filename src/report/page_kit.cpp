@@ -1,0 +1,223 @@
+#include "report/page_kit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace stickslip::report {
+
+namespace {
+Rect round_rect(Rect r) {
+    const float x0 = std::round(r.x), y0 = std::round(r.y);
+    return {x0, y0, std::round(r.right()) - x0, std::round(r.bottom()) - y0};
+}
+}  // namespace
+
+TextStyle text_style(const Canvas& c, float size, Color color, render::FontFace face) {
+    TextStyle ts;
+    ts.size = std::round(size * unit_of(c) * 2) / 2;
+    ts.color = color;
+    ts.face = face;
+    ts.subscripts = true;
+    return ts;
+}
+
+Rect draw_page_frame(Canvas& c, const PageHeader& h) {
+    const float u = unit_of(c);
+    c.fill_rect(c.bounds(), theme::page);
+    const Rect band = round_rect({0, 0, c.width(), 112 * u});
+    c.fill_rect(band, theme::header);
+    c.fill_rect(round_rect({0, band.bottom(), c.width(), 4 * u}), theme::accent);
+    const float x = std::round(40 * u);
+    TextStyle title = text_style(c, type::page_title, theme::header_text, render::FontFace::Bold);
+    title.subscripts = h.title_subscripts;
+    c.text({x, std::round(56 * u)}, h.title, title);
+    TextStyle sub = text_style(c, type::page_subtitle, theme::header_muted);
+    sub.subscripts = h.subtitle_subscripts;
+    c.text({x, std::round(90 * u)}, h.subtitle, sub);
+    TextStyle right = text_style(c, type::small, theme::header_muted);
+    right.halign = HAlign::Right;
+    right.subscripts = false;
+    const float rx = c.width() - x;
+    c.text({rx, std::round(52 * u)}, h.report_title, right);
+    char page[48];
+    std::snprintf(page, sizeof page, "page %d of %d", h.number, h.count);
+    c.text({rx, std::round(84 * u)}, page, right);
+
+    TextStyle foot = text_style(c, type::small - 1, theme::muted);
+    foot.subscripts = false;
+    const float fy = c.height() - std::round(18 * u);
+    c.text({x, fy}, h.footer, foot);
+    foot.halign = HAlign::Right;
+    c.text({rx, fy}, "SI units throughout; speeds are angular (rad/s)", foot);
+    return round_rect({x, band.bottom() + 24 * u, c.width() - 2 * x, c.height() - band.bottom() - 24 * u - 48 * u});
+}
+
+Rect draw_card(Canvas& c, const Rect& r0, std::string_view title, std::string_view note) {
+    const float u = unit_of(c);
+    const Rect r = round_rect(r0);
+    const float radius = 10 * u;
+    c.fill_rounded_rect({r.x, r.y + std::max(1.0f, u), r.w, r.h}, radius, Color::hex(0xC9D1DB, 120));
+    c.fill_rounded_rect(r, radius, theme::card_border);
+    c.fill_rounded_rect(r.inset(std::max(1.0f, std::round(u))), radius - 1, theme::card);
+    if (title.empty()) return r.inset(20 * u);
+    TextStyle ts = text_style(c, type::card_title, theme::text, render::FontFace::Bold);
+    const Vec2 at{r.x + 24 * u, r.y + 40 * u};
+    const float w = c.text(at, title, ts);
+    if (!note.empty()) {
+        TextStyle ns = text_style(c, type::small, theme::muted);
+        c.text({at.x + w + 12 * u, at.y}, note, ns);
+    }
+    return round_rect({r.x + 24 * u, r.y + 58 * u, r.w - 48 * u, r.h - 58 * u - 18 * u});
+}
+
+std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width) {
+    std::vector<std::string> lines;
+    std::string line;
+    std::size_t i = 0;
+    while (i <= text.size()) {
+        std::size_t j = text.find(' ', i);
+        if (j == std::string_view::npos) j = text.size();
+        const std::string word(text.substr(i, j - i));
+        const std::string candidate = line.empty() ? word : line + " " + word;
+        if (!line.empty() && c.text_width(candidate, style) > width) {
+            lines.push_back(line);
+            line = word;
+        } else {
+            line = candidate;
+        }
+        i = j + 1;
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+float draw_wrapped(Canvas& c, Vec2 at, std::string_view text, const TextStyle& style, float width, float line_height) {
+    float y = at.y;
+    for (const std::string& line : wrap_text(c, text, style, width)) {
+        c.text({at.x, y}, line, style);
+        y += line_height;
+    }
+    return y;
+}
+
+Rect draw_badge(Canvas& c, float x, float cy, std::string_view text, Color fill, float size, HAlign anchor) {
+    const float u = unit_of(c);
+    TextStyle ts = text_style(c, size, Color::hex(0xFFFFFF), render::FontFace::Bold);
+    ts.halign = HAlign::Center;
+    ts.valign = VAlign::Middle;
+    ts.subscripts = false;
+    const float w = std::round(c.text_width(text, ts) + 24 * u);
+    const float h = std::round(size * u * 1.75f);
+    const float left = anchor == HAlign::Right ? x - w : x;
+    const Rect r = round_rect({left, cy - h * 0.5f, w, h});
+    c.fill_rounded_rect(r, r.h * 0.5f, fill);
+    c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, text, ts);
+    return r;
+}
+
+float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableColumn>& columns,
+                 const std::vector<std::vector<TableCell>>& rows, const TableStyle& style) {
+    const float u = unit_of(c);
+    const TextStyle body = text_style(c, style.font, theme::text);
+    const TextStyle bold = text_style(c, style.font, theme::text, render::FontFace::Bold);
+    const TextStyle head = text_style(c, style.font - 1, theme::text_secondary, render::FontFace::Bold);
+    const TextStyle unit = text_style(c, style.font - 2, theme::muted);
+    const float pad = style.padding * u, chip = 12 * u;
+    const std::size_t n = columns.size();
+
+    // Natural widths, then share the rest in proportion.
+    std::vector<float> w(n, 0.0f);
+    for (std::size_t j = 0; j < n; ++j) {
+        w[j] = std::max({columns[j].min_width * u, c.text_width(columns[j].header, head),
+                         c.text_width(columns[j].unit, unit)});
+        for (const auto& row : rows) {
+            if (j >= row.size()) continue;
+            const TableCell& cell = row[j];
+            float cw = c.text_width(cell.text, cell.best || cell.bold ? bold : body);
+            if (cell.has_chip) cw += chip + 10 * u;
+            w[j] = std::max(w[j], cw);
+        }
+        w[j] += 2 * pad;
+    }
+    float total = 0;
+    for (float x : w) total += x;
+    if (total < width && total > 0) {
+        const float extra = width - total;
+        for (float& x : w) x += extra * (x / total);
+    } else if (total > width && total > 0) {
+        // Too wide: give up padding first (down to a quarter), then squeeze evenly.
+        const float spare_pad = 2 * pad * 0.75f * float(n);
+        const float cut = std::min(total - width, spare_pad);
+        for (float& x : w) x -= cut / float(n);
+        total -= cut;
+        if (total > width)
+            for (float& x : w) x *= width / total;
+    }
+    std::vector<float> x0(n + 1, top_left.x);
+    for (std::size_t j = 0; j < n; ++j) x0[j + 1] = std::round(x0[j] + w[j]);
+
+    const float hh = std::round(style.header_height * u), rh = std::round(style.row_height * u);
+    const float right = top_left.x + width;
+    float y = std::round(top_left.y);
+    // Header: name on the first line, unit on the second.
+    const bool units = std::any_of(columns.begin(), columns.end(), [](const TableColumn& col) { return !col.unit.empty(); });
+    for (std::size_t j = 0; j < n; ++j) {
+        const TableColumn& col = columns[j];
+        TextStyle hs = head, us = unit;
+        hs.halign = us.halign = col.align;
+        const float tx = col.align == HAlign::Left ? x0[j] + pad : (col.align == HAlign::Right ? x0[j + 1] - pad : (x0[j] + x0[j + 1]) * 0.5f);
+        c.text({tx, y + (units ? hh * 0.42f : hh * 0.62f)}, col.header, hs);
+        if (!col.unit.empty()) c.text({tx, y + hh * 0.82f}, col.unit, us);
+    }
+    y += hh;
+    c.fill_rect({top_left.x, y, width, std::max(1.0f, std::round(2 * u))}, theme::text_secondary);
+    y += std::max(1.0f, std::round(2 * u));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (i % 2 == 1) c.fill_rect({top_left.x, y, width, rh}, theme::zebra);
+        for (std::size_t j = 0; j < n && j < rows[i].size(); ++j) {
+            const TableCell& cell = rows[i][j];
+            const TableColumn& col = columns[j];
+            if (cell.best) c.fill_rounded_rect({x0[j] + 4 * u, y + 4 * u, x0[j + 1] - x0[j] - 8 * u, rh - 8 * u}, 6 * u, theme::best_fill);
+            TextStyle ts = cell.best || cell.bold ? bold : body;
+            if (cell.best) ts.color = theme::best_text;
+            if (cell.has_color) ts.color = cell.color;
+            ts.valign = VAlign::Middle;
+            ts.halign = col.align;
+            float tx = col.align == HAlign::Left ? x0[j] + pad : (col.align == HAlign::Right ? x0[j + 1] - pad : (x0[j] + x0[j + 1]) * 0.5f);
+            const float cy = y + rh * 0.5f;
+            if (cell.has_chip) {
+                c.fill_rounded_rect({std::round(x0[j] + pad), std::round(cy - chip * 0.5f), chip, chip}, 3 * u, cell.chip);
+                if (col.align == HAlign::Left) tx += chip + 10 * u;
+            }
+            c.text({tx, cy}, cell.text, ts);
+        }
+        y += rh;
+        c.fill_rect({top_left.x, y - std::max(1.0f, std::round(u)), right - top_left.x, std::max(1.0f, std::round(u))}, theme::rule);
+    }
+    return y - top_left.y;
+}
+
+std::string fixed(double value, int decimals) {
+    if (!std::isfinite(value)) return "\xE2\x80\x94";  // em dash
+    return render::format_number(value, decimals);
+}
+
+std::string sig(double value, int digits) {
+    if (!std::isfinite(value)) return "\xE2\x80\x94";
+    const double a = std::abs(value);
+    if (a == 0) return "0";
+    if (a < 1e-9) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.*e", std::max(0, digits - 1), a);
+        std::string s = buf;
+        const auto e = s.find("e-");
+        if (e != std::string::npos) s.replace(e + 1, 1, "\xE2\x88\x92");
+        return value < 0 ? "\xE2\x88\x92" + s : s;
+    }
+    const int magnitude = static_cast<int>(std::floor(std::log10(a)));
+    const int decimals = std::clamp(digits - 1 - magnitude, 0, 12);
+    return render::format_number(value, decimals);
+}
+
+}  // namespace stickslip::report

@@ -1,0 +1,91 @@
+#pragma once
+// Building blocks of report pages: the page frame (header band, footer), cards, wrapped text
+// and tables. Everything is laid out at the 1920 x 1080 design size times `u`.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/canvas.hpp"
+#include "render/plot.hpp"
+#include "report/theme.hpp"
+
+namespace stickslip::report {
+
+using render::Canvas;
+using render::HAlign;
+using render::Rect;
+using render::TextStyle;
+using render::Vec2;
+using render::VAlign;
+
+/// Design units to pixels for a canvas (1 at 1920 px wide).
+inline float unit_of(const Canvas& c) { return c.width() / kDesignWidth; }
+
+struct PageHeader {
+    std::string title;
+    std::string subtitle;
+    std::string report_title;  ///< right-aligned in the header
+    int number = 1, count = 1;
+    std::string footer;        ///< left of the footer line
+    bool title_subscripts = false;     ///< draw "_x" / "_{xy}" in the title as subscripts
+    bool subtitle_subscripts = true;
+};
+
+/// Page background, header band and footer; returns the content rectangle.
+Rect draw_page_frame(Canvas& c, const PageHeader& header);
+
+/// A white card with a hairline border; with a title, returns the area below the title.
+Rect draw_card(Canvas& c, const Rect& r, std::string_view title = {}, std::string_view note = {});
+
+/// A text style at design size `size` (scaled by u).
+TextStyle text_style(const Canvas& c, float size, Color color = theme::text,
+                     render::FontFace face = render::FontFace::Regular);
+
+/// Breaks text into lines no wider than `width` (at spaces).
+std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width);
+
+/// Draws wrapped text from its first baseline at `at`; returns the baseline after the last line.
+float draw_wrapped(Canvas& c, Vec2 at, std::string_view text, const TextStyle& style, float width,
+                   float line_height);
+
+/// A rounded pill with centred bold white text, right end at `right` (or left end with
+/// HAlign::Left), vertically centred on `cy`; returns its rectangle.
+Rect draw_badge(Canvas& c, float x, float cy, std::string_view text, Color fill, float size,
+                HAlign anchor = HAlign::Right);
+
+struct TableColumn {
+    std::string header;        ///< may use _ subscripts
+    std::string unit;          ///< second header line; "" for none
+    HAlign align = HAlign::Right;
+    float min_width = 0;       ///< design px
+};
+
+struct TableCell {
+    std::string text;
+    bool best = false;         ///< tinted and bold: the best value of its column
+    bool has_chip = false;     ///< a colour chip before the text (controller rows)
+    Color chip{};
+    bool has_color = false;
+    Color color{};
+    bool bold = false;
+};
+
+struct TableStyle {
+    float font = type::table;  ///< design px
+    float row_height = 44;     ///< design px
+    float header_height = 58;  ///< design px (two lines)
+    float padding = 14;        ///< design px, left and right of each cell
+};
+
+/// Draws a table across `width` starting at `top_left`; returns its height, px. Columns get
+/// their natural width and share what is left over.
+float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableColumn>& columns,
+                 const std::vector<std::vector<TableCell>>& rows, const TableStyle& style = {});
+
+/// "12 300" style grouping is avoided (ambiguous); numbers use a fixed count of decimals and a
+/// true minus sign.
+std::string fixed(double value, int decimals);
+/// About `digits` significant digits without exponent for |value| >= 0.001, else scientific.
+std::string sig(double value, int digits = 3);
+
+}  // namespace stickslip::report

@@ -1,0 +1,288 @@
+// Scenario pages: the closed-loop comparison and the open-loop limit cycle.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "render/scene.hpp"
+#include "report/pages_detail.hpp"
+
+namespace stickslip::report::detail {
+
+namespace {
+
+constexpr float kGap = 24;  // between cards, design px
+
+std::vector<LegendEntry> controller_legend(const Canvas& c, const ScenarioRuns& r, bool reference) {
+    const float u = unit_of(c);
+    std::vector<LegendEntry> e;
+    for (const RunResult& run : r.runs) e.push_back({display_name(run.controller), {3 * u, controller_color(run.controller)}, false});
+    if (reference) e.push_back({"reference \xCF\x89_{ref}", {2 * u, theme::reference, 7 * u, 5 * u}, false});
+    return e;
+}
+
+/// A card with a title, a legend at the right of its title row and a time plot below.
+Plot time_plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
+                    const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left = -1) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, title, note);
+    if (!legend.empty())
+        Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, std::round(type::legend * u * 2) / 2,
+                          theme::text_secondary, HAlign::Right);
+    PlotStyle style = plot_style(c);
+    style.margin_left = margin_left;
+    return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
+}
+
+/// Best-per-column marks: the lowest displayed value, when it beats at least one other.
+std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows) {
+    const auto& cols = metric_columns();
+    std::vector<std::vector<bool>> best(rows.size(), std::vector<bool>(cols.size(), false));
+    if (rows.size() < 2) return best;
+    for (std::size_t j = 0; j < cols.size(); ++j) {
+        std::vector<double> shown;
+        for (const Metrics* m : rows) {
+            const double v = metric_value(*m, j);
+            const double p = std::pow(10.0, cols[j].decimals);
+            shown.push_back(std::isfinite(v) ? std::round(v / cols[j].scale * p) / p
+                                             : (std::isinf(v) ? std::numeric_limits<double>::infinity()
+                                                              : std::numeric_limits<double>::quiet_NaN()));
+        }
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (double v : shown) {
+            if (std::isnan(v)) continue;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        if (!(lo < hi) || !std::isfinite(lo)) continue;  // all equal: nothing to mark
+        for (std::size_t i = 0; i < rows.size(); ++i) best[i][j] = shown[i] == lo;
+    }
+    return best;
+}
+
+}  // namespace
+
+/// The metrics table of runs (SPEC §6), one row per run; returns its height.
+float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height) {
+    const auto& cols = metric_columns();
+    std::vector<TableColumn> columns;
+    columns.push_back({"Controller", "", HAlign::Left, 150});
+    for (const auto& mc : cols) columns.push_back({mc.header, mc.unit, HAlign::Right, 0});
+    columns.push_back({"Stick-slip", "SSI < 0.05", HAlign::Left, 0});
+    std::vector<const Metrics*> ms;
+    for (const RunResult* r : runs) ms.push_back(&r->metrics);
+    const auto best = best_marks(ms);
+    std::vector<std::vector<TableCell>> rows;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        std::vector<TableCell> row;
+        TableCell name;
+        name.text = display_name(runs[i]->controller);
+        name.bold = true;
+        name.has_chip = true;
+        name.chip = controller_color(runs[i]->controller);
+        row.push_back(name);
+        for (std::size_t j = 0; j < cols.size(); ++j) {
+            TableCell cell;
+            cell.text = metric_text(runs[i]->metrics, j);
+            cell.best = best[i][j];
+            row.push_back(cell);
+        }
+        TableCell s;
+        s.text = runs[i]->metrics.suppressed ? "suppressed" : "present";
+        s.has_color = true;
+        s.color = runs[i]->metrics.suppressed ? theme::pass : theme::fail;
+        s.bold = true;
+        row.push_back(s);
+        rows.push_back(std::move(row));
+    }
+    TableStyle style;
+    style.row_height = row_height;
+    return draw_table(c, at, width, columns, rows, style);
+}
+
+void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const Rect& content) {
+    const float u = unit_of(c);
+    const Scenario& s = r.scenario();
+    const float gap = std::round(kGap * u);
+    const float table_h = std::round(300 * u);
+    const float plots_h = content.h - table_h - gap;
+    const float left_w = std::round(content.w * 0.6f);
+    const Rect big{content.x, content.y, left_w, plots_h};
+    const float right_x = content.x + left_w + gap, right_w = content.right() - right_x;
+    const float small_h = std::floor((plots_h - gap) * 0.5f);
+    const Rect top_card{right_x, content.y, right_w, small_h};
+    const Rect torque_card{right_x, content.y + small_h + gap, right_w, plots_h - small_h - gap};
+    const Rect table_card{content.x, content.y + plots_h + gap, content.w, table_h};
+
+    double speed_lo = 0, speed_hi = 0, top_lo = 0, top_hi = 0, torque_lo = 0, torque_hi = 0;
+    for (const RunResult& run : r.runs) {
+        extend(speed_lo, speed_hi, run.trace.omega_b);
+        extend(speed_lo, speed_hi, run.trace.omega_ref);
+        extend(top_lo, top_hi, run.trace.omega_r);
+        extend(top_lo, top_hi, run.trace.omega_ref);
+        extend(torque_lo, torque_hi, run.trace.T_m);
+    }
+    const AxisSpec time = time_axis(s.duration_s);
+    const double end = r.runs.front().trace.t_s.back();
+    const float main_w = 2.5f * u;
+
+    const Plot bit = time_plot_card(c, big, "Bit speed \xCF\x89_b", "", time, value_axis(speed_lo, speed_hi, "rad/s"),
+                                    controller_legend(c, r, true));
+    draw_window_band(c, bit, end, s.metrics_window_s);
+    bit.draw_axes(c);
+    bit.draw_series(c, r.runs.front().trace.t_s, r.runs.front().trace.omega_ref,
+                    {2 * u, theme::reference, 7 * u, 5 * u});
+    for (const RunResult& run : r.runs) bit.draw_series(c, run.trace.t_s, run.trace.omega_b, {main_w, controller_color(run.controller)});
+
+    const AxisSpec top_axis = value_axis(top_lo, top_hi, "rad/s");
+    const AxisSpec torque_axis = value_axis(torque_lo, torque_hi, "kN m", true, 1000.0);
+    const float right_margin = shared_left_margin(c, {top_axis, torque_axis});
+    const Plot top = time_plot_card(c, top_card, "Top-drive speed \xCF\x89_r", "measured", time, top_axis, {}, right_margin);
+    draw_window_band(c, top, end, s.metrics_window_s, false);
+    top.draw_axes(c);
+    top.draw_series(c, r.runs.front().trace.t_s, r.runs.front().trace.omega_ref, {1.5f * u, theme::reference, 6 * u, 4 * u});
+    for (const RunResult& run : r.runs) top.draw_series(c, run.trace.t_s, run.trace.omega_r, {2 * u, controller_color(run.controller)});
+
+    const Plot tq = time_plot_card(c, torque_card, "Top-drive torque T_m", "the control input", time, torque_axis, {},
+                                   right_margin);
+    draw_window_band(c, tq, end, s.metrics_window_s, false);
+    tq.draw_axes(c);
+    for (const RunResult& run : r.runs) tq.draw_series(c, run.trace.t_s, run.trace.T_m, {2 * u, controller_color(run.controller)});
+
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "SPEC \xE2\x80\x93 section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
+                  s.metrics_window_s);
+    const Rect inner = draw_card(c, table_card, "Metrics", note);
+    std::vector<const RunResult*> runs;
+    for (const RunResult& run : r.runs) runs.push_back(&run);
+    draw_metrics_table(c, {inner.x, inner.y}, inner.w, runs, 44);
+}
+
+void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, const Rect& content) {
+    const float u = unit_of(c);
+    const Scenario& s = r.scenario();
+    const RunResult& run = r.runs.front();
+    const Trace& t = run.trace;
+    const float gap = std::round(kGap * u);
+    const float left_w = std::round(content.w * 0.6f);
+    const float top_h = std::round(content.h * 0.56f);
+    const Rect speed_card{content.x, content.y, left_w, top_h};
+    const Rect torque_card{content.x, content.y + top_h + gap, left_w, content.h - top_h - gap};
+    const float right_x = content.x + left_w + gap, right_w = content.right() - right_x;
+    const Rect cycle_card{right_x, content.y, right_w, top_h};
+    const Rect figures_card{right_x, content.y + top_h + gap, right_w, content.h - top_h - gap};
+
+    const LimitCycle lc = analyse_limit_cycle(t, s.metrics_window_s);
+    const double end = t.t_s.back();
+    const AxisSpec time = time_axis(s.duration_s);
+    double lo = 0, hi = 0;
+    extend(lo, hi, t.omega_b);
+    extend(lo, hi, t.omega_r);
+    const std::vector<LegendEntry> speed_legend = {
+        {"bit \xCF\x89_b", {3 * u, render::palette::bit}, false},
+        {"top drive \xCF\x89_r", {3 * u, render::palette::top_drive}, false},
+        {"mean bit speed over W", {2 * u, theme::reference, 7 * u, 5 * u}, false}};
+    std::vector<double> string_torque(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) string_torque[i] = string_torque_of(s.plant, t, i);
+    double tlo = 0, thi = 0;
+    extend(tlo, thi, t.T_m);
+    extend(tlo, thi, t.T_f);
+    extend(tlo, thi, string_torque);
+    const AxisSpec speed_axis = value_axis(lo, hi, "rad/s");
+    const AxisSpec torque_axis = value_axis(tlo, thi, "kN m", true, 1000.0);
+    const float left_margin = shared_left_margin(c, {speed_axis, torque_axis});
+    const Plot sp = time_plot_card(c, speed_card, "Speeds", "open loop, no feedback", time, speed_axis, speed_legend, left_margin);
+    draw_window_band(c, sp, end, s.metrics_window_s);
+    sp.draw_axes(c);
+    const std::vector<double> mean_x = {end - s.metrics_window_s, end}, mean_y = {lc.bit_mean, lc.bit_mean};
+    sp.draw_series(c, t.t_s, t.omega_r, {2.5f * u, render::palette::top_drive});
+    sp.draw_series(c, t.t_s, t.omega_b, {2.5f * u, render::palette::bit});
+    sp.draw_series(c, mean_x, mean_y, {2 * u, theme::reference, 7 * u, 5 * u});
+
+    // Torques: the constant drive, the string's torque and the bit's friction.
+    const Color string_color = render::torque_colormap(0.85f);
+    const std::vector<LegendEntry> torque_legend = {{"top drive T_m", {3 * u, render::palette::top_drive}, false},
+                                                    {"string T_t", {3 * u, string_color}, false},
+                                                    {"bit friction T_f", {3 * u, render::palette::bit}, false}};
+    const Plot tp = time_plot_card(c, torque_card, "Torques", "", time, torque_axis, torque_legend, left_margin);
+    draw_window_band(c, tp, end, s.metrics_window_s, false);
+    tp.draw_axes(c);
+    tp.draw_series(c, t.t_s, string_torque, {2 * u, string_color});
+    tp.draw_series(c, t.t_s, t.T_f, {2 * u, render::palette::bit});
+    tp.draw_series(c, t.t_s, t.T_m, {2.5f * u, render::palette::top_drive});
+
+    // Phase portrait over the window: bit speed against string torque, one closed loop per cycle.
+    const std::size_t first = t.size() - std::min(t.size(), static_cast<std::size_t>(std::lround(s.metrics_window_s * t.rate_hz)) + 1);
+    double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (!std::isfinite(string_torque[i]) || !std::isfinite(t.omega_b[i])) continue;
+        xlo = std::min(xlo, string_torque[i]);
+        xhi = std::max(xhi, string_torque[i]);
+        ylo = std::min(ylo, t.omega_b[i]);
+        yhi = std::max(yhi, t.omega_b[i]);
+    }
+    const Rect inner = draw_card(c, cycle_card, "Limit cycle", "bit speed against string torque");
+    PlotStyle ps = plot_style(c);
+    AxisSpec xa = value_axis(xlo, xhi, "kN m", true, 1000.0, 5);
+    xa.label = "string torque T_t";
+    const Plot pp(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, xa, value_axis(ylo, yhi, "rad/s"), ps);
+    pp.draw_axes(c);
+    const auto to_px = [&](std::size_t i) { return Vec2{pp.to_px_x(string_torque[i]), pp.to_px_y(t.omega_b[i])}; };
+    std::vector<Vec2> pts;
+    c.push_clip(pp.area());
+    // The approach from rest in grey, the settled cycle (window W) in the bit colour.
+    for (std::size_t i = 0; i <= first && i < t.size(); ++i) pts.push_back(to_px(i));
+    if (pts.size() >= 2) c.polyline(pts, {1.5f * u, Color::hex(0xB8C2CC)});
+    pts.clear();
+    for (std::size_t i = first; i < t.size(); ++i) pts.push_back(to_px(i));
+    if (pts.size() >= 2) c.polyline(pts, {2.5f * u, render::palette::bit});
+    c.pop_clip();
+    const std::vector<LegendEntry> cycle_legend = {{"from rest", {2 * u, Color::hex(0xB8C2CC)}, false},
+                                                   {"last 20 s", {3 * u, render::palette::bit}, false}};
+    Plot::draw_legend(c, {cycle_card.right() - 24 * u, cycle_card.y + 33 * u}, cycle_legend,
+                      std::round(type::legend * u * 2) / 2, theme::text_secondary, HAlign::Right);
+
+    // Figures: what a controller has to remove.
+    const Rect fin = draw_card(c, figures_card, "The limit cycle in numbers", "over the last 20 s");
+    struct Row {
+        std::string label, value;
+    };
+    char buf[96];
+    std::vector<Row> rows;
+    const auto add = [&](std::string label, std::string value) { rows.push_back({std::move(label), std::move(value)}); };
+    if (lc.period_s) {
+        std::snprintf(buf, sizeof buf, "%.2f s (%.3f Hz)", *lc.period_s, 1.0 / *lc.period_s);
+        add("Stick-slip period", buf);
+    } else {
+        add("Stick-slip period", "\xE2\x80\x94 (fewer than 2 stick entries)");
+    }
+    std::snprintf(buf, sizeof buf, "%.2f rad/s = %.2f \xC3\x97 its mean %.2f rad/s", lc.bit_peak,
+                  lc.bit_mean > 0 ? lc.bit_peak / lc.bit_mean : 0.0, lc.bit_mean);
+    add("Peak bit speed", buf);
+    std::snprintf(buf, sizeof buf, "%.1f %% of the time, %d stick entries", lc.stick_share * 100.0, lc.stick_entries);
+    add("Bit stuck", buf);
+    std::snprintf(buf, sizeof buf, "%.2f rad/s mean, swings \xC2\xB1%.1f %%", lc.top_mean, lc.top_swing * 100.0);
+    add("Top-drive speed", buf);
+    std::snprintf(buf, sizeof buf, "%s (SSI = %s)", run.metrics.suppressed ? "suppressed" : "present",
+                  fixed(run.metrics.ssi, 3).c_str());
+    add("Stick-slip", buf);
+    std::snprintf(buf, sizeof buf, "%s kN m peak, %s kN m RMS", fixed(run.metrics.torque_max_Nm / 1000, 2).c_str(),
+                  fixed(run.metrics.torque_rms_Nm / 1000, 2).c_str());
+    add("Top-drive torque", buf);
+    std::snprintf(buf, sizeof buf, "%s rad/s", fixed(run.metrics.observer_rmse_rad_s, 3).c_str());
+    add("Observer RMSE", buf);
+    const float rh = std::floor(fin.h / static_cast<float>(rows.size()));
+    TextStyle label = text_style(c, type::body, theme::text_secondary);
+    TextStyle value = text_style(c, type::body, theme::text, render::FontFace::Bold);
+    label.valign = value.valign = VAlign::Middle;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const float cy = fin.y + rh * (static_cast<float>(i) + 0.5f);
+        c.text({fin.x, cy}, rows[i].label, label);
+        c.text({fin.x + 250 * u, cy}, rows[i].value, value);
+        if (i + 1 < rows.size())
+            c.fill_rect({fin.x, std::round(fin.y + rh * static_cast<float>(i + 1)), fin.w, std::max(1.0f, std::round(u))}, theme::rule);
+    }
+}
+
+}  // namespace stickslip::report::detail

@@ -1,0 +1,171 @@
+// Summary: grouped bars of five metrics, scenarios as groups and controllers as bars.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "report/pages_detail.hpp"
+
+namespace stickslip::report::detail {
+
+namespace {
+
+struct Chart {
+    const char* title;
+    const char* note;
+    std::string unit;
+    double scale;
+    double (*value)(const Metrics&);  ///< NaN: no value; +inf: "never"
+    double threshold;                 ///< drawn as a dashed line when > 0
+    const char* threshold_label;
+};
+
+double ssi_of(const Metrics& m) { return m.ssi; }
+double settling_of(const Metrics& m) {
+    return m.settling_time_s ? *m.settling_time_s : std::numeric_limits<double>::infinity();
+}
+double overshoot_of(const Metrics& m) { return m.overshoot_pct; }
+double p2p_of(const Metrics& m) { return m.p2p_rad_s; }
+double torque_of(const Metrics& m) { return m.torque_max_Nm; }
+
+void bar_chart(Canvas& c, const Rect& card, const Chart& chart, const std::vector<const ScenarioRuns*>& groups,
+               const std::vector<ControllerKind>& controllers) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, chart.title, chart.note);
+    double hi = 0.0;
+    for (const ScenarioRuns* g : groups)
+        for (const RunResult& r : g->runs) {
+            const double v = chart.value(r.metrics);
+            if (std::isfinite(v)) hi = std::max(hi, v);
+        }
+    // The threshold sets the scale only when a value comes near it; otherwise the bars would
+    // vanish under it and a note says where it is.
+    const bool threshold_on_scale = chart.threshold > 0 && hi > chart.threshold * 0.5;
+    if (threshold_on_scale) hi = std::max(hi, chart.threshold * 1.2);
+    AxisSpec y = value_axis(0, hi > 0 ? hi : 1.0, chart.unit, true, chart.scale, 4);
+    std::vector<std::string> labels;
+    std::vector<std::vector<double>> values;
+    std::vector<Color> colors;
+    for (ControllerKind k : controllers) colors.push_back(controller_color(k));
+    for (const ScenarioRuns* g : groups) {
+        labels.push_back(g->scenario().name);
+        std::vector<double> row;
+        for (ControllerKind k : controllers) {
+            const RunResult* r = g->find(k);
+            const double v = r ? chart.value(r->metrics) : std::numeric_limits<double>::quiet_NaN();
+            row.push_back(std::isfinite(v) ? v : 0.0);  // absent values are drawn below
+        }
+        values.push_back(std::move(row));
+    }
+    PlotStyle style = plot_style(c);
+    style.grid_x = false;
+    style.margin_bottom = std::round(34 * u);
+    const Plot p(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, Plot::bar_axis(static_cast<int>(groups.size())),
+                 y, style);
+    p.draw_axes(c);
+    p.draw_bar_groups(c, labels, values, colors);
+    // "Never" (settling) as a hollow full-height bar with ∞ over it; no value as "n/a".
+    const float group_fill = 0.75f;
+    TextStyle mark = text_style(c, type::small, theme::text_secondary, render::FontFace::Bold);
+    mark.halign = HAlign::Center;
+    mark.valign = VAlign::Bottom;
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        const float x0 = p.to_px_x(double(gi) + (1.0 - group_fill) * 0.5);
+        const float x1 = p.to_px_x(double(gi) + 1.0 - (1.0 - group_fill) * 0.5);
+        const float bar = (x1 - x0) / float(controllers.size());
+        for (std::size_t s = 0; s < controllers.size(); ++s) {
+            const RunResult* r = groups[gi]->find(controllers[s]);
+            const double v = r ? chart.value(r->metrics) : std::numeric_limits<double>::quiet_NaN();
+            if (std::isfinite(v)) continue;
+            const Rect b{std::round(x0 + bar * s) + 1, p.area().y + 24 * u, std::round(bar) - 2, p.area().h - 24 * u - 1};
+            if (std::isinf(v)) {
+                c.stroke_rect(b.inset(std::max(1.0f, u)), std::max(1.5f, 2 * u), colors[s]);
+                c.text({b.x + b.w * 0.5f, b.y - 2 * u}, "\xE2\x88\x9E", mark);
+            } else {
+                c.text({b.x + b.w * 0.5f, p.area().bottom() - 4 * u}, "n/a", mark);
+            }
+        }
+    }
+    if (chart.threshold > 0 && !threshold_on_scale) {
+        TextStyle tl = text_style(c, type::small, theme::pass, render::FontFace::Bold);
+        tl.halign = HAlign::Right;
+        tl.valign = VAlign::Top;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "every run below %g: all suppressed", chart.threshold);
+        c.text({p.area().right() - 4 * u, p.area().y + 4 * u}, buf, tl);
+    }
+    if (threshold_on_scale) {
+        const float ty = std::floor(p.to_px_y(chart.threshold)) + 0.5f;
+        c.line({p.area().x, ty}, {p.area().right(), ty}, {std::max(1.0f, 2 * u), theme::fail, 6 * u, 4 * u});
+        TextStyle tl = text_style(c, type::small, theme::fail);
+        tl.halign = HAlign::Right;
+        tl.valign = VAlign::Bottom;
+        c.text({p.area().right() - 4 * u, ty - 5 * u}, chart.threshold_label, tl);
+    }
+}
+
+}  // namespace
+
+void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
+    const float u = unit_of(c);
+    std::vector<const ScenarioRuns*> groups;
+    const ScenarioRuns* open = nullptr;
+    for (const ScenarioRuns& r : *ctx.runs) {
+        if (r.scenario().drive.open_loop) {
+            if (!open) open = &r;
+        } else {
+            groups.push_back(&r);
+        }
+    }
+    const auto& controllers = ctx.spec->controllers;
+    const Chart charts[] = {
+        {"Stick-slip severity SSI", "\xE2\x80\x93, over the metrics window", "\xE2\x80\x93", 1, ssi_of, 0.05,
+         "suppressed below 0.05"},
+        {"Settling time", "5 % band, to the end", "s", 1, settling_of, 0, ""},
+        {"Bit-speed overshoot", "over \xCF\x89_{ref}", "%", 1, overshoot_of, 0, ""},
+        {"Bit-speed peak-to-peak", "over the metrics window", "rad/s", 1, p2p_of, 0, ""},
+        {"Peak top-drive torque", "max |T_m| over the run", "kN m", 1000, torque_of, 0, ""},
+    };
+    const float gap = std::round(24 * u);
+    const float w = std::floor((content.w - 2 * gap) / 3), h = std::floor((content.h - gap) / 2);
+    for (int i = 0; i < 6; ++i) {
+        const Rect card{content.x + (w + gap) * float(i % 3), content.y + (h + gap) * float(i / 3), i % 3 == 2 ? content.right() - (content.x + (w + gap) * 2) : w, h};
+        if (i < 5) {
+            if (groups.empty()) {
+                const Rect in = draw_card(c, card, charts[i].title);
+                c.text({in.x, in.y + 30 * u}, "no closed-loop scenario in this report", text_style(c, type::body, theme::muted));
+            } else {
+                bar_chart(c, card, charts[i], groups, controllers);
+            }
+            continue;
+        }
+        // Legend and reading notes.
+        const Rect in = draw_card(c, card, "How to read");
+        TextStyle name = text_style(c, type::body, theme::text, render::FontFace::Bold);
+        name.valign = VAlign::Middle;
+        float y = in.y + 14 * u;
+        for (ControllerKind k : controllers) {
+            c.fill_rounded_rect({in.x, std::round(y - 9 * u), 18 * u, 18 * u}, 3 * u, controller_color(k));
+            c.text({in.x + 30 * u, y}, display_name(k), name);
+            y += 34 * u;
+        }
+        TextStyle note = text_style(c, type::small, theme::text_secondary);
+        y += 14 * u;
+        y = draw_wrapped(c, {in.x, y},
+                         "Groups are scenarios, bars are controllers. \xE2\x88\x9E over a hollow bar: the bit speed never "
+                         "stays inside the 5 % band (no settling time).",
+                         note, in.w, 23 * u);
+        if (open && !open->runs.empty()) {
+            const Metrics& m = open->runs.front().metrics;
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "For reference, the open loop (%s): SSI %s, peak-to-peak %s rad/s, peak torque %s kN m.",
+                          open->scenario().name.c_str(), fixed(m.ssi, 3).c_str(), fixed(m.p2p_rad_s, 2).c_str(),
+                          fixed(m.torque_max_Nm / 1000, 2).c_str());
+            y = draw_wrapped(c, {in.x, y + 6 * u}, buf, note, in.w, 23 * u);
+        }
+        draw_wrapped(c, {in.x, y + 6 * u}, "Exact values: the tables on the scenario pages and data/metrics.json.", note, in.w, 23 * u);
+    }
+}
+
+}  // namespace stickslip::report::detail

@@ -1,0 +1,327 @@
+#include "report/pages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cctype>
+#include <cstring>
+#include <limits>
+
+#include "render/frame.hpp"
+#include "report/pages_detail.hpp"
+
+namespace stickslip::report {
+
+namespace detail {
+
+PlotStyle plot_style(const Canvas& c) {
+    const float u = unit_of(c);
+    PlotStyle s;
+    s.tick_font_size = std::round(type::tick * u * 2) / 2;
+    s.label_font_size = s.tick_font_size;
+    s.tick_length = std::round(5 * u);
+    s.line_width = std::max(1.0f, std::round(u));
+    s.margin_top = std::round(26 * u);
+    s.margin_right = std::round(16 * u);
+    s.text = theme::text_secondary;
+    return s;
+}
+
+AxisSpec time_axis(double duration_s) {
+    AxisSpec a;
+    a.range = render::nice_axis(0.0, duration_s, 6);
+    a.unit = "s";
+    a.label = "time";
+    return a;
+}
+
+AxisSpec value_axis(double lo, double hi, const std::string& unit, bool with_zero, double scale, int ticks) {
+    if (with_zero) {
+        lo = std::min(lo, 0.0);
+        hi = std::max(hi, 0.0);
+    }
+    AxisSpec a;
+    a.range = render::nice_axis(lo, hi, ticks);
+    a.unit = unit;
+    a.scale = scale;
+    return a;
+}
+
+void extend(double& lo, double& hi, const std::vector<double>& v) {
+    for (double x : v) {
+        if (!std::isfinite(x)) continue;
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+    }
+}
+
+void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, bool label) {
+    const float u = unit_of(c);
+    const Rect& a = p.area();
+    const float x0 = std::round(p.to_px_x(end_s - window_s));
+    const float x1 = std::round(p.to_px_x(end_s));
+    c.fill_rect({x0, a.y, x1 - x0, a.h}, Color::hex(0xF1F4F8));
+    c.line({x0 + 0.5f, a.y}, {x0 + 0.5f, a.bottom()}, {std::max(1.0f, u), Color::hex(0xC3CCD6), 4 * u, 4 * u});
+    if (!label) return;
+    TextStyle ts = text_style(c, type::small - 1, theme::muted);
+    ts.halign = HAlign::Right;
+    ts.valign = VAlign::Top;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "metrics window W: last %g s", window_s);
+    c.text({x1 - 8 * u, a.y + 6 * u}, buf, ts);
+}
+
+float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes) {
+    const PlotStyle style = plot_style(c);
+    float m = 0;
+    for (const AxisSpec& a : y_axes) m = std::max(m, Plot::left_margin_for(c, a, style));
+    return m;
+}
+
+std::string word_subscripts(const std::string& text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if (ch == '_' && i + 1 < text.size() && text[i + 1] != '{' && i > 0 && text[i - 1] != ' ') {
+            std::size_t j = i + 1;
+            while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) != 0)) ++j;
+            out += "_{" + text.substr(i + 1, j - i - 1) + "}";
+            i = j - 1;
+        } else {
+            out += ch;
+        }
+    }
+    return out;
+}
+
+const char* display_name(ControllerKind kind) { return render::controller_display_name(kind); }
+
+std::string pretty(const std::string& text) {
+    std::string out;
+    std::size_t i = 0;
+    // Word by word: controller names to their display form.
+    while (i < text.size()) {
+        std::size_t j = i;
+        while (j < text.size() && text[j] != ' ' && text[j] != ',' && text[j] != ';' && text[j] != ':' && text[j] != ')' &&
+               text[j] != '(')
+            ++j;
+        std::string word = text.substr(i, j - i);
+        const bool possessive = word.size() > 2 && word.compare(word.size() - 2, 2, "'s") == 0;
+        const std::string stem = possessive ? word.substr(0, word.size() - 2) : word;
+        if (const auto kind = controller_from_name(stem)) word = std::string(display_name(*kind)) + (possessive ? "'s" : "");
+        if (word == "ssi") word = "SSI";
+        out += word;
+        if (j < text.size()) out += text[j];
+        i = j + 1;
+    }
+    const std::pair<const char*, const char*> swaps[] = {
+        {">=", "\xE2\x89\xA5"}, {"<=", "\xE2\x89\xA4"}, {"+-", "\xC2\xB1"},     {"omega_r", "\xCF\x89_r"},
+        {"omega_b", "\xCF\x89_b"}, {" - ", " \xE2\x80\x93 "}, {" -- ", " \xE2\x80\x93 "}, {" x ", " \xC3\x97 "}, {"\xC2\xA7", "section "},
+    };
+    for (const auto& [from, to] : swaps) {
+        for (std::size_t p = out.find(from); p != std::string::npos; p = out.find(from, p + std::strlen(to)))
+            out.replace(p, std::strlen(from), to);
+    }
+    return out;
+}
+
+std::string scenario_summary(const Scenario& s, bool with_window) {
+    char buf[96];
+    std::string out;
+    if (s.drive.open_loop) {
+        std::snprintf(buf, sizeof buf, "T_m = %.1f kN m constant", s.drive.torque_Nm / 1000.0);
+    } else {
+        std::snprintf(buf, sizeof buf, "\xCF\x89_{ref} = %.2f rad/s", s.drive.omega_ref);
+    }
+    out += buf;
+    std::snprintf(buf, sizeof buf, "W_{ob} = %.1f kN", s.plant.W_ob / 1000.0);
+    out += kMiddleDot;
+    out += buf;
+    std::snprintf(buf, sizeof buf, "%g s simulated", s.duration_s);
+    out += kMiddleDot;
+    out += buf;
+    if (!with_window) return out;
+    std::snprintf(buf, sizeof buf, "metrics over the last %g s", s.metrics_window_s);
+    out += kMiddleDot;
+    out += buf;
+    return out;
+}
+
+const std::vector<MetricColumn>& metric_columns() {
+    static const std::vector<MetricColumn> cols = {
+        {"SSI", "\xE2\x80\x93", 4, 1, true},
+        {"Peak-to-peak", "rad/s", 3, 1, true},
+        {"Overshoot", "%", 1, 1, true},
+        {"Settling time", "s", 2, 1, true},
+        {"Stick fraction", "\xE2\x80\x93", 3, 1, true},
+        {"Stick events", "\xE2\x80\x93", 0, 1, true},
+        {"Peak |T_m|", "kN m", 2, 1000, true},
+        {"RMS T_m", "kN m", 2, 1000, true},
+        {"ITAE", "rad s", 1, 1, true},
+        {"Observer RMSE", "rad/s", 3, 1, true},
+    };
+    return cols;
+}
+
+double metric_value(const Metrics& m, std::size_t j) {
+    switch (j) {
+        case 0: return m.ssi;
+        case 1: return m.p2p_rad_s;
+        case 2: return m.overshoot_pct;
+        case 3: return m.settling_time_s ? *m.settling_time_s : std::numeric_limits<double>::infinity();
+        case 4: return m.stick_fraction;
+        case 5: return m.stick_events;
+        case 6: return m.torque_max_Nm;
+        case 7: return m.torque_rms_Nm;
+        case 8: return m.itae;
+        case 9: return m.observer_rmse_rad_s;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string metric_text(const Metrics& m, std::size_t j) {
+    const MetricColumn& col = metric_columns()[j];
+    const double v = metric_value(m, j);
+    if (j == 3 && !m.settling_time_s) return "never";
+    if (!std::isfinite(v)) return "\xE2\x80\x94";
+    return fixed(v / col.scale, col.decimals);
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs) {
+    ClaimInputs in;
+    for (const ScenarioRuns& s : runs) in.runs[s.scenario().name] = s.runs;
+    return evaluate_claims(in);
+}
+
+const char* verdict_label(Verdict v) {
+    switch (v) {
+        case Verdict::Holds: return "REPRODUCED";
+        case Verdict::DoesNotHold: return "NOT REPRODUCED";
+        case Verdict::NotEvaluated: return "NOT EVALUATED";
+    }
+    return "?";
+}
+
+std::vector<PagePlan> plan_pages(const ReportContext& ctx) {
+    std::vector<PagePlan> pages;
+    const auto add = [&](PageKind kind, int scenario, const std::string& slug, std::string title, std::string caption) {
+        PagePlan p;
+        p.kind = kind;
+        p.scenario = scenario;
+        char num[16];
+        std::snprintf(num, sizeof num, "%02d", static_cast<int>(pages.size()) + 1);
+        p.file = std::string("pages/") + num + "-" + slug + ".png";
+        p.title = std::move(title);
+        p.caption = std::move(caption);
+        pages.push_back(std::move(p));
+    };
+    const auto& all = *ctx.runs;
+    for (PageKind kind : ctx.spec->pages) {
+        switch (kind) {
+            case PageKind::Cover:
+                add(kind, -1, "cover", ctx.spec->title,
+                    "Cover: the rig model, its parameters (Table 1) and the controllers with their gains.");
+                break;
+            case PageKind::Scenarios:
+                for (std::size_t i = 0; i < all.size(); ++i) {
+                    const Scenario& s = all[i].scenario();
+                    const std::string title = s.title.empty() ? s.name : s.title;
+                    add(kind, static_cast<int>(i), s.name, title,
+                        s.drive.open_loop
+                            ? title + ": the stick-slip limit cycle the controllers are up against, with its metrics."
+                            : title + ": bit speed, top-drive speed and torque of each controller, and their metrics.");
+                }
+                break;
+            case PageKind::Summary:
+                add(kind, -1, "summary", "Summary",
+                    "Summary: SSI, settling time, overshoot, peak-to-peak and peak torque per controller and scenario.");
+                break;
+            case PageKind::Claims: {
+                int held = 0;
+                for (const auto& c : ctx.claims) held += c.verdict == Verdict::Holds;
+                char buf[160];
+                std::snprintf(buf, sizeof buf,
+                              "The paper's claims C1\xE2\x80\x93" "C4 tested against the metrics: %d of %zu reproduced.",
+                              held, ctx.claims.size());
+                add(kind, -1, "claims", "Claims", buf);
+                break;
+            }
+            case PageKind::Observer:
+                add(kind, -1, "observer", "Observer",
+                    "Observer: estimated against true bit speed and friction torque, and the estimation error.");
+                break;
+        }
+    }
+    return pages;
+}
+
+void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>& pages, std::size_t index) {
+    const PagePlan& p = pages.at(index);
+    PageHeader h;
+    h.number = static_cast<int>(index) + 1;
+    h.count = static_cast<int>(pages.size());
+    h.report_title = ctx.spec->title;
+    h.footer = "stickslip report" + std::string(kMiddleDot) + ctx.spec->file.filename().string() + kMiddleDot + p.file;
+    const auto& all = *ctx.runs;
+    switch (p.kind) {
+        case PageKind::Cover: {
+            h.title = ctx.spec->title;
+            h.subtitle = ctx.spec->subtitle.empty() ? "Controller comparison" : ctx.spec->subtitle;
+            h.subtitle_subscripts = false;
+            const Rect content = draw_page_frame(c, h);
+            draw_cover(c, ctx, content);
+            break;
+        }
+        case PageKind::Scenarios: {
+            const ScenarioRuns& r = all.at(static_cast<std::size_t>(p.scenario));
+            h.title = word_subscripts(p.title);
+            h.title_subscripts = true;
+            h.subtitle = scenario_summary(r.scenario());
+            const Rect content = draw_page_frame(c, h);
+            if (r.scenario().drive.open_loop)
+                draw_open_loop(c, ctx, r, content);
+            else
+                draw_scenario(c, ctx, r, content);
+            break;
+        }
+        case PageKind::Summary: {
+            h.title = "Summary: every controller on every closed-loop scenario";
+            h.subtitle = "Metrics of the true plant states (SPEC, section 6)" + std::string(kMiddleDot) +
+                         "lower is better in every chart";
+            const Rect content = draw_page_frame(c, h);
+            draw_summary(c, ctx, content);
+            break;
+        }
+        case PageKind::Claims: {
+            int held = 0, evaluated = 0;
+            for (const auto& cl : ctx.claims) {
+                held += cl.verdict == Verdict::Holds;
+                evaluated += cl.verdict != Verdict::NotEvaluated;
+            }
+            h.title = "The paper's claims, tested";
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "%d of %zu claims reproduced (%d evaluated)%sverdicts computed from the metrics by "
+                          "src/sim/claims, not written by hand",
+                          held, ctx.claims.size(), evaluated, kMiddleDot);
+            h.subtitle = buf;
+            const Rect content = draw_page_frame(c, h);
+            draw_claims(c, ctx, content);
+            break;
+        }
+        case PageKind::Observer: {
+            h.title = "Bit-speed observer: estimates against the true states";
+            h.subtitle = "PI observer of (\xCF\x89_r, \xCF\x89_b, \xCE\x94\xCF\x86, T_f) from the measured top-drive "
+                         "speed \xCF\x89_r and the torque T_m only (eq 13)";
+            const Rect content = draw_page_frame(c, h);
+            draw_observer(c, ctx, content);
+            break;
+        }
+    }
+}
+
+}  // namespace stickslip::report

@@ -1,0 +1,42 @@
+#pragma once
+// Report pages as data and drawing: which pages a report has (slug, caption) and a pure
+// function that draws page i on a Canvas of any 16:9 size (designed at 1920 x 1080).
+#include <string>
+#include <vector>
+
+#include "render/canvas.hpp"
+#include "report/report_spec.hpp"
+#include "report/runs.hpp"
+#include "sim/claims.hpp"
+
+namespace stickslip::report {
+
+/// Everything the pages are drawn from.
+struct ReportContext {
+    const ReportSpec* spec = nullptr;
+    const std::vector<ScenarioRuns>* runs = nullptr;
+    std::vector<ClaimResult> claims;
+};
+
+/// The claims C1-C4, computed from the runs (scenarios named open-loop, nominal, low-speed,
+/// high-wob; the others are ignored, missing ones make a claim "not evaluated").
+std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs);
+
+struct PagePlan {
+    PageKind kind = PageKind::Cover;
+    int scenario = -1;        ///< Scenarios: index into the runs
+    std::string file;         ///< "pages/01-cover.png"
+    std::string title;        ///< page heading
+    std::string caption;      ///< one line for index.html
+};
+
+/// The pages in order (a "scenarios" entry becomes one page per scenario).
+std::vector<PagePlan> plan_pages(const ReportContext& ctx);
+
+/// Draws page `index` of `pages`.
+void draw_page(render::Canvas& canvas, const ReportContext& ctx, const std::vector<PagePlan>& pages, std::size_t index);
+
+/// Display text for a verdict on the claims page and in index.html.
+const char* verdict_label(Verdict v);
+
+}  // namespace stickslip::report

@@ -1,0 +1,74 @@
+#pragma once
+// Internal to the page drawing code: one function per page kind and shared helpers.
+#include <string>
+#include <vector>
+
+#include "render/plot.hpp"
+#include "report/page_kit.hpp"
+#include "report/pages.hpp"
+
+namespace stickslip::report::detail {
+
+using render::AxisSpec;
+using render::LegendEntry;
+using render::NiceAxis;
+using render::Plot;
+using render::PlotStyle;
+using render::Stroke;
+
+void draw_cover(Canvas& c, const ReportContext& ctx, const Rect& content);
+void draw_scenario(Canvas& c, const ReportContext& ctx, const ScenarioRuns& runs, const Rect& content);
+void draw_open_loop(Canvas& c, const ReportContext& ctx, const ScenarioRuns& runs, const Rect& content);
+void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content);
+void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content);
+void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content);
+
+/// Plot style at the page's scale.
+PlotStyle plot_style(const Canvas& c);
+/// Time axis 0 .. duration, s.
+AxisSpec time_axis(double duration_s);
+/// A value axis over [lo, hi] (0 included when `with_zero`).
+AxisSpec value_axis(double lo, double hi, const std::string& unit, bool with_zero = true, double scale = 1.0,
+                    int ticks = 5);
+/// min and max of the finite values in v.
+void extend(double& lo, double& hi, const std::vector<double>& v);
+
+/// Shades the metrics window (the last `window_s`) of a time plot and labels it.
+/// The left margin that aligns the data areas of stacked plots with these y axes.
+float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes);
+
+void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, bool label = true);
+
+/// String torque T_t at trace sample i, N m.
+inline double string_torque_of(const PlantParams& p, const Trace& t, std::size_t i) {
+    return string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
+}
+
+/// The metrics table of runs (SPEC §6), one row per run; returns its height, px.
+float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height);
+
+/// Controller display name ("TF-SMC-PID").
+const char* display_name(ControllerKind kind);
+/// Claim text made typographic: controller names in display form, >= as ≥, omega_r as ω_r.
+std::string pretty(const std::string& text);
+/// User text with "W_ob"-style names: the whole word after '_' becomes the subscript ("W_{ob}").
+std::string word_subscripts(const std::string& text);
+/// "ω_ref = 9.32 rad/s · W_ob = 97.5 kN · ..." for a scenario.
+std::string scenario_summary(const Scenario& s, bool with_window = true);
+
+/// The common number formats of the metric columns.
+struct MetricColumn {
+    std::string header, unit;
+    int decimals;
+    double scale;  ///< shown value = value / scale
+    bool lower_is_better;
+};
+const std::vector<MetricColumn>& metric_columns();
+/// Value of column j for a run (NaN when absent; settling "never" is +inf).
+double metric_value(const Metrics& m, std::size_t column);
+/// Text of column j for a run.
+std::string metric_text(const Metrics& m, std::size_t column);
+
+inline constexpr const char* kMiddleDot = " \xC2\xB7 ";
+
+}  // namespace stickslip::report::detail

@@ -1,0 +1,254 @@
+#include "report/report_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_json.hpp"
+#include "render/frame_renderer.hpp"
+#include "video/mp4_writer.hpp"
+
+namespace stickslip::report {
+namespace {
+
+namespace fs = std::filesystem;
+using json::Object;
+using json::Range;
+using json::Value;
+namespace lim = report_limits;
+
+constexpr PageKind kAllPages[] = {PageKind::Cover, PageKind::Scenarios, PageKind::Summary, PageKind::Claims,
+                                  PageKind::Observer};
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+
+std::string one_line(Object& obj, const std::string& key, std::size_t max_length) {
+    std::string s = obj.string(key, max_length);
+    for (const unsigned char ch : s)
+        if (ch < 0x20 || ch == 0x7f) obj.fail(key, "the text contains a control character", "a single line of text");
+    return s;
+}
+
+/// A name from a fixed list, refused with the nearest one as a hint.
+std::string pick(const Value& v, const std::vector<std::string>& allowed, std::string_view what) {
+    const std::string s = v.string(64);
+    if (std::find(allowed.begin(), allowed.end(), s) != allowed.end()) return s;
+    std::string msg = "unknown " + std::string(what) + " " + json::Json(s).dump(-1, ' ', true, json::Json::error_handler_t::replace);
+    if (const auto near = json::nearest(s, allowed)) msg += "; did you mean '" + *near + "'?";
+    v.fail(msg, "one of: " + join(allowed));
+}
+
+void read_scenarios(Object& root, const fs::path& base_dir, ReportSpec& spec) {
+    const auto items = root.array("scenarios", lim::max_scenarios);
+    if (items.empty())
+        root.fail("scenarios", "the list is empty",
+                  "1 to " + std::to_string(lim::max_scenarios) + " scenario file paths, relative to the report file");
+    for (const Value& item : items) {
+        ScenarioEntry e;
+        e.file_text = item.string(4096);
+        if (e.file_text.empty()) item.fail("the path is empty", "a scenario file path, relative to the report file");
+        const fs::path p(e.file_text);
+        e.file = p.is_absolute() ? p : (base_dir / p).lexically_normal();
+        std::error_code ec;
+        if (!fs::is_regular_file(e.file, ec))
+            item.fail("no scenario file " + e.file.string() + (fs::exists(e.file, ec) ? " (not a regular file)" : " (no such file)"),
+                      "a scenario file path, relative to the report file");
+        try {
+            e.scenario = load_scenario(e.file);
+        } catch (const InputError& err) {
+            item.fail(std::string("bad scenario: ") + err.what());
+        }
+        for (const ScenarioEntry& other : spec.scenarios)
+            if (other.scenario.name == e.scenario.name)
+                item.fail("scenario name '" + e.scenario.name + "' is also the name of " + other.file_text,
+                          "scenarios with distinct names (they name the output files)");
+        spec.scenarios.push_back(std::move(e));
+    }
+}
+
+void read_controllers(Object& root, ReportSpec& spec) {
+    static const std::vector<std::string> closed = {"pid", "smc", "tf-smc", "tf-smc-pid"};
+    const auto items = root.optional_array("controllers", 4);
+    if (!items) {
+        for (const auto& n : closed) spec.controllers.push_back(*controller_from_name(n));
+    } else {
+        if (items->empty()) root.fail("controllers", "the list is empty", "1 to 4 of: " + join(closed));
+        for (const Value& item : *items) {
+            const ControllerKind kind = *controller_from_name(pick(item, closed, "controller"));
+            if (std::find(spec.controllers.begin(), spec.controllers.end(), kind) != spec.controllers.end())
+                item.fail(std::string("controller '") + controller_name(kind) + "' is listed twice", "each controller once");
+            spec.controllers.push_back(kind);
+        }
+    }
+    // Every closed-loop scenario needs gains for every compared controller.
+    for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
+        const Scenario& s = spec.scenarios[i].scenario;
+        if (s.drive.open_loop) continue;
+        for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+            const ControllerKind kind = spec.controllers[c];
+            const bool has = std::any_of(s.controllers.begin(), s.controllers.end(),
+                                         [&](const ControllerSpec& cs) { return cs.kind == kind; });
+            if (!has)
+                json::fail_at(spec.file.string(), items ? "$.controllers[" + std::to_string(c) + "]" : "$.scenarios[" + std::to_string(i) + "]",
+                              std::string("scenario ") + spec.scenarios[i].file_text + " has no gains for '" +
+                                  controller_name(kind) + "'",
+                              "every closed-loop scenario to list every compared controller under \"controllers\"");
+        }
+    }
+}
+
+void read_pages(Object& root, ReportSpec& spec) {
+    const auto items = root.optional_array("pages", std::size(kAllPages));
+    if (!items) {
+        spec.pages.assign(std::begin(kAllPages), std::end(kAllPages));
+        return;
+    }
+    if (items->empty()) root.fail("pages", "the list is empty", "1 or more of: " + join(page_names()));
+    for (const Value& item : *items) {
+        const std::string name = pick(item, page_names(), "page");
+        PageKind kind = PageKind::Cover;
+        for (PageKind k : kAllPages)
+            if (name == page_name(k)) kind = k;
+        if (std::find(spec.pages.begin(), spec.pages.end(), kind) != spec.pages.end())
+            item.fail("page '" + name + "' is listed twice", "each page once");
+        spec.pages.push_back(kind);
+    }
+}
+
+void read_observer(Object& root, ReportSpec& spec) {
+    std::vector<std::string> closed_names;
+    for (const auto& e : spec.scenarios)
+        if (!e.scenario.drive.open_loop) closed_names.push_back(e.scenario.name);
+    std::vector<std::string> controller_list;
+    for (ControllerKind k : spec.controllers) controller_list.emplace_back(controller_name(k));
+    spec.observer_controller = spec.controllers.back();
+    if (!closed_names.empty()) spec.observer_scenario = closed_names.front();
+    auto obj = root.optional_object("observer");
+    if (!obj) return;
+    obj->allow_only({"scenario", "controller"});
+    if (auto v = obj->get("scenario")) {
+        if (closed_names.empty()) v->fail("the report has no closed-loop scenario", "a closed-loop scenario's name");
+        spec.observer_scenario = pick(*v, closed_names, "closed-loop scenario");
+    }
+    if (auto v = obj->get("controller")) spec.observer_controller = *controller_from_name(pick(*v, controller_list, "controller"));
+}
+
+void read_video(Object& root, ReportSpec& spec) {
+    VideoSettings& v = spec.video;
+    auto obj = root.optional_object("video");
+    if (obj) {
+        obj->allow_only({"enabled", "width", "height", "fps", "speed", "crf", "preset", "threads"});
+        v.enabled = obj->optional_boolean("enabled").value_or(v.enabled);
+        v.width = static_cast<int>(obj->optional_integer("width", render::kMinFrameSize, render::kMaxFrameSize, "px").value_or(v.width));
+        v.height = static_cast<int>(obj->optional_integer("height", render::kMinFrameSize, render::kMaxFrameSize, "px").value_or(v.height));
+        v.fps = static_cast<int>(obj->optional_integer("fps", 1, lim::max_fps, "frames/s").value_or(v.fps));
+        v.speed = obj->number_or("speed", v.speed, Range::positive("simulated s per video s").at_most(lim::max_speed));
+        v.crf = static_cast<int>(obj->optional_integer("crf", 0, 51).value_or(v.crf));
+        v.preset = obj->optional_string("preset", 32).value_or(v.preset);
+        v.threads = static_cast<int>(obj->optional_integer("threads", 0, 64).value_or(v.threads));
+        const auto path = [&](const char* key) { return obj->has(key) ? obj->path_of(key) : obj->path(); };
+        for (const char* key : {"width", "height"}) {
+            const int n = key[0] == 'w' ? v.width : v.height;
+            if (n % 2 != 0)
+                json::fail_at(spec.file.string(), path(key), std::string(key) + " " + std::to_string(n) + " is odd",
+                              "an even number of pixels (H.264 4:2:0)");
+        }
+        try {
+            render::check_frame_size(v.width, v.height);
+            video::Mp4Writer::Settings s;
+            s.width = v.width;
+            s.height = v.height;
+            s.fps = v.fps;
+            s.crf = v.crf;
+            s.preset = v.preset;
+            s.threads = v.threads;
+            video::Mp4Writer::validate(s);
+        } catch (const std::invalid_argument& e) {
+            json::fail_at(spec.file.string(), obj->path(), std::string("video settings refused: ") + e.what());
+        }
+    }
+    if (!v.enabled) return;
+    // Integer time (DESIGN §4): a frame falls on a trace sample.
+    for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
+        const Scenario& s = spec.scenarios[i].scenario;
+        const double per_frame = v.speed * s.output_rate_hz / v.fps;
+        if (per_frame < 1.0 - 1e-9 || std::abs(per_frame - std::round(per_frame)) > 1e-9 * per_frame) {
+            json::fail_at(spec.file.string(), obj && obj->has("speed") ? obj->path_of("speed") : "$.video",
+                          "speed " + json::format_number(v.speed) + " x output rate " + json::format_number(s.output_rate_hz) +
+                              " Hz of " + spec.scenarios[i].file_text + " / fps " + std::to_string(v.fps) + " = " +
+                              json::format_number(per_frame) + " trace samples per frame",
+                          "a whole number >= 1 of samples per frame, e.g. speed = n x fps / rate_hz");
+        }
+        const double frames = std::floor(s.duration_s * s.output_rate_hz / std::round(per_frame) + 1e-9) + 1;
+        if (frames > lim::max_video_frames)
+            json::fail_at(spec.file.string(), obj ? obj->path() : "$", spec.scenarios[i].file_text + " would need " +
+                          json::format_number(frames) + " video frames",
+                          "at most " + json::format_number(lim::max_video_frames) + " frames per video (raise speed)");
+    }
+}
+
+ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
+    ReportSpec spec;
+    spec.file = doc.file();
+    Object root = doc.root();
+    root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video"});
+    if (root.has("title")) spec.title = one_line(root, "title", lim::max_title_length);
+    if (root.has("subtitle")) spec.subtitle = one_line(root, "subtitle", lim::max_subtitle_length);
+    read_scenarios(root, base_dir, spec);
+    read_controllers(root, spec);
+    read_pages(root, spec);
+    read_observer(root, spec);
+    read_video(root, spec);
+    root.finish();
+    return spec;
+}
+
+}  // namespace
+
+const char* page_name(PageKind kind) {
+    switch (kind) {
+        case PageKind::Cover: return "cover";
+        case PageKind::Scenarios: return "scenarios";
+        case PageKind::Summary: return "summary";
+        case PageKind::Claims: return "claims";
+        case PageKind::Observer: return "observer";
+    }
+    return "?";
+}
+
+const std::vector<std::string>& page_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (PageKind k : kAllPages) n.emplace_back(page_name(k));
+        return n;
+    }();
+    return names;
+}
+
+ReportSpec load_report(const fs::path& file) {
+    const json::Document doc = json::Document::load(file);
+    return read_report(doc, file.parent_path().empty() ? fs::path(".") : file.parent_path());
+}
+
+ReportSpec parse_report(std::string_view text, std::string_view file_name, const fs::path& base_dir) {
+    const json::Document doc = json::Document::parse(text, file_name);
+    return read_report(doc, base_dir);
+}
+
+int samples_per_frame(const VideoSettings& video, const Scenario& scenario) {
+    return std::max(1, static_cast<int>(std::lround(video.speed * scenario.output_rate_hz / video.fps)));
+}
+
+int video_frame_count(const VideoSettings& video, const Scenario& scenario) {
+    const long samples = std::lround(scenario.duration_s * scenario.output_rate_hz) + 1;
+    const int per = samples_per_frame(video, scenario);
+    return static_cast<int>((samples - 1) / per + 1);
+}
+
+}  // namespace stickslip::report

@@ -1,0 +1,71 @@
+#pragma once
+// Report files: JSON -> validated ReportSpec (format: docs-report.md). A report names the
+// scenario files to run, the controllers to compare, the pages to draw and the video settings.
+// Validated like scenarios: the first problem is an InputError (exit code 2) with the file and
+// JSON path; nothing is run or written before the whole report has been read.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/scenario.hpp"
+
+namespace stickslip::report {
+
+enum class PageKind { Cover, Scenarios, Summary, Claims, Observer };
+
+/// Name in report JSON ("cover", "scenarios", "summary", "claims", "observer").
+const char* page_name(PageKind kind);
+const std::vector<std::string>& page_names();
+
+struct VideoSettings {
+    bool enabled = true;
+    int width = 1280;             ///< px, even
+    int height = 720;             ///< px, even
+    int fps = 30;                 ///< frames per second of video
+    double speed = 3.0;           ///< simulated seconds per second of video, -
+    int crf = 23;                 ///< x264 constant rate factor
+    std::string preset = "veryfast";  ///< x264 preset
+    int threads = 0;              ///< x264 threads, 0 = auto
+};
+
+struct ScenarioEntry {
+    std::filesystem::path file;   ///< as resolved (relative paths are relative to the report file)
+    std::string file_text;        ///< as written in the report, for messages
+    Scenario scenario;
+};
+
+struct ReportSpec {
+    std::filesystem::path file;   ///< the report file (for messages)
+    std::string title = "Controller comparison";
+    std::string subtitle;
+    std::vector<ScenarioEntry> scenarios;     ///< in file order; names are unique
+    std::vector<ControllerKind> controllers;  ///< closed-loop controllers compared, 1..4
+    std::vector<PageKind> pages;              ///< in file order, each at most once
+    std::string observer_scenario;            ///< the observer page's run
+    ControllerKind observer_controller = ControllerKind::TfSmcPid;
+    VideoSettings video;
+};
+
+namespace report_limits {
+inline constexpr std::size_t max_scenarios = 16;
+inline constexpr std::size_t max_title_length = 120;
+inline constexpr std::size_t max_subtitle_length = 200;
+inline constexpr int max_fps = 120;
+inline constexpr double max_speed = 1000.0;
+inline constexpr double max_video_frames = 200000;  ///< per video: duration / speed * fps
+}  // namespace report_limits
+
+/// Reads and validates a report file and every scenario file it names.
+ReportSpec load_report(const std::filesystem::path& file);
+
+/// The same for text in memory; scenario paths are resolved against `base_dir`.
+ReportSpec parse_report(std::string_view text, std::string_view file_name, const std::filesystem::path& base_dir);
+
+/// Trace samples between video frames for a scenario (speed * rate / fps, a whole number).
+int samples_per_frame(const VideoSettings& video, const Scenario& scenario);
+/// Frames of a scenario's video.
+int video_frame_count(const VideoSettings& video, const Scenario& scenario);
+
+}  // namespace stickslip::report

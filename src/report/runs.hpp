@@ -1,0 +1,32 @@
+#pragma once
+// The report's simulations: every compared controller on every scenario (the open-loop
+// scenarios run their one open-loop controller).
+#include <string>
+#include <vector>
+
+#include "report/report_spec.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::report {
+
+struct ScenarioRuns {
+    const ScenarioEntry* entry = nullptr;       ///< points into the ReportSpec
+    std::vector<ControllerSpec> specs;          ///< in the report's controller order
+    std::vector<RunResult> runs;                ///< one per spec
+
+    const Scenario& scenario() const { return entry->scenario; }
+    /// The run of a controller, or nullptr.
+    const RunResult* find(ControllerKind kind) const;
+};
+
+/// The controllers a scenario runs in this report.
+std::vector<ControllerSpec> report_controllers(const ReportSpec& spec, const Scenario& scenario);
+
+/// Runs everything (in parallel over `threads`, 0 = the core count; results do not depend on
+/// it). SimulationError for a run that blew up.
+std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads = 0);
+
+/// Index of the scenario with this name, or -1.
+int find_scenario(const std::vector<ScenarioRuns>& all, const std::string& name);
+
+}  // namespace stickslip::report
