@@ -488,9 +488,8 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
     const float unit_w = std::round(c.text_width(" s", time_style));
     const float time_y = L.header.y + std::round((quad ? 25 : 29) * u);
     c.text({right, time_y}, " s", time_style);
-    c.text({right - unit_w, time_y}, format_into(buf, now, 1), time_style);
-    // Digits are tabular, so "t =" stays put as long as the digit count does.
-    const float num_w = c.text_width("00.0", time_style);
+    // Digits are tabular, so "t =" moves only when the digit count changes.
+    const float num_w = c.text({right - unit_w, time_y}, format_into(buf, now, 1), time_style);
     c.text({right - unit_w - num_w - std::round(6 * u), time_y}, "t =", time_style);
     TextStyle of = time_style;
     of.size = std::round(12 * u);

@@ -48,7 +48,27 @@ struct ViewKey {
         }
         return k;
     }
-    bool operator==(const ViewKey&) const = default;
+    /// Same as of(v) == *this, without building a key (no allocation per frame).
+    bool matches(const View& v) const {
+        if (v.scenario != scenario || v.layout != layout) return false;
+        std::size_t p = 0, q = 0;
+        for (const RunResult* r : v.runs) {
+            if (p >= pointers.size() || pointers[p++] != r) return false;
+            if (!r) continue;
+            const Trace& t = r->trace;
+            if (p + 2 > pointers.size() || pointers[p++] != t.t_s.data() || pointers[p++] != t.omega_b.data()) {
+                return false;
+            }
+            if (q >= values.size() || values[q++] != double(t.size())) return false;
+            if (t.size()) {
+                if (q + 3 > values.size() || values[q++] != t.t_s.back() || values[q++] != t.omega_b.back() ||
+                    values[q++] != t.T_m.back()) {
+                    return false;
+                }
+            }
+        }
+        return p == pointers.size() && q == values.size();
+    }
 };
 }  // namespace
 
@@ -83,8 +103,8 @@ struct FrameRenderer::Impl {
     }
 
     void prepare(const View& view) {
+        if (cached && cached->matches(view)) return;
         ViewKey key = ViewKey::of(view);
-        if (cached && *cached == key) return;
         validate_view(view);
         plan.reset();
         cached.reset();

@@ -130,9 +130,9 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     TextStyle strong = text_style(c, type::body, theme::text, render::FontFace::Bold);
     y = draw_wrapped(c, {din.x, y + 6 * u}, "Poles: " + pole_list + " 1/s", strong, din.w, 26 * u);
     std::vector<TableColumn> cols = {{"Gain", "", HAlign::Left, 0}, {"Value", "", HAlign::Right, 0}, {"Unit", "", HAlign::Left, 0},
-                                     {"Acts on", "", HAlign::Left, 0}};
-    const char* acts[4] = {"dÏ_r/dt (estimate)", "dÏ_b/dt (estimate)", "dÎÏ/dt (estimate)",
-                           "dT_f/dt (estimate)"};
+                                     {"Corrects", "", HAlign::Left, 0}};
+    const char* acts[4] = {"top-drive speed estimate", "bit speed estimate", "twist estimate \xCE\x94\xCF\x86",
+                           "friction torque estimate T_f"};
     const char* names[4] = {"K_1", "K_2", "K_3", "K_4"};
     const char* units[4] = {"1/s", "1/s", "\xE2\x80\x93", "N m/rad"};
     std::vector<std::vector<TableCell>> rows;
