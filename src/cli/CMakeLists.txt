@@ -1,5 +1,8 @@
 # The command-line tool. Runs from the build tree: shaders and fonts are compiled in.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT STICKSLIP_RENDER)
+  list(FILTER cli_sources EXCLUDE REGEX "/(cmd_video|cmd_frame|cmd_report|view_options)\\.cpp$")
+endif()
 add_executable(stickslip ${cli_sources})
 target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threads)
 target_link_libraries(stickslip PRIVATE stickslip_tune)

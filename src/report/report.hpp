@@ -1,10 +1,51 @@
 #pragma once
-// The controller comparison report (see docs-report.md).
+// The controller comparison report (docs-report.md): a report file in, a folder out:
+//     DIR/index.html, DIR/pages/NN-<slug>.png, DIR/videos/<scenario>.mp4,
+//     DIR/data/metrics.json, DIR/data/<scenario>.csv
+// The folder is built under a temporary name beside DIR and renamed into place at the end,
+// so a failed or interrupted run never leaves a folder that looks complete.
+#include <atomic>
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "report/report_spec.hpp"
 
 namespace stickslip::report {
 
 /// reports/paper.json in the source tree: the report `stickslip report` builds by default.
 std::filesystem::path default_report_path();
+
+struct BuildOptions {
+    /// Progress lines (which scenario, which video, frames, time left); empty: quiet.
+    std::function<void(const std::string& line, bool final)> progress;
+    /// Set (e.g. by SIGINT) to stop: the build throws video::Interrupted and leaves nothing.
+    const std::atomic<bool>* cancel = nullptr;
+    /// Also write the README stills (quad-video frame and a report page, small PNGs) here.
+    std::optional<std::filesystem::path> preview_dir;
+    int page_width = 1920;   ///< px; pages are designed at 1920 x 1080 and scale with the width
+    int page_height = 1080;  ///< px
+    bool videos = true;      ///< false: skip the videos even if the report enables them
+};
+
+struct BuildSummary {
+    int pages = 0;
+    int videos = 0;
+    int video_frames = 0;
+    double seconds = 0.0;
+};
+
+/// Refuses (InputError) an output folder that cannot be made: no writable existing ancestor,
+/// a file in the way, or an existing folder that is neither empty nor an earlier report (a
+/// re-run replaces an earlier report; anything else is left alone). Nothing is created.
+void check_output_dir(const std::filesystem::path& dir);
+
+/// Builds the report into `dir` (replacing an earlier report there). Throws RuntimeFailure
+/// (I/O, encoder, a diverged run) or video::Interrupted; either way nothing is left behind.
+BuildSummary build_report(const ReportSpec& spec, const std::filesystem::path& dir, const BuildOptions& options = {});
+
+/// Name of the file that marks a folder as a stickslip report (so a re-run may replace it).
+inline constexpr const char* kMarkerFile = ".stickslip-report";
 
 }  // namespace stickslip::report

@@ -1,0 +1,56 @@
+// stickslip frame SCENARIO.json --time T --out FILE.png [--controller NAME | --quad] [--size WxH]
+#include <cmath>
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/view_options.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/image.hpp"
+
+namespace stickslip::cli {
+namespace {
+
+struct FrameArgs {
+    ViewOptions view;
+    double time_s = 0.0;
+    std::string out;
+    int fps = 30;
+    double speed = 1.0;
+};
+
+int run_frame(const FrameArgs& a) {
+    const auto [width, height] = parse_size(a.view.size);
+    if (!(a.fps >= 1 && a.fps <= 240)) throw InputError("--fps " + std::to_string(a.fps) + ": expected 1 to 240");
+    if (!(a.speed > 0.0 && a.speed <= 1000.0)) throw InputError("--speed: expected a value in (0, 1000]");
+    check_output_path(a.out, "--out");
+    const auto prepared = prepare_view(a.view);
+    const double duration = prepared->scenario.duration_s;
+    if (!(a.time_s >= 0.0 && a.time_s <= duration))
+        throw InputError("--time " + std::to_string(a.time_s) + ": expected a simulated time from 0 to " +
+                         std::to_string(duration) + " s");
+    // The video frame nearest to T, so the still matches the video pixel for pixel.
+    const int frame = static_cast<int>(std::lround(a.time_s / a.speed * a.fps));
+    const int sample = std::min<int>(sample_for_frame(frame, a.fps, a.speed, prepared->trace_rate_hz()),
+                                     static_cast<int>(prepared->runs.front().trace.size()) - 1);
+    render::FrameRenderer renderer(width, height);
+    render::write_png(a.out, renderer.render(prepared->view, sample));
+    std::fprintf(stderr, "wrote %s (t = %.3f s, %dx%d)\n", a.out.c_str(), sample / prepared->trace_rate_hz(), width, height);
+    return 0;
+}
+
+}  // namespace
+
+void add_frame_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<FrameArgs>();
+    CLI::App* cmd = app.add_subcommand("frame", "Render one still (PNG): the frame the video shows at time T");
+    add_view_options(*cmd, a->view);
+    cmd->add_option("--time", a->time_s, "Simulated time of the still, s")->required();
+    cmd->add_option("--out", a->out, "Output image file (.png)")->required();
+    cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
+    cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
+    cmd->callback([a, &action] { action = [a] { return run_frame(*a); }; });
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,87 @@
+// stickslip video SCENARIO.json --out FILE.mp4 [--controller NAME | --quad] [--size WxH]
+//                 [--fps N] [--crf N] [--preset P] [--speed X]
+#include <cmath>
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/view_options.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "render/frame_renderer.hpp"
+#include "video/interrupt.hpp"
+#include "video/mp4_writer.hpp"
+#include "video/pipeline.hpp"
+
+namespace stickslip::cli {
+namespace {
+
+struct VideoArgs {
+    ViewOptions view;
+    std::string out;
+    int fps = 30;
+    int crf = 20;
+    std::string preset = "medium";
+    double speed = 1.0;
+};
+
+void print_progress(int done, int total, double elapsed) {
+    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+    const double left = rate > 0.0 ? (total - done) / rate : 0.0;
+    std::fprintf(stderr, "\rvideo: frame %d/%d  %.0f frames/s  %.0f s left   ", done, total, rate, left);
+    if (done == total) std::fputc('\n', stderr);
+}
+
+int run_video(const VideoArgs& a) {
+    const auto [width, height] = parse_size(a.view.size);
+    if (!(a.speed > 0.0 && a.speed <= 1000.0))
+        throw InputError("--speed " + std::to_string(a.speed) + ": expected simulated seconds per video second in (0, 1000]");
+    video::Mp4Writer::Settings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.fps = a.fps;
+    settings.crf = a.crf;
+    settings.preset = a.preset;
+    try {
+        video::Mp4Writer::validate(settings);
+    } catch (const video::EncoderSettingsError& e) {
+        throw InputError(e.what());
+    }
+    check_output_path(a.out, "--out");
+
+    const auto prepared = prepare_view(a.view);
+    const double video_seconds = prepared->scenario.duration_s / a.speed;
+    const int frames = std::max(1, static_cast<int>(std::lround(video_seconds * a.fps)));
+    video::install_interrupt_handlers();
+    render::FrameRenderer renderer(width, height);
+    const double rate = prepared->trace_rate_hz();
+    const auto render_frame = [&](int k, std::vector<std::uint8_t>& rgb) {
+        renderer.render_rgb(prepared->view, sample_for_frame(k, a.fps, a.speed, rate), rgb.data());
+    };
+    video::ProgressFn progress;
+    if (stderr_is_terminal()) progress = print_progress;
+    try {
+        video::encode_video(settings, a.out, frames, render_frame, progress, &video::interrupt_flag());
+    } catch (const video::Interrupted&) {
+        std::fprintf(stderr, "\nstickslip: interrupted; no video written\n");
+        return kExitInterrupted;
+    }
+    std::fprintf(stderr, "wrote %s (%d frames, %dx%d, %.1f s)\n", a.out.c_str(), frames, width, height, frames / double(a.fps));
+    return 0;
+}
+
+}  // namespace
+
+void add_video_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<VideoArgs>();
+    CLI::App* cmd = app.add_subcommand("video", "Render a scenario's runs as an H.264 MP4 video (rig, live plots)");
+    add_view_options(*cmd, a->view);
+    cmd->add_option("--out", a->out, "Output video file (.mp4)")->required();
+    cmd->add_option("--fps", a->fps, "Frames per second (default 30)");
+    cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
+    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
+    cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
+    cmd->callback([a, &action] { action = [a] { return run_video(*a); }; });
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,58 @@
+#include "cli/view_options.hpp"
+
+#include <cmath>
+#include <regex>
+
+#include "cli/common.hpp"
+#include "io/input_error.hpp"
+#include "io/scenario_json.hpp"
+
+namespace stickslip::cli {
+
+void add_view_options(CLI::App& cmd, ViewOptions& o) {
+    cmd.add_option("scenario", o.scenario_file, "Scenario file (JSON)")->required();
+    auto* one = cmd.add_option("--controller", o.controller, "Show this controller alone (single layout)");
+    auto* quad = cmd.add_flag("--quad", o.quad, "Show the scenario's controllers side by side, in sync (quad layout)");
+    one->excludes(quad);
+    quad->excludes(one);
+    cmd.add_option("--size", o.size, "Image size WxH in pixels, even numbers (default 1280x720)");
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+    static const std::regex pattern(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern))
+        throw InputError("--size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+    try {
+        render::check_frame_size(w, h);
+    } catch (const std::invalid_argument& e) {
+        throw InputError("--size " + text + ": " + e.what());
+    }
+    return {w, h};
+}
+
+std::unique_ptr<PreparedView> prepare_view(const ViewOptions& o) {
+    auto p = std::make_unique<PreparedView>();
+    p->scenario = load_scenario(o.scenario_file);
+    std::vector<std::string> names;
+    if (!o.controller.empty()) names.push_back(o.controller);
+    const auto specs = select_controllers(p->scenario, names, o.scenario_file);
+    const bool quad = o.quad || (o.controller.empty() && specs.size() > 1);
+    if (quad && specs.size() > 4)
+        throw InputError(o.scenario_file + ": the quad view shows at most four controllers; pick one with --controller");
+    // One trace sample per integrator step: every video frame time is on the sample grid.
+    SimulateOptions options;
+    options.output_rate_hz = p->scenario.steps_per_second;
+    p->runs = run_controllers(p->scenario, specs, options);
+    p->view.scenario = &p->scenario;
+    p->view.layout = quad ? render::Layout::Quad : render::Layout::Single;
+    for (const auto& run : p->runs) p->view.runs.push_back(&run);
+    return p;
+}
+
+int sample_for_frame(int frame, int fps, double speed, double trace_rate_hz) {
+    return static_cast<int>(std::lround(frame * speed / fps * trace_rate_hz));
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,262 @@
+// Building the report folder: simulate, then pages (on a worker thread with its own GL
+// context) while the videos render on the calling thread and encode on the pipeline's
+// worker; everything under a temporary name that is renamed into place at the end.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/results.hpp"
+#include "render/frame.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/image.hpp"
+#include "report/data_files.hpp"
+#include "report/pages.hpp"
+#include "report/report.hpp"
+#include "report/runs.hpp"
+#include "report/video_view.hpp"
+#include "video/pipeline.hpp"
+
+namespace stickslip::report {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::filesystem::path default_report_path() { return STICKSLIP_DEFAULT_REPORT; }
+
+namespace {
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+fs::path normalised(const fs::path& dir) {
+    fs::path p = fs::absolute(dir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // "out/" -> "out"
+    return p;
+}
+
+/// Can we create entries in `folder`? Tried for real (a probe folder, removed at once), since
+/// permission bits do not tell for root or read-only mounts.
+bool can_create_in(const fs::path& folder) {
+    std::string probe = (folder / ".stickslip-probe-XXXXXX").string();
+    if (::mkdtemp(probe.data()) == nullptr) return false;
+    ::rmdir(probe.c_str());
+    return true;
+}
+
+void throw_if_cancelled(const std::atomic<bool>* cancel) {
+    if (cancel && cancel->load()) throw video::Interrupted("interrupted");
+}
+
+/// Removes the temporary folder unless the build got to the end.
+struct TempFolder {
+    fs::path path;
+    bool keep = false;
+    ~TempFolder() {
+        if (keep || path.empty()) return;
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+std::string format_duration(double s) {
+    char buf[32];
+    if (s >= 60)
+        std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%.0f s", std::ceil(s));
+    return buf;
+}
+
+}  // namespace
+
+void check_output_dir(const fs::path& dir_in) {
+    if (dir_in.empty()) throw InputError("--out: the output folder is empty (expected a folder path)");
+    const fs::path dir = normalised(dir_in);
+    const std::string shown = dir_in.string();
+    std::error_code ec;
+    if (dir == dir.root_path()) throw InputError("--out " + shown + ": refusing to replace the root folder");
+    const fs::file_status st = fs::status(dir, ec);
+    if (fs::exists(st)) {
+        if (!fs::is_directory(st))
+            throw InputError("--out " + shown + ": exists and is not a folder (expected a folder to create or replace)");
+        const bool empty = fs::is_empty(dir, ec);
+        if (!empty && !fs::exists(dir / kMarkerFile, ec))
+            throw InputError("--out " + shown +
+                             ": the folder exists and is not a stickslip report (no " + kMarkerFile +
+                             "); it is left alone: remove it or choose another folder");
+        if (!can_create_in(dir.parent_path()))
+            throw InputError("--out " + shown + ": cannot write in " + dir.parent_path().string() +
+                             " (the report is built beside the folder and renamed into place)");
+        return;
+    }
+    // Not there yet: the nearest existing ancestor must be a folder we can write in.
+    fs::path ancestor = dir.parent_path();
+    while (!ancestor.empty() && !fs::exists(ancestor, ec)) {
+        if (ancestor == ancestor.root_path()) break;
+        ancestor = ancestor.parent_path();
+    }
+    if (!fs::is_directory(ancestor, ec))
+        throw InputError("--out " + shown + ": " + ancestor.string() + " is not a folder (expected a folder path)");
+    if (!can_create_in(ancestor))
+        throw InputError("--out " + shown + ": cannot create folders in " + ancestor.string() + " (not writable)");
+}
+
+BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const BuildOptions& options) {
+    const auto t0 = Clock::now();
+    check_output_dir(dir_in);
+    const fs::path dir = normalised(dir_in);
+    const auto say = [&](const std::string& line, bool final = false) {
+        if (options.progress) options.progress(line, final);
+    };
+    BuildSummary summary;
+    const bool videos = options.videos && spec.video.enabled;
+    if (options.preview_dir) check_output_dir(*options.preview_dir / "x");
+
+    std::error_code ec;
+    fs::create_directories(dir.parent_path(), ec);
+    if (ec) throw RuntimeFailure("cannot create " + dir.parent_path().string() + ": " + ec.message());
+    TempFolder temp{dir.parent_path() / ("." + dir.filename().string() + ".partial-" + std::to_string(::getpid()))};
+    fs::remove_all(temp.path, ec);
+    for (const char* sub : {"pages", "videos", "data"}) {
+        fs::create_directories(temp.path / sub, ec);
+        if (ec) throw RuntimeFailure("cannot create " + (temp.path / sub).string() + ": " + ec.message());
+    }
+
+    std::size_t run_count = 0;
+    for (const auto& e : spec.scenarios) run_count += report_controllers(spec, e.scenario).size();
+    say("simulating " + std::to_string(run_count) + " runs of " + std::to_string(spec.scenarios.size()) + " scenarios");
+    const std::vector<ScenarioRuns> runs = simulate_report(spec);
+    throw_if_cancelled(options.cancel);
+    ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    const std::vector<PagePlan> pages = plan_pages(ctx);
+
+    // Pages and data files on a worker with its own GL context, while the videos render here.
+    std::atomic<bool> stop{false};
+    std::atomic<int> pages_done{0};
+    std::exception_ptr pages_error;
+    const auto stopped = [&] { return stop.load() || (options.cancel && options.cancel->load()); };
+    std::thread page_worker([&] {
+        try {
+            write_file_atomically(temp.path / "data" / "metrics.json", dump_json(metrics_json(ctx, pages, videos)));
+            for (const ScenarioRuns& r : runs) {
+                if (stopped()) return;
+                write_file_atomically(temp.path / csv_file(r.scenario()), results_to_csv(r.runs));
+            }
+            render::FrameRenderer renderer(options.page_width, options.page_height);
+            render::Canvas canvas(static_cast<float>(options.page_width), static_cast<float>(options.page_height));
+            canvas.set_record_text(false);
+            render::Image image;
+            for (std::size_t i = 0; i < pages.size(); ++i) {
+                if (stopped()) return;
+                canvas.clear();
+                draw_page(canvas, ctx, pages, i);
+                renderer.render(canvas, image);
+                render::write_png((temp.path / pages[i].file).string(), image);
+                ++pages_done;
+            }
+        } catch (...) {
+            pages_error = std::current_exception();
+        }
+    });
+    const auto join_pages = [&] {
+        if (page_worker.joinable()) page_worker.join();
+    };
+    try {
+        if (videos) {
+            int total_frames = 0;
+            for (const ScenarioRuns& r : runs) total_frames += video_frames(spec.video, r);
+            render::FrameRenderer renderer(spec.video.width, spec.video.height);
+            video::Mp4Writer::Settings settings;
+            settings.width = spec.video.width;
+            settings.height = spec.video.height;
+            settings.fps = spec.video.fps;
+            settings.crf = spec.video.crf;
+            settings.preset = spec.video.preset;
+            settings.threads = spec.video.threads;
+            int frames_before = 0;
+            const auto videos_start = Clock::now();
+            for (std::size_t v = 0; v < runs.size(); ++v) {
+                throw_if_cancelled(options.cancel);
+                const ScenarioRuns& r = runs[v];
+                const VideoView vv(spec.video, r);
+                const int frames = vv.frame_count();
+                char head[160];
+                std::snprintf(head, sizeof head, "video %zu/%zu %s (%s view)", v + 1, runs.size(), r.scenario().name.c_str(),
+                              r.scenario().drive.open_loop ? "single" : "quad");
+                auto last_report = Clock::now() - std::chrono::seconds(1);
+                video::encode_video(
+                    settings, temp.path / video_file(r.scenario()), frames,
+                    [&](int i, std::vector<std::uint8_t>& rgb) { vv.render(renderer, i, rgb.data()); },
+                    [&](int done, int count, double) {
+                        if (!options.progress) return;
+                        if (done != count && Clock::now() - last_report < std::chrono::milliseconds(200)) return;
+                        last_report = Clock::now();
+                        const int all_done = frames_before + done;
+                        const double elapsed = seconds_since(videos_start);
+                        const double left = all_done > 0 ? elapsed / all_done * (total_frames - all_done) : 0.0;
+                        char line[320];
+                        std::snprintf(line, sizeof line, "%s: frame %d/%d, pages %d/%zu, about %s left", head, done, count,
+                                      pages_done.load(), pages.size(), format_duration(left).c_str());
+                        say(line);
+                    },
+                    options.cancel);
+                frames_before += frames;
+                ++summary.videos;
+            }
+            summary.video_frames = frames_before;
+        }
+        if (options.progress && pages_done.load() < static_cast<int>(pages.size()))
+            say("pages " + std::to_string(pages_done.load()) + "/" + std::to_string(pages.size()));
+        join_pages();
+    } catch (...) {
+        stop = true;
+        join_pages();
+        throw;
+    }
+    if (pages_error) std::rethrow_exception(pages_error);
+    throw_if_cancelled(options.cancel);
+    summary.pages = static_cast<int>(pages.size());
+
+    write_file_atomically(temp.path / "index.html",
+                          index_html(ctx, pages, videos, spec.video.width, spec.video.height));
+    write_file_atomically(temp.path / kMarkerFile, "stickslip report: this folder is replaced by the next run\n");
+
+    if (options.preview_dir) {
+        say("previews in " + options.preview_dir->string());
+        write_previews(ctx, pages, *options.preview_dir);
+    }
+
+    // Into place: an earlier report is moved aside first and removed after.
+    throw_if_cancelled(options.cancel);
+    const fs::path old = dir.parent_path() / ("." + dir.filename().string() + ".old-" + std::to_string(::getpid()));
+    bool moved_old = false;
+    if (fs::exists(dir, ec)) {
+        fs::remove_all(old, ec);
+        fs::rename(dir, old, ec);
+        if (ec) throw RuntimeFailure("cannot move the earlier " + dir.string() + " aside: " + ec.message());
+        moved_old = true;
+    }
+    fs::rename(temp.path, dir, ec);
+    if (ec) {
+        if (moved_old) fs::rename(old, dir, ec);
+        throw RuntimeFailure("cannot move the report into place at " + dir.string() + ": " + ec.message());
+    }
+    temp.keep = true;
+    if (moved_old) fs::remove_all(old, ec);
+    summary.seconds = seconds_since(t0);
+    char line[200];
+    std::snprintf(line, sizeof line, "report in %s: %d pages, %d videos (%d frames) in %.1f s", dir_in.string().c_str(),
+                  summary.pages, summary.videos, summary.video_frames, summary.seconds);
+    say(line, true);
+    return summary;
+}
+
+}  // namespace stickslip::report

@@ -1,0 +1,264 @@
+#include "report/data_files.hpp"
+
+#include <cstdio>
+
+#include "io/results.hpp"
+#include "render/frame.hpp"
+#include "report/theme.hpp"
+
+namespace stickslip::report {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json number_or_null(const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? ordered_json(*v) : ordered_json(nullptr);
+}
+
+std::string html_escape(const std::string& s) {
+    std::string out;
+    for (const char ch : s) {
+        switch (ch) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
+            default: out += ch;
+        }
+    }
+    return out;
+}
+
+/// "W_ob" -> "W<sub>ob</sub>" for captions written with the pages' subscript convention.
+std::string html_subscripts(const std::string& escaped) {
+    std::string out;
+    for (std::size_t i = 0; i < escaped.size(); ++i) {
+        if (escaped[i] == '_' && i > 0 && i + 1 < escaped.size() && escaped[i - 1] != ' ') {
+            std::size_t j = i + 1;
+            const bool braced = escaped[j] == '{';
+            if (braced) ++j;
+            std::size_t k = j;
+            while (k < escaped.size() && (braced ? escaped[k] != '}' : std::isalnum(static_cast<unsigned char>(escaped[k])) != 0)) ++k;
+            if (k > j) {
+                out += "<sub>" + escaped.substr(j, k - j) + "</sub>";
+                i = braced ? k : k - 1;
+                continue;
+            }
+        }
+        out += escaped[i];
+    }
+    return out;
+}
+
+std::string hex(render::Color c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+    return buf;
+}
+
+}  // namespace
+
+std::string csv_file(const Scenario& s) { return "data/" + s.name + ".csv"; }
+std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; }
+
+ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
+    ordered_json out = ordered_json::array();
+    for (const ClaimResult& c : claims) {
+        ordered_json j;
+        j["id"] = c.id;
+        j["scenario"] = c.scenario;
+        j["statement"] = c.statement;
+        j["verdict"] = verdict_name(c.verdict);
+        j["reason"] = c.reason;
+        j["checks"] = ordered_json::array();
+        for (const ClaimCheck& k : c.checks) {
+            ordered_json cj;
+            cj["name"] = k.name;
+            cj["rule"] = k.rule;
+            cj["passed"] = k.passed;
+            cj["measured"] = ordered_json::array();
+            for (const Measured& m : k.measured) {
+                ordered_json mj;
+                mj["quantity"] = m.quantity;
+                mj["value"] = number_or_null(m.value);
+                mj["unit"] = m.unit;
+                if (!m.value) mj["absent"] = m.absent;
+                cj["measured"].push_back(std::move(mj));
+            }
+            j["checks"].push_back(std::move(cj));
+        }
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
+ordered_json metrics_json(const ReportContext& ctx, const std::vector<PagePlan>& pages, bool videos) {
+    ordered_json j;
+    j["report"] = {{"title", ctx.spec->title}, {"file", ctx.spec->file.filename().string()}};
+    j["scenarios"] = ordered_json::array();
+    for (std::size_t i = 0; i < ctx.runs->size(); ++i) {
+        const ScenarioRuns& r = (*ctx.runs)[i];
+        ordered_json s = results_to_json(r.scenario(), r.specs, r.runs, false);
+        ordered_json files;
+        files["scenario"] = r.entry->file_text;
+        files["csv"] = csv_file(r.scenario());
+        files["video"] = videos ? ordered_json(video_file(r.scenario())) : ordered_json(nullptr);
+        files["page"] = nullptr;
+        for (const PagePlan& p : pages)
+            if (p.kind == PageKind::Scenarios && p.scenario == static_cast<int>(i)) files["page"] = p.file;
+        s["title"] = r.scenario().title;
+        s["files"] = std::move(files);
+        j["scenarios"].push_back(std::move(s));
+    }
+    j["claims"] = claims_to_json(ctx.claims);
+    return j;
+}
+
+std::string index_html(const ReportContext& ctx, const std::vector<PagePlan>& pages, bool videos, int vw, int vh) {
+    const ReportSpec& spec = *ctx.spec;
+    std::string h;
+    h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+         "<meta name=\"generator\" content=\"stickslip report\">\n";
+    h += "<title>" + html_escape(spec.title) + "</title>\n";
+    h += R"(<style>
+:root { --ink: #1f2933; --muted: #616e7c; --page: #eef1f5; --card: #fff; --rule: #d8dee6; --head: #1f2d3d; }
+* { box-sizing: border-box; }
+body { margin: 0; background: var(--page); color: var(--ink);
+       font: 16px/1.5 "DejaVu Sans", system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif; }
+header { background: var(--head); color: #fff; padding: 28px 40px 24px; border-bottom: 4px solid #5fa8d3; }
+header h1 { margin: 0 0 6px; font-size: 30px; line-height: 1.2; }
+header p { margin: 0; color: #b8c4d1; }
+main { max-width: 1400px; margin: 0 auto; padding: 24px 40px 48px; }
+h2 { font-size: 22px; margin: 32px 0 12px; }
+.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(560px, 1fr)); gap: 24px; }
+figure { margin: 0; background: var(--card); border: 1px solid var(--rule); border-radius: 10px; padding: 12px; }
+figure img, figure video { display: block; width: 100%; height: auto; border-radius: 6px; background: #dde3ea; }
+figcaption { margin-top: 8px; color: var(--muted); font-size: 15px; }
+figcaption b { color: var(--ink); }
+ul.claims { list-style: none; padding: 0; margin: 0; display: grid; gap: 8px; }
+ul.claims li { background: var(--card); border: 1px solid var(--rule); border-radius: 8px; padding: 10px 14px; }
+.badge { display: inline-block; min-width: 150px; text-align: center; font-weight: bold; font-size: 13px; color: #fff;
+         border-radius: 999px; padding: 2px 10px; margin-right: 10px; }
+.holds { background: #2e8b57; } .fails { background: #c0392b; } .na { background: #7b8794; }
+.chip { display: inline-block; width: 12px; height: 12px; border-radius: 3px; margin: 0 4px 0 10px; vertical-align: -1px; }
+table.files { border-collapse: collapse; background: var(--card); border: 1px solid var(--rule); }
+table.files td { padding: 6px 14px; border-top: 1px solid var(--rule); }
+a { color: #1f5fa8; }
+footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 1400px; margin: 0 auto; }
+#selftest-result { white-space: pre-wrap; }
+</style>
+</head>
+<body>
+)";
+    h += "<header>\n<h1>" + html_escape(spec.title) + "</h1>\n";
+    if (!spec.subtitle.empty()) h += "<p>" + html_escape(spec.subtitle) + "</p>\n";
+    h += "</header>\n<main>\n";
+    // Legend of the controller colours used on every page and video.
+    h += "<p>Controllers:";
+    for (ControllerKind k : spec.controllers)
+        h += "<span class=\"chip\" style=\"background:" + hex(controller_color(k)) + "\"></span>" +
+             html_escape(render::controller_display_name(k));
+    h += ". Every value in SI units; speeds are angular (rad/s).</p>\n";
+
+    if (!ctx.claims.empty() && std::any_of(spec.pages.begin(), spec.pages.end(), [](PageKind k) { return k == PageKind::Claims; })) {
+        h += "<h2 id=\"claims\">The paper's claims</h2>\n<ul class=\"claims\">\n";
+        for (const ClaimResult& c : ctx.claims) {
+            const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
+            h += "<li data-claim=\"" + html_escape(c.id) + "\" data-verdict=\"" + verdict_name(c.verdict) +
+                 "\"><span class=\"badge " + cls + "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) +
+                 "</b> (" + html_escape(c.scenario) + "): " + html_escape(c.statement) + "</li>\n";
+        }
+        h += "</ul>\n";
+    }
+
+    if (videos) {
+        h += "<h2 id=\"videos\">Videos</h2>\n<div class=\"grid\">\n";
+        char speed[64];
+        std::snprintf(speed, sizeof speed, "%g", spec.video.speed);
+        for (const ScenarioRuns& r : *ctx.runs) {
+            const Scenario& s = r.scenario();
+            const std::string file = video_file(s);
+            const std::string view = s.drive.open_loop ? "single view" : "the controllers side by side (quad view)";
+            h += "<figure>\n<video src=\"" + file + "\" controls muted playsinline preload=\"metadata\" width=\"" +
+                 std::to_string(vw) + "\" height=\"" + std::to_string(vh) + "\"></video>\n";
+            h += "<figcaption><b>" + html_subscripts(html_escape(s.title)) + "</b>: " + view + ", " + speed +
+                 "&times; real time. <a href=\"" + file + "\">" + file + "</a></figcaption>\n</figure>\n";
+        }
+        h += "</div>\n";
+    }
+
+    h += "<h2 id=\"pages\">Report pages</h2>\n<div class=\"grid\">\n";
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+        const PagePlan& p = pages[i];
+        h += "<figure>\n<a href=\"" + p.file + "\"><img src=\"" + p.file + "\" width=\"1920\" height=\"1080\" alt=\"" +
+             html_escape(p.title) + "\"></a>\n";
+        h += "<figcaption><b>Page " + std::to_string(i + 1) + "</b>: " + html_subscripts(html_escape(p.caption)) +
+             "</figcaption>\n</figure>\n";
+    }
+    h += "</div>\n";
+
+    h += "<h2 id=\"data\">Data</h2>\n<table class=\"files\">\n";
+    h += "<tr><td><a href=\"data/metrics.json\">data/metrics.json</a></td><td>every run's metrics (SPEC section 6), "
+         "gains and observer design, and the claims' checks</td></tr>\n";
+    for (const ScenarioRuns& r : *ctx.runs) {
+        const std::string f = csv_file(r.scenario());
+        h += "<tr><td><a href=\"" + f + "\">" + f + "</a></td><td>traces of " + html_escape(r.scenario().name) +
+             ", one row per controller and sample</td></tr>\n";
+    }
+    h += "</table>\n</main>\n";
+    h += "<footer>Made by <code>stickslip report " + html_escape(spec.file.filename().string()) +
+         "</code>. Works offline: every link is relative.</footer>\n";
+    h += "<pre id=\"selftest-result\" hidden></pre>\n";
+    // Self-check for tests: ?selftest in the URL. Waits for every image and video, then writes
+    // "SELFTEST PASS ..." or "SELFTEST FAIL ..." into #selftest-result.
+    h += R"(<script>
+(function () {
+  if (!/[?&]selftest\b/.test(location.search)) return;
+  var errors = [];
+  window.addEventListener('error', function (e) {
+    errors.push('error: ' + (e.message || (e.target && (e.target.src || e.target.currentSrc)) || 'resource'));
+  }, true);
+  var origError = console.error;
+  console.error = function () { errors.push('console.error: ' + Array.prototype.join.call(arguments, ' ')); origError.apply(console, arguments); };
+  function finish(timedOut) {
+    var imgs = Array.prototype.slice.call(document.images);
+    var vids = Array.prototype.slice.call(document.querySelectorAll('video'));
+    var okImgs = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; });
+    var okVids = vids.filter(function (v) { return v.readyState >= 3 && !v.error; });
+    var bad = imgs.filter(function (i) { return okImgs.indexOf(i) < 0; }).map(function (i) { return 'image ' + i.getAttribute('src'); })
+      .concat(vids.filter(function (v) { return okVids.indexOf(v) < 0; }).map(function (v) {
+        return 'video ' + v.getAttribute('src') + ' readyState=' + v.readyState + (v.error ? ' error=' + v.error.code : ''); }));
+    var pass = !timedOut && bad.length === 0 && errors.length === 0;
+    var out = document.getElementById('selftest-result');
+    out.hidden = false;
+    out.textContent = 'SELFTEST ' + (pass ? 'PASS' : 'FAIL') + ' images=' + okImgs.length + '/' + imgs.length +
+      ' videos=' + okVids.length + '/' + vids.length + (timedOut ? ' timeout' : '') +
+      (bad.length ? '\n' + bad.join('\n') : '') + (errors.length ? '\n' + errors.join('\n') : '');
+  }
+  function ready() {
+    var imgs = Array.prototype.slice.call(document.images);
+    var vids = Array.prototype.slice.call(document.querySelectorAll('video'));
+    return imgs.every(function (i) { return i.complete; }) &&
+           vids.every(function (v) { return v.readyState >= 3 || v.error; });
+  }
+  window.addEventListener('load', function () {
+    Array.prototype.forEach.call(document.querySelectorAll('video'), function (v) { v.preload = 'auto'; v.load(); });
+    var start = Date.now();
+    (function poll() {
+      if (ready()) return finish(false);
+      if (Date.now() - start > 20000) return finish(true);
+      setTimeout(poll, 100);
+    })();
+  });
+})();
+</script>
+</body>
+</html>
+)";
+    return h;
+}
+
+}  // namespace stickslip::report
