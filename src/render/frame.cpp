@@ -246,11 +246,13 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
 
 namespace {
 
-std::vector<LegendEntry> speed_legend(float u) {
-    return {{"Bit speed \xCF\x89_b", {2 * u, palette::bit}, false},
-            {"observer", {1.5f * u, ui::observer, 5 * u, 3 * u}, false},
-            {"Top drive \xCF\x89_r", {2 * u, palette::top_drive}, false},
-            {"reference", {1.5f * u, ui::reference, 5 * u, 3 * u}, false}};
+// An open-loop run has no speed reference: no reference line, no legend entry.
+std::vector<LegendEntry> speed_legend(float u, bool with_reference) {
+    std::vector<LegendEntry> entries = {{"Bit speed \xCF\x89_b", {2 * u, palette::bit}, false},
+                                        {"observer", {1.5f * u, ui::observer, 5 * u, 3 * u}, false},
+                                        {"Top drive \xCF\x89_r", {2 * u, palette::top_drive}, false}};
+    if (with_reference) entries.push_back({"reference", {1.5f * u, ui::reference, 5 * u, 3 * u}, false});
+    return entries;
 }
 std::vector<LegendEntry> torque_legend(float u) {
     return {{"Top-drive torque T_m", {2 * u, palette::top_drive}, false},
@@ -384,18 +386,19 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
                "Schematic: string shortened (real ones are km long); twist to scale.", caption);
         c.text({t.speed_card.x + 16 * u, t.speed_card.y + 27 * u}, "Speeds", card_title);
         c.text({t.torque_card.x + 16 * u, t.torque_card.y + 27 * u}, "Torques", card_title);
-        const auto sl = speed_legend(u);
+        const auto sl = speed_legend(u, !view.scenario->drive.open_loop);
         const auto tl = torque_legend(u);
         Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + 22 * u}, sl, legend_font,
                           ui::text_secondary, HAlign::Right);
         Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + 22 * u}, tl, legend_font,
                           ui::text_secondary, HAlign::Right);
     } else {
-        auto entries = speed_legend(u);
+        auto entries = speed_legend(u, !view.scenario->drive.open_loop);
+        const std::size_t first_torque = entries.size();
         for (auto& e : torque_legend(u)) entries.push_back(e);
-        entries[4].label = "T_m";
-        entries[5].label = "T_f";
-        entries[4].stroke.width = entries[5].stroke.width = 1.5f * u;
+        entries[first_torque].label = "T_m";
+        entries[first_torque + 1].label = "T_f";
+        entries[first_torque].stroke.width = entries[first_torque + 1].stroke.width = 1.5f * u;
         Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
                           ui::text_secondary, HAlign::Left);
         draw_colorbar_horizontal(c, plan);
@@ -419,7 +422,7 @@ void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
         const Trace& t = trace_of(view, i);
         const Plot& sp = plan.speed_plots[i];
         const Plot& tp = plan.torque_plots[i];
-        if (!t.omega_ref.empty()) sp.draw_series(c, t.t_s, t.omega_ref, {thin, ui::reference, 5 * u, 3 * u}, true);
+        if (!t.omega_ref.empty() && !view.scenario->drive.open_loop) sp.draw_series(c, t.t_s, t.omega_ref, {thin, ui::reference, 5 * u, 3 * u}, true);
         sp.draw_series(c, t.t_s, t.omega_r, {main, palette::top_drive}, true);
         if (!t.omega_b_hat.empty()) sp.draw_series(c, t.t_s, t.omega_b_hat, {thin, ui::observer, 5 * u, 3 * u}, true);
         sp.draw_series(c, t.t_s, t.omega_b, {main, palette::bit}, true);

@@ -75,6 +75,18 @@ std::string format_duration(double s) {
     return buf;
 }
 
+/// A folder that may exist (and is then written into) or is to be created.
+void check_creatable(const fs::path& dir_in, const std::string& flag) {
+    const fs::path dir = normalised(dir_in);
+    const std::string shown = flag + " " + dir_in.string();
+    std::error_code ec;
+    fs::path ancestor = dir;
+    while (!fs::exists(ancestor, ec) && ancestor != ancestor.root_path()) ancestor = ancestor.parent_path();
+    if (!fs::is_directory(ancestor, ec))
+        throw InputError(shown + ": " + ancestor.string() + " is not a folder (expected a folder path)");
+    if (!can_create_in(ancestor)) throw InputError(shown + ": cannot write in " + ancestor.string());
+}
+
 }  // namespace
 
 void check_output_dir(const fs::path& dir_in) {
@@ -118,7 +130,7 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     };
     BuildSummary summary;
     const bool videos = options.videos && spec.video.enabled;
-    if (options.preview_dir) check_output_dir(*options.preview_dir / "x");
+    if (options.preview_dir) check_creatable(*options.preview_dir, "--preview");
 
     std::error_code ec;
     fs::create_directories(dir.parent_path(), ec);

@@ -232,13 +232,19 @@ bool same_gains(const ControllerSpec& a, const ControllerSpec& b) {
 
 void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
-    const Rect inner = draw_card(c, card, "Controllers", "gains as run; one set serves every scenario");
     const ScenarioRuns* closed = nullptr;
     for (const ScenarioRuns& r : *ctx.runs)
         if (!r.scenario().drive.open_loop) {
             closed = &r;
             break;
         }
+    bool one_set = true;
+    if (closed)
+        for (const ScenarioRuns& r : *ctx.runs)
+            for (const ControllerSpec& other : r.specs)
+                for (const ControllerSpec& mine : closed->specs)
+                    if (other.kind == mine.kind && !same_gains(other, mine)) one_set = false;
+    const Rect inner = draw_card(c, card, "Controllers", one_set ? "gains as run; one set serves every scenario" : "gains as run");
     TextStyle name = text_style(c, type::body + 2, theme::text, render::FontFace::Bold);
     TextStyle blurb = text_style(c, type::body, theme::text_secondary);
     TextStyle gains = text_style(c, type::small, theme::muted);

@@ -119,7 +119,7 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
     }
     const auto& controllers = ctx.spec->controllers;
     const Chart charts[] = {
-        {"Stick-slip severity SSI", "\xE2\x80\x93, over the metrics window", "\xE2\x80\x93", 1, ssi_of, 0.05,
+        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "\xE2\x80\x93", 1, ssi_of, 0.05,
          "suppressed below 0.05"},
         {"Settling time", "5 % band, to the end", "s", 1, settling_of, 0, ""},
         {"Bit-speed overshoot", "over \xCF\x89_{ref}", "%", 1, overshoot_of, 0, ""},

@@ -97,13 +97,18 @@ struct Mp4Writer::Impl {
         encoder->color_trc = AVCOL_TRC_BT709;
         encoder->colorspace = AVCOL_SPC_BT709;
         encoder->color_range = AVCOL_RANGE_MPEG;
-        encoder->thread_count = settings.threads;
+        // A fixed default thread count: x264's bytes depend on it, and "auto" would tie them
+        // to the machine's core count.
+        encoder->thread_count = settings.threads != 0 ? settings.threads : kDefaultEncoderThreads;
         // MP4 keeps SPS/PPS in the avcC box, not in the stream.
         encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
 
         AVDictionary* options = nullptr;
         av_dict_set(&options, "preset", settings.preset.c_str(), 0);
         av_dict_set_int(&options, "crf", settings.crf, 0);
+        // x264's lookahead keeps 40-60 frames in flight (~250 MB at 1080p); 10 is plenty
+        // for plots and a slowly turning rig.
+        av_dict_set(&options, "x264-params", "rc-lookahead=10", 0);
         const int err = avcodec_open2(encoder, codec, &options);
         av_dict_free(&options);
         check(err, "opening the libx264 encoder");

@@ -10,6 +10,9 @@
 namespace stickslip::video {
 
 /// Refused encoder settings (size, fps, crf, preset). Thrown before any file is created.
+/// x264 threads when Settings::threads is 0: fixed, so the bytes do not depend on the machine.
+inline constexpr int kDefaultEncoderThreads = 2;
+
 struct EncoderSettingsError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
@@ -37,7 +40,7 @@ public:
         int fps = 30;
         int crf = 20;                  ///< x264 constant rate factor, 0..51 (lower = better)
         std::string preset = "medium"; ///< x264 preset name
-        int threads = 0;               ///< x264 frame threads, 0 .. 64; 0 = auto (1.5 x cores)
+        int threads = 0;               ///< x264 threads, 0 .. 64; 0 = kDefaultEncoderThreads
     };
 
     /// Throws EncoderSettingsError if `settings` cannot be encoded.

@@ -1,7 +1,0 @@
-#include "report/report.hpp"
-
-namespace stickslip::report {
-
-std::filesystem::path default_report_path() { return STICKSLIP_DEFAULT_REPORT; }
-
-}  // namespace stickslip::report

@@ -1,0 +1,46 @@
+#pragma once
+// One scenario's video: the renderer's quad view of the compared controllers (the single view
+// for an open-loop scenario), sampled every `speed * rate / fps` trace samples, with each
+// tile's title underlined in its controller's colour (the colours of the report pages).
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "render/frame_renderer.hpp"
+#include "report/pages.hpp"
+#include "report/report_spec.hpp"
+#include "report/runs.hpp"
+
+namespace stickslip::report {
+
+class VideoView {
+public:
+    VideoView(const VideoSettings& video, const ScenarioRuns& runs);
+
+    const render::View& view() const { return view_; }
+    int frame_count() const { return frames_; }
+    /// Trace sample shown by frame i.
+    int sample_of(int frame) const;
+    /// Renders frame i into a width * height * 3 RGB buffer (the renderer's size).
+    void render(render::FrameRenderer& renderer, int frame, std::uint8_t* rgb) const;
+    /// The same for a trace sample (stills).
+    void render_sample(render::FrameRenderer& renderer, int sample, std::uint8_t* rgb) const;
+
+private:
+    render::View view_;
+    int frames_ = 0;
+    int per_frame_ = 1;
+    int samples_ = 0;
+};
+
+/// Frames of a scenario's video.
+int video_frames(const VideoSettings& video, const ScenarioRuns& runs);
+
+/// Colours each quad tile's title underline, in place (rgb is width x height RGB24).
+void draw_title_chips(const render::View& view, int width, int height, std::uint8_t* rgb);
+
+/// README stills: quad-video.png (a quad frame at 960 x 540) and report-page.png (a scenario
+/// page at 960 x 540), written atomically into `dir` (created if missing).
+void write_previews(const ReportContext& ctx, const std::vector<PagePlan>& pages, const std::filesystem::path& dir);
+
+}  // namespace stickslip::report
