@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the report tests: fixture paths, running the built CLI, reading files.
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -96,6 +98,40 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
         if (!std::filesystem::exists(::stickslip::test::cli_binary()))                                  \
             GTEST_FAIL() << "build the CLI first: " << ::stickslip::test::cli_binary() << " is missing"; \
     } while (0)
+
+/// The small fixture report (tests/report/fixtures/small) built by the CLI, shared by the
+/// tests that only read it. ctest runs each test in its own process, so it is kept on disk and
+/// rebuilt when the CLI binary or a fixture changes (under a lock: tests may run in parallel).
+/// `build_stderr` receives the build's stderr when this call built it.
+inline fs::path shared_small_report(std::string* build_stderr = nullptr, int* exit_code = nullptr) {
+    const fs::path base = fs::path(STICKSLIP_BINARY_DIR) / "report-test" / "shared";
+    fs::create_directories(base);
+    const int lock = ::open((base / "lock").c_str(), O_RDWR | O_CREAT, 0644);
+    ::flock(lock, LOCK_EX);
+    std::string stamp;
+    const auto add = [&](const fs::path& p) {
+        struct stat st {};
+        ::stat(p.c_str(), &st);
+        stamp += p.string() + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+                 std::to_string(st.st_mtim.tv_nsec) + "\n";
+    };
+    add(cli_binary());
+    for (const auto& e : fs::directory_iterator(fixtures() / "small")) add(e.path());
+    const fs::path out = base / "small";
+    if (read_text(base / "stamp") != stamp || !fs::exists(out / "index.html")) {
+        fs::remove(base / "stamp");
+        const CliResult r = run_cli({"report", (fixtures() / "small" / "report.json").string(), "--out", out.string()});
+        if (build_stderr) *build_stderr = r.err;
+        if (exit_code) *exit_code = r.exit_code;
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        if (r.exit_code == 0) write_text(base / "stamp", stamp);
+    } else if (exit_code) {
+        *exit_code = 0;
+    }
+    ::flock(lock, LOCK_UN);
+    ::close(lock);
+    return out;
+}
 
 /// Golden pages: baselines in tests/golden/report, failures in <build>/golden-diff/report.
 /// Regenerate every baseline with  STICKSLIP_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden

@@ -1,0 +1,119 @@
+// `stickslip video` and `stickslip frame` end to end: the decoded video matches the stills,
+// bad flags are refused with exit code 2 and leave nothing behind.
+#ifdef STICKSLIP_HAVE_RENDER
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "render/image.hpp"
+#include "video/mp4_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCli = STICKSLIP_BINARY_DIR "/src/cli/stickslip";
+
+struct Outcome {
+    int exit_code;
+    std::string out;
+};
+
+Outcome run(const std::string& args) {
+    FILE* pipe = popen((kCli + " " + args + " 2>&1").c_str(), "r");
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+double psnr(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+    const double mse = sum / a.size();
+    return mse == 0.0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+class VideoCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::path(STICKSLIP_BINARY_DIR) / "test-video-cli" /
+              ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        // Two seconds of the nominal case, all four controllers.
+        std::ifstream in(STICKSLIP_SOURCE_DIR "/scenarios/nominal.json");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        text.replace(text.find("\"duration_s\": 60"), 16, "\"duration_s\": 2");
+        std::ofstream(dir / "short.json") << text;
+        scenario = (dir / "short.json").string();
+    }
+    std::string file(const std::string& n) const { return (dir / n).string(); }
+    fs::path dir;
+    std::string scenario;
+};
+
+TEST_F(VideoCli, TwoSecondsDecodeBackAndMatchTheStills) {
+    const Outcome v = run("video " + scenario + " --quad --size 384x216 --out " + file("q.mp4"));
+    ASSERT_EQ(v.exit_code, 0) << v.out;
+    const stickslip::video::Mp4Reader reader(dir / "q.mp4");
+    EXPECT_EQ(reader.width(), 384);
+    EXPECT_EQ(reader.height(), 216);
+    EXPECT_EQ(reader.pixel_format(), "yuv420p");
+    EXPECT_EQ(reader.color_primaries(), "bt709");
+    EXPECT_EQ(reader.count_frames(), 60);
+    EXPECT_NEAR(reader.duration_seconds(), 2.0, 1.0 / 30.0);
+    for (int frame : {0, 45}) {
+        const double t = frame / 30.0;
+        const Outcome f = run("frame " + scenario + " --quad --size 384x216 --time " + std::to_string(t) +
+                              " --out " + file("f.png"));
+        ASSERT_EQ(f.exit_code, 0) << f.out;
+        const auto still = stickslip::render::read_png(file("f.png"));
+        const double db = psnr(reader.frame_rgb(frame), still.rgb);
+        EXPECT_GT(db, 35.0) << "frame " << frame;
+    }
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos);
+}
+
+TEST_F(VideoCli, StillIsDeterministic) {
+    ASSERT_EQ(run("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("a.png")).exit_code, 0);
+    ASSERT_EQ(run("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("b.png")).exit_code, 0);
+    std::ifstream a(dir / "a.png", std::ios::binary), b(dir / "b.png", std::ios::binary);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(a)), {}), std::string((std::istreambuf_iterator<char>(b)), {}));
+}
+
+TEST_F(VideoCli, BadFlagsAreRefusedAndWriteNothing) {
+    const std::string out = " --out " + file("x.mp4");
+    const std::pair<std::string, const char*> cases[] = {
+        {"video " + scenario + " --size 321x180" + out, "321"},
+        {"video " + scenario + " --size 12x12" + out, "12"},
+        {"video " + scenario + " --size big" + out, "WIDTHxHEIGHT"},
+        {"video " + scenario + " --crf 99" + out, "crf"},
+        {"video " + scenario + " --preset warp" + out, "preset"},
+        {"video " + scenario + " --fps 0" + out, "fps"},
+        {"video " + scenario + " --speed -1" + out, "--speed"},
+        {"video " + scenario + " --quad --controller pid" + out, "excludes"},
+        {"video " + scenario + " --controller nope" + out, "unknown controller"},
+        {"video " + scenario + " --out /nonexistent/x.mp4", "/nonexistent"},
+        {"frame " + scenario + " --time 99 --out " + file("x.png"), "--time"},
+        {"frame " + scenario + " --time -1 --out " + file("x.png"), "--time"},
+        {"frame " + scenario + " --out " + file("x.png"), "--time"},
+    };
+    for (const auto& [args, expect] : cases) {
+        const Outcome o = run(args);
+        EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.out;
+        EXPECT_NE(o.out.find(expect), std::string::npos) << args << "\n" << o.out;
+    }
+    std::size_t left = 0;
+    for (const auto& e : fs::directory_iterator(dir)) left += e.path().filename() != "short.json";
+    EXPECT_EQ(left, 0u);
+}
+
+}  // namespace
+#endif

@@ -1,0 +1,253 @@
+// The whole report built by the CLI from a small report file: the files it promises, the
+// data read back against `stickslip simulate --json`, the claims page against the data,
+// re-runs, interruption and quiet stderr.
+#include <signal.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <map>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "render/canvas.hpp"
+#include "report/pages.hpp"
+#include "report/report_spec.hpp"
+#include "report/runs.hpp"
+#include "report_test_util.hpp"
+#include "sim/claims.hpp"
+#include "video/mp4_reader.hpp"
+
+namespace stickslip::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path built_report() { return test::shared_small_report(); }
+
+TEST(ReportBuild, WritesEveryPromisedFile) {
+    REQUIRE_CLI();
+    const fs::path out = built_report();
+    for (const char* f : {"index.html", "data/metrics.json", "pages/01-cover.png", "pages/02-open-loop.png",
+                          "pages/03-nominal.png", "pages/04-low-speed.png", "pages/05-high-wob.png",
+                          "pages/06-summary.png", "pages/07-claims.png", "pages/08-observer.png"})
+        EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+    for (const char* s : {"open-loop", "nominal", "low-speed", "high-wob"}) {
+        EXPECT_TRUE(fs::is_regular_file(out / "data" / (std::string(s) + ".csv"))) << s;
+        const fs::path mp4 = out / "videos" / (std::string(s) + ".mp4");
+        ASSERT_TRUE(fs::is_regular_file(mp4)) << s;
+        const video::Mp4Reader reader(mp4);
+        EXPECT_EQ(reader.width(), 320);
+        EXPECT_EQ(reader.height(), 180);
+        EXPECT_EQ(reader.codec(), "h264");
+        // 24 s at 4x speed, 10 fps: a frame every 0.4 s of simulation, both ends included.
+        EXPECT_EQ(reader.count_frames(), 61) << s;
+    }
+    // Nothing but the report beside it.
+    for (const auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
+}
+
+TEST(ReportBuild, QuietWhenStderrIsNotATerminal) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("quiet");
+    const test::CliResult r = test::run_cli(
+        {"report", (test::fixtures() / "small" / "report.json").string(), "--out", (dir / "r").string(), "--no-videos"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, "");
+}
+
+TEST(ReportBuild, EveryFileIndexHtmlRefersToExists) {
+    REQUIRE_CLI();
+    const fs::path out = built_report();
+    const std::string html = test::read_text(out / "index.html");
+    const std::regex ref(R"re((?:src|href)="([^"]+)")re");
+    std::set<std::string> refs;
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) refs.insert((*it)[1]);
+    EXPECT_GE(refs.size(), 8u + 4u + 5u);
+    for (const std::string& r : refs) {
+        EXPECT_EQ(r.find("://"), std::string::npos) << "no network: " << r;
+        EXPECT_NE(r.front(), '/') << "relative links only: " << r;
+        EXPECT_TRUE(fs::is_regular_file(out / r)) << r;
+    }
+}
+
+TEST(ReportBuild, MetricsJsonMatchesSimulate) {
+    REQUIRE_CLI();
+    const fs::path out = built_report();
+    const json metrics = json::parse(test::read_text(out / "data" / "metrics.json"));
+    ASSERT_EQ(metrics["scenarios"].size(), 4u);
+    const fs::path tmp = test::scratch("simulate");
+    for (const json& s : metrics["scenarios"]) {
+        const std::string name = s["scenario"];
+        const fs::path sim_json = tmp / (name + ".json");
+        const test::CliResult r = test::run_cli({"simulate", (test::fixtures() / "small" / (name + ".json")).string(), "--json", sim_json.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const json sim = json::parse(test::read_text(sim_json));
+        EXPECT_EQ(s["omega_ref_rad_s"], sim["omega_ref_rad_s"]) << name;
+        ASSERT_EQ(s["results"].size(), sim["results"].size()) << name;
+        for (std::size_t i = 0; i < s["results"].size(); ++i) {
+            const json& a = s["results"][i];
+            const json& b = sim["results"][i];
+            EXPECT_EQ(a["controller"], b["controller"]) << name;
+            EXPECT_EQ(a["gains"], b["gains"]) << name << " " << a["controller"];
+            EXPECT_EQ(a["observer"], b["observer"]) << name << " " << a["controller"];
+            EXPECT_EQ(a["metrics"], b["metrics"]) << name << " " << a["controller"];
+            EXPECT_FALSE(a.contains("trace")) << "traces are in the CSV files";
+        }
+        EXPECT_EQ(s["files"]["csv"], "data/" + name + ".csv");
+    }
+}
+
+Metrics metrics_from_json(const json& j) {
+    const auto num = [](const json& v) { return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>(); };
+    Metrics m;
+    m.ssi = num(j["ssi"]);
+    m.p2p_rad_s = num(j["p2p_rad_s"]);
+    m.overshoot_pct = num(j["overshoot_pct"]);
+    if (!j["settling_time_s"].is_null()) m.settling_time_s = j["settling_time_s"].get<double>();
+    m.stick_fraction = num(j["stick_fraction"]);
+    m.stick_events = j["stick_events"].get<int>();
+    m.torque_max_Nm = num(j["torque_max_Nm"]);
+    m.torque_rms_Nm = num(j["torque_rms_Nm"]);
+    m.itae = num(j["itae"]);
+    m.observer_rmse_rad_s = num(j["observer_rmse_rad_s"]);
+    m.suppressed = j["suppressed"].get<bool>();
+    m.reference_rad_s = num(j["reference_rad_s"]);
+    return m;
+}
+
+/// The long-format CSV of one controller back into a Trace (the columns C1 reads).
+Trace trace_from_csv(const std::string& csv, const std::string& controller, double rate_hz) {
+    Trace t;
+    t.rate_hz = rate_hz;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header: controller,t_s,omega_r,omega_b,twist,phi_r,phi_b,T_m,T_f,omega_b_hat,T_f_hat,omega_ref,stuck
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
+        if (f.size() != 13 || f[0] != controller) continue;
+        std::vector<double> v;
+        for (std::size_t k = 1; k < 12; ++k) v.push_back(std::stod(f[k]));
+        t.t_s.push_back(v[0]);
+        t.omega_r.push_back(v[1]);
+        t.omega_b.push_back(v[2]);
+        t.twist.push_back(v[3]);
+        t.phi_r.push_back(v[4]);
+        t.phi_b.push_back(v[5]);
+        t.T_m.push_back(v[6]);
+        t.T_f.push_back(v[7]);
+        t.omega_b_hat.push_back(v[8]);
+        t.T_f_hat.push_back(v[9]);
+        t.omega_ref.push_back(v[10]);
+        t.stuck.push_back(f[12] == "1" ? 1 : 0);
+    }
+    return t;
+}
+
+TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
+    REQUIRE_CLI();
+    const fs::path out = built_report();
+    const json metrics = json::parse(test::read_text(out / "data" / "metrics.json"));
+    // The claims recomputed from nothing but the data files...
+    ClaimInputs in;
+    for (const json& s : metrics["scenarios"]) {
+        const std::string name = s["scenario"];
+        const std::string csv = test::read_text(out / s["files"]["csv"].get<std::string>());
+        for (const json& r : s["results"]) {
+            RunResult run;
+            run.controller = *controller_from_name(r["controller"].get<std::string>());
+            run.metrics = metrics_from_json(r["metrics"]);
+            run.trace = trace_from_csv(csv, r["controller"], 100.0);
+            in.runs[name].push_back(std::move(run));
+        }
+    }
+    const std::vector<ClaimResult> recomputed = evaluate_claims(in);
+    const json& written = metrics["claims"];
+    ASSERT_EQ(written.size(), recomputed.size());
+    ASSERT_EQ(recomputed.size(), 4u);
+    for (std::size_t i = 0; i < recomputed.size(); ++i) {
+        EXPECT_EQ(written[i]["id"], recomputed[i].id);
+        EXPECT_EQ(written[i]["verdict"], verdict_name(recomputed[i].verdict)) << recomputed[i].id;
+        ASSERT_EQ(written[i]["checks"].size(), recomputed[i].checks.size());
+        for (std::size_t k = 0; k < recomputed[i].checks.size(); ++k)
+            EXPECT_EQ(written[i]["checks"][k]["passed"], recomputed[i].checks[k].passed) << recomputed[i].checks[k].name;
+    }
+    // ...and the page: the verdict badges it draws, in order.
+    const ReportSpec spec = load_report(test::fixtures() / "small" / "report.json");
+    const auto runs = simulate_report(spec);
+    ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    const auto pages = plan_pages(ctx);
+    std::size_t claims_page = pages.size();
+    for (std::size_t i = 0; i < pages.size(); ++i)
+        if (pages[i].kind == PageKind::Claims) claims_page = i;
+    ASSERT_LT(claims_page, pages.size());
+    render::Canvas canvas(1920, 1080);
+    draw_page(canvas, ctx, pages, claims_page);
+    std::map<std::string, std::string> badge_of;  // claim id -> the badge drawn on its card
+    std::string current;
+    for (const auto& t : canvas.list().texts) {
+        if (t.text.size() == 2 && t.text[0] == 'C') current = t.text;
+        for (Verdict v : {Verdict::Holds, Verdict::DoesNotHold, Verdict::NotEvaluated})
+            if (t.text == verdict_label(v) && !current.empty()) badge_of[current] = verdict_name(v);
+    }
+    for (const json& c : written) EXPECT_EQ(badge_of[c["id"].get<std::string>()], c["verdict"].get<std::string>()) << c["id"];
+    // index.html lists the same verdicts.
+    const std::string html = test::read_text(out / "index.html");
+    for (const json& c : written) {
+        const std::string tag = "data-claim=\"" + c["id"].get<std::string>() + "\" data-verdict=\"" + c["verdict"].get<std::string>() + "\"";
+        EXPECT_NE(html.find(tag), std::string::npos) << tag;
+    }
+}
+
+TEST(ReportBuild, ReRunReplacesTheReport) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("rerun");
+    const fs::path out = dir / "r";
+    const std::string report = (test::fixtures() / "small" / "report.json").string();
+    ASSERT_EQ(test::run_cli({"report", report, "--out", out.string(), "--no-videos"}).exit_code, 0);
+    test::write_text(out / "pages" / "stale.png", "old");
+    const test::CliResult again = test::run_cli({"report", report, "--out", out.string(), "--no-videos"});
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_FALSE(fs::exists(out / "pages" / "stale.png")) << "a re-run replaces the whole folder";
+    EXPECT_TRUE(fs::exists(out / "index.html"));
+    EXPECT_FALSE(fs::exists(out / "videos" / "nominal.mp4"));
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "r") << e.path();
+}
+
+TEST(ReportBuild, InterruptLeavesNothing) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("interrupt");
+    // A slower video (every trace sample a frame) so the signal lands mid-encode.
+    const fs::path small = test::fixtures() / "small";
+    test::write_text(dir / "slow.json", "{\"scenarios\": [\"" + (small / "nominal.json").string() + "\", \"" +
+                                            (small / "high-wob.json").string() +
+                                            "\"], \"video\": {\"width\": 640, \"height\": 360, \"fps\": 25, \"speed\": 0.25}}");
+    const fs::path out = dir / "out";
+    const pid_t pid = test::spawn_cli({"report", (dir / "slow.json").string(), "--out", out.string()}, dir / "o.txt", dir / "e.txt");
+    // Wait until the videos are being written, then Ctrl-C.
+    const auto start = std::chrono::steady_clock::now();
+    bool encoding = false;
+    while (!encoding && std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().filename().string().find(".partial-") != std::string::npos && fs::exists(e.path() / "videos"))
+                for (const auto& v : fs::directory_iterator(e.path() / "videos")) encoding = encoding || v.path().string().size() > 0;
+    }
+    EXPECT_TRUE(encoding) << "the build never reached the videos";
+    ::kill(pid, SIGINT);
+    EXPECT_EQ(test::wait_exit(pid), 130) << test::read_text(dir / "e.txt");
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << "temporary folder left: " << e.path();
+}
+
+}  // namespace
+}  // namespace stickslip::report
