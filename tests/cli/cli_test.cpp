@@ -1,6 +1,8 @@
 // The command-line tool end to end: exit codes, output files, exact read-back, determinism.
 #include <gtest/gtest.h>
 
+#include "run_cli.hpp"
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -17,23 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCli = STICKSLIP_BINARY_DIR "/src/cli/stickslip";
 const std::string kScenarios = STICKSLIP_SOURCE_DIR "/scenarios/";
 
-struct Outcome {
-    int exit_code;
-    std::string out;  // stdout and stderr together
-};
-
-Outcome run(const std::string& args) {
-    const std::string command = kCli + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using stickslip::testing::Outcome;
+Outcome run(const std::string& args) { return stickslip::testing::run_cli(args); }
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -2,6 +2,8 @@
 // bad flags are refused with exit code 2 and leave nothing behind.
 #ifdef STICKSLIP_HAVE_RENDER
 #include <gtest/gtest.h>
+
+#include "run_cli.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -17,21 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCli = STICKSLIP_BINARY_DIR "/src/cli/stickslip";
 
-struct Outcome {
-    int exit_code;
-    std::string out;
-};
-
-Outcome run(const std::string& args) {
-    FILE* pipe = popen((kCli + " " + args + " 2>&1").c_str(), "r");
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using stickslip::testing::Outcome;
+Outcome run(const std::string& args) { return stickslip::testing::run_cli(args); }
 
 double psnr(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
     double sum = 0.0;
