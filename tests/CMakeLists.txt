@@ -26,4 +26,7 @@ if(STICKSLIP_RENDER)
   stickslip_test_dir(render stickslip_render)
   stickslip_test_dir(video stickslip_video)
   stickslip_test_dir(report stickslip_report)
+  if(TARGET test_report)
+    add_dependencies(test_report stickslip)  # runs the built binary
+  endif()
 endif()

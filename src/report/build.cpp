@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -130,7 +131,14 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     };
     BuildSummary summary;
     const bool videos = options.videos && spec.video.enabled;
-    if (options.preview_dir) check_creatable(*options.preview_dir, "--preview");
+    if (options.preview_dir) {
+        check_creatable(*options.preview_dir, "--preview");
+        const fs::path preview = normalised(*options.preview_dir);
+        const auto [end, _] = std::mismatch(dir.begin(), dir.end(), preview.begin(), preview.end());
+        if (end == dir.end())
+            throw InputError("--preview " + options.preview_dir->string() + ": inside the output folder, which is replaced "
+                             "at the end (expected a folder outside it, e.g. reports/preview)");
+    }
 
     std::error_code ec;
     fs::create_directories(dir.parent_path(), ec);
@@ -150,7 +158,16 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     ReportContext ctx{&spec, &runs, compute_claims(runs)};
     const std::vector<PagePlan> pages = plan_pages(ctx);
 
-    // Pages and data files on a worker with its own GL context, while the videos render here.
+    // The pages are drawn (recorded) here, before any video frame: the shared glyph atlas then
+    // grows in the same order on every run, so the PNGs come out byte-identical; a worker with
+    // its own GL context renders and writes them while the videos render here.
+    std::vector<std::unique_ptr<render::Canvas>> page_canvases;
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+        page_canvases.push_back(std::make_unique<render::Canvas>(static_cast<float>(options.page_width),
+                                                                 static_cast<float>(options.page_height)));
+        page_canvases.back()->set_record_text(false);
+        draw_page(*page_canvases.back(), ctx, pages, i);
+    }
     std::atomic<bool> stop{false};
     std::atomic<int> pages_done{0};
     std::exception_ptr pages_error;
@@ -163,15 +180,12 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
                 write_file_atomically(temp.path / csv_file(r.scenario()), results_to_csv(r.runs));
             }
             render::FrameRenderer renderer(options.page_width, options.page_height);
-            render::Canvas canvas(static_cast<float>(options.page_width), static_cast<float>(options.page_height));
-            canvas.set_record_text(false);
             render::Image image;
             for (std::size_t i = 0; i < pages.size(); ++i) {
                 if (stopped()) return;
-                canvas.clear();
-                draw_page(canvas, ctx, pages, i);
-                renderer.render(canvas, image);
+                renderer.render(*page_canvases[i], image);
                 render::write_png((temp.path / pages[i].file).string(), image);
+                page_canvases[i].reset();
                 ++pages_done;
             }
         } catch (...) {
@@ -215,13 +229,18 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
                         const double elapsed = seconds_since(videos_start);
                         const double left = all_done > 0 ? elapsed / all_done * (total_frames - all_done) : 0.0;
                         char line[320];
-                        std::snprintf(line, sizeof line, "%s: frame %d/%d, pages %d/%zu, about %s left", head, done, count,
-                                      pages_done.load(), pages.size(), format_duration(left).c_str());
+                        std::snprintf(line, sizeof line, "%s: frame %d/%d, pages %d/%zu, %s", head, done, count,
+                                      pages_done.load(), pages.size(),
+                                      all_done > 0 ? ("about " + format_duration(left) + " left").c_str() : "estimating time left");
                         say(line);
                     },
                     options.cancel);
                 frames_before += frames;
                 ++summary.videos;
+                // The poster index.html shows before playback: the same view halfway through.
+                render::Image poster(spec.video.width, spec.video.height);
+                vv.render_sample(renderer, vv.poster_sample(), poster.rgb.data());
+                render::write_png((temp.path / poster_file(r.scenario())).string(), poster);
             }
             summary.video_frames = frames_before;
         }

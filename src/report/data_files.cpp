@@ -1,6 +1,11 @@
 #include "report/data_files.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+
+#include "render/font.hpp"
 
 #include "io/results.hpp"
 #include "render/frame.hpp"
@@ -31,23 +36,30 @@ std::string html_escape(const std::string& s) {
     return out;
 }
 
-/// "W_ob" -> "W<sub>ob</sub>" for captions written with the pages' subscript convention.
+/// "W_ob" -> "W<sub>ob</sub>" for symbols (one character before '_', as on the pages); text
+/// with any other underscore ("weak_pid") stays as it is.
 std::string html_subscripts(const std::string& escaped) {
     std::string out;
     for (std::size_t i = 0; i < escaped.size(); ++i) {
-        if (escaped[i] == '_' && i > 0 && i + 1 < escaped.size() && escaped[i - 1] != ' ') {
-            std::size_t j = i + 1;
-            const bool braced = escaped[j] == '{';
-            if (braced) ++j;
-            std::size_t k = j;
-            while (k < escaped.size() && (braced ? escaped[k] != '}' : std::isalnum(static_cast<unsigned char>(escaped[k])) != 0)) ++k;
-            if (k > j) {
-                out += "<sub>" + escaped.substr(j, k - j) + "</sub>";
-                i = braced ? k : k - 1;
-                continue;
-            }
+        if (escaped[i] != '_') {
+            out += escaped[i];
+            continue;
         }
-        out += escaped[i];
+        std::size_t start = i;
+        while (start > 0 && escaped[start - 1] != ' ' && escaped[start - 1] != '(' && escaped[start - 1] != ',') --start;
+        std::size_t cp = start, count = 0;
+        while (cp < i) {
+            render::next_code_point(escaped, cp);
+            ++count;
+        }
+        std::size_t j = i + 1;
+        const bool braced = j < escaped.size() && escaped[j] == '{';
+        if (braced) ++j;
+        std::size_t k = j;
+        while (k < escaped.size() && (braced ? escaped[k] != '}' : std::isalnum(static_cast<unsigned char>(escaped[k])) != 0)) ++k;
+        if (count != 1 || k == j || (braced && k == escaped.size())) return escaped;
+        out += "<sub>" + escaped.substr(j, k - j) + "</sub>";
+        i = braced ? k : k - 1;
     }
     return out;
 }
@@ -62,6 +74,7 @@ std::string hex(render::Color c) {
 
 std::string csv_file(const Scenario& s) { return "data/" + s.name + ".csv"; }
 std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; }
+std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
 
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
     ordered_json out = ordered_json::array();
@@ -166,10 +179,12 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
     if (!ctx.claims.empty() && std::any_of(spec.pages.begin(), spec.pages.end(), [](PageKind k) { return k == PageKind::Claims; })) {
         h += "<h2 id=\"claims\">The paper's claims</h2>\n<ul class=\"claims\">\n";
         for (const ClaimResult& c : ctx.claims) {
+            std::string statement = c.statement;  // "Open loop: a stick-slip ..." -> "a stick-slip ..."
+            if (const auto colon = statement.find(": "); colon != std::string::npos && colon < 24) statement = statement.substr(colon + 2);
             const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
             h += "<li data-claim=\"" + html_escape(c.id) + "\" data-verdict=\"" + verdict_name(c.verdict) +
                  "\"><span class=\"badge " + cls + "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) +
-                 "</b> (" + html_escape(c.scenario) + "): " + html_escape(c.statement) + "</li>\n";
+                 "</b> (" + html_escape(c.scenario) + "): " + html_escape(statement) + "</li>\n";
         }
         h += "</ul>\n";
     }
@@ -182,7 +197,8 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
             const Scenario& s = r.scenario();
             const std::string file = video_file(s);
             const std::string view = s.drive.open_loop ? "single view" : "the controllers side by side (quad view)";
-            h += "<figure>\n<video src=\"" + file + "\" controls muted playsinline preload=\"metadata\" width=\"" +
+            h += "<figure>\n<video src=\"" + file + "\" poster=\"" + poster_file(s) +
+                 "\" controls muted playsinline preload=\"metadata\" width=\"" +
                  std::to_string(vw) + "\" height=\"" + std::to_string(vh) + "\"></video>\n";
             h += "<figcaption><b>" + html_subscripts(html_escape(s.title)) + "</b>: " + view + ", " + speed +
                  "&times; real time. <a href=\"" + file + "\">" + file + "</a></figcaption>\n</figure>\n";

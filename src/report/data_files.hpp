@@ -20,6 +20,7 @@ nlohmann::ordered_json metrics_json(const ReportContext& ctx, const std::vector<
 /// Relative paths of a scenario's outputs.
 std::string csv_file(const Scenario& s);    ///< "data/<name>.csv"
 std::string video_file(const Scenario& s);  ///< "videos/<name>.mp4"
+std::string poster_file(const Scenario& s); ///< "videos/<name>.png", the still shown before playback
 
 /// A self-contained index.html (no network, relative links) showing the pages and videos.
 /// With "?selftest" in its URL, a script checks that every image and video loads and writes

@@ -120,6 +120,7 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     TextStyle bt = text_style(c, type::small, theme::text_secondary);
     c.text({bar.x, bar.y - 8 * u}, "String torque T_t (kN m): the pipe's colour", bt);
     TextStyle cap = text_style(c, type::small, theme::muted);
+    cap.subscripts = false;
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "Still: %s at t = %.1f s. The string is shortened (real ones are km long); the stripe's helix shows "
@@ -290,6 +291,7 @@ void draw_scenario_list(Canvas& c, const ReportContext& ctx, const Rect& card) {
     TextStyle name = text_style(c, type::body * std::min(1.0f, rh / (42 * u)), theme::text, render::FontFace::Bold);
     TextStyle detail = text_style(c, type::small * std::min(1.0f, rh / (42 * u)), theme::text_secondary);
     name.valign = detail.valign = VAlign::Middle;
+    name.subscripts = false;
     float name_w = 0;
     for (const ScenarioRuns& r : all) name_w = std::max(name_w, c.text_width(r.scenario().name, name));
     for (std::size_t i = 0; i < all.size(); ++i) {

@@ -134,7 +134,9 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
         for (const auto& row : rows) {
             if (j >= row.size()) continue;
             const TableCell& cell = row[j];
-            float cw = c.text_width(cell.text, cell.best || cell.bold ? bold : body);
+            TextStyle ms = cell.best || cell.bold ? bold : body;
+            ms.subscripts = !cell.literal;
+            float cw = c.text_width(cell.text, ms);
             if (cell.has_chip) cw += chip + 10 * u;
             w[j] = std::max(w[j], cw);
         }
@@ -184,6 +186,7 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
             if (cell.has_color) ts.color = cell.color;
             ts.valign = VAlign::Middle;
             ts.halign = col.align;
+            ts.subscripts = !cell.literal;
             float tx = col.align == HAlign::Left ? x0[j] + pad : (col.align == HAlign::Right ? x0[j + 1] - pad : (x0[j] + x0[j + 1]) * 0.5f);
             const float cy = y + rh * 0.5f;
             if (cell.has_chip) {

@@ -68,6 +68,7 @@ struct TableCell {
     bool has_color = false;
     Color color{};
     bool bold = false;
+    bool literal = false;      ///< no "_x" subscripts (names such as "weak_pid")
 };
 
 struct TableStyle {

@@ -164,6 +164,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
         std::vector<TableCell> row(1 + kinds.size());
         row[0].text = r.scenario().name;
         row[0].bold = true;
+        row[0].literal = true;
         for (std::size_t j = 0; j < kinds.size(); ++j) {
             const RunResult* x = r.find(kinds[j]);
             row[j + 1].text = x ? fixed(x->metrics.observer_rmse_rad_s, 3) : "";

@@ -34,7 +34,8 @@ Plot time_plot_card(Canvas& c, const Rect& card, const std::string& title, const
     return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
 }
 
-/// Best-per-column marks: the lowest displayed value, when it beats at least one other.
+/// Best-per-column marks: the lowest displayed value, when it beats at least one other. A run
+/// whose bit never turns (SSI undefined) has no speed to be good at and takes no marks.
 std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows) {
     const auto& cols = metric_columns();
     std::vector<std::vector<bool>> best(rows.size(), std::vector<bool>(cols.size(), false));
@@ -42,7 +43,7 @@ std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& row
     for (std::size_t j = 0; j < cols.size(); ++j) {
         std::vector<double> shown;
         for (const Metrics* m : rows) {
-            const double v = metric_value(*m, j);
+            const double v = std::isfinite(m->ssi) ? metric_value(*m, j) : std::numeric_limits<double>::quiet_NaN();
             const double p = std::pow(10.0, cols[j].decimals);
             shown.push_back(std::isfinite(v) ? std::round(v / cols[j].scale * p) / p
                                              : (std::isinf(v) ? std::numeric_limits<double>::infinity()
@@ -151,7 +152,7 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
 
     char note[160];
     std::snprintf(note, sizeof note,
-                  "SPEC \xE2\x80\x93 section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
+                  "SPEC section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
                   s.metrics_window_s);
     const Rect inner = draw_card(c, table_card, "Metrics", note);
     std::vector<const RunResult*> runs;

@@ -63,7 +63,14 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, const std::vecto
     const Plot p(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, Plot::bar_axis(static_cast<int>(groups.size())),
                  y, style);
     p.draw_axes(c);
-    p.draw_bar_groups(c, labels, values, colors);
+    // Group labels are scenario names, drawn here without subscripts ("weak_pid").
+    p.draw_bar_groups(c, std::vector<std::string>(labels.size()), values, colors);
+    TextStyle gl = text_style(c, type::tick, theme::text_secondary);
+    gl.subscripts = false;
+    gl.halign = HAlign::Center;
+    gl.valign = VAlign::Top;
+    for (std::size_t g = 0; g < labels.size(); ++g)
+        c.text({p.to_px_x(double(g) + 0.5), p.area().bottom() + style.tick_length + 3}, labels[g], gl);
     // "Never" (settling) as a hollow full-height bar with ∞ over it; no value as "n/a".
     const float group_fill = 0.75f;
     TextStyle mark = text_style(c, type::small, theme::text_secondary, render::FontFace::Bold);

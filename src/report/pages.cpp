@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include "render/frame.hpp"
 #include "report/pages_detail.hpp"
@@ -78,20 +79,46 @@ float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes) {
     return m;
 }
 
-std::string word_subscripts(const std::string& text) {
+std::optional<std::string> symbol_subscripts(const std::string& text) {
     std::string out;
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char ch = text[i];
-        if (ch == '_' && i + 1 < text.size() && text[i + 1] != '{' && i > 0 && text[i - 1] != ' ') {
-            std::size_t j = i + 1;
-            while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) != 0)) ++j;
-            out += "_{" + text.substr(i + 1, j - i - 1) + "}";
-            i = j - 1;
-        } else {
+        if (ch != '_') {
             out += ch;
+            continue;
         }
+        // The token before '_' must be one character (one code point): W_ob, T_m, ω_ref.
+        std::size_t start = i;
+        while (start > 0 && text[start - 1] != ' ' && text[start - 1] != '(' && text[start - 1] != ',') --start;
+        std::size_t cp = start, count = 0;
+        while (cp < i) {
+            render::next_code_point(text, cp);
+            ++count;
+        }
+        std::size_t j = i + 1;
+        if (j < text.size() && text[j] == '{') {
+            const std::size_t close = text.find('}', j);
+            if (count != 1 || close == std::string::npos) return std::nullopt;
+            out += text.substr(i, close - i + 1);
+            i = close;
+            continue;
+        }
+        while (j < text.size() && std::isalnum(static_cast<unsigned char>(text[j])) != 0) ++j;
+        if (count != 1 || j == i + 1) return std::nullopt;  // "weak_pid": a literal underscore
+        out += "_{" + text.substr(i + 1, j - i - 1) + "}";
+        i = j - 1;
     }
     return out;
+}
+
+void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextStyle style) {
+    if (const auto conv = symbol_subscripts(text)) {
+        style.subscripts = true;
+        c.text(at, *conv, style);
+    } else {
+        style.subscripts = false;
+        c.text(at, text, style);
+    }
 }
 
 const char* display_name(ControllerKind kind) { return render::controller_display_name(kind); }
@@ -270,7 +297,15 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
     switch (p.kind) {
         case PageKind::Cover: {
             h.title = ctx.spec->title;
-            h.subtitle = ctx.spec->subtitle.empty() ? "Controller comparison" : ctx.spec->subtitle;
+            if (ctx.spec->subtitle.empty()) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf, "%zu scenario%s, %zu controller%s compared", ctx.spec->scenarios.size(),
+                              ctx.spec->scenarios.size() == 1 ? "" : "s", ctx.spec->controllers.size(),
+                              ctx.spec->controllers.size() == 1 ? "" : "s");
+                h.subtitle = buf;
+            } else {
+                h.subtitle = ctx.spec->subtitle;
+            }
             h.subtitle_subscripts = false;
             const Rect content = draw_page_frame(c, h);
             draw_cover(c, ctx, content);
@@ -278,8 +313,9 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
         }
         case PageKind::Scenarios: {
             const ScenarioRuns& r = all.at(static_cast<std::size_t>(p.scenario));
-            h.title = word_subscripts(p.title);
-            h.title_subscripts = true;
+            const auto symbols = symbol_subscripts(p.title);
+            h.title = symbols.value_or(p.title);
+            h.title_subscripts = symbols.has_value();
             h.subtitle = scenario_summary(r.scenario());
             const Rect content = draw_page_frame(c, h);
             if (r.scenario().drive.open_loop)

@@ -1,5 +1,6 @@
 #pragma once
 // Internal to the page drawing code: one function per page kind and shared helpers.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,12 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
 const char* display_name(ControllerKind kind);
 /// Claim text made typographic: controller names in display form, >= as ≥, omega_r as ω_r.
 std::string pretty(const std::string& text);
-/// User text with "W_ob"-style names: the whole word after '_' becomes the subscript ("W_{ob}").
-std::string word_subscripts(const std::string& text);
+/// User text with "W_ob"-style symbols (one character, then '_'): the word after '_' as the
+/// subscript ("W_{ob}"). nullopt when some underscore is literal ("weak_pid"): draw the text
+/// without subscripts then.
+std::optional<std::string> symbol_subscripts(const std::string& text);
+/// Draws user text with symbol subscripts if it has only those, else literally.
+void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextStyle style);
 /// "ω_ref = 9.32 rad/s · W_ob = 97.5 kN · ..." for a scenario.
 std::string scenario_summary(const Scenario& s, bool with_window = true);
 

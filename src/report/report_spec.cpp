@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
 
 #include "io/input_error.hpp"
@@ -179,10 +180,16 @@ void read_video(Object& root, ReportSpec& spec) {
         const Scenario& s = spec.scenarios[i].scenario;
         const double per_frame = v.speed * s.output_rate_hz / v.fps;
         if (per_frame < 1.0 - 1e-9 || std::abs(per_frame - std::round(per_frame)) > 1e-9 * per_frame) {
-            json::fail_at(spec.file.string(), obj && obj->has("speed") ? obj->path_of("speed") : "$.video",
+            const std::string where = !obj                 ? std::string("$.video")
+                                      : obj->has("speed") ? obj->path_of("speed")
+                                      : obj->has("fps")   ? obj->path_of("fps")
+                                                          : obj->path();
+            char per[32];
+            std::snprintf(per, sizeof per, "%.4g", per_frame);
+            json::fail_at(spec.file.string(), where,
                           "speed " + json::format_number(v.speed) + " x output rate " + json::format_number(s.output_rate_hz) +
-                              " Hz of " + spec.scenarios[i].file_text + " / fps " + std::to_string(v.fps) + " = " +
-                              json::format_number(per_frame) + " trace samples per frame",
+                              " Hz of " + spec.scenarios[i].file_text + " / fps " + std::to_string(v.fps) + " = " + per +
+                              " trace samples per frame",
                           "a whole number >= 1 of samples per frame, e.g. speed = n x fps / rate_hz");
         }
         const double frames = std::floor(s.duration_s * s.output_rate_hz / std::round(per_frame) + 1e-9) + 1;

@@ -23,8 +23,8 @@ struct VideoSettings {
     bool enabled = true;
     int width = 1280;             ///< px, even
     int height = 720;             ///< px, even
-    int fps = 30;                 ///< frames per second of video
-    double speed = 3.0;           ///< simulated seconds per second of video, -
+    int fps = 25;                 ///< frames per second of video
+    double speed = 2.0;           ///< simulated seconds per second of video, -
     int crf = 23;                 ///< x264 constant rate factor
     std::string preset = "veryfast";  ///< x264 preset
     int threads = 0;              ///< x264 threads, 0 = auto

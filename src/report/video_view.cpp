@@ -70,8 +70,8 @@ void write_previews(const ReportContext& ctx, const std::vector<PagePlan>& pages
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw RuntimeFailure("cannot create " + dir.string() + ": " + ec.message());
-    // The quad still: the first closed-loop scenario a sixth of the way in (the controllers
-    // are mid-transient there), rendered at the preview size so the text stays crisp.
+    // The quad still: the first closed-loop scenario's poster frame, rendered at the preview
+    // size so the text stays crisp.
     const ScenarioRuns* pick = nullptr;
     for (const ScenarioRuns& r : *ctx.runs)
         if (!r.scenario().drive.open_loop) {
@@ -85,8 +85,7 @@ void write_previews(const ReportContext& ctx, const std::vector<PagePlan>& pages
         const VideoView vv(vs, *pick);
         render::FrameRenderer renderer(kW, kH);
         render::Image image(kW, kH);
-        const int samples = static_cast<int>(pick->runs.front().trace.size());
-        vv.render_sample(renderer, std::max(0, samples / 6), image.rgb.data());
+        vv.render_sample(renderer, vv.poster_sample(), image.rgb.data());
         render::write_png((dir / "quad-video.png").string(), image);
     }
     // One report page: that scenario's comparison page, drawn at full size and halved.

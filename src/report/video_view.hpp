@@ -2,6 +2,7 @@
 // One scenario's video: the renderer's quad view of the compared controllers (the single view
 // for an open-loop scenario), sampled every `speed * rate / fps` trace samples, with each
 // tile's title underlined in its controller's colour (the colours of the report pages).
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -21,6 +22,9 @@ public:
     int frame_count() const { return frames_; }
     /// Trace sample shown by frame i.
     int sample_of(int frame) const;
+    /// The still used as the video's poster and README preview: halfway through the run, so
+    /// the plots show the whole transient.
+    int poster_sample() const { return std::max(0, samples_ / 2); }
     /// Renders frame i into a width * height * 3 RGB buffer (the renderer's size).
     void render(render::FrameRenderer& renderer, int frame, std::uint8_t* rgb) const;
     /// The same for a trace sample (stills).

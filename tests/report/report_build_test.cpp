@@ -66,10 +66,10 @@ TEST(ReportBuild, EveryFileIndexHtmlRefersToExists) {
     REQUIRE_CLI();
     const fs::path out = built_report();
     const std::string html = test::read_text(out / "index.html");
-    const std::regex ref(R"re((?:src|href)="([^"]+)")re");
+    const std::regex ref(R"re((?:src|href|poster)="([^"]+)")re");
     std::set<std::string> refs;
     for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) refs.insert((*it)[1]);
-    EXPECT_GE(refs.size(), 8u + 4u + 5u);
+    EXPECT_GE(refs.size(), 8u + 4u + 4u + 5u);  // pages, videos, posters, data
     for (const std::string& r : refs) {
         EXPECT_EQ(r.find("://"), std::string::npos) << "no network: " << r;
         EXPECT_NE(r.front(), '/') << "relative links only: " << r;
@@ -205,6 +205,25 @@ TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
         const std::string tag = "data-claim=\"" + c["id"].get<std::string>() + "\" data-verdict=\"" + c["verdict"].get<std::string>() + "\"";
         EXPECT_NE(html.find(tag), std::string::npos) << tag;
     }
+}
+
+TEST(ReportBuild, SameBytesEveryRun) {
+    REQUIRE_CLI();
+    // Pages render on a second thread while the videos render: the output must not depend on
+    // how the two interleave.
+    const fs::path a = built_report();
+    const fs::path b = test::scratch("again") / "small";
+    const test::CliResult r = test::run_cli({"report", (test::fixtures() / "small" / "report.json").string(), "--out", b.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::size_t files = 0;
+    for (const auto& e : fs::recursive_directory_iterator(a)) {
+        if (!e.is_regular_file()) continue;
+        const fs::path rel = fs::relative(e.path(), a);
+        ASSERT_TRUE(fs::exists(b / rel)) << rel;
+        EXPECT_TRUE(test::read_text(e.path()) == test::read_text(b / rel)) << rel << " differs between runs";
+        ++files;
+    }
+    EXPECT_GE(files, 1u + 8u + 8u + 5u);
 }
 
 TEST(ReportBuild, ReRunReplacesTheReport) {

@@ -59,12 +59,12 @@ TEST_P(ReportPagesGolden, MatchesBaseline) {
     std::printf("[golden] %s\n", outcome.message.c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Pages, ReportPagesGolden, ::testing::Range<std::size_t>(0, 8),
-                         [](const ::testing::TestParamInfo<std::size_t>& info) {
-                             static const char* names[] = {"Cover", "OpenLoop", "Nominal", "LowSpeed",
-                                                           "HighWob", "Summary", "Claims", "Observer"};
-                             return std::string(names[info.param]);
-                         });
+std::string page_test_name(const ::testing::TestParamInfo<std::size_t>& info) {
+    static const char* const names[] = {"Cover", "OpenLoop", "Nominal", "LowSpeed", "HighWob", "Summary", "Claims", "Observer"};
+    return names[info.param];
+}
+
+INSTANTIATE_TEST_SUITE_P(Pages, ReportPagesGolden, ::testing::Range<std::size_t>(0, 8), page_test_name);
 
 TEST(ReportPagesLayout, PlanNamesPagesInOrder) {
     const Fixture& f = fixture();

@@ -45,7 +45,7 @@ TEST(ReportSpec, DefaultsForOptionalKeys) {
     EXPECT_EQ(spec.controllers.size(), 4u);
     EXPECT_EQ(spec.pages.size(), 5u);
     EXPECT_TRUE(spec.video.enabled);
-    EXPECT_EQ(samples_per_frame(spec.video, spec.scenarios[1].scenario), 10);  // 3 x 100 Hz / 30 fps
+    EXPECT_EQ(samples_per_frame(spec.video, spec.scenarios[1].scenario), 8);  // 2 x 100 Hz / 25 fps (the defaults)
 }
 
 TEST(ReportSpec, SyntaxErrorHasLineAndColumn) {
@@ -137,9 +137,10 @@ protected:
         EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
         EXPECT_FALSE(test::fs::exists(out)) << out;
         // No temporary folder left beside it either.
-        if (test::fs::exists(out.parent_path()))
+        if (test::fs::is_directory(out.parent_path())) {
             for (const auto& e : test::fs::directory_iterator(out.parent_path()))
                 EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+        }
     }
 };
 
