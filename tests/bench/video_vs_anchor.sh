@@ -11,6 +11,7 @@ runs=${2:-3}
 anchor=$here/../shared/bench/mpl_anim.py
 cli=$build/src/cli/stickslip
 frames=300
+# Debian's python3-matplotlib belongs to /usr/bin/python3 (not a pyenv python on PATH).
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$here/.ci/deps" bench
@@ -24,7 +25,7 @@ seconds() { /usr/bin/time -f %e "$@" 2>&1 >/dev/null | tail -1; }
 
 anchor_t=(); single_t=(); quad_t=()
 for _ in $(seq "$runs"); do
-  anchor_t+=("$(seconds python3 "$anchor" "$frames" "$work/anchor.mp4")")
+  anchor_t+=("$(seconds /usr/bin/python3 "$anchor" "$frames" "$work/anchor.mp4")")
   single_t+=("$(seconds "$cli" video "$work/ten.json" --controller tf-smc-pid --out "$work/single.mp4")")
   quad_t+=("$(seconds "$cli" video "$work/ten.json" --quad --out "$work/quad.mp4")")
 done
