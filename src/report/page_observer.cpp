@@ -14,17 +14,6 @@ namespace {
 
 constexpr Color kEstimate = Color::hex(0x7FA8D8);  // the videos' observer colour
 
-Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
-               const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left) {
-    const float u = unit_of(c);
-    const Rect inner = draw_card(c, card, title, note);
-    if (!legend.empty())
-        Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, std::round(type::legend * u * 2) / 2,
-                          theme::text_secondary, HAlign::Right);
-    PlotStyle style = plot_style(c);
-    style.margin_left = margin_left;
-    return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
-}
 
 std::string pole_text(std::complex<double> p) {
     char buf[64];

@@ -21,18 +21,6 @@ std::vector<LegendEntry> controller_legend(const Canvas& c, const ScenarioRuns& 
     return e;
 }
 
-/// A card with a title, a legend at the right of its title row and a time plot below.
-Plot time_plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
-                    const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left = -1) {
-    const float u = unit_of(c);
-    const Rect inner = draw_card(c, card, title, note);
-    if (!legend.empty())
-        Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, std::round(type::legend * u * 2) / 2,
-                          theme::text_secondary, HAlign::Right);
-    PlotStyle style = plot_style(c);
-    style.margin_left = margin_left;
-    return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
-}
 
 /// Best-per-column marks: the lowest displayed value, when it beats at least one other. A run
 /// whose bit never turns (SSI undefined) has no speed to be good at and takes no marks.
@@ -127,7 +115,7 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const double end = r.runs.front().trace.t_s.back();
     const float main_w = 2.5f * u;
 
-    const Plot bit = time_plot_card(c, big, "Bit speed \xCF\x89_b", "", time, value_axis(speed_lo, speed_hi, "rad/s"),
+    const Plot bit = plot_card(c, big, "Bit speed \xCF\x89_b", "", time, value_axis(speed_lo, speed_hi, "rad/s"),
                                     controller_legend(c, r, true));
     draw_window_band(c, bit, end, s.metrics_window_s);
     bit.draw_axes(c);
@@ -138,13 +126,13 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const AxisSpec top_axis = value_axis(top_lo, top_hi, "rad/s");
     const AxisSpec torque_axis = value_axis(torque_lo, torque_hi, "kN m", true, 1000.0);
     const float right_margin = shared_left_margin(c, {top_axis, torque_axis});
-    const Plot top = time_plot_card(c, top_card, "Top-drive speed \xCF\x89_r", "measured", time, top_axis, {}, right_margin);
+    const Plot top = plot_card(c, top_card, "Top-drive speed \xCF\x89_r", "measured", time, top_axis, {}, right_margin);
     draw_window_band(c, top, end, s.metrics_window_s, false);
     top.draw_axes(c);
     top.draw_series(c, r.runs.front().trace.t_s, r.runs.front().trace.omega_ref, {1.5f * u, theme::reference, 6 * u, 4 * u});
     for (const RunResult& run : r.runs) top.draw_series(c, run.trace.t_s, run.trace.omega_r, {2 * u, controller_color(run.controller)});
 
-    const Plot tq = time_plot_card(c, torque_card, "Top-drive torque T_m", "the control input", time, torque_axis, {},
+    const Plot tq = plot_card(c, torque_card, "Top-drive torque T_m", "the control input", time, torque_axis, {},
                                    right_margin);
     draw_window_band(c, tq, end, s.metrics_window_s, false);
     tq.draw_axes(c);
@@ -193,7 +181,7 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
     const AxisSpec speed_axis = value_axis(lo, hi, "rad/s");
     const AxisSpec torque_axis = value_axis(tlo, thi, "kN m", true, 1000.0);
     const float left_margin = shared_left_margin(c, {speed_axis, torque_axis});
-    const Plot sp = time_plot_card(c, speed_card, "Speeds", "open loop, no feedback", time, speed_axis, speed_legend, left_margin);
+    const Plot sp = plot_card(c, speed_card, "Speeds", "open loop, no feedback", time, speed_axis, speed_legend, left_margin);
     draw_window_band(c, sp, end, s.metrics_window_s);
     sp.draw_axes(c);
     const std::vector<double> mean_x = {end - s.metrics_window_s, end}, mean_y = {lc.bit_mean, lc.bit_mean};
@@ -206,7 +194,7 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
     const std::vector<LegendEntry> torque_legend = {{"top drive T_m", {3 * u, render::palette::top_drive}, false},
                                                     {"string T_t", {3 * u, string_color}, false},
                                                     {"bit friction T_f", {3 * u, render::palette::bit}, false}};
-    const Plot tp = time_plot_card(c, torque_card, "Torques", "", time, torque_axis, torque_legend, left_margin);
+    const Plot tp = plot_card(c, torque_card, "Torques", "", time, torque_axis, torque_legend, left_margin);
     draw_window_band(c, tp, end, s.metrics_window_s, false);
     tp.draw_axes(c);
     tp.draw_series(c, t.t_s, string_torque, {2 * u, string_color});

@@ -28,6 +28,19 @@ PlotStyle plot_style(const Canvas& c) {
     return s;
 }
 
+// A card with a title, a legend at the right of its title row and a plot below.
+Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
+               const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left) {
+    const float u = unit_of(c);
+    const Rect inner = draw_card(c, card, title, note);
+    if (!legend.empty())
+        Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, std::round(type::legend * u * 2) / 2,
+                          theme::text_secondary, HAlign::Right);
+    PlotStyle style = plot_style(c);
+    style.margin_left = margin_left;
+    return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
+}
+
 AxisSpec time_axis(double duration_s) {
     AxisSpec a;
     a.range = render::nice_axis(0.0, duration_s, 6);

@@ -26,6 +26,9 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content);
 
 /// Plot style at the page's scale.
 PlotStyle plot_style(const Canvas& c);
+/// A card with a title, a legend at the right of its title row and a plot below.
+Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
+               const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left = -1);
 /// Time axis 0 .. duration, s.
 AxisSpec time_axis(double duration_s);
 /// A value axis over [lo, hi] (0 included when `with_zero`).
