@@ -167,8 +167,8 @@ void Canvas::stroke_rounded_rect(const Rect& r, float radius, float width, Color
     stroke_polyline(path, width, c, true, {});
 }
 
-void Canvas::fill_circle(Vec2 centre, float radius, Color c) {
-    if (radius <= 0) return;
+// A circle as a polygon with about 2.5 px edges (12 to 128 of them), into path_.
+std::vector<Vec2>& Canvas::circle_path(Vec2 centre, float radius) {
     std::vector<Vec2>& path = path_;
     path.clear();
     const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * radius / 2.5f)), 12, 128);
@@ -176,18 +176,18 @@ void Canvas::fill_circle(Vec2 centre, float radius, Color c) {
         const float a = 2 * kPi * float(i) / float(n);
         path.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
     }
+    return path;
+}
+
+void Canvas::fill_circle(Vec2 centre, float radius, Color c) {
+    if (radius <= 0) return;
+    std::vector<Vec2>& path = circle_path(centre, radius);
     fill_convex_aa(path, c);
 }
 
 void Canvas::stroke_circle(Vec2 centre, float radius, float width, Color c) {
     if (radius <= 0) return;
-    std::vector<Vec2>& path = path_;
-    path.clear();
-    const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * radius / 2.5f)), 12, 128);
-    for (int i = 0; i < n; ++i) {
-        const float a = 2 * kPi * float(i) / float(n);
-        path.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
-    }
+    std::vector<Vec2>& path = circle_path(centre, radius);
     stroke_polyline(path, width, c, true, {});
 }
 

@@ -149,6 +149,7 @@ private:
     void stroke_polyline(std::span<const Vec2> points, float width, Color c, bool closed,
                          std::span<const float> keys);
     void rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& out) const;
+    std::vector<Vec2>& circle_path(Vec2 centre, float radius);
     void set_clip_command();
 
     float width_, height_;
