@@ -12,6 +12,7 @@
 #include "video/interrupt.hpp"
 #include "video/mp4_writer.hpp"
 #include "video/pipeline.hpp"
+#include "video/yuv420.hpp"
 
 namespace stickslip::cli {
 namespace {
@@ -55,8 +56,11 @@ int run_video(const VideoArgs& a) {
     video::install_interrupt_handlers();
     render::FrameRenderer renderer(width, height);
     const double rate = prepared->trace_rate_hz();
-    const auto render_frame = [&](int k, std::vector<std::uint8_t>& rgb) {
-        renderer.render_rgb(prepared->view, sample_for_frame(k, a.fps, a.speed, rate), rgb.data());
+    const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
+        const video::Yuv420Planes planes = picture.planes();
+        renderer.render_rows(prepared->view, sample_for_frame(k, a.fps, a.speed, rate), [&](const render::PixelRows& band) {
+            video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
+        });
     };
     video::ProgressFn progress;
     if (stderr_is_terminal()) progress = print_progress;

@@ -120,6 +120,9 @@ struct FrameRenderer::Impl {
         gl->upload(series_canvas.list(), series_buffers);
         cached = std::move(key);
     }
+
+    /// Draws frame `sample_index` of the view into `frame` (read it back next).
+    void draw_frame(const View& view, int sample_index);
 };
 
 FrameRenderer::FrameRenderer(int width, int height) : width_(width), height_(height) {
@@ -153,9 +156,18 @@ void FrameRenderer::render(const View& view, int sample_index, Image& out) {
 }
 
 void FrameRenderer::render_rgb(const View& view, int sample_index, std::uint8_t* rgb) {
-    Impl& m = *impl_;
-    m.context->make_current();
-    m.prepare(view);
+    impl_->draw_frame(view, sample_index);
+    impl_->gl->read(impl_->frame, rgb);
+}
+
+void FrameRenderer::render_rows(const View& view, int sample_index, const RowSink& sink) {
+    impl_->draw_frame(view, sample_index);
+    impl_->gl->read_rows(impl_->frame, sink);
+}
+
+void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
+    context->make_current();
+    prepare(view);
     std::size_t longest = 0;
     for (const RunResult* r : view.runs) longest = std::max(longest, r->trace.size());
     if (sample_index < 0 || static_cast<std::size_t>(sample_index) >= longest) {
@@ -163,13 +175,12 @@ void FrameRenderer::render_rgb(const View& view, int sample_index, std::uint8_t*
                                 std::to_string(longest - 1) + ")");
     }
     const auto k = static_cast<std::size_t>(sample_index);
-    m.gl->copy(m.static_layer, m.frame);
-    m.gl->draw(m.frame, m.series_canvas.list(), m.series_buffers, reveal_key(view, k));
-    m.dynamic_canvas.clear();
-    draw_dynamic_layer(m.dynamic_canvas, view, *m.plan, k);
-    m.gl->upload(m.dynamic_canvas.list(), m.dynamic_buffers);
-    m.gl->draw(m.frame, m.dynamic_canvas.list(), m.dynamic_buffers, std::numeric_limits<float>::infinity());
-    m.gl->read(m.frame, rgb);
+    gl->copy(static_layer, frame);
+    gl->draw(frame, series_canvas.list(), series_buffers, reveal_key(view, k));
+    dynamic_canvas.clear();
+    draw_dynamic_layer(dynamic_canvas, view, *plan, k);
+    gl->upload(dynamic_canvas.list(), dynamic_buffers);
+    gl->draw(frame, dynamic_canvas.list(), dynamic_buffers, std::numeric_limits<float>::infinity());
 }
 
 Image FrameRenderer::render(const Canvas& canvas) {

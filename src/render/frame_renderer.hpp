@@ -63,6 +63,9 @@ public:
     void render(const View& view, int sample_index, Image& out);
     /// The same into a caller's buffer of width * height * 3 bytes (RGB24, top row first).
     void render_rgb(const View& view, int sample_index, std::uint8_t* rgb);
+    /// The same handed to `sink` band by band as RGBA (see PixelRows): a video converts each
+    /// band while it is in cache, and no whole frame is copied.
+    void render_rows(const View& view, int sample_index, const RowSink& sink);
 
     /// A page drawn on a canvas of this renderer's size (report pages, stills). Throws
     /// std::invalid_argument if the canvas size differs.

@@ -377,28 +377,40 @@ void GlRenderer::copy(const GlTarget& from, const GlTarget& to) {
     gl_.BlitFramebuffer(0, 0, from.width, from.height, 0, 0, to.width, to.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void GlRenderer::read(const GlTarget& target, std::uint8_t* rgb) {
-    const std::size_t w = static_cast<std::size_t>(target.width), h = static_cast<std::size_t>(target.height);
-    readback_.resize(w * h * 4);
+void GlRenderer::read_rows(const GlTarget& target, const RowSink& sink) {
+    const int w = target.width, h = target.height;
+    const std::ptrdiff_t row_bytes = std::ptrdiff_t{4} * w;
+    band_.resize(static_cast<std::size_t>(row_bytes) * kReadBandRows);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
     gl_.Finish();
-    // RGBA is llvmpipe's native layout (a plain copy); RGB conversion and the flip from GL's
-    // bottom-up rows happen here in one pass.
-    gl_.ReadPixels(0, 0, target.width, target.height, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
-    for (std::size_t y = 0; y < h; ++y) {
-        const std::uint8_t* src = readback_.data() + (h - 1 - y) * w * 4;
-        std::uint8_t* dst = rgb + y * w * 3;
-        // Four-byte stores, each overwriting the next pixel's first byte; the last pixel of
-        // the row is copied byte by byte so nothing is written past the row.
-        for (std::size_t x = 0; x + 1 < w; ++x) {
-            std::memcpy(dst, src, 4);
-            src += 4;
-            dst += 3;
-        }
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
+    // RGBA is llvmpipe's native layout, so each read is a plain copy. GL rows go up: the band
+    // of image rows top .. top + n - 1 starts at GL row h - top - n, and its top row is the
+    // band's last.
+    for (int top = 0; top < h; top += kReadBandRows) {
+        const int n = std::min(kReadBandRows, h - top);
+        gl_.ReadPixels(0, h - top - n, w, n, GL_RGBA, GL_UNSIGNED_BYTE, band_.data());
+        sink(PixelRows{band_.data() + (n - 1) * row_bytes, -row_bytes, top, n, w});
     }
+}
+
+void GlRenderer::read(const GlTarget& target, std::uint8_t* rgb) {
+    const std::size_t w = static_cast<std::size_t>(target.width);
+    read_rows(target, [&](const PixelRows& band) {
+        for (int r = 0; r < band.rows; ++r) {
+            const std::uint8_t* src = band.pixels + r * band.stride;
+            std::uint8_t* dst = rgb + (static_cast<std::size_t>(band.first_row + r)) * w * 3;
+            // Four-byte stores, each overwriting the next pixel's first byte; the last pixel
+            // of the row is copied byte by byte so nothing is written past the row.
+            for (std::size_t x = 0; x + 1 < w; ++x) {
+                std::memcpy(dst, src, 4);
+                src += 4;
+                dst += 3;
+            }
+            dst[0] = src[0];
+            dst[1] = src[1];
+            dst[2] = src[2];
+        }
+    });
 }
 
 }  // namespace stickslip::render

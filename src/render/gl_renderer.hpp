@@ -49,6 +49,12 @@ public:
     void copy(const GlTarget& from, const GlTarget& to);
     /// Waits for GL and reads the target as RGB24, top row first, into width * height * 3 bytes.
     void read(const GlTarget& target, std::uint8_t* rgb);
+    /// Waits for GL and hands the target to `sink` in bands of kReadBandRows rows (the last
+    /// may be shorter; all even when the height is), top band first.
+    void read_rows(const GlTarget& target, const RowSink& sink);
+    /// Rows per band: even (4:2:0 chroma rows pair up inside a band) and small enough to stay
+    /// in cache, so no whole-frame copy of the read-back is ever held.
+    static constexpr int kReadBandRows = 32;
 
 private:
     void draw_scene(const GlTarget& target, const SceneItem& item);
@@ -68,7 +74,7 @@ private:
     std::size_t scene_reduced_first_ = 0;
     GLuint scene_framebuffer_ = 0, scene_color_ = 0, scene_depth_ = 0;
     int scene_width_ = 0, scene_height_ = 0;
-    std::vector<std::uint8_t> readback_;
+    std::vector<std::uint8_t> band_;
 };
 
 }  // namespace stickslip::render

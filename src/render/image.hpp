@@ -1,6 +1,8 @@
 #pragma once
 // RGB24 images (top row first) and their PNG files.
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +23,20 @@ struct Image {
     }
     bool operator==(const Image&) const = default;
 };
+
+/// A band of a rendered frame as the GPU hands it over: `rows` rows of `width` RGBA8 pixels,
+/// image rows first_row .. first_row + rows - 1 (top-down numbering); row r of the band is at
+/// `pixels + r * stride` (negative for GL's bottom-up memory). The memory is the renderer's
+/// scratch space, valid during the call only; a sink may change it.
+struct PixelRows {
+    std::uint8_t* pixels = nullptr;
+    std::ptrdiff_t stride = 0;
+    int first_row = 0;
+    int rows = 0;
+    int width = 0;
+};
+/// Receives a frame band by band, top band first.
+using RowSink = std::function<void(const PixelRows&)>;
 
 /// Reading or writing an image file failed (a runtime fault, not bad input).
 struct ImageIoError : std::runtime_error {

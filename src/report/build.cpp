@@ -25,6 +25,7 @@
 #include "report/runs.hpp"
 #include "report/video_view.hpp"
 #include "video/pipeline.hpp"
+#include "video/yuv420.hpp"
 
 namespace stickslip::report {
 
@@ -209,6 +210,8 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
             settings.threads = spec.video.threads;
             int frames_before = 0;
             const auto videos_start = Clock::now();
+            // The title chips are drawn on RGB after rendering, then the frame is converted.
+            std::vector<std::uint8_t> rgb(std::size_t{3} * spec.video.width * spec.video.height);
             for (std::size_t v = 0; v < runs.size(); ++v) {
                 throw_if_cancelled(options.cancel);
                 const ScenarioRuns& r = runs[v];
@@ -220,7 +223,11 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
                 auto last_report = Clock::now() - std::chrono::seconds(1);
                 video::encode_video(
                     settings, temp.path / video_file(r.scenario()), frames,
-                    [&](int i, std::vector<std::uint8_t>& rgb) { vv.render(renderer, i, rgb.data()); },
+                    [&](int i, video::Yuv420Frame& picture) {
+                        vv.render(renderer, i, rgb.data());
+                        video::rgb_to_yuv420(rgb.data(), 3, std::ptrdiff_t{3} * settings.width, 0, settings.height,
+                                             picture.planes());
+                    },
                     [&](int done, int count, double) {
                         if (!options.progress) return;
                         if (done != count && Clock::now() - last_report < std::chrono::milliseconds(200)) return;

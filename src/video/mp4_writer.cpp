@@ -3,17 +3,18 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <cstring>
 #include <string_view>
 #include <system_error>
 
 #include <unistd.h>
 
 #include "video/av_util.hpp"
+#include "video/yuv420.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
-#include <libswscale/swscale.h>
 }
 
 namespace stickslip::video {
@@ -50,7 +51,6 @@ struct Mp4Writer::Impl {
     AVCodecContext* encoder = nullptr;
     AVFormatContext* format = nullptr;
     AVStream* stream = nullptr;
-    SwsContext* scaler = nullptr;
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
     int frames = 0;
@@ -66,8 +66,6 @@ struct Mp4Writer::Impl {
     }
 
     void release() {
-        sws_freeContext(scaler);
-        scaler = nullptr;
         av_frame_free(&frame);
         av_packet_free(&packet);
         avcodec_free_context(&encoder);
@@ -97,6 +95,8 @@ struct Mp4Writer::Impl {
         encoder->color_trc = AVCOL_TRC_BT709;
         encoder->colorspace = AVCOL_SPC_BT709;
         encoder->color_range = AVCOL_RANGE_MPEG;
+        // Where rgb_to_yuv420 puts chroma (also what players assume when it is not tagged).
+        encoder->chroma_sample_location = AVCHROMA_LOC_LEFT;
         // A fixed default thread count: x264's bytes depend on it, and "auto" would tie them
         // to the machine's core count.
         encoder->thread_count = settings.threads != 0 ? settings.threads : kDefaultEncoderThreads;
@@ -106,25 +106,21 @@ struct Mp4Writer::Impl {
         AVDictionary* options = nullptr;
         av_dict_set(&options, "preset", settings.preset.c_str(), 0);
         av_dict_set_int(&options, "crf", settings.crf, 0);
-        // x264's lookahead keeps 40-60 frames in flight (~250 MB at 1080p); 10 is plenty
-        // for plots and a slowly turning rig.
-        av_dict_set(&options, "x264-params", "rc-lookahead=10", 0);
+        // Memory: x264 holds rc-lookahead frames in flight, 6-10 MB each at 1080p, and the
+        // presets' 40-60 (~250 MB at 1080p) buy little for plots and a slowly turning rig.
+        // 10 up to 720p; 5 above, which keeps a 1080p quad video under 300 MB (376 -> 290 MB)
+        // for 1.3 dB less PSNR (49.1 -> 47.9 dB). Sliced threads split each frame between the
+        // threads rather than keeping a frame per thread in flight (another ~50 MB at 1080p),
+        // at the same speed.
+        const int lookahead = settings.width * settings.height > 1280 * 720 ? 5 : 10;
+        const std::string x264_params = "rc-lookahead=" + std::to_string(lookahead) + ":sliced-threads=1";
+        av_dict_set(&options, "x264-params", x264_params.c_str(), 0);
         const int err = avcodec_open2(encoder, codec, &options);
         av_dict_free(&options);
         check(err, "opening the libx264 encoder");
     }
 
-    void open_scaler() {
-        // RGB is full range; the video is BT.709 limited range, as tagged.
-        scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24,
-                                settings.width, settings.height, AV_PIX_FMT_YUV420P,
-                                SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP,
-                                nullptr, nullptr, nullptr);
-        if (scaler == nullptr) check(AVERROR(EINVAL), "creating the RGB to YUV converter");
-        const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-        if (sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0)
-            check(AVERROR(ENOTSUP), "setting the BT.709 conversion");
-
+    void open_frame() {
         frame = av_frame_alloc();
         packet = av_packet_alloc();
         if (frame == nullptr || packet == nullptr) check(AVERROR(ENOMEM), "allocating a frame");
@@ -160,6 +156,20 @@ struct Mp4Writer::Impl {
         const int err = avformat_write_header(format, &options);
         av_dict_free(&options);
         check(err, "writing the MP4 header");
+    }
+
+    // The encoder frame's planes, ready to be overwritten (the encoder may still hold a
+    // reference to the previous picture).
+    Yuv420Planes writable_planes() {
+        check(av_frame_make_writable(frame), "allocating a frame");
+        return {frame->data[0], frame->data[1], frame->data[2], frame->linesize[0], frame->linesize[1],
+                settings.width, settings.height};
+    }
+
+    void send_picture() {
+        frame->pts = frames;
+        encode(frame);
+        ++frames;
     }
 
     // Sends a frame (nullptr = flush) and writes every packet the encoder has ready.
@@ -211,7 +221,7 @@ Mp4Writer::Mp4Writer(const fs::path& path, const Settings& settings)
     impl_->temp_path = temporary_name(path);
     // Encoder first: whatever can fail without touching the disk fails first.
     impl_->open_encoder();
-    impl_->open_scaler();
+    impl_->open_frame();
     impl_->open_file();
 }
 
@@ -222,14 +232,26 @@ void Mp4Writer::write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride) {
     if (m.finished) throw std::logic_error("Mp4Writer::write_frame after finish");
     if (rgb == nullptr || std::abs(stride) < std::ptrdiff_t{3} * m.settings.width)
         throw std::invalid_argument("Mp4Writer::write_frame: null pixels or stride < 3*width");
-    // The encoder may still hold a reference to the previous frame's buffer.
-    m.check(av_frame_make_writable(m.frame), "allocating a frame");
-    const std::uint8_t* const planes[1] = {rgb};
-    const int strides[1] = {static_cast<int>(stride)};
-    sws_scale(m.scaler, planes, strides, 0, m.settings.height, m.frame->data, m.frame->linesize);
-    m.frame->pts = m.frames;
-    m.encode(m.frame);
-    ++m.frames;
+    rgb_to_yuv420(rgb, 3, stride, 0, m.settings.height, m.writable_planes());
+    m.send_picture();
+}
+
+void Mp4Writer::write_frame(const Yuv420Frame& picture) {
+    Impl& m = *impl_;
+    if (m.finished) throw std::logic_error("Mp4Writer::write_frame after finish");
+    if (picture.width() != m.settings.width || picture.height() != m.settings.height)
+        throw std::invalid_argument("Mp4Writer::write_frame: a " + std::to_string(picture.width()) + "x" +
+                                    std::to_string(picture.height()) + " picture for a " +
+                                    std::to_string(m.settings.width) + "x" + std::to_string(m.settings.height) +
+                                    " video");
+    const Yuv420Planes dst = m.writable_planes();
+    const int w = m.settings.width, h = m.settings.height;
+    for (int y = 0; y < h; ++y) std::memcpy(dst.y + y * dst.y_stride, picture.y() + std::ptrdiff_t{y} * w, w);
+    for (int y = 0; y < h / 2; ++y) {
+        std::memcpy(dst.u + y * dst.uv_stride, picture.u() + std::ptrdiff_t{y} * (w / 2), w / 2);
+        std::memcpy(dst.v + y * dst.uv_stride, picture.v() + std::ptrdiff_t{y} * (w / 2), w / 2);
+    }
+    m.send_picture();
 }
 
 void Mp4Writer::finish() {

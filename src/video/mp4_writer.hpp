@@ -1,11 +1,13 @@
 #pragma once
-// H.264/MP4 writer: RGB24 frames in, a complete MP4 file out (or no file at all).
+// H.264/MP4 writer: RGB24 or 4:2:0 frames in, a complete MP4 file out (or no file at all).
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "video/yuv420.hpp"
 
 namespace stickslip::video {
 
@@ -17,7 +19,7 @@ struct EncoderSettingsError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
-/// Writes H.264 (libx264, yuv420p, BT.709 limited range) into MP4 with the index
+/// Writes H.264 (libx264, yuv420p, BT.709 limited range, chroma left-sited) into MP4 with the index
 /// at the front (faststart). Frame i has pts i in time base 1/fps, so a file of
 /// N frames lasts exactly N/fps seconds.
 ///
@@ -54,9 +56,11 @@ public:
     Mp4Writer& operator=(const Mp4Writer&) = delete;
 
     /// Encodes one frame: width*height RGB24 pixels, rows top-down, `stride` bytes
-    /// apart (|stride| >= 3*width). For bottom-up memory (glReadPixels) pass the
-    /// last row's address and a negative stride.
+    /// apart (|stride| >= 3*width), converted with rgb_to_yuv420. For bottom-up memory
+    /// pass the last row's address and a negative stride.
     void write_frame(const std::uint8_t* rgb, std::ptrdiff_t stride);
+    /// Encodes one frame already in the video's format (the size must be the video's).
+    void write_frame(const Yuv420Frame& picture);
 
     /// Flushes the encoder, writes the index and renames the file to its final name.
     void finish();

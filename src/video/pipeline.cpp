@@ -32,10 +32,9 @@ struct Handoff {
     std::exception_ptr encoder_error;
 };
 
-using Buffers = std::array<std::vector<std::uint8_t>, kBuffers>;
+using Buffers = std::array<Yuv420Frame, kBuffers>;
 
 void encode_frames(Handoff& h, Mp4Writer& writer, const Buffers& buffers, int frame_count) {
-    const std::ptrdiff_t stride = std::ptrdiff_t{3} * writer.settings().width;
     try {
         for (int i = 0; i < frame_count; ++i) {
             {
@@ -43,7 +42,7 @@ void encode_frames(Handoff& h, Mp4Writer& writer, const Buffers& buffers, int fr
                 h.changed.wait(lock, [&] { return h.rendered > i || h.stop; });
                 if (h.stop) return;
             }
-            writer.write_frame(buffers[i % kBuffers].data(), stride);
+            writer.write_frame(buffers[i % kBuffers]);
             {
                 std::lock_guard lock(h.mutex);
                 h.encoded = i + 1;
@@ -97,10 +96,8 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
 
     check_cancel();
     Mp4Writer writer(path, settings);  // settings and file errors surface here, on this thread
-    const std::size_t frame_bytes = std::size_t{3} * static_cast<std::size_t>(settings.width) *
-                                    static_cast<std::size_t>(settings.height);
     Buffers buffers;
-    for (auto& b : buffers) b.assign(frame_bytes, 0);
+    for (auto& b : buffers) b.resize(settings.width, settings.height);
 
     std::thread worker(encode_frames, std::ref(h), std::ref(writer), std::cref(buffers), frame_count);
     JoinOnExit join_on_exit{h, worker};
@@ -115,10 +112,10 @@ void encode_video(const Mp4Writer::Settings& settings, const std::filesystem::pa
             done = h.encoded;
         }
         if (!encoder_ok) break;
-        std::vector<std::uint8_t>& rgb = buffers[i % kBuffers];
-        render(i, rgb);
-        if (rgb.size() != frame_bytes)
-            throw std::logic_error("encode_video: the render function resized the frame buffer");
+        Yuv420Frame& picture = buffers[i % kBuffers];
+        render(i, picture);
+        if (picture.width() != settings.width || picture.height() != settings.height)
+            throw std::logic_error("encode_video: the render function resized the picture");
         {
             std::lock_guard lock(h.mutex);
             h.rendered = i + 1;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "video/mp4_writer.hpp"
+#include "video/yuv420.hpp"
 
 namespace stickslip::video {
 
@@ -17,9 +18,11 @@ struct Interrupted : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Fills `rgb` (already sized width*height*3, RGB24, rows top-down) with frame
-/// `frame_index`. The buffer is reused: every pixel must be written. Must not resize it.
-using RenderFn = std::function<void(int frame_index, std::vector<std::uint8_t>& rgb)>;
+/// Fills `picture` (already sized to the video) with frame `frame_index`, e.g. with
+/// rgb_to_yuv420. The picture is reused: every pixel must be written. Must not resize it.
+/// Handing over 4:2:0 rather than RGB halves the memory in flight and lets the conversion
+/// run on the render thread, beside the encoder.
+using RenderFn = std::function<void(int frame_index, Yuv420Frame& picture)>;
 
 /// Called on the calling thread after each rendered frame and once at the end
 /// (frames_done == frame_count) with the number of frames encoded so far.

@@ -49,6 +49,29 @@ TEST(FrameRenderer, RendersIntoCallerBuffers) {
     EXPECT_EQ(reused.rgb.size(), 320u * 180u * 3u);
 }
 
+TEST(FrameRenderer, BandsAreTheFramesRowsTopDown) {
+    const Scenario sc = test::synthetic_scenario(5.0);
+    const RunResult run = test::synthetic_run(sc, ControllerKind::Pid);
+    const View view{&sc, {&run}, Layout::Single};
+    // 180 rows: five full bands of 32 and a last one of 20.
+    FrameRenderer r(320, 180);
+    const Image expected = r.render(view, 100);
+    Image banded(320, 180);
+    int next_row = 0;
+    r.render_rows(view, 100, [&](const PixelRows& band) {
+        EXPECT_EQ(band.first_row, next_row);
+        EXPECT_EQ(band.width, 320);
+        EXPECT_EQ(band.rows % 2, 0);
+        for (int y = 0; y < band.rows; ++y)
+            for (int x = 0; x < band.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    banded.pixel(x, band.first_row + y)[c] = band.pixels[y * band.stride + 4 * x + c];
+        next_row += band.rows;
+    });
+    EXPECT_EQ(next_row, 180);
+    EXPECT_TRUE(banded == expected);
+}
+
 TEST(FrameRenderer, ErrorsAreClear) {
     const Scenario sc = test::synthetic_scenario(2.0);
     const RunResult run = test::synthetic_run(sc, ControllerKind::Pid);

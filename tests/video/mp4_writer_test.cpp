@@ -215,6 +215,25 @@ TEST_F(Mp4WriterTest, BottomUpRowsWithNegativeStride) {
     EXPECT_TRUE(test::read_bytes(top_down) == test::read_bytes(dir / "bottom.mp4"));
 }
 
+TEST_F(Mp4WriterTest, PicturesInTheVideoFormatGiveTheSameBytesAsRgb) {
+    Mp4Writer::Settings s = small();
+    s.preset = "ultrafast";  // no B-frames: bytes comparable at 320 wide (see above)
+    s.threads = 1;
+    const fs::path from_rgb = encode(s, 5, "rgb.mp4");
+    {
+        Mp4Writer writer(dir / "yuv.mp4", s);
+        Yuv420Frame picture(320, 180);
+        for (int i = 0; i < 5; ++i) {
+            const auto rgb = pattern(i, 320, 180);
+            rgb_to_yuv420(rgb.data(), 3, 3 * 320, 0, 180, picture.planes());
+            writer.write_frame(picture);
+        }
+        EXPECT_THROW(writer.write_frame(Yuv420Frame(160, 90)), std::invalid_argument);
+        writer.finish();
+    }
+    EXPECT_TRUE(test::read_bytes(from_rgb) == test::read_bytes(dir / "yuv.mp4"));
+}
+
 TEST_F(Mp4WriterTest, ReplacesAnExistingFile) {
     { std::ofstream(dir / "out.mp4") << "old"; }
     const Mp4Reader video(encode(small(), 3));

@@ -33,8 +33,9 @@ Mp4Writer::Settings settings() {
     return s;
 }
 
-void render_pattern(int i, std::vector<std::uint8_t>& rgb) {
-    test::draw_pattern(i, kWidth, kHeight, rgb.data(), 3 * kWidth);
+void render_pattern(int i, Yuv420Frame& picture) {
+    const std::vector<std::uint8_t> rgb = test::pattern(i, kWidth, kHeight);
+    rgb_to_yuv420(rgb.data(), 3, 3 * kWidth, 0, kHeight, picture.planes());
 }
 
 TEST_F(PipelineTest, EncodesAllFramesInOrder) {
@@ -70,9 +71,9 @@ TEST_F(PipelineTest, SameBytesAsTheWriterWhateverTheTiming) {
         writer.finish();
     }
     // A slow, uneven renderer changes the thread interleaving, not the output.
-    encode_video(settings(), dir / "piped.mp4", 30, [](int i, std::vector<std::uint8_t>& rgb) {
+    encode_video(settings(), dir / "piped.mp4", 30, [](int i, Yuv420Frame& picture) {
         if (i % 7 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(15));
-        render_pattern(i, rgb);
+        render_pattern(i, picture);
     });
     EXPECT_TRUE(test::read_bytes(dir / "direct.mp4") == test::read_bytes(dir / "piped.mp4"));
 }
@@ -80,9 +81,9 @@ TEST_F(PipelineTest, SameBytesAsTheWriterWhateverTheTiming) {
 TEST_F(PipelineTest, RenderExceptionLeavesNoFile) {
     struct RenderFailed {};
     EXPECT_THROW(encode_video(settings(), dir / "out.mp4", 60,
-                              [](int i, std::vector<std::uint8_t>& rgb) {
+                              [](int i, Yuv420Frame& picture) {
                                   if (i == 20) throw RenderFailed{};
-                                  render_pattern(i, rgb);
+                                  render_pattern(i, picture);
                               }),
                  RenderFailed);
     EXPECT_TRUE(entries().empty());
@@ -113,9 +114,9 @@ TEST_F(PipelineTest, WriteErrorOnTheEncoderThreadLeavesNoFile) {
     EXPECT_TRUE(entries().empty());
 }
 
-TEST_F(PipelineTest, ResizedBufferIsRefused) {
+TEST_F(PipelineTest, ResizedPictureIsRefused) {
     EXPECT_THROW(encode_video(settings(), dir / "out.mp4", 5,
-                              [](int, std::vector<std::uint8_t>& rgb) { rgb.resize(10); }),
+                              [](int, Yuv420Frame& picture) { picture.resize(16, 16); }),
                  std::logic_error);
     EXPECT_TRUE(entries().empty());
 }
@@ -123,9 +124,9 @@ TEST_F(PipelineTest, ResizedBufferIsRefused) {
 TEST_F(PipelineTest, CancelLeavesNoFile) {
     std::atomic<bool> cancel{false};
     EXPECT_THROW(encode_video(settings(), dir / "out.mp4", 60,
-                              [&](int i, std::vector<std::uint8_t>& rgb) {
+                              [&](int i, Yuv420Frame& picture) {
                                   if (i == 10) cancel = true;  // as a SIGINT handler would
-                                  render_pattern(i, rgb);
+                                  render_pattern(i, picture);
                               },
                               {}, &cancel),
                  Interrupted);
@@ -137,7 +138,7 @@ TEST_F(PipelineTest, BadSettingsThrowOnTheCallingThread) {
     s.crf = 99;
     bool rendered = false;
     EXPECT_THROW(encode_video(s, dir / "out.mp4", 5,
-                              [&](int, std::vector<std::uint8_t>&) { rendered = true; }),
+                              [&](int, Yuv420Frame&) { rendered = true; }),
                  EncoderSettingsError);
     EXPECT_FALSE(rendered);
     EXPECT_TRUE(entries().empty());
