@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stickslip::video {
 namespace {
@@ -26,30 +27,83 @@ constexpr int kYOffset = (16 << kShift) + (1 << (kShift - 1));
 constexpr int kChromaShift = kShift + 3;
 constexpr int kCOffset = (128 << kChromaShift) + (1 << (kChromaShift - 1));
 
-inline std::uint8_t luma(int r, int g, int b) {
-    return static_cast<std::uint8_t>((kYr * r + kYg * g + kYb * b + kYOffset) >> kShift);
+// The loops below are written so the compiler vectorises them: unit-stride outputs,
+// restrict-qualified pointers, no branches inside. Always inlined, so that each SIMD clone
+// below compiles them for its own instruction set.
+template <int kBytes>
+[[gnu::always_inline]] inline void luma_row(const std::uint8_t* __restrict src, std::uint8_t* __restrict y, int width) {
+    for (int x = 0; x < width; ++x) {
+        const std::uint8_t* p = src + x * kBytes;
+        y[x] = static_cast<std::uint8_t>((kYr * p[0] + kYg * p[1] + kYb * p[2] + kYOffset) >> kShift);
+    }
+}
+
+// Per column, the sum of the two rows, one plane per channel.
+template <int kBytes>
+[[gnu::always_inline]] inline void column_sums(const std::uint8_t* __restrict top, const std::uint8_t* __restrict bottom, int width,
+                 std::int32_t* __restrict r, std::int32_t* __restrict g, std::int32_t* __restrict b) {
+    for (int x = 0; x < width; ++x) {
+        r[x] = top[x * kBytes] + bottom[x * kBytes];
+        g[x] = top[x * kBytes + 1] + bottom[x * kBytes + 1];
+        b[x] = top[x * kBytes + 2] + bottom[x * kBytes + 2];
+    }
+}
+
+// H.264's default chroma siting ("left", as players assume): each sample sits on an even
+// column, between the two rows, so it filters the column sums [1 2 1] / 4. `r`, `g`, `b`
+// start one column before the picture (that column repeats the first).
+[[gnu::always_inline]] inline void chroma_row(const std::int32_t* __restrict r, const std::int32_t* __restrict g, const std::int32_t* __restrict b,
+                int samples, std::uint8_t* __restrict u, std::uint8_t* __restrict v) {
+    for (int i = 0; i < samples; ++i) {
+        const int c = 2 * i + 1;
+        const int rs = r[c - 1] + 2 * r[c] + r[c + 1];
+        const int gs = g[c - 1] + 2 * g[c] + g[c + 1];
+        const int bs = b[c - 1] + 2 * b[c] + b[c + 1];
+        u[i] = static_cast<std::uint8_t>((kCbR * rs + kCbG * gs + kCbB * bs + kCOffset) >> kChromaShift);
+        v[i] = static_cast<std::uint8_t>((kCrR * rs + kCrG * gs + kCrB * bs + kCOffset) >> kChromaShift);
+    }
 }
 
 template <int kBytes>
-void convert_row_pair(const std::uint8_t* top, const std::uint8_t* bottom, int width, std::uint8_t* y0,
-                      std::uint8_t* y1, std::uint8_t* u, std::uint8_t* v) {
-    for (int x = 0; x < width; ++x) {
-        const std::uint8_t* a = top + x * kBytes;
-        const std::uint8_t* b = bottom + x * kBytes;
-        y0[x] = luma(a[0], a[1], a[2]);
-        y1[x] = luma(b[0], b[1], b[2]);
+[[gnu::always_inline]] inline void convert_rows(const std::uint8_t* pixels, std::ptrdiff_t stride, int first_row, int rows,
+                         const Yuv420Planes& out) {
+    const int w = out.width;
+    // Column sums with one column of margin on the left.
+    std::vector<std::int32_t> sums(3 * static_cast<std::size_t>(w + 1));
+    std::int32_t* r = sums.data();
+    std::int32_t* g = r + w + 1;
+    std::int32_t* b = g + w + 1;
+    for (int row = 0; row < rows; row += 2) {
+        const std::uint8_t* top = pixels + row * stride;
+        const std::uint8_t* bottom = top + stride;
+        const int y = first_row + row;
+        luma_row<kBytes>(top, out.y + y * out.y_stride, w);
+        luma_row<kBytes>(bottom, out.y + (y + 1) * out.y_stride, w);
+        column_sums<kBytes>(top, bottom, w, r + 1, g + 1, b + 1);
+        r[0] = r[1];
+        g[0] = g[1];
+        b[0] = b[1];
+        chroma_row(r, g, b, w / 2, out.u + y / 2 * out.uv_stride, out.v + y / 2 * out.uv_stride);
     }
-    // H.264's default chroma siting ("left", as players assume): each sample sits on the even
-    // column between the two rows, so it filters [1 2 1] / 4 across columns (the picture's
-    // edge repeated) and averages the two rows.
-    for (int x = 0; x < width / 2; ++x) {
-        const int c = 2 * x * kBytes, l = x > 0 ? c - kBytes : c, r = c + kBytes;
-        int sum[3];
-        for (int k = 0; k < 3; ++k)
-            sum[k] = 2 * (top[c + k] + bottom[c + k]) + top[l + k] + bottom[l + k] + top[r + k] + bottom[r + k];
-        u[x] = static_cast<std::uint8_t>((kCbR * sum[0] + kCbG * sum[1] + kCbB * sum[2] + kCOffset) >> kChromaShift);
-        v[x] = static_cast<std::uint8_t>((kCrR * sum[0] + kCrG * sum[1] + kCrB * sum[2] + kCOffset) >> kChromaShift);
-    }
+}
+
+// Compiled for AVX-512, AVX2 and the x86-64 baseline, picked when the program loads: 0.40,
+// 0.77 and 1.25 ms for a 1280x720 frame on this project's machines. Integer arithmetic, so
+// every variant gives the same bytes.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define STICKSLIP_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define STICKSLIP_SIMD_CLONES
+#endif
+
+STICKSLIP_SIMD_CLONES void convert_rgba_rows(const std::uint8_t* pixels, std::ptrdiff_t stride, int first_row, int rows,
+                                             const Yuv420Planes& out) {
+    convert_rows<4>(pixels, stride, first_row, rows, out);
+}
+
+STICKSLIP_SIMD_CLONES void convert_rgb_rows(const std::uint8_t* pixels, std::ptrdiff_t stride, int first_row, int rows,
+                                            const Yuv420Planes& out) {
+    convert_rows<3>(pixels, stride, first_row, rows, out);
 }
 
 }  // namespace
@@ -75,18 +129,10 @@ void rgb_to_yuv420(const std::uint8_t* pixels, int pixel_bytes, std::ptrdiff_t s
     if (first_row % 2 || rows % 2 || first_row < 0 || rows < 0 || first_row + rows > out.height)
         throw std::invalid_argument("rgb_to_yuv420: rows " + std::to_string(first_row) + " + " + std::to_string(rows) +
                                     " must be even and inside the picture's " + std::to_string(out.height));
-    for (int r = 0; r < rows; r += 2) {
-        const int row = first_row + r;
-        const std::uint8_t* top = pixels + r * stride;
-        const std::uint8_t* bottom = top + stride;
-        std::uint8_t* y0 = out.y + row * out.y_stride;
-        std::uint8_t* u = out.u + row / 2 * out.uv_stride;
-        std::uint8_t* v = out.v + row / 2 * out.uv_stride;
-        if (pixel_bytes == 4)
-            convert_row_pair<4>(top, bottom, out.width, y0, y0 + out.y_stride, u, v);
-        else
-            convert_row_pair<3>(top, bottom, out.width, y0, y0 + out.y_stride, u, v);
-    }
+    if (pixel_bytes == 4)
+        convert_rgba_rows(pixels, stride, first_row, rows, out);
+    else
+        convert_rgb_rows(pixels, stride, first_row, rows, out);
 }
 
 }  // namespace stickslip::video

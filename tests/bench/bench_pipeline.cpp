@@ -1,0 +1,140 @@
+// The video pipeline against the encoder alone, on the same frames (issue 3's goal: the
+// pipeline at least 0.8x the encoder alone, so rendering is never the bottleneck).
+//
+// The frames are those of `stickslip video` at its defaults (1280x720, 30 fps, crf 20, x264
+// medium) for the first 10 s of the nominal scenario: single (TF-SMC-PID) and quad. Each
+// iteration measures, side by side under the same machine load:
+//   render_fps    rendering and converting to 4:2:0 only;
+//   encode_fps    Mp4Writer alone on the same pictures, rendered beforehand and held in memory;
+//   pipeline_fps  encode_video, rendering on this thread while the encoder runs on its own.
+// pipeline_over_encode is their ratio; same_bytes is 1 when both videos are byte-identical
+// (they must be: the frames are). Run: build/tests/bench/bench_pipeline
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "io/scenario_json.hpp"
+#include "render/frame_renderer.hpp"
+#include "sim/simulate.hpp"
+#include "video/mp4_writer.hpp"
+#include "video/pipeline.hpp"
+#include "video/yuv420.hpp"
+
+namespace {
+
+using namespace stickslip;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWidth = 1280, kHeight = 720, kFps = 30;
+constexpr double kSeconds = 10.0;
+
+struct Runs {
+    Scenario scenario;
+    std::vector<RunResult> runs;
+};
+
+// The nominal scenario cut to 10 s, simulated as `stickslip video` does (a sample per step).
+const Runs& nominal() {
+    static const Runs r = [] {
+        Runs out;
+        out.scenario = load_scenario(STICKSLIP_SOURCE_DIR "/scenarios/nominal.json");
+        out.scenario.duration_s = kSeconds;
+        SimulateOptions options;
+        options.output_rate_hz = out.scenario.steps_per_second;
+        for (const ControllerSpec& c : out.scenario.controllers) out.runs.push_back(simulate(out.scenario, c, options));
+        return out;
+    }();
+    return r;
+}
+
+render::View view_of(const Runs& r, render::Layout layout) {
+    render::View v{&r.scenario, {}, layout};
+    if (layout == render::Layout::Quad) {
+        for (const RunResult& run : r.runs) v.runs.push_back(&run);
+    } else {
+        v.runs.push_back(&r.runs.back());  // TF-SMC-PID
+    }
+    return v;
+}
+
+void render_picture(render::FrameRenderer& renderer, const render::View& view, int frame, double rate_hz,
+                    video::Yuv420Frame& picture) {
+    const int sample = static_cast<int>(std::lround(frame * rate_hz / kFps));
+    const video::Yuv420Planes planes = picture.planes();
+    renderer.render_rows(view, sample, [&](const render::PixelRows& band) {
+        video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
+    });
+}
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string file_bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
+    const Runs& r = nominal();
+    const render::View view = view_of(r, layout);
+    const double rate = r.runs.front().trace.rate_hz;
+    const int frames = static_cast<int>(std::lround(kSeconds * kFps));
+    video::Mp4Writer::Settings settings;  // the `video` defaults: crf 20, x264 medium
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.fps = kFps;
+    const fs::path dir = fs::temp_directory_path() / ("stickslip-bench-pipeline-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+
+    render::FrameRenderer renderer(kWidth, kHeight);
+    std::vector<video::Yuv420Frame> pictures(frames, video::Yuv420Frame(kWidth, kHeight));
+    for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, rate, pictures[k]);
+
+    double render_s = 0, encode_s = 0, pipeline_s = 0;
+    bool same = true;
+    for (auto _ : state) {
+        auto start = Clock::now();
+        video::Yuv420Frame scratch(kWidth, kHeight);
+        for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, rate, scratch);
+        render_s += seconds_since(start);
+
+        start = Clock::now();
+        {
+            video::Mp4Writer writer(dir / "encoder.mp4", settings);
+            for (const video::Yuv420Frame& p : pictures) writer.write_frame(p);
+            writer.finish();
+        }
+        encode_s += seconds_since(start);
+
+        start = Clock::now();
+        video::encode_video(settings, dir / "pipeline.mp4", frames, [&](int k, video::Yuv420Frame& picture) {
+            render_picture(renderer, view, k, rate, picture);
+        });
+        const double t = seconds_since(start);
+        pipeline_s += t;
+        state.SetIterationTime(t);
+        same = same && file_bytes(dir / "encoder.mp4") == file_bytes(dir / "pipeline.mp4");
+    }
+    const double n = static_cast<double>(state.iterations()) * frames;
+    state.counters["render_fps"] = n / render_s;
+    state.counters["encode_fps"] = n / encode_s;
+    state.counters["pipeline_fps"] = n / pipeline_s;
+    state.counters["pipeline_over_encode"] = encode_s / pipeline_s;
+    state.counters["same_bytes"] = same ? 1 : 0;
+    fs::remove_all(dir);
+}
+
+// Manual time = the pipeline's wall time; one iteration is 300 frames of each kind.
+BENCHMARK_CAPTURE(BM_PipelineVsEncoder, single, render::Layout::Single)
+    ->UseManualTime()->Iterations(1)->Repetitions(5)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_PipelineVsEncoder, quad, render::Layout::Quad)
+    ->UseManualTime()->Iterations(1)->Repetitions(5)->Unit(benchmark::kSecond);
+
+}  // namespace
