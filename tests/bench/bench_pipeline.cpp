@@ -8,11 +8,12 @@
 //   encode_fps    Mp4Writer alone on the same pictures, rendered beforehand and held in memory;
 //   pipeline_fps  encode_video, rendering on this thread while the encoder runs on its own.
 // pipeline_over_encode is their ratio; same_bytes is 1 when both videos are byte-identical
-// (they must be: the frames are). Run: build/tests/bench/bench_pipeline
+// (they must be: the frames are); *_cores is the process's CPU time over the wall time. Run: build/tests/bench/bench_pipeline
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,13 @@ void render_picture(render::FrameRenderer& renderer, const render::View& view, i
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// CPU time of the whole process (every thread), s.
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string file_bytes(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -97,7 +105,7 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
     std::vector<video::Yuv420Frame> pictures(frames, video::Yuv420Frame(kWidth, kHeight));
     for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, rate, pictures[k]);
 
-    double render_s = 0, encode_s = 0, pipeline_s = 0;
+    double render_s = 0, encode_s = 0, pipeline_s = 0, encode_cpu = 0, pipeline_cpu = 0;
     bool same = true;
     for (auto _ : state) {
         auto start = Clock::now();
@@ -106,19 +114,23 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
         render_s += seconds_since(start);
 
         start = Clock::now();
+        double cpu = process_cpu_seconds();
         {
             video::Mp4Writer writer(dir / "encoder.mp4", settings);
             for (const video::Yuv420Frame& p : pictures) writer.write_frame(p);
             writer.finish();
         }
         encode_s += seconds_since(start);
+        encode_cpu += process_cpu_seconds() - cpu;
 
         start = Clock::now();
+        cpu = process_cpu_seconds();
         video::encode_video(settings, dir / "pipeline.mp4", frames, [&](int k, video::Yuv420Frame& picture) {
             render_picture(renderer, view, k, rate, picture);
         });
         const double t = seconds_since(start);
         pipeline_s += t;
+        pipeline_cpu += process_cpu_seconds() - cpu;
         state.SetIterationTime(t);
         same = same && file_bytes(dir / "encoder.mp4") == file_bytes(dir / "pipeline.mp4");
     }
@@ -128,6 +140,9 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
     state.counters["pipeline_fps"] = n / pipeline_s;
     state.counters["pipeline_over_encode"] = encode_s / pipeline_s;
     state.counters["same_bytes"] = same ? 1 : 0;
+    // Cores kept busy on average: how well the threads fill the machine.
+    state.counters["encode_cores"] = encode_cpu / encode_s;
+    state.counters["pipeline_cores"] = pipeline_cpu / pipeline_s;
     fs::remove_all(dir);
 }
 

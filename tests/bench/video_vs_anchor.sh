@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Video speed, side by side in one run: the matplotlib anchor (../shared/bench/mpl_anim.py,
 # 3-panel 720p live plots + ffmpeg/libx264 medium) against `stickslip video` at its defaults
-# (1280x720, 30 fps, crf 20, x264 medium), single and quad, on the same number of frames.
-# Prints frames/s (median of N runs) and the ratio to the anchor; peak RSS at 1920x1080.
+# (1280x720, 30 fps, crf 20, x264 medium), single and quad, on the same number of frames, and
+# the same with --preset veryfast for comparison. Prints frames/s (median of N runs) and the
+# ratio to the anchor; peak RSS at 1920x1080 (quad and single, the defaults).
 # Usage: tests/bench/video_vs_anchor.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,20 +24,25 @@ sed 's/"duration_s": 60/"duration_s": 10/' "$here/scenarios/nominal.json" > "$wo
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 seconds() { /usr/bin/time -f %e "$@" 2>&1 >/dev/null | tail -1; }
 
-anchor_t=(); single_t=(); quad_t=()
+anchor_t=(); single_t=(); quad_t=(); single_vf_t=(); quad_vf_t=()
 for _ in $(seq "$runs"); do
   anchor_t+=("$(seconds /usr/bin/python3 "$anchor" "$frames" "$work/anchor.mp4")")
   single_t+=("$(seconds "$cli" video "$work/ten.json" --controller tf-smc-pid --out "$work/single.mp4")")
   quad_t+=("$(seconds "$cli" video "$work/ten.json" --quad --out "$work/quad.mp4")")
+  single_vf_t+=("$(seconds "$cli" video "$work/ten.json" --controller tf-smc-pid --preset veryfast --out "$work/single.mp4")")
+  quad_vf_t+=("$(seconds "$cli" video "$work/ten.json" --quad --preset veryfast --out "$work/quad.mp4")")
 done
-a=$(printf '%s\n' "${anchor_t[@]}" | median)
-s=$(printf '%s\n' "${single_t[@]}" | median)
-q=$(printf '%s\n' "${quad_t[@]}" | median)
-awk -v f="$frames" -v a="$a" -v s="$s" -v q="$q" 'BEGIN {
-  printf "frames per run: %d (1280x720, 30 fps, crf 20, x264 medium)\n", f
-  printf "matplotlib anchor : %6.1f frames/s (median %.2f s)\n", f / a, a
-  printf "stickslip single  : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / s, s, a / s
-  printf "stickslip quad    : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / q, q, a / q
+m() { printf '%s\n' "$@" | median; }
+awk -v f="$frames" -v a="$(m "${anchor_t[@]}")" -v s="$(m "${single_t[@]}")" -v q="$(m "${quad_t[@]}")" \
+    -v sv="$(m "${single_vf_t[@]}")" -v qv="$(m "${quad_vf_t[@]}")" 'BEGIN {
+  printf "frames per run: %d (1280x720, 30 fps, crf 20)\n", f
+  printf "matplotlib anchor (x264 medium)  : %6.1f frames/s (median %.2f s)\n", f / a, a
+  printf "stickslip single (x264 medium)   : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / s, s, a / s
+  printf "stickslip quad   (x264 medium)   : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / q, q, a / q
+  printf "stickslip single (x264 veryfast) : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / sv, sv, a / sv
+  printf "stickslip quad   (x264 veryfast) : %6.1f frames/s (median %.2f s)  %.1fx the anchor\n", f / qv, qv, a / qv
 }'
-rss=$(/usr/bin/time -f %M "$cli" video "$work/ten.json" --quad --size 1920x1080 --out "$work/q1080.mp4" 2>&1 >/dev/null | tail -1)
-echo "peak RSS, quad 1920x1080 video: $((rss / 1024)) MB"
+for view in "--quad" "--controller tf-smc-pid"; do
+  rss=$(/usr/bin/time -f %M "$cli" video "$work/ten.json" $view --size 1920x1080 --out "$work/v1080.mp4" 2>&1 >/dev/null | tail -1)
+  echo "peak RSS, $view 1920x1080 video: $((rss / 1024)) MB"
+done
