@@ -58,7 +58,8 @@ int run_video(const VideoArgs& a) {
     const double rate = prepared->trace_rate_hz();
     const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
         const video::Yuv420Planes planes = picture.planes();
-        renderer.render_rows(prepared->view, sample_for_frame(k, a.fps, a.speed, rate), [&](const render::PixelRows& band) {
+        const int sample = sample_for_frame(k, a.fps, a.speed, rate);
+        renderer.render_rows(prepared->view, sample, [&](const render::PixelRows& band) {
             video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
         });
     };

@@ -40,8 +40,10 @@ template <int kBytes>
 
 // Per column, the sum of the two rows, one plane per channel.
 template <int kBytes>
-[[gnu::always_inline]] inline void column_sums(const std::uint8_t* __restrict top, const std::uint8_t* __restrict bottom, int width,
-                 std::int32_t* __restrict r, std::int32_t* __restrict g, std::int32_t* __restrict b) {
+[[gnu::always_inline]] inline void column_sums(const std::uint8_t* __restrict top,
+                                               const std::uint8_t* __restrict bottom, int width,
+                                               std::int32_t* __restrict r, std::int32_t* __restrict g,
+                                               std::int32_t* __restrict b) {
     for (int x = 0; x < width; ++x) {
         r[x] = top[x * kBytes] + bottom[x * kBytes];
         g[x] = top[x * kBytes + 1] + bottom[x * kBytes + 1];
@@ -52,8 +54,9 @@ template <int kBytes>
 // H.264's default chroma siting ("left", as players assume): each sample sits on an even
 // column, between the two rows, so it filters the column sums [1 2 1] / 4. `r`, `g`, `b`
 // start one column before the picture (that column repeats the first).
-[[gnu::always_inline]] inline void chroma_row(const std::int32_t* __restrict r, const std::int32_t* __restrict g, const std::int32_t* __restrict b,
-                int samples, std::uint8_t* __restrict u, std::uint8_t* __restrict v) {
+[[gnu::always_inline]] inline void chroma_row(const std::int32_t* __restrict r, const std::int32_t* __restrict g,
+                                              const std::int32_t* __restrict b, int samples, std::uint8_t* __restrict u,
+                                              std::uint8_t* __restrict v) {
     for (int i = 0; i < samples; ++i) {
         const int c = 2 * i + 1;
         const int rs = r[c - 1] + 2 * r[c] + r[c + 1];
@@ -65,8 +68,8 @@ template <int kBytes>
 }
 
 template <int kBytes>
-[[gnu::always_inline]] inline void convert_rows(const std::uint8_t* pixels, std::ptrdiff_t stride, int first_row, int rows,
-                         const Yuv420Planes& out) {
+[[gnu::always_inline]] inline void convert_rows(const std::uint8_t* pixels, std::ptrdiff_t stride, int first_row,
+                                                int rows, const Yuv420Planes& out) {
     const int w = out.width;
     // Column sums with one column of margin on the left.
     std::vector<std::int32_t> sums(3 * static_cast<std::size_t>(w + 1));

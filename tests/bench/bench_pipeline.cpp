@@ -2,13 +2,14 @@
 // pipeline at least 0.8x the encoder alone, so rendering is never the bottleneck).
 //
 // The frames are those of `stickslip video` at its defaults (1280x720, 30 fps, crf 20, x264
-// medium) for the first 10 s of the nominal scenario: single (TF-SMC-PID) and quad. Each
-// iteration measures, side by side under the same machine load:
+// medium) for the first 10 s of the nominal scenario: single (TF-SMC-PID) and quad.
+// Each iteration measures, side by side under the same machine load:
 //   render_fps    rendering and converting to 4:2:0 only;
 //   encode_fps    Mp4Writer alone on the same pictures, rendered beforehand and held in memory;
 //   pipeline_fps  encode_video, rendering on this thread while the encoder runs on its own.
 // pipeline_over_encode is their ratio; same_bytes is 1 when both videos are byte-identical
-// (they must be: the frames are); *_cores is the process's CPU time over the wall time. Run: build/tests/bench/bench_pipeline
+// (they must be: the frames are); *_cores is the process's CPU time over the wall time.
+// Run: build/tests/bench/bench_pipeline
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
