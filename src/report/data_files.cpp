@@ -1,14 +1,13 @@
 #include "report/data_files.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-
-#include "render/font.hpp"
+#include <optional>
 
 #include "io/results.hpp"
 #include "render/frame.hpp"
+#include "report/pages_detail.hpp"
 #include "report/theme.hpp"
 
 namespace stickslip::report {
@@ -36,32 +35,21 @@ std::string html_escape(const std::string& s) {
     return out;
 }
 
-/// "W_ob" -> "W<sub>ob</sub>" for symbols (one character before '_', as on the pages); text
-/// with any other underscore ("weak_pid") stays as it is.
+/// "W_ob" -> "W<sub>ob</sub>" for symbols, by the pages' rule (symbol_subscripts); text with
+/// any other underscore ("weak_pid") stays as it is.
 std::string html_subscripts(const std::string& escaped) {
+    const std::optional<std::string> symbols = detail::symbol_subscripts(escaped);
+    if (!symbols) return escaped;
+    // symbol_subscripts writes every subscript as "_{...}".
     std::string out;
-    for (std::size_t i = 0; i < escaped.size(); ++i) {
-        if (escaped[i] != '_') {
-            out += escaped[i];
-            continue;
-        }
-        std::size_t start = i;
-        while (start > 0 && escaped[start - 1] != ' ' && escaped[start - 1] != '(' && escaped[start - 1] != ',') --start;
-        std::size_t cp = start, count = 0;
-        while (cp < i) {
-            render::next_code_point(escaped, cp);
-            ++count;
-        }
-        std::size_t j = i + 1;
-        const bool braced = j < escaped.size() && escaped[j] == '{';
-        if (braced) ++j;
-        std::size_t k = j;
-        while (k < escaped.size() && (braced ? escaped[k] != '}' : std::isalnum(static_cast<unsigned char>(escaped[k])) != 0)) ++k;
-        if (count != 1 || k == j || (braced && k == escaped.size())) return escaped;
-        out += "<sub>" + escaped.substr(j, k - j) + "</sub>";
-        i = braced ? k : k - 1;
+    std::size_t from = 0;
+    for (std::size_t mark; (mark = symbols->find("_{", from)) != std::string::npos;) {
+        const std::size_t close = symbols->find('}', mark);
+        if (close == mark + 2) return escaped;  // "_{}": nothing to lower
+        out += symbols->substr(from, mark - from) + "<sub>" + symbols->substr(mark + 2, close - mark - 2) + "</sub>";
+        from = close + 1;
     }
-    return out;
+    return out + symbols->substr(from);
 }
 
 std::string hex(render::Color c) {
