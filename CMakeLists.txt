@@ -9,9 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # Link-time optimisation lets the integrator's inner loop inline the controller parts.
+# STICKSLIP_LTO=OFF gives quicker development builds (same results: no FMA, no fast-math).
+option(STICKSLIP_LTO "Link-time optimisation in Release builds" ON)
 include(CheckIPOSupported)
 check_ipo_supported(RESULT stickslip_ipo OUTPUT stickslip_ipo_error)
-if(stickslip_ipo)
+if(stickslip_ipo AND STICKSLIP_LTO)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
 endif()
 
