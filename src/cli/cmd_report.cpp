@@ -7,7 +7,7 @@
 #include "cli/common.hpp"
 #include "report/report.hpp"
 #include "report/report_spec.hpp"
-#include "video/interrupt.hpp"
+#include "io/interrupt.hpp"
 #include "video/pipeline.hpp"
 
 namespace stickslip::cli {
@@ -21,14 +21,14 @@ struct ReportArgs {
 };
 
 int run_report(const ReportArgs& a) {
-    video::install_interrupt_handlers();
+    const PolledInterrupts polled;  // the build removes its temporary folder itself
     const std::filesystem::path file = a.report.empty() ? report::default_report_path() : std::filesystem::path(a.report);
     // Everything is read and checked before anything is run or written.
     const report::ReportSpec spec = report::load_report(file);
     report::check_output_dir(a.out);
 
     report::BuildOptions options;
-    options.cancel = &video::interrupt_flag();
+    options.cancel = &interrupt_flag();
     options.videos = !a.no_videos;
     if (!a.preview.empty()) options.preview_dir = a.preview;
     if (stderr_is_terminal()) {
@@ -39,10 +39,9 @@ int run_report(const ReportArgs& a) {
     }
     try {
         report::build_report(spec, a.out, options);
-    } catch (const video::Interrupted&) {
-        if (stderr_is_terminal()) std::fputs("\r\033[K", stderr);
-        std::fputs("stickslip: interrupted; nothing was written\n", stderr);
-        return kExitInterrupted;
+    } catch (const Interrupted&) {
+        if (stderr_is_terminal()) std::fputs("\r\033[K", stderr);  // clear the progress line
+        throw;
     }
     return 0;
 }

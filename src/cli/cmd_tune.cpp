@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/flag_values.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
@@ -37,8 +38,7 @@ std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& n
     std::vector<ControllerKind> kinds;
     for (const auto& name : names) {
         const auto kind = controller_from_name(name);
-        if (!kind)
-            throw InputError("--controller: unknown controller '" + name + "' (known: pid, smc, tf-smc, tf-smc-pid)");
+        if (!kind) refuse_flag_value("--controller", "controller", name, {"pid", "smc", "tf-smc", "tf-smc-pid"});
         if (*kind == ControllerKind::OpenLoop)
             throw InputError("--controller open-loop: open loop has no gains to tune (choose pid, smc, tf-smc, tf-smc-pid)");
         if (std::find(kinds.begin(), kinds.end(), *kind) != kinds.end())
@@ -101,9 +101,8 @@ int run_tune(const TuneArgs& a) {
 
 void add_tune_command(CLI::App& app, std::function<int()>& action) {
     auto args = std::make_shared<TuneArgs>();
-    const std::string description =
-        "Search one gain set per controller that serves all the scenarios given, with the same objective and the same "
-        "budget for every controller.\n\n" +
+    // `stickslip --help` shows the one-line description; `tune --help` adds the objective.
+    const std::string details =
         tune::describe_objective() +
         "\n\nSearch (deterministic, no randomness): half the budget on a Halton sequence over the log-scaled gain "
         "box (pid: K_p 10..1e5, K_i 1..1e5, K_d 1..1e4; smc/tf-smc: lambda 0.01..10, epsilon 0.001..10, eta "
@@ -111,7 +110,9 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
         "from the 3 best well-separated points, halving the step down to 0.01 decade. Gains are rounded to 3 "
         "significant digits before they are run. The scenarios' own gains are ignored. Prints the winners' "
         "objective terms and a \"controllers\" block to paste into the scenario files.";
-    CLI::App* cmd = app.add_subcommand("tune", description);
+    CLI::App* cmd = app.add_subcommand(
+        "tune", "Search one gain set per controller for all the scenarios given (same objective and budget for each)");
+    cmd->footer(details);
     cmd->add_option("scenarios", args->scenarios, "Closed-loop scenario files (JSON) the gains must serve together")
         ->required();
     cmd->add_option("--controller", args->controllers,

@@ -8,8 +8,8 @@
 #include "cli/view_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/interrupt.hpp"
 #include "render/frame_renderer.hpp"
-#include "video/interrupt.hpp"
 #include "video/mp4_writer.hpp"
 #include "video/pipeline.hpp"
 #include "video/yuv420.hpp"
@@ -43,17 +43,14 @@ int run_video(const VideoArgs& a) {
     settings.fps = a.fps;
     settings.crf = a.crf;
     settings.preset = a.preset;
-    try {
-        video::Mp4Writer::validate(settings);
-    } catch (const video::EncoderSettingsError& e) {
-        throw InputError(e.what());
-    }
+    video::Mp4Writer::validate(settings);
     check_output_path(a.out, "--out");
+    remove_stale_partials(a.out);
 
     const auto prepared = prepare_view(a.view);
     const double video_seconds = prepared->scenario.duration_s / a.speed;
     const int frames = std::max(1, static_cast<int>(std::lround(video_seconds * a.fps)));
-    video::install_interrupt_handlers();
+    const PolledInterrupts polled;  // the encoder removes its partial file itself
     render::FrameRenderer renderer(width, height);
     const double rate = prepared->trace_rate_hz();
     const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
@@ -65,12 +62,7 @@ int run_video(const VideoArgs& a) {
     };
     video::ProgressFn progress;
     if (stderr_is_terminal()) progress = print_progress;
-    try {
-        video::encode_video(settings, a.out, frames, render_frame, progress, &video::interrupt_flag());
-    } catch (const video::Interrupted&) {
-        std::fprintf(stderr, "\nstickslip: interrupted; no video written\n");
-        return kExitInterrupted;
-    }
+    video::encode_video(settings, a.out, frames, render_frame, progress, &interrupt_flag());
     std::fprintf(stderr, "wrote %s (%d frames, %dx%d, %.1f s)\n", a.out.c_str(), frames, width, height, frames / double(a.fps));
     return 0;
 }

@@ -9,7 +9,6 @@ namespace stickslip::cli {
 
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitInterrupted = 130;
 
 using AddCommand = void (*)(CLI::App& app, std::function<int()>& action);
 

@@ -5,6 +5,7 @@
 #include <exception>
 #include <thread>
 
+#include "cli/flag_values.hpp"
 #include "io/input_error.hpp"
 
 namespace stickslip::cli {
@@ -17,11 +18,7 @@ std::vector<ControllerSpec> select_controllers(const Scenario& scenario, const s
     std::vector<ControllerSpec> chosen;
     for (const std::string& name : names) {
         const auto kind = controller_from_name(name);
-        if (!kind) {
-            std::string known;
-            for (const auto& n : controller_names()) known += (known.empty() ? "" : ", ") + n;
-            throw InputError("--controller: unknown controller '" + name + "' (known: " + known + ")");
-        }
+        if (!kind) refuse_flag_value("--controller", "controller", name, controller_names());
         bool found = false;
         for (const auto& c : scenario.controllers)
             if (c.kind == *kind) { chosen.push_back(c); found = true; }

@@ -1,13 +1,30 @@
 // stickslip: drill-string stick-slip simulator, renderer and controller comparison.
-// Exit codes: 0 success, 1 runtime failure, 2 bad input, 130 interrupted.
+// Exit codes (README "Commands"): 0 success, 1 runtime failure, 2 bad input (any
+// stickslip::InputError, from whichever module), 128 + signal when interrupted by SIGINT
+// (130), SIGTERM (143) or SIGHUP (129). Commands throw; only this file maps to exit codes.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
 #include "cli/commands.hpp"
 #include "io/input_error.hpp"
+#include "io/interrupt.hpp"
+
+namespace {
+
+const char* signal_name(int signal) {
+    switch (signal) {
+        case SIGHUP: return "SIGHUP";
+        case SIGTERM: return "SIGTERM";
+        default: return "SIGINT";
+    }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+    stickslip::install_interrupt_handlers();
     CLI::App app{"stickslip - drill-string stick-slip simulation, video and controller comparison"};
     app.set_version_flag("--version", std::string("stickslip ") + STICKSLIP_VERSION);
     app.require_subcommand(1);
@@ -26,7 +43,18 @@ int main(int argc, char** argv) {
         return stickslip::cli::kExitBadInput;
     }
     try {
-        return action ? action() : stickslip::cli::kExitBadInput;
+        const int code = action ? action() : stickslip::cli::kExitBadInput;
+        if (code == 0 && stickslip::interrupt_flag().load()) {
+            // The signal came as the work finished (e.g. during the encoder's last flush).
+            std::fprintf(stderr, "stickslip: interrupted (%s) as the command finished; its output is complete\n",
+                         signal_name(stickslip::interrupt_signal()));
+            return stickslip::interrupted_exit_code();
+        }
+        return code;
+    } catch (const stickslip::Interrupted&) {
+        std::fprintf(stderr, "stickslip: interrupted (%s); nothing was written\n",
+                     signal_name(stickslip::interrupt_signal()));
+        return stickslip::interrupted_exit_code();
     } catch (const stickslip::InputError& e) {
         std::fprintf(stderr, "stickslip: error: %s\n", e.what());
         return stickslip::cli::kExitBadInput;

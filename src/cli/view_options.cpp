@@ -26,7 +26,7 @@ std::pair<int, int> parse_size(const std::string& text) {
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     try {
         render::check_frame_size(w, h);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InputError& e) {  // prefixed with the flag
         throw InputError("--size " + text + ": " + e.what());
     }
     return {w, h};

@@ -158,6 +158,8 @@ public:
     /// The top-level object (the top level is always an object).
     Object root() const { return Value(json_, file_, "$").object(); }
     const std::string& file() const { return *file_; }
+    /// The whole parsed document (the fuzz target compares it after a round trip).
+    const Json& json() const { return json_; }
 
 private:
     Document(Json json, std::shared_ptr<const std::string> file) : json_(std::move(json)), file_(std::move(file)) {}

@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files: JSON -> validated Scenario (format and ranges: docs-scenario-format.md).
+// Scenario files: JSON -> validated Scenario (format and ranges: README "Scenario files").
 #include <filesystem>
 #include <string_view>
 

@@ -29,4 +29,5 @@ add_library(stickslip_render STATIC ${render_sources} ${embedded_fonts} ${embedd
 target_include_directories(stickslip_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # stb lives in /usr/include/stb (libstb-dev); its implementations are compiled static here.
 target_include_directories(stickslip_render SYSTEM PRIVATE /usr/include/stb)
-target_link_libraries(stickslip_render PUBLIC stickslip_sim PRIVATE PkgConfig::OSMESA glm::glm Threads::Threads)
+# stickslip_io: PNGs are written with its atomic file writer.
+target_link_libraries(stickslip_render PUBLIC stickslip_sim stickslip_io PRIVATE PkgConfig::OSMESA glm::glm Threads::Threads)

@@ -7,16 +7,12 @@
 #include <vector>
 
 #include "render/canvas.hpp"
+#include "render/frame_size.hpp"
 #include "render/image.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip::render {
-
-/// An image size the renderer refuses (odd, tiny or huge); thrown before any GL work.
-struct InvalidFrameSize : std::invalid_argument {
-    using std::invalid_argument::invalid_argument;
-};
 
 /// A view that cannot be drawn (no scenario, wrong number of runs, empty traces).
 struct InvalidView : std::invalid_argument {
@@ -36,12 +32,6 @@ struct View {
     std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to four
     Layout layout = Layout::Single;
 };
-
-/// Sizes FrameRenderer accepts: even (for 4:2:0 video), 64 .. 8192 px each way.
-inline constexpr int kMinFrameSize = 64;
-inline constexpr int kMaxFrameSize = 8192;
-/// Throws InvalidFrameSize unless the size is acceptable.
-void check_frame_size(int width, int height);
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each
 /// call makes its context current on the calling thread).

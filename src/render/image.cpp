@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <unistd.h>
+#include <string_view>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -54,21 +57,10 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 
 void write_png(const std::string& path, const Image& image) {
     const std::vector<std::uint8_t> png = encode_png(image);
-    const std::string temp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) throw ImageIoError("cannot create " + temp + ": " + std::strerror(errno));
-        out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-        out.close();
-        if (!out) {
-            std::remove(temp.c_str());
-            throw ImageIoError("cannot write " + temp);
-        }
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(temp.c_str());
-        throw ImageIoError("cannot rename " + temp + " to " + path + ": " + why);
+    try {
+        write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    } catch (const RuntimeFailure& e) {
+        throw ImageIoError(e.what());
     }
 }
 

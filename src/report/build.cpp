@@ -54,7 +54,7 @@ bool can_create_in(const fs::path& folder) {
 }
 
 void throw_if_cancelled(const std::atomic<bool>* cancel) {
-    if (cancel && cancel->load()) throw video::Interrupted("interrupted");
+    if (cancel && cancel->load()) throw Interrupted("interrupted");
 }
 
 /// Removes the temporary folder unless the build got to the end.
@@ -123,7 +123,9 @@ void check_output_dir(const fs::path& dir_in) {
         throw InputError("--out " + shown + ": cannot create folders in " + ancestor.string() + " (not writable)");
 }
 
-BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const BuildOptions& options) {
+namespace {
+
+BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOptions& options) {
     const auto t0 = Clock::now();
     check_output_dir(dir_in);
     const fs::path dir = normalised(dir_in);
@@ -144,7 +146,9 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     std::error_code ec;
     fs::create_directories(dir.parent_path(), ec);
     if (ec) throw RuntimeFailure("cannot create " + dir.parent_path().string() + ": " + ec.message());
-    TempFolder temp{dir.parent_path() / ("." + dir.filename().string() + ".partial-" + std::to_string(::getpid()))};
+    // A run killed outright (SIGKILL) left its hidden temporary folder: removed here.
+    remove_stale_partials(dir);
+    TempFolder temp{temporary_sibling(dir)};
     fs::remove_all(temp.path, ec);
     for (const char* sub : {"pages", "videos", "data"}) {
         fs::create_directories(temp.path / sub, ec);
@@ -295,6 +299,21 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
                   summary.pages, summary.videos, summary.video_frames, summary.seconds);
     say(line, true);
     return summary;
+}
+
+}  // namespace
+
+BuildSummary build_report(const ReportSpec& spec, const fs::path& dir, const BuildOptions& options) {
+    try {
+        return build(spec, dir, options);
+    } catch (const InputError&) {
+        throw;
+    } catch (const Interrupted&) {
+        throw;
+    } catch (const std::exception& e) {
+        // The failing file is inside the temporary folder: say which report it was for.
+        throw RuntimeFailure("report '" + dir.string() + "' not written: " + e.what());
+    }
 }
 
 }  // namespace stickslip::report

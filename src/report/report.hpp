@@ -1,9 +1,11 @@
 #pragma once
-// The controller comparison report (docs-report.md): a report file in, a folder out:
+// The controller comparison report (README "Controller comparison report"): a report file
+// in, a folder out:
 //     DIR/index.html, DIR/pages/NN-<slug>.png, DIR/videos/<scenario>.mp4,
 //     DIR/data/metrics.json, DIR/data/<scenario>.csv
 // The folder is built under a temporary name beside DIR and renamed into place at the end,
-// so a failed or interrupted run never leaves a folder that looks complete.
+// so a failed or interrupted run never leaves a folder that looks complete; a killed run's
+// hidden ".DIR.partial-PID" is removed by the next run.
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -20,7 +22,7 @@ std::filesystem::path default_report_path();
 struct BuildOptions {
     /// Progress lines (which scenario, which video, frames, time left); empty: quiet.
     std::function<void(const std::string& line, bool final)> progress;
-    /// Set (e.g. by SIGINT) to stop: the build throws video::Interrupted and leaves nothing.
+    /// Set (e.g. by SIGINT) to stop: the build throws stickslip::Interrupted and leaves nothing.
     const std::atomic<bool>* cancel = nullptr;
     /// Also write the README stills (quad-video frame and a report page, small PNGs) here.
     std::optional<std::filesystem::path> preview_dir;
@@ -42,7 +44,7 @@ struct BuildSummary {
 void check_output_dir(const std::filesystem::path& dir);
 
 /// Builds the report into `dir` (replacing an earlier report there). Throws RuntimeFailure
-/// (I/O, encoder, a diverged run) or video::Interrupted; either way nothing is left behind.
+/// (I/O, encoder, a diverged run) or stickslip::Interrupted; either way nothing is left behind.
 BuildSummary build_report(const ReportSpec& spec, const std::filesystem::path& dir, const BuildOptions& options = {});
 
 /// Name of the file that marks a folder as a stickslip report (so a re-run may replace it).

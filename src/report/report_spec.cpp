@@ -8,7 +8,7 @@
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
-#include "render/frame_renderer.hpp"
+#include "render/frame_size.hpp"
 #include "video/mp4_writer.hpp"
 
 namespace stickslip::report {
@@ -170,7 +170,7 @@ void read_video(Object& root, ReportSpec& spec) {
             s.preset = v.preset;
             s.threads = v.threads;
             video::Mp4Writer::validate(s);
-        } catch (const std::invalid_argument& e) {
+        } catch (const InputError& e) {  // frame size or encoder settings: add the file and path
             json::fail_at(spec.file.string(), obj->path(), std::string("video settings refused: ") + e.what());
         }
     }

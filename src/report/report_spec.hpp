@@ -1,6 +1,7 @@
 #pragma once
-// Report files: JSON -> validated ReportSpec (format: docs-report.md). A report names the
-// scenario files to run, the controllers to compare, the pages to draw and the video settings.
+// Report files: JSON -> validated ReportSpec (format: README "Report files"). A report names
+// the scenario files to run, the controllers to compare, the pages to draw and the video
+// settings.
 // Validated like scenarios: the first problem is an InputError (exit code 2) with the file and
 // JSON path; nothing is run or written before the whole report has been read.
 #include <filesystem>

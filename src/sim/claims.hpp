@@ -2,7 +2,8 @@
 // The paper's claims (SPEC §5, C1-C4) as verdicts computed from run results: each claim is
 // a list of named checks, each with the numbers it used, its rule and pass/fail. A claim
 // holds iff every check passes; a missing scenario, run or trace makes it "not evaluated",
-// never a pass. Pure: no I/O, no JSON. Rules and their reasons: docs-gains.md.
+// never a pass. Pure: no I/O, no JSON. Rules and their reasons: README "The paper's claims
+// with these gains".
 #include <map>
 #include <optional>
 #include <string>

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "io/input_error.hpp"  // header only: a bad output rate is bad input (exit code 2)
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/metrics.hpp"
@@ -61,7 +62,7 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
     const double per_sample = steps_per_second / rate;
     const long steps_per_sample = std::lround(per_sample);
     if (steps_per_sample < 1 || std::abs(per_sample - steps_per_sample) > 1e-9 * per_sample)
-        throw std::invalid_argument("output rate " + std::to_string(rate) +
+        throw InputError("output rate " + std::to_string(rate) +
                                     " Hz is not a whole divisor of the step rate " +
                                     std::to_string(steps_per_second) + " steps/s");
     const long steps = std::lround(scenario.duration_s * steps_per_second);

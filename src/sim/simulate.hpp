@@ -68,7 +68,8 @@ struct SimulateOptions {
     bool keep_trace = true;                ///< false: metrics only (for sweeps)
 };
 
-/// Runs one controller of the scenario from its initial state to duration_s.
+/// Runs one controller of the scenario from its initial state to duration_s. InputError
+/// (exit code 2) for an output rate that does not divide the step rate.
 RunResult simulate(const Scenario& scenario, const ControllerSpec& controller,
                    const SimulateOptions& options = {});
 

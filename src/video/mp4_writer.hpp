@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/input_error.hpp"
 #include "video/yuv420.hpp"
 
 namespace stickslip::video {
@@ -15,8 +16,9 @@ namespace stickslip::video {
 /// x264 threads when Settings::threads is 0: fixed, so the bytes do not depend on the machine.
 inline constexpr int kDefaultEncoderThreads = 2;
 
-struct EncoderSettingsError : std::invalid_argument {
-    using std::invalid_argument::invalid_argument;
+/// Bad input (exit code 2): the settings come from a flag or a report file.
+struct EncoderSettingsError : InputError {
+    using InputError::InputError;
 };
 
 /// Writes H.264 (libx264, yuv420p, BT.709 limited range, chroma left-sited) into MP4 with the index

@@ -8,15 +8,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/interrupt.hpp"
 #include "video/mp4_writer.hpp"
 #include "video/yuv420.hpp"
 
 namespace stickslip::video {
 
 /// The encode was cancelled through its cancel flag; no file was left behind.
-struct Interrupted : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using Interrupted = stickslip::Interrupted;
 
 /// Fills `picture` (already sized to the video) with frame `frame_index`, e.g. with
 /// rgb_to_yuv420. The picture is reused: every pixel must be written. Must not resize it.

@@ -1,6 +1,7 @@
 // The paper's claims on the shipped scenarios with the shipped (tuned) gains: the outcomes
-// docs-gains.md reports. A change in the physics, the controllers or the gains that moves
-// any check shows up here; update the README fragment together with this test.
+// the README reports ("The paper's claims with these gains"). A change in the physics, the
+// controllers or the gains that moves any check shows up here; update the README fragment
+// together with this test.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -11,7 +11,7 @@ namespace {
 TEST(FrameRenderer, RefusesBadSizesBeforeAnyWork) {
     for (auto [w, h] : {std::pair{1281, 720}, {1280, 719}, {32, 32}, {0, 720}, {-2, 4}, {10000, 720}, {1280, 9000}}) {
         EXPECT_THROW(FrameRenderer(w, h), InvalidFrameSize) << w << "x" << h;
-        EXPECT_THROW(check_frame_size(w, h), std::invalid_argument);
+        EXPECT_THROW(check_frame_size(w, h), InputError);
     }
     EXPECT_NO_THROW(check_frame_size(1920, 1080));
 }

@@ -7,7 +7,7 @@
 #include <csignal>
 #include <thread>
 
-#include "video/interrupt.hpp"
+#include "io/interrupt.hpp"
 #include "video/mp4_reader.hpp"
 #include "video_test_util.hpp"
 
@@ -146,6 +146,7 @@ TEST_F(PipelineTest, BadSettingsThrowOnTheCallingThread) {
 
 TEST_F(PipelineTest, SigintSetsTheCancelFlag) {
     install_interrupt_handlers();
+    const PolledInterrupts polled;
     clear_interrupt();
     std::raise(SIGINT);
     EXPECT_TRUE(interrupt_flag().load());
@@ -160,12 +161,13 @@ TEST(InterruptDeathTest, SecondSigintExitsAt130) {
     EXPECT_EXIT(
         {
             install_interrupt_handlers();
+            const PolledInterrupts polled;
             clear_interrupt();
             std::raise(SIGINT);
             std::raise(SIGINT);
             std::exit(0);  // not reached
         },
-        ::testing::ExitedWithCode(kInterruptedExitCode), "");
+        ::testing::ExitedWithCode(130), "");
 }
 
 }  // namespace

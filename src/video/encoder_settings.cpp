@@ -1,0 +1,50 @@
+// Mp4Writer::validate: the encoder settings check, apart from the writer so that input
+// checks (the report loader, its fuzz target) need no libav.
+#include <algorithm>
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io/json_reader.hpp"
+#include "video/mp4_writer.hpp"
+
+namespace stickslip::video {
+namespace {
+
+// x264's preset names (x264_preset_names); checked here so a typo is refused
+// before any file exists rather than deep inside avcodec_open2.
+constexpr std::array<std::string_view, 10> kX264Presets = {
+    "ultrafast", "superfast", "veryfast", "faster", "fast",
+    "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+constexpr int kMinSide = 16;
+constexpr int kMaxWidth = 7680;
+constexpr int kMaxHeight = 4320;
+
+}  // namespace
+
+void Mp4Writer::validate(const Settings& s) {
+    auto refuse = [](const std::string& why) {
+        throw EncoderSettingsError("video settings: " + why);
+    };
+    const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
+    if (s.width < kMinSide || s.height < kMinSide || s.width > kMaxWidth || s.height > kMaxHeight)
+        refuse("size " + size + " is outside 16x16 .. 7680x4320");
+    // yuv420p halves chroma in both directions, so both sides must be even.
+    if (s.width % 2 != 0 || s.height % 2 != 0) refuse("size " + size + " must have even sides");
+    if (s.fps < 1 || s.fps > 240)
+        refuse("fps " + std::to_string(s.fps) + " is outside 1 .. 240");
+    if (s.crf < 0 || s.crf > 51)
+        refuse("crf " + std::to_string(s.crf) + " is outside 0 .. 51");
+    if (std::find(kX264Presets.begin(), kX264Presets.end(), s.preset) == kX264Presets.end()) {
+        const std::vector<std::string> presets(kX264Presets.begin(), kX264Presets.end());
+        const auto near = json::nearest(s.preset, presets);
+        refuse("unknown x264 preset '" + s.preset + "'" + (near ? "; did you mean '" + *near + "'?" : std::string()) +
+               " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow, placebo)");
+    }
+    if (s.threads < 0 || s.threads > 64)
+        refuse("threads " + std::to_string(s.threads) + " is outside 0 (auto) .. 64");
+}
+
+}  // namespace stickslip::video
