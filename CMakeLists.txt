@@ -21,6 +21,8 @@ option(STICKSLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(STICKSLIP_RENDER "Build the renderer, video encoder and report (OSMesa, FFmpeg)" ON)
 option(STICKSLIP_TESTS "Build the tests" ON)
 option(STICKSLIP_BENCHMARKS "Build the benchmarks" ON)
+# The libFuzzer targets alone (tests/fuzz, clang only), in a build of their own: build-fuzz/.
+option(STICKSLIP_FUZZ "Build only the fuzz targets of the input loaders (clang, libFuzzer, ASan, UBSan)" OFF)
 
 # Determinism: no fused multiply-add contraction, no fast-math (DESIGN.md §5).
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
@@ -33,6 +35,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+
+if(STICKSLIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STICKSLIP_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(src/sim)
+  add_subdirectory(src/io)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(src/sim)
 add_subdirectory(src/io)

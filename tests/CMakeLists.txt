@@ -22,6 +22,15 @@ if(TARGET test_cli)
     target_compile_definitions(test_cli PRIVATE STICKSLIP_HAVE_RENDER=1)
   endif()
 endif()
+# Fault injection against the built binary (file-size limits, unwritable folders, signals).
+stickslip_test_dir(fault stickslip_io)
+if(TARGET test_fault)
+  add_dependencies(test_fault stickslip)
+  if(STICKSLIP_RENDER)
+    target_link_libraries(test_fault PRIVATE stickslip_video stickslip_render)
+    target_compile_definitions(test_fault PRIVATE STICKSLIP_HAVE_RENDER=1)
+  endif()
+endif()
 if(STICKSLIP_RENDER)
   stickslip_test_dir(render stickslip_render)
   stickslip_test_dir(video stickslip_video)
@@ -29,4 +38,19 @@ if(STICKSLIP_RENDER)
   if(TARGET test_report)
     add_dependencies(test_report stickslip)  # runs the built binary
   endif()
+endif()
+
+# The fuzz targets' seeds and regression inputs, replayed through their invariant checks
+# (the targets themselves are built with clang in build-fuzz/: tests/fuzz/run.sh).
+if(STICKSLIP_RENDER)
+  set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  add_executable(test_fuzz_replay ${fuzz_dir}/replay_test.cpp ${fuzz_dir}/fuzz_json.cpp
+                 ${fuzz_dir}/fuzz_scenario.cpp ${fuzz_dir}/fuzz_report.cpp)
+  foreach(target json scenario report)
+    set_source_files_properties(${fuzz_dir}/fuzz_${target}.cpp PROPERTIES
+      COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=fuzz_${target}_input)
+  endforeach()
+  target_link_libraries(test_fuzz_replay PRIVATE stickslip_report GTest::gtest_main)
+  target_compile_definitions(test_fuzz_replay PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_fuzz_replay DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,0 +1,14 @@
+#pragma once
+// Scenario -> scenario file: the inverse of load_scenario. Every field is written, so a
+// written file reloads to the same Scenario (the fuzz target tests/fuzz/fuzz_scenario.cpp
+// checks that for every file the loader accepts).
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario.hpp"
+
+namespace stickslip {
+
+/// A scenario file's JSON (the README's scenario format), every key explicit.
+nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
+
+}  // namespace stickslip

@@ -1,0 +1,24 @@
+# libFuzzer targets for the input loaders, built with clang, ASan and UBSan in build-fuzz/
+# (STICKSLIP_FUZZ=ON builds nothing else). tests/fuzz/run.sh runs each for a bounded time.
+# Each target aborts on a broken invariant (fuzz_check.hpp), so a finding is a crash input.
+
+# The report loader without the renderer and encoder: only their size and settings checks.
+add_library(stickslip_fuzz_report_spec STATIC
+  ${PROJECT_SOURCE_DIR}/src/report/report_spec.cpp
+  ${PROJECT_SOURCE_DIR}/src/render/frame_size.cpp
+  ${PROJECT_SOURCE_DIR}/src/video/encoder_settings.cpp)
+target_link_libraries(stickslip_fuzz_report_spec PUBLIC stickslip_io)
+
+function(stickslip_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+stickslip_fuzz_target(fuzz_json stickslip_io)
+stickslip_fuzz_target(fuzz_scenario stickslip_io)
+stickslip_fuzz_target(fuzz_report stickslip_fuzz_report_spec)
+# Hook for the map-file loader (src/map, `stickslip map MAP.json`): once it exists, add
+#   stickslip_fuzz_target(fuzz_map stickslip_map)
+# with a fuzz_map.cpp like fuzz_scenario.cpp, seeds in corpus/map/, and "map" in run.sh.

@@ -1,0 +1,43 @@
+#pragma once
+// What every fuzz target checks on a refused input: the refusal is an InputError whose
+// message names the file and a JSON path ("$..."). Anything else is a finding: abort().
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <string_view>
+
+#include "io/input_error.hpp"
+
+namespace stickslip::fuzz {
+
+inline constexpr const char* kFile = "fuzz.json";
+
+[[noreturn]] inline void finding(std::string_view what, std::string_view detail) {
+    std::fprintf(stderr, "fuzz finding: %.*s: %.*s\n", static_cast<int>(what.size()), what.data(),
+                 static_cast<int>(detail.size()), detail.data());
+    std::abort();
+}
+
+/// A refusal must start with the file name and carry a JSON path.
+inline void check_refusal(const InputError& e) {
+    const std::string m = e.what();
+    if (m.rfind(kFile, 0) != 0) finding("refusal does not start with the file name", m);
+    if (m.find("$") == std::string::npos) finding("refusal has no JSON path", m);
+}
+
+/// Runs `load`; a refusal is checked, any other exception is a finding.
+template <class Fn>
+bool loads(Fn&& load) {
+    try {
+        load();
+        return true;
+    } catch (const InputError& e) {
+        check_refusal(e);
+    } catch (const std::exception& e) {
+        finding("an exception other than InputError", e.what());
+    }
+    return false;
+}
+
+}  // namespace stickslip::fuzz

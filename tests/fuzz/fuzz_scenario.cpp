@@ -1,0 +1,66 @@
+// libFuzzer target: the scenario loader (io/scenario_json).
+// Invariant: a file it accepts gives a scenario that respects the loader's own limits,
+// writes back (io/scenario_writer) to a file that loads again and writes back identically;
+// a file it refuses gives an InputError naming the file and a JSON path.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "fuzz_check.hpp"
+#include "io/results.hpp"
+#include "io/scenario_json.hpp"
+#include "io/scenario_writer.hpp"
+#include "sim/simulate.hpp"
+
+namespace {
+using namespace stickslip;
+
+void require(bool ok, const char* what, const Scenario& s) {
+    if (!ok) fuzz::finding(what, dump_json(scenario_to_json(s)));
+}
+
+/// What the simulator relies on (SPEC and scenario_limits), checked on the loaded value.
+void check_limits(const Scenario& s) {
+    namespace lim = scenario_limits;
+    require(!s.name.empty() && s.name.size() <= lim::max_name_length, "name length", s);
+    require(s.duration_s > 0.0 && s.duration_s <= lim::max_duration_s, "duration", s);
+    require(s.steps_per_second >= lim::min_steps_per_second && s.steps_per_second <= lim::max_steps_per_second,
+            "steps per second", s);
+    const double per_sample = s.steps_per_second / s.output_rate_hz;
+    require(std::isfinite(per_sample) && per_sample >= 1.0 && std::abs(per_sample - std::round(per_sample)) <= 1e-9 * per_sample,
+            "output rate divides the step rate", s);
+    require(s.duration_s * s.steps_per_second <= lim::max_steps, "step budget", s);
+    require(s.duration_s * s.output_rate_hz <= lim::max_trace_samples, "trace budget", s);
+    require(s.metrics_window_s > 0.0 && s.metrics_window_s <= s.duration_s, "metrics window", s);
+    require(!s.controllers.empty(), "at least one controller", s);
+    require(s.plant.mu_cb <= s.plant.mu_sb, "mu_cb <= mu_sb", s);
+    if (!s.drive.open_loop) {
+        require(s.drive.omega_ref > 0.0 && s.drive.omega_ref <= lim::max_speed_rad_s, "omega_ref", s);
+        require(s.drive.ramp_s >= 0.0 && s.drive.ramp_s < s.duration_s, "ramp", s);
+    }
+    // The observer design must exist for every plant the loader accepts.
+    const ObserverDesign d = design_observer(s.plant, s.observer);
+    for (const double k : d.gains) require(std::isfinite(k), "finite observer gains", s);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    std::optional<Scenario> first;
+    if (!fuzz::loads([&] { first.emplace(parse_scenario(text, fuzz::kFile)); })) return 0;
+    check_limits(*first);
+    const std::string written = dump_json(scenario_to_json(*first));
+    std::optional<Scenario> second;
+    try {
+        second.emplace(parse_scenario(written, fuzz::kFile));
+    } catch (const std::exception& e) {
+        fuzz::finding("the written-back scenario is refused", std::string(e.what()) + "\n" + written);
+    }
+    // Every field is written, so equal files mean equal scenarios.
+    if (dump_json(scenario_to_json(*second)) != written) fuzz::finding("reloaded scenario differs", written);
+    return 0;
+}
