@@ -35,6 +35,8 @@ ordered_json metrics_to_json(const Metrics& m) {
     j["observer_rmse_rad_s"] = number_or_null(m.observer_rmse_rad_s);
     j["suppressed"] = m.suppressed;
     j["reference_rad_s"] = number_or_null(m.reference_rad_s);
+    j["oscillation_p2p_rad_s"] =
+        m.oscillation_p2p_rad_s ? number_or_null(*m.oscillation_p2p_rad_s) : ordered_json(nullptr);
     return j;
 }
 

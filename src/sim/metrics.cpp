@@ -2,62 +2,93 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace stickslip {
 
-Metrics compute_metrics(const MetricSeries& s, std::optional<double> reference,
-                        std::size_t window_samples, double stick_band) {
-    Metrics m;
-    const std::size_t n = s.omega_b.size();
-    if (n == 0) return m;
-    const std::size_t first = n - std::min(n, std::max<std::size_t>(window_samples, 1));
+MetricAccumulator::MetricAccumulator(double dt_s, std::size_t samples, std::optional<double> reference,
+                                     std::size_t window_samples, double stick_band)
+    : dt_(dt_s),
+      stick_band_(stick_band),
+      window_first_(samples - std::min(samples, std::max<std::size_t>(window_samples, 1))),
+      reference_(reference) {
+    tracking_.span = static_cast<std::size_t>(std::llround(kOscillationSpan_s / dt_s));
+    if (reference) {
+        tracking_.ref = *reference;
+        tracking_.band = kSettlingBand * std::abs(*reference);
+    } else {
+        open_loop_speeds_.reserve(samples);
+    }
+}
 
-    double low = std::numeric_limits<double>::infinity(), high = -low, sum = 0.0;
-    std::size_t stuck = 0;
-    for (std::size_t i = first; i < n; ++i) {
-        const double w = s.omega_b[i];
+void MetricAccumulator::Tracking::add(std::size_t i, double w, double dt) {
+    if (std::abs(w - ref) > band) last_outside = i;
+    if (i > 0) itae += (i * dt) * std::abs(ref - w) * dt;
+    if (i == 0) starts_below = w < ref;
+    if (!reached && (starts_below ? w >= ref : true)) reached = i;
+    if (reached && i <= *reached + span) {
         low = std::min(low, w);
         high = std::max(high, w);
-        sum += w;
-        if (std::abs(w) < stick_band) ++stuck;
     }
-    const double count = static_cast<double>(n - first);
-    const double mean = sum / count;
-    m.p2p_rad_s = high - low;
+}
+
+void MetricAccumulator::add(double w, double top_torque, double omega_b_hat) {
+    const std::size_t i = count_++;
+    if (i >= window_first_) {
+        window_low_ = std::min(window_low_, w);
+        window_high_ = std::max(window_high_, w);
+        window_sum_ += w;
+        if (std::abs(w) < stick_band_) ++window_stuck_;
+    }
+    peak_ = std::max(peak_, w);
+    const bool is_stuck = std::abs(w) < stick_band_;
+    if (i == 0) was_stuck_ = is_stuck;
+    if (is_stuck && !was_stuck_) ++stick_events_;
+    was_stuck_ = is_stuck;
+    torque_sq_ += top_torque * top_torque;
+    torque_peak_ = std::max(torque_peak_, std::abs(top_torque));
+    const double e = omega_b_hat - w;
+    error_sq_ += e * e;
+    if (reference_) tracking_.add(i, w, dt_);
+    else open_loop_speeds_.push_back(w);
+}
+
+Metrics MetricAccumulator::finish() const {
+    Metrics m;
+    const std::size_t n = count_;
+    if (n == 0) return m;
+    const double count = static_cast<double>(n - std::min(window_first_, n));
+    const double mean = window_sum_ / count;
+    m.p2p_rad_s = window_high_ - window_low_;
     // A bit that never turns has no meaningful severity: NaN (written as null), not suppressed.
     m.ssi = mean > 0.0 ? m.p2p_rad_s / (2.0 * mean) : std::numeric_limits<double>::quiet_NaN();
-    m.suppressed = m.ssi < 0.05;
-    m.stick_fraction = stuck / count;
+    m.suppressed = m.ssi < kSuppressedSsi;
+    m.stick_fraction = window_stuck_ / count;
+    m.stick_events = stick_events_;
 
-    const double ref = reference.value_or(mean);
-    m.reference_rad_s = ref;
-    const double band = 0.05 * std::abs(ref);
-    double peak = -std::numeric_limits<double>::infinity();
-    std::optional<std::size_t> last_outside;
-    double itae = 0.0, torque_sq = 0.0, error_sq = 0.0, torque_peak = 0.0;
-    bool was_stuck = std::abs(s.omega_b[0]) < stick_band;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double w = s.omega_b[i];
-        peak = std::max(peak, w);
-        if (std::abs(w - ref) > band) last_outside = i;
-        if (i > 0) itae += (i * s.dt_s) * std::abs(ref - w) * s.dt_s;
-        const bool is_stuck = std::abs(w) < stick_band;
-        if (is_stuck && !was_stuck) ++m.stick_events;
-        was_stuck = is_stuck;
-        torque_sq += s.top_torque[i] * s.top_torque[i];
-        torque_peak = std::max(torque_peak, std::abs(s.top_torque[i]));
-        const double e = s.omega_b_hat[i] - w;
-        error_sq += e * e;
+    Tracking tracking = tracking_;
+    if (!reference_) {  // open loop: the reference is the window's mean, known only now
+        tracking.ref = mean;
+        tracking.band = kSettlingBand * std::abs(mean);
+        for (std::size_t i = 0; i < open_loop_speeds_.size(); ++i) tracking.add(i, open_loop_speeds_[i], dt_);
     }
-    m.overshoot_pct = ref > 0.0 ? std::max(0.0, (peak - ref) / ref * 100.0) : 0.0;
-    if (!last_outside) m.settling_time_s = 0.0;
-    else if (*last_outside + 1 < n) m.settling_time_s = (*last_outside + 1) * s.dt_s;
-    m.itae = itae;
-    m.torque_max_Nm = torque_peak;
-    m.torque_rms_Nm = std::sqrt(torque_sq / n);
-    m.observer_rmse_rad_s = std::sqrt(error_sq / n);
+    const double ref = tracking.ref;
+    m.reference_rad_s = ref;
+    m.overshoot_pct = ref > 0.0 ? std::max(0.0, (peak_ - ref) / ref * 100.0) : 0.0;
+    if (!tracking.last_outside) m.settling_time_s = 0.0;
+    else if (*tracking.last_outside + 1 < n) m.settling_time_s = (*tracking.last_outside + 1) * dt_;
+    if (tracking.reached) m.oscillation_p2p_rad_s = tracking.high - tracking.low;
+    m.itae = tracking.itae;
+    m.torque_max_Nm = torque_peak_;
+    m.torque_rms_Nm = std::sqrt(torque_sq_ / n);
+    m.observer_rmse_rad_s = std::sqrt(error_sq_ / n);
     return m;
+}
+
+Metrics compute_metrics(const MetricSeries& s, std::optional<double> reference, std::size_t window_samples,
+                        double stick_band) {
+    MetricAccumulator acc(s.dt_s, s.omega_b.size(), reference, window_samples, stick_band);
+    for (std::size_t i = 0; i < s.omega_b.size(); ++i) acc.add(s.omega_b[i], s.top_torque[i], s.omega_b_hat[i]);
+    return acc.finish();
 }
 
 }  // namespace stickslip

@@ -1,11 +1,59 @@
 #pragma once
-// SPEC §6 metrics from uniformly sampled true states.
+// SPEC §6 metrics from uniformly sampled true states, accumulated as the run goes so a
+// sweep keeps O(1) memory per run (open loop buffers the bit speed: its reference, the
+// window's mean speed, is known only at the end).
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "sim/simulate.hpp"
 
 namespace stickslip {
+
+/// SPEC §6: a run is suppressed iff its stick-slip severity is below this, -.
+inline constexpr double kSuppressedSsi = 0.05;
+/// SPEC §6: oscillation_p2p_rad_s spans this long after the bit first reaches the reference, s.
+inline constexpr double kOscillationSpan_s = 20.0;
+/// SPEC §6: settling band around the reference, share of it.
+inline constexpr double kSettlingBand = 0.05;
+
+/// Feeds one sample per integrator step (sample i at t = i dt) and yields the metrics.
+class MetricAccumulator {
+public:
+    /// `reference`: the target speed; nullopt for open loop (the window's mean bit speed is
+    /// used instead). `samples`: how many samples the run gives (steps + 1).
+    /// `window_samples`: how many trailing samples form the window W.
+    MetricAccumulator(double dt_s, std::size_t samples, std::optional<double> reference,
+                      std::size_t window_samples, double stick_band);
+
+    void add(double omega_b, double top_torque, double omega_b_hat);
+    Metrics finish() const;
+
+private:
+    // The reference-dependent metrics: settling, ITAE, overshoot peak, oscillation p2p.
+    struct Tracking {
+        double ref = 0.0, band = 0.0;
+        std::size_t span = 0;              // samples of the oscillation span
+        std::optional<std::size_t> last_outside, reached;
+        bool starts_below = true;
+        double itae = 0.0;
+        double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+        void add(std::size_t i, double w, double dt);
+    };
+
+    double dt_, stick_band_;
+    std::size_t window_first_, count_ = 0;
+    std::optional<double> reference_;
+    Tracking tracking_;
+    std::vector<double> open_loop_speeds_;  // only without a reference
+    double window_low_ = std::numeric_limits<double>::infinity(), window_high_ = -window_low_, window_sum_ = 0.0;
+    std::size_t window_stuck_ = 0;
+    double peak_ = -std::numeric_limits<double>::infinity();
+    bool was_stuck_ = false;
+    int stick_events_ = 0;
+    double torque_sq_ = 0.0, torque_peak_ = 0.0, error_sq_ = 0.0;
+};
 
 /// Signals sampled every dt_s from t = 0 (sample i at t = i dt).
 struct MetricSeries {
@@ -15,8 +63,7 @@ struct MetricSeries {
     std::vector<double> omega_b_hat;  ///< observer bit speed, rad/s
 };
 
-/// `reference`: the target speed; nullopt for open loop (the window's mean bit speed is
-/// used instead). `window_samples`: how many trailing samples form the window W.
+/// The metrics of whole series (the accumulator fed every sample).
 Metrics compute_metrics(const MetricSeries& series, std::optional<double> reference,
                         std::size_t window_samples, double stick_band);
 

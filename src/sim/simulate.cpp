@@ -84,9 +84,10 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
     x[kPidFilter] = memory.pid_filter;
     x[kSmcSigma] = memory.smc_sigma;
 
-    MetricSeries series;
-    series.dt_s = dt;
-    for (auto* v : {&series.omega_b, &series.top_torque, &series.omega_b_hat}) v->reserve(steps + 1);
+    const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
+    std::optional<double> reference;
+    if (!scenario.drive.open_loop) reference = scenario.drive.omega_ref;
+    MetricAccumulator metrics(dt, static_cast<std::size_t>(steps) + 1, reference, window, scenario.plant.D_v);
     Trace& trace = result.trace;
     trace.rate_hz = rate;
     if (options.keep_trace) reserve(trace, steps / steps_per_sample + 1);
@@ -95,19 +96,14 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
         const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
         const double top = dynamics.top_torque(t, x);
         check_state(x, top, t, spec.kind);
-        series.omega_b.push_back(x[kOmegaB]);
-        series.top_torque.push_back(top);
-        series.omega_b_hat.push_back(x[kHatOmegaB]);
+        metrics.add(x[kOmegaB], top, x[kHatOmegaB]);
         if (options.keep_trace && k % steps_per_sample == 0)
             record(trace, t, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
         if (k == steps) break;
         stepper.step(t, dt, x, mode);
     }
 
-    const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
-    std::optional<double> reference;
-    if (!scenario.drive.open_loop) reference = scenario.drive.omega_ref;
-    result.metrics = compute_metrics(series, reference, window, scenario.plant.D_v);
+    result.metrics = metrics.finish();
     return result;
 }
 

@@ -42,8 +42,11 @@ struct Metrics {
     double torque_rms_Nm = 0.0;              ///< RMS of T_m over the run, N m
     double itae = 0.0;                       ///< integral of t |ref - omega_b| dt, rad s
     double observer_rmse_rad_s = 0.0;        ///< RMS of omega_b_hat - omega_b, rad/s
-    bool suppressed = false;                 ///< ssi < 0.05
+    bool suppressed = false;                 ///< ssi < kSuppressedSsi (0.05, sim/metrics.hpp)
     double reference_rad_s = 0.0;            ///< the speed the metrics compare with, rad/s
+    /// max - min of omega_b over the 20 s after omega_b first reaches the reference (the
+    /// transient oscillation; shorter if the run ends first); nullopt if never reached, rad/s
+    std::optional<double> oscillation_p2p_rad_s;
 };
 
 struct ObserverDesign {

@@ -85,3 +85,54 @@ TEST(Metrics, BitThatNeverTurnsHasUndefinedSeverity) {
 
 }  // namespace
 }  // namespace stickslip
+
+namespace stickslip {
+namespace {
+
+// 30 s at 100 Hz: reaches the reference at t = 2 s, swings ±3 until t = 8 s, then ±0.5.
+MetricSeries long_series(double (*bit)(double)) {
+    MetricSeries s;
+    s.dt_s = 0.01;
+    for (int i = 0; i <= 3000; ++i) {
+        s.omega_b.push_back(bit(i * s.dt_s));
+        s.top_torque.push_back(1.0);
+        s.omega_b_hat.push_back(bit(i * s.dt_s));
+    }
+    return s;
+}
+
+TEST(Metrics, OscillationPeakToPeakSpansTwentySecondsFromFirstReachingTheReference) {
+    const auto s = long_series([](double t) {
+        if (t < 2.0) return 5.0 * t;                                   // rises to 10 at t = 2
+        return 10.0 + (t < 8.0 ? 3.0 : 0.5) * std::sin(2.0 * kPi * t);  // swing shrinks at 8 s
+    });
+    const Metrics m = compute_metrics(s, 10.0, 501, 1e-3);
+    ASSERT_TRUE(m.oscillation_p2p_rad_s.has_value());
+    EXPECT_NEAR(*m.oscillation_p2p_rad_s, 6.0, 1e-3);  // the ±3 swing lies in [2, 22] s
+    EXPECT_NEAR(m.p2p_rad_s, 1.0, 1e-3);               // the residual, last 5 s
+}
+
+TEST(Metrics, OscillationPeakToPeakExcludesWhatComesAfterItsSpan) {
+    const auto s = long_series([](double t) { return t < 1.0 ? 10.0 * t : (t < 23.0 ? 10.0 : 14.0); });
+    const Metrics m = compute_metrics(s, 10.0, 501, 1e-3);
+    ASSERT_TRUE(m.oscillation_p2p_rad_s.has_value());
+    EXPECT_NEAR(*m.oscillation_p2p_rad_s, 0.0, 1e-12);  // the jump at 23 s is after [1, 21] s
+}
+
+TEST(Metrics, OscillationPeakToPeakIsNullWhenTheReferenceIsNeverReached) {
+    const auto s = long_series([](double t) { return 0.3 * t; });  // at most 9 rad/s
+    EXPECT_FALSE(compute_metrics(s, 10.0, 501, 1e-3).oscillation_p2p_rad_s.has_value());
+}
+
+TEST(Metrics, StreamingAccumulatorEqualsTheSeries) {
+    const auto s = long_series([](double t) { return 10.0 + std::sin(t) * std::exp(-0.1 * t); });
+    MetricAccumulator acc(s.dt_s, s.omega_b.size(), std::nullopt, 501, 1e-3);
+    for (std::size_t i = 0; i < s.omega_b.size(); ++i) acc.add(s.omega_b[i], s.top_torque[i], s.omega_b_hat[i]);
+    const Metrics a = acc.finish(), b = compute_metrics(s, std::nullopt, 501, 1e-3);
+    EXPECT_EQ(a.itae, b.itae);
+    EXPECT_EQ(a.reference_rad_s, b.reference_rad_s);
+    EXPECT_EQ(a.settling_time_s, b.settling_time_s);
+}
+
+}  // namespace
+}  // namespace stickslip
