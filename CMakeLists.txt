@@ -34,6 +34,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(src/run)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/tune)

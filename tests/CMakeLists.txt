@@ -12,6 +12,7 @@ function(stickslip_test_dir dir)
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+stickslip_test_dir(run stickslip_run)
 stickslip_test_dir(sim stickslip_sim)
 stickslip_test_dir(io stickslip_io)
 stickslip_test_dir(cli stickslip_io)

@@ -2,10 +2,9 @@
 
 #include <unistd.h>
 
-#include <exception>
-#include <thread>
 
 #include "io/input_error.hpp"
+#include "run/runner.hpp"
 
 namespace stickslip::cli {
 
@@ -34,22 +33,8 @@ std::vector<ControllerSpec> select_controllers(const Scenario& scenario, const s
 
 std::vector<RunResult> run_controllers(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
                                        const SimulateOptions& options) {
-    std::vector<RunResult> runs(specs.size());
-    std::vector<std::exception_ptr> errors(specs.size());
-    std::vector<std::thread> workers;
-    // Each run is independent and deterministic, so threads change only the wall time.
-    for (std::size_t i = 0; i < specs.size(); ++i)
-        workers.emplace_back([&, i] {
-            try {
-                runs[i] = simulate(scenario, specs[i], options);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        });
-    for (auto& w : workers) w.join();
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
-    return runs;
+    // One job per controller: results in the given order, identical to a serial run.
+    return run::map_jobs<RunResult>(specs.size(), [&](std::size_t i) { return simulate(scenario, specs[i], options); });
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

@@ -1,11 +1,12 @@
 #include "report/runs.hpp"
 
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <thread>
 
 #include "io/input_error.hpp"
+#include "run/runner.hpp"
 
 namespace stickslip::report {
 
@@ -36,31 +37,21 @@ std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads) {
         all[i].runs.resize(all[i].specs.size());
         for (std::size_t r = 0; r < all[i].specs.size(); ++r) jobs.push_back({i, r});
     }
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::min<int>(threads, static_cast<int>(jobs.size()));
-    std::vector<std::exception_ptr> errors(jobs.size());
-    std::atomic<std::size_t> next{0};
     // Each run is independent and deterministic: threads change only the wall time.
-    const auto work = [&] {
-        for (std::size_t j; (j = next.fetch_add(1)) < jobs.size();) {
+    run::for_each_job(
+        jobs.size(),
+        [&](std::size_t j) {
             const Job& job = jobs[j];
             try {
                 all[job.scenario].runs[job.run] =
                     simulate(spec.scenarios[job.scenario].scenario, all[job.scenario].specs[job.run]);
             } catch (const std::exception& e) {
                 // Name the run: a blow-up is a runtime failure (exit code 1).
-                errors[j] = std::make_exception_ptr(RuntimeFailure(
-                    spec.scenarios[job.scenario].scenario.name + ", " +
-                    controller_name(all[job.scenario].specs[job.run].kind) + ": " + e.what()));
+                throw RuntimeFailure(spec.scenarios[job.scenario].scenario.name + ", " +
+                                     controller_name(all[job.scenario].specs[job.run].kind) + ": " + e.what());
             }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
+        },
+        {.threads = threads});
     return all;
 }
 

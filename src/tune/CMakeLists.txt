@@ -3,4 +3,4 @@
 file(GLOB tune_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_tune STATIC ${tune_sources})
 target_include_directories(stickslip_tune PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(stickslip_tune PUBLIC stickslip_sim stickslip_io PRIVATE Threads::Threads)
+target_link_libraries(stickslip_tune PUBLIC stickslip_sim stickslip_io PRIVATE stickslip_run)

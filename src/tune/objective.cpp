@@ -1,11 +1,10 @@
 #include "tune/objective.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <thread>
+
+#include "run/runner.hpp"
 
 namespace stickslip::tune {
 
@@ -74,29 +73,11 @@ Evaluation evaluate(const ControllerSpec& spec, const std::vector<Scenario>& sce
 
 std::vector<Evaluation> evaluate_all(const std::vector<ControllerSpec>& specs, const std::vector<Scenario>& scenarios,
                                      int threads, const ObjectiveWeights& w) {
-    const std::size_t n_s = scenarios.size(), tasks = specs.size() * n_s;
-    std::vector<ScenarioScore> parts(tasks);
-    std::vector<std::exception_ptr> errors(tasks);
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i; (i = next.fetch_add(1)) < tasks;) {
-            try {
-                parts[i] = run_one(specs[i / n_s], scenarios[i % n_s], w);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    const std::size_t n_threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(tasks, 1));
-    if (n_threads <= 1) {
-        work();
-    } else {
-        std::vector<std::thread> pool;
-        for (std::size_t k = 0; k < n_threads; ++k) pool.emplace_back(work);
-        for (auto& t : pool) t.join();
-    }
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
+    const std::size_t n_s = scenarios.size();
+    // Each (gain set, scenario) run is independent and deterministic: threads change only the wall time.
+    const std::vector<ScenarioScore> parts = run::map_jobs<ScenarioScore>(
+        specs.size() * n_s, [&](std::size_t i) { return run_one(specs[i / n_s], scenarios[i % n_s], w); },
+        {.threads = threads});
     std::vector<Evaluation> out;
     out.reserve(specs.size());
     for (std::size_t i = 0; i < specs.size(); ++i)
