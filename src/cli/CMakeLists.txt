@@ -1,11 +1,11 @@
 # The command-line tool. Runs from the build tree: shaders and fonts are compiled in.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT STICKSLIP_RENDER)
-  list(FILTER cli_sources EXCLUDE REGEX "/(cmd_video|cmd_frame|cmd_report|view_options)\\.cpp$")
+  list(FILTER cli_sources EXCLUDE REGEX "/(cmd_video|cmd_frame|cmd_report|cmd_map|view_options)\\.cpp$")
 endif()
 add_executable(stickslip ${cli_sources})
 target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threads)
-target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run)
+target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run stickslip_map)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
 if(STICKSLIP_RENDER)
   target_link_libraries(stickslip PRIVATE stickslip_render stickslip_video stickslip_report)

@@ -24,6 +24,7 @@ void add_simulate_command(CLI::App& app, std::function<int()>& action);  // cmd_
 void add_video_command(CLI::App& app, std::function<int()>& action);     // cmd_video.cpp
 void add_frame_command(CLI::App& app, std::function<int()>& action);     // cmd_frame.cpp
 void add_report_command(CLI::App& app, std::function<int()>& action);    // cmd_report.cpp
+void add_map_command(CLI::App& app, std::function<int()>& action);       // cmd_map.cpp
 #endif
 }  // namespace stickslip::cli
 

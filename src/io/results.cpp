@@ -37,6 +37,7 @@ ordered_json metrics_to_json(const Metrics& m) {
     j["reference_rad_s"] = number_or_null(m.reference_rad_s);
     j["oscillation_p2p_rad_s"] =
         m.oscillation_p2p_rad_s ? number_or_null(*m.oscillation_p2p_rad_s) : ordered_json(nullptr);
+    j["utr"] = number_or_null(m.utr);
     return j;
 }
 

@@ -73,6 +73,7 @@ Metrics MetricAccumulator::finish() const {
     }
     const double ref = tracking.ref;
     m.reference_rad_s = ref;
+    m.utr = ref > 0.0 ? (ref - window_low_) / ref : std::numeric_limits<double>::quiet_NaN();
     m.overshoot_pct = ref > 0.0 ? std::max(0.0, (peak_ - ref) / ref * 100.0) : 0.0;
     if (!tracking.last_outside) m.settling_time_s = 0.0;
     else if (*tracking.last_outside + 1 < n) m.settling_time_s = (*tracking.last_outside + 1) * dt_;

@@ -28,7 +28,7 @@ void check_state(const State& x, double top_torque, double t, ControllerKind kin
     char message[256];
     std::snprintf(message, sizeof message, "%s: simulation diverged at t = %.4f s (%s, value %g); "
                   "check the gains and the solver step", controller_name(kind), t, what, value);
-    throw SimulationError(message);
+    throw SimulationError(message, t);
 }
 
 void reserve(Trace& trace, std::size_t n) {

@@ -47,6 +47,9 @@ struct Metrics {
     /// max - min of omega_b over the 20 s after omega_b first reaches the reference (the
     /// transient oscillation; shorter if the run ends first); nullopt if never reached, rad/s
     std::optional<double> oscillation_p2p_rad_s;
+    /// (ref - min omega_b) / ref over the window: the under-speed ratio of SPEC §7 (1: the bit
+    /// stops); NaN for a reference <= 0, -
+    double utr = 0.0;
 };
 
 struct ObserverDesign {
@@ -63,7 +66,8 @@ struct RunResult {
 
 /// A run that blew up (non-finite or runaway state): a runtime failure, exit code 1.
 struct SimulationError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    SimulationError(const std::string& message, double time) : std::runtime_error(message), time_s(time) {}
+    double time_s;  ///< simulated time of the blow-up, s
 };
 
 struct SimulateOptions {

@@ -1,0 +1,224 @@
+// stickslip map MAP.json --out DIR [--threads N] [--shard I/N | --shard slurm] [--slurm-script]
+// stickslip map merge DIR
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "io/results.hpp"
+#include "map/map_files.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/image.hpp"
+#include "report/page_map.hpp"
+#include "video/interrupt.hpp"
+
+namespace stickslip::cli {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMaxShards = 100000;
+
+struct MapArgs {
+    std::vector<std::string> args;  // MAP.json, or: merge DIR
+    std::string out;
+    int threads = 0;
+    std::string shard;
+    bool slurm_script = false;
+    int shards = 16;
+    int throttle = 0;
+};
+
+int parse_count(const std::string& text, const std::string& what) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end || v < 0 || v > kMaxShards) throw InputError(what + ": '" + text + "' is not a whole number");
+    return static_cast<int>(v);
+}
+
+/// "--shard I/N" or "--shard slurm" (SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT).
+map::ShardRange parse_shard(const std::string& text, std::size_t runs) {
+    int index = 0, count = 0;
+    if (text == "slurm") {
+        const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+        const char* n = std::getenv("SLURM_ARRAY_TASK_COUNT");
+        const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+        if (!id || !n)
+            throw InputError("--shard slurm: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set "
+                             "(run it inside a Slurm array job, or give --shard I/N)");
+        index = parse_count(id, "SLURM_ARRAY_TASK_ID") - (min ? parse_count(min, "SLURM_ARRAY_TASK_MIN") : 0);
+        count = parse_count(n, "SLURM_ARRAY_TASK_COUNT");
+    } else {
+        const auto slash = text.find('/');
+        if (slash == std::string::npos)
+            throw InputError("--shard " + text + ": expected I/N (shard I of N, 0 <= I < N) or 'slurm'");
+        index = parse_count(text.substr(0, slash), "--shard " + text);
+        count = parse_count(text.substr(slash + 1), "--shard " + text);
+    }
+    if (count < 1 || index < 0 || index >= count)
+        throw InputError("--shard " + text + ": shard " + std::to_string(index) + " of " + std::to_string(count) +
+                         " does not exist (expected 0 <= I < N)");
+    return map::shard_range(runs, static_cast<std::size_t>(index), static_cast<std::size_t>(count));
+}
+
+void check_out_dir(const std::string& out) {
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+        throw InputError("--out " + out + ": exists and is not a folder");
+}
+
+run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t total) {
+    run::Options o;
+    o.threads = a.threads;
+    o.cancel = &video::interrupt_flag();
+    if (stderr_is_terminal()) {
+        const auto start = Clock::now();
+        auto last = std::make_shared<Clock::time_point>(start - std::chrono::seconds(1));
+        o.progress = [name = spec.name, start, last, total](std::size_t done, std::size_t) {
+            const auto now = Clock::now();
+            if (done != total && now - *last < std::chrono::milliseconds(200)) return;
+            *last = now;
+            const double elapsed = std::chrono::duration<double>(now - start).count();
+            std::fprintf(stderr, "\r\033[Kmap %s: %zu/%zu runs (%.0f %%), %.0f s left", name.c_str(), done, total,
+                         100.0 * done / total, done ? elapsed * (total - done) / done : 0.0);
+            if (done == total) std::fputs("\r\033[K", stderr);
+            std::fflush(stderr);
+        };
+    }
+    return o;
+}
+
+void print_envelopes(const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs) {
+    std::printf("%s (%zu cells x %zu controllers)\n", spec.title.c_str(), spec.cell_count(), spec.controllers.size());
+    for (std::size_t c = 0; c < spec.controllers.size(); ++c)
+        std::printf("  %-11s %s\n", controller_name(spec.controllers[c].kind),
+                    report::envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
+}
+
+/// map.json, map.csv and map.png in DIR (each written atomically).
+void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw RuntimeFailure("cannot create " + dir.string() + ": " + ec.message());
+    write_file_atomically(dir / "map.json", dump_json(map::map_json(spec, runs)));
+    write_file_atomically(dir / "map.csv", map::map_csv(spec, runs));
+    constexpr int width = 1920, height = 1080;
+    render::Canvas canvas(width, height);
+    canvas.set_record_text(false);
+    report::PageHeader header;
+    header.title = spec.title;
+    header.subtitle = "Each cell: one " + json::format_number(spec.base.duration_s) + " s run from rest at fixed gains (" +
+                      spec.base.name + "); SSI over the last " + json::format_number(spec.base.metrics_window_s) + " s";
+    header.report_title = "stickslip map " + spec.name;
+    header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
+    report::draw_map_page(canvas, spec, runs, header);
+    render::FrameRenderer renderer(width, height);
+    render::Image image;
+    renderer.render(canvas, image);
+    const fs::path png = dir / "map.png", temp = temporary_sibling(png);
+    render::write_png(temp.string(), image);
+    fs::rename(temp, png, ec);
+    if (ec) {
+        fs::remove(temp, ec);
+        throw RuntimeFailure("cannot write " + png.string());
+    }
+}
+
+int interrupted() {
+    std::fputs("\nstickslip: interrupted; nothing was written\n", stderr);
+    return kExitInterrupted;
+}
+
+int run_merge(const MapArgs& a) {
+    if (a.args.size() != 2) throw InputError("map merge: expected one folder: stickslip map merge DIR");
+    const fs::path dir = a.args[1];
+    const map::MergedMap merged = map::merge_shards(dir);
+    write_outputs(dir, merged.spec, merged.runs);
+    print_envelopes(merged.spec, merged.runs);
+    std::fprintf(stderr, "merged shards of %s into %s\n", merged.spec.name.c_str(), dir.string().c_str());
+    return 0;
+}
+
+void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
+    if (a.shards < 1 || a.shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
+    if (a.throttle < 0) throw InputError("--throttle: expected 0 (no limit) or more");
+    const std::string map_file = fs::absolute(spec.file).lexically_normal().string();
+    const std::string out = fs::absolute(a.out).lexically_normal().string();
+    const std::string exe = fs::canonical("/proc/self/exe").string();
+    std::printf("#!/bin/bash\n"
+                "# Slurm array job for the stick-slip map %s: %zu runs in %d shards.\n"
+                "# Submit:  sbatch THIS_FILE\n"
+                "# Then:    %s map merge %s   (after every task ended; or submit it with\n"
+                "#          sbatch --dependency=afterok:JOBID --wrap '%s map merge %s')\n"
+                "#SBATCH --job-name=stickslip-map-%s\n"
+                "#SBATCH --array=0-%d%s\n"
+                "#SBATCH --cpus-per-task=2\n"
+                "#SBATCH --output=%s/slurm-%%A_%%a.out\n"
+                "set -euo pipefail\n"
+                "mkdir -p %s\n"
+                "exec %s map %s --out %s --shard slurm --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n",
+                spec.name.c_str(), spec.run_count(), a.shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
+                spec.name.c_str(), a.shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
+                out.c_str(), out.c_str(), exe.c_str(), map_file.c_str(), out.c_str());
+}
+
+int run_map_command(const MapArgs& a) {
+    if (!a.args.empty() && a.args[0] == "merge") return run_merge(a);
+    if (a.args.size() != 1) throw InputError("map: expected one map file (or: stickslip map merge DIR)");
+    if (a.out.empty()) throw InputError("map: --out DIR is required");
+    if (a.threads < 0 || a.threads > 256) throw InputError("--threads " + std::to_string(a.threads) + ": expected 0 (all cores) to 256");
+    video::install_interrupt_handlers();
+    const map::MapSpec spec = map::load_map(a.args[0]);
+    check_out_dir(a.out);
+    if (a.slurm_script) {
+        print_slurm_script(a, spec);
+        return 0;
+    }
+    const map::ShardRange range = a.shard.empty() ? map::ShardRange{0, 1, 0, spec.run_count()}
+                                                  : parse_shard(a.shard, spec.run_count());
+    std::vector<map::RunOutcome> runs;
+    try {
+        runs = map::run_map(spec, range.first, range.end, run_options(a, spec, range.end - range.first));
+    } catch (const run::Cancelled&) {
+        return interrupted();
+    }
+    if (!a.shard.empty()) {
+        map::write_shard(a.out, spec, range, runs);
+        std::fprintf(stderr, "shard %zu/%zu of %s: runs %zu-%zu written to %s\n", range.index, range.count,
+                     spec.name.c_str(), range.first, range.end, map::shard_file(a.out, range).string().c_str());
+        return 0;
+    }
+    write_outputs(a.out, spec, runs);
+    print_envelopes(spec, runs);
+    return 0;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<MapArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "map", "Stick-slip map: every controller over a grid of operating points or gain scales (SPEC 7)");
+    cmd->footer(
+        "Writes DIR/map.json (spec, grid, every run's metrics, envelope figures), DIR/map.csv (one row per "
+        "controller and cell) and DIR/map.png (1920x1080).\n"
+        "Cluster: --shard I/N (or --shard slurm in a Slurm array job) computes one share into DIR/shards/; "
+        "'stickslip map merge DIR' joins the shards into the same files, byte for byte; --slurm-script prints "
+        "an sbatch array script.");
+    cmd->add_option("args", a->args, "MAP.json, or: merge DIR")->required();
+    cmd->add_option("--out", a->out, "Output folder (created if missing)");
+    cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores); results do not depend on it");
+    cmd->add_option("--shard", a->shard, "Compute only shard I of N (I/N, 0-based), or 'slurm' for the array task");
+    cmd->add_flag("--slurm-script", a->slurm_script, "Print an sbatch array script for this map and exit");
+    cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
+    cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");
+    cmd->callback([a, &action] { action = [a] { return run_map_command(*a); }; });
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,286 @@
+#include "map/map_files.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/results.hpp"
+
+namespace stickslip::map {
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr const char* kShardFormat = "stickslip-map-shard-1";
+
+ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+double number_of(const ordered_json& j) {
+    return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+std::optional<double> optional_of(const ordered_json& j) {
+    if (j.is_null()) return std::nullopt;
+    return j.get<double>();
+}
+
+// The CSV's metric columns, declared once: name and how to read it off a run.
+struct Column {
+    const char* name;
+    std::string (*text)(const RunOutcome&);
+};
+std::string num(double v) { return std::isfinite(v) ? format_exact(v) : ""; }
+std::string opt(const std::optional<double>& v) { return v ? num(*v) : ""; }
+#define METRIC(field) [](const RunOutcome& r) { return r.metrics ? num(r.metrics->field) : std::string(); }
+const Column kColumns[] = {
+    {"ssi", METRIC(ssi)},
+    {"utr", METRIC(utr)},
+    {"suppressed", [](const RunOutcome& r) { return std::string(r.suppressed() ? "true" : "false"); }},
+    {"p2p_rad_s", METRIC(p2p_rad_s)},
+    {"oscillation_p2p_rad_s",
+     [](const RunOutcome& r) { return r.metrics ? opt(r.metrics->oscillation_p2p_rad_s) : std::string(); }},
+    {"overshoot_pct", METRIC(overshoot_pct)},
+    {"settling_time_s", [](const RunOutcome& r) { return r.metrics ? opt(r.metrics->settling_time_s) : std::string(); }},
+    {"stick_fraction", METRIC(stick_fraction)},
+    {"stick_events", [](const RunOutcome& r) { return r.metrics ? std::to_string(r.metrics->stick_events) : std::string(); }},
+    {"torque_max_Nm", METRIC(torque_max_Nm)},
+    {"torque_rms_Nm", METRIC(torque_rms_Nm)},
+    {"itae", METRIC(itae)},
+    {"observer_rmse_rad_s", METRIC(observer_rmse_rad_s)},
+    {"diverged_at_s", [](const RunOutcome& r) { return opt(r.diverged_at_s); }},
+};
+#undef METRIC
+
+ordered_json reach_json(const AxisReach& r) {
+    ordered_json j;
+    j["low"] = r.low ? ordered_json(*r.low) : ordered_json(nullptr);
+    j["high"] = r.high ? ordered_json(*r.high) : ordered_json(nullptr);
+    return j;
+}
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw RuntimeFailure("cannot read " + file.string());
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+std::string hash_text(std::uint64_t hash) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+    return buf;
+}
+
+ordered_json outcome_to_json(const RunOutcome& r) {
+    ordered_json j = r.metrics ? metrics_to_json(*r.metrics) : ordered_json::object();
+    j["diverged_at_s"] = r.diverged_at_s ? number_or_null(*r.diverged_at_s) : ordered_json(nullptr);
+    if (!r.error.empty()) j["error"] = r.error;
+    return j;
+}
+
+RunOutcome outcome_from_json(const ordered_json& j) {
+    RunOutcome r;
+    r.diverged_at_s = optional_of(j.at("diverged_at_s"));
+    if (j.contains("error")) r.error = j.at("error").get<std::string>();
+    if (!j.contains("ssi")) return r;
+    Metrics m;
+    m.ssi = number_of(j.at("ssi"));
+    m.p2p_rad_s = number_of(j.at("p2p_rad_s"));
+    m.overshoot_pct = number_of(j.at("overshoot_pct"));
+    m.settling_time_s = optional_of(j.at("settling_time_s"));
+    m.stick_fraction = number_of(j.at("stick_fraction"));
+    m.stick_events = j.at("stick_events").get<int>();
+    m.torque_max_Nm = number_of(j.at("torque_max_Nm"));
+    m.torque_rms_Nm = number_of(j.at("torque_rms_Nm"));
+    m.itae = number_of(j.at("itae"));
+    m.observer_rmse_rad_s = number_of(j.at("observer_rmse_rad_s"));
+    m.suppressed = j.at("suppressed").get<bool>();
+    m.reference_rad_s = number_of(j.at("reference_rad_s"));
+    m.oscillation_p2p_rad_s = optional_of(j.at("oscillation_p2p_rad_s"));
+    m.utr = number_of(j.at("utr"));
+    r.metrics = m;
+    return r;
+}
+
+ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
+    ordered_json j;
+    j["map"] = spec.name;
+    j["title"] = spec.title;
+    j["spec_hash"] = hash_text(spec.hash);
+    j["scenario"] = spec.base.name;
+    j["controllers"] = ordered_json::array();
+    for (const auto& c : spec.controllers) {
+        ordered_json cj;
+        cj["controller"] = controller_name(c.kind);
+        cj["gains"] = controller_gains_to_json(c);
+        j["controllers"].push_back(cj);
+    }
+    j["axes"] = ordered_json::array();
+    for (const Axis& a : spec.axes) {
+        ordered_json aj;
+        aj["key"] = a.key;
+        aj["unit"] = a.unit;
+        aj["from"] = a.from;
+        aj["to"] = a.to;
+        aj["count"] = a.count;
+        aj["spacing"] = a.log ? "log" : "linear";
+        aj["design_value"] = a.base;
+        aj["values"] = a.values;
+        j["axes"].push_back(aj);
+    }
+    j["marks"] = ordered_json::array();
+    for (const Mark& m : spec.marks) {
+        ordered_json mj;
+        mj["label"] = m.label;
+        for (std::size_t a = 0; a < spec.axes.size(); ++a) mj[spec.axes[a].key] = m.at[a];
+        j["marks"].push_back(mj);
+    }
+    const int omega_axis = find_axis(spec, "drive.omega_ref"), wob_axis = find_axis(spec, "plant.W_ob");
+    ordered_json env = ordered_json::object();
+    for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+        const Envelope e = envelope(spec, runs, c);
+        ordered_json ej;
+        if (omega_axis >= 0)
+            ej["reach_low_omega_ref"] = e.reach[omega_axis].low ? ordered_json(*e.reach[omega_axis].low) : ordered_json(nullptr);
+        if (wob_axis >= 0)
+            ej["reach_high_W_ob"] = e.reach[wob_axis].high ? ordered_json(*e.reach[wob_axis].high) : ordered_json(nullptr);
+        ej["suppressed_fraction"] = e.suppressed_fraction;
+        ordered_json design, reach;
+        for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+            design[spec.axes[a].key] = spec.axes[a].values[static_cast<std::size_t>(e.design[a])];
+            reach[spec.axes[a].key] = reach_json(e.reach[a]);
+        }
+        ej["design_cell"] = design;
+        ej["reach"] = reach;
+        env[controller_name(spec.controllers[c].kind)] = ej;
+    }
+    j["envelope"] = env;
+    j["cells"] = ordered_json::array();
+    const std::size_t n_c = spec.controllers.size();
+    for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
+        ordered_json cj;
+        const std::vector<double> at = spec.cell_values(cell);
+        for (std::size_t a = 0; a < spec.axes.size(); ++a) cj[spec.axes[a].key] = at[a];
+        ordered_json results;
+        for (std::size_t c = 0; c < n_c; ++c) results[controller_name(spec.controllers[c].kind)] = outcome_to_json(runs[cell * n_c + c]);
+        cj["results"] = results;
+        j["cells"].push_back(cj);
+    }
+    return j;
+}
+
+std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
+    std::string out = "controller";
+    for (const Axis& a : spec.axes) out += "," + a.key;
+    for (const Column& col : kColumns) out += std::string(",") + col.name;
+    out += "\n";
+    const std::size_t n_c = spec.controllers.size();
+    for (std::size_t c = 0; c < n_c; ++c)
+        for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
+            out += controller_name(spec.controllers[c].kind);
+            for (const double v : spec.cell_values(cell)) out += "," + format_exact(v);
+            const RunOutcome& r = runs[cell * n_c + c];
+            for (const Column& col : kColumns) out += "," + col.text(r);
+            out += "\n";
+        }
+    return out;
+}
+
+ShardRange shard_range(std::size_t runs, std::size_t index, std::size_t count) {
+    return {index, count, runs * index / count, runs * (index + 1) / count};
+}
+
+fs::path shard_file(const fs::path& dir, const ShardRange& r) {
+    char name[64];
+    std::snprintf(name, sizeof name, "shard-%04zu-of-%04zu.json", r.index, r.count);
+    return dir / "shards" / name;
+}
+
+void write_shard(const fs::path& dir, const MapSpec& spec, const ShardRange& range, const std::vector<RunOutcome>& runs) {
+    ordered_json j;
+    j["format"] = kShardFormat;
+    j["map_file"] = fs::absolute(spec.file).lexically_normal().string();
+    j["spec_hash"] = hash_text(spec.hash);
+    j["shard"] = range.index;
+    j["shards"] = range.count;
+    j["first_run"] = range.first;
+    j["end_run"] = range.end;
+    j["runs"] = ordered_json::array();
+    for (const RunOutcome& r : runs) j["runs"].push_back(outcome_to_json(r));
+    std::error_code ec;
+    fs::create_directories(dir / "shards", ec);
+    if (ec) throw RuntimeFailure("cannot create " + (dir / "shards").string() + ": " + ec.message());
+    write_file_atomically(shard_file(dir, range), dump_json(j));
+}
+
+MergedMap merge_shards(const fs::path& dir) {
+    const fs::path folder = dir / "shards";
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw RuntimeFailure(folder.string() + ": no shards (write them with stickslip map MAP.json --out " +
+                             dir.string() + " --shard I/N)");
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder))
+        if (entry.path().extension() == ".json" && entry.path().filename().string().rfind("shard-", 0) == 0)
+            files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw RuntimeFailure(folder.string() + ": no shard files");
+
+    std::map<std::size_t, ordered_json> shards;
+    std::string map_file, hash;
+    std::size_t count = 0;
+    for (const fs::path& f : files) {
+        ordered_json j;
+        try {
+            j = ordered_json::parse(read_text(f));
+        } catch (const nlohmann::json::exception& e) {
+            throw RuntimeFailure(f.string() + ": not a shard file (" + e.what() + ")");
+        }
+        if (!j.is_object() || j.value("format", "") != kShardFormat)
+            throw RuntimeFailure(f.string() + ": not a stickslip map shard");
+        const std::size_t index = j.at("shard").get<std::size_t>(), n = j.at("shards").get<std::size_t>();
+        if (map_file.empty()) {
+            map_file = j.at("map_file").get<std::string>();
+            hash = j.at("spec_hash").get<std::string>();
+            count = n;
+        }
+        if (j.at("spec_hash").get<std::string>() != hash)
+            throw RuntimeFailure(f.string() + ": from another map spec (hash " + j.at("spec_hash").get<std::string>() +
+                                 ", the others " + hash + "); remove the stale shards");
+        if (n != count)
+            throw RuntimeFailure(f.string() + ": cut into " + std::to_string(n) + " shards, the others into " +
+                                 std::to_string(count) + "; remove the stale shards");
+        if (!shards.emplace(index, std::move(j)).second)
+            throw RuntimeFailure(f.string() + ": shard " + std::to_string(index) + " given twice");
+    }
+    std::string missing;
+    for (std::size_t i = 0; i < count; ++i)
+        if (!shards.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    if (!missing.empty())
+        throw RuntimeFailure(folder.string() + ": missing shard indices " + missing + " of " + std::to_string(count) +
+                             " (re-run them with --shard I/" + std::to_string(count) + ")");
+
+    MergedMap merged{load_map(map_file), {}};
+    if (hash_text(merged.spec.hash) != hash)
+        throw RuntimeFailure(map_file + " changed since the shards were written (hash " + hash_text(merged.spec.hash) +
+                             ", the shards " + hash + "); re-run the shards");
+    for (auto& [index, j] : shards) {
+        const ShardRange expect = shard_range(merged.spec.run_count(), index, count);
+        if (j.at("first_run").get<std::size_t>() != expect.first || j.at("end_run").get<std::size_t>() != expect.end ||
+            j.at("runs").size() != expect.end - expect.first)
+            throw RuntimeFailure(shard_file(dir, expect).string() + ": holds the wrong runs for shard " +
+                                 std::to_string(index) + "/" + std::to_string(count));
+        for (const auto& r : j.at("runs")) merged.runs.push_back(outcome_from_json(r));
+    }
+    return merged;
+}
+
+}  // namespace stickslip::map

@@ -1,0 +1,62 @@
+#include "map/map_run.hpp"
+
+#include <cmath>
+
+namespace stickslip::map {
+
+RunOutcome run_job(const MapSpec& spec, std::size_t job) {
+    const std::size_t n_c = spec.controllers.size(), cell = job / n_c;
+    const ControllerSpec controller = scale_gains(spec.controllers[job % n_c], spec.gain_scale(cell));
+    RunOutcome out;
+    try {
+        out.metrics = simulate(spec.cells[cell], controller, {.output_rate_hz = {}, .keep_trace = false}).metrics;
+    } catch (const SimulationError& e) {
+        out.diverged_at_s = e.time_s;
+        out.error = e.what();
+    }
+    return out;
+}
+
+std::vector<RunOutcome> run_map(const MapSpec& spec, std::size_t first, std::size_t end, const run::Options& options) {
+    return run::map_jobs<RunOutcome>(end - first, [&](std::size_t i) { return run_job(spec, first + i); }, options);
+}
+
+int find_axis(const MapSpec& spec, const std::string& key) {
+    for (std::size_t a = 0; a < spec.axes.size(); ++a)
+        if (spec.axes[a].key == key) return static_cast<int>(a);
+    return -1;
+}
+
+Envelope envelope(const MapSpec& spec, const std::vector<RunOutcome>& runs, std::size_t c) {
+    const std::size_t n_c = spec.controllers.size();
+    const auto suppressed_at = [&](const std::vector<int>& idx) {
+        std::size_t cell = static_cast<std::size_t>(idx[0]);
+        if (spec.axes.size() == 2) cell = cell * spec.axes[1].values.size() + static_cast<std::size_t>(idx[1]);
+        return runs[cell * n_c + c].suppressed();
+    };
+    Envelope e;
+    for (const Axis& a : spec.axes) {
+        int best = 0;  // nearest grid point to the base value; ties go to the lower one
+        for (int i = 1; i < a.count; ++i)
+            if (std::abs(a.values[i] - a.base) < std::abs(a.values[best] - a.base)) best = i;
+        e.design.push_back(best);
+    }
+    for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+        AxisReach r;
+        std::vector<int> idx = e.design;
+        if (suppressed_at(idx)) {
+            int lo = e.design[a], hi = e.design[a];
+            for (idx[a] = lo - 1; idx[a] >= 0 && suppressed_at(idx); --idx[a]) lo = idx[a];
+            for (idx[a] = hi + 1; idx[a] < spec.axes[a].count && suppressed_at(idx); ++idx[a]) hi = idx[a];
+            r.low = spec.axes[a].values[static_cast<std::size_t>(lo)];
+            r.high = spec.axes[a].values[static_cast<std::size_t>(hi)];
+        }
+        e.reach.push_back(r);
+    }
+    std::size_t suppressed = 0;
+    for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) suppressed += runs[cell * n_c + c].suppressed();
+    e.suppressed_fraction = spec.cell_count() ? static_cast<double>(suppressed) / spec.cell_count() : 0.0;
+    return e;
+}
+
+}  // namespace stickslip::map

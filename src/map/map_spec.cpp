@@ -1,0 +1,284 @@
+#include "map/map_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_json.hpp"
+
+namespace stickslip::map {
+namespace {
+
+using json::Object;
+using json::Range;
+
+/// A numeric scenario key an axis may vary: its unit, display label and value in a scenario.
+struct KeyInfo {
+    const char* key;
+    const char* unit;
+    const char* label;
+    double (*value)(const Scenario&);
+};
+
+const KeyInfo kKeys[] = {
+    {"drive.omega_ref", "rad/s", "ω_ref", [](const Scenario& s) { return s.drive.omega_ref; }},
+    {"drive.ramp_s", "s", "ramp", [](const Scenario& s) { return s.drive.ramp_s; }},
+    {"plant.W_ob", "N", "W_ob", [](const Scenario& s) { return s.plant.W_ob; }},
+    {"plant.R_b", "m", "R_b", [](const Scenario& s) { return s.plant.R_b; }},
+    {"plant.J_r", "kg m²", "J_r", [](const Scenario& s) { return s.plant.J_r; }},
+    {"plant.J_b", "kg m²", "J_b", [](const Scenario& s) { return s.plant.J_b; }},
+    {"plant.c", "N m s/rad", "c", [](const Scenario& s) { return s.plant.c; }},
+    {"plant.k", "N m/rad", "k", [](const Scenario& s) { return s.plant.k; }},
+    {"plant.c_r", "N m s/rad", "c_r", [](const Scenario& s) { return s.plant.c_r; }},
+    {"plant.c_b", "N m s/rad", "c_b", [](const Scenario& s) { return s.plant.c_b; }},
+    {"plant.mu_cb", "", "μ_cb", [](const Scenario& s) { return s.plant.mu_cb; }},
+    {"plant.mu_sb", "", "μ_sb", [](const Scenario& s) { return s.plant.mu_sb; }},
+    {"plant.gamma_b", "", "γ_b", [](const Scenario& s) { return s.plant.gamma_b; }},
+    {"plant.v_f", "rad/s", "v_f", [](const Scenario& s) { return s.plant.v_f; }},
+    {"plant.D_v", "rad/s", "D_v", [](const Scenario& s) { return s.plant.D_v; }},
+    {"initial.omega_r", "rad/s", "ω_r(0)", [](const Scenario& s) { return s.initial.omega_r; }},
+    {"initial.omega_b", "rad/s", "ω_b(0)", [](const Scenario& s) { return s.initial.omega_b; }},
+    {"initial.twist", "rad", "Δφ(0)", [](const Scenario& s) { return s.initial.twist; }},
+    {"observer.D_2", "", "D_2", [](const Scenario& s) { return s.observer.D_2; }},
+    {"observer.D_3", "", "D_3", [](const Scenario& s) { return s.observer.D_3; }},
+    {"observer.D_4", "", "D_4", [](const Scenario& s) { return s.observer.D_4; }},
+    {"observer.T_e", "s", "T_e", [](const Scenario& s) { return s.observer.T_e; }},
+    {"torque_limit_Nm", "N m", "T_max", [](const Scenario& s) { return s.torque_limit_Nm.value_or(NAN); }},
+    {"duration_s", "s", "duration", [](const Scenario& s) { return s.duration_s; }},
+    {"metrics.window_s", "s", "window", [](const Scenario& s) { return s.metrics_window_s; }},
+};
+
+const KeyInfo* find_key(const std::string& key) {
+    for (const KeyInfo& k : kKeys)
+        if (key == k.key) return &k;
+    return nullptr;
+}
+
+std::string read_bytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
+    for (const unsigned char b : bytes) h = (h ^ b) * 0x100000001b3ull;
+    return h;
+}
+
+std::string join(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+Axis read_axis(const json::Value& v, const Scenario& base) {
+    Object o = v.object();
+    o.allow_only({"key", "from", "to", "count", "spacing"});
+    Axis a;
+    a.key = o.string("key", 64);
+    std::vector<std::string> known = axis_keys();
+    known.push_back(kGainScale);
+    if (a.key == kGainScale) {
+        a.label = "gain scale";
+    } else if (const KeyInfo* k = find_key(a.key)) {
+        a.unit = k->unit;
+        a.label = k->label;
+        a.base = k->value(base);
+        if (!std::isfinite(a.base))
+            o.fail("key", "the base scenario has no " + a.key, "a key the base scenario sets, or gain_scale");
+    } else {
+        std::string what = "unknown axis key '" + a.key + "'";
+        if (const auto near = json::nearest(a.key, known)) what += "; did you mean '" + *near + "'?";
+        o.fail("key", what, "one of: " + join(known));
+    }
+    a.from = o.number("from", Range::any(a.unit));
+    a.to = o.number("to", Range::any(a.unit));
+    a.count = static_cast<int>(o.integer("count", 2, map_limits::max_axis_count, "points"));
+    const std::string spacing = o.optional_string("spacing", 16).value_or("linear");
+    if (spacing != "linear" && spacing != "log")
+        o.fail("spacing", "unknown spacing '" + spacing + "'", "\"linear\" or \"log\"");
+    a.log = spacing == "log";
+    if (!(a.from < a.to))
+        o.fail("to", "the range " + json::format_number(a.from) + " to " + json::format_number(a.to) +
+                         " is empty or reversed", "to greater than from");
+    if (a.log && !(a.from > 0.0))
+        o.fail("from", "a log axis from " + json::format_number(a.from) + " passes through zero or below",
+               "from > 0 for \"spacing\": \"log\"");
+    if (a.key == kGainScale && !(a.from > 0.0))
+        o.fail("from", "gain scale " + json::format_number(a.from) + " is not positive", "a factor > 0");
+    o.finish();
+    for (int i = 0; i < a.count; ++i) a.values.push_back(grid_value(a.from, a.to, a.count, a.log, i));
+    return a;
+}
+
+/// Sets a dotted key ("plant.W_ob") in a scenario document.
+void set_key(nlohmann::ordered_json& j, const std::string& key, double value) {
+    nlohmann::ordered_json* at = &j;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
+        at = &(*at)[key.substr(start, dot - start)];
+    (*at)[key.substr(start)] = value;
+}
+
+/// The scenario of every cell: the base file with the axis values written in, read by the
+/// scenario loader itself, so a cell is exactly what `simulate` gives on such a file.
+std::vector<Scenario> build_cells(const MapSpec& m, const std::string& scenario_text, const Object& root) {
+    std::vector<std::size_t> scenario_axes;
+    for (std::size_t a = 0; a < m.axes.size(); ++a)
+        if (m.axes[a].key != kGainScale) scenario_axes.push_back(a);
+    std::vector<Scenario> cells;
+    cells.reserve(m.axes.size() == 1 ? m.axes[0].values.size() : m.axes[0].values.size() * m.axes[1].values.size());
+    const auto base_json = nlohmann::ordered_json::parse(scenario_text);
+    const std::size_t n = m.axes.size() == 1 ? m.axes[0].values.size()
+                                             : m.axes[0].values.size() * m.axes[1].values.size();
+    for (std::size_t cell = 0; cell < n; ++cell) {
+        if (scenario_axes.empty()) {
+            cells.push_back(m.base);
+            continue;
+        }
+        const std::vector<double> values = m.cell_values(cell);
+        nlohmann::ordered_json j = base_json;
+        std::string where;
+        for (const std::size_t a : scenario_axes) {
+            set_key(j, m.axes[a].key, values[a]);
+            where += (where.empty() ? "" : ", ") + m.axes[a].key + " = " + json::format_number(values[a]);
+        }
+        try {
+            cells.push_back(parse_scenario(j.dump(), m.scenario_file.string()));
+        } catch (const InputError& e) {
+            root.fail("axes", "the cell " + where + " makes an invalid scenario: " + e.what(),
+                      "axis ranges inside the scenario keys' allowed ranges");
+        }
+    }
+    return cells;
+}
+
+}  // namespace
+
+const std::vector<std::string>& axis_keys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const KeyInfo& info : kKeys) k.push_back(info.key);
+        return k;
+    }();
+    return keys;
+}
+
+double grid_value(double from, double to, int count, bool log, int i) {
+    if (i <= 0) return from;
+    if (i >= count - 1) return to;
+    const double share = static_cast<double>(i) / (count - 1);
+    if (!log) return from + (to - from) * share;
+    // Rounded so the grid does not depend on the last bit of the C library's pow.
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", from * std::pow(to / from, share));
+    return std::strtod(text, nullptr);
+}
+
+std::vector<int> MapSpec::cell_indices(std::size_t cell) const {
+    if (axes.size() == 1) return {static_cast<int>(cell)};
+    const std::size_t inner = axes[1].values.size();
+    return {static_cast<int>(cell / inner), static_cast<int>(cell % inner)};
+}
+
+std::vector<double> MapSpec::cell_values(std::size_t cell) const {
+    const std::vector<int> idx = cell_indices(cell);
+    std::vector<double> v;
+    for (std::size_t a = 0; a < axes.size(); ++a) v.push_back(axes[a].values[static_cast<std::size_t>(idx[a])]);
+    return v;
+}
+
+double MapSpec::gain_scale(std::size_t cell) const {
+    const std::vector<double> v = cell_values(cell);
+    for (std::size_t a = 0; a < axes.size(); ++a)
+        if (axes[a].key == kGainScale) return v[a];
+    return 1.0;
+}
+
+ControllerSpec scale_gains(const ControllerSpec& spec, double factor) {
+    ControllerSpec s = spec;
+    s.pid.K_p *= factor;
+    s.pid.K_i *= factor;
+    s.pid.K_d *= factor;
+    s.smc.lambda *= factor;
+    s.smc.epsilon *= factor;
+    s.smc.eta *= factor;
+    return s;
+}
+
+MapSpec load_map(const std::filesystem::path& file) {
+    const json::Document doc = json::Document::load(file);
+    Object root = doc.root();
+    root.allow_only({"title", "scenario", "controllers", "axes", "marks"});
+    MapSpec m;
+    m.file = file;
+    m.name = file.stem().string();
+
+    const std::string scenario_name = root.string("scenario", 4096);
+    m.scenario_file = file.parent_path() / scenario_name;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(m.scenario_file, ec))
+        root.fail("scenario", "no scenario file " + m.scenario_file.string(),
+                  "a scenario file path, relative to the map file");
+    m.base = load_scenario(m.scenario_file);
+    if (m.base.drive.open_loop)
+        root.fail("scenario", "scenario '" + m.base.name + "' is open loop (drive.torque_Nm)",
+                  "a speed-driven scenario: a map compares controllers at fixed gains");
+
+    std::vector<std::string> available;
+    for (const auto& c : m.base.controllers) available.push_back(controller_name(c.kind));
+    if (auto names = root.optional_array("controllers", 16)) {
+        if (names->empty()) root.fail("controllers", "the list is empty", "1 or more controller names");
+        for (const json::Value& v : *names) {
+            const std::string name = v.string(64);
+            const auto it = std::find(available.begin(), available.end(), name);
+            if (it == available.end()) {
+                std::string what = "controller '" + name + "' has no gains in " + m.scenario_file.string();
+                if (const auto near = json::nearest(name, available)) what += "; did you mean '" + *near + "'?";
+                v.fail(what, "one of: " + join(available));
+            }
+            const ControllerSpec& spec = m.base.controllers[static_cast<std::size_t>(it - available.begin())];
+            for (const auto& c : m.controllers)
+                if (c.kind == spec.kind) v.fail("controller '" + name + "' is listed twice", "each controller once");
+            m.controllers.push_back(spec);
+        }
+    } else {
+        m.controllers = m.base.controllers;
+    }
+
+    const auto axes = root.array("axes", 3);
+    if (axes.empty() || axes.size() > 2)
+        root.fail("axes", std::to_string(axes.size()) + " axes", "one or two axis objects");
+    for (const json::Value& v : axes) m.axes.push_back(read_axis(v, m.base));
+    if (m.axes.size() == 2 && m.axes[0].key == m.axes[1].key)
+        axes[1].fail("the key '" + m.axes[1].key + "' is already the first axis", "two different keys");
+    long runs = static_cast<long>(m.controllers.size());
+    for (const Axis& a : m.axes) runs *= a.count;
+    if (runs > map_limits::max_runs)
+        root.fail("axes", std::to_string(runs) + " runs (cells x controllers)",
+                  "at most " + std::to_string(map_limits::max_runs) + " runs");
+
+    if (auto marks = root.optional_array("marks", map_limits::max_marks)) {
+        for (const json::Value& v : *marks) {
+            Object o = v.object();
+            Mark mark;
+            mark.label = o.string("label", 64);
+            for (const Axis& a : m.axes) mark.at.push_back(o.number(a.key, Range::any(a.unit)));
+            o.finish();
+            m.marks.push_back(std::move(mark));
+        }
+    }
+    m.title = root.optional_string("title", 120).value_or("Stick-slip map: " + m.base.title);
+    root.finish();
+
+    const std::string map_text = read_bytes(file), scenario_text = read_bytes(m.scenario_file);
+    m.hash = fnv1a(fnv1a(0xcbf29ce484222325ull, map_text), scenario_text);
+    m.cells = build_cells(m, scenario_text, root);
+    return m;
+}
+
+}  // namespace stickslip::map

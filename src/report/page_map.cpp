@@ -1,0 +1,236 @@
+#include "report/page_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "report/pages_detail.hpp"
+#include "sim/metrics.hpp"
+
+namespace stickslip::report {
+namespace {
+
+constexpr double kSsiLow = 1e-4, kSsiHigh = 2.0;  // the colour scale's ends
+constexpr Color kDiverged = Color::hex(0x2B2F36);
+constexpr Color kBoundary = Color::hex(0x1F2933);
+
+Color mix(Color a, Color b, double t) {
+    t = std::clamp(t, 0.0, 1.0);
+    const auto ch = [t](std::uint8_t x, std::uint8_t y) {
+        return static_cast<std::uint8_t>(std::lround(x + (y - x) * t));
+    };
+    return {ch(a.r, b.r), ch(a.g, b.g), ch(a.b, b.b), 255};
+}
+
+/// Position of ssi on a log scale between lo and hi, 0..1.
+double log_share(double ssi, double lo, double hi) {
+    return (std::log10(std::clamp(ssi, lo, hi)) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
+}
+
+/// Suppressed cells: pale to mid green; stick-slip: yellow through red to dark red.
+Color severity_color(double ssi) {
+    if (!(ssi == ssi)) return Color::hex(0x5C0A0A);  // NaN: the bit never turns
+    if (ssi < kSuppressedSsi) return mix(Color::hex(0xEAF6EF), Color::hex(0x8FCFA8), log_share(ssi, kSsiLow, kSuppressedSsi));
+    static const Color warm[] = {Color::hex(0xFDE68A), Color::hex(0xF59E42), Color::hex(0xD7301F), Color::hex(0x6E0B0B)};
+    const double t = log_share(ssi, kSuppressedSsi, kSsiHigh) * 3.0;
+    const int i = std::min(2, static_cast<int>(t));
+    return mix(warm[i], warm[i + 1], t - i);
+}
+
+Color cell_color(const map::RunOutcome& r) { return r.metrics ? severity_color(r.metrics->ssi) : kDiverged; }
+
+/// Display scale of an axis: N shown in kN when the values are large.
+double display_scale(const map::Axis& a) { return a.unit == "N" && a.to >= 1e4 ? 1000.0 : 1.0; }
+std::string display_unit(const map::Axis& a) { return display_scale(a) == 1000.0 ? "kN" : a.unit; }
+
+std::string axis_value(const map::Axis& a, double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v / display_scale(a));
+    return b;
+}
+
+std::string with_unit(const map::Axis& a, double v) {
+    const std::string u = display_unit(a);
+    return a.key == map::kGainScale ? "\xC3\x97" + axis_value(a, v) : axis_value(a, v) + (u.empty() ? "" : " " + u);
+}
+
+/// Fractional grid index of a value (for marks between grid points).
+double grid_position(const map::Axis& a, double v) {
+    if (a.log) return std::log(v / a.from) / std::log(a.to / a.from) * (a.count - 1);
+    return (v - a.from) / (a.to - a.from) * (a.count - 1);
+}
+
+struct Grid {
+    Rect area;
+    int nx = 1, ny = 1;
+    float cw = 0, ch = 0;
+    Rect cell(int ix, int iy) const {  // iy = 0 at the bottom
+        const float x0 = std::round(area.x + ix * cw), x1 = std::round(area.x + (ix + 1) * cw);
+        const float y1 = std::round(area.bottom() - iy * ch), y0 = std::round(area.bottom() - (iy + 1) * ch);
+        return {x0, y0, x1 - x0, y1 - y0};
+    }
+};
+
+void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs, std::size_t ctrl,
+                  const Rect& inner) {
+    const float u = unit_of(c);
+    const bool two = spec.axes.size() == 2;
+    const map::Axis& ax = two ? spec.axes[0] : spec.axes[0];
+    const map::Axis* ay = two ? &spec.axes[1] : nullptr;
+    TextStyle tick = text_style(c, type::tick, theme::text_secondary);
+    const float left = two ? std::round(64 * u) : 0, bottom = std::round(44 * u);
+    Grid g;
+    g.nx = ax.count;
+    g.ny = two ? ay->count : 1;
+    const float height = two ? inner.h - bottom : std::min(inner.h - bottom, 90 * u);
+    g.area = {inner.x + left, inner.y, inner.w - left, height};
+    g.cw = g.area.w / g.nx;
+    g.ch = g.area.h / g.ny;
+    const std::size_t n_c = spec.controllers.size();
+    const auto run_at = [&](int ix, int iy) -> const map::RunOutcome& {
+        const std::size_t cell = two ? static_cast<std::size_t>(ix) * g.ny + iy : static_cast<std::size_t>(ix);
+        return runs[cell * n_c + ctrl];
+    };
+    for (int ix = 0; ix < g.nx; ++ix)
+        for (int iy = 0; iy < g.ny; ++iy) {
+            const Rect r = g.cell(ix, iy);
+            c.fill_rect(r, cell_color(run_at(ix, iy)));
+            if (!run_at(ix, iy).metrics) {  // diverged: a light cross
+                const render::Stroke s{std::max(1.0f, u), Color::hex(0xE4E8EE)};
+                c.line({r.x + 2, r.y + 2}, {r.right() - 2, r.bottom() - 2}, s);
+                c.line({r.right() - 2, r.y + 2}, {r.x + 2, r.bottom() - 2}, s);
+            }
+        }
+    // The suppression boundary: every edge between a suppressed and a stick-slip cell.
+    const render::Stroke edge{std::max(2.0f, std::round(2.5f * u)), kBoundary};
+    for (int ix = 0; ix < g.nx; ++ix)
+        for (int iy = 0; iy < g.ny; ++iy) {
+            const bool s = run_at(ix, iy).suppressed();
+            const Rect r = g.cell(ix, iy);
+            if (ix + 1 < g.nx && run_at(ix + 1, iy).suppressed() != s) c.line({r.right(), r.y}, {r.right(), r.bottom()}, edge);
+            if (iy + 1 < g.ny && run_at(ix, iy + 1).suppressed() != s) c.line({r.x, r.y}, {r.right(), r.y}, edge);
+        }
+    c.stroke_rect(g.area, std::max(1.0f, u), theme::card_border);
+
+    // Ticks: about seven labelled grid values per axis.
+    tick.halign = HAlign::Center;
+    const int step_x = std::max(1, (g.nx + 6) / 7);
+    for (int ix = 0; ix < g.nx; ix += step_x) {
+        const float x = g.area.x + (ix + 0.5f) * g.cw;
+        c.line({x, g.area.bottom()}, {x, g.area.bottom() + 5 * u}, {std::max(1.0f, u), theme::muted});
+        c.text({x, g.area.bottom() + 22 * u}, axis_value(ax, ax.values[ix]), tick);
+    }
+    TextStyle title = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
+    title.halign = HAlign::Center;
+    const std::string xu = display_unit(ax);
+    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 42 * u}, ax.label + (xu.empty() ? "" : " (" + xu + ")"), title);
+    if (two) {
+        tick.halign = HAlign::Right;
+        tick.valign = VAlign::Middle;
+        const int step_y = std::max(1, (g.ny + 7) / 8);
+        for (int iy = 0; iy < g.ny; iy += step_y) {
+            const float y = g.area.bottom() - (iy + 0.5f) * g.ch;
+            c.line({g.area.x - 5 * u, y}, {g.area.x, y}, {std::max(1.0f, u), theme::muted});
+            c.text({g.area.x - 8 * u, y}, axis_value(*ay, ay->values[iy]), tick);
+        }
+        TextStyle yt = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
+        const std::string yu = display_unit(*ay);
+        c.text({inner.x, inner.y - 8 * u}, ay->label + (yu.empty() ? "" : " (" + yu + ")"), yt);
+    }
+    // Marked operating points.
+    TextStyle ml = text_style(c, type::small, theme::text, render::FontFace::Bold);
+    ml.valign = VAlign::Middle;
+    for (const map::Mark& m : spec.marks) {
+        const double fx = grid_position(ax, m.at[0]), fy = two ? grid_position(*ay, m.at[1]) : 0.0;
+        if (fx < -0.5 || fx > g.nx - 0.5 || fy < -0.5 || fy > g.ny - 0.5) continue;
+        const Vec2 p{g.area.x + static_cast<float>(fx + 0.5) * g.cw, g.area.bottom() - static_cast<float>(fy + 0.5) * g.ch};
+        c.fill_circle(p, 7 * u, Color::hex(0xFFFFFF));
+        c.stroke_circle(p, 7 * u, std::max(2.0f, 2 * u), kBoundary);
+        c.fill_circle(p, 2.5f * u, kBoundary);
+        const float w = c.text_width(m.label, ml);
+        const bool right_side = p.x + 12 * u + w < g.area.right();
+        const Rect pill{right_side ? p.x + 11 * u : p.x - 15 * u - w, p.y - 11 * u, w + 8 * u, 22 * u};
+        c.fill_rounded_rect(pill, 5 * u, Color::hex(0xFFFFFF, 225));
+        c.text({pill.x + 4 * u, p.y}, m.label, ml);
+    }
+}
+
+void draw_scale(Canvas& c, const Rect& r) {
+    const float u = unit_of(c);
+    TextStyle ts = text_style(c, type::small, theme::text_secondary);
+    TextStyle bold = text_style(c, type::small, theme::text, render::FontFace::Bold);
+    float x = r.x;
+    x += c.text({x, r.y + 22 * u}, "Stick-slip severity SSI (shared scale):", bold) + 16 * u;
+    const float bar_w = std::min(560 * u, r.right() - x - 420 * u), bar_h = 16 * u, top = r.y + 8 * u;
+    const int steps = 140;
+    for (int i = 0; i < steps; ++i) {
+        const double t = static_cast<double>(i) / steps;
+        const double ssi = std::pow(10.0, std::log10(kSsiLow) + t * (std::log10(kSsiHigh) - std::log10(kSsiLow)));
+        const float x0 = std::round(x + bar_w * i / steps), x1 = std::round(x + bar_w * (i + 1) / steps);
+        c.fill_rect({x0, top, x1 - x0, bar_h}, severity_color(ssi));
+    }
+    ts.halign = HAlign::Center;
+    for (const double v : {1e-4, 1e-3, 1e-2, 0.05, 0.2, 1.0, 2.0}) {
+        const float px = x + bar_w * static_cast<float>(log_share(v, kSsiLow, kSsiHigh));
+        c.line({px, top + bar_h}, {px, top + bar_h + 4 * u}, {std::max(1.0f, u), theme::muted});
+        char b[16];
+        std::snprintf(b, sizeof b, "%g", v);
+        c.text({px, top + bar_h + 20 * u}, b, ts);
+    }
+    const float split = x + bar_w * static_cast<float>(log_share(kSuppressedSsi, kSsiLow, kSsiHigh));
+    c.line({split, top - 4 * u}, {split, top + bar_h + 4 * u}, {std::max(2.0f, 2.5f * u), kBoundary});
+    ts.halign = HAlign::Left;
+    x += bar_w + 28 * u;
+    c.fill_rect({x, top, 16 * u, bar_h}, mix(Color::hex(0xEAF6EF), Color::hex(0x8FCFA8), 0.5));
+    x += 24 * u + c.text({x + 24 * u, top + 13 * u}, "suppressed (SSI < 0.05)", ts) + 18 * u;
+    c.fill_rect({x, top, 16 * u, bar_h}, kDiverged);
+    x += 24 * u + c.text({x + 24 * u, top + 13 * u}, "diverged", ts) + 18 * u;
+    c.line({x, top + bar_h / 2}, {x + 22 * u, top + bar_h / 2}, {std::max(2.0f, 2.5f * u), kBoundary});
+    c.text({x + 30 * u, top + 13 * u}, "boundary", ts);
+}
+
+}  // namespace
+
+std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
+    std::string s;
+    for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+        const map::Axis& ax = spec.axes[a];
+        const map::AxisReach& r = e.reach[a];
+        if (!r.low) {  // every axis shares the design cell
+            s = "stick-slip at the design point";
+            break;
+        }
+        if (!s.empty()) s += ", ";
+        if (ax.key == "drive.omega_ref") s += "down to " + ax.label + " " + with_unit(ax, *r.low);
+        else if (ax.key == "plant.W_ob") s += "up to " + ax.label + " " + with_unit(ax, *r.high);
+        else s += ax.label + " " + with_unit(ax, *r.low) + " \xE2\x80\x93 " + with_unit(ax, *r.high);
+    }
+    char pct[48];
+    std::snprintf(pct, sizeof pct, "; %.0f %% of the map suppressed", 100.0 * e.suppressed_fraction);
+    return s + pct;
+}
+
+void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
+                   const PageHeader& header) {
+    const float u = unit_of(c);
+    const Rect content = draw_page_frame(c, header);
+    const Rect scale_row{content.x, content.bottom() - 44 * u, content.w, 44 * u};
+    const Rect panels{content.x, content.y, content.w, content.h - 56 * u};
+    const std::size_t n = spec.controllers.size();
+    const bool two = spec.axes.size() == 2;
+    const int cols = two ? (n == 1 ? 1 : 2) : 1;
+    const int rows = static_cast<int>((n + cols - 1) / cols);
+    const float gap = 20 * u;
+    const float pw = (panels.w - gap * (cols - 1)) / cols, ph = (panels.h - gap * (rows - 1)) / rows;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
+        const Rect card{panels.x + col * (pw + gap), panels.y + row * (ph + gap), pw, ph};
+        const map::Envelope e = map::envelope(spec, runs, i);
+        const Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), envelope_summary(spec, e));
+        c.fill_rect({card.x + 1, card.y + 8 * u, 5 * u, 40 * u}, controller_color(spec.controllers[i].kind));
+        draw_heatmap(c, spec, runs, i, {inner.x, inner.y + (two ? 10 * u : 0), inner.w, inner.h - (two ? 10 * u : 0)});
+    }
+    draw_scale(c, scale_row);
+}
+
+}  // namespace stickslip::report

@@ -1,0 +1,21 @@
+#pragma once
+// A stick-slip map page (SPEC §7): one heatmap per controller on a shared severity scale,
+// suppressed cells in their own colours, the suppression boundary, the marked operating
+// points and each controller's envelope figures. `stickslip map` writes it as map.png; the
+// report shows it as a page.
+#include <string>
+#include <vector>
+
+#include "map/map_run.hpp"
+#include "report/page_kit.hpp"
+
+namespace stickslip::report {
+
+/// Draws the whole page (frame, header and heatmaps) on a 16:9 canvas.
+void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
+                   const PageHeader& header);
+
+/// The envelope in one line, e.g. "suppressed down to ω_ref 5.5 rad/s, up to W_ob 180 kN; 62 % of the map".
+std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e);
+
+}  // namespace stickslip::report
