@@ -19,6 +19,4 @@ endfunction()
 stickslip_fuzz_target(fuzz_json stickslip_io)
 stickslip_fuzz_target(fuzz_scenario stickslip_io)
 stickslip_fuzz_target(fuzz_report stickslip_fuzz_report_spec)
-# Hook for the map-file loader (src/map, `stickslip map MAP.json`): once it exists, add
-#   stickslip_fuzz_target(fuzz_map stickslip_map)
-# with a fuzz_map.cpp like fuzz_scenario.cpp, seeds in corpus/map/, and "map" in run.sh.
+stickslip_fuzz_target(fuzz_map stickslip_map)

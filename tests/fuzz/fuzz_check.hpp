@@ -20,20 +20,20 @@ inline constexpr const char* kFile = "fuzz.json";
 }
 
 /// A refusal must start with the file name and carry a JSON path.
-inline void check_refusal(const InputError& e) {
+inline void check_refusal(const InputError& e, std::string_view file = kFile) {
     const std::string m = e.what();
-    if (m.rfind(kFile, 0) != 0) finding("refusal does not start with the file name", m);
+    if (m.rfind(file, 0) != 0) finding("refusal does not start with the file name", m);
     if (m.find("$") == std::string::npos) finding("refusal has no JSON path", m);
 }
 
 /// Runs `load`; a refusal is checked, any other exception is a finding.
 template <class Fn>
-bool loads(Fn&& load) {
+bool loads(Fn&& load, std::string_view file = kFile) {
     try {
         load();
         return true;
     } catch (const InputError& e) {
-        check_refusal(e);
+        check_refusal(e, file);
     } catch (const std::exception& e) {
         finding("an exception other than InputError", e.what());
     }

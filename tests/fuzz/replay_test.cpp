@@ -13,6 +13,7 @@
 extern "C" int fuzz_json_input(const std::uint8_t* data, std::size_t size);
 extern "C" int fuzz_scenario_input(const std::uint8_t* data, std::size_t size);
 extern "C" int fuzz_report_input(const std::uint8_t* data, std::size_t size);
+extern "C" int fuzz_map_input(const std::uint8_t* data, std::size_t size);
 
 namespace {
 namespace fs = std::filesystem;
@@ -36,5 +37,6 @@ int replay(const std::string& target, int (*one_input)(const std::uint8_t*, std:
 TEST(FuzzReplay, Json) { EXPECT_GT(replay("json", fuzz_json_input), 0); }
 TEST(FuzzReplay, Scenario) { EXPECT_GT(replay("scenario", fuzz_scenario_input), 0); }
 TEST(FuzzReplay, Report) { EXPECT_GT(replay("report", fuzz_report_input), 0); }
+TEST(FuzzReplay, Map) { EXPECT_GT(replay("map", fuzz_map_input), 0); }
 
 }  // namespace

@@ -7,7 +7,7 @@ set -euo pipefail
 build=${1:?usage: run.sh BUILD_DIR [SECONDS]}
 seconds=${2:-30}
 src=$(cd "$(dirname "$0")" && pwd)
-targets=(json scenario report)   # + map once src/map exists (see CMakeLists.txt)
+targets=(json scenario report map)
 mkdir -p "$build/findings"
 status=0
 for t in "${targets[@]}"; do
