@@ -8,6 +8,9 @@ add_library(stickslip_fuzz_report_spec STATIC
   ${PROJECT_SOURCE_DIR}/src/render/frame_size.cpp
   ${PROJECT_SOURCE_DIR}/src/video/encoder_settings.cpp)
 target_link_libraries(stickslip_fuzz_report_spec PUBLIC stickslip_io)
+# The map loader alone (not the sweep, the shards or the figures).
+add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp)
+target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io)
 
 function(stickslip_fuzz_target name)
   add_executable(${name} ${name}.cpp)
@@ -19,4 +22,4 @@ endfunction()
 stickslip_fuzz_target(fuzz_json stickslip_io)
 stickslip_fuzz_target(fuzz_scenario stickslip_io)
 stickslip_fuzz_target(fuzz_report stickslip_fuzz_report_spec)
-stickslip_fuzz_target(fuzz_map stickslip_map)
+stickslip_fuzz_target(fuzz_map stickslip_fuzz_map_spec)
