@@ -113,6 +113,7 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
     canvas.set_record_text(false);
     report::PageHeader header;
     header.title = spec.title;
+    header.title_subscripts = true;
     header.subtitle = "Each cell: one " + json::format_number(spec.base.duration_s) + " s run from rest at fixed gains (" +
                       spec.base.name + "); SSI over the last " + json::format_number(spec.base.metrics_window_s) + " s";
     header.report_title = "stickslip map " + spec.name;

@@ -26,9 +26,9 @@ struct KeyInfo {
 };
 
 const KeyInfo kKeys[] = {
-    {"drive.omega_ref", "rad/s", "ω_ref", [](const Scenario& s) { return s.drive.omega_ref; }},
+    {"drive.omega_ref", "rad/s", "ω_{ref}", [](const Scenario& s) { return s.drive.omega_ref; }},
     {"drive.ramp_s", "s", "ramp", [](const Scenario& s) { return s.drive.ramp_s; }},
-    {"plant.W_ob", "N", "W_ob", [](const Scenario& s) { return s.plant.W_ob; }},
+    {"plant.W_ob", "N", "W_{ob}", [](const Scenario& s) { return s.plant.W_ob; }},
     {"plant.R_b", "m", "R_b", [](const Scenario& s) { return s.plant.R_b; }},
     {"plant.J_r", "kg m²", "J_r", [](const Scenario& s) { return s.plant.J_r; }},
     {"plant.J_b", "kg m²", "J_b", [](const Scenario& s) { return s.plant.J_b; }},
@@ -36,8 +36,8 @@ const KeyInfo kKeys[] = {
     {"plant.k", "N m/rad", "k", [](const Scenario& s) { return s.plant.k; }},
     {"plant.c_r", "N m s/rad", "c_r", [](const Scenario& s) { return s.plant.c_r; }},
     {"plant.c_b", "N m s/rad", "c_b", [](const Scenario& s) { return s.plant.c_b; }},
-    {"plant.mu_cb", "", "μ_cb", [](const Scenario& s) { return s.plant.mu_cb; }},
-    {"plant.mu_sb", "", "μ_sb", [](const Scenario& s) { return s.plant.mu_sb; }},
+    {"plant.mu_cb", "", "μ_{cb}", [](const Scenario& s) { return s.plant.mu_cb; }},
+    {"plant.mu_sb", "", "μ_{sb}", [](const Scenario& s) { return s.plant.mu_sb; }},
     {"plant.gamma_b", "", "γ_b", [](const Scenario& s) { return s.plant.gamma_b; }},
     {"plant.v_f", "rad/s", "v_f", [](const Scenario& s) { return s.plant.v_f; }},
     {"plant.D_v", "rad/s", "D_v", [](const Scenario& s) { return s.plant.D_v; }},
@@ -48,7 +48,7 @@ const KeyInfo kKeys[] = {
     {"observer.D_3", "", "D_3", [](const Scenario& s) { return s.observer.D_3; }},
     {"observer.D_4", "", "D_4", [](const Scenario& s) { return s.observer.D_4; }},
     {"observer.T_e", "s", "T_e", [](const Scenario& s) { return s.observer.T_e; }},
-    {"torque_limit_Nm", "N m", "T_max", [](const Scenario& s) { return s.torque_limit_Nm.value_or(NAN); }},
+    {"torque_limit_Nm", "N m", "T_{max}", [](const Scenario& s) { return s.torque_limit_Nm.value_or(NAN); }},
     {"duration_s", "s", "duration", [](const Scenario& s) { return s.duration_s; }},
     {"metrics.window_s", "s", "window", [](const Scenario& s) { return s.metrics_window_s; }},
 };

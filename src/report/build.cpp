@@ -16,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
+#include "map/map_files.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/image.hpp"
@@ -156,7 +157,24 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     say("simulating " + std::to_string(run_count) + " runs of " + std::to_string(spec.scenarios.size()) + " scenarios");
     const std::vector<ScenarioRuns> runs = simulate_report(spec);
     throw_if_cancelled(options.cancel);
+    std::vector<MapRuns> maps;
+    if (!spec.maps.empty()) {
+        run::Options map_options;
+        map_options.cancel = options.cancel;
+        auto last = Clock::now() - std::chrono::seconds(1);
+        map_options.progress = [&](std::size_t done, std::size_t total) {
+            if (done != total && Clock::now() - last < std::chrono::milliseconds(200)) return;
+            last = Clock::now();
+            say("maps: " + std::to_string(done) + "/" + std::to_string(total) + " runs");
+        };
+        try {
+            maps = run_report_maps(spec, map_options);
+        } catch (const run::Cancelled&) {
+            throw video::Interrupted("interrupted");
+        }
+    }
     ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    ctx.maps = &maps;
     const std::vector<PagePlan> pages = plan_pages(ctx);
 
     // The pages are drawn (recorded) here, before any video frame: the shared glyph atlas then
@@ -179,6 +197,13 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
             for (const ScenarioRuns& r : runs) {
                 if (stopped()) return;
                 write_file_atomically(temp.path / csv_file(r.scenario()), results_to_csv(r.runs));
+            }
+            for (const MapRuns& m : maps) {
+                if (stopped()) return;
+                const map::MapSpec& ms = m.entry->spec;
+                fs::create_directories(temp.path / "data" / "maps");
+                write_file_atomically(temp.path / "data" / "maps" / (ms.name + ".json"), dump_json(map::map_json(ms, m.runs)));
+                write_file_atomically(temp.path / "data" / "maps" / (ms.name + ".csv"), map::map_csv(ms, m.runs));
             }
             render::FrameRenderer renderer(options.page_width, options.page_height);
             render::Image image;

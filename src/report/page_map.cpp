@@ -45,7 +45,7 @@ std::string display_unit(const map::Axis& a) { return display_scale(a) == 1000.0
 
 std::string axis_value(const map::Axis& a, double v) {
     char b[32];
-    std::snprintf(b, sizeof b, "%g", v / display_scale(a));
+    std::snprintf(b, sizeof b, "%.4g", v / display_scale(a));
     return b;
 }
 
@@ -58,6 +58,18 @@ std::string with_unit(const map::Axis& a, double v) {
 double grid_position(const map::Axis& a, double v) {
     if (a.log) return std::log(v / a.from) / std::log(a.to / a.from) * (a.count - 1);
     return (v - a.from) / (a.to - a.from) * (a.count - 1);
+}
+
+std::vector<double> tick_values(const map::Axis& a) {
+    std::vector<double> ticks;
+    if (a.log) {
+        for (int q = 0; q <= 4; ++q) ticks.push_back(a.values[static_cast<std::size_t>(q * (a.count - 1) / 4)]);
+        ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
+        return ticks;
+    }
+    for (const double v : render::nice_axis(a.from, a.to, 7).ticks)
+        if (v >= a.from - 1e-9 * (a.to - a.from) && v <= a.to + 1e-9 * (a.to - a.from)) ticks.push_back(v);
+    return ticks;
 }
 
 struct Grid {
@@ -112,13 +124,12 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
         }
     c.stroke_rect(g.area, std::max(1.0f, u), theme::card_border);
 
-    // Ticks: about seven labelled grid values per axis.
+    // Ticks at round values (linear axes) or at quarters of the range (log axes).
     tick.halign = HAlign::Center;
-    const int step_x = std::max(1, (g.nx + 6) / 7);
-    for (int ix = 0; ix < g.nx; ix += step_x) {
-        const float x = g.area.x + (ix + 0.5f) * g.cw;
+    for (const double v : tick_values(ax)) {
+        const float x = g.area.x + static_cast<float>(grid_position(ax, v) + 0.5) * g.cw;
         c.line({x, g.area.bottom()}, {x, g.area.bottom() + 5 * u}, {std::max(1.0f, u), theme::muted});
-        c.text({x, g.area.bottom() + 22 * u}, axis_value(ax, ax.values[ix]), tick);
+        c.text({x, g.area.bottom() + 22 * u}, axis_value(ax, v), tick);
     }
     TextStyle title = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
     title.halign = HAlign::Center;
@@ -127,11 +138,10 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     if (two) {
         tick.halign = HAlign::Right;
         tick.valign = VAlign::Middle;
-        const int step_y = std::max(1, (g.ny + 7) / 8);
-        for (int iy = 0; iy < g.ny; iy += step_y) {
-            const float y = g.area.bottom() - (iy + 0.5f) * g.ch;
+        for (const double v : tick_values(*ay)) {
+            const float y = g.area.bottom() - static_cast<float>(grid_position(*ay, v) + 0.5) * g.ch;
             c.line({g.area.x - 5 * u, y}, {g.area.x, y}, {std::max(1.0f, u), theme::muted});
-            c.text({g.area.x - 8 * u, y}, axis_value(*ay, ay->values[iy]), tick);
+            c.text({g.area.x - 8 * u, y}, axis_value(*ay, v), tick);
         }
         TextStyle yt = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
         const std::string yu = display_unit(*ay);
@@ -228,7 +238,7 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
         const map::Envelope e = map::envelope(spec, runs, i);
         const Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), envelope_summary(spec, e));
         c.fill_rect({card.x + 1, card.y + 8 * u, 5 * u, 40 * u}, controller_color(spec.controllers[i].kind));
-        draw_heatmap(c, spec, runs, i, {inner.x, inner.y + (two ? 10 * u : 0), inner.w, inner.h - (two ? 10 * u : 0)});
+        draw_heatmap(c, spec, runs, i, {inner.x, inner.y + (two ? 18 * u : 0), inner.w, inner.h - (two ? 18 * u : 0)});
     }
     draw_scale(c, scale_row);
 }

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "render/frame.hpp"
+#include "report/page_map.hpp"
 #include "report/pages_detail.hpp"
 
 namespace stickslip::report {
@@ -246,6 +247,17 @@ const char* verdict_label(Verdict v) {
     return "?";
 }
 
+namespace {
+std::string map_caption(const MapEntry& m) {
+    const map::MapSpec& s = m.spec;
+    std::string what = std::to_string(s.cell_count()) + " cells x " + std::to_string(s.controllers.size()) +
+                       " controllers, one " + render::format_number(s.base.duration_s, 0) + " s run from rest each, at the gains of " +
+                       s.base.name;
+    if (!m.protocol.empty()) what += " (" + m.protocol + " protocol)";
+    return what;
+}
+}  // namespace
+
 std::vector<PagePlan> plan_pages(const ReportContext& ctx) {
     std::vector<PagePlan> pages;
     const auto add = [&](PageKind kind, int scenario, const std::string& slug, std::string title, std::string caption) {
@@ -279,6 +291,13 @@ std::vector<PagePlan> plan_pages(const ReportContext& ctx) {
             case PageKind::Summary:
                 add(kind, -1, "summary", "Summary",
                     "Summary: SSI, settling time, overshoot, peak-to-peak and peak torque per controller and scenario.");
+                break;
+            case PageKind::Maps:
+                for (std::size_t i = 0; ctx.maps && i < ctx.maps->size(); ++i) {
+                    const MapEntry& m = *(*ctx.maps)[i].entry;
+                    add(kind, -1, "map-" + m.spec.name, m.spec.title, map_caption(m));
+                    pages.back().map = static_cast<int>(i);
+                }
                 break;
             case PageKind::Claims: {
                 int held = 0;
@@ -343,6 +362,14 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
                          "lower is better in every chart";
             const Rect content = draw_page_frame(c, h);
             draw_summary(c, ctx, content);
+            break;
+        }
+        case PageKind::Maps: {
+            const MapRuns& m = ctx.maps->at(static_cast<std::size_t>(p.map));
+            h.title = m.entry->spec.title;
+            h.title_subscripts = true;
+            h.subtitle = map_caption(*m.entry);
+            draw_map_page(c, m.entry->spec, m.runs, h);
             break;
         }
         case PageKind::Claims: {

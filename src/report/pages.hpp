@@ -16,6 +16,7 @@ struct ReportContext {
     const ReportSpec* spec = nullptr;
     const std::vector<ScenarioRuns>* runs = nullptr;
     std::vector<ClaimResult> claims;
+    const std::vector<MapRuns>* maps = nullptr;  ///< the report's maps, in spec order
 };
 
 /// The claims C1-C4, computed from the runs (scenarios named open-loop, nominal, low-speed,
@@ -25,6 +26,7 @@ std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs);
 struct PagePlan {
     PageKind kind = PageKind::Cover;
     int scenario = -1;        ///< Scenarios: index into the runs
+    int map = -1;             ///< Maps: index into the maps
     std::string file;         ///< "pages/01-cover.png"
     std::string title;        ///< page heading
     std::string caption;      ///< one line for index.html

@@ -20,8 +20,8 @@ using json::Range;
 using json::Value;
 namespace lim = report_limits;
 
-constexpr PageKind kAllPages[] = {PageKind::Cover, PageKind::Scenarios, PageKind::Summary, PageKind::Claims,
-                                  PageKind::Observer};
+constexpr PageKind kAllPages[] = {PageKind::Cover, PageKind::Scenarios, PageKind::Summary, PageKind::Maps,
+                                  PageKind::Claims, PageKind::Observer};
 
 std::string join(const std::vector<std::string>& items) {
     std::string out;
@@ -200,11 +200,38 @@ void read_video(Object& root, ReportSpec& spec) {
     }
 }
 
+/// "maps": each a map file path, or {"map": path, "protocol": "joint" | "design-point"}.
+void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
+    const auto items = root.optional_array("maps", lim::max_maps);
+    if (!items) return;
+    for (const Value& item : *items) {
+        MapEntry e;
+        if (item.json().is_object()) {
+            Object o = item.object();
+            e.file_text = o.string("map", 4096);
+            if (auto p = o.get("protocol")) e.protocol = pick(*p, gain_protocols(), "gain protocol");
+            o.finish();
+        } else {
+            e.file_text = item.string(4096);
+        }
+        const fs::path p(e.file_text);
+        const fs::path file = p.is_absolute() ? p : (base_dir / p).lexically_normal();
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec))
+            item.fail("no map file " + e.file_text, "a map file path, relative to the report file");
+        e.spec = map::load_map(file);
+        for (const MapEntry& other : spec.maps)
+            if (other.spec.name == e.spec.name)
+                item.fail("a second map named '" + e.spec.name + "'", "map files with distinct names (they name the output files)");
+        spec.maps.push_back(std::move(e));
+    }
+}
+
 ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
     ReportSpec spec;
     spec.file = doc.file();
     Object root = doc.root();
-    root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video"});
+    root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video", "maps"});
     if (root.has("title")) spec.title = one_line(root, "title", lim::max_title_length);
     if (root.has("subtitle")) spec.subtitle = one_line(root, "subtitle", lim::max_subtitle_length);
     read_scenarios(root, base_dir, spec);
@@ -212,6 +239,7 @@ ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
     read_pages(root, spec);
     read_observer(root, spec);
     read_video(root, spec);
+    read_maps(root, base_dir, spec);
     root.finish();
     return spec;
 }
@@ -223,6 +251,7 @@ const char* page_name(PageKind kind) {
         case PageKind::Cover: return "cover";
         case PageKind::Scenarios: return "scenarios";
         case PageKind::Summary: return "summary";
+        case PageKind::Maps: return "maps";
         case PageKind::Claims: return "claims";
         case PageKind::Observer: return "observer";
     }

@@ -9,13 +9,14 @@
 #include <string_view>
 #include <vector>
 
+#include "map/map_spec.hpp"
 #include "sim/scenario.hpp"
 
 namespace stickslip::report {
 
-enum class PageKind { Cover, Scenarios, Summary, Claims, Observer };
+enum class PageKind { Cover, Scenarios, Summary, Maps, Claims, Observer };
 
-/// Name in report JSON ("cover", "scenarios", "summary", "claims", "observer").
+/// Name in report JSON ("cover", "scenarios", "summary", "maps", "claims", "observer").
 const char* page_name(PageKind kind);
 const std::vector<std::string>& page_names();
 
@@ -36,6 +37,19 @@ struct ScenarioEntry {
     Scenario scenario;
 };
 
+/// A stick-slip map the report runs and shows (one page each).
+struct MapEntry {
+    std::string file_text;   ///< as written in the report, for messages
+    std::string protocol;    ///< "joint", "design-point" (envelope maps for C3e/C4e) or "" (no claim)
+    map::MapSpec spec;
+};
+
+/// Gain protocols an envelope map may stand for (SPEC §7).
+inline const std::vector<std::string>& gain_protocols() {
+    static const std::vector<std::string> p = {"joint", "design-point"};
+    return p;
+}
+
 struct ReportSpec {
     std::filesystem::path file;   ///< the report file (for messages)
     std::string title = "Controller comparison";
@@ -46,10 +60,12 @@ struct ReportSpec {
     std::string observer_scenario;            ///< the observer page's run
     ControllerKind observer_controller = ControllerKind::TfSmcPid;
     VideoSettings video;
+    std::vector<MapEntry> maps;               ///< in file order; names (file stems) are unique
 };
 
 namespace report_limits {
 inline constexpr std::size_t max_scenarios = 16;
+inline constexpr std::size_t max_maps = 16;
 inline constexpr std::size_t max_title_length = 120;
 inline constexpr std::size_t max_subtitle_length = 200;
 inline constexpr int max_fps = 120;

@@ -55,6 +55,20 @@ std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads) {
     return all;
 }
 
+std::vector<MapRuns> run_report_maps(const ReportSpec& spec, const run::Options& options) {
+    std::size_t total = 0, before = 0;
+    for (const MapEntry& m : spec.maps) total += m.spec.run_count();
+    std::vector<MapRuns> all;
+    for (const MapEntry& m : spec.maps) {
+        run::Options o = options;
+        if (options.progress)
+            o.progress = [&, before](std::size_t done, std::size_t) { options.progress(before + done, total); };
+        all.push_back({&m, map::run_map(m.spec, 0, m.spec.run_count(), o)});
+        before += m.spec.run_count();
+    }
+    return all;
+}
+
 int find_scenario(const std::vector<ScenarioRuns>& all, const std::string& name) {
     for (std::size_t i = 0; i < all.size(); ++i)
         if (all[i].scenario().name == name) return static_cast<int>(i);

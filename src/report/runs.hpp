@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "map/map_run.hpp"
 #include "report/report_spec.hpp"
+#include "run/runner.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip::report {
@@ -25,6 +27,16 @@ std::vector<ControllerSpec> report_controllers(const ReportSpec& spec, const Sce
 /// Runs everything (in parallel over `threads`, 0 = the core count; results do not depend on
 /// it). SimulationError for a run that blew up.
 std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads = 0);
+
+/// One map of the report with every run of its grid (in job order).
+struct MapRuns {
+    const MapEntry* entry = nullptr;  ///< points into the ReportSpec
+    std::vector<map::RunOutcome> runs;
+};
+
+/// Runs every map of the report on the shared runner (cancel and progress from `options`;
+/// progress counts the runs of all maps together).
+std::vector<MapRuns> run_report_maps(const ReportSpec& spec, const run::Options& options);
 
 /// Index of the scenario with this name, or -1.
 int find_scenario(const std::vector<ScenarioRuns>& all, const std::string& name);
