@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -90,39 +91,55 @@ std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& p) {
     return std::make_unique<TorqueFeedforward>(p);
 }
 
+struct Controller::Parts {
+    std::optional<ConstantTorque> constant;
+    std::optional<TorqueFeedforward> feedforward;
+    std::optional<SlidingMode> sliding;
+    std::optional<Pid> pid;
+};
+
 Controller::Controller(const ControllerSpec& spec, const Scenario& scenario) : kind_(spec.kind) {
     const PlantParams& p = scenario.plant;
+    auto parts = std::make_shared<Parts>();
     switch (spec.kind) {
-        case ControllerKind::OpenLoop: parts_.push_back(make_constant_torque(scenario.drive.torque_Nm)); break;
-        case ControllerKind::Pid: parts_.push_back(make_pid(spec.pid)); break;
-        case ControllerKind::Smc: parts_.push_back(make_sliding_mode(p, spec.smc)); break;
+        case ControllerKind::OpenLoop: parts->constant.emplace(scenario.drive.torque_Nm); break;
+        case ControllerKind::Pid: parts->pid.emplace(spec.pid); break;
+        case ControllerKind::Smc: parts->sliding.emplace(p, spec.smc); break;
         case ControllerKind::TfSmc:
-            parts_.push_back(make_torque_feedforward(p));
-            parts_.push_back(make_sliding_mode(p, spec.smc));
+            parts->feedforward.emplace(p);
+            parts->sliding.emplace(p, spec.smc);
             break;
         case ControllerKind::TfSmcPid:
-            parts_.push_back(make_torque_feedforward(p));
-            parts_.push_back(make_sliding_mode(p, spec.smc));
-            parts_.push_back(make_pid(spec.pid));
+            parts->feedforward.emplace(p);
+            parts->sliding.emplace(p, spec.smc);
+            parts->pid.emplace(spec.pid);
             break;
     }
+    parts_ = std::move(parts);
 }
 
+// The same summation order as the parts' list always had: feedforward, sliding mode, PID.
 double Controller::torque(const ControlInput& in, const ControllerMemory& m) const {
+    const Parts& p = *parts_;
     double sum = 0.0;
-    for (const auto& part : parts_) sum += part->torque(in, m);
+    if (p.constant) sum += p.constant->torque(in, m);
+    if (p.feedforward) sum += p.feedforward->torque(in, m);
+    if (p.sliding) sum += p.sliding->torque(in, m);
+    if (p.pid) sum += p.pid->torque(in, m);
     return sum;
 }
 
 void Controller::memory_rates(const ControlInput& in, const ControllerMemory& m, int saturation,
                               ControllerMemory& rates) const {
+    const Parts& p = *parts_;
     rates = {};
-    for (const auto& part : parts_) part->memory_rates(in, m, saturation, rates);
+    if (p.sliding) p.sliding->memory_rates(in, m, saturation, rates);
+    if (p.pid) p.pid->memory_rates(in, m, saturation, rates);
 }
 
 ControllerMemory Controller::initial_memory(const ControlInput& in) const {
     ControllerMemory m;
-    for (const auto& part : parts_) part->initialise(in, m);
+    if (parts_->pid) parts_->pid->initialise(in, m);
     return m;
 }
 

@@ -39,7 +39,9 @@ public:
     virtual void initialise(const ControlInput&, ControllerMemory&) const {}
 };
 
-/// A controller as registered under its scenario name: the sum of its parts.
+/// A controller as registered under its scenario name: the sum of its parts, in the fixed
+/// order feedforward + sliding mode + PID (+ constant torque for open loop). The parts are
+/// held by value so the integrator's inner loop calls them directly (no virtual dispatch).
 class Controller {
 public:
     Controller(const ControllerSpec& spec, const Scenario& scenario);
@@ -51,8 +53,9 @@ public:
     ControllerMemory initial_memory(const ControlInput& in) const;
 
 private:
+    struct Parts;
     ControllerKind kind_;
-    std::vector<std::unique_ptr<ControlPart>> parts_;
+    std::shared_ptr<const Parts> parts_;
 };
 
 // The parts, exposed for the unit tests of each equation.
