@@ -101,13 +101,11 @@ void print_envelopes(const map::MapSpec& spec, const std::vector<map::RunOutcome
                     report::envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
 }
 
-/// map.json, map.csv and map.png in DIR (each written atomically).
+/// map.png, map.json and map.csv in DIR (each written atomically).
 void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw RuntimeFailure("cannot create " + dir.string() + ": " + ec.message());
-    write_file_atomically(dir / "map.json", dump_json(map::map_json(spec, runs)));
-    write_file_atomically(dir / "map.csv", map::map_csv(spec, runs));
     constexpr int width = 1920, height = 1080;
     render::Canvas canvas(width, height);
     canvas.set_record_text(false);
@@ -119,9 +117,8 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
     header.report_title = "stickslip map " + spec.name;
     header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
     report::draw_map_page(canvas, spec, runs, header);
-    render::FrameRenderer renderer(width, height);
     render::Image image;
-    renderer.render(canvas, image);
+    render::FrameRenderer(width, height).render(canvas, image);
     const fs::path png = dir / "map.png", temp = temporary_sibling(png);
     render::write_png(temp.string(), image);
     fs::rename(temp, png, ec);
@@ -129,6 +126,9 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
         fs::remove(temp, ec);
         throw RuntimeFailure("cannot write " + png.string());
     }
+    // After the picture: the GL renderer's memory and the JSON's are never held at once.
+    write_file_atomically(dir / "map.json", dump_json(map::map_json(spec, runs)));
+    write_file_atomically(dir / "map.csv", map::map_csv(spec, runs));
 }
 
 int interrupted() {
