@@ -7,6 +7,7 @@
 
 #include "io/results.hpp"
 #include "render/frame.hpp"
+#include "report/page_map.hpp"
 #include "report/pages_detail.hpp"
 #include "report/theme.hpp"
 
@@ -50,6 +51,19 @@ std::string html_subscripts(const std::string& escaped) {
         from = close + 1;
     }
     return out + symbols->substr(from);
+}
+
+/// "ω_{ref}" -> "ω<sub>ref</sub>" for text written with braced subscripts (map titles and labels).
+std::string html_braced_subscripts(const std::string& escaped) {
+    std::string out;
+    std::size_t from = 0;
+    for (std::size_t mark; (mark = escaped.find("_{", from)) != std::string::npos;) {
+        const std::size_t close = escaped.find('}', mark);
+        if (close == std::string::npos) break;
+        out += escaped.substr(from, mark - from) + "<sub>" + escaped.substr(mark + 2, close - mark - 2) + "</sub>";
+        from = close + 1;
+    }
+    return out + escaped.substr(from);
 }
 
 std::string hex(render::Color c) {
@@ -177,6 +191,30 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
         h += "</ul>\n";
     }
 
+    if (ctx.maps && !ctx.maps->empty()) {
+        h += "<h2 id=\"maps\">Stick-slip maps</h2>\n<p>Every controller at fixed gains over a grid of operating "
+             "points or gain scales, one run from rest per cell; the envelope figures are measured from the design "
+             "point along each axis.</p>\n<div class=\"grid\">\n";
+        for (const MapRuns& m : *ctx.maps) {
+            const map::MapSpec& ms = m.entry->spec;
+            std::string page;
+            for (const PagePlan& p : pages)
+                if (p.kind == PageKind::Maps && (*ctx.maps)[static_cast<std::size_t>(p.map)].entry == m.entry) page = p.file;
+            h += "<figure data-map=\"" + html_escape(ms.name) + "\">\n";
+            if (!page.empty())
+                h += "<a href=\"" + page + "\"><img src=\"" + page + "\" width=\"1920\" height=\"1080\" alt=\"" +
+                     html_escape(ms.title) + "\"></a>\n";
+            h += "<figcaption><b>" + html_braced_subscripts(html_escape(ms.title)) + "</b>" +
+                 (m.entry->protocol.empty() ? "" : " (" + html_escape(m.entry->protocol) + " gains)") + "<ul>";
+            for (std::size_t c = 0; c < ms.controllers.size(); ++c)
+                h += "<li>" + html_escape(render::controller_display_name(ms.controllers[c].kind)) + ": " +
+                     html_braced_subscripts(html_escape(envelope_summary(ms, map::envelope(ms, m.runs, c)))) + "</li>";
+            h += "</ul><a href=\"data/maps/" + html_escape(ms.name) + ".csv\">CSV</a> &middot; <a href=\"data/maps/" +
+                 html_escape(ms.name) + ".json\">JSON</a></figcaption>\n</figure>\n";
+        }
+        h += "</div>\n";
+    }
+
     if (videos) {
         h += "<h2 id=\"videos\">Videos</h2>\n<div class=\"grid\">\n";
         char speed[64];
@@ -212,6 +250,12 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
         h += "<tr><td><a href=\"" + f + "\">" + f + "</a></td><td>traces of " + html_escape(r.scenario().name) +
              ", one row per controller and sample</td></tr>\n";
     }
+    if (ctx.maps)
+        for (const MapRuns& m : *ctx.maps) {
+            const std::string f = "data/maps/" + m.entry->spec.name;
+            h += "<tr><td><a href=\"" + f + ".csv\">" + f + ".csv</a>, <a href=\"" + f + ".json\">.json</a></td><td>map " +
+                 html_escape(m.entry->spec.name) + ": every cell's metrics per controller, the envelope figures</td></tr>\n";
+        }
     h += "</table>\n</main>\n";
     h += "<footer>Made by <code>stickslip report " + html_escape(spec.file.filename().string()) +
          "</code>. Works offline: every link is relative.</footer>\n";
