@@ -16,14 +16,17 @@ inline double portable_exp_nonpositive(double x) {
     constexpr double kRound = 6755399441055744.0;
     const double n = (x * kInvLn2 + kRound) - kRound;
     const double r = (x - n * kLn2Hi) - n * kLn2Lo;  // |r| <= 0.35
-    // Taylor series to r^13 / 13!: truncation below 1e-17 relative for |r| <= 0.35.
-    double p = 1.0 / 6227020800.0;
-    constexpr double kInverseFactorials[] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
-                                             1.0 / 362880.0,    1.0 / 40320.0,    1.0 / 5040.0,
-                                             1.0 / 720.0,       1.0 / 120.0,      1.0 / 24.0,
-                                             1.0 / 6.0,         0.5,              1.0,
-                                             1.0};
-    for (double c : kInverseFactorials) p = p * r + c;
+    // Taylor series to r^13 / 13!: truncation below 1e-17 relative for |r| <= 0.35, summed by
+    // Estrin's scheme: 5 dependent multiply-add levels instead of Horner's 13 (the integrator's
+    // RK4 stages wait for this value, so its latency is the inner loop's).
+    constexpr double c[14] = {1.0,           1.0,            0.5,             1.0 / 6.0,       1.0 / 24.0,
+                              1.0 / 120.0,   1.0 / 720.0,    1.0 / 5040.0,    1.0 / 40320.0,   1.0 / 362880.0,
+                              1.0 / 3628800.0, 1.0 / 39916800.0, 1.0 / 479001600.0, 1.0 / 6227020800.0};
+    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    const double a0 = c[0] + c[1] * r, a1 = c[2] + c[3] * r, a2 = c[4] + c[5] * r, a3 = c[6] + c[7] * r;
+    const double a4 = c[8] + c[9] * r, a5 = c[10] + c[11] * r, a6 = c[12] + c[13] * r;
+    const double b0 = a0 + a1 * r2, b1 = a2 + a3 * r2, b2 = a4 + a5 * r2;
+    const double p = (b0 + b1 * r4) + (b2 + a6 * r4) * r8;
     // Scale by 2^n, building the power of two from its exponent bits (n >= -1022 here).
     const std::uint64_t bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(n) + 1023) << 52;
     double scale;

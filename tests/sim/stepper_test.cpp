@@ -158,8 +158,8 @@ TEST(Determinism, TraceHashIsPinned) {
     // update the value (and say why in the commit).
     const RunResult open = simulate(testing::open_loop_scenario(), ControllerSpec{});
     const RunResult closed = simulate(testing::closed_loop_scenario(5.5), testing::example_controller(ControllerKind::TfSmcPid));
-    EXPECT_EQ(trace_hash(open.trace), 0x44a95c4b192e7d42ull) << std::hex << trace_hash(open.trace);
-    EXPECT_EQ(trace_hash(closed.trace), 0x6af7176c2ee88e41ull) << std::hex << trace_hash(closed.trace);
+    EXPECT_EQ(trace_hash(open.trace), 0x1b85e62662a63e9bull) << std::hex << trace_hash(open.trace);
+    EXPECT_EQ(trace_hash(closed.trace), 0x520bde1ec061afb2ull) << std::hex << trace_hash(closed.trace);
 }
 
 TEST(Determinism, LockstepRunsAreBitIdentical) {
