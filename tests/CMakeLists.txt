@@ -15,6 +15,7 @@ endfunction()
 stickslip_test_dir(run stickslip_run)
 stickslip_test_dir(sim stickslip_sim)
 stickslip_test_dir(io stickslip_io)
+stickslip_test_dir(tune stickslip_tune)
 stickslip_test_dir(cli stickslip_io)
 if(TARGET test_cli)
   add_dependencies(test_cli stickslip)  # runs the built binary

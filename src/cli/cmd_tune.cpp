@@ -91,7 +91,7 @@ int run_tune(const TuneArgs& a) {
     std::printf("%s; budget %d evaluations per controller (each runs every scenario); %.1f s on %d threads\n\n",
                 header.c_str(), a.budget, seconds, options.threads);
     std::fputs(tune::results_text(results).c_str(), stdout);
-    const std::string snippet = dump_json(tune::controllers_snippet(results));
+    const std::string snippet = dump_json(tune::gain_set_json(results, scenarios, a.budget));
     std::printf("\n%s", snippet.c_str());
     if (!a.out.empty()) write_file_atomically(a.out, snippet);
     return 0;
@@ -110,7 +110,7 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
         "0.001..100; tf-smc-pid: both; N = 20 1/s and boundary = 1 rad/s fixed), then compass search in log space "
         "from the 3 best well-separated points, halving the step down to 0.01 decade. Gains are rounded to 3 "
         "significant digits before they are run. The scenarios' own gains are ignored. Prints the winners' "
-        "objective terms and a \"controllers\" block to paste into the scenario files.";
+        "objective terms and a gain-set file (which --out writes), for scenarios to name in \"controllers\".";
     CLI::App* cmd = app.add_subcommand("tune", description);
     cmd->add_option("scenarios", args->scenarios, "Closed-loop scenario files (JSON) the gains must serve together")
         ->required();
@@ -119,7 +119,7 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--budget", args->budget,
                     "Distinct gain sets scored per controller (default " + std::to_string(kDefaultBudget) + ")");
     cmd->add_option("--threads", args->threads, "Worker threads (default 0: all cores); results do not depend on it");
-    cmd->add_option("--out", args->out, "Write the winning gains to FILE as a scenario \"controllers\" block (JSON)");
+    cmd->add_option("--out", args->out, "Write the winning gains to FILE as a gain-set file (JSON) that scenarios refer to by path in \"controllers\"");
     cmd->callback([args, &action] { action = [args] { return run_tune(*args); }; });
 }
 

@@ -53,6 +53,7 @@ ordered_json controller_gains_to_json(const ControllerSpec& spec) {
     const bool smc = spec.kind == ControllerKind::Smc || spec.kind == ControllerKind::TfSmc ||
                      spec.kind == ControllerKind::TfSmcPid;
     const bool pid = spec.kind == ControllerKind::Pid || spec.kind == ControllerKind::TfSmcPid;
+    if (has_tf_form(spec.kind)) j["form"] = tf_smc_form_name(spec.form);
     if (smc) {
         j["lambda"] = spec.smc.lambda;
         j["epsilon"] = spec.smc.epsilon;

@@ -241,9 +241,21 @@ void read_open_loop_controllers(Object& root, Scenario& s) {
     o.allow_only({});
 }
 
-void read_closed_loop_controllers(Object& root, Scenario& s) {
+/// `form` of tf-smc and tf-smc-pid (SPEC §3); default "paper".
+void read_form(Object& g, ControllerSpec& spec) {
+    const auto name = g.optional_string("form", 64);
+    if (!name) return;
+    const auto form = tf_smc_form_from_name(*name);
+    if (!form)
+        g.fail("form", "unknown form '" + *name + "'",
+               "\"paper\" (T_mf + u_smc as published, the default) or \"reaching\" (T_mf + only the reaching part of u_smc)");
+    spec.form = *form;
+}
+
+/// A closed-loop "controllers" object: controller name -> gains, in file order.
+std::vector<ControllerSpec> read_gains(Object& obj) {
     const std::string expected = "an object with one or more of pid, smc, tf-smc, tf-smc-pid";
-    Object obj = root.object("controllers");
+    std::vector<ControllerSpec> specs;
     const auto keys = obj.keys();
     if (keys.empty()) obj.fail("an empty object: no controller to run", expected);
     for (const auto& key : keys) {
@@ -265,20 +277,69 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
                 read_pid(g, spec.pid);
                 break;
             case ControllerKind::Smc:
-            case ControllerKind::TfSmc:
+                if (g.has("form"))
+                    g.fail("form", "form given for smc",
+                           "form only for tf-smc and tf-smc-pid (the torque feedforward's two forms, SPEC section 3)");
                 g.allow_only({"lambda", "epsilon", "eta", "boundary"});
                 read_smc(g, spec.smc);
                 break;
+            case ControllerKind::TfSmc:
+                g.allow_only({"form", "lambda", "epsilon", "eta", "boundary"});
+                read_form(g, spec);
+                read_smc(g, spec.smc);
+                break;
             case ControllerKind::TfSmcPid:
-                g.allow_only({"lambda", "epsilon", "eta", "boundary", "K_p", "K_i", "K_d", "N"});
+                g.allow_only({"form", "lambda", "epsilon", "eta", "boundary", "K_p", "K_i", "K_d", "N"});
+                read_form(g, spec);
                 read_smc(g, spec.smc);
                 read_pid(g, spec.pid);
                 break;
             case ControllerKind::OpenLoop:
                 break;  // refused above
         }
-        s.controllers.push_back(spec);
+        specs.push_back(spec);
     }
+    return specs;
+}
+
+std::vector<ControllerSpec> read_gain_set(const json::Document& doc) {
+    Object root = doc.root();
+    root.allow_only({"description", "tuned_on", "budget", "controllers"});
+    root.optional_string("description", 1000);
+    if (auto names = root.optional_array("tuned_on", 64))
+        for (const auto& v : *names) v.string(lim::max_name_length);
+    root.optional_integer("budget", 1, 1'000'000'000);
+    Object obj = root.require("controllers", "an object with one or more of pid, smc, tf-smc, tf-smc-pid").object();
+    auto specs = read_gains(obj);
+    root.finish();
+    return specs;
+}
+
+/// "controllers": the gains inline, or the path of a gain-set file relative to the scenario file.
+void read_closed_loop_controllers(Object& root, Scenario& s) {
+    const std::string expected = "an object with one or more of pid, smc, tf-smc, tf-smc-pid, or the path of a "
+                                 "gain-set file relative to the scenario file (e.g. \"gains/joint.json\")";
+    const json::Value v = root.require("controllers", expected);
+    if (!v.json().is_string()) {
+        if (!v.json().is_object()) v.fail("expected " + expected + ", found " + v.describe());
+        Object obj = v.object();
+        s.controllers = read_gains(obj);
+        return;
+    }
+    const std::string text = v.string();
+    if (text.empty()) v.fail("the path is empty", expected);
+    const std::filesystem::path file = std::filesystem::path(v.file()).parent_path() / text;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        v.fail("no gain-set file " + file.string() +
+                   (std::filesystem::exists(file, ec) ? " (not a regular file)" : " (no such file)"),
+               expected);
+    try {
+        s.controllers = load_gain_set(file);
+    } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + " (gain-set file named by " + v.file() + ": " + v.path() + ")");
+    }
+    s.gain_set = text;
 }
 
 Scenario read_scenario(const json::Document& doc) {
@@ -311,6 +372,14 @@ Scenario load_scenario(const std::filesystem::path& file) { return read_scenario
 
 Scenario parse_scenario(std::string_view text, std::string_view file_name) {
     return read_scenario(json::Document::parse(text, file_name));
+}
+
+std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file) {
+    return read_gain_set(json::Document::load(file));
+}
+
+std::vector<ControllerSpec> parse_gain_set(std::string_view text, std::string_view file_name) {
+    return read_gain_set(json::Document::parse(text, file_name));
 }
 
 }  // namespace stickslip

@@ -24,7 +24,17 @@ inline constexpr std::size_t max_title_length = 200;
 /// name and JSON path of the first problem.
 Scenario load_scenario(const std::filesystem::path& file);
 
-/// The same for text already in memory; file_name is only used in messages.
+/// The same for text already in memory; file_name is used in messages and to find a
+/// gain-set file the scenario refers to (relative to file_name's folder).
 Scenario parse_scenario(std::string_view text, std::string_view file_name);
+
+/// Reads a gain-set file: {"controllers": {NAME: GAINS, ...}} with the same controller keys
+/// as a scenario's inline "controllers" (closed loop only), plus optional "description"
+/// (string), "tuned_on" (scenario names) and "budget" (integer). Specs in file order.
+/// Throws InputError naming the file and JSON path of the first problem.
+std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file);
+
+/// The same for text already in memory; file_name is only used in messages.
+std::vector<ControllerSpec> parse_gain_set(std::string_view text, std::string_view file_name);
 
 }  // namespace stickslip

@@ -47,14 +47,17 @@ private:
 // Integral sliding mode on the observer estimates (paper eqs 19-20, SPEC §3).
 class SlidingMode final : public ControlPart {
 public:
-    SlidingMode(const PlantParams& p, const SmcGains& g) : p_(p), g_(g) {}
+    SlidingMode(const PlantParams& p, const SmcGains& g, bool with_model_inverse)
+        : p_(p), g_(g), model_inverse_(with_model_inverse) {}
     double torque(const ControlInput& in, const ControllerMemory& m) const override {
         const double w_r = in.omega_r, w_b = in.estimate.omega_b;
         const double s = (w_r - in.omega_ref) + g_.lambda * m.smc_sigma;
         const double sat = std::clamp(s / g_.boundary, -1.0, 1.0);
-        return (p_.c + p_.c_r) * w_r - p_.c * w_b + p_.k * in.estimate.twist +
-               p_.J_r * (in.omega_ref_rate - g_.lambda * (2.0 * w_r - w_b - in.omega_ref) -
-                         g_.epsilon * sat - g_.eta * s);
+        const double reaching = p_.J_r * (in.omega_ref_rate - g_.lambda * (2.0 * w_r - w_b - in.omega_ref) -
+                                          g_.epsilon * sat - g_.eta * s);
+        if (!model_inverse_) return reaching;
+        // Same order of additions as eq 20 is written, so the paper form keeps its bytes.
+        return (p_.c + p_.c_r) * w_r - p_.c * w_b + p_.k * in.estimate.twist + reaching;
     }
     void memory_rates(const ControlInput& in, const ControllerMemory&, int,
                       ControllerMemory& rates) const override {
@@ -64,6 +67,7 @@ public:
 private:
     PlantParams p_;
     SmcGains g_;
+    bool model_inverse_;
 };
 
 // Steady-state torque for the reference with the estimated friction (paper eq 18).
@@ -83,8 +87,8 @@ private:
 
 std::unique_ptr<ControlPart> make_constant_torque(double t) { return std::make_unique<ConstantTorque>(t); }
 std::unique_ptr<ControlPart> make_pid(const PidGains& g) { return std::make_unique<Pid>(g); }
-std::unique_ptr<ControlPart> make_sliding_mode(const PlantParams& p, const SmcGains& g) {
-    return std::make_unique<SlidingMode>(p, g);
+std::unique_ptr<ControlPart> make_sliding_mode(const PlantParams& p, const SmcGains& g, bool with_model_inverse) {
+    return std::make_unique<SlidingMode>(p, g, with_model_inverse);
 }
 std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& p) {
     return std::make_unique<TorqueFeedforward>(p);
@@ -92,17 +96,19 @@ std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& p) {
 
 Controller::Controller(const ControllerSpec& spec, const Scenario& scenario) : kind_(spec.kind) {
     const PlantParams& p = scenario.plant;
+    // The reaching form keeps the feedforward T_mf instead of u_smc's model inverse (SPEC §3).
+    const bool model_inverse = spec.form == TfSmcForm::Paper;
     switch (spec.kind) {
         case ControllerKind::OpenLoop: parts_.push_back(make_constant_torque(scenario.drive.torque_Nm)); break;
         case ControllerKind::Pid: parts_.push_back(make_pid(spec.pid)); break;
         case ControllerKind::Smc: parts_.push_back(make_sliding_mode(p, spec.smc)); break;
         case ControllerKind::TfSmc:
             parts_.push_back(make_torque_feedforward(p));
-            parts_.push_back(make_sliding_mode(p, spec.smc));
+            parts_.push_back(make_sliding_mode(p, spec.smc, model_inverse));
             break;
         case ControllerKind::TfSmcPid:
             parts_.push_back(make_torque_feedforward(p));
-            parts_.push_back(make_sliding_mode(p, spec.smc));
+            parts_.push_back(make_sliding_mode(p, spec.smc, model_inverse));
             parts_.push_back(make_pid(spec.pid));
             break;
     }
@@ -135,6 +141,16 @@ const char* controller_name(ControllerKind kind) { return kNames[static_cast<int
 std::optional<ControllerKind> controller_from_name(const std::string& name) {
     for (std::size_t i = 0; i < kNames.size(); ++i)
         if (name == kNames[i]) return static_cast<ControllerKind>(i);
+    return std::nullopt;
+}
+
+bool has_tf_form(ControllerKind kind) { return kind == ControllerKind::TfSmc || kind == ControllerKind::TfSmcPid; }
+
+const char* tf_smc_form_name(TfSmcForm form) { return form == TfSmcForm::Paper ? "paper" : "reaching"; }
+
+std::optional<TfSmcForm> tf_smc_form_from_name(const std::string& name) {
+    if (name == "paper") return TfSmcForm::Paper;
+    if (name == "reaching") return TfSmcForm::Reaching;
     return std::nullopt;
 }
 

@@ -58,7 +58,9 @@ private:
 // The parts, exposed for the unit tests of each equation.
 std::unique_ptr<ControlPart> make_constant_torque(double torque_Nm);
 std::unique_ptr<ControlPart> make_pid(const PidGains& gains);
-std::unique_ptr<ControlPart> make_sliding_mode(const PlantParams& plant, const SmcGains& gains);
+/// with_model_inverse = false leaves out (c+c_r) ω_r − c ω̂_b + k Δφ̂: the reaching part only.
+std::unique_ptr<ControlPart> make_sliding_mode(const PlantParams& plant, const SmcGains& gains,
+                                               bool with_model_inverse = true);
 std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& plant);
 
 }  // namespace stickslip

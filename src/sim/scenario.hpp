@@ -33,12 +33,24 @@ struct SmcGains {
 
 enum class ControllerKind { OpenLoop, Pid, Smc, TfSmc, TfSmcPid };
 
+/// The sliding part of TF-SMC and TF-SMC-PID (SPEC §3). Paper: T_mf + u_smc as published
+/// (counts the steady torque twice); Reaching: T_mf + only the reaching part of u_smc.
+enum class TfSmcForm { Paper, Reaching };
+
 /// One controller to run, with its gains (only the parts its kind uses matter).
 struct ControllerSpec {
     ControllerKind kind = ControllerKind::OpenLoop;
     PidGains pid;
     SmcGains smc;
+    TfSmcForm form = TfSmcForm::Paper;  ///< tf-smc and tf-smc-pid only
 };
+
+/// True for the kinds with a torque feedforward and a `form` (tf-smc, tf-smc-pid).
+bool has_tf_form(ControllerKind kind);
+/// "paper" or "reaching" (the scenario-file values).
+const char* tf_smc_form_name(TfSmcForm form);
+/// Inverse of tf_smc_form_name; nullopt for an unknown name.
+std::optional<TfSmcForm> tf_smc_form_from_name(const std::string& name);
 
 /// Name used in scenario JSON and on the command line ("open-loop", "pid", "smc", "tf-smc", "tf-smc-pid").
 const char* controller_name(ControllerKind kind);
@@ -71,6 +83,7 @@ struct Scenario {
     Drive drive;
     ObserverParams observer;
     std::vector<ControllerSpec> controllers;  ///< in file order
+    std::string gain_set;            ///< the gain-set file "controllers" named, as written; "" for inline gains
     std::optional<double> torque_limit_Nm;    ///< |T_m| clamp, N m
     int steps_per_second = 300;      ///< integrator step is 1/steps_per_second s (see README: step choice)
     double output_rate_hz = 100.0;   ///< trace sample rate; a whole divisor of steps_per_second

@@ -7,10 +7,15 @@
 
 namespace stickslip::tune {
 
-nlohmann::ordered_json controllers_snippet(const std::vector<SearchResult>& results) {
+nlohmann::ordered_json gain_set_json(const std::vector<SearchResult>& results, const std::vector<Scenario>& scenarios,
+                                     int budget) {
     nlohmann::ordered_json block = nlohmann::ordered_json::object();
     for (const auto& r : results) block[controller_name(r.kind)] = controller_gains_to_json(r.best.spec);
     nlohmann::ordered_json j;
+    j["description"] = "Gains found by stickslip tune (same objective and budget for every controller)";
+    j["tuned_on"] = nlohmann::ordered_json::array();
+    for (const Scenario& s : scenarios) j["tuned_on"].push_back(s.name);
+    j["budget"] = budget;
     j["controllers"] = std::move(block);
     return j;
 }

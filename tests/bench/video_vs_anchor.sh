@@ -18,8 +18,10 @@ trap 'rm -rf "$work"' EXIT
 "$here/.ci/deps" bench
 [ -x "$cli" ] || { echo "build first: cmake --build $build --target stickslip" >&2; exit 1; }
 
-# A 10-s version of the nominal scenario: 300 frames at 30 fps, real time.
-sed 's/"duration_s": 60/"duration_s": 10/' "$here/scenarios/nominal.json" > "$work/ten.json"
+# A 10-s version of the nominal scenario: 300 frames at 30 fps, real time (its gain set by
+# an absolute path, since the copy lives elsewhere).
+sed -e 's/"duration_s": 60/"duration_s": 10/' -e "s|\"gains/joint.json\"|\"$here/scenarios/gains/joint.json\"|" \
+    "$here/scenarios/nominal.json" > "$work/ten.json"
 
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 seconds() { /usr/bin/time -f %e "$@" 2>&1 >/dev/null | tail -1; }

@@ -41,6 +41,9 @@ protected:
         std::ifstream in(STICKSLIP_SOURCE_DIR "/scenarios/nominal.json");
         std::string text((std::istreambuf_iterator<char>(in)), {});
         text.replace(text.find("\"duration_s\": 60"), 16, "\"duration_s\": 2");
+        // The gain set it names, by an absolute path (a relative one would point into dir).
+        const std::string gains = "\"gains/joint.json\"";
+        text.replace(text.find(gains), gains.size(), "\"" STICKSLIP_SOURCE_DIR "/scenarios/gains/joint.json\"");
         std::ofstream(dir / "short.json") << text;
         scenario = (dir / "short.json").string();
     }

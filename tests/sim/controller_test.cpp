@@ -76,6 +76,40 @@ TEST(Controller, CompositesAreSumsOfTheirParts) {
     EXPECT_NEAR(total(ControllerKind::TfSmcPid), 10850.0 + 17231.5 + 3000.0, 1e-9);
 }
 
+TEST(Controller, ReachingFormKeepsTheFeedforwardAndOnlyTheReachingPart) {
+    // SPEC §3: T_m = T_mf + J_r [w_ref' - lambda (2 w_r - w_b_hat - w_ref) - eps sat(s/Phi) - eta s] (+ u_pid).
+    const Scenario s = testing::closed_loop_scenario();
+    const ControlInput in = example_input();
+    // T_mf = 6 * (425 + 50) + 8000; reaching = 2122 * (0.1 - 0.5 * 0 + 0.85 + 2 * 0.85); u_pid = 3000.
+    const double t_mf = 10850.0, reaching = 2122.0 * 2.65, u_pid = 3000.0;
+    EXPECT_NEAR(make_sliding_mode(s.plant, SmcGains{0.5, 1.0, 2.0, 1.0}, false)->torque(in, kMemory), reaching, 1e-9);
+    auto total = [&](ControllerKind kind, TfSmcForm form) {
+        ControllerSpec spec = testing::example_controller(kind);
+        spec.form = form;
+        return Controller(spec, s).torque(in, kMemory);
+    };
+    EXPECT_NEAR(total(ControllerKind::TfSmc, TfSmcForm::Reaching), t_mf + reaching, 1e-9);
+    EXPECT_NEAR(total(ControllerKind::TfSmcPid, TfSmcForm::Reaching), t_mf + reaching + u_pid, 1e-9);
+    // The paper form (the default) adds u_smc's model inverse 448.2*5 - 23.2*4 + 473*20 on top.
+    EXPECT_NEAR(total(ControllerKind::TfSmc, TfSmcForm::Paper), t_mf + 11608.2 + reaching, 1e-9);
+    EXPECT_EQ(testing::example_controller(ControllerKind::TfSmc).form, TfSmcForm::Paper);
+    // The sliding surface integrates the same in both forms.
+    ControllerSpec reach = testing::example_controller(ControllerKind::TfSmc);
+    reach.form = TfSmcForm::Reaching;
+    ControllerMemory paper_rates, reaching_rates;
+    Controller(testing::example_controller(ControllerKind::TfSmc), s).memory_rates(in, kMemory, 0, paper_rates);
+    Controller(reach, s).memory_rates(in, kMemory, 0, reaching_rates);
+    EXPECT_EQ(paper_rates.smc_sigma, reaching_rates.smc_sigma);
+}
+
+TEST(Controller, FormNamesRoundTrip) {
+    for (TfSmcForm f : {TfSmcForm::Paper, TfSmcForm::Reaching}) EXPECT_EQ(*tf_smc_form_from_name(tf_smc_form_name(f)), f);
+    EXPECT_STREQ(tf_smc_form_name(TfSmcForm::Reaching), "reaching");
+    EXPECT_FALSE(tf_smc_form_from_name("Paper").has_value());
+    EXPECT_TRUE(has_tf_form(ControllerKind::TfSmcPid));
+    EXPECT_FALSE(has_tf_form(ControllerKind::Smc));
+}
+
 TEST(Controller, NamesRoundTrip) {
     for (const auto& name : controller_names()) EXPECT_EQ(controller_name(*controller_from_name(name)), name);
     EXPECT_FALSE(controller_from_name("tf_smc").has_value());
