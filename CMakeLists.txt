@@ -36,6 +36,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src/run)
 add_subdirectory(src/sim)
+add_subdirectory(src/paper)
 add_subdirectory(src/io)
 add_subdirectory(src/tune)
 if(STICKSLIP_RENDER)

@@ -156,7 +156,7 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
     say("simulating " + std::to_string(run_count) + " runs of " + std::to_string(spec.scenarios.size()) + " scenarios");
     const std::vector<ScenarioRuns> runs = simulate_report(spec);
     throw_if_cancelled(options.cancel);
-    ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    ReportContext ctx{&spec, &runs, compute_claims(runs), {}};
     const std::vector<PagePlan> pages = plan_pages(ctx);
 
     // The pages are drawn (recorded) here, before any video frame: the shared glyph atlas then

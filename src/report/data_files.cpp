@@ -52,6 +52,23 @@ std::string html_subscripts(const std::string& escaped) {
     return out + symbols->substr(from);
 }
 
+/// Page markup to plain text: "ω_{ref}" -> "ω_ref".
+std::string plain_text(const std::string& marked) {
+    std::string out;
+    for (std::size_t i = 0; i < marked.size(); ++i) {
+        if (marked[i] == '_' && i + 1 < marked.size() && marked[i + 1] == '{') {
+            const std::size_t close = marked.find('}', i);
+            if (close != std::string::npos) {
+                out += '_' + marked.substr(i + 2, close - i - 2);
+                i = close;
+                continue;
+            }
+        }
+        out += marked[i];
+    }
+    return out;
+}
+
 std::string hex(render::Color c) {
     char buf[8];
     std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
@@ -65,27 +82,40 @@ std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; 
 std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
 
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
+    const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json(nullptr) : ordered_json(v); };
+    const auto names = [](const std::vector<ControllerKind>& kinds) {
+        ordered_json a = ordered_json::array();
+        for (ControllerKind k : kinds) a.push_back(controller_name(k));
+        return a;
+    };
     ordered_json out = ordered_json::array();
     for (const ClaimResult& c : claims) {
         ordered_json j;
         j["id"] = c.id;
-        j["scenario"] = c.scenario;
-        j["statement"] = c.statement;
-        j["verdict"] = verdict_name(c.verdict);
-        j["reason"] = c.reason;
+        j["scenario"] = text_or_null(c.scenario);
+        j["protocol"] = text_or_null(c.protocol);
+        j["statement"] = plain_text(claim_statement(c));
+        j["verdict"] = paper::verdict_name(c.verdict);
+        j["reason"] = claim_reason(c);
         j["checks"] = ordered_json::array();
         for (const ClaimCheck& k : c.checks) {
             ordered_json cj;
-            cj["name"] = k.name;
-            cj["rule"] = k.rule;
+            cj["check"] = paper::rule_key(k.rule);
+            cj["subjects"] = names(k.subjects);
+            cj["others"] = names(k.others);
+            cj["threshold"] = k.threshold;
+            cj["threshold_unit"] = k.threshold_unit;
             cj["passed"] = k.passed;
+            cj["title"] = plain_text(check_title(k));
+            cj["rule"] = plain_text(check_rule(k));
             cj["measured"] = ordered_json::array();
             for (const Measured& m : k.measured) {
                 ordered_json mj;
-                mj["quantity"] = m.quantity;
+                mj["quantity"] = paper::quantity_key(m.quantity);
+                mj["controller"] = m.controller ? ordered_json(controller_name(*m.controller)) : ordered_json(nullptr);
                 mj["value"] = number_or_null(m.value);
                 mj["unit"] = m.unit;
-                if (!m.value) mj["absent"] = m.absent;
+                if (!m.value) mj["absent"] = plain_text(measured_value(m));
                 cj["measured"].push_back(std::move(mj));
             }
             j["checks"].push_back(std::move(cj));
@@ -167,12 +197,16 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
     if (!ctx.claims.empty() && std::any_of(spec.pages.begin(), spec.pages.end(), [](PageKind k) { return k == PageKind::Claims; })) {
         h += "<h2 id=\"claims\">The paper's claims</h2>\n<ul class=\"claims\">\n";
         for (const ClaimResult& c : ctx.claims) {
-            std::string statement = c.statement;  // "Open loop: a stick-slip ..." -> "a stick-slip ..."
-            if (const auto colon = statement.find(": "); colon != std::string::npos && colon < 24) statement = statement.substr(colon + 2);
             const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
-            h += "<li data-claim=\"" + html_escape(c.id) + "\" data-verdict=\"" + verdict_name(c.verdict) +
-                 "\"><span class=\"badge " + cls + "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) +
-                 "</b> (" + html_escape(c.scenario) + "): " + html_escape(statement) + "</li>\n";
+            h += "<li data-claim=\"" + html_escape(c.id) + "\"";
+            if (!c.protocol.empty()) h += " data-protocol=\"" + html_escape(c.protocol) + "\"";
+            h += " data-verdict=\"" + std::string(paper::verdict_name(c.verdict)) + "\"><span class=\"badge " + cls +
+                 "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) + "</b> (" +
+                 html_escape(c.protocol.empty() ? c.scenario : claim_context(c)) +
+                 "): " + html_subscripts(html_escape(plain_text(claim_statement(c))));
+            if (c.verdict == Verdict::NotEvaluated && !c.gaps.empty())
+                h += " <i>Not evaluated: " + html_escape(claim_reason(c)) + ".</i>";
+            h += "</li>\n";
         }
         h += "</ul>\n";
     }

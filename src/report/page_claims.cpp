@@ -1,4 +1,5 @@
-// Claims C1-C4: each claim's verdict with the checks and numbers behind it.
+// Claims C1-C4 and the envelope claims C3e/C4e: each claim's verdict with the checks and
+// numbers behind it. Point claims fill two columns, the envelope claims a third.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,28 +19,11 @@ Color verdict_color(Verdict v) {
     return theme::not_evaluated;
 }
 
-/// Four significant digits, trailing zeros dropped.
-std::string short_num(double v) {
-    if (std::abs(v) < 1e-9) return "0";  // rounding noise of a difference, e.g. 8e-14 %
-    std::string s = sig(v, 4);
-    if (s.find('.') != std::string::npos && s.find('e') == std::string::npos) {
-        while (!s.empty() && s.back() == '0') s.pop_back();
-        if (!s.empty() && s.back() == '.') s.pop_back();
-    }
-    return s;
-}
-
 std::string measured_text(const std::vector<Measured>& ms) {
     std::string out;
     for (const Measured& m : ms) {
         if (!out.empty()) out += kMiddleDot;
-        out += pretty(m.quantity) + " ";
-        if (m.value) {
-            out += short_num(*m.value);
-            if (!m.unit.empty()) out += (m.unit == "%" ? " %" : " " + m.unit);
-        } else {
-            out += m.absent.empty() ? "\xE2\x80\x94" : m.absent;
-        }
+        out += measured_label(m) + " " + measured_value(m);
     }
     return out;
 }
@@ -68,7 +52,6 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
     TextStyle scen = text_style(c, type::body * f, theme::muted);
     scen.subscripts = false;
     TextStyle statement = text_style(c, type::body * f, theme::text_secondary);
-    statement.subscripts = false;
     TextStyle check = text_style(c, (type::body - 1) * f, theme::text, render::FontFace::Bold);
     TextStyle measured = text_style(c, type::small * f, theme::text);
     TextStyle rule = text_style(c, (type::small - 1) * f, theme::muted);
@@ -77,22 +60,20 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
     float y = card.y + 42 * u * f;
     if (draw) {
         const float iw = c.text({card.x + pad, y}, cl.id, id);
-        c.text({card.x + pad + iw + 14 * u, y}, "on " + cl.scenario, scen);
+        c.text({card.x + pad + iw + 14 * u, y}, claim_context(cl), scen);
         draw_badge(c, card.right() - pad, y - 9 * u * f, verdict_label(cl.verdict), verdict_color(cl.verdict), type::small * f);
     }
     y += 30 * u * f;
     // The claim as the paper states it (left out when the page is short of room: the checks
     // below spell it out).
     if (with_statement) {
-        std::string text = cl.statement;
-        if (const auto colon = text.find(": "); colon != std::string::npos && colon < 24) text = text.substr(colon + 2);
-        for (const auto& l : wrap_text(c, pretty(text), statement, w)) {
+        for (const auto& l : wrap_text(c, claim_statement(cl), statement, w)) {
             if (draw) c.text({card.x + pad, y}, l, statement);
             y += lh_body;
         }
     }
-    if (cl.verdict == Verdict::NotEvaluated && !cl.reason.empty()) {
-        for (const auto& l : wrap_text(c, "Not evaluated: " + cl.reason, check, w)) {
+    if (cl.verdict == Verdict::NotEvaluated && !cl.gaps.empty()) {
+        for (const auto& l : wrap_text(c, "Not evaluated: " + claim_reason(cl), check, w)) {
             if (draw) c.text({card.x + pad, y}, l, check);
             y += lh_body;
         }
@@ -105,9 +86,7 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
         if (draw) c.fill_rect({card.x + pad, std::round(y - 4 * u), w, std::max(1.0f, std::round(u))}, theme::rule);
         y += 22 * u * f;
         if (draw) draw_mark(c, {card.x + pad + mark_r, y - 6 * u * f}, mark_r, k.passed);
-        std::string name = pretty(k.name);
-        if (!name.empty() && name[0] >= 'a' && name[0] <= 'z') name[0] = static_cast<char>(name[0] - 'a' + 'A');
-        for (const auto& l : wrap_text(c, name, check, tw)) {
+        for (const auto& l : wrap_text(c, check_title(k), check, tw)) {
             if (draw) c.text({tx, y}, l, check);
             y += lh_body;
         }
@@ -115,7 +94,7 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
             if (draw) c.text({tx, y}, l, measured);
             y += lh_small;
         }
-        for (const auto& l : wrap_text(c, "rule: " + pretty(k.rule), rule, tw)) {
+        for (const auto& l : wrap_text(c, "rule: " + check_rule(k), rule, tw)) {
             if (draw) c.text({tx, y}, l, rule);
             y += lh_small;
         }
@@ -130,29 +109,51 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     const float gap = std::round(24 * u);
     const auto& claims = ctx.claims;
     if (claims.empty()) return;
-    const float col_w = std::floor((content.w - gap) / 2);
-    // Claims alternate between the columns (C1 C3 | C2 C4).
+    // Point claims alternate between two columns (C1 C3 | C2 C4); envelope claims (those with
+    // a protocol) stack in a narrower third column.
     std::vector<std::vector<std::size_t>> columns(2);
-    for (std::size_t i = 0; i < claims.size(); ++i) columns[i % 2].push_back(i);
+    std::size_t point = 0;
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+        if (!claims[i].protocol.empty()) {
+            if (columns.size() < 3) columns.emplace_back();
+            columns[2].push_back(i);
+        } else {
+            columns[point++ % 2].push_back(i);
+        }
+    }
+    std::vector<float> weight(columns.size(), 1.0f);
+    if (columns.size() == 3) weight[2] = 0.78f;
+    float weights = 0;
+    for (float w : weight) weights += w;
+    const float usable = content.w - gap * float(columns.size() - 1);
+    std::vector<Rect> col_rect;
+    float x = content.x;
+    for (std::size_t ci = 0; ci < columns.size(); ++ci) {
+        const float w = ci + 1 == columns.size() ? content.right() - x : std::floor(usable * weight[ci] / weights);
+        col_rect.push_back({x, content.y, w, content.h});
+        x += w + gap;
+    }
     // The largest type that fits: first with the claims' statements, then without them.
     std::vector<float> needed(claims.size());
     const auto fits = [&](float scale, bool statements) {
         bool ok = true;
-        for (const auto& col : columns) {
+        for (std::size_t ci = 0; ci < columns.size(); ++ci) {
             float total = 0;
-            for (std::size_t i : col) {
-                needed[i] = claim_card(c, claims[i], {0, 0, col_w, 0}, scale, statements, false);
+            for (std::size_t i : columns[ci]) {
+                needed[i] = claim_card(c, claims[i], {0, 0, col_rect[ci].w, 0}, scale, statements, false);
                 total += needed[i];
             }
-            total += gap * float(col.size() > 0 ? col.size() - 1 : 0);
+            total += gap * float(columns[ci].size() > 0 ? columns[ci].size() - 1 : 0);
             ok = ok && total <= content.h;
         }
         return ok;
     };
     float scale = 1.0f;
     bool statements = true;
-    if (!fits(1.0f, true)) {
+    while (scale > 0.8f && !fits(scale, true)) scale -= 0.02f;
+    if (!fits(scale, true)) {
         statements = false;
+        scale = 1.0f;
         while (scale > 0.6f && !fits(scale, false)) scale -= 0.02f;
     }
     fits(scale, statements);
@@ -164,10 +165,9 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         float y = content.y;
         for (std::size_t k = 0; k < col.size(); ++k) {
             const std::size_t i = col[k];
-            // Spread the spare height over the cards so both columns end on the same line.
+            // Spread the spare height over the cards so every column ends on the same line.
             const float h = k + 1 == col.size() ? content.bottom() - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
-            const Rect card{content.x + (col_w + gap) * float(ci), y, ci == 1 ? content.right() - (content.x + col_w + gap) : col_w, h};
-            claim_card(c, claims[i], card, scale, statements, true);
+            claim_card(c, claims[i], {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, true);
             y += h + gap;
         }
     }

@@ -225,8 +225,14 @@ std::string pid_gains(const PidGains& g) {
            "K_d = " + num(g.K_d) + " N m s\xC2\xB2/rad" + kMiddleDot + "N = " + num(g.N) + " 1/s";
 }
 
+/// "paper form" / "reaching form" for TF-SMC and TF-SMC-PID (SPEC §3), "" otherwise.
+std::string form_text(const ControllerSpec& spec) {
+    if (!has_tf_form(spec.kind)) return "";
+    return std::string(tf_smc_form_name(spec.form)) + " form" + kMiddleDot;
+}
+
 bool same_gains(const ControllerSpec& a, const ControllerSpec& b) {
-    return a.smc.lambda == b.smc.lambda && a.smc.epsilon == b.smc.epsilon && a.smc.eta == b.smc.eta &&
+    return a.form == b.form && a.smc.lambda == b.smc.lambda && a.smc.epsilon == b.smc.epsilon && a.smc.eta == b.smc.eta &&
            a.smc.boundary == b.smc.boundary && a.pid.K_p == b.pid.K_p && a.pid.K_i == b.pid.K_i &&
            a.pid.K_d == b.pid.K_d && a.pid.N == b.pid.N;
 }
@@ -245,7 +251,10 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
             for (const ControllerSpec& other : r.specs)
                 for (const ControllerSpec& mine : closed->specs)
                     if (other.kind == mine.kind && !same_gains(other, mine)) one_set = false;
-    const Rect inner = draw_card(c, card, "Controllers", one_set ? "gains as run; one set serves every scenario" : "gains as run");
+    std::string note = "gains as run";
+    if (closed && one_set && !closed->scenario().gain_set.empty()) note += " (" + closed->scenario().gain_set + ")";
+    if (one_set) note += "; one set serves every scenario";
+    const Rect inner = draw_card(c, card, "Controllers", note);
     TextStyle name = text_style(c, type::body + 2, theme::text, render::FontFace::Bold);
     TextStyle blurb = text_style(c, type::body, theme::text_secondary);
     TextStyle gains = text_style(c, type::small, theme::muted);
@@ -272,7 +281,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     if (!closed) return;
     for (const ControllerSpec& spec : closed->specs) {
         std::vector<std::string> lines;
-        if (spec.kind != ControllerKind::Pid) lines.push_back(smc_gains(spec.smc));
+        if (spec.kind != ControllerKind::Pid) lines.push_back(form_text(spec) + smc_gains(spec.smc));
         if (spec.kind == ControllerKind::Pid || spec.kind == ControllerKind::TfSmcPid) lines.push_back(pid_gains(spec.pid));
         bool differs = false;
         for (const ScenarioRuns& r : *ctx.runs)

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "paper/limit_cycle.hpp"
 #include "render/scene.hpp"
 #include "report/pages_detail.hpp"
+#include "sim/metrics.hpp"
 
 namespace stickslip::report::detail {
 
@@ -57,7 +59,9 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
     std::vector<TableColumn> columns;
     columns.push_back({"Controller", "", HAlign::Left, 150});
     for (const auto& mc : cols) columns.push_back({mc.header, mc.unit, HAlign::Right, 0});
-    columns.push_back({"Stick-slip", "SSI < 0.05", HAlign::Left, 0});
+    char rule[32];
+    std::snprintf(rule, sizeof rule, "SSI < %g", kSuppressedSsi);
+    columns.push_back({"Stick-slip", rule, HAlign::Left, 0});
     std::vector<const Metrics*> ms;
     for (const RunResult* r : runs) ms.push_back(&r->metrics);
     const auto best = best_marks(ms);
@@ -162,7 +166,7 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
     const Rect cycle_card{right_x, content.y, right_w, top_h};
     const Rect figures_card{right_x, content.y + top_h + gap, right_w, content.h - top_h - gap};
 
-    const LimitCycle lc = analyse_limit_cycle(t, s.metrics_window_s);
+    const paper::LimitCycle lc = paper::analyse_limit_cycle(t, s.metrics_window_s);
     const double end = t.t_s.back();
     const AxisSpec time = time_axis(s.duration_s);
     double lo = 0, hi = 0;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "report/pages_detail.hpp"
+#include "sim/metrics.hpp"
 
 namespace stickslip::report::detail {
 
@@ -17,8 +18,15 @@ struct Chart {
     double scale;
     double (*value)(const Metrics&);  ///< NaN: no value; +inf: "never"
     double threshold;                 ///< drawn as a dashed line when > 0
-    const char* threshold_label;
+    std::string threshold_label;
 };
+
+/// "0.05": the shortest %g form.
+std::string compact(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
 
 double ssi_of(const Metrics& m) { return m.ssi; }
 double settling_of(const Metrics& m) {
@@ -126,8 +134,8 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
     }
     const auto& controllers = ctx.spec->controllers;
     const Chart charts[] = {
-        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "\xE2\x80\x93", 1, ssi_of, 0.05,
-         "suppressed below 0.05"},
+        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "\xE2\x80\x93", 1, ssi_of, kSuppressedSsi,
+         "suppressed below " + compact(kSuppressedSsi)},
         {"Settling time", "5 % band, to the end", "s", 1, settling_of, 0, ""},
         {"Bit-speed overshoot", "over \xCF\x89_{ref}", "%", 1, overshoot_of, 0, ""},
         {"Bit-speed peak-to-peak", "over the metrics window", "rad/s", 1, p2p_of, 0, ""},

@@ -136,35 +136,6 @@ void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextSt
 
 const char* display_name(ControllerKind kind) { return render::controller_display_name(kind); }
 
-std::string pretty(const std::string& text) {
-    std::string out;
-    std::size_t i = 0;
-    // Word by word: controller names to their display form.
-    while (i < text.size()) {
-        std::size_t j = i;
-        while (j < text.size() && text[j] != ' ' && text[j] != ',' && text[j] != ';' && text[j] != ':' && text[j] != ')' &&
-               text[j] != '(')
-            ++j;
-        std::string word = text.substr(i, j - i);
-        const bool possessive = word.size() > 2 && word.compare(word.size() - 2, 2, "'s") == 0;
-        const std::string stem = possessive ? word.substr(0, word.size() - 2) : word;
-        if (const auto kind = controller_from_name(stem)) word = std::string(display_name(*kind)) + (possessive ? "'s" : "");
-        if (word == "ssi") word = "SSI";
-        out += word;
-        if (j < text.size()) out += text[j];
-        i = j + 1;
-    }
-    const std::pair<const char*, const char*> swaps[] = {
-        {">=", "\xE2\x89\xA5"}, {"<=", "\xE2\x89\xA4"}, {"+-", "\xC2\xB1"},     {"omega_r", "\xCF\x89_r"},
-        {"omega_b", "\xCF\x89_b"}, {" - ", " \xE2\x80\x93 "}, {" -- ", " \xE2\x80\x93 "}, {" x ", " \xC3\x97 "}, {"\xC2\xA7", "section "},
-    };
-    for (const auto& [from, to] : swaps) {
-        for (std::size_t p = out.find(from); p != std::string::npos; p = out.find(from, p + std::strlen(to)))
-            out.replace(p, std::strlen(from), to);
-    }
-    return out;
-}
-
 std::string scenario_summary(const Scenario& s, bool with_window) {
     char buf[96];
     std::string out;
@@ -231,10 +202,13 @@ std::string metric_text(const Metrics& m, std::size_t j) {
 
 using namespace detail;
 
-std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs) {
-    ClaimInputs in;
+std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs,
+                                        const std::vector<paper::EnvelopeInputs>& envelopes) {
+    paper::ClaimInputs in;
     for (const ScenarioRuns& s : runs) in.runs[s.scenario().name] = s.runs;
-    return evaluate_claims(in);
+    std::vector<ClaimResult> claims = paper::evaluate_claims(in);
+    for (ClaimResult& c : paper::evaluate_envelope_claims(envelopes)) claims.push_back(std::move(c));
+    return claims;
 }
 
 const char* verdict_label(Verdict v) {
@@ -283,9 +257,10 @@ std::vector<PagePlan> plan_pages(const ReportContext& ctx) {
             case PageKind::Claims: {
                 int held = 0;
                 for (const auto& c : ctx.claims) held += c.verdict == Verdict::Holds;
-                char buf[160];
+                char buf[200];
                 std::snprintf(buf, sizeof buf,
-                              "The paper's claims C1\xE2\x80\x93" "C4 tested against the metrics: %d of %zu reproduced.",
+                              "The paper's claims C1\xE2\x80\x93" "C4 and their envelope forms C3e, C4e per gain "
+                              "protocol, tested against the metrics: %d of %zu reproduced.",
                               held, ctx.claims.size());
                 add(kind, -1, "claims", "Claims", buf);
                 break;
@@ -355,7 +330,7 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
             char buf[200];
             std::snprintf(buf, sizeof buf,
                           "%d of %zu claims reproduced (%d evaluated)%sverdicts computed from the metrics by "
-                          "src/sim/claims, not written by hand",
+                          "src/paper, not written by hand",
                           held, ctx.claims.size(), evaluated, kMiddleDot);
             h.subtitle = buf;
             const Rect content = draw_page_frame(c, h);

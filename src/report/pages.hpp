@@ -6,8 +6,9 @@
 
 #include "render/canvas.hpp"
 #include "report/report_spec.hpp"
+#include "paper/envelope_claims.hpp"
+#include "report/claim_words.hpp"
 #include "report/runs.hpp"
-#include "sim/claims.hpp"
 
 namespace stickslip::report {
 
@@ -15,12 +16,15 @@ namespace stickslip::report {
 struct ReportContext {
     const ReportSpec* spec = nullptr;
     const std::vector<ScenarioRuns>* runs = nullptr;
-    std::vector<ClaimResult> claims;
+    std::vector<ClaimResult> claims;              ///< compute_claims(runs, envelopes)
+    std::vector<paper::EnvelopeInputs> envelopes; ///< one per gain protocol mapped; empty: no maps
 };
 
-/// The claims C1-C4, computed from the runs (scenarios named open-loop, nominal, low-speed,
-/// high-wob; the others are ignored, missing ones make a claim "not evaluated").
-std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs);
+/// The claims C1-C4, computed from the runs (the scenarios of paper::kClaimScenarios; the
+/// others are ignored, missing ones make a claim "not evaluated"), then C3e and C4e for each
+/// protocol of paper::kProtocols ("not evaluated" for a protocol without envelope inputs).
+std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs,
+                                        const std::vector<paper::EnvelopeInputs>& envelopes = {});
 
 struct PagePlan {
     PageKind kind = PageKind::Cover;

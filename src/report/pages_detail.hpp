@@ -53,8 +53,6 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
 
 /// Controller display name ("TF-SMC-PID").
 const char* display_name(ControllerKind kind);
-/// Claim text made typographic: controller names in display form, >= as ≥, omega_r as ω_r.
-std::string pretty(const std::string& text);
 /// User text with "W_ob"-style symbols (one character, then '_'): the word after '_' as the
 /// subscript ("W_{ob}"). nullopt when some underscore is literal ("weak_pid"): draw the text
 /// without subscripts then.

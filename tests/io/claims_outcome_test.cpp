@@ -1,6 +1,6 @@
-// The paper's claims on the shipped scenarios with the shipped (tuned) gains: the outcomes
-// docs-gains.md reports. A change in the physics, the controllers or the gains that moves
-// any check shows up here; update the README fragment together with this test.
+// The paper's claims on the shipped scenarios with the shipped (joint) gains, under both
+// TF-SMC forms: the outcomes the README reports. A change in the physics, the controllers or
+// the gains that moves any check shows up here; update the README fragment with this test.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,33 +9,37 @@
 #include <vector>
 
 #include "io/scenario_json.hpp"
-#include "sim/claims.hpp"
+#include "paper/claims.hpp"
+#include "paper/claims_dump.hpp"
 
 namespace stickslip {
 namespace {
+
+using namespace paper;
 
 namespace fs = std::filesystem;
 
 fs::path scenario_file(const std::string& name) { return fs::path(STICKSLIP_SOURCE_DIR) / "scenarios" / (name + ".json"); }
 
-const ClaimInputs& shipped_results() {
-    static const ClaimInputs inputs = [] {
-        ClaimInputs in;
-        for (const char* name : {"open-loop", "nominal", "low-speed", "high-wob"}) {
-            const Scenario s = load_scenario(scenario_file(name));
-            SimulateOptions options;
-            options.keep_trace = s.drive.open_loop;  // C1 reads the open-loop trace
-            for (const auto& spec : s.controllers) in.runs[s.name].push_back(simulate(s, spec, options));
+/// Every run of the shipped scenarios, with TF-SMC and TF-SMC-PID in the given form.
+ClaimInputs shipped_results(TfSmcForm form) {
+    ClaimInputs in;
+    for (const char* name : {"open-loop", "nominal", "low-speed", "high-wob"}) {
+        const Scenario s = load_scenario(scenario_file(name));
+        SimulateOptions options;
+        options.keep_trace = s.drive.open_loop;  // C1 reads the open-loop trace
+        for (ControllerSpec spec : s.controllers) {
+            spec.form = form;
+            in.runs[s.name].push_back(simulate(s, spec, options));
         }
-        return in;
-    }();
-    return inputs;
+    }
+    return in;
 }
 
-/// check name -> passed, for one claim.
+/// check rule -> passed, for one claim.
 std::map<std::string, bool> outcome(const ClaimResult& c) {
     std::map<std::string, bool> m;
-    for (const auto& k : c.checks) m[k.name] = k.passed;
+    for (const auto& k : c.checks) m[rule_key(k.rule)] = k.passed;
     return m;
 }
 
@@ -59,49 +63,68 @@ TEST(ShippedScenarios, OneGainSetServesAllThreeClosedLoopScenarios) {
     }
 }
 
+using Outcome = std::map<std::string, bool>;
+
 TEST(ShippedScenarios, ClaimOutcomesAreThoseTheReadmeReports) {
-    const auto claims = evaluate_claims(shipped_results());
+    const auto claims = evaluate_claims(shipped_results(TfSmcForm::Paper));
     ASSERT_EQ(claims.size(), 4u);
-    const std::string text = claims_text(claims);
+    const std::string text = claims_dump(claims);
 
     // C1: the open-loop limit cycle reproduces.
     EXPECT_EQ(claims[0].verdict, Verdict::Holds) << text;
-    EXPECT_EQ(outcome(claims[0]), (std::map<std::string, bool>{
-                                      {"stick-slip present", true},
-                                      {"the bit sticks once per cycle of a periodic limit cycle", true},
-                                      {"the bit spins at about twice its mean speed", true},
-                                      {"the top-drive speed oscillates", true},
-                                      {"the top-drive oscillation is periodic, at the limit-cycle period", true},
-                                  }))
+    EXPECT_EQ(outcome(claims[0]), (Outcome{{"stick_slip_present", true},
+                                           {"periodic_sticking", true},
+                                           {"peak_about_twice_mean", true},
+                                           {"top_drive_oscillates", true},
+                                           {"top_drive_periodic", true}}))
         << text;
 
-    // C2: every controller suppresses stick-slip, but the ranking the paper reports does not appear.
+    // C2: every controller suppresses stick-slip, but the ranking the paper reports does not
+    // appear; on oscillation p2p SMC (11.6 rad/s) is lowest, TF-SMC-PID (13.3) second.
     EXPECT_EQ(claims[1].verdict, Verdict::DoesNotHold) << text;
-    EXPECT_EQ(outcome(claims[1]), (std::map<std::string, bool>{
-                                      {"all four suppress stick-slip", true},
-                                      {"SMC, TF-SMC and TF-SMC-PID settle within 20 s", false},
-                                      {"PID is clearly worse on bit speed", false},
-                                      {"TF-SMC-PID has the lowest bit-speed overshoot", false},
-                                      {"TF-SMC-PID has the lowest bit-speed peak-to-peak", false},
-                                  }))
+    EXPECT_EQ(outcome(claims[1]), (Outcome{{"suppress", true},
+                                           {"settle_within", false},
+                                           {"clearly_worse_itae", false},
+                                           {"lowest_overshoot", false},
+                                           {"lowest_oscillation_p2p", false}}))
         << text;
 
     // C3: with equally tuned gains, PID and SMC also suppress stick-slip at 5.5 rad/s.
     EXPECT_EQ(claims[2].verdict, Verdict::DoesNotHold) << text;
-    EXPECT_EQ(outcome(claims[2]), (std::map<std::string, bool>{
-                                      {"TF-SMC and TF-SMC-PID suppress stick-slip", true},
-                                      {"SMC and PID do not suppress stick-slip", false},
-                                  }))
-        << text;
+    EXPECT_EQ(outcome(claims[2]), (Outcome{{"suppress", true}, {"do_not_suppress", false}})) << text;
 
-    // C4: PID also suppresses stick-slip at 150 kN.
+    // C4: PID also suppresses stick-slip at 150 kN; the TF variants settle faster but their
+    // oscillation p2p (23.8, 19.4 rad/s) is above SMC's (17.9).
     EXPECT_EQ(claims[3].verdict, Verdict::DoesNotHold) << text;
-    EXPECT_EQ(outcome(claims[3]), (std::map<std::string, bool>{
-                                      {"PID does not suppress stick-slip", false},
-                                      {"TF-SMC-PID, TF-SMC and SMC suppress stick-slip", true},
-                                      {"TF-SMC and TF-SMC-PID respond faster than SMC", true},
-                                      {"TF-SMC and TF-SMC-PID have lower peak-to-peak than SMC", true},
-                                  }))
+    EXPECT_EQ(outcome(claims[3]), (Outcome{{"do_not_suppress", false},
+                                           {"suppress", true},
+                                           {"settle_faster", true},
+                                           {"lower_oscillation_p2p", false}}))
+        << text;
+}
+
+TEST(ShippedScenarios, ClaimOutcomesUnderTheReachingForm) {
+    // The same (joint) gains with TF-SMC and TF-SMC-PID in the reaching form of SPEC §3.
+    const auto claims = evaluate_claims(shipped_results(TfSmcForm::Reaching));
+    ASSERT_EQ(claims.size(), 4u);
+    const std::string text = claims_dump(claims);
+    EXPECT_EQ(claims[0].verdict, Verdict::Holds) << text;  // open loop: no controller involved
+    // C2: TF-SMC-PID now has the lowest oscillation p2p (11.0 rad/s), still not the lowest overshoot.
+    EXPECT_EQ(claims[1].verdict, Verdict::DoesNotHold) << text;
+    EXPECT_EQ(outcome(claims[1]), (Outcome{{"suppress", true},
+                                           {"settle_within", false},
+                                           {"clearly_worse_itae", false},
+                                           {"lowest_overshoot", false},
+                                           {"lowest_oscillation_p2p", true}}))
+        << text;
+    EXPECT_EQ(claims[2].verdict, Verdict::DoesNotHold) << text;
+    EXPECT_EQ(outcome(claims[2]), (Outcome{{"suppress", true}, {"do_not_suppress", false}})) << text;
+    // C4: everything but "PID no longer suppresses" holds.
+    EXPECT_EQ(claims[3].verdict, Verdict::DoesNotHold) << text;
+    EXPECT_EQ(outcome(claims[3]), (Outcome{{"do_not_suppress", false},
+                                           {"suppress", true},
+                                           {"settle_faster", true},
+                                           {"lower_oscillation_p2p", true}}))
         << text;
 }
 

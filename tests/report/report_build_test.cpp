@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <chrono>
 #include <map>
 #include <regex>
@@ -18,7 +19,7 @@
 #include "report/report_spec.hpp"
 #include "report/runs.hpp"
 #include "report_test_util.hpp"
-#include "sim/claims.hpp"
+#include "paper/claims.hpp"
 #include "video/mp4_reader.hpp"
 
 namespace stickslip::report {
@@ -157,7 +158,7 @@ TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
     const fs::path out = built_report();
     const json metrics = json::parse(test::read_text(out / "data" / "metrics.json"));
     // The claims recomputed from nothing but the data files...
-    ClaimInputs in;
+    paper::ClaimInputs in;
     for (const json& s : metrics["scenarios"]) {
         const std::string name = s["scenario"];
         const std::string csv = test::read_text(out / s["files"]["csv"].get<std::string>());
@@ -169,21 +170,33 @@ TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
             in.runs[name].push_back(std::move(run));
         }
     }
-    const std::vector<ClaimResult> recomputed = evaluate_claims(in);
+    std::vector<ClaimResult> recomputed = paper::evaluate_claims(in);
+    ASSERT_EQ(recomputed.size(), 4u);
+    for (ClaimResult& c : paper::evaluate_envelope_claims({})) recomputed.push_back(std::move(c));  // no maps here
     const json& written = metrics["claims"];
     ASSERT_EQ(written.size(), recomputed.size());
-    ASSERT_EQ(recomputed.size(), 4u);
+    ASSERT_EQ(recomputed.size(), 8u);
     for (std::size_t i = 0; i < recomputed.size(); ++i) {
         EXPECT_EQ(written[i]["id"], recomputed[i].id);
-        EXPECT_EQ(written[i]["verdict"], verdict_name(recomputed[i].verdict)) << recomputed[i].id;
+        EXPECT_EQ(written[i]["protocol"], recomputed[i].protocol.empty() ? json(nullptr) : json(recomputed[i].protocol));
+        EXPECT_EQ(written[i]["verdict"], paper::verdict_name(recomputed[i].verdict)) << recomputed[i].id;
         ASSERT_EQ(written[i]["checks"].size(), recomputed[i].checks.size());
-        for (std::size_t k = 0; k < recomputed[i].checks.size(); ++k)
-            EXPECT_EQ(written[i]["checks"][k]["passed"], recomputed[i].checks[k].passed) << recomputed[i].checks[k].name;
+        for (std::size_t k = 0; k < recomputed[i].checks.size(); ++k) {
+            EXPECT_EQ(written[i]["checks"][k]["check"], paper::rule_key(recomputed[i].checks[k].rule));
+            EXPECT_EQ(written[i]["checks"][k]["passed"], recomputed[i].checks[k].passed) << written[i]["checks"][k]["title"];
+        }
+    }
+    // The envelope claims are there for both protocols, "not evaluated" without maps.
+    for (std::size_t i = 4; i < 8; ++i) {
+        EXPECT_EQ(written[i]["id"], i % 2 == 0 ? "C3e" : "C4e");
+        EXPECT_EQ(written[i]["protocol"], i < 6 ? "joint" : "design-point");
+        EXPECT_EQ(written[i]["verdict"], "not evaluated");
+        EXPECT_NE(written[i]["reason"].get<std::string>().find("no envelope map"), std::string::npos);
     }
     // ...and the page: the verdict badges it draws, in order.
     const ReportSpec spec = load_report(test::fixtures() / "small" / "report.json");
     const auto runs = simulate_report(spec);
-    ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    ReportContext ctx{&spec, &runs, compute_claims(runs), {}};
     const auto pages = plan_pages(ctx);
     std::size_t claims_page = pages.size();
     for (std::size_t i = 0; i < pages.size(); ++i)
@@ -191,18 +204,31 @@ TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
     ASSERT_LT(claims_page, pages.size());
     render::Canvas canvas(1920, 1080);
     draw_page(canvas, ctx, pages, claims_page);
-    std::map<std::string, std::string> badge_of;  // claim id -> the badge drawn on its card
+    // Cards in order: an id (C1 .. C4e), its context ("envelope map, joint gains"), its badge.
+    std::vector<std::pair<std::string, std::string>> badges;  // (card, verdict)
     std::string current;
     for (const auto& t : canvas.list().texts) {
-        if (t.text.size() == 2 && t.text[0] == 'C') current = t.text;
+        if ((t.text.size() == 2 || t.text.size() == 3) && t.text[0] == 'C' && std::isdigit(static_cast<unsigned char>(t.text[1])))
+            current = t.text;
+        if (t.text.rfind("envelope map, ", 0) == 0) current += " " + t.text.substr(14);
         for (Verdict v : {Verdict::Holds, Verdict::DoesNotHold, Verdict::NotEvaluated})
-            if (t.text == verdict_label(v) && !current.empty()) badge_of[current] = verdict_name(v);
+            if (t.text == verdict_label(v) && !current.empty()) badges.emplace_back(current, paper::verdict_name(v));
     }
-    for (const json& c : written) EXPECT_EQ(badge_of[c["id"].get<std::string>()], c["verdict"].get<std::string>()) << c["id"];
+    ASSERT_EQ(badges.size(), written.size());  // one card each (drawn column by column)
+    const std::map<std::string, std::string> badge_of(badges.begin(), badges.end());
+    ASSERT_EQ(badge_of.size(), written.size());
+    for (const json& c : written) {
+        std::string card = c["id"].get<std::string>();
+        if (!c["protocol"].is_null()) card += " " + c["protocol"].get<std::string>() + " gains";
+        ASSERT_TRUE(badge_of.count(card)) << card;
+        EXPECT_EQ(badge_of.at(card), c["verdict"].get<std::string>()) << card;
+    }
     // index.html lists the same verdicts.
     const std::string html = test::read_text(out / "index.html");
     for (const json& c : written) {
-        const std::string tag = "data-claim=\"" + c["id"].get<std::string>() + "\" data-verdict=\"" + c["verdict"].get<std::string>() + "\"";
+        std::string tag = "data-claim=\"" + c["id"].get<std::string>() + "\"";
+        if (!c["protocol"].is_null()) tag += " data-protocol=\"" + c["protocol"].get<std::string>() + "\"";
+        tag += " data-verdict=\"" + c["verdict"].get<std::string>() + "\"";
         EXPECT_NE(html.find(tag), std::string::npos) << tag;
     }
 }

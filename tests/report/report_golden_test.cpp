@@ -30,7 +30,7 @@ const Fixture& fixture() {
         auto* x = new Fixture;
         x->spec = load_report(test::fixtures() / "golden" / "report.json");
         x->runs = simulate_report(x->spec);
-        x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs)};
+        x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs), {}};
         x->pages = plan_pages(x->ctx);
         return x;
     }();

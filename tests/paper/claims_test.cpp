@@ -1,13 +1,16 @@
 // Claims C1-C4 (SPEC §5) on hand-made results: every check passes and fails where its rule
-// says, a missing scenario, run or trace is "not evaluated", never a pass.
+// says, a missing scenario, run or trace is "not evaluated", never a pass. C2's and C4's
+// peak-to-peak checks read oscillation_p2p_rad_s, not the residual p2p_rad_s.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "sim/claims.hpp"
+#include "paper/claims.hpp"
+#include "paper/claims_dump.hpp"
+#include "paper/limit_cycle.hpp"
 
-namespace stickslip {
+namespace stickslip::paper {
 namespace {
 
 RunResult run(ControllerKind kind, const Metrics& m) {
@@ -17,31 +20,42 @@ RunResult run(ControllerKind kind, const Metrics& m) {
     return r;
 }
 
-Metrics metrics(double ssi, std::optional<double> settling, double overshoot, double p2p, double itae) {
+/// `oscillation` is oscillation_p2p_rad_s; the residual p2p_rad_s is set far off it so a
+/// check reading the wrong one shows.
+Metrics metrics(double ssi, std::optional<double> settling, double overshoot, double oscillation, double itae) {
     Metrics m;
     m.ssi = ssi;
-    m.suppressed = ssi < 0.05;
+    m.suppressed = ssi < kSuppressedSsi;
     m.settling_time_s = settling;
     m.overshoot_pct = overshoot;
-    m.p2p_rad_s = p2p;
+    m.oscillation_p2p_rad_s = oscillation;
+    m.p2p_rad_s = 100.0 - oscillation;
     m.itae = itae;
     return m;
 }
 
-const ClaimCheck& check(const ClaimResult& c, const std::string& name) {
+std::string text(const ClaimResult& c) { return claims_dump({c}); }
+
+const ClaimCheck& check(const ClaimResult& c, Rule rule) {
     for (const auto& k : c.checks)
-        if (k.name == name) return k;
-    ADD_FAILURE() << c.id << " has no check '" << name << "'";
+        if (k.rule == rule) return k;
+    ADD_FAILURE() << c.id << " has no check '" << rule_key(rule) << "'";
     static const ClaimCheck none;
     return none;
 }
 
-/// Passing checks' names, and failing ones, for one claim.
-std::vector<std::string> failing(const ClaimResult& c) {
-    std::vector<std::string> names;
+/// The rules of the failing checks of one claim.
+std::vector<Rule> failing(const ClaimResult& c) {
+    std::vector<Rule> rules;
     for (const auto& k : c.checks)
-        if (!k.passed) names.push_back(k.name);
-    return names;
+        if (!k.passed) rules.push_back(k.rule);
+    return rules;
+}
+
+bool has_gap(const ClaimResult& c, GapKind kind, std::optional<ControllerKind> who = std::nullopt, int count = 0) {
+    for (const Gap& g : c.gaps)
+        if (g.kind == kind && (!who || g.controller == who) && g.count == count) return true;
+    return false;
 }
 
 // ---- C1: a synthetic open-loop limit cycle --------------------------------------------
@@ -116,9 +130,11 @@ TEST(LimitCycle, EmptyTraceGivesNothing) {
 
 TEST(ClaimC1, HoldsForARegularStickSlipCycle) {
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace({})));
-    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_text({c});
+    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
     EXPECT_EQ(c.checks.size(), 5u);
-    EXPECT_TRUE(c.reason.empty());
+    EXPECT_TRUE(c.gaps.empty());
+    EXPECT_EQ(c.scenario, "open-loop");
+    EXPECT_TRUE(c.protocol.empty());
 }
 
 TEST(ClaimC1, FailsWithoutStickSlip) {
@@ -126,8 +142,8 @@ TEST(ClaimC1, FailsWithoutStickSlip) {
     s.stuck_s = 0.0;  // never stops
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace(s), 0.01));
     EXPECT_EQ(c.verdict, Verdict::DoesNotHold);
-    EXPECT_FALSE(check(c, "stick-slip present").passed);
-    EXPECT_FALSE(check(c, "the bit sticks once per cycle of a periodic limit cycle").passed);
+    EXPECT_FALSE(check(c, Rule::StickSlipPresent).passed);
+    EXPECT_FALSE(check(c, Rule::PeriodicSticking).passed);
 }
 
 TEST(ClaimC1, FailsForIrregularCycles) {
@@ -135,26 +151,26 @@ TEST(ClaimC1, FailsForIrregularCycles) {
     s.jitter_s = 0.6;  // cycles of 4.4 and 5.6 s: 12 % off their mean
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace(s)));
     EXPECT_EQ(c.verdict, Verdict::DoesNotHold);
-    EXPECT_EQ(failing(c), std::vector<std::string>{"the bit sticks once per cycle of a periodic limit cycle"})
-        << claims_text({c});
+    EXPECT_EQ(failing(c), std::vector<Rule>{Rule::PeriodicSticking})
+        << text(c);
 }
 
 TEST(ClaimC1, FailsWhenThePeakIsFarAboveTwiceTheMean) {
     CycleShape s;
     s.stuck_s = 4.7;  // short bursts: peak / mean = pi/2 x 5/0.3, about 26
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace(s)));
-    EXPECT_EQ(failing(c), std::vector<std::string>{"the bit spins at about twice its mean speed"}) << claims_text({c});
+    EXPECT_EQ(failing(c), std::vector<Rule>{Rule::PeakAboutTwiceMean}) << text(c);
 }
 
 TEST(ClaimC1, FailsWhenThePeakIsBarelyAboveTheMean) {
     CycleShape s;
     s.stuck_s = 0.3;  // peak / mean = pi/2 x 5/4.7, about 1.67: still "about twice"
-    EXPECT_TRUE(check(evaluate_c1(open_loop(limit_cycle_trace(s))), "the bit spins at about twice its mean speed").passed);
+    EXPECT_TRUE(check(evaluate_c1(open_loop(limit_cycle_trace(s))), Rule::PeakAboutTwiceMean).passed);
     // Brief stops, and a slip speed that stays in a narrow band: peak / mean about 1.16.
     Trace t = limit_cycle_trace(s);
     for (std::size_t i = 0; i < t.size(); ++i) t.omega_b[i] = t.stuck[i] ? 0.0 : 5.0 + 0.5 * std::sin(t.t_s[i]);
     const ClaimResult c = evaluate_c1(open_loop(t));
-    const ClaimCheck& twice = check(c, "the bit spins at about twice its mean speed");
+    const ClaimCheck& twice = check(c, Rule::PeakAboutTwiceMean);
     EXPECT_FALSE(twice.passed);
     ASSERT_EQ(twice.measured.size(), 3u);
     ASSERT_TRUE(twice.measured[2].value);
@@ -165,8 +181,8 @@ TEST(ClaimC1, FailsWhenTheTopDriveIsSteady) {
     CycleShape s;
     s.top_amplitude = 0.2;  // swing 0.025 < 0.05
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace(s)));
-    EXPECT_FALSE(check(c, "the top-drive speed oscillates").passed);
-    EXPECT_TRUE(check(c, "the top-drive oscillation is periodic, at the limit-cycle period").passed);
+    EXPECT_FALSE(check(c, Rule::TopDriveOscillates).passed);
+    EXPECT_TRUE(check(c, Rule::TopDrivePeriodic).passed);
     EXPECT_EQ(c.verdict, Verdict::DoesNotHold);
 }
 
@@ -174,25 +190,25 @@ TEST(ClaimC1, FailsWhenTheTopDriveOscillatesAtAnotherPeriod) {
     CycleShape s;
     s.top_period_s = 3.0;
     const ClaimResult c = evaluate_c1(open_loop(limit_cycle_trace(s)));
-    EXPECT_EQ(failing(c), std::vector<std::string>{"the top-drive oscillation is periodic, at the limit-cycle period"})
-        << claims_text({c});
+    EXPECT_EQ(failing(c), std::vector<Rule>{Rule::TopDrivePeriodic})
+        << text(c);
 }
 
 TEST(ClaimC1, NotEvaluatedWithoutTraceOrRun) {
     ClaimInputs in = open_loop(Trace{});
     ClaimResult c = evaluate_c1(in);
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("trace"), std::string::npos);
+    EXPECT_TRUE(has_gap(c, GapKind::NoTrace, ControllerKind::OpenLoop));
     EXPECT_TRUE(c.checks.empty());
 
     c = evaluate_c1(ClaimInputs{});
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("open-loop"), std::string::npos);
+    EXPECT_TRUE(has_gap(c, GapKind::NoScenario));
 
     in.runs["open-loop"].clear();
     c = evaluate_c1(in);
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("no 'open-loop' run"), std::string::npos) << c.reason;
+    EXPECT_TRUE(has_gap(c, GapKind::NoRun, ControllerKind::OpenLoop)) << text(c);
 }
 
 // ---- C2: nominal ----------------------------------------------------------------------
@@ -216,7 +232,7 @@ ClaimInputs inputs(const std::string& scenario, const Four& f) {
 
 TEST(ClaimC2, HoldsWhenTheNumbersSaySo) {
     const ClaimResult c = evaluate_c2(inputs("nominal", Four{}));
-    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_text({c});
+    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
     EXPECT_EQ(c.checks.size(), 5u);
 }
 
@@ -224,35 +240,38 @@ TEST(ClaimC2, FailsWhenOneControllerLeavesStickSlip) {
     Four f;
     f.pid.ssi = 0.05;  // exactly at the threshold: not suppressed
     f.pid.suppressed = false;
-    EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))), std::vector<std::string>{"all four suppress stick-slip"});
+    EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))), std::vector<Rule>{Rule::Suppress});
 }
 
 TEST(ClaimC2, SettlingWithin20sIncludesExactly20AndExcludesNever) {
     Four f;
     f.smc.settling_time_s = 20.0;
-    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), "SMC, TF-SMC and TF-SMC-PID settle within 20 s").passed);
+    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), Rule::SettleWithin).passed);
     f.smc.settling_time_s = 20.5;
-    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), "SMC, TF-SMC and TF-SMC-PID settle within 20 s").passed);
+    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), Rule::SettleWithin).passed);
     f.smc.settling_time_s = 15.0;
     f.tfp.settling_time_s = std::nullopt;
     const ClaimResult c = evaluate_c2(inputs("nominal", f));
-    const ClaimCheck& k = check(c, "SMC, TF-SMC and TF-SMC-PID settle within 20 s");
+    const ClaimCheck& k = check(c, Rule::SettleWithin);
     EXPECT_FALSE(k.passed);
-    EXPECT_NE(claims_text({c}).find("tf-smc-pid settling time = never"), std::string::npos) << claims_text({c});
+    ASSERT_EQ(k.measured.size(), 3u);
+    EXPECT_EQ(k.measured[2].quantity, Quantity::SettlingTime);
+    EXPECT_EQ(k.measured[2].controller, ControllerKind::TfSmcPid);
+    EXPECT_FALSE(k.measured[2].value) << text(c);
     // PID's settling time is not part of this check.
     f.tfp.settling_time_s = 10.0;
     f.pid.settling_time_s = std::nullopt;
-    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), "SMC, TF-SMC and TF-SMC-PID settle within 20 s").passed);
+    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), Rule::SettleWithin).passed);
 }
 
 TEST(ClaimC2, PidClearlyWorseNeedsOneAndAHalfTimesTheWorstOtherItae) {
     Four f;
     f.pid.itae = 1.5 * 300.0;  // smc's 300 is the worst of the other three
-    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), "PID is clearly worse on bit speed").passed);
+    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), Rule::ClearlyWorseItae).passed);
     f.pid.itae = 1.49 * 300.0;
     const ClaimResult c = evaluate_c2(inputs("nominal", f));
-    EXPECT_EQ(failing(c), std::vector<std::string>{"PID is clearly worse on bit speed"});
-    const ClaimCheck& k = check(c, "PID is clearly worse on bit speed");
+    EXPECT_EQ(failing(c), std::vector<Rule>{Rule::ClearlyWorseItae});
+    const ClaimCheck& k = check(c, Rule::ClearlyWorseItae);
     ASSERT_EQ(k.measured.size(), 3u);
     EXPECT_NEAR(*k.measured[2].value, 1.49, 1e-12);
 }
@@ -261,15 +280,39 @@ TEST(ClaimC2, LowestOvershootAndPeakToPeakMustBeLowerByMoreThanTheResolution) {
     Four f;
     f.tf.overshoot_pct = 30.05;  // a tie at the table's resolution is not "lowest"
     EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))),
-              std::vector<std::string>{"TF-SMC-PID has the lowest bit-speed overshoot"});
+              std::vector<Rule>{Rule::LowestOvershoot});
     f = Four{};
     f.pid.overshoot_pct = 20.0;
-    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), "TF-SMC-PID has the lowest bit-speed overshoot").passed);
+    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), Rule::LowestOvershoot).passed);
 
-    f = Four{};  // everyone settled to a flat line: nobody's p2p is lower
-    f.pid.p2p_rad_s = f.smc.p2p_rad_s = f.tf.p2p_rad_s = f.tfp.p2p_rad_s = 0.0;
-    EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))),
-              std::vector<std::string>{"TF-SMC-PID has the lowest bit-speed peak-to-peak"});
+    f = Four{};  // the same oscillation everywhere: nobody's is lower
+    f.pid.oscillation_p2p_rad_s = f.smc.oscillation_p2p_rad_s = f.tf.oscillation_p2p_rad_s =
+        f.tfp.oscillation_p2p_rad_s = 2.0;
+    EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))), std::vector<Rule>{Rule::LowestOscillationP2p});
+    f.tfp.oscillation_p2p_rad_s = 1.9995;  // lower by less than the 0.001 rad/s resolution: a tie
+    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), Rule::LowestOscillationP2p).passed);
+    f.tfp.oscillation_p2p_rad_s = 1.998;
+    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), Rule::LowestOscillationP2p).passed);
+}
+
+TEST(ClaimC2, PeakToPeakIsTheOscillationNotTheResidual) {
+    Four f;
+    f.tfp.p2p_rad_s = 50.0;  // a large residual does not matter
+    const ClaimResult c = evaluate_c2(inputs("nominal", f));
+    const ClaimCheck& k = check(c, Rule::LowestOscillationP2p);
+    EXPECT_TRUE(k.passed) << text(c);
+    ASSERT_EQ(k.measured.size(), 4u);
+    EXPECT_EQ(k.measured[0].quantity, Quantity::OscillationP2p);
+    EXPECT_EQ(k.measured[0].unit, "rad/s");
+    EXPECT_DOUBLE_EQ(*k.measured[0].value, 0.01);
+    EXPECT_DOUBLE_EQ(k.threshold, rules::p2p_resolution_rad_s);
+    // A controller whose bit never reaches the reference has no oscillation figure: it is not lowest.
+    f.tfp.oscillation_p2p_rad_s = std::nullopt;
+    EXPECT_FALSE(check(evaluate_c2(inputs("nominal", f)), Rule::LowestOscillationP2p).passed);
+    // ...and the others are lower than it.
+    f = Four{};
+    f.pid.oscillation_p2p_rad_s = std::nullopt;
+    EXPECT_TRUE(check(evaluate_c2(inputs("nominal", f)), Rule::LowestOscillationP2p).passed);
 }
 
 TEST(ClaimC2, NotEvaluatedWhenAControllerIsMissingOrTwice) {
@@ -277,17 +320,18 @@ TEST(ClaimC2, NotEvaluatedWhenAControllerIsMissingOrTwice) {
     in.runs["nominal"].pop_back();
     ClaimResult c = evaluate_c2(in);
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("no 'tf-smc-pid' run"), std::string::npos) << c.reason;
+    EXPECT_TRUE(has_gap(c, GapKind::NoRun, ControllerKind::TfSmcPid)) << text(c);
 
     in = inputs("nominal", Four{});
     in.runs["nominal"].push_back(in.runs["nominal"][0]);
     c = evaluate_c2(in);
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("2 'pid' runs"), std::string::npos) << c.reason;
+    EXPECT_TRUE(has_gap(c, GapKind::AmbiguousRuns, ControllerKind::Pid, 2)) << text(c);
 
     c = evaluate_c2(inputs("low-speed", Four{}));  // results under another scenario's name
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("nominal"), std::string::npos);
+    EXPECT_TRUE(has_gap(c, GapKind::NoScenario));
+    EXPECT_EQ(c.scenario, "nominal");
 }
 
 // ---- C3: low speed --------------------------------------------------------------------
@@ -301,7 +345,7 @@ Four low_speed_as_claimed() {
 
 TEST(ClaimC3, HoldsWhenOnlyTheTfVariantsSuppress) {
     const ClaimResult c = evaluate_c3(inputs("low-speed", low_speed_as_claimed()));
-    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_text({c});
+    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
     EXPECT_EQ(c.checks.size(), 2u);
 }
 
@@ -309,11 +353,11 @@ TEST(ClaimC3, FailsWhenPidOrSmcSuppressesOrATfVariantDoesNot) {
     Four f = low_speed_as_claimed();
     f.pid = metrics(0.004, 24.0, 160.0, 0.04, 500.0);
     EXPECT_EQ(failing(evaluate_c3(inputs("low-speed", f))),
-              std::vector<std::string>{"SMC and PID do not suppress stick-slip"});
+              std::vector<Rule>{Rule::DoNotSuppress});
     f = low_speed_as_claimed();
     f.tf = metrics(0.9, std::nullopt, 160.0, 10.0, 8000.0);
     EXPECT_EQ(failing(evaluate_c3(inputs("low-speed", f))),
-              std::vector<std::string>{"TF-SMC and TF-SMC-PID suppress stick-slip"});
+              std::vector<Rule>{Rule::Suppress});
 }
 
 TEST(ClaimC3, ABitThatNeverTurnsIsNotSuppressed) {
@@ -321,13 +365,17 @@ TEST(ClaimC3, ABitThatNeverTurnsIsNotSuppressed) {
     f.smc = metrics(std::nan(""), std::nullopt, 0.0, 0.0, 9000.0);
     const ClaimResult c = evaluate_c3(inputs("low-speed", f));
     EXPECT_EQ(c.verdict, Verdict::Holds);
-    EXPECT_NE(claims_text({c}).find("smc ssi = NaN"), std::string::npos) << claims_text({c});
+    const ClaimCheck& k = check(c, Rule::DoNotSuppress);
+    ASSERT_EQ(k.measured.size(), 2u);
+    EXPECT_EQ(k.measured[0].controller, ControllerKind::Smc);
+    EXPECT_FALSE(k.measured[0].value) << text(c);  // NaN is no value
 }
 
 TEST(ClaimC3, NotEvaluatedWithoutTheScenario) {
     const ClaimResult c = evaluate_c3(inputs("nominal", low_speed_as_claimed()));
     EXPECT_EQ(c.verdict, Verdict::NotEvaluated);
-    EXPECT_NE(c.reason.find("low-speed"), std::string::npos);
+    EXPECT_TRUE(has_gap(c, GapKind::NoScenario));
+    EXPECT_EQ(c.scenario, "low-speed");
 }
 
 // ---- C4: high WOB ---------------------------------------------------------------------
@@ -343,14 +391,14 @@ Four high_wob_as_claimed() {
 
 TEST(ClaimC4, HoldsWhenTheNumbersSaySo) {
     const ClaimResult c = evaluate_c4(inputs("high-wob", high_wob_as_claimed()));
-    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_text({c});
+    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
     EXPECT_EQ(c.checks.size(), 4u);
 }
 
 TEST(ClaimC4, FailsWhenPidStillSuppresses) {
     Four f = high_wob_as_claimed();
     f.pid = metrics(0.003, 22.0, 140.0, 0.05, 600.0);
-    EXPECT_EQ(failing(evaluate_c4(inputs("high-wob", f))), std::vector<std::string>{"PID does not suppress stick-slip"});
+    EXPECT_EQ(failing(evaluate_c4(inputs("high-wob", f))), std::vector<Rule>{Rule::DoNotSuppress});
 }
 
 TEST(ClaimC4, FailsWhenSmcLeavesStickSlip) {
@@ -358,26 +406,28 @@ TEST(ClaimC4, FailsWhenSmcLeavesStickSlip) {
     f.smc = metrics(1.2, std::nullopt, 150.0, 20.0, 12000.0);
     const ClaimResult c = evaluate_c4(inputs("high-wob", f));
     // SMC never settling and a large p2p make the TF variants "faster" and "lower" by default.
-    EXPECT_EQ(failing(c), std::vector<std::string>{"TF-SMC-PID, TF-SMC and SMC suppress stick-slip"});
+    EXPECT_EQ(failing(c), std::vector<Rule>{Rule::Suppress});
 }
 
 TEST(ClaimC4, FasterMeansSettlingEarlierByMoreThanTheResolution) {
     Four f = high_wob_as_claimed();
     f.tf.settling_time_s = 19.995;  // within 0.01 s of smc's 20 s: not faster
     EXPECT_EQ(failing(evaluate_c4(inputs("high-wob", f))),
-              std::vector<std::string>{"TF-SMC and TF-SMC-PID respond faster than SMC"});
+              std::vector<Rule>{Rule::SettleFaster});
     f.tf.settling_time_s = std::nullopt;  // never settles: not faster
-    EXPECT_FALSE(check(evaluate_c4(inputs("high-wob", f)), "TF-SMC and TF-SMC-PID respond faster than SMC").passed);
+    EXPECT_FALSE(check(evaluate_c4(inputs("high-wob", f)), Rule::SettleFaster).passed);
     f.tf.settling_time_s = 25.0;
     f.smc.settling_time_s = std::nullopt;  // SMC never settles: any settling TF is faster
-    EXPECT_TRUE(check(evaluate_c4(inputs("high-wob", f)), "TF-SMC and TF-SMC-PID respond faster than SMC").passed);
+    EXPECT_TRUE(check(evaluate_c4(inputs("high-wob", f)), Rule::SettleFaster).passed);
 }
 
 TEST(ClaimC4, LowerPeakToPeakMustBeLowerByMoreThanTheResolution) {
     Four f = high_wob_as_claimed();
-    f.tfp.p2p_rad_s = 0.0195;  // smc 0.02: within 0.001 rad/s
-    EXPECT_EQ(failing(evaluate_c4(inputs("high-wob", f))),
-              std::vector<std::string>{"TF-SMC and TF-SMC-PID have lower peak-to-peak than SMC"});
+    f.tfp.oscillation_p2p_rad_s = 0.0195;  // smc 0.02: within 0.001 rad/s
+    EXPECT_EQ(failing(evaluate_c4(inputs("high-wob", f))), std::vector<Rule>{Rule::LowerOscillationP2p});
+    f = high_wob_as_claimed();
+    f.smc.p2p_rad_s = 0.0;  // the residual of SMC is not what the check compares
+    EXPECT_TRUE(check(evaluate_c4(inputs("high-wob", f)), Rule::LowerOscillationP2p).passed);
 }
 
 // ---- all four -------------------------------------------------------------------------
@@ -388,8 +438,9 @@ TEST(Claims, EvaluatesAllFourInOrderAndNeverPassesWithoutData) {
     for (std::size_t i = 0; i < 4; ++i) {
         EXPECT_EQ(none[i].id, "C" + std::to_string(i + 1));
         EXPECT_EQ(none[i].verdict, Verdict::NotEvaluated);
-        EXPECT_FALSE(none[i].reason.empty());
-        EXPECT_FALSE(none[i].statement.empty());
+        EXPECT_FALSE(none[i].gaps.empty());
+        EXPECT_EQ(none[i].scenario, claim_scenario(none[i].id));
+        EXPECT_FALSE(none[i].scenario.empty());
     }
 
     ClaimInputs all = open_loop(limit_cycle_trace({}));
@@ -397,12 +448,11 @@ TEST(Claims, EvaluatesAllFourInOrderAndNeverPassesWithoutData) {
     all.runs["low-speed"] = low_speed_as_claimed().runs();
     all.runs["high-wob"] = high_wob_as_claimed().runs();
     const auto claims = evaluate_claims(all);
-    for (const auto& c : claims) EXPECT_EQ(c.verdict, Verdict::Holds) << claims_text({c});
-    const std::string text = claims_text(claims);
-    EXPECT_NE(text.find("C4 (high-wob): holds"), std::string::npos) << text;
+    for (const auto& c : claims) EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
+    EXPECT_NE(claims_dump(claims).find("C4 high-wob: holds"), std::string::npos) << claims_dump(claims);
     EXPECT_STREQ(verdict_name(Verdict::DoesNotHold), "does not hold");
     EXPECT_STREQ(verdict_name(Verdict::NotEvaluated), "not evaluated");
 }
 
 }  // namespace
-}  // namespace stickslip
+}  // namespace stickslip::paper

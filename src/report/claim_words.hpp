@@ -1,0 +1,31 @@
+#pragma once
+// The claims in words: the report alone turns the structured results of src/paper into
+// sentences, with display names and symbols ("_{ref}" subscripts for the page renderer).
+#include <string>
+
+#include "paper/claims.hpp"
+
+namespace stickslip::report {
+
+using paper::ClaimCheck;
+using paper::ClaimResult;
+using paper::Measured;
+using paper::Verdict;
+
+/// The claim as the paper states it (SPEC §5, §7), one or two sentences.
+std::string claim_statement(const ClaimResult& claim);
+/// Where it is tested: "on nominal", "envelope map, joint gains".
+std::string claim_context(const ClaimResult& claim);
+/// Why it was not evaluated (its gaps), or "".
+std::string claim_reason(const ClaimResult& claim);
+
+/// "TF-SMC and TF-SMC-PID suppress stick-slip".
+std::string check_title(const ClaimCheck& check);
+/// The rule with its numbers: "SSI < 0.05 for each".
+std::string check_rule(const ClaimCheck& check);
+/// "PID SSI", "limit-cycle period".
+std::string measured_label(const Measured& m);
+/// "0.0019", "23.32 s", "150 kN", or the text for a missing value ("never").
+std::string measured_value(const Measured& m);
+
+}  // namespace stickslip::report
