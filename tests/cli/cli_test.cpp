@@ -153,3 +153,33 @@ TEST_F(Cli, DivergenceIsARuntimeFailureNamingTimeAndController) {
 }
 
 }  // namespace
+
+namespace {
+
+// `tune --out` writes a gain-set file that scenarios can name and the loader reads back.
+TEST_F(Cli, TuneWritesAGainSetFileScenariosCanName) {
+    const fs::path gains = dir / "gains" / "tuned.json";
+    fs::create_directories(gains.parent_path());
+    const Outcome tuned = run("tune " + kScenarios + "nominal.json --controller smc --controller tf-smc --budget 10 "
+                              "--threads 1 --out " + gains.string());
+    ASSERT_EQ(tuned.exit_code, 0) << tuned.out;
+    const auto j = nlohmann::json::parse(slurp(gains));
+    EXPECT_EQ(j["tuned_on"], nlohmann::json::array({"nominal"}));
+    EXPECT_EQ(j["budget"], 10);
+    EXPECT_EQ(j["controllers"]["tf-smc"]["form"], "paper");
+    const auto specs = stickslip::load_gain_set(gains);
+    ASSERT_EQ(specs.size(), 2u);
+    EXPECT_EQ(specs[0].kind, stickslip::ControllerKind::Smc);
+    EXPECT_EQ(specs[1].kind, stickslip::ControllerKind::TfSmc);
+    EXPECT_EQ(specs[1].smc.lambda, j["controllers"]["tf-smc"]["lambda"].get<double>());
+    // A scenario naming it runs those gains.
+    std::string text = slurp(kScenarios + "nominal.json");
+    text.replace(text.find("\"gains/joint.json\""), 18, "\"gains/tuned.json\"");
+    std::ofstream(dir / "s.json") << text;
+    const Outcome sim = run("simulate " + (dir / "s.json").string());
+    EXPECT_EQ(sim.exit_code, 0) << sim.out;
+    EXPECT_NE(sim.out.find("tf-smc"), std::string::npos) << sim.out;
+    EXPECT_EQ(sim.out.find("pid "), std::string::npos) << sim.out;  // only the two tuned controllers
+}
+
+}  // namespace
