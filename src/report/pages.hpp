@@ -17,7 +17,8 @@ struct ReportContext {
     const ReportSpec* spec = nullptr;
     const std::vector<ScenarioRuns>* runs = nullptr;
     std::vector<ClaimResult> claims;              ///< compute_claims(runs, envelopes)
-    std::vector<paper::EnvelopeInputs> envelopes; ///< one per gain protocol mapped; empty: no maps
+    const std::vector<MapRuns>* maps = nullptr;   ///< the report's maps, in spec order
+    std::vector<paper::EnvelopeInputs> envelopes = {};  ///< one per gain protocol mapped (from maps); empty: none
 };
 
 /// The claims C1-C4, computed from the runs (the scenarios of paper::kClaimScenarios; the
@@ -29,6 +30,7 @@ std::vector<ClaimResult> compute_claims(const std::vector<ScenarioRuns>& runs,
 struct PagePlan {
     PageKind kind = PageKind::Cover;
     int scenario = -1;        ///< Scenarios: index into the runs
+    int map = -1;             ///< Maps: index into the maps
     std::string file;         ///< "pages/01-cover.png"
     std::string title;        ///< page heading
     std::string caption;      ///< one line for index.html
