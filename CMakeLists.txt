@@ -52,6 +52,7 @@ if(STICKSLIP_FUZZ)
 endif()
 
 add_subdirectory(src/sim)
+add_subdirectory(src/paper)
 add_subdirectory(src/io)
 add_subdirectory(src/tune)
 add_subdirectory(src/map)

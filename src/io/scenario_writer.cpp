@@ -28,9 +28,13 @@ ordered_json scenario_to_json(const Scenario& s) {
     }
     j["drive"] = drive;
     j["observer"] = {{"D_2", s.observer.D_2}, {"D_3", s.observer.D_3}, {"D_4", s.observer.D_4}, {"T_e", s.observer.T_e}};
-    ordered_json controllers = ordered_json::object();
-    for (const ControllerSpec& c : s.controllers) controllers[controller_name(c.kind)] = controller_gains_to_json(c);
-    j["controllers"] = controllers;
+    if (!s.gain_set.empty()) {
+        j["controllers"] = s.gain_set;  // the gain-set file, as the scenario named it
+    } else {
+        ordered_json controllers = ordered_json::object();
+        for (const ControllerSpec& c : s.controllers) controllers[controller_name(c.kind)] = controller_gains_to_json(c);
+        j["controllers"] = controllers;
+    }
     if (s.torque_limit_Nm) j["torque_limit_Nm"] = *s.torque_limit_Nm;
     j["solver"] = {{"dt_s", 1.0 / s.steps_per_second}};
     j["output"] = {{"rate_hz", s.output_rate_hz}};

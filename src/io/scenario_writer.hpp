@@ -8,7 +8,8 @@
 
 namespace stickslip {
 
-/// A scenario file's JSON (the README's scenario format), every key explicit.
+/// A scenario file's JSON (the README's scenario format), every key explicit. Gains named
+/// by a gain-set file stay a reference to it (relative to the scenario file, as written).
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 
 }  // namespace stickslip

@@ -19,10 +19,11 @@ inline constexpr const char* kFile = "fuzz.json";
     std::abort();
 }
 
-/// A refusal must start with the file name and carry a JSON path.
+/// A refusal must name the file (first, or after the gain-set file it names) and carry a
+/// JSON path.
 inline void check_refusal(const InputError& e, std::string_view file = kFile) {
     const std::string m = e.what();
-    if (m.rfind(file, 0) != 0) finding("refusal does not start with the file name", m);
+    if (m.find(file) == std::string::npos) finding("refusal does not name the file", m);
     if (m.find("$") == std::string::npos) finding("refusal has no JSON path", m);
 }
 

@@ -48,15 +48,18 @@ void check_limits(const Scenario& s) {
 
 }  // namespace
 
+// As if in scenarios/: "controllers": "gains/joint.json" reaches the shipped gain sets.
+const std::string kName = STICKSLIP_SOURCE_DIR "/scenarios/fuzz.json";
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     std::optional<Scenario> first;
-    if (!fuzz::loads([&] { first.emplace(parse_scenario(text, fuzz::kFile)); })) return 0;
+    if (!fuzz::loads([&] { first.emplace(parse_scenario(text, kName)); }, kName)) return 0;
     check_limits(*first);
     const std::string written = dump_json(scenario_to_json(*first));
     std::optional<Scenario> second;
     try {
-        second.emplace(parse_scenario(written, fuzz::kFile));
+        second.emplace(parse_scenario(written, kName));
     } catch (const std::exception& e) {
         fuzz::finding("the written-back scenario is refused", std::string(e.what()) + "\n" + written);
     }

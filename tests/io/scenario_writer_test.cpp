@@ -27,11 +27,13 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.output_rate_hz, b.output_rate_hz);
     EXPECT_EQ(a.metrics_window_s, b.metrics_window_s);
     EXPECT_EQ(a.torque_limit_Nm, b.torque_limit_Nm);
+    EXPECT_EQ(a.gain_set, b.gain_set);
     ASSERT_EQ(a.controllers.size(), b.controllers.size());
     for (std::size_t i = 0; i < a.controllers.size(); ++i) {
         EXPECT_EQ(a.controllers[i].kind, b.controllers[i].kind);
         EXPECT_EQ(a.controllers[i].pid.K_p, b.controllers[i].pid.K_p);
         EXPECT_EQ(a.controllers[i].smc.eta, b.controllers[i].smc.eta);
+        EXPECT_EQ(a.controllers[i].form, b.controllers[i].form);
     }
 }
 
@@ -43,7 +45,8 @@ TEST(ScenarioWriter, EveryShippedScenarioWritesBackToTheSameScenario) {
             SCOPED_TRACE(e.path().string());
             const Scenario first = load_scenario(e.path());
             const std::string written = dump_json(scenario_to_json(first));
-            const Scenario second = parse_scenario(written, "written.json");
+            // Under the same name, so a gain-set reference resolves as before.
+            const Scenario second = parse_scenario(written, e.path().string());
             expect_same(first, second);
             EXPECT_EQ(dump_json(scenario_to_json(second)), written);
             ++files;
