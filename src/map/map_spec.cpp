@@ -224,7 +224,11 @@ MapSpec load_map(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(m.scenario_file, ec))
         root.fail("scenario", "no scenario file " + m.scenario_file.string(),
                   "a scenario file path, relative to the map file");
-    m.base = load_scenario(m.scenario_file);
+    try {
+        m.base = load_scenario(m.scenario_file);
+    } catch (const InputError& e) {  // name the map file and key too (found by tests/fuzz/fuzz_map)
+        root.fail("scenario", std::string("bad scenario: ") + e.what());
+    }
     if (m.base.drive.open_loop)
         root.fail("scenario", "scenario '" + m.base.name + "' is open loop (drive.torque_Nm)",
                   "a speed-driven scenario: a map compares controllers at fixed gains");

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
@@ -41,12 +44,18 @@ TEST(ScenarioWriter, EveryShippedScenarioWritesBackToTheSameScenario) {
     int files = 0;
     for (const char* folder : {"scenarios", "tests/report/fixtures/small", "tests/report/fixtures/golden", "tests/fuzz/corpus/scenario"})
         for (const auto& e : fs::directory_iterator(fs::path(STICKSLIP_SOURCE_DIR) / folder)) {
-            if (e.path().filename() == "report.json") continue;
+            if (e.path().filename() == "report.json" || !e.is_regular_file()) continue;  // not gains/
             SCOPED_TRACE(e.path().string());
-            const Scenario first = load_scenario(e.path());
+            // The fuzz seeds are read as if in scenarios/ (as fuzz_scenario does), so that
+            // "gains/joint.json" resolves; the others where they are.
+            const bool seed = std::string(folder).find("fuzz") != std::string::npos;
+            const std::string name = seed ? std::string(STICKSLIP_SOURCE_DIR "/scenarios/fuzz.json") : e.path().string();
+            std::ifstream in(e.path(), std::ios::binary);
+            const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            const Scenario first = parse_scenario(text, name);
             const std::string written = dump_json(scenario_to_json(first));
             // Under the same name, so a gain-set reference resolves as before.
-            const Scenario second = parse_scenario(written, e.path().string());
+            const Scenario second = parse_scenario(written, name);
             expect_same(first, second);
             EXPECT_EQ(dump_json(scenario_to_json(second)), written);
             ++files;
