@@ -219,7 +219,11 @@ void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
         std::error_code ec;
         if (!fs::is_regular_file(file, ec))
             item.fail("no map file " + e.file_text, "a map file path, relative to the report file");
-        e.spec = map::load_map(file);
+        try {
+            e.spec = map::load_map(file);
+        } catch (const InputError& err) {  // name the report file and path too, as for scenarios
+            item.fail(std::string("bad map: ") + err.what());
+        }
         for (const MapEntry& other : spec.maps)
             if (other.spec.name == e.spec.name)
                 item.fail("a second map named '" + e.spec.name + "'", "map files with distinct names (they name the output files)");

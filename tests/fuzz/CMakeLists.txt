@@ -2,15 +2,15 @@
 # (STICKSLIP_FUZZ=ON builds nothing else). tests/fuzz/run.sh runs each for a bounded time.
 # Each target aborts on a broken invariant (fuzz_check.hpp), so a finding is a crash input.
 
+# The map loader alone (not the sweep, the shards or the figures).
+add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp)
+target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io)
 # The report loader without the renderer and encoder: only their size and settings checks.
 add_library(stickslip_fuzz_report_spec STATIC
   ${PROJECT_SOURCE_DIR}/src/report/report_spec.cpp
   ${PROJECT_SOURCE_DIR}/src/render/frame_size.cpp
   ${PROJECT_SOURCE_DIR}/src/video/encoder_settings.cpp)
-target_link_libraries(stickslip_fuzz_report_spec PUBLIC stickslip_io)
-# The map loader alone (not the sweep, the shards or the figures).
-add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp)
-target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io)
+target_link_libraries(stickslip_fuzz_report_spec PUBLIC stickslip_fuzz_map_spec stickslip_io)  # reports name maps
 
 function(stickslip_fuzz_target name)
   add_executable(${name} ${name}.cpp)

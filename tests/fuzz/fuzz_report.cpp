@@ -33,6 +33,12 @@ ordered_json report_to_json(const report::ReportSpec& spec) {
     for (const report::PageKind p : spec.pages) j["pages"].push_back(report::page_name(p));
     j["observer"] = {{"controller", controller_name(spec.observer_controller)}};
     if (!spec.observer_scenario.empty()) j["observer"]["scenario"] = spec.observer_scenario;
+    if (!spec.maps.empty()) {
+        j["maps"] = ordered_json::array();
+        for (const auto& m : spec.maps)
+            j["maps"].push_back(m.protocol.empty() ? ordered_json(m.file_text)
+                                                   : ordered_json{{"map", m.file_text}, {"protocol", m.protocol}});
+    }
     const report::VideoSettings& v = spec.video;
     j["video"] = {{"enabled", v.enabled}, {"width", v.width}, {"height", v.height}, {"fps", v.fps},
                   {"speed", v.speed},     {"crf", v.crf},     {"preset", v.preset}, {"threads", v.threads}};
