@@ -213,7 +213,7 @@ ControllerSpec scale_gains(const ControllerSpec& spec, double factor) {
 MapSpec load_map(const std::filesystem::path& file) {
     const json::Document doc = json::Document::load(file);
     Object root = doc.root();
-    root.allow_only({"title", "scenario", "controllers", "axes", "marks"});
+    root.allow_only({"title", "scenario", "gains", "controllers", "axes", "marks"});
     MapSpec m;
     m.file = file;
     m.name = file.stem().string();
@@ -229,25 +229,38 @@ MapSpec load_map(const std::filesystem::path& file) {
         root.fail("scenario", "scenario '" + m.base.name + "' is open loop (drive.torque_Nm)",
                   "a speed-driven scenario: a map compares controllers at fixed gains");
 
+    // The gains: the base scenario's, or a gain-set file's (a gain protocol, SPEC §7).
+    std::vector<ControllerSpec> gains = m.base.controllers;
+    std::string gain_source = m.scenario_file.string();
+    std::vector<std::filesystem::path> gain_files;
+    if (!m.base.gain_set.empty()) gain_files.push_back(m.scenario_file.parent_path() / m.base.gain_set);
+    if (auto g = root.get("gains")) {
+        const std::filesystem::path gain_file = file.parent_path() / g->string(4096);
+        if (!std::filesystem::is_regular_file(gain_file, ec))
+            g->fail("no gain-set file " + gain_file.string(), "a gain-set file path, relative to the map file");
+        gains = load_gain_set(gain_file);
+        gain_source = gain_file.string();
+        gain_files.push_back(gain_file);
+    }
     std::vector<std::string> available;
-    for (const auto& c : m.base.controllers) available.push_back(controller_name(c.kind));
+    for (const auto& c : gains) available.push_back(controller_name(c.kind));
     if (auto names = root.optional_array("controllers", 16)) {
         if (names->empty()) root.fail("controllers", "the list is empty", "1 or more controller names");
         for (const json::Value& v : *names) {
             const std::string name = v.string(64);
             const auto it = std::find(available.begin(), available.end(), name);
             if (it == available.end()) {
-                std::string what = "controller '" + name + "' has no gains in " + m.scenario_file.string();
+                std::string what = "controller '" + name + "' has no gains in " + gain_source;
                 if (const auto near = json::nearest(name, available)) what += "; did you mean '" + *near + "'?";
                 v.fail(what, "one of: " + join(available));
             }
-            const ControllerSpec& spec = m.base.controllers[static_cast<std::size_t>(it - available.begin())];
+            const ControllerSpec& spec = gains[static_cast<std::size_t>(it - available.begin())];
             for (const auto& c : m.controllers)
                 if (c.kind == spec.kind) v.fail("controller '" + name + "' is listed twice", "each controller once");
             m.controllers.push_back(spec);
         }
     } else {
-        m.controllers = m.base.controllers;
+        m.controllers = gains;
     }
 
     const auto axes = root.array("axes", 3);
@@ -277,6 +290,7 @@ MapSpec load_map(const std::filesystem::path& file) {
 
     const std::string map_text = read_bytes(file), scenario_text = read_bytes(m.scenario_file);
     m.hash = fnv1a(fnv1a(0xcbf29ce484222325ull, map_text), scenario_text);
+    for (const auto& g : gain_files) m.hash = fnv1a(m.hash, read_bytes(g));
     m.cells = build_cells(m, scenario_text, root);
     return m;
 }

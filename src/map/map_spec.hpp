@@ -43,11 +43,11 @@ struct MapSpec {
     std::string title;
     std::filesystem::path scenario_file;  ///< resolved against the map file
     Scenario base;
-    std::vector<ControllerSpec> controllers;  ///< in the map's order, with the base scenario's gains
+    std::vector<ControllerSpec> controllers;  ///< in the map's order, with the gains of "gains" or the base scenario
     std::vector<Axis> axes;               ///< one or two; the first varies slowest
     std::vector<Mark> marks;
     std::vector<Scenario> cells;          ///< one scenario per cell (gain_scale applied at run time)
-    std::uint64_t hash = 0;               ///< FNV-1a of the map and scenario files' bytes
+    std::uint64_t hash = 0;               ///< FNV-1a of the map, scenario and gain-set files' bytes
 
     std::size_t cell_count() const { return cells.size(); }
     /// Runs: one per cell and controller; job j is cell j / controllers, controller j % controllers.

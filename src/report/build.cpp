@@ -173,8 +173,10 @@ BuildSummary build_report(const ReportSpec& spec, const fs::path& dir_in, const 
             throw video::Interrupted("interrupted");
         }
     }
-    ReportContext ctx{&spec, &runs, compute_claims(runs)};
+    ReportContext ctx{&spec, &runs, {}};
     ctx.maps = &maps;
+    ctx.envelopes = envelope_inputs(maps);
+    ctx.claims = compute_claims(runs, ctx.envelopes);
     const std::vector<PagePlan> pages = plan_pages(ctx);
 
     // The pages are drawn (recorded) here, before any video frame: the shared glyph atlas then

@@ -77,7 +77,7 @@ std::string claim_statement(const ClaimResult& c) {
 }
 
 std::string claim_context(const ClaimResult& c) {
-    if (!c.protocol.empty()) return "envelope map, " + c.protocol + " gains";
+    if (!c.protocol.empty()) return "map, " + c.protocol + " gains";
     return "on " + c.scenario;
 }
 

@@ -14,7 +14,7 @@ using paper::Verdict;
 
 /// The claim as the paper states it (SPEC §5, §7), one or two sentences.
 std::string claim_statement(const ClaimResult& claim);
-/// Where it is tested: "on nominal", "envelope map, joint gains".
+/// Where it is tested: "on nominal", "map, joint gains".
 std::string claim_context(const ClaimResult& claim);
 /// Why it was not evaluated (its gaps), or "".
 std::string claim_reason(const ClaimResult& claim);

@@ -8,6 +8,7 @@
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
+#include "map/map_run.hpp"
 #include "render/frame_renderer.hpp"
 #include "video/mp4_writer.hpp"
 
@@ -220,6 +221,13 @@ void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
         if (!fs::is_regular_file(file, ec))
             item.fail("no map file " + e.file_text, "a map file path, relative to the report file");
         e.spec = map::load_map(file);
+        if (!e.protocol.empty())
+            for (const char* key : {"drive.omega_ref", "plant.W_ob"}) {
+                const int a = map::find_axis(e.spec, key);
+                if (a < 0 || e.spec.axes[a].log)
+                    item.fail("map " + e.file_text + " has no linear " + key + " axis",
+                              "an envelope map (drive.omega_ref x plant.W_ob, linear) for a gain protocol's claims C3e/C4e");
+            }
         for (const MapEntry& other : spec.maps)
             if (other.spec.name == e.spec.name)
                 item.fail("a second map named '" + e.spec.name + "'", "map files with distinct names (they name the output files)");

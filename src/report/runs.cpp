@@ -69,6 +69,27 @@ std::vector<MapRuns> run_report_maps(const ReportSpec& spec, const run::Options&
     return all;
 }
 
+std::vector<paper::EnvelopeInputs> envelope_inputs(const std::vector<MapRuns>& maps) {
+    std::vector<paper::EnvelopeInputs> all;
+    for (const MapRuns& m : maps) {
+        if (m.entry->protocol.empty()) continue;
+        const map::MapSpec& spec = m.entry->spec;
+        // The report file loader made sure both axes are there and linear.
+        const int omega = map::find_axis(spec, "drive.omega_ref"), wob = map::find_axis(spec, "plant.W_ob");
+        const auto step = [&](int a) { return spec.axes[a].values[1] - spec.axes[a].values[0]; };
+        paper::EnvelopeInputs in;
+        in.protocol = m.entry->protocol;
+        in.omega_ref_step_rad_s = step(omega);
+        in.W_ob_step_N = step(wob);
+        for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+            const map::Envelope e = map::envelope(spec, m.runs, c);
+            in.controllers[spec.controllers[c].kind] = {e.reach[omega].low, e.reach[wob].high, e.suppressed_fraction};
+        }
+        all.push_back(std::move(in));
+    }
+    return all;
+}
+
 int find_scenario(const std::vector<ScenarioRuns>& all, const std::string& name) {
     for (std::size_t i = 0; i < all.size(); ++i)
         if (all[i].scenario().name == name) return static_cast<int>(i);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "map/map_run.hpp"
+#include "paper/envelope_claims.hpp"
 #include "report/report_spec.hpp"
 #include "run/runner.hpp"
 #include "sim/simulate.hpp"
@@ -37,6 +38,9 @@ struct MapRuns {
 /// Runs every map of the report on the shared runner (cancel and progress from `options`;
 /// progress counts the runs of all maps together).
 std::vector<MapRuns> run_report_maps(const ReportSpec& spec, const run::Options& options);
+
+/// The envelope figures of the maps that stand for a gain protocol (C3e/C4e inputs), in map order.
+std::vector<paper::EnvelopeInputs> envelope_inputs(const std::vector<MapRuns>& maps);
 
 /// Index of the scenario with this name, or -1.
 int find_scenario(const std::vector<ScenarioRuns>& all, const std::string& name);

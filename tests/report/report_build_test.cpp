@@ -204,13 +204,13 @@ TEST(ReportBuild, ClaimsPageAgreesWithMetricsJson) {
     ASSERT_LT(claims_page, pages.size());
     render::Canvas canvas(1920, 1080);
     draw_page(canvas, ctx, pages, claims_page);
-    // Cards in order: an id (C1 .. C4e), its context ("envelope map, joint gains"), its badge.
+    // Cards in order: an id (C1 .. C4e), its context ("map, joint gains"), its badge.
     std::vector<std::pair<std::string, std::string>> badges;  // (card, verdict)
     std::string current;
     for (const auto& t : canvas.list().texts) {
         if ((t.text.size() == 2 || t.text.size() == 3) && t.text[0] == 'C' && std::isdigit(static_cast<unsigned char>(t.text[1])))
             current = t.text;
-        if (t.text.rfind("envelope map, ", 0) == 0) current += " " + t.text.substr(14);
+        if (t.text.rfind("map, ", 0) == 0) current += " " + t.text.substr(5);
         for (Verdict v : {Verdict::Holds, Verdict::DoesNotHold, Verdict::NotEvaluated})
             if (t.text == verdict_label(v) && !current.empty()) badges.emplace_back(current, paper::verdict_name(v));
     }

@@ -32,7 +32,11 @@ TEST(ReportSpec, ReadsThePaperReport) {
     ASSERT_EQ(spec.scenarios.size(), 4u);
     EXPECT_EQ(spec.scenarios[0].scenario.name, "open-loop");
     EXPECT_EQ(spec.controllers.size(), 4u);
-    EXPECT_EQ(spec.pages.size(), 5u);
+    EXPECT_EQ(spec.pages.size(), 6u);
+    ASSERT_EQ(spec.maps.size(), 5u);
+    EXPECT_EQ(spec.maps[0].protocol, "joint");
+    EXPECT_EQ(spec.maps[1].protocol, "design-point");
+    EXPECT_EQ(spec.maps[2].protocol, "");
     EXPECT_EQ(spec.video.width, 1280);
     EXPECT_EQ(spec.video.height, 720);
     EXPECT_EQ(spec.observer_scenario, "nominal");
@@ -43,7 +47,8 @@ TEST(ReportSpec, DefaultsForOptionalKeys) {
     const ReportSpec spec = parse_report(std::string("{") + kScenarios + "}", "r.json", fixtures() / "small");
     EXPECT_EQ(spec.title, "Controller comparison");
     EXPECT_EQ(spec.controllers.size(), 4u);
-    EXPECT_EQ(spec.pages.size(), 5u);
+    EXPECT_EQ(spec.pages.size(), 6u);  // every page kind; "maps" draws nothing without maps
+    EXPECT_TRUE(spec.maps.empty());
     EXPECT_TRUE(spec.video.enabled);
     EXPECT_EQ(samples_per_frame(spec.video, spec.scenarios[1].scenario), 8);  // 2 x 100 Hz / 25 fps (the defaults)
 }
@@ -192,6 +197,47 @@ TEST_F(ReportRefusal, UnwritableOutputFolders) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("not a stickslip report"), std::string::npos) << r.err;
     EXPECT_EQ(test::read_text(dir / "precious" / "thesis.tex"), "keep me");
+}
+
+}  // namespace
+}  // namespace stickslip::report
+
+namespace stickslip::report {
+namespace {
+
+// A small map over the fixtures' nominal scenario, in a scratch folder; returns its path.
+std::string write_map(const std::string& name, const std::string& axes) {
+    const test::fs::path file = test::scratch("spec-maps") / (name + ".json");
+    test::write_text(file, R"({"scenario": ")" + (fixtures() / "small" / "nominal.json").string() +
+                               R"(", "controllers": ["pid"], "axes": [)" + axes + "]}");
+    return file.string();
+}
+
+TEST(ReportSpec, MapsWithAndWithoutAProtocol) {
+    const std::string envelope = write_map("envelope", R"({"key": "drive.omega_ref", "from": 4, "to": 8, "count": 3},
+                                                          {"key": "plant.W_ob", "from": 80000, "to": 120000, "count": 3})");
+    const std::string gains = write_map("gains", R"({"key": "gain_scale", "from": 0.5, "to": 2, "count": 3, "spacing": "log"})");
+    const ReportSpec spec = parse_report(std::string("{") + kScenarios + R"(, "maps": [{"map": ")" + envelope +
+                                             R"(", "protocol": "joint"}, ")" + gains + R"("]})",
+                                         "r.json", fixtures() / "small");
+    ASSERT_EQ(spec.maps.size(), 2u);
+    EXPECT_EQ(spec.maps[0].protocol, "joint");
+    EXPECT_EQ(spec.maps[0].spec.run_count(), 9u);
+    EXPECT_EQ(spec.maps[1].protocol, "");
+}
+
+TEST(ReportSpec, BadMapsAreRefusedWithTheirPath) {
+    const std::string gains = write_map("gains", R"({"key": "gain_scale", "from": 0.5, "to": 2, "count": 3, "spacing": "log"})");
+    const std::string missing = refusal(std::string("{") + kScenarios + R"(, "maps": ["no-such-map.json"]})");
+    EXPECT_NE(missing.find("$.maps[0]"), std::string::npos) << missing;
+    const std::string protocol =
+        refusal(std::string("{") + kScenarios + R"(, "maps": [{"map": ")" + gains + R"(", "protocol": "jiont"}]})");
+    EXPECT_NE(protocol.find("$.maps[0].protocol"), std::string::npos) << protocol;
+    EXPECT_NE(protocol.find("did you mean 'joint'"), std::string::npos) << protocol;
+    // A protocol's claims C3e/C4e need the omega_ref x W_ob envelope.
+    const std::string axes =
+        refusal(std::string("{") + kScenarios + R"(, "maps": [{"map": ")" + gains + R"(", "protocol": "joint"}]})");
+    EXPECT_NE(axes.find("no linear drive.omega_ref axis"), std::string::npos) << axes;
 }
 
 }  // namespace
