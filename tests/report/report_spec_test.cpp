@@ -207,7 +207,7 @@ namespace {
 
 // A small map over the fixtures' nominal scenario, in a scratch folder; returns its path.
 std::string write_map(const std::string& name, const std::string& axes) {
-    const test::fs::path file = test::scratch("spec-maps") / (name + ".json");
+    const test::fs::path file = test::scratch("spec-map-" + name) / (name + ".json");
     test::write_text(file, R"({"scenario": ")" + (fixtures() / "small" / "nominal.json").string() +
                                R"(", "controllers": ["pid"], "axes": [)" + axes + "]}");
     return file.string();
