@@ -25,6 +25,21 @@ if(TARGET test_cli)
     target_compile_definitions(test_cli PRIVATE STICKSLIP_HAVE_RENDER=1)
   endif()
 endif()
+stickslip_test_dir(map stickslip_map)
+if(TARGET test_map)
+  add_dependencies(test_map stickslip)  # the CLI tests run the built binary
+  if(STICKSLIP_RENDER)
+    target_compile_definitions(test_map PRIVATE STICKSLIP_HAVE_RENDER=1)  # `stickslip map` exists
+  endif()
+endif()
+if(STICKSLIP_RENDER)
+  # A real single-node Slurm cluster runs a map as an array job (issue 8 §5). Skips (77)
+  # unless root with slurmctld, slurmd and munge installed; not under the sanitizers.
+  add_test(NAME map_slurm_cluster
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map/slurm_cluster_test.sh $<TARGET_FILE:stickslip>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/map/fixtures)
+  set_tests_properties(map_slurm_cluster PROPERTIES LABELS no-sanitizer SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 if(STICKSLIP_RENDER)
   stickslip_test_dir(render stickslip_render)
   stickslip_test_dir(video stickslip_video)

@@ -151,6 +151,11 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
     if (a.throttle < 0) throw InputError("--throttle: expected 0 (no limit) or more");
     const std::string map_file = fs::absolute(spec.file).lexically_normal().string();
     const std::string out = fs::absolute(a.out).lexically_normal().string();
+    // Slurm opens each task's --output file in DIR before the script's own mkdir runs: a
+    // missing DIR would fail every task, so it is made now.
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw RuntimeFailure("cannot create " + out + ": " + ec.message());
     const std::string exe = fs::canonical("/proc/self/exe").string();
     std::printf("#!/bin/bash\n"
                 "# Slurm array job for the stick-slip map %s: %zu runs in %d shards.\n"
