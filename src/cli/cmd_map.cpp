@@ -162,16 +162,19 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
                 "# Submit:  sbatch THIS_FILE\n"
                 "# Then:    %s map merge %s   (after every task ended; or submit it with\n"
                 "#          sbatch --dependency=afterok:JOBID --wrap '%s map merge %s')\n"
+                "# Re-run some shards (e.g. 3 and 7): sbatch --array=3,7 THIS_FILE\n"
                 "#SBATCH --job-name=stickslip-map-%s\n"
                 "#SBATCH --array=0-%d%s\n"
                 "#SBATCH --cpus-per-task=2\n"
                 "#SBATCH --output=%s/slurm-%%A_%%a.out\n"
                 "set -euo pipefail\n"
                 "mkdir -p %s\n"
-                "exec %s map %s --out %s --shard slurm --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n",
+                // The shard count is written in, not read from SLURM_ARRAY_TASK_COUNT: a re-run of some
+                // tasks (--array=3,7) is a smaller array but must cut the map the same way.
+                "exec %s map %s --out %s --shard \"${SLURM_ARRAY_TASK_ID}/%d\" --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n",
                 spec.name.c_str(), spec.run_count(), a.shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
                 spec.name.c_str(), a.shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
-                out.c_str(), out.c_str(), exe.c_str(), map_file.c_str(), out.c_str());
+                out.c_str(), out.c_str(), exe.c_str(), map_file.c_str(), out.c_str(), a.shards);
 }
 
 int run_map_command(const MapArgs& a) {

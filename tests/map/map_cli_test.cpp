@@ -244,6 +244,7 @@ TEST_F(MapCli, BadFlagsExit2AndWriteNothing) {
         {"map " + small, "", "--out"},
         {"map " + path("missing.json") + out, "", "missing.json"},
         {"map " + small + out + " --slurm-script --shards 0", "", "--shards"},
+        {"map " + small + " --out " + small, "", "not a folder"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.env + " " + c.args);
@@ -429,7 +430,7 @@ TEST_F(MapShards, SlurmScriptIsAThrottledArrayOfShards) {
     const Outcome o = run("map " + path("small.json") + " --out " + path("out") + " --slurm-script --shards 3 --throttle 2");
     ASSERT_EQ(o.exit_code, 0) << o.out;
     EXPECT_EQ(o.out.rfind("#!/bin/bash\n", 0), 0u) << o.out;
-    for (const std::string& e : {std::string("#SBATCH --array=0-2%2\n"), std::string("--shard slurm"),
+    for (const std::string& e : {std::string("#SBATCH --array=0-2%2\n"), std::string("--shard \"${SLURM_ARRAY_TASK_ID}/3\""),
                                  fs::canonical(dir / "small.json").string(), " --out " + fs::absolute(dir / "out").string(),
                                  " map merge " + fs::absolute(dir / "out").string()})
         EXPECT_NE(o.out.find(e), std::string::npos) << "no '" << e << "' in:\n" << o.out;

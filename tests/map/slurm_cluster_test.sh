@@ -172,8 +172,27 @@ for i in 0 1 2; do
     [ -f "cluster/shards/shard-000$i-of-0003.json" ] || { echo "shard $i of 3 missing"; ls -R cluster; exit 1; }
 done
 
+same_as_single() {
+    for f in map.json map.csv map.png; do
+        cmp "single/$f" "cluster/$f" || { echo "$f: merged shards differ from the single-process run ($1)"; exit 1; }
+    done
+}
 "$exe" map merge cluster > /dev/null
-for f in map.json map.csv map.png; do
-    cmp "single/$f" "cluster/$f" || { echo "$f: merged shards differ from the single-process run"; exit 1; }
-done
-echo "PASS: merged map.json, map.csv and map.png equal the single-process run byte for byte"
+same_as_single "first merge"
+echo "merged map.json, map.csv and map.png equal the single-process run byte for byte"
+
+# A lost shard: merge refuses and names it; re-running just that task (a smaller array)
+# must cut the map the same way.
+rm cluster/shards/shard-0001-of-0003.json
+set +e
+refusal=$("$exe" map merge cluster 2>&1)
+status=$?
+set -e
+[ "$status" -eq 1 ] || { echo "merge with shard 1 missing exited $status, not 1: $refusal"; exit 1; }
+case "$refusal" in *"missing shard indices 1 of 3"*) ;; *) echo "merge did not name shard 1: $refusal"; exit 1 ;; esac
+start=$SECONDS
+timeout 120 sbatch --wait --quiet --array=1 job.sh || { echo "sbatch --wait --array=1 failed (exit $?)"; exit 1; }
+echo "re-ran shard 1 alone (sbatch --array=1) in $((SECONDS - start)) s"
+"$exe" map merge cluster > /dev/null
+same_as_single "after re-running shard 1"
+echo "PASS: Slurm array job, merge, and a re-run shard give the single-process bytes"
