@@ -90,7 +90,10 @@ RunOutcome outcome_from_json(const ordered_json& j) {
     RunOutcome r;
     r.diverged_at_s = optional_of(j.at("diverged_at_s"));
     if (j.contains("error")) r.error = j.at("error").get<std::string>();
-    if (!j.contains("ssi")) return r;
+    if (!j.contains("ssi")) {
+        if (!r.diverged_at_s) throw RuntimeFailure("a run with neither metrics nor diverged_at_s");
+        return r;
+    }
     Metrics m;
     m.ssi = number_of(j.at("ssi"));
     m.p2p_rad_s = number_of(j.at("p2p_rad_s"));
@@ -186,9 +189,9 @@ std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
     for (std::size_t c = 0; c < n_c; ++c)
         for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
             out += controller_name(spec.controllers[c].kind);
-            for (const double v : spec.cell_values(cell)) out += "," + format_exact(v);
+            for (const double v : spec.cell_values(cell)) out.append(",").append(format_exact(v));
             const RunOutcome& r = runs[cell * n_c + c];
-            for (const Column& col : kColumns) out += "," + col.text(r);
+            for (const Column& col : kColumns) out.append(",").append(col.text(r));
             out += "\n";
         }
     return out;
@@ -246,11 +249,18 @@ MergedMap merge_shards(const fs::path& dir) {
         }
         if (!j.is_object() || j.value("format", "") != kShardFormat)
             throw RuntimeFailure(f.string() + ": not a stickslip map shard");
-        const std::size_t index = j.at("shard").get<std::size_t>(), n = j.at("shards").get<std::size_t>();
-        if (map_file.empty()) {
-            map_file = j.at("map_file").get<std::string>();
-            hash = j.at("spec_hash").get<std::string>();
-            count = n;
+        std::size_t index = 0, n = 0;
+        try {  // a damaged shard is named, not reported as a bare JSON error
+            index = j.at("shard").get<std::size_t>();
+            n = j.at("shards").get<std::size_t>();
+            if (map_file.empty()) {
+                map_file = j.at("map_file").get<std::string>();
+                hash = j.at("spec_hash").get<std::string>();
+                count = n;
+            }
+            j.at("spec_hash").get<std::string>();
+        } catch (const nlohmann::json::exception& e) {
+            throw RuntimeFailure(f.string() + ": damaged shard (" + e.what() + ")");
         }
         if (j.at("spec_hash").get<std::string>() != hash)
             throw RuntimeFailure(f.string() + ": from another map spec (hash " + j.at("spec_hash").get<std::string>() +
@@ -274,11 +284,18 @@ MergedMap merge_shards(const fs::path& dir) {
                              ", the shards " + hash + "); re-run the shards");
     for (auto& [index, j] : shards) {
         const ShardRange expect = shard_range(merged.spec.run_count(), index, count);
-        if (j.at("first_run").get<std::size_t>() != expect.first || j.at("end_run").get<std::size_t>() != expect.end ||
-            j.at("runs").size() != expect.end - expect.first)
+        bool right_runs = false;
+        try {
+            right_runs = j.at("first_run").get<std::size_t>() == expect.first &&
+                         j.at("end_run").get<std::size_t>() == expect.end && j.at("runs").size() == expect.end - expect.first;
+            if (right_runs)
+                for (const auto& r : j.at("runs")) merged.runs.push_back(outcome_from_json(r));
+        } catch (const std::exception& e) {
+            throw RuntimeFailure(shard_file(dir, expect).string() + ": damaged shard (" + e.what() + ")");
+        }
+        if (!right_runs)
             throw RuntimeFailure(shard_file(dir, expect).string() + ": holds the wrong runs for shard " +
                                  std::to_string(index) + "/" + std::to_string(count));
-        for (const auto& r : j.at("runs")) merged.runs.push_back(outcome_from_json(r));
     }
     return merged;
 }

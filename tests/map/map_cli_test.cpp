@@ -407,6 +407,24 @@ TEST_F(MapShards, ShardsCutDifferentlyAreRefused) {
     expect_refused("out", {"cut into"});
 }
 
+TEST_F(MapShards, DamagedShardIsNamed) {
+    REQUIRE_MAP_COMMAND();
+    shard_ok("out", "0/2");
+    shard_ok("out", "1/2");
+    const fs::path one = dir / "out/shards/shard-0001-of-0002.json", zero = dir / "out/shards/shard-0000-of-0002.json";
+    json j = read_json(one);
+    j["runs"][3].erase("ssi");  // neither metrics nor a divergence: not silently a blank run
+    write_text(one, j.dump());
+    expect_refused("out", {"shard-0001-of-0002.json", "damaged"});
+    shard_ok("out", "1/2");
+    j = read_json(zero);
+    j.erase("shards");
+    write_text(zero, j.dump());
+    expect_refused("out", {"shard-0000-of-0002.json", "damaged"});
+    write_text(zero, "{\"format\": \"stickslip-map-shard-1\", ");
+    expect_refused("out", {"shard-0000-of-0002.json"});
+}
+
 TEST_F(MapShards, RerunningOneShardIsSafe) {
     REQUIRE_MAP_COMMAND();
     map_ok("small.json", "single");

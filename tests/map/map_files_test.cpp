@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "map/map_files.hpp"
 #include "map_test_util.hpp"
@@ -105,6 +106,11 @@ TEST(MapFiles, DivergedRunReadsBack) {
     const RunOutcome back = round_trip(r);
     expect_same(back, r);
     EXPECT_FALSE(back.suppressed());
+}
+
+TEST(MapFiles, RunWithNeitherMetricsNorDivergenceIsRefused) {
+    EXPECT_THROW(outcome_from_json(ordered_json::parse(R"({"diverged_at_s": null})")), RuntimeFailure);
+    EXPECT_THROW(outcome_from_json(ordered_json::parse(R"({"ssi": 0.1, "diverged_at_s": null})")), std::exception);
 }
 
 TEST(MapFiles, ShardsCoverEveryRunOnceInOrder) {
