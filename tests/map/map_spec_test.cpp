@@ -2,6 +2,7 @@
 // gain scaling, the spec hash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +30,13 @@ TEST(MapSpec, EveryShippedMapLoads) {
             EXPECT_EQ(a.values.front(), a.from);
             EXPECT_EQ(a.values.back(), a.to);
             cells *= a.values.size();
+            if (a.key == kGainScale) {  // issue 8: 0.25 .. 4 x, log, 33 points, through the shipped gains
+                EXPECT_TRUE(a.log);
+                EXPECT_EQ(a.count, 33);
+                EXPECT_EQ(a.from, 0.25);
+                EXPECT_EQ(a.to, 4.0);
+                EXPECT_NE(std::find(a.values.begin(), a.values.end(), 1.0), a.values.end()) << "no cell at the shipped gains";
+            }
         }
         EXPECT_EQ(m.cell_count(), cells);
         EXPECT_FALSE(m.controllers.empty());
