@@ -25,14 +25,16 @@ done
 tmp=$(mktemp -d /tmp/stickslip-slurm.XXXXXX)
 chmod 755 "$tmp"  # munged refuses folders others may write to; 0700 is fine too, 755 lets slurmd read
 pids=()
+ctld_pid=""
 cleanup() {
     local status=$?
     set +e
     # Jobs first, so no slurmstepd outlives its slurmd; then the daemons, by their pids.
-    if [ -n "${SLURM_CONF:-}" ] && [ -f "$SLURM_CONF" ]; then
-        scancel --quiet --full --user=root 2> /dev/null
+    # (Only while the controller lives: the clients would retry a dead one for minutes.)
+    if [ -n "$ctld_pid" ] && kill -0 "$ctld_pid" 2> /dev/null; then
+        timeout 5 scancel --quiet --full --user=root 2> /dev/null
         for _ in $(seq 50); do
-            [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break
+            [ -z "$(timeout 2 squeue -h -o %i 2> /dev/null)" ] && break
             sleep 0.2
         done
     fi
@@ -85,7 +87,9 @@ chmod 700 "$tmp/munge"
 mungekey --create --keyfile="$tmp/munge/munge.key" --bits=1024
 chmod 600 "$tmp/munge/munge.key"
 socket="$tmp/munge/munge.socket"
-munged --foreground --force --socket="$socket" --key-file="$tmp/munge/munge.key" \
+# Each daemon in a session of its own (setsid, no fork: $! stays its pid), so a Ctrl-C of
+# the test reaches sbatch and this script but not the daemons: cleanup stops them in order.
+setsid munged --foreground --force --socket="$socket" --key-file="$tmp/munge/munge.key" \
     --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge/munged.seed" \
     > "$tmp/munged.out" 2>&1 &
 pids+=($!)
@@ -132,9 +136,10 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 
-slurmctld -D -i > "$tmp/slurmctld.out" 2>&1 &
+setsid slurmctld -D -i > "$tmp/slurmctld.out" 2>&1 &
+ctld_pid=$!
 pids+=($!)
-slurmd -D > "$tmp/slurmd.out" 2>&1 &
+setsid slurmd -D > "$tmp/slurmd.out" 2>&1 &
 pids+=($!)
 
 start=$SECONDS
@@ -154,7 +159,8 @@ cd "$tmp"
 "$exe" map small.json --out cluster --slurm-script --shards 3 --throttle 2 > job.sh
 grep -q '^#SBATCH --array=0-2%2$' job.sh || { echo "job.sh has no '#SBATCH --array=0-2%2':"; cat job.sh; exit 1; }
 start=$SECONDS
-timeout 120 sbatch --wait --quiet job.sh || { echo "sbatch --wait failed (exit $?)"; exit 1; }
+# --foreground: sbatch stays in this process group, so a Ctrl-C reaches it.
+timeout --foreground 120 sbatch --wait --quiet job.sh || { echo "sbatch --wait failed (exit $?)"; exit 1; }
 echo "array job (3 shards, throttle 2) done after $((SECONDS - start)) s"
 # The throttle held: never more than 2 tasks at once (the controller's log, in order).
 running=0
@@ -191,7 +197,7 @@ set -e
 [ "$status" -eq 1 ] || { echo "merge with shard 1 missing exited $status, not 1: $refusal"; exit 1; }
 case "$refusal" in *"missing shard indices 1 of 3"*) ;; *) echo "merge did not name shard 1: $refusal"; exit 1 ;; esac
 start=$SECONDS
-timeout 120 sbatch --wait --quiet --array=1 job.sh || { echo "sbatch --wait --array=1 failed (exit $?)"; exit 1; }
+timeout --foreground 120 sbatch --wait --quiet --array=1 job.sh || { echo "sbatch --wait --array=1 failed (exit $?)"; exit 1; }
 echo "re-ran shard 1 alone (sbatch --array=1) in $((SECONDS - start)) s"
 "$exe" map merge cluster > /dev/null
 same_as_single "after re-running shard 1"
