@@ -277,6 +277,8 @@ MapSpec load_map(const std::filesystem::path& file) {
 
     const std::string map_text = read_bytes(file), scenario_text = read_bytes(m.scenario_file);
     m.hash = fnv1a(fnv1a(0xcbf29ce484222325ull, map_text), scenario_text);
+    // The gains count too: a gain-set file edited between shards is another spec.
+    if (!m.base.gain_set.empty()) m.hash = fnv1a(m.hash, read_bytes(m.scenario_file.parent_path() / m.base.gain_set));
     m.cells = build_cells(m, scenario_text, root);
     return m;
 }

@@ -47,7 +47,7 @@ struct MapSpec {
     std::vector<Axis> axes;               ///< one or two; the first varies slowest
     std::vector<Mark> marks;
     std::vector<Scenario> cells;          ///< one scenario per cell (gain_scale applied at run time)
-    std::uint64_t hash = 0;               ///< FNV-1a of the map and scenario files' bytes
+    std::uint64_t hash = 0;               ///< FNV-1a of the map, scenario and gain-set files' bytes
 
     std::size_t cell_count() const { return cells.size(); }
     /// Runs: one per cell and controller; job j is cell j / controllers, controller j % controllers.

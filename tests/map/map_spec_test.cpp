@@ -156,6 +156,23 @@ TEST(MapSpec, HashFollowsTheBytesOfMapAndScenario) {
     EXPECT_NE(load_map(dir / "small.json").hash, h_map);
 }
 
+TEST(MapSpec, HashFollowsTheGainSetFile) {
+    const fs::path dir = fs::path(STICKSLIP_BINARY_DIR) / "test-map" / "hash-gains";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "gains");
+    fs::copy_file(fs::path(STICKSLIP_SOURCE_DIR) / "scenarios" / "nominal.json", dir / "nominal.json");
+    fs::copy_file(fs::path(STICKSLIP_SOURCE_DIR) / "scenarios" / "gains" / "joint.json", dir / "gains" / "joint.json");
+    test::write_text(dir / "m.json", R"({"scenario": "nominal.json", "axes": [{"key": "gain_scale", "from": 0.5, "to": 2, "count": 3}]})");
+    const MapSpec before = load_map(dir / "m.json");
+    ASSERT_FALSE(before.base.gain_set.empty()) << "nominal.json no longer names a gain-set file";
+    const std::string gains = test::slurp(dir / "gains" / "joint.json");
+    test::write_text(dir / "gains" / "joint.json", gains.substr(0, gains.find("\"K_p\": 637")) + "\"K_p\": 638" +
+                                                       gains.substr(gains.find("\"K_p\": 637") + 10));
+    const MapSpec after = load_map(dir / "m.json");
+    EXPECT_NE(after.controllers[0].pid.K_p, before.controllers[0].pid.K_p);
+    EXPECT_NE(after.hash, before.hash) << "other gains, same spec hash: merge would join shards of both";
+}
+
 TEST(MapSpec, BadMapNamesTheJsonPath) {
     const fs::path dir = fs::path(STICKSLIP_BINARY_DIR) / "test-map" / "bad-spec";
     fs::remove_all(dir);
