@@ -43,6 +43,7 @@ if(STICKSLIP_RENDER)
   add_subdirectory(src/render)
   add_subdirectory(src/video)
   add_subdirectory(src/report)
+  add_subdirectory(src/check)
 endif()
 add_subdirectory(src/cli)
 

@@ -30,4 +30,13 @@ if(STICKSLIP_RENDER)
   if(TARGET test_report)
     add_dependencies(test_report stickslip)  # runs the built binary
   endif()
+  stickslip_test_dir(check stickslip_check)
+  if(TARGET test_check)
+    add_dependencies(test_check stickslip)  # runs the built binary
+  endif()
+  # Dogfood: the shipped scenarios against the committed baselines (tests/check/README.md).
+  add_test(NAME CheckShippedScenarios
+           COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/paper.json
+                   --baseline ${PROJECT_SOURCE_DIR}/tests/check/baseline
+                   --out ${PROJECT_BINARY_DIR}/check-diff --junit ${PROJECT_BINARY_DIR}/check-report.xml)
 endif()

@@ -1,0 +1,101 @@
+// stickslip check CHECK.json --baseline DIR [--update] [--junit FILE] [--out DIR2]
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "check/baseline.hpp"
+#include "check/check_run.hpp"
+#include "check/check_spec.hpp"
+#include "check/junit.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/atomic_file.hpp"
+#include "run/runner.hpp"
+#include "video/interrupt.hpp"
+
+namespace stickslip::cli {
+namespace {
+
+struct CheckArgs {
+    std::string check_file;
+    std::string baseline;
+    std::string out;
+    std::string junit;
+    bool update = false;
+    int threads = 0;
+};
+
+const char* verdict(const check::ItemResult& r, bool update) {
+    if (update) return r.passed ? (r.update_note == "kept" ? "KEEP " : "WRITE") : "FAIL ";
+    return r.passed ? "PASS " : (r.missing ? "MISS " : "FAIL ");
+}
+
+int run_check(const CheckArgs& a) {
+    video::install_interrupt_handlers();
+    // Everything is read and checked before anything is run or written.
+    const check::CheckSpec spec = check::load_check(a.check_file);
+    if (!a.junit.empty()) check_output_path(a.junit, "--junit");
+    check::CheckOptions options;
+    options.baseline = a.baseline;
+    options.out = a.out.empty() ? check::default_out_dir(a.baseline) : std::filesystem::path(a.out);
+    options.update = a.update;
+    options.threads = a.threads;
+    options.cancel = &video::interrupt_flag();
+    const bool terminal = stderr_is_terminal();
+    if (terminal)
+        options.progress = [](const std::string& line) {
+            std::fprintf(stderr, "\r\033[Kcheck: %s", line.c_str());
+            std::fflush(stderr);
+        };
+    check::CheckSummary summary;
+    try {
+        summary = check::run_check(spec, options);
+    } catch (const run::Cancelled&) {
+        if (terminal) std::fputs("\r\033[K", stderr);
+        std::fputs("stickslip: interrupted; nothing was written\n", stderr);
+        return kExitInterrupted;
+    }
+    if (terminal) std::fputs("\r\033[K", stderr);
+    for (const check::ItemResult& r : summary.items) {
+        std::string line = std::string(verdict(r, a.update)) + " " + r.id() + "  " + r.figures;
+        if (!r.diff_file.empty()) line += "; diff " + r.diff_file;
+        else if (!r.files.empty()) line += "; actual " + r.files.front();
+        std::printf("%s\n", line.c_str());
+    }
+    const std::size_t total = summary.items.size();
+    const int failed = summary.failed;
+    if (a.update) {
+        if (failed == 0)
+            std::printf("check: %zu items, baselines in %s updated (%.1f s)\n", total, a.baseline.c_str(), summary.seconds);
+        else
+            std::printf("check: %d of %zu items could not be produced; the baselines in %s were not changed (%.1f s)\n",
+                        failed, total, a.baseline.c_str(), summary.seconds);
+    } else {
+        std::printf("check: %zu items, %zu passed, %d failed (%.1f s)%s\n", total, total - failed, failed, summary.seconds,
+                    failed ? ("; failure files in " + options.out.string()).c_str() : "");
+    }
+    std::fflush(stdout);
+    if (!a.junit.empty()) write_file_atomically(a.junit, check::junit_xml(spec, summary));
+    return failed ? kExitFailure : 0;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<CheckArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "check", "Check frames, report pages and metrics against committed baselines (golden images, for CI)");
+    cmd->add_option("check", a->check_file, "Check file (JSON): scenarios, their frames, pages and metric tolerances")
+        ->required();
+    cmd->add_option("--baseline", a->baseline, "Baseline folder (written by --update)")->required();
+    auto* update = cmd->add_flag("--update", a->update,
+                                 "Write the actual results as the new baselines (atomically; items within tolerance keep their files)");
+    auto* out = cmd->add_option("--out", a->out, "Folder for the actual, expected and diff images of failing items (default: DIR-diff beside the baseline folder)");
+    update->excludes(out);
+    cmd->add_option("--junit", a->junit, "Also write the results as JUnit XML (GitLab, GitHub Actions, Jenkins)");
+    cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core; the results do not depend on it)")
+        ->check(CLI::Range(0, 256));
+    cmd->callback([a, &action] { action = [a] { return run_check(*a); }; });
+}
+
+}  // namespace stickslip::cli
