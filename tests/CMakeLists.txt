@@ -34,7 +34,7 @@ if(STICKSLIP_RENDER)
   if(TARGET test_check)
     add_dependencies(test_check stickslip)  # runs the built binary
   endif()
-  # Dogfood: the shipped scenarios against the committed baselines (tests/check/README.md).
+  # Dogfood: the shipped scenarios against the committed baselines (README: regenerate with --update).
   add_test(NAME CheckShippedScenarios
            COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/paper.json
                    --baseline ${PROJECT_SOURCE_DIR}/tests/check/baseline

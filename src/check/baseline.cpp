@@ -122,6 +122,12 @@ void check_out_dir(const fs::path& out_in, const fs::path& baseline_in) {
     if (!can_create_in(ancestor)) throw InputError(shown + ": cannot create folders in " + ancestor.string());
 }
 
+void check_outside_baseline(const fs::path& file, const fs::path& baseline, const std::string& what) {
+    if (within(normalised(file), normalised(baseline)))
+        throw InputError(what + " " + file.string() + ": inside the baseline folder " + baseline.string() +
+                         " (expected a path apart from it: only --update writes there)");
+}
+
 OutDir::OutDir(fs::path dir) : dir_(normalised(dir)) {
     // Files of an earlier check would read as failures of this one.
     std::error_code ec;

@@ -27,6 +27,11 @@ void check_baseline_dir(const std::filesystem::path& dir, bool update);
 /// it, is a file, or is an existing non-empty folder that a check did not write.
 void check_out_dir(const std::filesystem::path& out, const std::filesystem::path& baseline);
 
+/// Refuses (InputError) an output file (`what`: "--junit") inside the baseline folder,
+/// which only --update may write.
+void check_outside_baseline(const std::filesystem::path& file, const std::filesystem::path& baseline,
+                            const std::string& what);
+
 /// The output folder of failing items. Clears an earlier check's folder on construction and
 /// creates folders only when a file is written, so a passing check leaves none.
 class OutDir {

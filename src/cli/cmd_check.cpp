@@ -34,7 +34,10 @@ int run_check(const CheckArgs& a) {
     video::install_interrupt_handlers();
     // Everything is read and checked before anything is run or written.
     const check::CheckSpec spec = check::load_check(a.check_file);
-    if (!a.junit.empty()) check_output_path(a.junit, "--junit");
+    if (!a.junit.empty()) {
+        check_output_path(a.junit, "--junit");
+        check::check_outside_baseline(a.junit, a.baseline, "--junit");
+    }
     check::CheckOptions options;
     options.baseline = a.baseline;
     options.out = a.out.empty() ? check::default_out_dir(a.baseline) : std::filesystem::path(a.out);
@@ -52,7 +55,7 @@ int run_check(const CheckArgs& a) {
         summary = check::run_check(spec, options);
     } catch (const run::Cancelled&) {
         if (terminal) std::fputs("\r\033[K", stderr);
-        std::fputs("stickslip: interrupted; nothing was written\n", stderr);
+        std::fputs(a.update ? "stickslip: interrupted; the baselines were not changed\n" : "stickslip: interrupted\n", stderr);
         return kExitInterrupted;
     }
     if (terminal) std::fputs("\r\033[K", stderr);

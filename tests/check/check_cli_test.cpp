@@ -273,6 +273,9 @@ TEST_F(CheckCli, RefusesFoldersItDidNotWrite) {
     EXPECT_EQ(r.exit_code, 2) << r.out;
     r = run_cli(c + " --baseline " + (dir / "check.json").string());  // a file
     EXPECT_EQ(r.exit_code, 2) << r.out;
+    r = run_cli(c + " --baseline " + base.string() + " --junit " + (base / "report.xml").string());
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_NE(r.out.find("inside the baseline folder"), std::string::npos) << r.out;
     EXPECT_EQ(snapshot(dir), before);
 }
 
@@ -296,6 +299,35 @@ TEST_F(CheckCli, FramesAreTheStillsOfStickslipFrame) {
     // may move by a level; nothing else differs.
     EXPECT_TRUE(c.passed) << c.summary();
     EXPECT_LE(c.max_channel_delta, 2) << c.summary();
+}
+
+}  // namespace
+}  // namespace stickslip::test
+
+namespace stickslip::test {
+namespace {
+
+// A run that blows up fails its own items; the other controllers' items go on; an update
+// with a failed item changes nothing.
+TEST(CheckCliRuns, ADivergingRunFailsItsOwnItemsOnly) {
+    const fs::path dir = scratch("diverging");
+    write_text(dir / "wild.json", R"({"name": "wild", "duration_s": 10, "drive": {"omega_ref": 9.32},
+        "controllers": {"pid": {"K_p": 1e9, "K_i": 0, "K_d": 0},
+                        "smc": {"lambda": 0.353, "epsilon": 0.391, "eta": 0.00891, "boundary": 1}}})");
+    write_text(dir / "check.json", R"({"scenarios": [{"scenario": "wild.json",
+        "frames": [{"time": 5, "size": "320x180", "controller": "smc"}, {"time": 5, "size": "320x180"}]}]})");
+    const Cli r = run_cli("check " + (dir / "check.json").string() + " --baseline " + (dir / "base").string() + " --update");
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    const std::string pid = item_line(r.out, "wild/metrics pid");
+    EXPECT_EQ(pid.rfind("FAIL", 0), 0u) << r.out;
+    EXPECT_NE(pid.find("simulation failed"), std::string::npos) << pid;
+    EXPECT_EQ(item_line(r.out, "wild/metrics smc").rfind("WRITE", 0), 0u) << r.out;
+    EXPECT_EQ(item_line(r.out, "wild/frame-t5s-smc-320x180.png").rfind("WRITE", 0), 0u) << r.out;
+    const std::string quad = item_line(r.out, "wild/frame-t5s-quad-320x180.png");
+    EXPECT_EQ(quad.rfind("FAIL", 0), 0u) << r.out;
+    EXPECT_NE(quad.find("the run of pid failed"), std::string::npos) << quad;
+    EXPECT_NE(r.out.find("were not changed"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "base"));
 }
 
 }  // namespace
