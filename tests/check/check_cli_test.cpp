@@ -1,6 +1,10 @@
 // `stickslip check` end to end (the built binary): passing on its own baselines, a gain
 // change failing the right items with pictures and JUnit, --update, the tolerance, bad
 // check files, and the folders it must not touch.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,13 +35,27 @@ constexpr const char* kPage = "nominal/page-scenario-960x540.png";
 /// A check folder: sc/nominal.json, check.json, and (made once, copied per test) baselines.
 class CheckCli : public ::testing::Test {
 protected:
+    /// Made once per build of the binary (ctest runs each test in its own process, maybe
+    /// two at a time: a lock, and a stamp naming the binary the baselines come from).
     static fs::path made_baseline() {
         static const fs::path dir = [] {
-            const fs::path d = scratch("shared");
-            write_text(d / "sc" / "nominal.json", kNominal);
-            write_text(d / "check.json", kCheck);
-            const Cli r = run_cli("check " + (d / "check.json").string() + " --baseline " + (d / "base").string() + " --update");
-            EXPECT_EQ(r.exit_code, 0) << r.out;
+            const fs::path d = fs::path(STICKSLIP_BINARY_DIR) / "check-test" / "shared";
+            fs::create_directories(d.parent_path());
+            const int lock = ::open((d.parent_path() / "shared.lock").c_str(), O_RDWR | O_CREAT, 0644);
+            ::flock(lock, LOCK_EX);
+            const fs::path binary = fs::path(STICKSLIP_BINARY_DIR) / "src" / "cli" / "stickslip";
+            const std::string stamp = std::to_string(fs::last_write_time(binary).time_since_epoch().count()) + " " +
+                                      std::to_string(fs::file_size(binary)) + "\n" + kNominal + kCheck;
+            if (read_text(d / "stamp") != stamp) {
+                fs::remove_all(d);
+                write_text(d / "sc" / "nominal.json", kNominal);
+                write_text(d / "check.json", kCheck);
+                const Cli r = run_cli("check " + (d / "check.json").string() + " --baseline " + (d / "base").string() + " --update");
+                EXPECT_EQ(r.exit_code, 0) << r.out;
+                write_text(d / "stamp", stamp);
+            }
+            ::flock(lock, LOCK_UN);
+            ::close(lock);
             return d / "base";
         }();
         return dir;
