@@ -159,6 +159,7 @@ TEST_F(CheckCli, OneGainChangeFailsTheRightItemsWithPicturesAndJUnit) {
 TEST_F(CheckCli, UpdateThenCheckPasses) {
     change_pid_gain();
     const std::string smc_before = read_text(base / kSmc);
+    write_text(base / "nominal" / "frame-t9s-quad-640x360.png", "an item no longer in the check file");
     const Cli u = check("--update");
     EXPECT_EQ(u.exit_code, 0) << u.out;
     EXPECT_EQ(item_line(u.out, kQuad).rfind("WRITE", 0), 0u) << u.out;
@@ -167,6 +168,7 @@ TEST_F(CheckCli, UpdateThenCheckPasses) {
     EXPECT_EQ(item_line(u.out, "nominal/metrics smc").rfind("KEEP", 0), 0u) << u.out;
     EXPECT_EQ(read_text(base / kSmc), smc_before);  // within tolerance: the old bytes stay
     EXPECT_TRUE(fs::exists(base / ".stickslip-check"));
+    EXPECT_FALSE(fs::exists(base / "nominal" / "frame-t9s-quad-640x360.png"));  // a whole new folder
     // No temporary folder is left beside it.
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".base."), std::string::npos);
     const Cli r = check();
