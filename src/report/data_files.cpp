@@ -7,6 +7,7 @@
 
 #include "io/results.hpp"
 #include "render/frame.hpp"
+#include "report/page_map.hpp"
 #include "report/pages_detail.hpp"
 #include "report/theme.hpp"
 
@@ -52,6 +53,36 @@ std::string html_subscripts(const std::string& escaped) {
     return out + symbols->substr(from);
 }
 
+/// "ω_{ref}" -> "ω<sub>ref</sub>" for text written with braced subscripts (map titles and labels).
+std::string html_braced_subscripts(const std::string& escaped) {
+    std::string out;
+    std::size_t from = 0;
+    for (std::size_t mark; (mark = escaped.find("_{", from)) != std::string::npos;) {
+        const std::size_t close = escaped.find('}', mark);
+        if (close == std::string::npos) break;
+        out += escaped.substr(from, mark - from) + "<sub>" + escaped.substr(mark + 2, close - mark - 2) + "</sub>";
+        from = close + 1;
+    }
+    return out + escaped.substr(from);
+}
+
+/// Page markup to plain text: "ω_{ref}" -> "ω_ref".
+std::string plain_text(const std::string& marked) {
+    std::string out;
+    for (std::size_t i = 0; i < marked.size(); ++i) {
+        if (marked[i] == '_' && i + 1 < marked.size() && marked[i + 1] == '{') {
+            const std::size_t close = marked.find('}', i);
+            if (close != std::string::npos) {
+                out += '_' + marked.substr(i + 2, close - i - 2);
+                i = close;
+                continue;
+            }
+        }
+        out += marked[i];
+    }
+    return out;
+}
+
 std::string hex(render::Color c) {
     char buf[8];
     std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
@@ -65,27 +96,40 @@ std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; 
 std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
 
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
+    const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json(nullptr) : ordered_json(v); };
+    const auto names = [](const std::vector<ControllerKind>& kinds) {
+        ordered_json a = ordered_json::array();
+        for (ControllerKind k : kinds) a.push_back(controller_name(k));
+        return a;
+    };
     ordered_json out = ordered_json::array();
     for (const ClaimResult& c : claims) {
         ordered_json j;
         j["id"] = c.id;
-        j["scenario"] = c.scenario;
-        j["statement"] = c.statement;
-        j["verdict"] = verdict_name(c.verdict);
-        j["reason"] = c.reason;
+        j["scenario"] = text_or_null(c.scenario);
+        j["protocol"] = text_or_null(c.protocol);
+        j["statement"] = plain_text(claim_statement(c));
+        j["verdict"] = paper::verdict_name(c.verdict);
+        j["reason"] = claim_reason(c);
         j["checks"] = ordered_json::array();
         for (const ClaimCheck& k : c.checks) {
             ordered_json cj;
-            cj["name"] = k.name;
-            cj["rule"] = k.rule;
+            cj["check"] = paper::rule_key(k.rule);
+            cj["subjects"] = names(k.subjects);
+            cj["others"] = names(k.others);
+            cj["threshold"] = k.threshold;
+            cj["threshold_unit"] = k.threshold_unit;
             cj["passed"] = k.passed;
+            cj["title"] = plain_text(check_title(k));
+            cj["rule"] = plain_text(check_rule(k));
             cj["measured"] = ordered_json::array();
             for (const Measured& m : k.measured) {
                 ordered_json mj;
-                mj["quantity"] = m.quantity;
+                mj["quantity"] = paper::quantity_key(m.quantity);
+                mj["controller"] = m.controller ? ordered_json(controller_name(*m.controller)) : ordered_json(nullptr);
                 mj["value"] = number_or_null(m.value);
                 mj["unit"] = m.unit;
-                if (!m.value) mj["absent"] = m.absent;
+                if (!m.value) mj["absent"] = plain_text(measured_value(m));
                 cj["measured"].push_back(std::move(mj));
             }
             j["checks"].push_back(std::move(cj));
@@ -167,14 +211,42 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
     if (!ctx.claims.empty() && std::any_of(spec.pages.begin(), spec.pages.end(), [](PageKind k) { return k == PageKind::Claims; })) {
         h += "<h2 id=\"claims\">The paper's claims</h2>\n<ul class=\"claims\">\n";
         for (const ClaimResult& c : ctx.claims) {
-            std::string statement = c.statement;  // "Open loop: a stick-slip ..." -> "a stick-slip ..."
-            if (const auto colon = statement.find(": "); colon != std::string::npos && colon < 24) statement = statement.substr(colon + 2);
             const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
-            h += "<li data-claim=\"" + html_escape(c.id) + "\" data-verdict=\"" + verdict_name(c.verdict) +
-                 "\"><span class=\"badge " + cls + "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) +
-                 "</b> (" + html_escape(c.scenario) + "): " + html_escape(statement) + "</li>\n";
+            h += "<li data-claim=\"" + html_escape(c.id) + "\"";
+            if (!c.protocol.empty()) h += " data-protocol=\"" + html_escape(c.protocol) + "\"";
+            h += " data-verdict=\"" + std::string(paper::verdict_name(c.verdict)) + "\"><span class=\"badge " + cls +
+                 "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) + "</b> (" +
+                 html_escape(c.protocol.empty() ? c.scenario : claim_context(c)) +
+                 "): " + html_subscripts(html_escape(plain_text(claim_statement(c))));
+            if (c.verdict == Verdict::NotEvaluated && !c.gaps.empty())
+                h += " <i>Not evaluated: " + html_escape(claim_reason(c)) + ".</i>";
+            h += "</li>\n";
         }
         h += "</ul>\n";
+    }
+
+    if (ctx.maps && !ctx.maps->empty()) {
+        h += "<h2 id=\"maps\">Stick-slip maps</h2>\n<p>Every controller at fixed gains over a grid of operating "
+             "points or gain scales, one run from rest per cell; the envelope figures are measured from the design "
+             "point along each axis.</p>\n<div class=\"grid\">\n";
+        for (const MapRuns& m : *ctx.maps) {
+            const map::MapSpec& ms = m.entry->spec;
+            std::string page;
+            for (const PagePlan& p : pages)
+                if (p.kind == PageKind::Maps && (*ctx.maps)[static_cast<std::size_t>(p.map)].entry == m.entry) page = p.file;
+            h += "<figure data-map=\"" + html_escape(ms.name) + "\">\n";
+            if (!page.empty())
+                h += "<a href=\"" + page + "\"><img src=\"" + page + "\" width=\"1920\" height=\"1080\" alt=\"" +
+                     html_escape(ms.title) + "\"></a>\n";
+            h += "<figcaption><b>" + html_braced_subscripts(html_escape(ms.title)) + "</b>" +
+                 (m.entry->protocol.empty() ? "" : " (" + html_escape(m.entry->protocol) + " gains)") + "<ul>";
+            for (std::size_t c = 0; c < ms.controllers.size(); ++c)
+                h += "<li>" + html_escape(render::controller_display_name(ms.controllers[c].kind)) + ": " +
+                     html_braced_subscripts(html_escape(envelope_summary(ms, map::envelope(ms, m.runs, c)))) + "</li>";
+            h += "</ul><a href=\"data/maps/" + html_escape(ms.name) + ".csv\">CSV</a> &middot; <a href=\"data/maps/" +
+                 html_escape(ms.name) + ".json\">JSON</a></figcaption>\n</figure>\n";
+        }
+        h += "</div>\n";
     }
 
     if (videos) {
@@ -212,6 +284,12 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
         h += "<tr><td><a href=\"" + f + "\">" + f + "</a></td><td>traces of " + html_escape(r.scenario().name) +
              ", one row per controller and sample</td></tr>\n";
     }
+    if (ctx.maps)
+        for (const MapRuns& m : *ctx.maps) {
+            const std::string f = "data/maps/" + m.entry->spec.name;
+            h += "<tr><td><a href=\"" + f + ".csv\">" + f + ".csv</a>, <a href=\"" + f + ".json\">.json</a></td><td>map " +
+                 html_escape(m.entry->spec.name) + ": every cell's metrics per controller, the envelope figures</td></tr>\n";
+        }
     h += "</table>\n</main>\n";
     h += "<footer>Made by <code>stickslip report " + html_escape(spec.file.filename().string()) +
          "</code>. Works offline: every link is relative.</footer>\n";
