@@ -32,7 +32,9 @@ struct MapArgs {
     std::string shard;
     bool slurm_script = false;
     int shards = 16;
-    int throttle = 0;
+    int throttle = 0;                     // 0: no limit
+    const CLI::Option* shards_flag = nullptr;    // to tell "given" from the default
+    const CLI::Option* throttle_flag = nullptr;
 };
 
 int parse_count(const std::string& text, const std::string& what) {
@@ -119,16 +121,27 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
     report::draw_map_page(canvas, spec, runs, header);
     render::Image image;
     render::FrameRenderer(width, height).render(canvas, image);
-    const fs::path png = dir / "map.png", temp = temporary_sibling(png);
-    render::write_png(temp.string(), image);
-    fs::rename(temp, png, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw RuntimeFailure("cannot write " + png.string());
-    }
+    // All three under temporary names first, renamed together: never a partial set.
+    const fs::path names[] = {dir / "map.png", dir / "map.json", dir / "map.csv"};
+    std::vector<fs::path> temps;
+    struct Cleanup {
+        std::vector<fs::path>& files;
+        ~Cleanup() {
+            std::error_code ignored;
+            for (const auto& f : files) fs::remove(f, ignored);
+        }
+    } cleanup{temps};
+    for (const auto& n : names) temps.push_back(temporary_sibling(n));
+    render::write_png(temps[0].string(), image);
     // After the picture: the GL renderer's memory and the JSON's are never held at once.
-    write_file_atomically(dir / "map.json", dump_json(map::map_json(spec, runs)));
-    write_file_atomically(dir / "map.csv", map::map_csv(spec, runs));
+    write_file_atomically(temps[1], dump_json(map::map_json(spec, runs)));
+    write_file_atomically(temps[2], map::map_csv(spec, runs));
+    if (video::interrupt_flag().load()) throw run::Cancelled();
+    for (std::size_t i = 0; i < temps.size(); ++i) {
+        fs::rename(temps[i], names[i], ec);
+        if (ec) throw RuntimeFailure("cannot write " + names[i].string() + ": " + ec.message());
+    }
+    temps.clear();
 }
 
 int interrupted() {
@@ -140,14 +153,26 @@ int run_merge(const MapArgs& a) {
     if (a.args.size() != 2) throw InputError("map merge: expected one folder: stickslip map merge DIR");
     const fs::path dir = a.args[1];
     const map::MergedMap merged = map::merge_shards(dir);
-    write_outputs(dir, merged.spec, merged.runs);
+    try {
+        write_outputs(dir, merged.spec, merged.runs);
+    } catch (const run::Cancelled&) {
+        return interrupted();
+    }
     print_envelopes(merged.spec, merged.runs);
     std::fprintf(stderr, "merged shards of %s into %s\n", merged.spec.name.c_str(), dir.string().c_str());
     return 0;
 }
 
+/// A word for the shell: 'it''s' style single quotes.
+std::string shell_quote(const std::string& word) {
+    std::string q = "'";
+    for (const char ch : word) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return q + "'";
+}
+
 void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
-    if (a.shards < 1 || a.shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
+    const int shards = a.shards;
+    if (shards < 1 || shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
     if (a.throttle < 0) throw InputError("--throttle: expected 0 (no limit) or more");
     const std::string map_file = fs::absolute(spec.file).lexically_normal().string();
     const std::string out = fs::absolute(a.out).lexically_normal().string();
@@ -168,13 +193,14 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
                 "#SBATCH --cpus-per-task=2\n"
                 "#SBATCH --output=%s/slurm-%%A_%%a.out\n"
                 "set -euo pipefail\n"
-                "mkdir -p %s\n"
+                "mkdir -p -- %s\n"
                 // The shard count is written in, not read from SLURM_ARRAY_TASK_COUNT: a re-run of some
                 // tasks (--array=3,7) is a smaller array but must cut the map the same way.
                 "exec %s map %s --out %s --shard \"${SLURM_ARRAY_TASK_ID}/%d\" --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n",
-                spec.name.c_str(), spec.run_count(), a.shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
-                spec.name.c_str(), a.shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
-                out.c_str(), out.c_str(), exe.c_str(), map_file.c_str(), out.c_str(), a.shards);
+                spec.name.c_str(), spec.run_count(), shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
+                spec.name.c_str(), shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
+                out.c_str(), shell_quote(out).c_str(), shell_quote(exe).c_str(), shell_quote(map_file).c_str(),
+                shell_quote(out).c_str(), shards);
 }
 
 int run_map_command(const MapArgs& a) {
@@ -185,6 +211,8 @@ int run_map_command(const MapArgs& a) {
     video::install_interrupt_handlers();
     const map::MapSpec spec = map::load_map(a.args[0]);
     check_out_dir(a.out);
+    if (!a.slurm_script && (a.shards_flag->count() > 0 || a.throttle_flag->count() > 0))
+        throw InputError("--shards and --throttle go with --slurm-script (the array script); a single shard is --shard I/N");
     if (a.slurm_script) {
         print_slurm_script(a, spec);
         return 0;
@@ -203,7 +231,11 @@ int run_map_command(const MapArgs& a) {
                      spec.name.c_str(), range.first, range.end, map::shard_file(a.out, range).string().c_str());
         return 0;
     }
-    write_outputs(a.out, spec, runs);
+    try {
+        write_outputs(a.out, spec, runs);
+    } catch (const run::Cancelled&) {
+        return interrupted();
+    }
     print_envelopes(spec, runs);
     return 0;
 }
@@ -225,8 +257,8 @@ void add_map_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores); results do not depend on it");
     cmd->add_option("--shard", a->shard, "Compute only shard I of N (I/N, 0-based), or 'slurm' for the array task");
     cmd->add_flag("--slurm-script", a->slurm_script, "Print an sbatch array script for this map and exit");
-    cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
-    cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");
+    a->shards_flag = cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
+    a->throttle_flag = cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");
     cmd->callback([a, &action] { action = [a] { return run_map_command(*a); }; });
 }
 

@@ -16,7 +16,7 @@ inline constexpr const char* kGainScale = "gain_scale";
 
 namespace map_limits {
 inline constexpr int max_axis_count = 1000;   ///< points on one axis
-inline constexpr long max_runs = 1'000'000;   ///< cells x controllers
+inline constexpr long max_runs = 200'000;     ///< cells x controllers (every cell's scenario is built and checked at load)
 inline constexpr std::size_t max_marks = 32;
 }  // namespace map_limits
 

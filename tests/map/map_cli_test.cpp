@@ -449,13 +449,17 @@ TEST_F(MapShards, SlurmScriptIsAThrottledArrayOfShards) {
     ASSERT_EQ(o.exit_code, 0) << o.out;
     EXPECT_EQ(o.out.rfind("#!/bin/bash\n", 0), 0u) << o.out;
     for (const std::string& e : {std::string("#SBATCH --array=0-2%2\n"), std::string("--shard \"${SLURM_ARRAY_TASK_ID}/3\""),
-                                 fs::canonical(dir / "small.json").string(), " --out " + fs::absolute(dir / "out").string(),
+                                 "'" + fs::canonical(dir / "small.json").string() + "'", " --out '" + fs::absolute(dir / "out").string() + "'",
                                  " map merge " + fs::absolute(dir / "out").string()})
         EXPECT_NE(o.out.find(e), std::string::npos) << "no '" << e << "' in:\n" << o.out;
     // Slurm opens the tasks' output files in DIR before the script runs: DIR must exist.
     EXPECT_TRUE(fs::is_directory(dir / "out"));
     const Outcome unthrottled = run("map " + path("small.json") + " --out " + path("out") + " --slurm-script");
     EXPECT_NE(unthrottled.out.find("#SBATCH --array=0-15\n"), std::string::npos) << unthrottled.out;
+    // The array's size and throttle mean nothing without the script.
+    const Outcome stray = run("map " + path("small.json") + " --out " + path("out2") + " --shards 3");
+    EXPECT_EQ(stray.exit_code, 2) << stray.out;
+    EXPECT_FALSE(fs::exists(dir / "out2"));
 }
 
 // ---- Ctrl-C ----
