@@ -34,6 +34,21 @@ if(TARGET test_fault)
     target_compile_definitions(test_fault PRIVATE STICKSLIP_HAVE_RENDER=1)
   endif()
 endif()
+stickslip_test_dir(map stickslip_map)
+if(TARGET test_map)
+  add_dependencies(test_map stickslip)  # the CLI tests run the built binary
+  if(STICKSLIP_RENDER)
+    target_compile_definitions(test_map PRIVATE STICKSLIP_HAVE_RENDER=1)  # `stickslip map` exists
+  endif()
+endif()
+if(STICKSLIP_RENDER)
+  # A real single-node Slurm cluster runs a map as an array job (issue 8 §5). Skips (77)
+  # unless root with slurmctld, slurmd and munge installed; not under the sanitizers.
+  add_test(NAME map_slurm_cluster
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map/slurm_cluster_test.sh $<TARGET_FILE:stickslip>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/map/fixtures)
+  set_tests_properties(map_slurm_cluster PROPERTIES LABELS no-sanitizer SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 if(STICKSLIP_RENDER)
   stickslip_test_dir(render stickslip_render)
   stickslip_test_dir(video stickslip_video)
@@ -41,6 +56,15 @@ if(STICKSLIP_RENDER)
   if(TARGET test_report)
     add_dependencies(test_report stickslip)  # runs the built binary
   endif()
+  stickslip_test_dir(check stickslip_check)
+  if(TARGET test_check)
+    add_dependencies(test_check stickslip)  # runs the built binary
+  endif()
+  # Dogfood: the shipped scenarios against the committed baselines (README: regenerate with --update).
+  add_test(NAME CheckShippedScenarios
+           COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/paper.json
+                   --baseline ${PROJECT_SOURCE_DIR}/tests/check/baseline
+                   --out ${PROJECT_BINARY_DIR}/check-diff --junit ${PROJECT_BINARY_DIR}/check-report.xml)
 endif()
 
 # The fuzz targets' seeds and regression inputs, replayed through their invariant checks

@@ -16,7 +16,7 @@ inline constexpr const char* kGainScale = "gain_scale";
 
 namespace map_limits {
 inline constexpr int max_axis_count = 1000;   ///< points on one axis
-inline constexpr long max_runs = 1'000'000;   ///< cells x controllers
+inline constexpr long max_runs = 200'000;     ///< cells x controllers (every cell's scenario is built and checked at load)
 inline constexpr std::size_t max_marks = 32;
 }  // namespace map_limits
 
@@ -43,11 +43,11 @@ struct MapSpec {
     std::string title;
     std::filesystem::path scenario_file;  ///< resolved against the map file
     Scenario base;
-    std::vector<ControllerSpec> controllers;  ///< in the map's order, with the base scenario's gains
+    std::vector<ControllerSpec> controllers;  ///< in the map's order, with the gains of "gains" or the base scenario
     std::vector<Axis> axes;               ///< one or two; the first varies slowest
     std::vector<Mark> marks;
     std::vector<Scenario> cells;          ///< one scenario per cell (gain_scale applied at run time)
-    std::uint64_t hash = 0;               ///< FNV-1a of the map and scenario files' bytes
+    std::uint64_t hash = 0;               ///< FNV-1a of the map, scenario and gain-set files' bytes
 
     std::size_t cell_count() const { return cells.size(); }
     /// Runs: one per cell and controller; job j is cell j / controllers, controller j % controllers.

@@ -3,8 +3,9 @@
 # Each target aborts on a broken invariant (fuzz_check.hpp), so a finding is a crash input.
 
 # The map loader alone (not the sweep, the shards or the figures).
-add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp)
-target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io)
+add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp
+            ${PROJECT_SOURCE_DIR}/src/map/map_run.cpp)  # map_run: find_axis, for the report loader
+target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io stickslip_run)
 # The report loader without the renderer and encoder: only their size and settings checks.
 add_library(stickslip_fuzz_report_spec STATIC
   ${PROJECT_SOURCE_DIR}/src/report/report_spec.cpp
