@@ -45,7 +45,7 @@ std::pair<int, int> read_size(const Value& v) {
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     try {
         render::check_frame_size(w, h);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InputError& e) {  // render::InvalidFrameSize: add the file and path
         v.fail(e.what(), "even widths and heights from " + std::to_string(render::kMinFrameSize) + " to " +
                              std::to_string(render::kMaxFrameSize) + " px");
     }

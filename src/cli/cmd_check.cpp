@@ -10,8 +10,8 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "io/atomic_file.hpp"
+#include "io/interrupt.hpp"
 #include "run/runner.hpp"
-#include "video/interrupt.hpp"
 
 namespace stickslip::cli {
 namespace {
@@ -31,7 +31,7 @@ const char* verdict(const check::ItemResult& r, bool update) {
 }
 
 int run_check(const CheckArgs& a) {
-    video::install_interrupt_handlers();
+    const PolledInterrupts polled;  // the runner polls the flag
     // Everything is read and checked before anything is run or written.
     const check::CheckSpec spec = check::load_check(a.check_file);
     if (!a.junit.empty()) {
@@ -43,7 +43,7 @@ int run_check(const CheckArgs& a) {
     options.out = a.out.empty() ? check::default_out_dir(a.baseline) : std::filesystem::path(a.out);
     options.update = a.update;
     options.threads = a.threads;
-    options.cancel = &video::interrupt_flag();
+    options.cancel = &interrupt_flag();
     const bool terminal = stderr_is_terminal();
     if (terminal)
         options.progress = [](const std::string& line) {
@@ -55,8 +55,8 @@ int run_check(const CheckArgs& a) {
         summary = check::run_check(spec, options);
     } catch (const run::Cancelled&) {
         if (terminal) std::fputs("\r\033[K", stderr);
-        std::fputs(a.update ? "stickslip: interrupted; the baselines were not changed\n" : "stickslip: interrupted\n", stderr);
-        return kExitInterrupted;
+        if (a.update) std::fputs("stickslip: the baselines were not changed\n", stderr);
+        throw;  // main(): "interrupted (SIGNAL)", exit 128 + signal
     }
     if (terminal) std::fputs("\r\033[K", stderr);
     for (const check::ItemResult& r : summary.items) {

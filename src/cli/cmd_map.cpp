@@ -136,7 +136,7 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
     // After the picture: the GL renderer's memory and the JSON's are never held at once.
     write_file_atomically(temps[1], dump_json(map::map_json(spec, runs)));
     write_file_atomically(temps[2], map::map_csv(spec, runs));
-    if (video::interrupt_flag().load()) throw run::Cancelled();
+    if (interrupt_flag().load()) throw run::Cancelled();
     for (std::size_t i = 0; i < temps.size(); ++i) {
         fs::rename(temps[i], names[i], ec);
         if (ec) throw RuntimeFailure("cannot write " + names[i].string() + ": " + ec.message());
@@ -148,11 +148,8 @@ int run_merge(const MapArgs& a) {
     if (a.args.size() != 2) throw InputError("map merge: expected one folder: stickslip map merge DIR");
     const fs::path dir = a.args[1];
     const map::MergedMap merged = map::merge_shards(dir);
-    try {
-        write_outputs(dir, merged.spec, merged.runs);
-    } catch (const run::Cancelled&) {
-        return interrupted();
-    }
+    const PolledInterrupts polled;  // write_outputs polls the flag and removes its temporaries
+    write_outputs(dir, merged.spec, merged.runs);  // Cancelled: main() exits 128 + signal
     print_envelopes(merged.spec, merged.runs);
     std::fprintf(stderr, "merged shards of %s into %s\n", merged.spec.name.c_str(), dir.string().c_str());
     return 0;
@@ -222,11 +219,7 @@ int run_map_command(const MapArgs& a) {
                      spec.name.c_str(), range.first, range.end, map::shard_file(a.out, range).string().c_str());
         return 0;
     }
-    try {
-        write_outputs(a.out, spec, runs);
-    } catch (const run::Cancelled&) {
-        return interrupted();
-    }
+    write_outputs(a.out, spec, runs);  // Cancelled: main() exits 128 + signal
     print_envelopes(spec, runs);
     return 0;
 }

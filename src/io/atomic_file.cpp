@@ -25,15 +25,19 @@ void check_output_path(const fs::path& path, std::string_view what) {
     if (!fs::is_directory(folder, ec))
         throw InputError(std::string(what) + " '" + name + "': folder '" + folder.string() +
                          (fs::exists(folder, ec) ? "' is not a folder" : "' does not exist"));
-    // Tried for real (the temporary name, removed at once): permission bits do not tell for
-    // root, read-only mounts or /proc.
-    const fs::path probe = temporary_sibling(path);
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+    // Tried for real: permission bits do not tell for root, read-only mounts or /proc. An
+    // unnamed O_TMPFILE leaves nothing behind, not even a new folder mtime; where the file
+    // system has no O_TMPFILE, the temporary name is created and removed at once.
+    int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+    if (fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR)) {
+        const fs::path probe = temporary_sibling(path);
+        fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+        if (fd >= 0) ::unlink(probe.c_str());
+    }
     if (fd < 0)
         throw InputError(std::string(what) + " '" + name + "': cannot create files in folder '" + folder.string() +
                          "' (" + std::strerror(errno) + ")");
     ::close(fd);
-    ::unlink(probe.c_str());
 }
 
 fs::path temporary_sibling(const fs::path& path) {
