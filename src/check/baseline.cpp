@@ -14,6 +14,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/temporary_folder.hpp"
 
 namespace stickslip::check {
 namespace {
@@ -49,17 +50,6 @@ fs::path existing_ancestor(fs::path p) {
     while (!p.empty() && !fs::exists(p, ec) && p != p.root_path()) p = p.parent_path();
     return p;
 }
-
-/// Removes a temporary folder unless it was put in place.
-struct TempFolder {
-    fs::path path;
-    bool keep = false;
-    ~TempFolder() {
-        if (keep || path.empty()) return;
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 /// ".NAME.TAG-PID" beside `dir`: hidden, unique to this process.
 fs::path hidden_sibling(const fs::path& dir, const char* tag) {
@@ -162,7 +152,7 @@ void replace_baseline(const fs::path& dir_in, const std::vector<BaselineFile>& f
     std::error_code ec;
     fs::create_directories(dir.parent_path(), ec);
     if (ec) throw RuntimeFailure("cannot create " + dir.parent_path().string() + ": " + ec.message());
-    TempFolder temp{hidden_sibling(dir, ".partial-")};
+    TemporaryFolder temp{hidden_sibling(dir, ".partial-")};
     fs::remove_all(temp.path, ec);
     for (const BaselineFile& f : files) {
         const fs::path p = temp.path / f.path;

@@ -58,18 +58,6 @@ std::vector<const RunResult*> find_runs(const ClaimInputs& in, ClaimResult& c, c
     return found;
 }
 
-ClaimResult finish(ClaimResult c) {
-    if (!c.gaps.empty()) {
-        c.verdict = Verdict::NotEvaluated;
-        c.checks.clear();
-        return c;
-    }
-    c.verdict = Verdict::Holds;
-    for (const auto& check : c.checks)
-        if (!check.passed) c.verdict = Verdict::DoesNotHold;
-    return c;
-}
-
 ClaimCheck make_check(Rule rule, std::vector<ControllerKind> subjects, std::vector<ControllerKind> others = {},
                       double threshold = 0.0, std::string unit = "") {
     ClaimCheck k;
@@ -149,6 +137,18 @@ std::optional<double> percent(const std::optional<double>& share) {
 }
 
 }  // namespace
+
+ClaimResult finish(ClaimResult c) {
+    if (!c.gaps.empty()) {
+        c.verdict = Verdict::NotEvaluated;
+        c.checks.clear();
+        return c;
+    }
+    c.verdict = Verdict::Holds;
+    for (const auto& check : c.checks)
+        if (!check.passed) c.verdict = Verdict::DoesNotHold;
+    return c;
+}
 
 const char* verdict_name(Verdict v) {
     switch (v) {

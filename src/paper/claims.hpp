@@ -155,6 +155,9 @@ struct ClaimInputs {
 /// The scenario a point claim is tested on (kClaimScenarios); "" for another id.
 std::string claim_scenario(const std::string& claim_id);
 
+/// Sets the verdict: not evaluated with any gap (its checks dropped), else holds iff every check passed.
+ClaimResult finish(ClaimResult c);
+
 ClaimResult evaluate_c1(const ClaimInputs& in);  ///< open loop: stick-slip limit cycle
 ClaimResult evaluate_c2(const ClaimInputs& in);  ///< nominal: all suppress; settling; PID worse; TF-SMC-PID best
 ClaimResult evaluate_c3(const ClaimInputs& in);  ///< low speed: TF variants suppress, SMC and PID do not

@@ -21,18 +21,6 @@ std::vector<const ControllerEnvelope*> find(const EnvelopeInputs& in, ClaimResul
     return found;
 }
 
-ClaimResult finish(ClaimResult c) {
-    if (!c.gaps.empty()) {
-        c.verdict = Verdict::NotEvaluated;
-        c.checks.clear();
-        return c;
-    }
-    c.verdict = Verdict::Holds;
-    for (const auto& k : c.checks)
-        if (!k.passed) c.verdict = Verdict::DoesNotHold;
-    return c;
-}
-
 /// One check: each subject's figure beats each other's by at least `step` (lower = true:
 /// lower is better, a missing figure counts as +inf; lower = false: the reverse).
 ClaimResult reach_claim(const std::string& id, const EnvelopeInputs& in, Rule rule, Quantity q, const char* unit,

@@ -16,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
+#include "io/temporary_folder.hpp"
 #include "map/map_files.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
@@ -57,17 +58,6 @@ bool can_create_in(const fs::path& folder) {
 void throw_if_cancelled(const std::atomic<bool>* cancel) {
     if (cancel && cancel->load()) throw Interrupted("interrupted");
 }
-
-/// Removes the temporary folder unless the build got to the end.
-struct TempFolder {
-    fs::path path;
-    bool keep = false;
-    ~TempFolder() {
-        if (keep || path.empty()) return;
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 std::string format_duration(double s) {
     char buf[32];
@@ -149,7 +139,7 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     if (ec) throw RuntimeFailure("cannot create " + dir.parent_path().string() + ": " + ec.message());
     // A run killed outright (SIGKILL) left its hidden temporary folder: removed here.
     remove_stale_partials(dir);
-    TempFolder temp{temporary_sibling(dir)};
+    TemporaryFolder temp{temporary_sibling(dir)};
     fs::remove_all(temp.path, ec);
     for (const char* sub : {"pages", "videos", "data"}) {
         fs::create_directories(temp.path / sub, ec);
