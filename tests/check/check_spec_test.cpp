@@ -1,5 +1,6 @@
 // Check files: what is accepted, what it means, and every refusal naming the JSON path.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "check/check_spec.hpp"
 #include "check_test_util.hpp"
@@ -12,7 +13,8 @@ namespace fs = std::filesystem;
 
 fs::path fixture_dir() {
     static const fs::path dir = [] {
-        const fs::path d = test::scratch("spec");
+        // One folder per process: ctest runs these tests in parallel, each in its own process.
+        const fs::path d = test::scratch("spec-" + std::to_string(::getpid()));
         test::write_text(d / "nominal.json", test::kNominal);
         test::write_text(d / "open-loop.json", test::kOpenLoop);
         return d;
