@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "drill_string.hpp"
 #include "plant.hpp"
 
 namespace stickslip {
@@ -78,7 +79,10 @@ struct Scenario {
     std::string name;                ///< short identifier, used in file names
     std::string title;               ///< human title for pages and videos
     double duration_s = 60.0;        ///< simulated time, s
+    /// The two-mass plant; for a string plant its equivalent two-mass design model (SPEC §8),
+    /// which the observer and the controllers are designed on.
     PlantParams plant;
+    std::optional<StringParams> string;  ///< set: the plant simulated is this N-element string
     InitialState initial;
     Drive drive;
     ObserverParams observer;

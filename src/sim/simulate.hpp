@@ -8,27 +8,9 @@
 #include <vector>
 
 #include "scenario.hpp"
+#include "trace.hpp"
 
 namespace stickslip {
-
-/// Samples of one run at a fixed rate; sample i is at t = i / rate_hz.
-struct Trace {
-    double rate_hz = 0.0;
-    std::vector<double> t_s;          ///< time, s
-    std::vector<double> omega_r;      ///< top-drive speed, rad/s
-    std::vector<double> omega_b;      ///< bit speed, rad/s
-    std::vector<double> twist;        ///< phi_r - phi_b, rad
-    std::vector<double> phi_r;        ///< top-drive angle, rad
-    std::vector<double> phi_b;        ///< bit angle, rad
-    std::vector<double> T_m;          ///< top-drive torque, N m
-    std::vector<double> T_f;          ///< bit friction torque, N m
-    std::vector<double> omega_b_hat;  ///< observer's bit speed, rad/s
-    std::vector<double> T_f_hat;      ///< observer's friction torque, N m
-    std::vector<double> omega_ref;    ///< speed reference (omega_ref(t); open loop: 0), rad/s
-    std::vector<unsigned char> stuck; ///< 1 while the bit sticks
-
-    std::size_t size() const { return t_s.size(); }
-};
 
 /// SPEC §6, on the true states, evaluated at every integrator step.
 struct Metrics {

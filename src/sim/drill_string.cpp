@@ -1,0 +1,80 @@
+#include "sim/drill_string.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace stickslip {
+
+double polar_moment(const PipeSection& s) {
+    const double od2 = s.od_m * s.od_m, id2 = s.id_m * s.id_m;
+    return std::numbers::pi / 32.0 * (od2 * od2 - id2 * id2);
+}
+
+double impedance(const PipeSection& s, const PipeMaterial& m) { return polar_moment(s) * std::sqrt(m.G_Pa * m.rho_kg_m3); }
+
+double wave_speed(const PipeMaterial& m) { return std::sqrt(m.G_Pa / m.rho_kg_m3); }
+
+std::vector<int> elements_per_section(const StringParams& s) {
+    double total = 0.0;
+    for (const PipeSection& sec : s.sections) total += sec.length_m;
+    std::vector<int> n;
+    int sum = 0;
+    for (const PipeSection& sec : s.sections) {
+        n.push_back(std::max(1, static_cast<int>(std::lround(s.elements * sec.length_m / total))));
+        sum += n.back();
+    }
+    // Rounding may leave the sum off by a few: take them from, or give them to, the longest section.
+    const auto longest = std::max_element(s.sections.begin(), s.sections.end(),
+                                          [](const auto& a, const auto& b) { return a.length_m < b.length_m; });
+    int& big = n[static_cast<std::size_t>(longest - s.sections.begin())];
+    big = std::max(1, big + s.elements - sum);
+    return n;
+}
+
+TorsionalChain build_chain(const StringParams& s, const PlantParams& p) {
+    const std::vector<int> counts = elements_per_section(s);
+    int n = 0;
+    for (int c : counts) n += c;
+    TorsionalChain chain;
+    chain.inertia.assign(static_cast<std::size_t>(n) + 1, 0.0);
+    chain.drag.assign(static_cast<std::size_t>(n) + 1, 0.0);
+    chain.depth_m.assign(static_cast<std::size_t>(n) + 1, 0.0);
+    chain.inertia.front() = p.J_r;
+    chain.drag.front() = p.c_r;
+    std::size_t node = 0;
+    for (std::size_t sec = 0; sec < s.sections.size(); ++sec) {
+        const PipeSection& ps = s.sections[sec];
+        const double ip = polar_moment(ps), l = ps.length_m / counts[sec];
+        const double half_inertia = 0.5 * s.material.rho_kg_m3 * ip * l, half_drag = 0.5 * s.c_mud_per_m * l;
+        for (int e = 0; e < counts[sec]; ++e, ++node) {
+            chain.stiffness.push_back(s.material.G_Pa * ip / l);
+            chain.damping.push_back(n * s.c_string);  // N in series give c_string
+            chain.impedance.push_back(impedance(ps, s.material));
+            chain.inertia[node] += half_inertia;
+            chain.inertia[node + 1] += half_inertia;
+            chain.drag[node] += half_drag;
+            chain.drag[node + 1] += half_drag;
+            chain.depth_m[node + 1] = chain.depth_m[node] + l;
+        }
+    }
+    chain.inertia.back() += s.J_bha;
+    chain.drag.back() += p.c_b;
+    return chain;
+}
+
+PlantParams equivalent_two_mass(const StringParams& s, const PlantParams& p) {
+    double compliance = 0.0, pipe_inertia = 0.0;
+    for (const PipeSection& sec : s.sections) {
+        const double ip = polar_moment(sec);
+        compliance += sec.length_m / (s.material.G_Pa * ip);
+        pipe_inertia += s.material.rho_kg_m3 * ip * sec.length_m;
+    }
+    PlantParams q = p;
+    q.k = 1.0 / compliance;
+    q.c = s.c_string;
+    q.J_b = s.J_bha + pipe_inertia / 3.0;
+    return q;
+}
+
+}  // namespace stickslip

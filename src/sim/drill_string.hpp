@@ -1,0 +1,64 @@
+#pragma once
+// A drill string of N elements from pipe geometry (SPEC §8): the parameters a scenario
+// gives, the lumped chain they make, and the equivalent two-mass design model.
+#include <vector>
+
+#include "sim/plant.hpp"
+
+namespace stickslip {
+
+/// One pipe section, listed top to bottom.
+struct PipeSection {
+    double length_m = 0.0;  ///< section length, m
+    double od_m = 0.127;    ///< outer diameter, m (5" drill pipe)
+    double id_m = 0.1086104;///< inner diameter, m (4.276")
+};
+
+/// Pipe material; defaults: steel.
+struct PipeMaterial {
+    double G_Pa = 79.3e9;        ///< shear modulus, Pa
+    double rho_kg_m3 = 7850.0;   ///< density, kg/m³
+};
+
+/// The string plant of a scenario ("plant": {"model": "string", ...}). Top drive, bit
+/// damping and bit friction come from the scenario's PlantParams (Table 1 by default).
+struct StringParams {
+    std::vector<PipeSection> sections;  ///< top to bottom, at least one
+    PipeMaterial material;
+    double J_bha = 312.1;       ///< BHA inertia, lumped (rigid) at the bit node, kg m²
+    int elements = 20;          ///< pipe elements in all, split over the sections by length
+    double c_string = 23.2;     ///< series damping of the whole string (the two-mass c), N m s/rad
+    double c_mud_per_m = 0.0;   ///< viscous drag of the mud on the pipe, N m s/rad per m of pipe
+};
+
+/// Polar second moment of area I_p = π/32 (OD⁴ − ID⁴), m⁴.
+double polar_moment(const PipeSection& s);
+/// Characteristic torsional impedance ζ = I_p √(G ρ), N m s/rad.
+double impedance(const PipeSection& s, const PipeMaterial& m);
+/// Torsional wave speed c = √(G/ρ), m/s.
+double wave_speed(const PipeMaterial& m);
+
+/// The lumped chain: node 0 is the top drive, node N the bit (with the BHA); element i
+/// (1..N, stored at [i-1]) joins nodes i-1 and i.
+struct TorsionalChain {
+    std::vector<double> inertia;    ///< J_i of the N+1 nodes (top drive and BHA included), kg m²
+    std::vector<double> stiffness;  ///< k_i of the N elements, N m/rad
+    std::vector<double> damping;    ///< d_i of the N elements (internal damping), N m s/rad
+    std::vector<double> drag;       ///< viscous drag of each node to ground: c_r at node 0, mud, c_b at node N, N m s/rad
+    std::vector<double> depth_m;    ///< depth of each node below the top drive, m
+    std::vector<double> impedance;  ///< ζ of the pipe in each element, N m s/rad
+    int elements() const { return static_cast<int>(stiffness.size()); }
+};
+
+/// Elements per section: proportional to length, at least one each, `elements` in all
+/// (more if there are more sections than elements).
+std::vector<int> elements_per_section(const StringParams& s);
+
+/// The chain of s with the top drive and bit of p (J_r, c_r, c_b).
+TorsionalChain build_chain(const StringParams& s, const PlantParams& p);
+
+/// SPEC §8's equivalent two-mass model: p with k = 1/Σ l/(G I_p), c = c_string,
+/// J_b = J_BHA + J_pipe/3 (J_r, c_r, c_b and the friction as given).
+PlantParams equivalent_two_mass(const StringParams& s, const PlantParams& p);
+
+}  // namespace stickslip
