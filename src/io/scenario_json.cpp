@@ -9,6 +9,8 @@
 
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "io/plant_json.hpp"
+#include "io/step_check.hpp"
 #include "sim/plant.hpp"
 
 namespace stickslip {
@@ -42,29 +44,6 @@ void read_name(Object& root, Scenario& s) {
     s.title = root.optional_string("title", lim::max_title_length).value_or(s.name);
     for (const unsigned char ch : s.title)
         if (ch < 0x20 || ch == 0x7f) root.fail("title", "the title contains a control character", "a single line of text");
-}
-
-void read_plant(Object& root, PlantParams& p) {
-    auto obj = root.optional_object("plant");
-    if (!obj) return;
-    obj->allow_only({"J_r", "J_b", "c", "k", "c_r", "c_b", "W_ob", "R_b", "mu_cb", "mu_sb", "gamma_b", "v_f", "D_v"});
-    p.J_r = obj->number_or("J_r", p.J_r, Range::positive("kg m^2"));
-    p.J_b = obj->number_or("J_b", p.J_b, Range::positive("kg m^2"));
-    p.c = obj->number_or("c", p.c, Range::non_negative("N m s/rad"));
-    p.k = obj->number_or("k", p.k, Range::positive("N m/rad"));
-    p.c_r = obj->number_or("c_r", p.c_r, Range::non_negative("N m s/rad"));
-    p.c_b = obj->number_or("c_b", p.c_b, Range::non_negative("N m s/rad"));
-    p.W_ob = obj->number_or("W_ob", p.W_ob, Range::positive("N"));
-    p.R_b = obj->number_or("R_b", p.R_b, Range::positive("m"));
-    p.mu_cb = obj->number_or("mu_cb", p.mu_cb, Range::non_negative(""));
-    p.mu_sb = obj->number_or("mu_sb", p.mu_sb, Range::non_negative(""));
-    p.gamma_b = obj->number_or("gamma_b", p.gamma_b, Range::non_negative(""));
-    p.v_f = obj->number_or("v_f", p.v_f, Range::positive("rad/s"));
-    p.D_v = obj->number_or("D_v", p.D_v, Range::positive("rad/s"));
-    if (p.mu_cb > p.mu_sb)
-        obj->fail(obj->has("mu_cb") ? "mu_cb" : "mu_sb",
-                  "mu_cb = " + format_number(p.mu_cb) + " is greater than mu_sb = " + format_number(p.mu_sb),
-                  "0 <= mu_cb <= mu_sb: kinetic friction does not exceed static friction");
 }
 
 void read_initial(Object& root, InitialState& x) {
@@ -349,11 +328,12 @@ Scenario read_scenario(const json::Document& doc) {
     Scenario s;
     read_name(root, s);
     s.duration_s = root.number_or("duration_s", s.duration_s, Range::positive("s").at_most(lim::max_duration_s));
-    read_plant(root, s.plant);
+    read_plant(root, s);
     read_initial(root, s.initial);
     read_solver(root, s);
     read_output(root, s);
     check_budget(root, s);
+    check_string_step(root, s);
     read_metrics(root, s);
     read_drive(root, s);
     read_observer(root, s.observer);

@@ -1,5 +1,6 @@
 #include "io/scenario_writer.hpp"
 
+#include "io/plant_json.hpp"
 #include "io/results.hpp"
 
 namespace stickslip {
@@ -10,10 +11,7 @@ ordered_json scenario_to_json(const Scenario& s) {
     j["name"] = s.name;
     j["title"] = s.title;
     j["duration_s"] = s.duration_s;
-    const PlantParams& p = s.plant;
-    j["plant"] = {{"J_r", p.J_r},     {"J_b", p.J_b},     {"c", p.c},         {"k", p.k},         {"c_r", p.c_r},
-                  {"c_b", p.c_b},     {"W_ob", p.W_ob},   {"R_b", p.R_b},     {"mu_cb", p.mu_cb}, {"mu_sb", p.mu_sb},
-                  {"gamma_b", p.gamma_b}, {"v_f", p.v_f}, {"D_v", p.D_v}};
+    j["plant"] = plant_to_json(s);
     j["initial"] = {{"omega_r", s.initial.omega_r}, {"omega_b", s.initial.omega_b}, {"twist", s.initial.twist}};
     ordered_json drive;
     if (s.drive.open_loop) {

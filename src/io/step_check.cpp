@@ -1,0 +1,71 @@
+#include "io/step_check.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "io/scenario_json.hpp"
+#include "sim/drill_string.hpp"
+#include "sim/modes.hpp"
+
+namespace stickslip {
+namespace {
+
+namespace lim = scenario_limits;
+
+std::string approx(double v, int digits = 4) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+std::string one_over(long long n) { return "1/" + std::to_string(n); }
+
+/// True when the loader's output-rate rule accepts `rate` with n steps per second.
+bool divides(long long n, double rate) {
+    const double per_sample = static_cast<double>(n) / rate;
+    const double whole = std::round(per_sample);
+    return whole >= 1.0 && std::abs(whole * rate - static_cast<double>(n)) <= 1e-9 * static_cast<double>(n);
+}
+
+}  // namespace
+
+void check_string_step(json::Object& root, const Scenario& s) {
+    if (!s.string) return;
+    const TorsionalChain chain = build_chain(*s.string, s.plant);
+    const StepLimit limit = rk4_step_limit(chain);
+    const double allowed = kStepMargin * limit.max_stable_dt_s;
+    if (1.0 / s.steps_per_second <= allowed) return;
+
+    // The fewest steps per second that work, then the fewest that also keep the output rate.
+    long long least = static_cast<long long>(std::ceil(1.0 / allowed));
+    while (1.0 / static_cast<double>(least) > allowed) ++least;
+    long long suggested = least;
+    while (suggested <= lim::max_steps_per_second && !divides(suggested, s.output_rate_hz)) ++suggested;
+
+    const auto solver = root.optional_object("solver");
+    const bool given = solver && solver->has("dt_s");
+    const std::string what = std::string(given ? "dt_s = " : "the default dt_s = ") + one_over(s.steps_per_second) +
+                             " s is too long for this string's highest mode (" + approx(limit.omega_max_rad_s) +
+                             " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add real "
+                             "eigenvalues down to -" + approx(limit.damping_rate_1_s) +
+                             " 1/s): RK4 is stable up to dt_s = " + approx(limit.max_stable_dt_s) + " s";
+    std::string expected;
+    if (suggested > lim::max_steps_per_second) {
+        expected = "a step of at most " + approx(allowed) + " s, below the shortest allowed (1/" +
+                   std::to_string(lim::max_steps_per_second) + " s): use fewer elements (plant.elements) or a smaller "
+                   "plant.c_string";
+    } else {
+        expected = "dt_s <= " + one_over(least) + " s (" + approx(100.0 * kStepMargin, 3) +
+                   " % of the RK4 limit), e.g. dt_s = " + one_over(suggested) + " s (write " +
+                   json::format_number(1.0 / static_cast<double>(suggested)) + "), which keeps output.rate_hz = " +
+                   json::format_number(s.output_rate_hz) + " Hz a whole divisor";
+        if (s.duration_s * static_cast<double>(suggested) > lim::max_steps)
+            expected += ", with duration_s <= " + approx(lim::max_steps / static_cast<double>(suggested)) +
+                        " s (the step budget)";
+        expected += "; or fewer elements (plant.elements)";
+    }
+    json::fail_at(root.file(), "$.solver.dt_s", what, expected);
+}
+
+}  // namespace stickslip

@@ -1,0 +1,14 @@
+#pragma once
+// The loader's check that a string scenario's solver step resolves the chain's highest
+// mode (SPEC §8): RK4 must be stable, with a margin, on every eigenvalue of the linear chain.
+#include "io/json_reader.hpp"
+#include "sim/scenario.hpp"
+
+namespace stickslip {
+
+/// Refuses (InputError at $.solver.dt_s) a string scenario whose step is longer than
+/// kStepMargin times RK4's stability limit on its chain; the message gives the longest step
+/// that works and one that also keeps output.rate_hz a whole divisor. Two-mass: no check.
+void check_string_step(json::Object& root, const Scenario& s);
+
+}  // namespace stickslip

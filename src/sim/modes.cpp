@@ -1,0 +1,112 @@
+#include "sim/modes.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+
+namespace stickslip {
+namespace {
+
+/// Eigenvalues, ascending, of the symmetric tridiagonal M^-1/2 (A + diag(extra)) M^-1/2 over
+/// nodes [first, N], where A is the chain matrix of the element values `element` (stiffness
+/// or damping): A_ii = e_i + e_{i+1}, A_i,i+1 = -e_{i+1}. Node 0 left out = clamped there.
+Eigen::VectorXd chain_eigenvalues(const TorsionalChain& chain, const std::vector<double>& element,
+                                  const std::vector<double>* extra, std::size_t first) {
+    const std::size_t nodes = chain.inertia.size();
+    const auto n = static_cast<Eigen::Index>(nodes - first);
+    Eigen::VectorXd diag(n), sub(std::max<Eigen::Index>(n - 1, 0));
+    for (std::size_t i = first; i < nodes; ++i) {
+        double a = (i > 0 ? element[i - 1] : 0.0) + (i + 1 < nodes ? element[i] : 0.0);
+        if (extra) a += (*extra)[i];
+        diag(static_cast<Eigen::Index>(i - first)) = a / chain.inertia[i];
+        if (i + 1 < nodes)
+            sub(static_cast<Eigen::Index>(i - first)) = -element[i] / std::sqrt(chain.inertia[i] * chain.inertia[i + 1]);
+    }
+    if (n == 1) return diag;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+    solver.computeFromTridiagonal(diag, sub, Eigen::EigenvaluesOnly);
+    return solver.eigenvalues();
+}
+
+// RK4's stability region, as the distance r(θ) from 0 to its boundary along the ray at
+// angle θ in the left half-plane (first crossing: everything nearer is stable).
+constexpr int kRays = 181;  // θ = π/2 .. π in steps of 0.5°
+
+double ray_angle(int j) { return std::numbers::pi / 2.0 * (1.0 + static_cast<double>(j) / (kRays - 1)); }
+
+bool stable(double r, double theta) {
+    return rk4_amplification(r * std::cos(theta), r * std::sin(theta)) <= 1.0 + 1e-12;
+}
+
+double stability_radius(double theta) {
+    constexpr double step = 0.005;
+    double lo = 0.0;
+    while (lo < 4.0 && stable(lo + step, theta)) lo += step;
+    double hi = lo + step;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (stable(mid, theta) ? lo : hi) = mid;
+    }
+    return lo;
+}
+
+const std::array<double, kRays>& stability_radii() {
+    static const std::array<double, kRays> radii = [] {
+        std::array<double, kRays> r{};
+        for (int j = 0; j < kRays; ++j) r[static_cast<std::size_t>(j)] = stability_radius(ray_angle(j));
+        return r;
+    }();
+    return radii;
+}
+
+}  // namespace
+
+double rk4_amplification(double re, double im) {
+    const std::complex<double> z(re, im);
+    return std::abs(1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0))));
+}
+
+TorsionalChain two_mass_chain(const PlantParams& p) {
+    TorsionalChain chain;
+    chain.inertia = {p.J_r, p.J_b};
+    chain.stiffness = {p.k};
+    chain.damping = {p.c};
+    chain.drag = {p.c_r, p.c_b};
+    chain.depth_m = {0.0, 0.0};  // a lumped spring has no length
+    chain.impedance = {0.0};
+    return chain;
+}
+
+std::vector<double> natural_frequencies(const TorsionalChain& chain, TopEnd top) {
+    const Eigen::VectorXd squared = chain_eigenvalues(chain, chain.stiffness, nullptr, top == TopEnd::Clamped ? 1 : 0);
+    std::vector<double> omega;
+    // Top free, the lowest eigenvalue is the rigid-body rotation (0 up to rounding).
+    for (Eigen::Index i = top == TopEnd::Free ? 1 : 0; i < squared.size(); ++i)
+        omega.push_back(std::sqrt(std::max(0.0, squared(i))));
+    return omega;
+}
+
+StepLimit rk4_step_limit(const TorsionalChain& chain) {
+    StepLimit limit;
+    limit.omega_max_rad_s = std::sqrt(std::max(0.0, chain_eigenvalues(chain, chain.stiffness, nullptr, 0).maxCoeff()));
+    limit.damping_rate_1_s = std::max(0.0, chain_eigenvalues(chain, chain.damping, &chain.drag, 0).maxCoeff());
+    const double w = limit.omega_max_rad_s, d = limit.damping_rate_1_s;
+    // The roots of λ² + δλ + κ: real ones lie in [-d, 0]; complex ones have |λ| <= w and
+    // Re λ >= -d/2. reach(θ) is how far that set extends along the ray at angle θ.
+    double dt = std::numeric_limits<double>::infinity();
+    const auto& radii = stability_radii();
+    for (int j = 0; j < kRays; ++j) {
+        const double theta = ray_angle(j);
+        const double c = std::abs(std::cos(theta));
+        const double reach = j == kRays - 1 ? std::max(d, std::min(w, 0.5 * d)) : (c * w > 0.5 * d ? 0.5 * d / c : w);
+        if (reach > 0.0) dt = std::min(dt, radii[static_cast<std::size_t>(j)] / reach);
+    }
+    limit.max_stable_dt_s = dt;
+    return limit;
+}
+
+}  // namespace stickslip
