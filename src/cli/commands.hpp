@@ -30,4 +30,5 @@ void add_check_command(CLI::App& app, std::function<int()>& action);     // cmd_
 
 namespace stickslip::cli {
 void add_tune_command(CLI::App& app, std::function<int()>& action);      // cmd_tune.cpp
+void add_modes_command(CLI::App& app, std::function<int()>& action);     // cmd_modes.cpp
 }  // namespace stickslip::cli

@@ -13,7 +13,7 @@ namespace {
 
 namespace lim = scenario_limits;
 
-std::string approx(double v, int digits = 4) {
+std::string approx(double v, int digits = 5) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     return buf;

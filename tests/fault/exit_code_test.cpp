@@ -85,6 +85,16 @@ TEST_F(ExitCodes, Tune) {
     });
 }
 
+TEST_F(ExitCodes, Modes) {
+    const std::string nominal = kScenarios + "nominal.json";
+    check({
+        {"done", {"modes", nominal, "--json"}, 0, ""},
+        {"bad scenario key", {"modes", (root / "typo.json").string()}, 2, "did you mean 'omega_ref'"},
+        {"missing scenario", {"modes", (root / "none.json").string()}, 2, "none.json"},
+        {"count out of range", {"modes", nominal, "--count", "0"}, 2, "--count"},
+    });
+}
+
 #ifdef STICKSLIP_HAVE_RENDER
 TEST_F(ExitCodes, Frame) {
     const std::string nominal = kScenarios + "nominal.json";

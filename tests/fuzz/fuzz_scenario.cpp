@@ -10,9 +10,12 @@
 #include <string_view>
 
 #include "fuzz_check.hpp"
+#include "io/plant_json.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
+#include "sim/drill_string.hpp"
+#include "sim/modes.hpp"
 #include "sim/simulate.hpp"
 
 namespace {
@@ -40,6 +43,15 @@ void check_limits(const Scenario& s) {
     if (!s.drive.open_loop) {
         require(s.drive.omega_ref > 0.0 && s.drive.omega_ref <= lim::max_speed_rad_s, "omega_ref", s);
         require(s.drive.ramp_s >= 0.0 && s.drive.ramp_s < s.duration_s, "ramp", s);
+    }
+    if (s.string) {
+        // A string the simulator can run: every node has inertia, and the step passed the check.
+        const TorsionalChain chain = build_chain(*s.string, s.plant);
+        require(chain.elements() >= 1 && chain.elements() <= string_limits::max_elements, "element count", s);
+        for (const double j : chain.inertia) require(j > 0.0 && std::isfinite(j), "node inertia", s);
+        require(1.0 / s.steps_per_second <= kStepMargin * rk4_step_limit(chain).max_stable_dt_s, "step check", s);
+        require(std::isfinite(s.plant.k) && s.plant.k > 0.0 && std::isfinite(s.plant.J_b) && s.plant.J_b > 0.0,
+                "equivalent two-mass model", s);
     }
     // The observer design must exist for every plant the loader accepts.
     const ObserverDesign d = design_observer(s.plant, s.observer);

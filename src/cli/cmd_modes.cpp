@@ -1,0 +1,139 @@
+// stickslip modes SCENARIO.json [--json] [--count N]: the torsional natural frequencies of
+// the scenario's plant, linearised (SPEC §8), and the critical rotary speeds they make.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "io/input_error.hpp"
+#include "io/results.hpp"
+#include "io/scenario_json.hpp"
+#include "sim/drill_string.hpp"
+#include "sim/modes.hpp"
+
+namespace stickslip::cli {
+namespace {
+
+struct ModesArgs {
+    std::string scenario;
+    bool json = false;
+    int count = 5;
+};
+
+/// One plant's modes: the first `count` of each boundary condition (fewer if it has fewer).
+struct ModesTable {
+    std::vector<double> clamped_rad_s, free_rad_s;
+    StepLimit step;
+    TorsionalChain chain;
+};
+
+ModesTable modes_of(const Scenario& s, int count) {
+    ModesTable t;
+    t.chain = s.string ? build_chain(*s.string, s.plant) : two_mass_chain(s.plant);
+    t.clamped_rad_s = natural_frequencies(t.chain, TopEnd::Clamped);
+    t.free_rad_s = natural_frequencies(t.chain, TopEnd::Free);
+    for (auto* v : {&t.clamped_rad_s, &t.free_rad_s})
+        if (v->size() > static_cast<std::size_t>(count)) v->resize(static_cast<std::size_t>(count));
+    t.step = rk4_step_limit(t.chain);
+    return t;
+}
+
+double hz(double omega) { return omega / (2.0 * std::numbers::pi); }
+double rpm(double omega) { return hz(omega) * 60.0; }  // one turn per cycle: the critical rotary speed
+
+double string_length(const StringParams& sp) {
+    double L = 0.0;
+    for (const PipeSection& sec : sp.sections) L += sec.length_m;
+    return L;
+}
+
+nlohmann::ordered_json modes_json(const std::vector<double>& omega) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < omega.size(); ++i)
+        list.push_back({{"mode", i + 1}, {"f_Hz", hz(omega[i])}, {"omega_rad_s", omega[i]}, {"critical_rpm", rpm(omega[i])}});
+    return list;
+}
+
+std::string to_json(const Scenario& s, const ModesTable& t) {
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["plant"] = s.string ? "string" : "two-mass";
+    if (s.string) {
+        j["length_m"] = string_length(*s.string);
+        j["elements"] = t.chain.elements();
+    }
+    j["J_r_kg_m2"] = s.plant.J_r;
+    j["top_clamped"] = modes_json(t.clamped_rad_s);
+    j["top_free"] = modes_json(t.free_rad_s);
+    j["step"] = {{"highest_mode_rad_s", t.step.omega_max_rad_s},
+                 {"damping_rate_1_s", t.step.damping_rate_1_s},
+                 {"rk4_max_dt_s", t.step.max_stable_dt_s},
+                 {"dt_s", 1.0 / s.steps_per_second}};
+    return dump_json(j);
+}
+
+std::string printf_string(const char* format, auto... values) {
+    char line[256];
+    std::snprintf(line, sizeof line, format, values...);
+    return line;
+}
+
+std::string to_text(const Scenario& s, const ModesTable& t) {
+    std::string out;
+    if (s.string)
+        out += printf_string("%s: drill string, %.6g m in %d elements (J_BHA %.6g kg m^2)\n", s.name.c_str(),
+                             string_length(*s.string), t.chain.elements(), s.string->J_bha);
+    else
+        out += printf_string("%s: two-mass plant (J_r %.6g kg m^2, k %.6g N m/rad, J_b %.6g kg m^2)\n", s.name.c_str(),
+                             s.plant.J_r, s.plant.k, s.plant.J_b);
+    out += "Torsional natural frequencies, linearised and undamped (damping, drag and bit friction left out);\n"
+           "critical rotary speed = f x 60 rpm. Top drive free: the rigid-body rotation (0 Hz) is not listed.\n\n";
+    out += printf_string("%4s  %-35s  %s\n", "", "top clamped", printf_string("top drive free (J_r %.6g kg m^2)", s.plant.J_r).c_str());
+    out += printf_string("%4s  %9s %13s %11s  %9s %13s %11s\n", "mode", "f (Hz)", "omega (rad/s)", "rpm", "f (Hz)",
+                         "omega (rad/s)", "rpm");
+    const std::size_t rows = std::max(t.clamped_rad_s.size(), t.free_rad_s.size());
+    for (std::size_t i = 0; i < rows; ++i) {
+        out += printf_string("%4zu", i + 1);
+        for (const auto* v : {&t.clamped_rad_s, &t.free_rad_s}) {
+            if (i < v->size())
+                out += printf_string("  %9.4f %13.4f %11.2f", hz((*v)[i]), (*v)[i], rpm((*v)[i]));
+            else
+                out += printf_string("  %9s %13s %11s", "-", "-", "-");
+        }
+        out += "\n";
+    }
+    out += printf_string("\nHighest mode %.6g rad/s, damping rate %.6g 1/s: RK4 stable up to dt %.4g s "
+                         "(scenario: 1/%d s)\n",
+                         t.step.omega_max_rad_s, t.step.damping_rate_1_s, t.step.max_stable_dt_s, s.steps_per_second);
+    if (s.string) {
+        const double two_mass = natural_frequencies(two_mass_chain(s.plant), TopEnd::Free).at(0);
+        out += printf_string("Equivalent two-mass design model (k %.6g N m/rad, J_b %.6g kg m^2): one mode, %.4f Hz "
+                             "(%.2f rpm) with the top drive free\n",
+                             s.plant.k, s.plant.J_b, hz(two_mass), rpm(two_mass));
+    }
+    return out;
+}
+
+int run_modes(const ModesArgs& a) {
+    const Scenario s = load_scenario(a.scenario);
+    const ModesTable t = modes_of(s, a.count);
+    std::fputs((a.json ? to_json(s, t) : to_text(s, t)).c_str(), stdout);
+    return 0;
+}
+
+}  // namespace
+
+void add_modes_command(CLI::App& app, std::function<int()>& action) {
+    auto args = std::make_shared<ModesArgs>();
+    CLI::App* cmd = app.add_subcommand("modes", "Torsional natural frequencies and critical rotary speeds (SPEC §8)");
+    cmd->add_option("scenario", args->scenario, "Scenario file (JSON): a string or a two-mass plant")->required();
+    cmd->add_flag("--json", args->json, "Print JSON instead of the table");
+    cmd->add_option("--count", args->count, "Modes to list for each top boundary (default 5)")
+        ->check(CLI::Range(1, 400));
+    cmd->callback([args, &action] { action = [args] { return run_modes(*args); }; });
+}
+
+}  // namespace stickslip::cli
