@@ -11,25 +11,63 @@
 namespace stickslip {
 namespace {
 
-/// Eigenvalues, ascending, of the symmetric tridiagonal M^-1/2 (A + diag(extra)) M^-1/2 over
-/// nodes [first, N], where A is the chain matrix of the element values `element` (stiffness
-/// or damping): A_ii = e_i + e_{i+1}, A_i,i+1 = -e_{i+1}. Node 0 left out = clamped there.
-Eigen::VectorXd chain_eigenvalues(const TorsionalChain& chain, const std::vector<double>& element,
-                                  const std::vector<double>* extra, std::size_t first) {
+/// The symmetric tridiagonal M^-1/2 (A + diag(extra)) M^-1/2 over nodes [first, N], where A
+/// is the chain matrix of the element values `element` (stiffness or damping):
+/// A_ii = e_i + e_{i+1}, A_i,i+1 = -e_{i+1}. Node 0 left out = clamped there.
+struct Tridiagonal {
+    Eigen::VectorXd diag, sub;
+};
+
+Tridiagonal chain_matrix(const TorsionalChain& chain, const std::vector<double>& element,
+                         const std::vector<double>* extra, std::size_t first) {
     const std::size_t nodes = chain.inertia.size();
     const auto n = static_cast<Eigen::Index>(nodes - first);
-    Eigen::VectorXd diag(n), sub(std::max<Eigen::Index>(n - 1, 0));
+    Tridiagonal t{Eigen::VectorXd(n), Eigen::VectorXd(std::max<Eigen::Index>(n - 1, 0))};
     for (std::size_t i = first; i < nodes; ++i) {
         double a = (i > 0 ? element[i - 1] : 0.0) + (i + 1 < nodes ? element[i] : 0.0);
         if (extra) a += (*extra)[i];
-        diag(static_cast<Eigen::Index>(i - first)) = a / chain.inertia[i];
+        t.diag(static_cast<Eigen::Index>(i - first)) = a / chain.inertia[i];
         if (i + 1 < nodes)
-            sub(static_cast<Eigen::Index>(i - first)) = -element[i] / std::sqrt(chain.inertia[i] * chain.inertia[i + 1]);
+            t.sub(static_cast<Eigen::Index>(i - first)) = -element[i] / std::sqrt(chain.inertia[i] * chain.inertia[i + 1]);
     }
-    if (n == 1) return diag;
+    return t;
+}
+
+/// All eigenvalues, ascending.
+Eigen::VectorXd eigenvalues(const Tridiagonal& t) {
+    if (t.diag.size() == 1) return t.diag;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
-    solver.computeFromTridiagonal(diag, sub, Eigen::EigenvaluesOnly);
+    solver.computeFromTridiagonal(t.diag, t.sub, Eigen::EigenvaluesOnly);
     return solver.eigenvalues();
+}
+
+/// Number of eigenvalues below x (Sturm sequence: the negative pivots of T - x I = L D Lᵀ).
+int eigenvalues_below(const Tridiagonal& t, double x) {
+    int count = 0;
+    double q = 1.0;
+    for (Eigen::Index i = 0; i < t.diag.size(); ++i) {
+        q = t.diag(i) - x - (i > 0 ? t.sub(i - 1) * t.sub(i - 1) / q : 0.0);
+        if (q == 0.0) q = -1e-300;  // x is an eigenvalue: count it as below
+        if (q < 0.0) ++count;
+    }
+    return count;
+}
+
+/// The largest eigenvalue by bisection inside the Gershgorin bounds: O(N) per step, so the
+/// loader's step check stays cheap at 400 elements (a full QR sweep is O(N²)).
+double largest_eigenvalue(const Tridiagonal& t) {
+    const Eigen::Index n = t.diag.size();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double r = (i > 0 ? std::abs(t.sub(i - 1)) : 0.0) + (i + 1 < n ? std::abs(t.sub(i)) : 0.0);
+        lo = std::min(lo, t.diag(i) - r);
+        hi = std::max(hi, t.diag(i) + r);
+    }
+    for (int i = 0; i < 200 && hi - lo > 1e-13 * std::max(std::abs(lo), std::abs(hi)); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (eigenvalues_below(t, mid) == n ? hi : lo) = mid;
+    }
+    return hi;
 }
 
 // RK4's stability region, as the distance r(θ) from 0 to its boundary along the ray at
@@ -43,7 +81,7 @@ bool stable(double r, double theta) {
 }
 
 double stability_radius(double theta) {
-    constexpr double step = 0.005;
+    constexpr double step = 0.05;  // finer steps find the same first crossings (checked to 0.0005)
     double lo = 0.0;
     while (lo < 4.0 && stable(lo + step, theta)) lo += step;
     double hi = lo + step;
@@ -82,7 +120,7 @@ TorsionalChain two_mass_chain(const PlantParams& p) {
 }
 
 std::vector<double> natural_frequencies(const TorsionalChain& chain, TopEnd top) {
-    const Eigen::VectorXd squared = chain_eigenvalues(chain, chain.stiffness, nullptr, top == TopEnd::Clamped ? 1 : 0);
+    const Eigen::VectorXd squared = eigenvalues(chain_matrix(chain, chain.stiffness, nullptr, top == TopEnd::Clamped ? 1 : 0));
     std::vector<double> omega;
     // Top free, the lowest eigenvalue is the rigid-body rotation (0 up to rounding).
     for (Eigen::Index i = top == TopEnd::Free ? 1 : 0; i < squared.size(); ++i)
@@ -92,8 +130,8 @@ std::vector<double> natural_frequencies(const TorsionalChain& chain, TopEnd top)
 
 StepLimit rk4_step_limit(const TorsionalChain& chain) {
     StepLimit limit;
-    limit.omega_max_rad_s = std::sqrt(std::max(0.0, chain_eigenvalues(chain, chain.stiffness, nullptr, 0).maxCoeff()));
-    limit.damping_rate_1_s = std::max(0.0, chain_eigenvalues(chain, chain.damping, &chain.drag, 0).maxCoeff());
+    limit.omega_max_rad_s = std::sqrt(std::max(0.0, largest_eigenvalue(chain_matrix(chain, chain.stiffness, nullptr, 0))));
+    limit.damping_rate_1_s = std::max(0.0, largest_eigenvalue(chain_matrix(chain, chain.damping, &chain.drag, 0)));
     const double w = limit.omega_max_rad_s, d = limit.damping_rate_1_s;
     // The roots of λ² + δλ + κ: real ones lie in [-d, 0]; complex ones have |λ| <= w and
     // Re λ >= -d/2. reach(θ) is how far that set extends along the ray at angle θ.

@@ -19,3 +19,7 @@ if(STICKSLIP_RENDER)
   target_link_libraries(bench_pipeline PRIVATE stickslip_io stickslip_render stickslip_video benchmark::benchmark_main)
   target_compile_definitions(bench_pipeline PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Scenario loading with the string plant's step check (the cost a map pays per cell).
+add_executable(bench_load bench_load.cpp)
+target_link_libraries(bench_load PRIVATE stickslip_io benchmark::benchmark_main)

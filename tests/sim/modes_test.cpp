@@ -89,6 +89,14 @@ TEST(Modes, HighestModeIsAboutTwiceTheWaveSpeedOverTheElementLength) {
     EXPECT_NEAR(limit.omega_max_rad_s / (2 * wave_speed(s.material) / l), 1.0, 0.01);
 }
 
+TEST(Modes, StepLimitsHighestModeIsTheLastNaturalFrequency) {
+    // Bisection (step limit) and the full QR sweep (natural frequencies) agree.
+    for (int n : {1, 2, 20, 400}) {
+        const TorsionalChain chain = build_chain(five_inch(3000.0, n, 312.1), PlantParams{});
+        EXPECT_NEAR(rk4_step_limit(chain).omega_max_rad_s / natural_frequencies(chain, TopEnd::Free).back(), 1.0, 1e-9) << n;
+    }
+}
+
 TEST(Modes, Rk4AmplificationIsOneOnTheStabilityBoundary) {
     EXPECT_DOUBLE_EQ(rk4_amplification(0.0, 0.0), 1.0);
     EXPECT_NEAR(rk4_amplification(0.0, 2.0 * std::sqrt(2.0)), 1.0, 1e-12);  // imaginary axis ends at 2√2
