@@ -12,17 +12,16 @@ Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::a
       inv_J_b_(1.0 / s.plant.J_b),
       controller_(controller),
       gains_(gains),
-      open_loop_(s.drive.open_loop),
-      omega_target_(s.drive.open_loop ? 0.0 : s.drive.omega_ref),
-      ramp_s_(s.drive.ramp_s),
-      torque_limit_(s.torque_limit_Nm.value_or(std::numeric_limits<double>::infinity())),
+      drive_(s),
       breakaway_(breakaway_torque(s.plant)) {}
 
-Reference Dynamics::reference(double t) const {
-    if (open_loop_) return {};
-    if (ramp_s_ > 0.0 && t < ramp_s_) return {omega_target_ * t / ramp_s_, omega_target_ / ramp_s_};
-    return {omega_target_, 0.0};
-}
+TopDrive::TopDrive(const Scenario& s)
+    : open_loop_(s.drive.open_loop),
+      omega_target_(s.drive.open_loop ? 0.0 : s.drive.omega_ref),
+      ramp_s_(s.drive.ramp_s),
+      torque_limit_(s.torque_limit_Nm.value_or(std::numeric_limits<double>::infinity())) {}
+
+Reference Dynamics::reference(double t) const { return drive_.reference(t); }
 
 ControlInput Dynamics::control_input(double t, const State& x) const {
     const Reference ref = reference(t);
@@ -38,14 +37,14 @@ Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
     const PlantParams& p = plant_;
     Torques q;
     q.unclamped = controller_.torque(control_input(t, x), memory_of(x));
-    q.top = std::clamp(q.unclamped, -torque_limit_, torque_limit_);
+    q.top = drive_.clamp(q.unclamped);
     q.resisted = string_torque(p, x[kOmegaR], x[kOmegaB], x[kTwist]) - p.c_b * x[kOmegaB];
     q.friction = mode.stuck ? q.resisted : mode.direction * stribeck_(x[kOmegaB]);
     return q;
 }
 
 double Dynamics::top_torque(double t, const State& x) const {
-    return std::clamp(controller_.torque(control_input(t, x), memory_of(x)), -torque_limit_, torque_limit_);
+    return drive_.clamp(controller_.torque(control_input(t, x), memory_of(x)));
 }
 
 void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
@@ -53,8 +52,8 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
     const ControlInput in = control_input(t, x);
     const ControllerMemory memory = memory_of(x);
     const double unclamped = controller_.torque(in, memory);
-    const double top = std::clamp(unclamped, -torque_limit_, torque_limit_);
-    const int saturation = unclamped > torque_limit_ ? 1 : (unclamped < -torque_limit_ ? -1 : 0);
+    const double top = drive_.clamp(unclamped);
+    const int saturation = drive_.saturation(unclamped);
 
     const double w_r = x[kOmegaR], w_b = x[kOmegaB];
     const double carried = string_torque(p, w_r, w_b, x[kTwist]);

@@ -1,8 +1,10 @@
 #pragma once
 // The closed-loop vector field: plant + observer + controller memory + energy audit,
 // for a given bit mode (stuck, or slipping in one direction).
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "sim/controller.hpp"
 #include "sim/observer.hpp"
@@ -40,8 +42,50 @@ struct Reference {
     double rate = 0.0;   ///< rad/s²
 };
 
+/// What every plant model shares: the speed reference and the top-drive torque limit.
+class TopDrive {
+public:
+    explicit TopDrive(const Scenario& s);
+    Reference reference(double t) const {
+        if (open_loop_) return {};
+        if (ramp_s_ > 0.0 && t < ramp_s_) return {omega_target_ * t / ramp_s_, omega_target_ / ramp_s_};
+        return {omega_target_, 0.0};
+    }
+    double clamp(double torque) const { return std::clamp(torque, -torque_limit_, torque_limit_); }
+    /// +1/-1 when the limit clips the torque upwards/downwards, 0 otherwise (for anti-windup).
+    int saturation(double torque) const { return torque > torque_limit_ ? 1 : (torque < -torque_limit_ ? -1 : 0); }
+
+private:
+    bool open_loop_;
+    double omega_target_, ramp_s_;
+    double torque_limit_;  // +inf when none
+};
+
+/// The observer estimate held in the state from index `first` on.
+template <class S>
+ObserverEstimate estimate_at(const S& x, std::size_t first) {
+    return {x[first], x[first + 1], x[first + 2], x[first + 3]};
+}
+template <class S>
+void store_estimate(const ObserverEstimate& e, S& x, std::size_t first) {
+    x[first] = e.omega_r; x[first + 1] = e.omega_b; x[first + 2] = e.twist; x[first + 3] = e.friction;
+}
+/// Controller memory in the state from index `first` on (kMemorySize values).
+inline constexpr std::size_t kMemorySize = 3;
+template <class S>
+ControllerMemory memory_at(const S& x, std::size_t first) {
+    return {x[first], x[first + 1], x[first + 2]};
+}
+template <class S>
+void store_memory(const ControllerMemory& m, S& x, std::size_t first) {
+    x[first] = m.pid_integral; x[first + 1] = m.pid_filter; x[first + 2] = m.smc_sigma;
+}
+
+/// The two-mass plant of SPEC §1 with its observer and controller (a stepper model, see
+/// sim/stepper.hpp).
 class Dynamics {
 public:
+    using State = stickslip::State;
     Dynamics(const Scenario& scenario, const Controller& controller, const std::array<double, 4>& gains);
 
     Reference reference(double t) const;
@@ -52,6 +96,16 @@ public:
     void rates(double t, const State& x, const BitMode& mode, State& dx) const;
     const PlantParams& plant() const { return plant_; }
     double breakaway() const { return breakaway_; }
+    double stick_band() const { return plant_.D_v; }
+    double bit_speed(const State& x) const { return x[kOmegaB]; }
+    /// T_eb = T_t - c_b w_b: what the friction must hold, N m.
+    double resisted(const State& x) const {
+        return string_torque(plant_, x[kOmegaR], x[kOmegaB], x[kTwist]) - plant_.c_b * x[kOmegaB];
+    }
+    void stop_bit(State& x) const {
+        x[kWorkLost] += 0.5 * plant_.J_b * x[kOmegaB] * x[kOmegaB];
+        x[kOmegaB] = 0.0;
+    }
 
 private:
     PlantParams plant_;
@@ -59,9 +113,7 @@ private:
     double inv_J_r_, inv_J_b_;  // the inner loop multiplies instead of dividing
     const Controller& controller_;
     std::array<double, 4> gains_;
-    bool open_loop_;
-    double omega_target_, ramp_s_;
-    double torque_limit_;  // +inf when none
+    TopDrive drive_;
     double breakaway_;
 };
 

@@ -9,6 +9,7 @@
 #include "sim/dynamics.hpp"
 #include "sim/metrics.hpp"
 #include "sim/stepper.hpp"
+#include "sim/string_dynamics.hpp"
 
 namespace stickslip {
 namespace {
@@ -17,13 +18,14 @@ namespace {
 constexpr double kRunawaySpeed = 1.0e3;   // rad/s
 constexpr double kRunawayTorque = 1.0e9;  // N m
 
-void check_state(const State& x, double top_torque, double t, ControllerKind kind) {
+template <class S>
+void check_state(const S& x, double omega_r, double omega_b, double top_torque, double t, ControllerKind kind) {
     const char* what = nullptr;
     double value = 0.0;
-    for (int i = 0; i < kStateSize; ++i)
-        if (!std::isfinite(x[i])) { what = "a non-finite state"; value = x[i]; }
-    if (!what && std::abs(x[kOmegaB]) > kRunawaySpeed) { what = "runaway bit speed"; value = x[kOmegaB]; }
-    if (!what && std::abs(x[kOmegaR]) > kRunawaySpeed) { what = "runaway top-drive speed"; value = x[kOmegaR]; }
+    for (const double v : x)
+        if (!std::isfinite(v)) { what = "a non-finite state"; value = v; }
+    if (!what && std::abs(omega_b) > kRunawaySpeed) { what = "runaway bit speed"; value = omega_b; }
+    if (!what && std::abs(omega_r) > kRunawaySpeed) { what = "runaway top-drive speed"; value = omega_r; }
     if (!what && !(std::abs(top_torque) <= kRunawayTorque)) { what = "runaway top-drive torque"; value = top_torque; }
     if (!what) return;
     char message[256];
@@ -33,25 +35,107 @@ void check_state(const State& x, double top_torque, double t, ControllerKind kin
 }
 
 void reserve(Trace& trace, std::size_t n) {
-    for (auto* v : {&trace.t_s, &trace.omega_r, &trace.omega_b, &trace.twist, &trace.phi_r, &trace.phi_b,
-                    &trace.T_m, &trace.T_f, &trace.omega_b_hat, &trace.T_f_hat, &trace.omega_ref})
-        v->reserve(n);
+    for (const TraceColumn& c : kTraceColumns) (trace.*c.values).reserve(n);
     trace.stuck.reserve(n);
 }
 
-void record(Trace& trace, double t, const State& x, const Torques& q, const Reference& ref, bool stuck) {
+/// What the trace records of a state besides the torques: the two-mass plant's own slots,
+/// or the string's top and bit nodes (and every node into trace.string).
+struct Sample {
+    double omega_r, omega_b, twist, phi_r, phi_b, T_t, omega_b_hat, T_f_hat;
+};
+
+Sample sample_of(const Dynamics& d, const State& x) {
+    return {x[kOmegaR], x[kOmegaB], x[kTwist], x[kPhiR], x[kPhiB],
+            string_torque(d.plant(), x[kOmegaR], x[kOmegaB], x[kTwist]), x[kHatOmegaB], x[kHatFriction]};
+}
+
+Sample sample_of(const StringDynamics& d, const StringDynamics::State& x) {
+    const ObserverEstimate e = estimate_at(x, d.estimate());
+    return {x[d.omega(0)], d.bit_speed(x), d.total_twist(x), x[d.phi_top()], x[d.phi_bit()],
+            d.element_torque(x, 1), e.omega_b, e.friction};
+}
+
+void record_nodes(const Dynamics&, const State&, StringTrace&) {}
+
+void record_nodes(const StringDynamics& d, const StringDynamics::State& x, StringTrace& s) {
+    s.elements = d.elements();
+    for (int i = 0; i <= d.elements(); ++i) s.node_speed.push_back(x[d.omega(i)]);
+    for (int i = 1; i <= d.elements(); ++i) {
+        s.element_twist.push_back(x[d.twist(i)]);
+        s.element_torque.push_back(d.element_torque(x, i));
+    }
+}
+
+template <class Model>
+void record(Trace& trace, double t, const Model& model, const typename Model::State& x, const Torques& q,
+            const Reference& ref, bool stuck) {
+    const Sample v = sample_of(model, x);
     trace.t_s.push_back(t);
-    trace.omega_r.push_back(x[kOmegaR]);
-    trace.omega_b.push_back(x[kOmegaB]);
-    trace.twist.push_back(x[kTwist]);
-    trace.phi_r.push_back(x[kPhiR]);
-    trace.phi_b.push_back(x[kPhiB]);
+    trace.omega_r.push_back(v.omega_r);
+    trace.omega_b.push_back(v.omega_b);
+    trace.twist.push_back(v.twist);
+    trace.phi_r.push_back(v.phi_r);
+    trace.phi_b.push_back(v.phi_b);
     trace.T_m.push_back(q.top);
     trace.T_f.push_back(q.friction);
-    trace.omega_b_hat.push_back(x[kHatOmegaB]);
-    trace.T_f_hat.push_back(x[kHatFriction]);
+    trace.omega_b_hat.push_back(v.omega_b_hat);
+    trace.T_f_hat.push_back(v.T_f_hat);
     trace.omega_ref.push_back(ref.value);
+    trace.T_t.push_back(v.T_t);
     trace.stuck.push_back(stuck ? 1 : 0);
+    record_nodes(model, x, trace.string);
+}
+
+State initial_state_of(const Dynamics&, const InitialState& initial) {
+    State x{};
+    x[kOmegaR] = initial.omega_r;
+    x[kOmegaB] = initial.omega_b;
+    x[kTwist] = initial.twist;
+    return x;
+}
+
+StringDynamics::State initial_state_of(const StringDynamics& d, const InitialState& initial) {
+    return d.initial_state(initial);
+}
+
+std::size_t memory_index(const Dynamics&) { return kPidIntegral; }
+std::size_t memory_index(const StringDynamics& d) { return d.memory(); }
+std::size_t estimate_index(const Dynamics&) { return kHatOmegaR; }
+std::size_t estimate_index(const StringDynamics& d) { return d.estimate(); }
+
+/// The fixed-step run of one model: the same loop for every plant.
+template <class Model>
+void run(const Scenario& scenario, const ControllerSpec& spec, const Controller& controller, const Model& dynamics,
+         long steps, long steps_per_sample, bool keep_trace, RunResult& result) {
+    const int steps_per_second = scenario.steps_per_second;
+    const double dt = 1.0 / steps_per_second;
+    const BasicHybridStepper<Model> stepper(dynamics);
+
+    typename Model::State x = initial_state_of(dynamics, scenario.initial);
+    BitMode mode = stepper.initial_mode(0.0, x);
+    store_memory(controller.initial_memory(dynamics.control_input(0.0, x)), x, memory_index(dynamics));
+
+    const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
+    std::optional<double> reference;
+    if (!scenario.drive.open_loop) reference = scenario.drive.omega_ref;
+    MetricAccumulator metrics(dt, static_cast<std::size_t>(steps) + 1, reference, window, scenario.plant.D_v);
+    Trace& trace = result.trace;
+    if (keep_trace) reserve(trace, steps / steps_per_sample + 1);
+    const std::size_t hat_omega_b = estimate_index(dynamics) + 1;
+
+    for (long k = 0;; ++k) {
+        const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
+        const double top = dynamics.top_torque(t, x);
+        const double omega_b = dynamics.bit_speed(x);
+        check_state(x, x[0], omega_b, top, t, spec.kind);
+        metrics.add(omega_b, top, x[hat_omega_b]);
+        if (keep_trace && k % steps_per_sample == 0)
+            record(trace, t, dynamics, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
+        if (k == steps) break;
+        stepper.step(t, dt, x, mode);
+    }
+    result.metrics = metrics.finish();
 }
 
 }  // namespace
@@ -65,45 +149,18 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
         throw InputError("output rate " + std::to_string(rate) + " Hz is not a whole divisor of the step rate " +
                          std::to_string(steps_per_second) + " steps/s");
     const long steps = std::lround(scenario.duration_s * steps_per_second);
-    const double dt = 1.0 / steps_per_second;
 
     RunResult result;
     result.controller = spec.kind;
     result.observer = design_observer(scenario.plant, scenario.observer);
+    result.trace.rate_hz = rate;
     const Controller controller(spec, scenario);
-    const Dynamics dynamics(scenario, controller, result.observer.gains);
-    const HybridStepper stepper(dynamics);
-
-    State x{};
-    x[kOmegaR] = scenario.initial.omega_r;
-    x[kOmegaB] = scenario.initial.omega_b;
-    x[kTwist] = scenario.initial.twist;
-    BitMode mode = stepper.initial_mode(0.0, x);
-    const ControllerMemory memory = controller.initial_memory(dynamics.control_input(0.0, x));
-    x[kPidIntegral] = memory.pid_integral;
-    x[kPidFilter] = memory.pid_filter;
-    x[kSmcSigma] = memory.smc_sigma;
-
-    const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
-    std::optional<double> reference;
-    if (!scenario.drive.open_loop) reference = scenario.drive.omega_ref;
-    MetricAccumulator metrics(dt, static_cast<std::size_t>(steps) + 1, reference, window, scenario.plant.D_v);
-    Trace& trace = result.trace;
-    trace.rate_hz = rate;
-    if (options.keep_trace) reserve(trace, steps / steps_per_sample + 1);
-
-    for (long k = 0;; ++k) {
-        const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
-        const double top = dynamics.top_torque(t, x);
-        check_state(x, top, t, spec.kind);
-        metrics.add(x[kOmegaB], top, x[kHatOmegaB]);
-        if (options.keep_trace && k % steps_per_sample == 0)
-            record(trace, t, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
-        if (k == steps) break;
-        stepper.step(t, dt, x, mode);
-    }
-
-    result.metrics = metrics.finish();
+    if (scenario.string)
+        run(scenario, spec, controller, StringDynamics(scenario, controller, result.observer.gains), steps,
+            steps_per_sample, options.keep_trace, result);
+    else
+        run(scenario, spec, controller, Dynamics(scenario, controller, result.observer.gains), steps, steps_per_sample,
+            options.keep_trace, result);
     return result;
 }
 

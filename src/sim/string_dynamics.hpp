@@ -1,0 +1,79 @@
+#pragma once
+// The N-element drill string of SPEC §8 as a stepper model (see sim/stepper.hpp): the chain
+// of nodes from the top drive to the bit, with the same observer, controllers and Karnopp
+// bit as the two-mass plant. The observer and controllers see the equivalent two-mass
+// design model (Scenario::plant); only the plant simulated is the chain.
+//
+// State layout (N elements): ω_0..ω_N, Δ_1..Δ_N (element twists θ_{i-1} − θ_i), φ_0, φ_N,
+// the observer's four estimates, the controller memory, work in, work lost. For N = 1 this
+// is the two-mass layout, index for index.
+#include <cstddef>
+#include <vector>
+
+#include "sim/dynamics.hpp"
+#include "sim/drill_string.hpp"
+
+namespace stickslip {
+
+class StringDynamics {
+public:
+    using State = std::vector<double>;
+    StringDynamics(const Scenario& scenario, const Controller& controller, const std::array<double, 4>& gains);
+
+    int elements() const { return n_; }
+    const TorsionalChain& chain() const { return chain_; }
+    std::size_t state_size() const { return work_lost() + 1; }
+    // Indices into the state.
+    std::size_t omega(int node) const { return static_cast<std::size_t>(node); }
+    std::size_t twist(int element) const { return static_cast<std::size_t>(n_ + element); }  // element 1..N
+    std::size_t phi_top() const { return static_cast<std::size_t>(2 * n_ + 1); }
+    std::size_t phi_bit() const { return phi_top() + 1; }
+    std::size_t estimate() const { return phi_top() + 2; }
+    std::size_t memory() const { return estimate() + 4; }
+    std::size_t work_in() const { return memory() + kMemorySize; }
+    std::size_t work_lost() const { return work_in() + 1; }
+
+    /// The state at rest with the scenario's initial speeds and twist: node speeds from the
+    /// top drive's to the bit's linearly in depth, the twist spread as a uniform torque would.
+    State initial_state(const InitialState& initial) const;
+
+    Reference reference(double t) const { return drive_.reference(t); }
+    ControlInput control_input(double t, const State& x) const;
+    Torques torques(double t, const State& x, const BitMode& mode) const;
+    double top_torque(double t, const State& x) const;
+    void rates(double t, const State& x, const BitMode& mode, State& dx) const;
+
+    /// Torque in element i (1..N): T_i = d_i (ω_{i-1} − ω_i) + k_i Δ_i, N m.
+    double element_torque(const State& x, int element) const {
+        const std::size_t e = static_cast<std::size_t>(element - 1);
+        return chain_.damping[e] * (x[omega(element - 1)] - x[omega(element)]) + chain_.stiffness[e] * x[twist(element)];
+    }
+    /// Whole-string twist φ_0 − φ_N, the sum of the element twists, rad.
+    double total_twist(const State& x) const;
+    /// Kinetic and elastic energy stored in the chain, J.
+    double stored_energy(const State& x) const;
+
+    // The stepper's view of the bit (node N).
+    double breakaway() const { return breakaway_; }
+    double stick_band() const { return plant_.D_v; }
+    double bit_speed(const State& x) const { return x[omega(n_)]; }
+    double resisted(const State& x) const { return element_torque(x, n_) - chain_.drag.back() * x[omega(n_)]; }
+    void stop_bit(State& x) const {
+        x[work_lost()] += 0.5 * chain_.inertia.back() * x[omega(n_)] * x[omega(n_)];
+        x[omega(n_)] = 0.0;
+    }
+
+private:
+    PlantParams plant_;  // the design model: friction, D_v; the chain holds the rest
+    TorsionalChain chain_;
+    int n_;
+    std::vector<double> inv_inertia_;
+    StribeckCurve stribeck_;
+    const Controller& controller_;
+    std::array<double, 4> gains_;
+    TopDrive drive_;
+    double breakaway_;
+    mutable std::vector<double> torque_;  // element torques of one rates() call
+};
+
+}  // namespace stickslip
