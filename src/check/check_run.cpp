@@ -343,18 +343,21 @@ Trace decimate_trace(const Trace& t, long every, double rate_hz) {
     const auto take = [&](const auto& from, auto& to) {
         for (std::size_t i = 0; i < from.size(); i += static_cast<std::size_t>(every)) to.push_back(from[i]);
     };
-    take(t.t_s, out.t_s);
-    take(t.omega_r, out.omega_r);
-    take(t.omega_b, out.omega_b);
-    take(t.twist, out.twist);
-    take(t.phi_r, out.phi_r);
-    take(t.phi_b, out.phi_b);
-    take(t.T_m, out.T_m);
-    take(t.T_f, out.T_f);
-    take(t.omega_b_hat, out.omega_b_hat);
-    take(t.T_f_hat, out.T_f_hat);
-    take(t.omega_ref, out.omega_ref);
+    for (const TraceColumn& c : kTraceColumns) take(t.*c.values, out.*c.values);
     take(t.stuck, out.stuck);
+    // Per-node samples: every `every`-th block of N+1 (nodes) or N (elements) values.
+    const StringTrace& st = t.string;
+    out.string.elements = st.elements;
+    const auto take_rows = [&](const std::vector<double>& from, std::vector<double>& to, std::size_t width) {
+        for (std::size_t k = 0; k * width < from.size(); k += static_cast<std::size_t>(every))
+            to.insert(to.end(), from.begin() + static_cast<long>(k * width), from.begin() + static_cast<long>((k + 1) * width));
+    };
+    if (st.elements > 0) {
+        const std::size_t n = static_cast<std::size_t>(st.elements);
+        take_rows(st.node_speed, out.string.node_speed, n + 1);
+        take_rows(st.element_twist, out.string.element_twist, n);
+        take_rows(st.element_torque, out.string.element_torque, n);
+    }
     return out;
 }
 

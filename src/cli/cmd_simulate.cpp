@@ -1,4 +1,4 @@
-// stickslip simulate SCENARIO.json [--controller NAME]... [--json FILE] [--csv FILE] [--rate HZ]
+// stickslip simulate SCENARIO.json [--controller NAME]... [--json FILE] [--csv FILE] [--rate HZ] [--nodes]
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -19,6 +19,7 @@ struct SimulateArgs {
     std::vector<std::string> controllers;
     std::string json, csv;
     double rate_hz = 0.0;
+    bool nodes = false;
 };
 
 int run_simulate(const SimulateArgs& a) {
@@ -38,8 +39,8 @@ int run_simulate(const SimulateArgs& a) {
 
     const auto runs = run_controllers(scenario, specs, options);
     std::fputs(metrics_table(scenario, runs).c_str(), stdout);
-    if (!a.json.empty()) write_file_atomically(a.json, dump_json(results_to_json(scenario, specs, runs, true)));
-    if (!a.csv.empty()) write_file_atomically(a.csv, results_to_csv(runs));
+    if (!a.json.empty()) write_file_atomically(a.json, dump_json(results_to_json(scenario, specs, runs, true, a.nodes)));
+    if (!a.csv.empty()) write_file_atomically(a.csv, results_to_csv(runs, a.nodes));
     return 0;
 }
 
@@ -54,6 +55,9 @@ void add_simulate_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--json", args->json, "Write metrics, observer design and traces to FILE (JSON)");
     cmd->add_option("--csv", args->csv, "Write the traces to FILE (CSV, long format: one row per controller and sample)");
     cmd->add_option("--rate", args->rate_hz, "Trace sample rate, Hz (default: the scenario's output.rate_hz)");
+    cmd->add_flag("--nodes", args->nodes,
+                  "String plants: add every node's speed and every element's twist and torque to --json and --csv "
+                  "(N+1 + 2N more columns)");
     cmd->callback([args, &action] { action = [args] { return run_simulate(*args); }; });
 }
 

@@ -1,5 +1,6 @@
 #include "io/results.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -9,16 +10,6 @@ using nlohmann::ordered_json;
 namespace {
 ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
 
-struct Column {
-    const char* name;
-    const std::vector<double> Trace::*values;
-};
-constexpr Column kColumns[] = {
-    {"t_s", &Trace::t_s},         {"omega_r", &Trace::omega_r},         {"omega_b", &Trace::omega_b},
-    {"twist", &Trace::twist},     {"phi_r", &Trace::phi_r},             {"phi_b", &Trace::phi_b},
-    {"T_m", &Trace::T_m},         {"T_f", &Trace::T_f},                 {"omega_b_hat", &Trace::omega_b_hat},
-    {"T_f_hat", &Trace::T_f_hat}, {"omega_ref", &Trace::omega_ref},
-};
 }  // namespace
 
 ordered_json metrics_to_json(const Metrics& m) {
@@ -70,11 +61,34 @@ ordered_json controller_gains_to_json(const ControllerSpec& spec) {
     return j;
 }
 
+ordered_json plant_to_json(const Scenario& scenario) {
+    const PlantParams& p = scenario.plant;
+    ordered_json design = {{"J_r", p.J_r}, {"J_b", p.J_b}, {"k", p.k}, {"c", p.c}, {"c_r", p.c_r}, {"c_b", p.c_b}};
+    if (!scenario.string) return {{"model", "two-mass"}};
+    const TorsionalChain chain = build_chain(*scenario.string, p);
+    ordered_json j;
+    j["model"] = "string";
+    j["elements"] = chain.elements();
+    j["length_m"] = chain.depth_m.back();
+    j["depth_m"] = chain.depth_m;
+    // What the observer and the controllers are designed on (SPEC §8).
+    j["design_model"] = std::move(design);
+    return j;
+}
+
+namespace {
+/// Sample k of a strided per-node series as an array.
+ordered_json row(const std::vector<double>& v, std::size_t k, std::size_t width) {
+    return ordered_json(std::vector<double>(v.begin() + static_cast<long>(k * width), v.begin() + static_cast<long>((k + 1) * width)));
+}
+}  // namespace
+
 ordered_json results_to_json(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
-                             const std::vector<RunResult>& runs, bool with_trace) {
+                             const std::vector<RunResult>& runs, bool with_trace, bool with_nodes) {
     ordered_json j;
     j["scenario"] = scenario.name;
     j["omega_ref_rad_s"] = scenario.drive.open_loop ? ordered_json(nullptr) : ordered_json(scenario.drive.omega_ref);
+    j["plant"] = plant_to_json(scenario);
     j["results"] = ordered_json::array();
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const RunResult& run = runs[i];
@@ -86,9 +100,22 @@ ordered_json results_to_json(const Scenario& scenario, const std::vector<Control
         if (with_trace) {
             ordered_json t;
             t["rate_hz"] = run.trace.rate_hz;
-            for (const Column& c : kColumns) t[c.name] = run.trace.*c.values;
+            for (const TraceColumn& c : kTraceColumns) t[c.name] = run.trace.*c.values;
             t["stuck"] = ordered_json::array();
             for (unsigned char s : run.trace.stuck) t["stuck"].push_back(s != 0);
+            const StringTrace& st = run.trace.string;
+            if (with_nodes && st.elements > 0) {
+                const std::size_t n = static_cast<std::size_t>(st.elements);
+                ordered_json speed = ordered_json::array(), twist = ordered_json::array(), torque = ordered_json::array();
+                for (std::size_t k = 0; k < run.trace.size(); ++k) {
+                    speed.push_back(row(st.node_speed, k, n + 1));
+                    twist.push_back(row(st.element_twist, k, n));
+                    torque.push_back(row(st.element_torque, k, n));
+                }
+                t["node_speed"] = std::move(speed);
+                t["element_twist"] = std::move(twist);
+                t["element_torque"] = std::move(torque);
+            }
             r["trace"] = std::move(t);
         }
         j["results"].push_back(std::move(r));
@@ -104,19 +131,40 @@ std::string format_exact(double value) {
     return std::string(buffer, end);
 }
 
-std::string results_to_csv(const std::vector<RunResult>& runs) {
+std::string results_to_csv(const std::vector<RunResult>& runs, bool with_nodes) {
+    int elements = 0;
+    if (with_nodes)
+        for (const RunResult& run : runs) elements = std::max(elements, run.trace.string.elements);
     std::string out = "controller";
-    for (const Column& c : kColumns) out += std::string(",") + c.name;
-    out += ",stuck\n";
+    for (const TraceColumn& c : kTraceColumns) out += std::string(",") + c.name;
+    out += ",stuck";
+    for (int i = 0; elements > 0 && i <= elements; ++i) out += ",omega_" + std::to_string(i);
+    for (int i = 1; i <= elements; ++i) out += ",twist_" + std::to_string(i);
+    for (int i = 1; i <= elements; ++i) out += ",torque_" + std::to_string(i);
+    out += '\n';
+    const auto put = [&out](const std::vector<double>& v, std::size_t from, std::size_t count) {
+        for (std::size_t i = from; i < from + count; ++i) {
+            out += ',';
+            out += format_exact(v[i]);
+        }
+    };
     for (const RunResult& run : runs) {
         const char* name = controller_name(run.controller);
+        const StringTrace& st = run.trace.string;
+        const std::size_t n = static_cast<std::size_t>(elements);
         for (std::size_t i = 0; i < run.trace.size(); ++i) {
             out += name;
-            for (const Column& c : kColumns) {
+            for (const TraceColumn& c : kTraceColumns) {
                 out += ',';
                 out += format_exact((run.trace.*c.values)[i]);
             }
-            out += run.trace.stuck[i] ? ",1\n" : ",0\n";
+            out += run.trace.stuck[i] ? ",1" : ",0";
+            if (n > 0) {
+                put(st.node_speed, i * (n + 1), n + 1);
+                put(st.element_twist, i * n, n);
+                put(st.element_torque, i * n, n);
+            }
+            out += '\n';
         }
     }
     return out;

@@ -17,15 +17,22 @@ nlohmann::ordered_json observer_to_json(const ObserverDesign& d);
 /// The gains the controller ran with (only the parts it uses).
 nlohmann::ordered_json controller_gains_to_json(const ControllerSpec& spec);
 
-/// {"scenario", "omega_ref_rad_s", "results": [{"controller", "observer", "metrics", "trace"?}]}
+/// {"model": "two-mass"}, or for a string {"model": "string", "elements", "length_m", "depth_m"
+/// (of each node), "design_model": the equivalent two-mass parameters (SPEC §8)}.
+nlohmann::ordered_json plant_to_json(const Scenario& scenario);
+
+/// {"scenario", "omega_ref_rad_s", "plant", "results": [{"controller", "observer", "metrics",
+/// "trace"?}]}; with_nodes adds a string run's per-node samples to its trace (one array per
+/// sample: node_speed of nodes 0..N, element_twist and element_torque of elements 1..N).
 nlohmann::ordered_json results_to_json(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
-                                       const std::vector<RunResult>& runs, bool with_trace);
+                                       const std::vector<RunResult>& runs, bool with_trace, bool with_nodes = false);
 
 /// Serialises JSON with numbers that read back exactly (shortest round-trip form).
 std::string dump_json(const nlohmann::ordered_json& j);
 
-/// One row per sample and controller: controller,t_s,omega_r,... (header included).
-std::string results_to_csv(const std::vector<RunResult>& runs);
+/// One row per sample and controller: controller,t_s,omega_r,... (header included);
+/// with_nodes appends a string run's omega_0..omega_N, twist_1..twist_N, torque_1..torque_N.
+std::string results_to_csv(const std::vector<RunResult>& runs, bool with_nodes = false);
 
 /// Shortest text that reads back as exactly `value` ("nan"/"inf" are not produced: callers
 /// pass finite numbers).

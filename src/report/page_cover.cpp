@@ -30,7 +30,7 @@ Still pick_still(const std::vector<ScenarioRuns>& all) {
         const std::size_t first = t.size() - std::min(t.size(), static_cast<std::size_t>(r.scenario().metrics_window_s * t.rate_hz));
         double best = -1e300;
         for (std::size_t i = first; i < t.size(); ++i) {
-            const double tt = string_torque_of(r.scenario().plant, t, i);
+            const double tt = t.T_t[i];
             if (tt > best) {
                 best = tt;
                 s.index = i;
@@ -58,7 +58,7 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     for (const ScenarioRuns& r : *ctx.runs)
         for (const RunResult& run : r.runs)
             for (std::size_t i = 0; i < run.trace.size(); ++i) {
-                const double tt = string_torque_of(r.scenario().plant, run.trace, i);
+                const double tt = run.trace.T_t[i];
                 if (std::isfinite(tt)) {
                     lo = std::min(lo, tt);
                     hi = std::max(hi, tt);

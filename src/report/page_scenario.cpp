@@ -176,8 +176,7 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
         {"bit \xCF\x89_b", {3 * u, render::palette::bit}, false},
         {"top drive \xCF\x89_r", {3 * u, render::palette::top_drive}, false},
         {"mean bit speed over W", {2 * u, theme::reference, 7 * u, 5 * u}, false}};
-    std::vector<double> string_torque(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) string_torque[i] = string_torque_of(s.plant, t, i);
+    const std::vector<double>& string_torque = t.T_t;
     double tlo = 0, thi = 0;
     extend(tlo, thi, t.T_m);
     extend(tlo, thi, t.T_f);

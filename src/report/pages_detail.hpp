@@ -43,10 +43,6 @@ float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes);
 
 void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, bool label = true);
 
-/// String torque T_t at trace sample i, N m.
-inline double string_torque_of(const PlantParams& p, const Trace& t, std::size_t i) {
-    return string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
-}
 
 /// The metrics table of runs (SPEC §6), one row per run; returns its height, px.
 float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height);

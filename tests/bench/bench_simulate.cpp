@@ -29,6 +29,21 @@ void run_all_four(benchmark::State& state, const std::string& name) {
         for (const auto& c : s.controllers) benchmark::DoNotOptimize(simulate(s, c, {.keep_trace = false}));
 }
 
+/// The paper-equivalent string of SPEC §8 (1991.5 m of 5" pipe, BHA 312.1 kg m²) at the
+/// nominal point, N elements. Goal (issue 9): 20 elements, 60 s, metrics only <= 25 ms.
+void run_string(benchmark::State& state) {
+    Scenario s = scenario("nominal");
+    StringParams string;
+    string.sections = {{1991.5, 0.127, 0.1086104}};
+    string.elements = static_cast<int>(state.range(0));
+    s.plant = equivalent_two_mass(string, s.plant);
+    s.string = string;
+    const std::size_t index = static_cast<std::size_t>(state.range(1));
+    for (auto _ : state) benchmark::DoNotOptimize(simulate(s, s.controllers.at(index), {.keep_trace = false}));
+    state.SetLabel(std::string(controller_name(s.controllers.at(index).kind)) + ", " +
+                   std::to_string(string.elements) + " elements");
+}
+
 void run_all_four_with_trace(benchmark::State& state) {
     const Scenario& s = scenario("nominal");
     for (auto _ : state)
@@ -44,4 +59,5 @@ BENCHMARK_CAPTURE(run_one, nominal_tf_smc, std::string("nominal"), 2)->Unit(benc
 BENCHMARK_CAPTURE(run_one, nominal_tf_smc_pid, std::string("nominal"), 3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run_all_four, nominal, std::string("nominal"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run_all_four, low_speed, std::string("low-speed"))->Unit(benchmark::kMillisecond);
+BENCHMARK(run_string)->Args({20, 0})->Args({20, 3})->Args({1, 3})->Unit(benchmark::kMillisecond);
 BENCHMARK(run_all_four_with_trace)->Unit(benchmark::kMillisecond);

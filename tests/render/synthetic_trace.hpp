@@ -78,6 +78,7 @@ inline RunResult synthetic_run(const Scenario& sc, ControllerKind kind) {
         tr.omega_b_hat.push_back(wb_hat);
         tr.T_f_hat.push_back(tf_hat);
         tr.omega_ref.push_back(ref);
+        tr.T_t.push_back(string_torque(p, wr, wb, tw));
         tr.stuck.push_back(stuck ? 1 : 0);
         for (int s = 0; s < steps_per_sample; ++s) {
             const double twist = phr - phb;

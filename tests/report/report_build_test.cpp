@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <map>
@@ -123,32 +124,31 @@ Metrics metrics_from_json(const json& j) {
     return m;
 }
 
-/// The long-format CSV of one controller back into a Trace (the columns C1 reads).
+/// The long-format CSV of one controller back into a Trace (columns found by the header).
 Trace trace_from_csv(const std::string& csv, const std::string& controller, double rate_hz) {
     Trace t;
     t.rate_hz = rate_hz;
     std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line);  // header: controller,t_s,omega_r,omega_b,twist,phi_r,phi_b,T_m,T_f,omega_b_hat,T_f_hat,omega_ref,stuck
-    while (std::getline(in, line)) {
+    const auto cells = [](const std::string& line) {
         std::vector<std::string> f;
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
-        if (f.size() != 13 || f[0] != controller) continue;
-        std::vector<double> v;
-        for (std::size_t k = 1; k < 12; ++k) v.push_back(std::stod(f[k]));
-        t.t_s.push_back(v[0]);
-        t.omega_r.push_back(v[1]);
-        t.omega_b.push_back(v[2]);
-        t.twist.push_back(v[3]);
-        t.phi_r.push_back(v[4]);
-        t.phi_b.push_back(v[5]);
-        t.T_m.push_back(v[6]);
-        t.T_f.push_back(v[7]);
-        t.omega_b_hat.push_back(v[8]);
-        t.T_f_hat.push_back(v[9]);
-        t.omega_ref.push_back(v[10]);
-        t.stuck.push_back(f[12] == "1" ? 1 : 0);
+        return f;
+    };
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = cells(line);
+    const auto column = [&](const std::string& name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        EXPECT_NE(it, header.end()) << name;
+        return static_cast<std::size_t>(it - header.begin());
+    };
+    const std::size_t stuck = column("stuck");
+    while (std::getline(in, line)) {
+        const std::vector<std::string> f = cells(line);
+        if (f.size() != header.size() || f[0] != controller) continue;
+        for (const TraceColumn& c : kTraceColumns) (t.*c.values).push_back(std::stod(f[column(c.name)]));
+        t.stuck.push_back(f[stuck] == "1" ? 1 : 0);
     }
     return t;
 }
