@@ -61,7 +61,7 @@ ordered_json controller_gains_to_json(const ControllerSpec& spec) {
     return j;
 }
 
-ordered_json plant_to_json(const Scenario& scenario) {
+ordered_json plant_summary_json(const Scenario& scenario) {
     const PlantParams& p = scenario.plant;
     ordered_json design = {{"J_r", p.J_r}, {"J_b", p.J_b}, {"k", p.k}, {"c", p.c}, {"c_r", p.c_r}, {"c_b", p.c_b}};
     if (!scenario.string) return {{"model", "two-mass"}};
@@ -88,7 +88,7 @@ ordered_json results_to_json(const Scenario& scenario, const std::vector<Control
     ordered_json j;
     j["scenario"] = scenario.name;
     j["omega_ref_rad_s"] = scenario.drive.open_loop ? ordered_json(nullptr) : ordered_json(scenario.drive.omega_ref);
-    j["plant"] = plant_to_json(scenario);
+    j["plant"] = plant_summary_json(scenario);
     j["results"] = ordered_json::array();
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const RunResult& run = runs[i];

@@ -19,7 +19,7 @@ nlohmann::ordered_json controller_gains_to_json(const ControllerSpec& spec);
 
 /// {"model": "two-mass"}, or for a string {"model": "string", "elements", "length_m", "depth_m"
 /// (of each node), "design_model": the equivalent two-mass parameters (SPEC §8)}.
-nlohmann::ordered_json plant_to_json(const Scenario& scenario);
+nlohmann::ordered_json plant_summary_json(const Scenario& scenario);
 
 /// {"scenario", "omega_ref_rad_s", "plant", "results": [{"controller", "observer", "metrics",
 /// "trace"?}]}; with_nodes adds a string run's per-node samples to its trace (one array per

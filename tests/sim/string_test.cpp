@@ -100,14 +100,14 @@ TEST(StringPlant, TorqueWaveArrivesAfterLengthOverWaveSpeed) {
     const double length = 3000.0, step_torque = 1000.0;
     StringParams s = five_inch(length, 300);
     s.c_string = 0.0;  // no damping: a clean front
-    Scenario sc = testing::open_loop_scenario(20000);
+    Scenario sc = testing::open_loop_scenario(4000);
     sc.plant.J_r = 0.01;  // a light top drive passes the step on at once (J_r/ζ = 34 µs)
     sc.plant.c_r = 0.0;
     sc.plant.W_ob = 1e9;  // the bit never breaks away: a clamped bottom
     sc.drive.torque_Nm = step_torque;
     sc.duration_s = 1.5;
     sc = with_string(sc, s);
-    const RunResult r = simulate(sc, sc.controllers[0], {.output_rate_hz = 20000.0});
+    const RunResult r = simulate(sc, sc.controllers[0], {.output_rate_hz = 4000.0});
     const auto& st = r.trace.string;
     const int n = st.elements;
     double arrival = -1.0;
@@ -117,7 +117,7 @@ TEST(StringPlant, TorqueWaveArrivesAfterLengthOverWaveSpeed) {
     EXPECT_NEAR(expected, 0.944, 0.001);
     EXPECT_NEAR(arrival / expected, 1.0, 0.02) << arrival << " s vs L/c = " << expected << " s";
     // Nothing reaches the bottom before the front: at 0.9 L/c it still carries < 5 %.
-    const std::size_t early = static_cast<std::size_t>(0.9 * expected * 20000.0);
+    const std::size_t early = static_cast<std::size_t>(0.9 * expected * 4000.0);
     EXPECT_LT(std::abs(st.element_torque[early * n + (n - 1)]), 0.05 * step_torque);
 }
 
