@@ -16,19 +16,33 @@ double impedance(const PipeSection& s, const PipeMaterial& m) { return polar_mom
 double wave_speed(const PipeMaterial& m) { return std::sqrt(m.G_Pa / m.rho_kg_m3); }
 
 std::vector<int> elements_per_section(const StringParams& s) {
+    // Largest remainder with at least one each: exactly `elements` in all whenever there are
+    // at least as many elements as sections (rounding each share could overshoot by dozens
+    // when many short sections are raised to one).
     double total = 0.0;
     for (const PipeSection& sec : s.sections) total += sec.length_m;
+    std::vector<double> quota;
     std::vector<int> n;
     int sum = 0;
     for (const PipeSection& sec : s.sections) {
-        n.push_back(std::max(1, static_cast<int>(std::lround(s.elements * sec.length_m / total))));
+        quota.push_back(s.elements * sec.length_m / total);
+        n.push_back(std::max(1, static_cast<int>(std::floor(quota.back()))));
         sum += n.back();
     }
-    // Rounding may leave the sum off by a few: take them from, or give them to, the longest section.
-    const auto longest = std::max_element(s.sections.begin(), s.sections.end(),
-                                          [](const auto& a, const auto& b) { return a.length_m < b.length_m; });
-    int& big = n[static_cast<std::size_t>(longest - s.sections.begin())];
-    big = std::max(1, big + s.elements - sum);
+    const auto remainder = [&](std::size_t i) { return quota[i] - n[i]; };
+    while (sum < s.elements) {  // one more to the section furthest below its share
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < n.size(); ++i)
+            if (remainder(i) > remainder(best)) best = i;
+        ++n[best], ++sum;
+    }
+    while (sum > s.elements) {  // one fewer from the section of two or more nearest above its share
+        std::size_t best = n.size();
+        for (std::size_t i = 0; i < n.size(); ++i)
+            if (n[i] > 1 && (best == n.size() || remainder(i) < remainder(best))) best = i;
+        if (best == n.size()) break;  // more sections than elements: one each
+        --n[best], --sum;
+    }
     return n;
 }
 
