@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/drill_string.hpp"
