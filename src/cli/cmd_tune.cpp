@@ -1,5 +1,6 @@
 // stickslip tune SCENARIO.json... [--controller NAME]... [--budget N] [--threads N] [--out FILE.json]
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
+#include "sim/controller_registry.hpp"
 #include "tune/report.hpp"
 #include "tune/search.hpp"
 
@@ -31,16 +33,30 @@ struct TuneArgs {
     std::string out;
 };
 
+/// The registry's kinds with gains to tune (the closed-loop controllers), in registry order.
+std::vector<ControllerKind> tunable_controllers() {
+    std::vector<ControllerKind> kinds;
+    for (ControllerKind k : all_controllers())
+        if (!tuned_gains(k).empty()) kinds.push_back(k);
+    return kinds;
+}
+
 std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& names) {
-    const std::vector<ControllerKind> all = {ControllerKind::Pid, ControllerKind::Smc, ControllerKind::TfSmc,
-                                             ControllerKind::TfSmcPid};
+    const std::vector<ControllerKind> all = tunable_controllers();
     if (names.empty()) return all;
+    std::vector<std::string> all_names;
+    for (ControllerKind k : all) all_names.emplace_back(controller_name(k));
+    std::string list;
+    for (const auto& n : all_names) list += (list.empty() ? "" : ", ") + n;
     std::vector<ControllerKind> kinds;
     for (const auto& name : names) {
         const auto kind = controller_from_name(name);
-        if (!kind) refuse_flag_value("--controller", "controller", name, {"pid", "smc", "tf-smc", "tf-smc-pid"});
-        if (*kind == ControllerKind::OpenLoop)
-            throw InputError("--controller open-loop: open loop has no gains to tune (choose pid, smc, tf-smc, tf-smc-pid)");
+        if (!kind) refuse_flag_value("--controller", "controller", name, all_names);
+        if (std::find(all.begin(), all.end(), *kind) == all.end()) {
+            std::string who = controller_entry(*kind).display_name;  // "Open loop" -> "open loop"
+            std::transform(who.begin(), who.end(), who.begin(), [](unsigned char ch) { return std::tolower(ch); });
+            throw InputError("--controller " + name + ": " + who + " has no gains to tune (choose " + list + ")");
+        }
         if (std::find(kinds.begin(), kinds.end(), *kind) != kinds.end())
             throw InputError("--controller " + name + ": given twice");
         kinds.push_back(*kind);

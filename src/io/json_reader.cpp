@@ -438,6 +438,11 @@ void Object::allow_only(std::initializer_list<std::string_view> keys) {
     check_no_unknown_keys();
 }
 
+void Object::allow_only(const std::vector<std::string>& keys) {
+    for (const auto& key : keys) note(key);
+    check_no_unknown_keys();
+}
+
 void Object::check_no_unknown_keys() const {
     for (const auto& item : self_.json().items()) {
         const std::string& key = item.key();

@@ -134,6 +134,7 @@ public:
     /// Declares the keys this object may have and refuses any other now, so that a typo
     /// ("omega_rf") is reported as such rather than as the missing key it was meant to be.
     void allow_only(std::initializer_list<std::string_view> keys);
+    void allow_only(const std::vector<std::string>& keys);
     /// Refuses any key no getter asked for, suggesting the nearest known key.
     void check_no_unknown_keys() const;
     void finish() const { check_no_unknown_keys(); }

@@ -1,5 +1,7 @@
 #include "io/results.hpp"
 
+#include "sim/controller_registry.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -50,23 +52,11 @@ ordered_json observer_to_json(const ObserverDesign& d) {
 }
 
 ordered_json controller_gains_to_json(const ControllerSpec& spec) {
+    // The keys the loader reads, in its order: the kind's choices, then its gains.
+    const ControllerEntry& e = controller_entry(spec.kind);
     ordered_json j = ordered_json::object();
-    const bool smc = spec.kind == ControllerKind::Smc || spec.kind == ControllerKind::TfSmc ||
-                     spec.kind == ControllerKind::TfSmcPid;
-    const bool pid = spec.kind == ControllerKind::Pid || spec.kind == ControllerKind::TfSmcPid;
-    if (has_tf_form(spec.kind)) j["form"] = tf_smc_form_name(spec.form);
-    if (smc) {
-        j["lambda"] = spec.smc.lambda;
-        j["epsilon"] = spec.smc.epsilon;
-        j["eta"] = spec.smc.eta;
-        j["boundary"] = spec.smc.boundary;
-    }
-    if (pid) {
-        j["K_p"] = spec.pid.K_p;
-        j["K_i"] = spec.pid.K_i;
-        j["K_d"] = spec.pid.K_d;
-        j["N"] = spec.pid.N;
-    }
+    for (std::size_t i = 0; i < e.choices.size(); ++i) j[e.choices[i].name] = spec.choices.at(i);
+    for (std::size_t i = 0; i < e.gains.size(); ++i) j[e.gains[i].name] = spec.gains.at(i);
     return j;
 }
 

@@ -9,6 +9,7 @@
 
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "sim/controller_registry.hpp"
 #include "sim/plant.hpp"
 
 namespace stickslip {
@@ -18,8 +19,6 @@ using json::Object;
 using json::Range;
 using json::format_number;
 namespace lim = scenario_limits;
-
-const std::vector<std::string> closed_loop_names = {"pid", "smc", "tf-smc", "tf-smc-pid"};
 
 /// Computed values in messages: a few digits are enough.
 std::string approx(double v) {
@@ -208,21 +207,6 @@ void read_observer(Object& root, ObserverParams& o) {
     o.T_e = obj->number_or("T_e", o.T_e, Range::positive("s"));
 }
 
-// Gains are required: a forgotten gain must not silently become zero.
-void read_pid(Object& g, PidGains& pid) {
-    pid.K_p = g.number("K_p", Range::non_negative("N m s/rad"));
-    pid.K_i = g.number("K_i", Range::non_negative("N m/rad"));
-    pid.K_d = g.number("K_d", Range::non_negative("N m s^2/rad"));
-    pid.N = g.number_or("N", pid.N, Range::positive("1/s"));
-}
-
-void read_smc(Object& g, SmcGains& smc) {
-    smc.lambda = g.number("lambda", Range::non_negative("1/s"));
-    smc.epsilon = g.number("epsilon", Range::non_negative("rad/s^2"));
-    smc.eta = g.number("eta", Range::non_negative("1/s"));
-    smc.boundary = g.number_or("boundary", smc.boundary, Range::positive("rad/s"));
-}
-
 void read_open_loop_controllers(Object& root, Scenario& s) {
     s.controllers = {ControllerSpec{ControllerKind::OpenLoop, {}, {}}};
     auto obj = root.optional_object("controllers");
@@ -241,63 +225,59 @@ void read_open_loop_controllers(Object& root, Scenario& s) {
     o.allow_only({});
 }
 
-/// `form` of tf-smc and tf-smc-pid (SPEC §3); default "paper".
-void read_form(Object& g, ControllerSpec& spec) {
-    const auto name = g.optional_string("form", 64);
-    if (!name) return;
-    const auto form = tf_smc_form_from_name(*name);
-    if (!form)
-        g.fail("form", "unknown form '" + *name + "'",
-               "\"paper\" (T_mf + u_smc as published, the default) or \"reaching\" (T_mf + only the reaching part of u_smc)");
-    spec.form = *form;
+/// "an object with one or more of pid, smc, tf-smc, tf-smc-pid": the registry's closed-loop names.
+std::string gains_expected() {
+    std::string list;
+    for (const auto& n : closed_loop_controller_names()) list += (list.empty() ? "" : ", ") + n;
+    return "an object with one or more of " + list;
+}
+
+/// One controller's block, as its registry entry declares it: refused keys, then the allowed
+/// keys (choices, then gains), then each choice and each gain in schema order.
+ControllerSpec read_controller(Object& g, ControllerKind kind) {
+    const ControllerEntry& e = controller_entry(kind);
+    for (const RefusedKey& r : e.refused)
+        if (g.has(r.key)) g.fail(r.key, r.what, r.expected);
+    std::vector<std::string> allowed;
+    for (const ChoiceSpec& c : e.choices) allowed.push_back(c.name);
+    for (const GainSpec& gs : e.gains) allowed.push_back(gs.name);
+    g.allow_only(allowed);
+    ControllerSpec spec = default_spec(kind);
+    for (std::size_t i = 0; i < e.choices.size(); ++i) {
+        const ChoiceSpec& c = e.choices[i];
+        const auto value = g.optional_string(c.name, 64);
+        if (!value) continue;
+        if (std::find(c.values.begin(), c.values.end(), *value) == c.values.end())
+            g.fail(c.name, "unknown " + c.name + " '" + *value + "'", c.expected);
+        spec.choices[i] = *value;
+    }
+    // Required gains have no default: a forgotten gain must not silently become zero.
+    for (std::size_t i = 0; i < e.gains.size(); ++i) {
+        const GainSpec& gs = e.gains[i];
+        const Range range = gs.positive ? Range::positive(gs.unit) : Range::non_negative(gs.unit);
+        spec.gains[i] = gs.default_value ? g.number_or(gs.name, *gs.default_value, range) : g.number(gs.name, range);
+    }
+    return spec;
 }
 
 /// A closed-loop "controllers" object: controller name -> gains, in file order.
 std::vector<ControllerSpec> read_gains(Object& obj) {
-    const std::string expected = "an object with one or more of pid, smc, tf-smc, tf-smc-pid";
+    const std::string expected = gains_expected();
     std::vector<ControllerSpec> specs;
     const auto keys = obj.keys();
     if (keys.empty()) obj.fail("an empty object: no controller to run", expected);
     for (const auto& key : keys) {
-        if (key == "open-loop")
-            obj.fail(key, "open-loop given with a speed drive",
-                     expected + "; open-loop runs a constant torque: give drive.torque_Nm in a scenario of its own");
         const auto kind = controller_from_name(key);
+        if (kind && controller_entry(*kind).torque_drive)
+            obj.fail(key, key + " given with a speed drive",
+                     expected + "; " + key + " runs a constant torque: give drive.torque_Nm in a scenario of its own");
         if (!kind) {
             std::string what = "unknown controller '" + key + "'";
-            if (const auto near = json::nearest(key, closed_loop_names)) what += "; did you mean '" + *near + "'?";
+            if (const auto near = json::nearest(key, closed_loop_controller_names())) what += "; did you mean '" + *near + "'?";
             obj.fail(key, what, expected);
         }
-        ControllerSpec spec;
-        spec.kind = *kind;
         Object g = obj.object(key);
-        switch (*kind) {
-            case ControllerKind::Pid:
-                g.allow_only({"K_p", "K_i", "K_d", "N"});
-                read_pid(g, spec.pid);
-                break;
-            case ControllerKind::Smc:
-                if (g.has("form"))
-                    g.fail("form", "form given for smc",
-                           "form only for tf-smc and tf-smc-pid (the torque feedforward's two forms, SPEC section 3)");
-                g.allow_only({"lambda", "epsilon", "eta", "boundary"});
-                read_smc(g, spec.smc);
-                break;
-            case ControllerKind::TfSmc:
-                g.allow_only({"form", "lambda", "epsilon", "eta", "boundary"});
-                read_form(g, spec);
-                read_smc(g, spec.smc);
-                break;
-            case ControllerKind::TfSmcPid:
-                g.allow_only({"form", "lambda", "epsilon", "eta", "boundary", "K_p", "K_i", "K_d", "N"});
-                read_form(g, spec);
-                read_smc(g, spec.smc);
-                read_pid(g, spec.pid);
-                break;
-            case ControllerKind::OpenLoop:
-                break;  // refused above
-        }
-        specs.push_back(spec);
+        specs.push_back(read_controller(g, *kind));
     }
     return specs;
 }
@@ -309,7 +289,7 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc) {
     if (auto names = root.optional_array("tuned_on", 64))
         for (const auto& v : *names) v.string(lim::max_name_length);
     root.optional_integer("budget", 1, 1'000'000'000);
-    Object obj = root.require("controllers", "an object with one or more of pid, smc, tf-smc, tf-smc-pid").object();
+    Object obj = root.require("controllers", gains_expected()).object();
     auto specs = read_gains(obj);
     root.finish();
     return specs;
@@ -317,8 +297,8 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc) {
 
 /// "controllers": the gains inline, or the path of a gain-set file relative to the scenario file.
 void read_closed_loop_controllers(Object& root, Scenario& s) {
-    const std::string expected = "an object with one or more of pid, smc, tf-smc, tf-smc-pid, or the path of a "
-                                 "gain-set file relative to the scenario file (e.g. \"gains/joint.json\")";
+    const std::string expected = gains_expected() + ", or the path of a gain-set file relative to the scenario "
+                                 "file (e.g. \"gains/joint.json\")";
     const json::Value v = root.require("controllers", expected);
     if (!v.json().is_string()) {
         if (!v.json().is_object()) v.fail("expected " + expected + ", found " + v.describe());

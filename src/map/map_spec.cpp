@@ -10,6 +10,7 @@
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
+#include "sim/controller_registry.hpp"
 
 namespace stickslip::map {
 namespace {
@@ -200,13 +201,11 @@ double MapSpec::gain_scale(std::size_t cell) const {
 }
 
 ControllerSpec scale_gains(const ControllerSpec& spec, double factor) {
+    // The gains the registry entry marks as scaled; shape parameters (N, Phi) stay.
     ControllerSpec s = spec;
-    s.pid.K_p *= factor;
-    s.pid.K_i *= factor;
-    s.pid.K_d *= factor;
-    s.smc.lambda *= factor;
-    s.smc.epsilon *= factor;
-    s.smc.eta *= factor;
+    const ControllerEntry& e = controller_entry(spec.kind);
+    for (std::size_t i = 0; i < e.gains.size(); ++i)
+        if (e.gains[i].scaled) s.gains.at(i) *= factor;
     return s;
 }
 

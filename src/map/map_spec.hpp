@@ -66,8 +66,8 @@ const std::vector<std::string>& axis_keys();
 /// Reads and validates a map file; InputError naming the file and JSON path of the problem.
 MapSpec load_map(const std::filesystem::path& file);
 
-/// Every gain of the controller times `factor` (K_p, K_i, K_d, lambda, epsilon, eta; not the
-/// boundary layer Phi nor the derivative filter N).
+/// Every gain its registry entry marks `scaled`, times `factor` (the paper's: K_p, K_i, K_d,
+/// lambda, epsilon, eta; not the boundary layer Phi nor the derivative filter N).
 ControllerSpec scale_gains(const ControllerSpec& spec, double factor);
 
 /// The i-th of `count` grid values from `from` to `to` (log: rounded to 6 significant digits).

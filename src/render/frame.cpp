@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/controller_registry.hpp"
+
 namespace stickslip::render {
 
 namespace {
@@ -68,16 +70,7 @@ AxisSpec make_axis(NiceAxis range, double scale, const char* unit, const char* l
 
 }  // namespace
 
-const char* controller_display_name(ControllerKind kind) {
-    switch (kind) {
-        case ControllerKind::OpenLoop: return "Open loop";
-        case ControllerKind::Pid: return "PID";
-        case ControllerKind::Smc: return "SMC";
-        case ControllerKind::TfSmc: return "TF-SMC";
-        case ControllerKind::TfSmcPid: return "TF-SMC-PID";
-    }
-    return "?";
-}
+const char* controller_display_name(ControllerKind kind) { return controller_entry(kind).display_name.c_str(); }
 
 void validate_view(const View& view) {
     if (!view.scenario) throw InvalidView("view has no scenario");

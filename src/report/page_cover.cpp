@@ -216,26 +216,28 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
 }
 
-std::string smc_gains(const SmcGains& g) {
-    return "\xCE\xBB = " + num(g.lambda) + " 1/s" + kMiddleDot + "\xCE\xB5 = " + num(g.epsilon) + " rad/s\xC2\xB2" + kMiddleDot +
-           "\xCE\xB7 = " + num(g.eta) + " 1/s" + kMiddleDot + "\xCE\xA6 = " + num(g.boundary) + " rad/s";
-}
-std::string pid_gains(const PidGains& g) {
-    return "K_p = " + num(g.K_p) + " N m s/rad" + kMiddleDot + "K_i = " + num(g.K_i) + " N m/rad" + kMiddleDot +
-           "K_d = " + num(g.K_d) + " N m s\xC2\xB2/rad" + kMiddleDot + "N = " + num(g.N) + " 1/s";
+/// The cover lines of a spec's gains, as its registry entry lays them out: on each line its
+/// choices ("paper form"), then its gains ("λ = 0.5 1/s"), joined by middle dots.
+std::vector<std::string> gain_lines(const ControllerSpec& spec) {
+    const ControllerEntry& e = controller_entry(spec.kind);
+    int last = -1;
+    for (const ChoiceSpec& ch : e.choices) last = std::max(last, ch.cover_line);
+    for (const GainSpec& g : e.gains) last = std::max(last, g.cover_line);
+    std::vector<std::string> lines;
+    for (int line = 0; line <= last; ++line) {
+        std::string text;
+        const auto add = [&](const std::string& item) { text += (text.empty() ? "" : kMiddleDot) + item; };
+        for (std::size_t i = 0; i < e.choices.size(); ++i)
+            if (e.choices[i].cover_line == line) add(spec.choices.at(i) + " " + e.choices[i].name);
+        for (std::size_t i = 0; i < e.gains.size(); ++i)
+            if (e.gains[i].cover_line == line && !e.gains[i].symbol.empty())
+                add(e.gains[i].symbol + " = " + num(spec.gains.at(i)) + " " + e.gains[i].display_unit);
+        if (!text.empty()) lines.push_back(text);
+    }
+    return lines;
 }
 
-/// "paper form" / "reaching form" for TF-SMC and TF-SMC-PID (SPEC §3), "" otherwise.
-std::string form_text(const ControllerSpec& spec) {
-    if (!has_tf_form(spec.kind)) return "";
-    return std::string(tf_smc_form_name(spec.form)) + " form" + kMiddleDot;
-}
-
-bool same_gains(const ControllerSpec& a, const ControllerSpec& b) {
-    return a.form == b.form && a.smc.lambda == b.smc.lambda && a.smc.epsilon == b.smc.epsilon && a.smc.eta == b.smc.eta &&
-           a.smc.boundary == b.smc.boundary && a.pid.K_p == b.pid.K_p && a.pid.K_i == b.pid.K_i &&
-           a.pid.K_d == b.pid.K_d && a.pid.N == b.pid.N;
-}
+bool same_gains(const ControllerSpec& a, const ControllerSpec& b) { return a == b; }
 
 void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
@@ -280,9 +282,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     }
     if (!closed) return;
     for (const ControllerSpec& spec : closed->specs) {
-        std::vector<std::string> lines;
-        if (spec.kind != ControllerKind::Pid) lines.push_back(form_text(spec) + smc_gains(spec.smc));
-        if (spec.kind == ControllerKind::Pid || spec.kind == ControllerKind::TfSmcPid) lines.push_back(pid_gains(spec.pid));
+        std::vector<std::string> lines = gain_lines(spec);
         bool differs = false;
         for (const ScenarioRuns& r : *ctx.runs)
             for (const ControllerSpec& other : r.specs)

@@ -10,6 +10,7 @@
 #include "io/scenario_json.hpp"
 #include "map/map_run.hpp"
 #include "render/frame_size.hpp"
+#include "sim/controller_registry.hpp"
 #include "video/mp4_writer.hpp"
 
 namespace stickslip::report {
@@ -75,10 +76,11 @@ void read_scenarios(Object& root, const fs::path& base_dir, ReportSpec& spec) {
 }
 
 void read_controllers(Object& root, ReportSpec& spec) {
-    static const std::vector<std::string> closed = {"pid", "smc", "tf-smc", "tf-smc-pid"};
+    const std::vector<std::string> closed = closed_loop_controller_names();
     const auto items = root.optional_array("controllers", 4);
     if (!items) {
-        for (const auto& n : closed) spec.controllers.push_back(*controller_from_name(n));
+        // Without a list, a report compares the paper's four (the quad view holds four).
+        spec.controllers = {ControllerKind::Pid, ControllerKind::Smc, ControllerKind::TfSmc, ControllerKind::TfSmcPid};
     } else {
         if (items->empty()) root.fail("controllers", "the list is empty", "1 to 4 of: " + join(closed));
         for (const Value& item : *items) {

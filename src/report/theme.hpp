@@ -3,6 +3,7 @@
 // sizes and the page grid. Pages are designed at 1920 x 1080; `u` scales them to any 16:9 size.
 #include "render/canvas.hpp"
 #include "render/scene.hpp"
+#include "sim/controller_registry.hpp"
 #include "sim/scenario.hpp"
 
 namespace stickslip::report {
@@ -33,30 +34,13 @@ inline constexpr Color not_evaluated = Color::hex(0x7B8794);
 inline constexpr Color estimate = Color::hex(0xD9731F);  // observer estimates (dashed) over true values
 }  // namespace theme
 
-/// One colour per controller: line, bar and video title colour. Chosen apart from the
-/// signal colours of the videos (top drive orange, bit blue) and readable on white.
-inline Color controller_color(ControllerKind kind) {
-    switch (kind) {
-        case ControllerKind::OpenLoop: return Color::hex(0x52606D);
-        case ControllerKind::Pid: return Color::hex(0x8E5BB5);
-        case ControllerKind::Smc: return Color::hex(0x1F9E89);
-        case ControllerKind::TfSmc: return Color::hex(0xD39200);
-        case ControllerKind::TfSmcPid: return Color::hex(0xD1344B);
-    }
-    return Color::hex(0x000000);
-}
+/// One colour per controller: line, bar and video title colour, from its registry entry.
+/// Chosen apart from the signal colours of the videos (top drive orange, bit blue) and
+/// readable on white.
+inline Color controller_color(ControllerKind kind) { return Color::hex(controller_entry(kind).color_rgb); }
 
-/// One line on what the controller does (cover page, index.html).
-inline const char* controller_blurb(ControllerKind kind) {
-    switch (kind) {
-        case ControllerKind::OpenLoop: return "Constant top-drive torque, no feedback (the raw system).";
-        case ControllerKind::Pid: return "PID on the measured top-drive speed only; the bit is not observed.";
-        case ControllerKind::Smc: return "Integral sliding mode on top-drive speed and the observed bit speed.";
-        case ControllerKind::TfSmc: return "SMC plus torque feedforward of the observed bit friction (eq 18).";
-        case ControllerKind::TfSmcPid: return "TF-SMC with a PID loop in parallel: the paper's proposal (fig 2).";
-    }
-    return "";
-}
+/// One line on what the controller does (cover page, index.html), from its registry entry.
+inline const char* controller_blurb(ControllerKind kind) { return controller_entry(kind).blurb.c_str(); }
 
 /// Type sizes at the 1920 x 1080 design size, px.
 namespace type {

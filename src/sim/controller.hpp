@@ -1,8 +1,8 @@
 #pragma once
-// Controller contract (SPEC §3). A controller is a sum of parts -- torque feedforward,
-// sliding mode, PID, constant torque -- each with its memory in the simulated state.
+// Controller contract (SPEC §3). Each kind's law is built by its controller-registry entry
+// (sim/controller_registry.hpp); the simulator only sees this class.
+#include <array>
 #include <memory>
-#include <vector>
 
 #include "sim/observer.hpp"
 #include "sim/scenario.hpp"
@@ -18,52 +18,47 @@ struct ControlInput {
     ObserverEstimate estimate;    ///< observer state
 };
 
-/// Controller memory; each part uses its own fields.
+/// Slots of controller memory in the simulated state (integrators, filter states).
+inline constexpr int kControllerMemorySlots = 6;
+
+/// Controller memory. Which slot holds what (and in which unit) is the kind's memory layout,
+/// declared by its registry entry; unused slots stay 0.
 struct ControllerMemory {
-    double pid_integral = 0.0;  ///< integral of the speed error, rad
-    double pid_filter = 0.0;    ///< derivative-filter state, rad/s
-    double smc_sigma = 0.0;     ///< sliding-surface integral, rad
+    std::array<double, kControllerMemorySlots> slot{};
 };
 
-/// One additive part of a control law.
-class ControlPart {
+/// A kind's control law: torque, memory rates and initial memory.
+class ControlLaw {
 public:
-    virtual ~ControlPart() = default;
-    /// Torque contribution, N m.
+    virtual ~ControlLaw() = default;
+    /// Unclamped top-drive torque, N m.
     virtual double torque(const ControlInput& in, const ControllerMemory& m) const = 0;
-    /// Adds this part's memory rates to `rates`. `saturation` is +1/-1 when the torque
-    /// limit clips the total upwards/downwards, 0 otherwise (for anti-windup).
+    /// Writes every slot of `rates`. `saturation` is +1/-1 when the torque limit clips the
+    /// total upwards/downwards, 0 otherwise (for anti-windup).
     virtual void memory_rates(const ControlInput& in, const ControllerMemory& m, int saturation,
                               ControllerMemory& rates) const = 0;
     /// Memory at t = 0 for the initial input.
-    virtual void initialise(const ControlInput&, ControllerMemory&) const {}
+    virtual ControllerMemory initial_memory(const ControlInput& in) const = 0;
 };
 
-/// A controller as registered under its scenario name: the sum of its parts, in the fixed
-/// order feedforward + sliding mode + PID (+ constant torque for open loop). The parts are
-/// held by value so the integrator's inner loop calls them directly (no virtual dispatch).
+/// A controller as registered under its scenario name. One virtual call per evaluation; the
+/// laws hold their parts by value, so the inner loop of a law calls them directly.
 class Controller {
 public:
+    /// std::invalid_argument if the spec's gains do not fit its kind's schema.
     Controller(const ControllerSpec& spec, const Scenario& scenario);
     ControllerKind kind() const { return kind_; }
-    /// Unclamped sum of the parts, N m.
-    double torque(const ControlInput& in, const ControllerMemory& m) const;
+    /// Unclamped torque, N m.
+    double torque(const ControlInput& in, const ControllerMemory& m) const { return law_->torque(in, m); }
     void memory_rates(const ControlInput& in, const ControllerMemory& m, int saturation,
-                      ControllerMemory& rates) const;
-    ControllerMemory initial_memory(const ControlInput& in) const;
+                      ControllerMemory& rates) const {
+        law_->memory_rates(in, m, saturation, rates);
+    }
+    ControllerMemory initial_memory(const ControlInput& in) const { return law_->initial_memory(in); }
 
 private:
-    struct Parts;
     ControllerKind kind_;
-    std::shared_ptr<const Parts> parts_;
+    std::shared_ptr<const ControlLaw> law_;
 };
-
-// The parts, exposed for the unit tests of each equation.
-std::unique_ptr<ControlPart> make_constant_torque(double torque_Nm);
-std::unique_ptr<ControlPart> make_pid(const PidGains& gains);
-/// with_model_inverse = false leaves out (c+c_r) ω_r − c ω̂_b + k Δφ̂: the reaching part only.
-std::unique_ptr<ControlPart> make_sliding_mode(const PlantParams& plant, const SmcGains& gains,
-                                               bool with_model_inverse = true);
-std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& plant);
 
 }  // namespace stickslip

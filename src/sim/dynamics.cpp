@@ -31,7 +31,9 @@ ControlInput Dynamics::control_input(double t, const State& x) const {
 }
 
 static ControllerMemory memory_of(const State& x) {
-    return {x[kPidIntegral], x[kPidFilter], x[kSmcSigma]};
+    ControllerMemory m;
+    for (int i = 0; i < kControllerMemorySlots; ++i) m.slot[i] = x[kControllerMemory + i];
+    return m;
 }
 
 Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
@@ -74,9 +76,7 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
 
     ControllerMemory dm;
     controller_.memory_rates(in, memory, saturation, dm);
-    dx[kPidIntegral] = dm.pid_integral;
-    dx[kPidFilter] = dm.pid_filter;
-    dx[kSmcSigma] = dm.smc_sigma;
+    for (int i = 0; i < kControllerMemorySlots; ++i) dx[kControllerMemory + i] = dm.slot[i];
 
     const double relative = w_r - w_b;
     dx[kWorkIn] = top * w_r;

@@ -13,8 +13,8 @@ namespace stickslip {
 enum StateIndex : int {
     kOmegaR, kOmegaB, kTwist, kPhiR, kPhiB,                   // plant
     kHatOmegaR, kHatOmegaB, kHatTwist, kHatFriction,          // observer
-    kPidIntegral, kPidFilter, kSmcSigma,                      // controller memory
-    kWorkIn, kWorkLost,                                       // energy audit, J
+    kControllerMemory,                                        // first of kControllerMemorySlots
+    kWorkIn = kControllerMemory + kControllerMemorySlots, kWorkLost,  // energy audit, J
     kStateSize
 };
 using State = std::array<double, kStateSize>;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "controller_spec.hpp"
 #include "drill_string.hpp"
 #include "plant.hpp"
 
@@ -17,48 +18,6 @@ struct ObserverParams {
     double D_4 = 0.5;   ///< damping-optimum ratio, -
     double T_e = 0.2;   ///< equivalent time constant, s
 };
-
-struct PidGains {
-    double K_p = 0.0;   ///< proportional gain, N m s/rad
-    double K_i = 0.0;   ///< integral gain, N m/rad
-    double K_d = 0.0;   ///< derivative gain, N m s²/rad
-    double N = 20.0;    ///< derivative filter bandwidth, 1/s
-};
-
-struct SmcGains {
-    double lambda = 0.0;    ///< sliding-surface integral weight, 1/s
-    double epsilon = 0.0;   ///< switching gain, rad/s²
-    double eta = 0.0;       ///< proportional reaching gain, 1/s
-    double boundary = 1.0;  ///< boundary-layer width Phi of sat(s/Phi), rad/s
-};
-
-enum class ControllerKind { OpenLoop, Pid, Smc, TfSmc, TfSmcPid };
-
-/// The sliding part of TF-SMC and TF-SMC-PID (SPEC §3). Paper: T_mf + u_smc as published
-/// (counts the steady torque twice); Reaching: T_mf + only the reaching part of u_smc.
-enum class TfSmcForm { Paper, Reaching };
-
-/// One controller to run, with its gains (only the parts its kind uses matter).
-struct ControllerSpec {
-    ControllerKind kind = ControllerKind::OpenLoop;
-    PidGains pid;
-    SmcGains smc;
-    TfSmcForm form = TfSmcForm::Paper;  ///< tf-smc and tf-smc-pid only
-};
-
-/// True for the kinds with a torque feedforward and a `form` (tf-smc, tf-smc-pid).
-bool has_tf_form(ControllerKind kind);
-/// "paper" or "reaching" (the scenario-file values).
-const char* tf_smc_form_name(TfSmcForm form);
-/// Inverse of tf_smc_form_name; nullopt for an unknown name.
-std::optional<TfSmcForm> tf_smc_form_from_name(const std::string& name);
-
-/// Name used in scenario JSON and on the command line ("open-loop", "pid", "smc", "tf-smc", "tf-smc-pid").
-const char* controller_name(ControllerKind kind);
-/// Inverse of controller_name; nullopt for an unknown name.
-std::optional<ControllerKind> controller_from_name(const std::string& name);
-/// All names, in the paper's order.
-const std::vector<std::string>& controller_names();
 
 struct InitialState {
     double omega_r = 0.0;  ///< top-drive speed, rad/s

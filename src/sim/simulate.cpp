@@ -80,9 +80,7 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
     x[kTwist] = scenario.initial.twist;
     BitMode mode = stepper.initial_mode(0.0, x);
     const ControllerMemory memory = controller.initial_memory(dynamics.control_input(0.0, x));
-    x[kPidIntegral] = memory.pid_integral;
-    x[kPidFilter] = memory.pid_filter;
-    x[kSmcSigma] = memory.smc_sigma;
+    for (int i = 0; i < kControllerMemorySlots; ++i) x[kControllerMemory + i] = memory.slot[i];
 
     const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
     std::optional<double> reference;

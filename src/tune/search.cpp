@@ -6,29 +6,12 @@
 #include <map>
 #include <stdexcept>
 
+#include "sim/controller_registry.hpp"
+
 namespace stickslip::tune {
 namespace {
 
-// Log10 ranges wide enough to hold "effectively off" at the low end and "beyond what the
-// torque budget allows" at the high end. J_r = 2122 kg m², so K_p = 2122 N m s/rad is a
-// 1 rad/s top-drive bandwidth and J_r x 10 rad/s² = 21 kN m of switching torque.
-const std::vector<Parameter> kPid = {
-    {"K_p", 10.0, 1.0e5, "N m s/rad"},
-    {"K_i", 1.0, 1.0e5, "N m/rad"},
-    {"K_d", 1.0, 1.0e4, "N m s^2/rad"},
-};
-const std::vector<Parameter> kSmc = {
-    {"lambda", 0.01, 10.0, "1/s"},
-    {"epsilon", 0.001, 10.0, "rad/s^2"},
-    {"eta", 0.001, 100.0, "1/s"},
-};
-
 constexpr std::array<unsigned, 8> kPrimes = {2, 3, 5, 7, 11, 13, 17, 19};
-
-bool has_smc(ControllerKind k) {
-    return k == ControllerKind::Smc || k == ControllerKind::TfSmc || k == ControllerKind::TfSmcPid;
-}
-bool has_pid(ControllerKind k) { return k == ControllerKind::Pid || k == ControllerKind::TfSmcPid; }
 
 /// Exact powers of ten 10^0 .. 10^22 (all representable).
 double exact_pow10(int e) {
@@ -218,39 +201,25 @@ private:
 
 }  // namespace
 
+// The boxes are the registry entries' tune ranges (src/sim/controllers/).
 std::vector<Parameter> search_space(ControllerKind kind) {
-    if (kind == ControllerKind::OpenLoop) throw std::invalid_argument("open-loop has no gains to search");
     std::vector<Parameter> space;
-    if (has_smc(kind)) space.insert(space.end(), kSmc.begin(), kSmc.end());
-    if (has_pid(kind)) space.insert(space.end(), kPid.begin(), kPid.end());
+    for (const GainSpec* g : tuned_gains(kind)) space.push_back({g->name, g->tune->low, g->tune->high, g->unit});
+    if (space.empty()) throw std::invalid_argument(std::string(controller_name(kind)) + " has no gains to search");
     return space;
 }
 
 ControllerSpec make_spec(ControllerKind kind, const std::vector<double>& values) {
     const auto space = search_space(kind);
     if (values.size() != space.size()) throw std::invalid_argument("make_spec: wrong number of gains");
-    ControllerSpec spec;
-    spec.kind = kind;
-    std::size_t i = 0;
-    if (has_smc(kind)) {
-        spec.smc.lambda = values[i++];
-        spec.smc.epsilon = values[i++];
-        spec.smc.eta = values[i++];
-    }
-    if (has_pid(kind)) {
-        spec.pid.K_p = values[i++];
-        spec.pid.K_i = values[i++];
-        spec.pid.K_d = values[i++];
-    }
+    ControllerSpec spec = default_spec(kind);
+    for (std::size_t i = 0; i < space.size(); ++i) spec.set_gain(space[i].name, values[i]);
     return spec;
 }
 
 std::vector<double> spec_values(const ControllerSpec& spec) {
     std::vector<double> v;
-    if (has_smc(spec.kind))
-        for (const double g : {spec.smc.lambda, spec.smc.epsilon, spec.smc.eta}) v.push_back(g);
-    if (has_pid(spec.kind))
-        for (const double g : {spec.pid.K_p, spec.pid.K_i, spec.pid.K_d}) v.push_back(g);
+    for (const GainSpec* g : tuned_gains(spec.kind)) v.push_back(spec.gain(g->name));
     return v;
 }
 

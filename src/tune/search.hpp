@@ -21,9 +21,9 @@ struct Parameter {
     std::string unit;
 };
 
-/// The gains searched for a closed-loop controller, in a fixed order. PID's N stays 20 1/s
-/// and the SMC boundary layer Phi stays 1 rad/s (the scenario defaults).
-/// std::invalid_argument for open-loop.
+/// The gains searched for a controller: those its registry entry gives a tune range, in schema
+/// order. The others stay at their defaults (PID's N 20 1/s, the SMC boundary layer Phi 1 rad/s).
+/// std::invalid_argument for a kind with none (open-loop).
 std::vector<Parameter> search_space(ControllerKind kind);
 
 /// The controller with these gains (one value per search_space entry), other fields default.

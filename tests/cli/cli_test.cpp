@@ -171,7 +171,7 @@ TEST_F(Cli, TuneWritesAGainSetFileScenariosCanName) {
     ASSERT_EQ(specs.size(), 2u);
     EXPECT_EQ(specs[0].kind, stickslip::ControllerKind::Smc);
     EXPECT_EQ(specs[1].kind, stickslip::ControllerKind::TfSmc);
-    EXPECT_EQ(specs[1].smc.lambda, j["controllers"]["tf-smc"]["lambda"].get<double>());
+    EXPECT_EQ(specs[1].gain("lambda"), j["controllers"]["tf-smc"]["lambda"].get<double>());
     // A scenario naming it runs those gains.
     std::string text = slurp(kScenarios + "nominal.json");
     text.replace(text.find("\"gains/joint.json\""), 18, "\"gains/tuned.json\"");

@@ -22,14 +22,14 @@ namespace fs = std::filesystem;
 fs::path scenario_file(const std::string& name) { return fs::path(STICKSLIP_SOURCE_DIR) / "scenarios" / (name + ".json"); }
 
 /// Every run of the shipped scenarios, with TF-SMC and TF-SMC-PID in the given form.
-ClaimInputs shipped_results(TfSmcForm form) {
+ClaimInputs shipped_results(const std::string& form) {
     ClaimInputs in;
     for (const char* name : {"open-loop", "nominal", "low-speed", "high-wob"}) {
         const Scenario s = load_scenario(scenario_file(name));
         SimulateOptions options;
         options.keep_trace = s.drive.open_loop;  // C1 reads the open-loop trace
         for (ControllerSpec spec : s.controllers) {
-            spec.form = form;
+            if (spec.kind == ControllerKind::TfSmc || spec.kind == ControllerKind::TfSmcPid) spec.set_choice("form", form);
             in.runs[s.name].push_back(simulate(s, spec, options));
         }
     }
@@ -51,14 +51,8 @@ TEST(ShippedScenarios, OneGainSetServesAllThreeClosedLoopScenarios) {
         for (std::size_t i = 0; i < s.controllers.size(); ++i) {
             const ControllerSpec &a = nominal.controllers[i], &b = s.controllers[i];
             EXPECT_EQ(a.kind, b.kind) << other;
-            EXPECT_EQ(a.pid.K_p, b.pid.K_p) << other;
-            EXPECT_EQ(a.pid.K_i, b.pid.K_i) << other;
-            EXPECT_EQ(a.pid.K_d, b.pid.K_d) << other;
-            EXPECT_EQ(a.pid.N, b.pid.N) << other;
-            EXPECT_EQ(a.smc.lambda, b.smc.lambda) << other;
-            EXPECT_EQ(a.smc.epsilon, b.smc.epsilon) << other;
-            EXPECT_EQ(a.smc.eta, b.smc.eta) << other;
-            EXPECT_EQ(a.smc.boundary, b.smc.boundary) << other;
+            EXPECT_EQ(a.gains, b.gains) << other;
+            EXPECT_EQ(a.choices, b.choices) << other;
         }
     }
 }
@@ -66,7 +60,7 @@ TEST(ShippedScenarios, OneGainSetServesAllThreeClosedLoopScenarios) {
 using Outcome = std::map<std::string, bool>;
 
 TEST(ShippedScenarios, ClaimOutcomesAreThoseTheReadmeReports) {
-    const auto claims = evaluate_claims(shipped_results(TfSmcForm::Paper));
+    const auto claims = evaluate_claims(shipped_results("paper"));
     ASSERT_EQ(claims.size(), 4u);
     const std::string text = claims_dump(claims);
 
@@ -105,7 +99,7 @@ TEST(ShippedScenarios, ClaimOutcomesAreThoseTheReadmeReports) {
 
 TEST(ShippedScenarios, ClaimOutcomesUnderTheReachingForm) {
     // The same (joint) gains with TF-SMC and TF-SMC-PID in the reaching form of SPEC §3.
-    const auto claims = evaluate_claims(shipped_results(TfSmcForm::Reaching));
+    const auto claims = evaluate_claims(shipped_results("reaching"));
     ASSERT_EQ(claims.size(), 4u);
     const std::string text = claims_dump(claims);
     EXPECT_EQ(claims[0].verdict, Verdict::Holds) << text;  // open loop: no controller involved

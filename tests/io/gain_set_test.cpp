@@ -58,12 +58,12 @@ TEST(GainSet, LoadsInFileOrderWithForms) {
     const auto specs = load_gain_set(dir.write("gains/set.json", kGainSet));
     ASSERT_EQ(specs.size(), 3u);
     EXPECT_EQ(specs[0].kind, ControllerKind::Smc);
-    EXPECT_EQ(specs[0].smc.eta, 2.0);
+    EXPECT_EQ(specs[0].gain("eta"), 2.0);
     EXPECT_EQ(specs[1].kind, ControllerKind::TfSmc);
-    EXPECT_EQ(specs[1].form, TfSmcForm::Reaching);
-    EXPECT_EQ(specs[1].smc.boundary, 2.0);
+    EXPECT_EQ(specs[1].choice("form"), "reaching");
+    EXPECT_EQ(specs[1].gain("boundary"), 2.0);
     EXPECT_EQ(specs[2].kind, ControllerKind::Pid);
-    EXPECT_EQ(specs[2].pid.N, 20.0);
+    EXPECT_EQ(specs[2].gain("N"), 20.0);
 }
 
 TEST(GainSet, AScenarioNamesItRelativeToItsOwnFile) {
@@ -72,7 +72,7 @@ TEST(GainSet, AScenarioNamesItRelativeToItsOwnFile) {
     const Scenario s = load_scenario(dir.write("s.json", scenario_naming(R"("gains/set.json")")));
     EXPECT_EQ(s.gain_set, "gains/set.json");
     ASSERT_EQ(s.controllers.size(), 3u);
-    EXPECT_EQ(s.controllers[1].form, TfSmcForm::Reaching);
+    EXPECT_EQ(s.controllers[1].choice("form"), "reaching");
     // The same gains inline give the same specs.
     const Scenario inline_gains = parse_scenario(
         scenario_naming(R"({"smc": {"lambda": 0.5, "epsilon": 1, "eta": 2},
@@ -146,13 +146,12 @@ TEST(TfSmcForm, DefaultsToPaperAndAcceptsReaching) {
         "tf-smc-pid": {"form": "reaching", "lambda": 1, "epsilon": 1, "eta": 1, "K_p": 1, "K_i": 1, "K_d": 1}}})",
                                       "g.json");
     ASSERT_EQ(specs.size(), 2u);
-    EXPECT_EQ(specs[0].form, TfSmcForm::Paper);
-    EXPECT_EQ(specs[1].form, TfSmcForm::Reaching);
+    EXPECT_EQ(specs[0].choice("form"), "paper");
+    EXPECT_EQ(specs[1].choice("form"), "reaching");
     // Results name the form of the TF kinds, and only theirs.
     EXPECT_EQ(controller_gains_to_json(specs[0])["form"], "paper");
     EXPECT_EQ(controller_gains_to_json(specs[1])["form"], "reaching");
-    ControllerSpec smc;
-    smc.kind = ControllerKind::Smc;
+    const ControllerSpec smc = default_spec(ControllerKind::Smc);
     EXPECT_FALSE(controller_gains_to_json(smc).contains("form"));
 }
 

@@ -107,10 +107,10 @@ TEST(ScenarioLoader, MinimalDocumentGetsTable1Defaults) {
     EXPECT_EQ(s.observer.T_e, 0.2);
     ASSERT_EQ(s.controllers.size(), 1u);
     EXPECT_EQ(s.controllers[0].kind, ControllerKind::Pid);
-    EXPECT_EQ(s.controllers[0].pid.K_p, 1.0);
-    EXPECT_EQ(s.controllers[0].pid.K_i, 2.0);
-    EXPECT_EQ(s.controllers[0].pid.K_d, 0.0);
-    EXPECT_EQ(s.controllers[0].pid.N, 20.0);
+    EXPECT_EQ(s.controllers[0].gain("K_p"), 1.0);
+    EXPECT_EQ(s.controllers[0].gain("K_i"), 2.0);
+    EXPECT_EQ(s.controllers[0].gain("K_d"), 0.0);
+    EXPECT_EQ(s.controllers[0].gain("N"), 20.0);
     EXPECT_FALSE(s.torque_limit_Nm);
     EXPECT_EQ(s.steps_per_second, Scenario{}.steps_per_second);  // the solver default lives in scenario.hpp
     EXPECT_EQ(s.output_rate_hz, 100.0);
@@ -148,15 +148,15 @@ TEST(ScenarioLoader, FullDocumentKeepsEveryValueAndControllerOrder) {
     EXPECT_EQ(s.observer.T_e, 0.25);
     ASSERT_EQ(s.controllers.size(), 4u);
     EXPECT_EQ(s.controllers[0].kind, ControllerKind::TfSmcPid);
-    EXPECT_EQ(s.controllers[0].smc.boundary, 0.5);
-    EXPECT_EQ(s.controllers[0].pid.K_d, 6.0);
-    EXPECT_EQ(s.controllers[0].pid.N, 30.0);
+    EXPECT_EQ(s.controllers[0].gain("boundary"), 0.5);
+    EXPECT_EQ(s.controllers[0].gain("K_d"), 6.0);
+    EXPECT_EQ(s.controllers[0].gain("N"), 30.0);
     EXPECT_EQ(s.controllers[1].kind, ControllerKind::Smc);
-    EXPECT_EQ(s.controllers[1].smc.eta, 9.0);
-    EXPECT_EQ(s.controllers[1].smc.boundary, 1.0);
+    EXPECT_EQ(s.controllers[1].gain("eta"), 9.0);
+    EXPECT_EQ(s.controllers[1].gain("boundary"), 1.0);
     EXPECT_EQ(s.controllers[2].kind, ControllerKind::Pid);
     EXPECT_EQ(s.controllers[3].kind, ControllerKind::TfSmc);
-    EXPECT_EQ(s.controllers[3].smc.lambda, 13.0);
+    EXPECT_EQ(s.controllers[3].gain("lambda"), 13.0);
     EXPECT_EQ(s.torque_limit_Nm.value_or(0), 40000.0);
     EXPECT_EQ(s.steps_per_second, 1000);
     EXPECT_EQ(s.output_rate_hz, 50.0);

@@ -34,9 +34,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
     ASSERT_EQ(a.controllers.size(), b.controllers.size());
     for (std::size_t i = 0; i < a.controllers.size(); ++i) {
         EXPECT_EQ(a.controllers[i].kind, b.controllers[i].kind);
-        EXPECT_EQ(a.controllers[i].pid.K_p, b.controllers[i].pid.K_p);
-        EXPECT_EQ(a.controllers[i].smc.eta, b.controllers[i].smc.eta);
-        EXPECT_EQ(a.controllers[i].form, b.controllers[i].form);
+        EXPECT_EQ(a.controllers[i].gains, b.controllers[i].gains);
+        EXPECT_EQ(a.controllers[i].choices, b.controllers[i].choices);
     }
 }
 

@@ -31,9 +31,7 @@ MapSpec grid_spec(std::size_t controllers, double design_wob = 97533) {
     m.axes = {axis("drive.omega_ref", {4, 6, 8, 10, 12}, 9.32), axis("plant.W_ob", {60e3, 90e3, 120e3, 150e3}, design_wob)};
     m.cells.resize(m.axes[0].values.size() * m.axes[1].values.size());
     for (std::size_t c = 0; c < controllers; ++c) {
-        ControllerSpec s;
-        s.kind = c == 0 ? ControllerKind::Pid : c == 1 ? ControllerKind::Smc : ControllerKind::TfSmc;
-        m.controllers.push_back(s);
+        m.controllers.push_back(default_spec(c == 0 ? ControllerKind::Pid : c == 1 ? ControllerKind::Smc : ControllerKind::TfSmc));
     }
     return m;
 }

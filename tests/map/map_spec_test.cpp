@@ -131,14 +131,14 @@ TEST(MapSpec, ScaleGainsLeavesBoundaryLayerAndFilter) {
     const MapSpec m = load_map(fixtures() / "gain.json");
     const ControllerSpec& c = m.controllers[1];  // tf-smc-pid: every gain kind
     const ControllerSpec s = scale_gains(c, 3.0);
-    EXPECT_EQ(s.pid.K_p, c.pid.K_p * 3.0);
-    EXPECT_EQ(s.pid.K_i, c.pid.K_i * 3.0);
-    EXPECT_EQ(s.pid.K_d, c.pid.K_d * 3.0);
-    EXPECT_EQ(s.smc.lambda, c.smc.lambda * 3.0);
-    EXPECT_EQ(s.smc.epsilon, c.smc.epsilon * 3.0);
-    EXPECT_EQ(s.smc.eta, c.smc.eta * 3.0);
-    EXPECT_EQ(s.pid.N, c.pid.N);
-    EXPECT_EQ(s.smc.boundary, c.smc.boundary);
+    EXPECT_EQ(s.gain("K_p"), c.gain("K_p") * 3.0);
+    EXPECT_EQ(s.gain("K_i"), c.gain("K_i") * 3.0);
+    EXPECT_EQ(s.gain("K_d"), c.gain("K_d") * 3.0);
+    EXPECT_EQ(s.gain("lambda"), c.gain("lambda") * 3.0);
+    EXPECT_EQ(s.gain("epsilon"), c.gain("epsilon") * 3.0);
+    EXPECT_EQ(s.gain("eta"), c.gain("eta") * 3.0);
+    EXPECT_EQ(s.gain("N"), c.gain("N"));
+    EXPECT_EQ(s.gain("boundary"), c.gain("boundary"));
     EXPECT_EQ(s.kind, c.kind);
 }
 
@@ -169,7 +169,7 @@ TEST(MapSpec, HashFollowsTheGainSetFile) {
     test::write_text(dir / "gains" / "joint.json", gains.substr(0, gains.find("\"K_p\": 637")) + "\"K_p\": 638" +
                                                        gains.substr(gains.find("\"K_p\": 637") + 10));
     const MapSpec after = load_map(dir / "m.json");
-    EXPECT_NE(after.controllers[0].pid.K_p, before.controllers[0].pid.K_p);
+    EXPECT_NE(after.controllers[0].gain("K_p"), before.controllers[0].gain("K_p"));
     EXPECT_NE(after.hash, before.hash) << "other gains, same spec hash: merge would join shards of both";
 }
 

@@ -28,15 +28,13 @@ struct SyntheticGains {
 };
 
 inline SyntheticGains synthetic_gains(ControllerKind kind) {
-    switch (kind) {
-        case ControllerKind::OpenLoop: return {12000.0, 0.0, 0.0, 0.0};
-        // Made up to give the four tiles different stories: persistent stick-slip, slow,
-        // faster and fastest convergence.
-        case ControllerKind::Pid: return {0.0, 5000.0, 2000.0, 0.0};
-        case ControllerKind::Smc: return {0.0, 900.0, 500.0, 0.0};
-        case ControllerKind::TfSmc: return {0.0, 3000.0, 1500.0, 0.0};
-        case ControllerKind::TfSmcPid: return {8000.0, 2000.0, 1000.0, 0.0};
-    }
+    if (kind == ControllerKind::OpenLoop) return {12000.0, 0.0, 0.0, 0.0};
+    // Made up to give the four tiles different stories: persistent stick-slip, slow,
+    // faster and fastest convergence.
+    if (kind == ControllerKind::Pid) return {0.0, 5000.0, 2000.0, 0.0};
+    if (kind == ControllerKind::Smc) return {0.0, 900.0, 500.0, 0.0};
+    if (kind == ControllerKind::TfSmc) return {0.0, 3000.0, 1500.0, 0.0};
+    if (kind == ControllerKind::TfSmcPid) return {8000.0, 2000.0, 1000.0, 0.0};
     return {};
 }
 

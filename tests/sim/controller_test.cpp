@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/controller.hpp"
+#include "sim/controllers/parts.hpp"
 #include "test_scenarios.hpp"
 
 namespace stickslip {
@@ -16,7 +17,7 @@ ControlInput example_input() {
     in.estimate = {5.5, 4.0, 20.0, 8000.0};
     return in;
 }
-const ControllerMemory kMemory{0.4, 0.6, 0.3};  // PID integral, PID filter, sigma
+const ControllerMemory kMemory{{0.4, 0.6, 0.3}};  // PID integral, PID filter, sigma (the paper layout)
 
 TEST(Controller, SlidingMode) {
     const auto smc = make_sliding_mode(PlantParams{}, SmcGains{0.5, 1.0, 2.0, 1.0});
@@ -25,7 +26,7 @@ TEST(Controller, SlidingMode) {
     EXPECT_NEAR(smc->torque(example_input(), kMemory), 2241.0 - 92.8 + 9460.0 + 2122.0 * 2.65, 1e-9);
     ControllerMemory rates;
     smc->memory_rates(example_input(), kMemory, 0, rates);
-    EXPECT_DOUBLE_EQ(rates.smc_sigma, (5.0 - 6.0) + (5.0 - 4.0));
+    EXPECT_DOUBLE_EQ(rates.slot[kSmcSigmaSlot], (5.0 - 6.0) + (5.0 - 4.0));
 }
 
 TEST(Controller, SlidingModeSaturatesOutsideTheBoundaryLayer) {
@@ -48,18 +49,18 @@ TEST(Controller, PidWithFilteredDerivative) {
     EXPECT_DOUBLE_EQ(pid->torque(example_input(), kMemory), 2000.0 + 200.0 + 800.0);
     ControllerMemory rates;
     pid->memory_rates(example_input(), kMemory, 0, rates);
-    EXPECT_DOUBLE_EQ(rates.pid_integral, 1.0);
-    EXPECT_DOUBLE_EQ(rates.pid_filter, 20.0 * (1.0 - 0.6));
+    EXPECT_DOUBLE_EQ(rates.slot[kPidIntegralSlot], 1.0);
+    EXPECT_DOUBLE_EQ(rates.slot[kPidFilterSlot], 20.0 * (1.0 - 0.6));
 }
 
 TEST(Controller, PidAntiWindupHoldsTheIntegralOnlyWhenPushingIntoTheLimit) {
     const auto pid = make_pid(PidGains{2000.0, 500.0, 0.0, 20.0});
     ControllerMemory rates;
     pid->memory_rates(example_input(), kMemory, +1, rates);  // e = +1 into the upper limit
-    EXPECT_EQ(rates.pid_integral, 0.0);
+    EXPECT_EQ(rates.slot[kPidIntegralSlot], 0.0);
     rates = {};
     pid->memory_rates(example_input(), kMemory, -1, rates);  // e = +1 leaves the lower limit
-    EXPECT_EQ(rates.pid_integral, 1.0);
+    EXPECT_EQ(rates.slot[kPidIntegralSlot], 1.0);
 }
 
 TEST(Controller, CompositesAreSumsOfTheirParts) {
@@ -83,31 +84,23 @@ TEST(Controller, ReachingFormKeepsTheFeedforwardAndOnlyTheReachingPart) {
     // T_mf = 6 * (425 + 50) + 8000; reaching = 2122 * (0.1 - 0.5 * 0 + 0.85 + 2 * 0.85); u_pid = 3000.
     const double t_mf = 10850.0, reaching = 2122.0 * 2.65, u_pid = 3000.0;
     EXPECT_NEAR(make_sliding_mode(s.plant, SmcGains{0.5, 1.0, 2.0, 1.0}, false)->torque(in, kMemory), reaching, 1e-9);
-    auto total = [&](ControllerKind kind, TfSmcForm form) {
+    auto total = [&](ControllerKind kind, const char* form) {
         ControllerSpec spec = testing::example_controller(kind);
-        spec.form = form;
+        spec.set_choice("form", form);
         return Controller(spec, s).torque(in, kMemory);
     };
-    EXPECT_NEAR(total(ControllerKind::TfSmc, TfSmcForm::Reaching), t_mf + reaching, 1e-9);
-    EXPECT_NEAR(total(ControllerKind::TfSmcPid, TfSmcForm::Reaching), t_mf + reaching + u_pid, 1e-9);
+    EXPECT_NEAR(total(ControllerKind::TfSmc, "reaching"), t_mf + reaching, 1e-9);
+    EXPECT_NEAR(total(ControllerKind::TfSmcPid, "reaching"), t_mf + reaching + u_pid, 1e-9);
     // The paper form (the default) adds u_smc's model inverse 448.2*5 - 23.2*4 + 473*20 on top.
-    EXPECT_NEAR(total(ControllerKind::TfSmc, TfSmcForm::Paper), t_mf + 11608.2 + reaching, 1e-9);
-    EXPECT_EQ(testing::example_controller(ControllerKind::TfSmc).form, TfSmcForm::Paper);
+    EXPECT_NEAR(total(ControllerKind::TfSmc, "paper"), t_mf + 11608.2 + reaching, 1e-9);
+    EXPECT_EQ(testing::example_controller(ControllerKind::TfSmc).choice("form"), "paper");
     // The sliding surface integrates the same in both forms.
     ControllerSpec reach = testing::example_controller(ControllerKind::TfSmc);
-    reach.form = TfSmcForm::Reaching;
+    reach.set_choice("form", "reaching");
     ControllerMemory paper_rates, reaching_rates;
     Controller(testing::example_controller(ControllerKind::TfSmc), s).memory_rates(in, kMemory, 0, paper_rates);
     Controller(reach, s).memory_rates(in, kMemory, 0, reaching_rates);
-    EXPECT_EQ(paper_rates.smc_sigma, reaching_rates.smc_sigma);
-}
-
-TEST(Controller, FormNamesRoundTrip) {
-    for (TfSmcForm f : {TfSmcForm::Paper, TfSmcForm::Reaching}) EXPECT_EQ(*tf_smc_form_from_name(tf_smc_form_name(f)), f);
-    EXPECT_STREQ(tf_smc_form_name(TfSmcForm::Reaching), "reaching");
-    EXPECT_FALSE(tf_smc_form_from_name("Paper").has_value());
-    EXPECT_TRUE(has_tf_form(ControllerKind::TfSmcPid));
-    EXPECT_FALSE(has_tf_form(ControllerKind::Smc));
+    EXPECT_EQ(paper_rates.slot[kSmcSigmaSlot], reaching_rates.slot[kSmcSigmaSlot]);
 }
 
 TEST(Controller, NamesRoundTrip) {

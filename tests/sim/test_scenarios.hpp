@@ -1,5 +1,7 @@
 #pragma once
 // Scenarios built in code, so the simulator tests do not depend on the JSON loader.
+#include <utility>
+
 #include "sim/scenario.hpp"
 
 namespace stickslip::testing {
@@ -14,11 +16,15 @@ inline Scenario open_loop_scenario(int steps_per_second = 300) {
     return s;
 }
 
+/// The kind with example gains: those of PID {2000, 500, 100, 20} and SMC {0.5, 1, 2, 1}
+/// that it has; choices at their defaults.
 inline ControllerSpec example_controller(ControllerKind kind) {
-    ControllerSpec c;
-    c.kind = kind;
-    c.pid = {2000.0, 500.0, 100.0, 20.0};
-    c.smc = {0.5, 1.0, 2.0, 1.0};
+    ControllerSpec c = default_spec(kind);
+    const std::pair<const char*, double> example[] = {{"K_p", 2000.0},  {"K_i", 500.0},   {"K_d", 100.0},
+                                                       {"N", 20.0},      {"lambda", 0.5},  {"epsilon", 1.0},
+                                                       {"eta", 2.0},     {"boundary", 1.0}};
+    for (const auto& [name, value] : example)
+        if (c.has_gain(name)) c.set_gain(name, value);
     return c;
 }
 

@@ -119,10 +119,10 @@ TEST(Search, SpecsAndCoordinates) {
     EXPECT_DOUBLE_EQ(radical_inverse(5, 3), 2.0 / 3.0 + 1.0 / 9.0);
     const ControllerSpec s = make_spec(ControllerKind::TfSmcPid, {0.8, 0.7, 0.3, 70, 1, 3700});
     EXPECT_EQ(s.kind, ControllerKind::TfSmcPid);
-    EXPECT_EQ(s.smc.lambda, 0.8);
-    EXPECT_EQ(s.pid.K_d, 3700.0);
-    EXPECT_EQ(s.smc.boundary, 1.0);  // not searched: the scenario default
-    EXPECT_EQ(s.pid.N, 20.0);
+    EXPECT_EQ(s.gain("lambda"), 0.8);
+    EXPECT_EQ(s.gain("K_d"), 3700.0);
+    EXPECT_EQ(s.gain("boundary"), 1.0);  // not searched: the scenario default
+    EXPECT_EQ(s.gain("N"), 20.0);
     EXPECT_EQ(spec_values(s), (std::vector<double>{0.8, 0.7, 0.3, 70, 1, 3700}));
     EXPECT_THROW(search_space(ControllerKind::OpenLoop), std::invalid_argument);
 }

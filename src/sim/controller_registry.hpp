@@ -1,0 +1,87 @@
+#pragma once
+// The controller registry: one entry per controller kind, holding everything the rest of the
+// program needs to know about it -- gains schema, memory layout, law, name, colour, tune ranges
+// and cover-page text. The loader, writer, tuner, maps and report read these entries; none of
+// them names a kind. To add a controller: write src/sim/controllers/<name>.cpp with a function
+// returning its entry, and list it in src/sim/controller_registry.cpp (README: adding a controller).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/controller.hpp"
+
+namespace stickslip {
+
+/// Search box of one gain for `stickslip tune`, log10-scaled.
+struct TuneRange {
+    double low = 0.0;   ///< > 0, in the gain's unit
+    double high = 0.0;  ///< > low, in the gain's unit
+};
+
+/// One number in the kind's "controllers" block of a scenario file.
+struct GainSpec {
+    std::string name;            ///< JSON key, e.g. "K_p"
+    std::string unit;            ///< SI unit as messages print it, ASCII, e.g. "N m s^2/rad"
+    bool positive = false;       ///< true: must be > 0; false: must be >= 0
+    std::optional<double> default_value;  ///< nullopt: required (a forgotten gain must not become 0)
+    bool scaled = true;          ///< a map's gain_scale axis multiplies it (false for shape parameters)
+    std::optional<TuneRange> tune;  ///< searched by `stickslip tune`; nullopt: held at its default
+    std::string symbol;          ///< cover page, UTF-8 (e.g. "λ"); empty: not printed
+    std::string display_unit;    ///< cover page, UTF-8 (e.g. "rad/s²")
+    int cover_line = 0;          ///< cover page: gains with the same line print together
+};
+
+/// A named choice among strings in the kind's block (e.g. tf-smc's "form").
+struct ChoiceSpec {
+    std::string name;                 ///< JSON key
+    std::vector<std::string> values;  ///< allowed values; the first is the default
+    std::string expected;             ///< the "expected ..." part of the message for an unknown value
+    int cover_line = 0;               ///< cover page: printed as "<value> <name>" first on this line
+};
+
+/// A key the kind refuses with its own message instead of "unknown key".
+struct RefusedKey {
+    std::string key;
+    std::string what;      ///< e.g. "form given for smc"
+    std::string expected;  ///< e.g. "form only for tf-smc and tf-smc-pid ..."
+};
+
+/// One controller-memory slot the kind's law uses.
+struct MemorySlot {
+    int slot = 0;      ///< index into ControllerMemory::slot, < kControllerMemorySlots
+    std::string name;  ///< e.g. "pid_integral"
+    std::string unit;  ///< e.g. "rad"
+};
+
+struct ControllerEntry {
+    std::string name;          ///< scenario files and command line, e.g. "tf-smc-pid"
+    std::string display_name;  ///< pages and videos, e.g. "TF-SMC-PID"
+    std::uint32_t color_rgb = 0;  ///< line, bar and title colour, 0xRRGGBB
+    std::string blurb;         ///< one line on what it does (cover page, index.html)
+    /// true: runs only with a torque drive (drive.torque_Nm); false: needs a speed drive.
+    bool torque_drive = false;
+    std::vector<ChoiceSpec> choices;  ///< read before the gains, in this order
+    std::vector<GainSpec> gains;      ///< read and written in this order
+    std::vector<RefusedKey> refused;
+    std::vector<MemorySlot> memory;
+    /// Builds the law; the spec's gains are already checked against the schema.
+    std::function<std::shared_ptr<const ControlLaw>(const ControllerSpec&, const Scenario&)> make_law;
+};
+
+/// Every entry, in registry order (ControllerKind::index()).
+const std::vector<ControllerEntry>& controller_registry();
+/// The entry of a kind; std::out_of_range for a handle outside the registry.
+const ControllerEntry& controller_entry(ControllerKind kind);
+/// Every kind, in registry order.
+std::vector<ControllerKind> all_controllers();
+/// The kinds that run with a speed drive, in registry order (the closed-loop controllers).
+std::vector<ControllerKind> closed_loop_controllers();
+/// Their names.
+std::vector<std::string> closed_loop_controller_names();
+/// The searched gains of a kind (those with a tune range), in schema order.
+std::vector<const GainSpec*> tuned_gains(ControllerKind kind);
+
+}  // namespace stickslip

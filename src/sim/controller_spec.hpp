@@ -1,0 +1,64 @@
+#pragma once
+// Which controller to run and with which gains. What a kind's gains are (names, units,
+// ranges, defaults) is declared by its entry in the controller registry
+// (sim/controller_registry.hpp); a spec only holds the values, in that declared order.
+#include <compare>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace stickslip {
+
+/// A controller kind: a handle into the controller registry (the position of its entry).
+/// Open by design: a new controller is a new registry entry, not a new enumerator, so no
+/// code outside the registry switches on kinds.
+class ControllerKind {
+public:
+    constexpr ControllerKind() = default;  // open-loop
+    constexpr explicit ControllerKind(int index) : index_(index) {}
+    constexpr int index() const { return index_; }
+    friend constexpr auto operator<=>(const ControllerKind&, const ControllerKind&) = default;
+
+    // The paper's controllers, named for the code that is about them (claims, tests).
+    // Their positions in the registry list are checked by tests/sim/controller_registry_test.cpp.
+    static const ControllerKind OpenLoop, Pid, Smc, TfSmc, TfSmcPid;
+
+private:
+    int index_ = 0;
+};
+inline constexpr ControllerKind ControllerKind::OpenLoop{0};
+inline constexpr ControllerKind ControllerKind::Pid{1};
+inline constexpr ControllerKind ControllerKind::Smc{2};
+inline constexpr ControllerKind ControllerKind::TfSmc{3};
+inline constexpr ControllerKind ControllerKind::TfSmcPid{4};
+
+/// One controller to run, with its gains.
+struct ControllerSpec {
+    ControllerKind kind;
+    std::vector<double> gains;         ///< one per gain of the kind's schema, in its order, SI units
+    std::vector<std::string> choices;  ///< one per choice of the kind's schema (e.g. "form"), in its order
+
+    /// The gain called `name`; std::out_of_range if the kind has no such gain.
+    double gain(std::string_view name) const;
+    void set_gain(std::string_view name, double value);
+    bool has_gain(std::string_view name) const;
+    /// The chosen value of the choice called `name`; std::out_of_range if the kind has none.
+    const std::string& choice(std::string_view name) const;
+    void set_choice(std::string_view name, std::string value);
+
+    bool operator==(const ControllerSpec&) const = default;
+};
+
+/// A spec of this kind with every gain at its default (required gains 0) and every choice
+/// at its first value.
+ControllerSpec default_spec(ControllerKind kind);
+
+/// Name used in scenario JSON and on the command line ("open-loop", "pid", "tf-smc", ...).
+const char* controller_name(ControllerKind kind);
+/// Inverse of controller_name; nullopt for an unknown name.
+std::optional<ControllerKind> controller_from_name(const std::string& name);
+/// All names, in registry order (the paper's order first).
+const std::vector<std::string>& controller_names();
+
+}  // namespace stickslip
