@@ -15,8 +15,8 @@ namespace stickslip {
 enum StateIndex : int {
     kOmegaR, kOmegaB, kTwist, kPhiR, kPhiB,                   // plant
     kHatOmegaR, kHatOmegaB, kHatTwist, kHatFriction,          // observer
-    kPidIntegral, kPidFilter, kSmcSigma,                      // controller memory
-    kWorkIn, kWorkLost,                                       // energy audit, J
+    kControllerMemory,                                        // first of kControllerMemorySlots
+    kWorkIn = kControllerMemory + kControllerMemorySlots, kWorkLost,  // energy audit, J
     kStateSize
 };
 using State = std::array<double, kStateSize>;
@@ -71,14 +71,16 @@ void store_estimate(const ObserverEstimate& e, S& x, std::size_t first) {
     x[first] = e.omega_r; x[first + 1] = e.omega_b; x[first + 2] = e.twist; x[first + 3] = e.friction;
 }
 /// Controller memory in the state from index `first` on (kMemorySize values).
-inline constexpr std::size_t kMemorySize = 3;
+inline constexpr std::size_t kMemorySize = kControllerMemorySlots;
 template <class S>
 ControllerMemory memory_at(const S& x, std::size_t first) {
-    return {x[first], x[first + 1], x[first + 2]};
+    ControllerMemory m;
+    for (std::size_t i = 0; i < kMemorySize; ++i) m.slot[i] = x[first + i];
+    return m;
 }
 template <class S>
 void store_memory(const ControllerMemory& m, S& x, std::size_t first) {
-    x[first] = m.pid_integral; x[first + 1] = m.pid_filter; x[first + 2] = m.smc_sigma;
+    for (std::size_t i = 0; i < kMemorySize; ++i) x[first + i] = m.slot[i];
 }
 
 /// The two-mass plant of SPEC §1 with its observer and controller (a stepper model, see

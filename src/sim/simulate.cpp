@@ -99,7 +99,7 @@ StringDynamics::State initial_state_of(const StringDynamics& d, const InitialSta
     return d.initial_state(initial);
 }
 
-std::size_t memory_index(const Dynamics&) { return kPidIntegral; }
+std::size_t memory_index(const Dynamics&) { return kControllerMemory; }
 std::size_t memory_index(const StringDynamics& d) { return d.memory(); }
 std::size_t estimate_index(const Dynamics&) { return kHatOmegaR; }
 std::size_t estimate_index(const StringDynamics& d) { return d.estimate(); }
