@@ -52,6 +52,9 @@ TEST(Runner, StopsStartingJobsAfterAFailure) {
                      [&](std::size_t i) {
                          ++ran;
                          if (i == 3) throw std::runtime_error("x");
+                         // Jobs take a while, so that the other worker cannot finish them all
+                         // while the failing one waits for the CPU (a loaded machine).
+                         std::this_thread::sleep_for(std::chrono::milliseconds(1));
                      },
                      {.threads = 2}),
                  std::runtime_error);
@@ -66,6 +69,7 @@ TEST(Runner, CancelStopsBetweenJobsAndThrowsCancelled) {
                      [&](std::size_t i) {
                          ++ran;
                          if (i == 10) cancel = true;
+                         std::this_thread::sleep_for(std::chrono::milliseconds(1));
                      },
                      {.threads = 2, .cancel = &cancel}),
                  Cancelled);
