@@ -8,6 +8,10 @@ in vec3 v_params;  // along, angle, material
 
 uniform vec3 u_pipe_color;
 uniform vec3 u_angles;  // top drive, bit, twist (rad)
+// A string run's pipe (u_string_elements > 0): kStringStations texels along the drawn pipe,
+// bit end first; r = body angle (rad), gba = the element's torque colour (scene.hpp).
+uniform int u_string_elements;
+uniform sampler2D u_string;
 out vec4 frag_color;
 
 const vec3 kKey = normalize(vec3(-0.45, 0.75, 0.55));
@@ -58,6 +62,16 @@ void main() {
         // Body angle from the world position, exact whatever the ring count: the stripe at
         // body angle 0 winds as a helix from the bit's angle to the top drive's.
         float turn = u_angles.y + v_params.x * u_angles.z;
+        if (u_string_elements > 0) {
+            // Each element turns with its own nodes and takes its own torque colour.
+            int last = textureSize(u_string, 0).x - 1;
+            float x = clamp(v_params.x, 0.0, 1.0) * float(last);
+            int i0 = min(int(floor(x)), last - 1);
+            vec4 a = texelFetch(u_string, ivec2(i0, 0), 0);
+            vec4 b = texelFetch(u_string, ivec2(i0 + 1, 0), 0);
+            turn = mix(a.r, b.r, x - float(i0));
+            base = (x - float(i0) < 0.5 ? a : b).gba;
+        }
         float body = atan(v_world.z, v_world.x) - turn;
         body = body - 6.28318530718 * floor((body + 3.14159265359) / 6.28318530718);
         float a = abs(body);

@@ -116,6 +116,11 @@ public:
     void stroke_circle(Vec2 centre, float radius, float width, Color c);
     /// A convex polygon, points in either winding.
     void fill_convex(std::span<const Vec2> points, Color c);
+    /// Rectangles without the anti-aliasing fringe, for heat maps whose cells tile on whole
+    /// pixels (fringes would leave seams between neighbours). With `reveal_keys` (one per cell,
+    /// non-decreasing) they are recorded as one Reveal: cell i is drawn once the renderer's
+    /// reveal key reaches reveal_keys[i].
+    void fill_cells(std::span<const Rect> cells, std::span<const Color> colors, std::span<const float> reveal_keys = {});
 
     /// A straight line, butt ends; a 1 px line on a pixel centre (x + 0.5) is one pixel wide.
     void line(Vec2 a, Vec2 b, const Stroke& stroke);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/drill_string.hpp"
+
 namespace stickslip::render {
 
 namespace {
@@ -96,7 +98,27 @@ void validate_view(const View& view) {
         for (const std::vector<double>* v : {&t.omega_r, &t.omega_b, &t.twist, &t.phi_r, &t.phi_b, &t.T_m, &t.T_f}) {
             if (v->size() != n) throw InvalidView("run " + std::to_string(i) + ": trace columns differ in length");
         }
+        if (!is_string_run(t)) continue;
+        const std::string run_name = "run " + std::to_string(i);
+        if (!view.scenario->string) throw InvalidView(run_name + " has string samples but the scenario has no string");
+        const auto e = static_cast<std::size_t>(t.string.elements);
+        const std::size_t nodes = string_node_depths(*view.scenario).size();
+        if (nodes != e + 1) {
+            throw InvalidView(run_name + " has " + std::to_string(e) + " string elements, the scenario's chain " +
+                              std::to_string(nodes - 1));
+        }
+        if (t.string.element_twist.size() != n * e || t.string.element_torque.size() != n * e ||
+            t.T_t.size() != n) {
+            throw InvalidView(run_name + ": string columns (element twist, torque, T_t) differ in length");
+        }
     }
+}
+
+bool is_string_run(const Trace& trace) { return trace.string.elements > 0; }
+
+std::vector<double> string_node_depths(const Scenario& scenario) {
+    if (!scenario.string) return {};
+    return build_chain(*scenario.string, scenario.plant).depth_m;
 }
 
 FrameScales frame_scales(const View& view) {
@@ -112,6 +134,12 @@ FrameScales frame_scales(const View& view) {
         extend(torque_lo, torque_hi, t.T_m);
         extend(torque_lo, torque_hi, t.T_f);
         const PlantParams& p = view.scenario->plant;
+        if (is_string_run(t)) {
+            // The colour map spans every element's torque, the top drive's included.
+            extend(string_lo, string_hi, t.string.element_torque);
+            extend(string_lo, string_hi, t.T_t);
+            continue;
+        }
         for (std::size_t i = 0; i < t.size(); ++i) {
             const double tt = string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
             if (!std::isfinite(tt)) continue;
@@ -131,7 +159,7 @@ FrameScales frame_scales(const View& view) {
     return s;
 }
 
-FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
+FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel) {
     FrameLayout L;
     L.layout = layout;
     L.width = width;
@@ -154,6 +182,27 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
         const float px = c.right() + m;
         const float pw = width - px - m;
         const float gap = std::round(12 * u);
+        if (depth_panel) {
+            // Three cards sharing one time axis: speeds and torques compact (no time labels),
+            // the depth-time plot largest, at the bottom with the time axis.
+            const float g = std::round(10 * u);
+            const float avail = c.h - 2 * g;
+            const float sh = std::floor(avail * 0.28f);
+            t.speed_card = round_rect({px, top, pw, sh});
+            t.torque_card = round_rect({px, t.speed_card.bottom() + g, pw, sh});
+            t.depth_card = round_rect({px, t.torque_card.bottom() + g, pw, c.bottom() - t.torque_card.bottom() - g});
+            const auto compact = [u](const Rect& card) {
+                return round_rect({card.x + 14 * u, card.y + 36 * u, card.w - 28 * u, card.h - 42 * u});
+            };
+            t.speed_plot = compact(t.speed_card);
+            t.torque_plot = compact(t.torque_card);
+            t.depth_plot = round_rect({t.depth_card.x + 14 * u, t.depth_card.y + 40 * u, t.depth_card.w - 28 * u,
+                                       t.depth_card.h - 46 * u});
+            t.depth_colorbar = round_rect({t.depth_card.right() - 16 * u - 52 * u - 130 * u, t.depth_card.y + 17 * u,
+                                           130 * u, 10 * u});
+            L.tiles.push_back(t);
+            return L;
+        }
         const float ph = std::floor((c.h - gap) * 0.5f);
         t.speed_card = round_rect({px, top, pw, ph});
         t.torque_card = round_rect({px, top + ph + gap, pw, c.h - ph - gap});
@@ -195,9 +244,14 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
 FramePlan plan_frame(const Canvas& canvas, const View& view) {
     FramePlan plan;
     plan.scales = frame_scales(view);
-    plan.layout = frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()));
-    const float u = plan.layout.unit;
     const Scenario& sc = *view.scenario;
+    bool any_string = false;
+    for (const RunResult* run : view.runs) any_string = any_string || is_string_run(run->trace);
+    if (any_string) plan.node_depth_m = string_node_depths(sc);
+    const bool depth_panel = view.layout == Layout::Single && any_string;
+    plan.layout =
+        frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()), depth_panel);
+    const float u = plan.layout.unit;
     plan.title = sc.title.empty() ? sc.name : sc.title;
     char buf[160];
     if (sc.drive.open_loop) {
@@ -233,11 +287,26 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     if (quad) time.label.clear();
     AxisSpec time_hidden = time;
     time_hidden.tick_labels = false;
-    const float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
+    float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
+    // Depth down the string, m: 0 at the top drive at the top of the plot.
+    AxisSpec depth{nice_axis(0.0, plan.node_depth_m.empty() ? 1.0 : plan.node_depth_m.back(), 4), 1.0, "m", "depth"};
+    depth.reversed = true;
+    if (depth_panel) left = std::max(left, Plot::left_margin_for(canvas, depth, style));
     style.margin_left = left;
     for (const TileLayout& t : plan.layout.tiles) {
         PlotStyle speed_style = style, torque_style = style;
         if (quad) speed_style.margin_bottom = std::round(6 * u);
+        if (depth_panel) {
+            // The three plots share the depth plot's time axis below: no time labels here.
+            speed_style.margin_top = torque_style.margin_top = std::round(16 * u);
+            speed_style.margin_bottom = torque_style.margin_bottom = std::round(6 * u);
+            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, speed, speed_style);
+            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, torque, torque_style);
+            PlotStyle depth_style = style;
+            depth_style.grid_y = false;
+            plan.depth_plots.emplace_back(canvas, t.depth_plot, time, depth, depth_style);
+            continue;
+        }
         plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
         plan.torque_plots.emplace_back(canvas, t.torque_plot, time, torque, torque_style);
     }
@@ -312,9 +381,10 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
     c.text({cx, r.bottom() + 20 * u}, plan.scales.torque_unit, title);
 }
 
-void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan) {
+// A horizontal colour bar at r: min and max (with the unit) at its ends, `label` (if any)
+// before them.
+void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan, const Rect& r, const char* label) {
     const float u = plan.layout.unit;
-    const Rect& r = plan.layout.colorbar;
     const NiceAxis& a = plan.scales.string_torque;
     const int slices = std::max(8, static_cast<int>(r.w / 2));
     for (int i = 0; i < slices; ++i) {
@@ -333,9 +403,26 @@ void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan) {
     c.text({r.x - 5 * u, cy}, format_number(a.min / scale, decimals), ts);
     ts.halign = HAlign::Left;
     c.text({r.right() + 5 * u, cy}, format_number(a.max / scale, decimals) + " " + plan.scales.torque_unit, ts);
+    if (!label) return;
     ts.halign = HAlign::Right;
     const float label_x = r.x - 5 * u - c.text_width(format_number(a.min / scale, decimals), ts) - 8 * u;
-    c.text({label_x, cy}, "String torque", ts);
+    c.text({label_x, cy}, label, ts);
+}
+
+// The depth-time card of a string run: title, what the colours are, the colour bar.
+void draw_depth_card(Canvas& c, const FramePlan& plan, const TileLayout& t, const TextStyle& card_title) {
+    const float u = plan.layout.unit;
+    draw_card(c, t.depth_card, u);
+    const Vec2 at{t.depth_card.x + 16 * u, t.depth_card.y + 27 * u};
+    const char* title = "String torque along the pipe";
+    c.text(at, title, card_title);
+    TextStyle note = card_title;
+    note.face = FontFace::Regular;
+    note.size = std::round(12 * u);
+    note.color = ui::muted;
+    note.subscripts = true;
+    c.text({at.x + c.text_width(title, card_title) + 8 * u, at.y}, "T_i by depth and time", note);
+    draw_colorbar_horizontal(c, plan, t.depth_colorbar, nullptr);
 }
 
 }  // namespace
@@ -382,16 +469,27 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         TextStyle caption;
         caption.size = std::round(11 * u * 2) / 2;
         caption.color = ui::muted;
-        c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
-               "Schematic: string shortened (real ones are km long); twist to scale.", caption);
-        c.text({t.speed_card.x + 16 * u, t.speed_card.y + 27 * u}, "Speeds", card_title);
-        c.text({t.torque_card.x + 16 * u, t.torque_card.y + 27 * u}, "Torques", card_title);
+        const bool depth_panel = !plan.depth_plots.empty();
+        if (depth_panel) {
+            char line[160];
+            std::snprintf(line, sizeof line, "Schematic: %.0f m of pipe in %d elements, drawn shortened.",
+                          plan.node_depth_m.back(), static_cast<int>(plan.node_depth_m.size()) - 1);
+            c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u}, line, caption);
+        } else {
+            c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
+                   "Schematic: string shortened (real ones are km long); twist to scale.", caption);
+        }
+        // Compact cards (string runs) put their titles higher.
+        const float title_dy = (depth_panel ? 24 : 27) * u, legend_dy = (depth_panel ? 19 : 22) * u;
+        c.text({t.speed_card.x + 16 * u, t.speed_card.y + title_dy}, "Speeds", card_title);
+        c.text({t.torque_card.x + 16 * u, t.torque_card.y + title_dy}, "Torques", card_title);
         const auto sl = speed_legend(u, !view.scenario->drive.open_loop);
         const auto tl = torque_legend(u);
-        Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + 22 * u}, sl, legend_font,
+        Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + legend_dy}, sl, legend_font,
                           ui::text_secondary, HAlign::Right);
-        Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + 22 * u}, tl, legend_font,
+        Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + legend_dy}, tl, legend_font,
                           ui::text_secondary, HAlign::Right);
+        if (depth_panel) draw_depth_card(c, plan, t, card_title);
     } else {
         auto entries = speed_legend(u, !view.scenario->drive.open_loop);
         const std::size_t first_torque = entries.size();
@@ -401,7 +499,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         entries[first_torque].stroke.width = entries[first_torque + 1].stroke.width = 1.5f * u;
         Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
                           ui::text_secondary, HAlign::Left);
-        draw_colorbar_horizontal(c, plan);
+        draw_colorbar_horizontal(c, plan, L.colorbar, "String torque");
         for (std::size_t i = 0; i < L.tiles.size(); ++i) {
             const TileLayout& t = L.tiles[i];
             draw_card(c, t.card, u);
@@ -412,7 +510,57 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         plan.speed_plots[i].draw_axes(c);
         plan.torque_plots[i].draw_axes(c);
     }
+    for (const Plot& p : plan.depth_plots) p.draw_axes(c);
 }
+
+namespace {
+
+// The depth-time plot of string torque: one pixel column per time bin (the mean of its samples,
+// so no wave is aliased away), one cell per element spanning its depths, revealed up to "now"
+// column by column. Cells sit on whole pixels, so they tile without seams.
+void draw_depth_time(Canvas& c, const Trace& t, const FramePlan& plan) {
+    const Plot& p = plan.depth_plots.front();
+    const auto n = static_cast<std::size_t>(t.string.elements);
+    const std::vector<double>& depth = plan.node_depth_m;
+    std::vector<float> rows(n + 1);
+    for (std::size_t e = 0; e <= n; ++e) rows[e] = std::round(p.to_px_y(depth[e]));
+    const int x0 = static_cast<int>(std::round(p.to_px_x(t.t_s.front())));
+    const int x1 = static_cast<int>(std::round(p.to_px_x(t.t_s.back())));
+    const double dt_px = (p.x_axis().range.max - p.x_axis().range.min) / double(p.area().w);
+    std::vector<Rect> cells;
+    std::vector<Color> colors;
+    std::vector<float> keys;
+    std::vector<double> sum(n);
+    std::size_t first = 0;
+    for (int x = x0; x < std::max(x1, x0 + 1); ++x) {
+        // Samples whose time falls in this column.
+        const double t_hi = p.x_axis().range.min + (x + 1 - p.area().x) * dt_px;
+        std::size_t last = first;
+        while (last < t.size() && (t.t_s[last] < t_hi || x + 1 >= x1)) ++last;
+        std::size_t from = first, to = last;
+        if (to == from) {
+            // Fewer samples than columns: the nearest one.
+            from = std::min(first, t.size() - 1);
+            to = from + 1;
+        }
+        std::fill(sum.begin(), sum.end(), 0.0);
+        for (std::size_t k = from; k < to; ++k) {
+            for (std::size_t e = 0; e < n; ++e) sum[e] += t.string.element_torque[k * n + e];
+        }
+        const float key = static_cast<float>(t.t_s[to - 1]);
+        for (std::size_t e = 0; e < n; ++e) {
+            cells.push_back({float(x), rows[e], 1.0f, rows[e + 1] - rows[e]});
+            colors.push_back(torque_color(sum[e] / double(to - from), plan.scene_style));
+            keys.push_back(key);
+        }
+        first = last;
+    }
+    c.push_clip(p.area());
+    c.fill_cells(cells, colors, keys);
+    c.pop_clip();
+}
+
+}  // namespace
 
 void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
     const float u = plan.layout.unit;
@@ -429,6 +577,7 @@ void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
         tp.draw_series(c, t.t_s, t.T_m, {main, palette::top_drive}, true);
         tp.draw_series(c, t.t_s, t.T_f, {main, palette::bit}, true);
     }
+    if (!plan.depth_plots.empty()) draw_depth_time(c, trace_of(view, 0), plan);
 }
 
 float reveal_key(const View& view, std::size_t sample) {
@@ -508,9 +657,10 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const TileLayout& tile = L.tiles[i];
         const Trace& t = trace_of(view, i);
         const std::size_t k = std::min(sample, t.size() - 1);
-        const SceneState state = scene_state(t, k, view.scenario->plant);
+        const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
+        if (i < plan.depth_plots.size()) plan.depth_plots[i].draw_cursor(c, t.t_s[k], ui::cursor, std::max(1.0f, u));
         draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {

@@ -18,7 +18,7 @@ struct FrameScales {
     AxisSpec time;            ///< s
     AxisSpec speed;           ///< rad/s: bit, top drive and reference (the observer is clipped)
     AxisSpec torque;          ///< N m, labelled in torque_unit: T_m and T_f
-    NiceAxis string_torque;   ///< N m: the string's colour map range and the colour bar's ticks
+    NiceAxis string_torque;   ///< N m: the string's colour map range and the colour bar's ticks (string runs: every element's torque)
     double torque_scale = 1.0;     ///< 1000 when torques are labelled in kN m
     const char* torque_unit = "N m";
     double end_time_s = 0.0;
@@ -41,6 +41,8 @@ struct TileLayout {
     Rect readouts;      ///< single: 2x2 readout grid; quad: the header row's right part
     Rect speed_card, torque_card;  ///< single only: the plot cards
     Rect speed_plot, torque_plot;  ///< plot frames (axes and labels inside)
+    Rect depth_card, depth_plot;   ///< single string run only: the depth-time plot of string torque (else empty)
+    Rect depth_colorbar;           ///< its horizontal colour bar, in the card's title row
     Vec2 title_at;      ///< baseline start of the run's title
 };
 
@@ -55,14 +57,23 @@ struct FrameLayout {
     std::vector<TileLayout> tiles;
 };
 
-/// Layout for `tiles` runs at this size.
-FrameLayout frame_layout(Layout layout, float width, float height, int tiles);
+/// Layout for `tiles` runs at this size. `depth_panel` (single only): a third plot card, the
+/// depth-time plot of a string run, under the speeds and torques.
+FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel = false);
+
+/// Whether a run has per-element samples (a string plant, SPEC §8).
+bool is_string_run(const Trace& trace);
+/// Depths of the string's nodes below the top drive, m (top drive .. bit), from the scenario's
+/// chain; empty without a string.
+std::vector<double> string_node_depths(const Scenario& scenario);
 
 /// Everything about a view that stays the same from frame to frame.
 struct FramePlan {
     FrameLayout layout;
     FrameScales scales;
     std::vector<Plot> speed_plots, torque_plots;  ///< per tile
+    std::vector<Plot> depth_plots;                ///< single string run: the depth-time plot
+    std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
     SceneStyle scene_style;
     std::string title, subtitle;
     std::vector<std::string> run_titles;          ///< per tile

@@ -70,6 +70,8 @@ GlRenderer::GlRenderer(GlContext& context) : context_(context) {
     scene_view_projection_ = gl_.GetUniformLocation(scene_program_, "u_view_projection");
     scene_angles_ = gl_.GetUniformLocation(scene_program_, "u_angles");
     scene_pipe_color_ = gl_.GetUniformLocation(scene_program_, "u_pipe_color");
+    scene_string_elements_ = gl_.GetUniformLocation(scene_program_, "u_string_elements");
+    scene_string_ = gl_.GetUniformLocation(scene_program_, "u_string");
 
     gl_.GenTextures(1, &atlas_texture_);
     gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
@@ -78,6 +80,16 @@ GlRenderer::GlRenderer(GlContext& context) : context_(context) {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // A string run's per-station angles and colours (read with texelFetch: no filtering).
+    station_texels_.assign(std::size_t{4} * kStringStations, 0.0f);
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.GenTextures(1, &string_texture_);
+    gl_.BindTexture(GL_TEXTURE_2D, string_texture_);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kStringStations, 1, 0, GL_RGBA, GL_FLOAT, station_texels_.data());
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_.ActiveTexture(GL_TEXTURE0);
 
     // The rig never changes shape: its meshes (full and reduced detail, one after the other)
     // stay in GL buffers for the renderer's lifetime.
@@ -118,6 +130,7 @@ GlRenderer::~GlRenderer() {
     gl_.DeleteProgram(canvas_program_);
     gl_.DeleteProgram(scene_program_);
     gl_.DeleteTextures(1, &atlas_texture_);
+    gl_.DeleteTextures(1, &string_texture_);
     gl_.DeleteVertexArrays(1, &scene_vertex_array_);
     gl_.DeleteBuffers(1, &scene_vertex_buffer_);
     gl_.DeleteBuffers(1, &scene_index_buffer_);
@@ -339,6 +352,19 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     gl_.Uniform3f(scene_angles_, angles.top_drive, angles.bit, angles.twist);
     const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
     gl_.Uniform3f(scene_pipe_color_, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
+    gl_.Uniform1i(scene_string_, 1);
+    gl_.Uniform1i(scene_string_elements_, item.state.string.elements);
+    if (item.state.string.elements > 0) {
+        string_stations(item.state, item.style, stations_);
+        for (std::size_t k = 0; k < std::size_t{kStringStations}; ++k) {
+            station_texels_[4 * k] = stations_.turn[k];
+            for (std::size_t c = 0; c < 3; ++c) station_texels_[4 * k + 1 + c] = stations_.color[k][c];
+        }
+        gl_.ActiveTexture(GL_TEXTURE1);
+        gl_.BindTexture(GL_TEXTURE_2D, string_texture_);
+        gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kStringStations, 1, GL_RGBA, GL_FLOAT, station_texels_.data());
+        gl_.ActiveTexture(GL_TEXTURE0);
+    }
     gl_.BindVertexArray(scene_vertex_array_);
     // Small viewports get the reduced mesh: fewer triangles, the same look at that size.
     if (h >= kFullDetailHeight) {

@@ -67,7 +67,11 @@ private:
     GLuint canvas_program_ = 0, scene_program_ = 0;
     GLint canvas_target_size_ = -1, canvas_atlas_ = -1;
     GLint scene_view_projection_ = -1, scene_angles_ = -1, scene_pipe_color_ = -1;
+    GLint scene_string_elements_ = -1, scene_string_ = -1;
     GLuint atlas_texture_ = 0;
+    GLuint string_texture_ = 0;  // kStringStations x 1 RGBA32F on texture unit 1
+    StringStations stations_;
+    std::vector<float> station_texels_;
     std::uint64_t atlas_version_ = 0;
     GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
     GLsizei scene_full_count_ = 0, scene_reduced_count_ = 0;

@@ -134,7 +134,8 @@ float Plot::to_px_x(double x) const {
 }
 
 float Plot::to_px_y(double y) const {
-    const double t = (y - y_.range.min) / (y_.range.max - y_.range.min);
+    double t = (y - y_.range.min) / (y_.range.max - y_.range.min);
+    if (y_.reversed) t = 1.0 - t;
     return area_.bottom() - static_cast<float>(t * area_.h);
 }
 

@@ -30,6 +30,7 @@ struct AxisSpec {
     std::string label;          ///< e.g. "time", drawn with the unit: "time (s)"
     bool tick_labels = true;
     bool categorical = false;   ///< groups of bars: no numeric ticks or vertical grid
+    bool reversed = false;      ///< y only: the maximum at the bottom (depth down)
 };
 
 struct PlotStyle {

@@ -146,6 +146,24 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
     return s;
 }
 
+SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant,
+                       const std::vector<double>& node_depth_m) {
+    SceneState s = scene_state(trace, index, plant);
+    const StringTrace& st = trace.string;
+    const auto n = static_cast<std::size_t>(std::max(st.elements, 0));
+    if (n == 0 || trace.size() == 0 || node_depth_m.size() != n + 1) return s;
+    const std::size_t i = std::min(index, trace.size() - 1);
+    if (st.element_twist.size() < (i + 1) * n || st.element_torque.size() < (i + 1) * n) return s;
+    s.string.elements = st.elements;
+    s.string.element_twist = st.element_twist.data() + i * n;
+    s.string.element_torque = st.element_torque.data() + i * n;
+    s.string.node_depth_m = node_depth_m.data();
+    // The torque at the top drive is a column of its own; the two-mass formula would be the
+    // equivalent model's, not the string's.
+    if (i < trace.T_t.size()) s.string_torque_Nm = trace.T_t[i];
+    return s;
+}
+
 Color torque_colormap(float t) {
     struct Stop {
         float t;
@@ -182,6 +200,32 @@ SceneAngles scene_angles(const SceneState& state) {
     // The helix joins the two marks exactly: the twist drawn is phi_r - phi_b itself.
     a.twist = static_cast<float>(state.phi_r - state.phi_b);
     return a;
+}
+
+void string_stations(const SceneState& state, const SceneStyle& style, StringStations& out) {
+    const StringSnapshot& st = state.string;
+    const int n = st.elements;
+    const double length = st.node_depth_m[n];
+    double bit = std::fmod(state.phi_b, kTwoPi);
+    if (bit < 0) bit += kTwoPi;
+    // Walk up from the bit: `element` (1..N) holds the station's depth, `below` is the twist of
+    // the elements under it (theta of its bottom node minus theta_N), in double.
+    int element = n;
+    double below = 0.0;
+    for (int k = 0; k < kStringStations; ++k) {
+        const double along = double(k) / double(kStringStations - 1);
+        const double depth = (1.0 - along) * length;
+        while (element > 1 && depth < st.node_depth_m[element - 1]) {
+            below += st.element_twist[element - 1];
+            --element;
+        }
+        const double top = st.node_depth_m[element - 1], bottom = st.node_depth_m[element];
+        const double f = bottom > top ? std::clamp((bottom - depth) / (bottom - top), 0.0, 1.0) : 1.0;
+        const auto at = static_cast<std::size_t>(k);
+        out.turn[at] = static_cast<float>(bit + below + f * st.element_twist[element - 1]);
+        const Color c = torque_color(st.element_torque[element - 1], style);
+        out.color[at] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+    }
 }
 
 SceneMesh build_rig_mesh(SceneDetail detail) {

@@ -11,6 +11,15 @@
 
 namespace stickslip::render {
 
+/// One instant of a string run's elements (SPEC §8), pointing into its trace and the chain's
+/// depths; elements == 0 for the two-mass plant, whose string is drawn as one spring.
+struct StringSnapshot {
+    int elements = 0;                        ///< N
+    const double* element_twist = nullptr;   ///< theta_{i-1} - theta_i of elements 1..N, rad
+    const double* element_torque = nullptr;  ///< T_i of elements 1..N, N m
+    const double* node_depth_m = nullptr;    ///< depths of nodes 0 (top drive) .. N (bit), m
+};
+
 /// One instant of one run, as the rig scene draws it.
 struct SceneState {
     double time_s = 0.0;             ///< s
@@ -23,11 +32,16 @@ struct SceneState {
     double top_torque_Nm = 0.0;      ///< T_m, N m
     double bit_torque_Nm = 0.0;      ///< T_f, N m
     bool stuck = false;              ///< the bit sticks
+    StringSnapshot string;           ///< string runs only
 };
 
 /// Sample `index` of the trace (clamped to the last sample). The string torque comes from the
-/// plant's stiffness and damping.
+/// plant's stiffness and damping; for a string run it is the trace's T_t.
 SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant);
+/// The same with the string's elements at that sample (node_depth_m: N + 1 depths, m, kept
+/// alive by the caller); a two-mass trace gets no string snapshot.
+SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant,
+                       const std::vector<double>& node_depth_m);
 
 /// Colour range and backdrop of the rig scene.
 struct SceneStyle {
@@ -112,5 +126,20 @@ struct SceneAngles {
     float twist = 0;      ///< rad, added along the string
 };
 SceneAngles scene_angles(const SceneState& state);
+
+/// A string run's pipe as the fragment shader samples it: stations evenly spaced along the
+/// drawn pipe, station 0 at the bit end, the last at the top drive (the pipe is drawn
+/// shortened, so depth maps linearly onto it).
+inline constexpr int kStringStations = 256;
+struct StringStations {
+    /// Body angle of the pipe, rad: the bit's reduced angle plus the twist of the elements
+    /// below the station (node angles interpolated linearly in depth), so the stripe's helix
+    /// follows the nodes and meets the marks at both ends.
+    std::array<float, kStringStations> turn{};
+    /// Torque colour of the element the station lies in, sRGB in [0, 1].
+    std::array<std::array<float, 3>, kStringStations> color{};
+};
+/// Fills `out` from state.string (which must have elements > 0).
+void string_stations(const SceneState& state, const SceneStyle& style, StringStations& out);
 
 }  // namespace stickslip::render
