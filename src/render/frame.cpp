@@ -273,6 +273,9 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
     plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
     plan.scene_style.background = ui::card;
+    // String runs: filled contours, five levels per colour-bar interval (a wave of a tenth of
+    // the range then moves a level edge along the pipe and across the depth-time plot).
+    if (any_string) plan.scene_style.torque_level_Nm = plan.scales.string_torque.step / 5.0;
 
     PlotStyle style;
     const bool quad = view.layout == Layout::Quad;
@@ -345,14 +348,28 @@ void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
     c.text({x, L.header.y + std::round((quad ? 42 : 48) * u)}, plan.subtitle, sub);
 }
 
+// Colour levels of the string's torque map (string runs), or 0 for a continuous one.
+int torque_levels(const FramePlan& plan) {
+    const SceneStyle& s = plan.scene_style;
+    if (s.torque_level_Nm <= 0) return 0;
+    return static_cast<int>(std::lround((s.torque_max_Nm - s.torque_min_Nm) / s.torque_level_Nm));
+}
+
 void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& t) {
     const float u = plan.layout.unit;
     const Rect& r = t.colorbar;
     const NiceAxis& a = plan.scales.string_torque;
-    const int slices = std::max(8, static_cast<int>(r.h / 4));
+    const int levels = torque_levels(plan);
+    const int slices = levels > 0 ? levels : std::max(8, static_cast<int>(r.h / 4));
     for (int i = 0; i < slices; ++i) {
         const float t0 = float(i) / slices, t1 = float(i + 1) / slices;
         const float y0 = r.bottom() - r.h * t1, y1 = r.bottom() - r.h * t0;
+        if (levels > 0) {
+            // One flat step per level, on whole pixels so the steps tile.
+            const Color level = torque_colormap((i + 0.5f) / slices);
+            c.fill_rect({r.x, std::round(y0), r.w, std::round(y1) - std::round(y0)}, level);
+            continue;
+        }
         c.fill_rect_gradient({r.x, std::floor(y0), r.w, std::ceil(y1) - std::floor(y0)}, torque_colormap(t1),
                              torque_colormap(t0));
     }
@@ -386,9 +403,14 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
 void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan, const Rect& r, const char* label) {
     const float u = plan.layout.unit;
     const NiceAxis& a = plan.scales.string_torque;
-    const int slices = std::max(8, static_cast<int>(r.w / 2));
+    const int levels = torque_levels(plan);
+    const int slices = levels > 0 ? levels : std::max(8, static_cast<int>(r.w / 2));
     for (int i = 0; i < slices; ++i) {
         const float x0 = r.x + r.w * float(i) / slices, x1 = r.x + r.w * float(i + 1) / slices;
+        if (levels > 0) {
+            c.fill_rect({std::round(x0), r.y, std::round(x1) - std::round(x0), r.h}, torque_colormap((i + 0.5f) / slices));
+            continue;
+        }
         c.fill_rect({std::floor(x0), r.y, std::ceil(x1) - std::floor(x0), r.h}, torque_colormap((i + 0.5f) / slices));
     }
     c.stroke_rect(r.inset(-1), 1, ui::card_border);
@@ -472,7 +494,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         const bool depth_panel = !plan.depth_plots.empty();
         if (depth_panel) {
             char line[160];
-            std::snprintf(line, sizeof line, "Schematic: %.0f m of pipe in %d elements, drawn shortened.",
+            std::snprintf(line, sizeof line, "Schematic: %g m of pipe in %d elements, drawn shortened.",
                           plan.node_depth_m.back(), static_cast<int>(plan.node_depth_m.size()) - 1);
             c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u}, line, caption);
         } else {

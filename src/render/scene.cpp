@@ -185,6 +185,12 @@ Color torque_colormap(float t) {
 Color torque_color(double torque_Nm, const SceneStyle& style) {
     const double span = style.torque_max_Nm - style.torque_min_Nm;
     const double t = span > 0 ? (torque_Nm - style.torque_min_Nm) / span : 0.0;
+    if (style.torque_level_Nm > 0 && span > 0) {
+        // The level's middle colour; levels = span / width, rounded (the width divides the span).
+        const double levels = std::max(1.0, std::round(span / style.torque_level_Nm));
+        const double level = std::clamp(std::floor(t * levels), 0.0, levels - 1);
+        return torque_colormap(static_cast<float>((level + 0.5) / levels));
+    }
     return torque_colormap(static_cast<float>(t));
 }
 

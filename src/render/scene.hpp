@@ -49,12 +49,15 @@ struct SceneStyle {
     double torque_max_Nm = 15000.0;   ///< string colour map: highest torque, N m
     Color background = Color::hex(0xFFFFFF);  ///< cleared behind the rig (the card colour)
     float zoom = 1.0f;                ///< > 1 moves the camera closer
+    /// > 0: torques coloured in levels of this width from torque_min_Nm (filled contours, so a
+    /// travelling wave shows as a moving edge), N m; 0: a continuous map (two-mass runs).
+    double torque_level_Nm = 0.0;
 };
 
 /// The string's colour map (also drawn as the colour bar): pale steel at low torque to deep
 /// crimson at high torque. `t` in [0, 1].
 Color torque_colormap(float t);
-/// The colour of a string torque within the style's range.
+/// The colour of a string torque within the style's range (in levels, if the style has them).
 Color torque_color(double torque_Nm, const SceneStyle& style);
 
 /// Colours the scene shares with the plots: top drive orange, bit blue.
