@@ -1,0 +1,242 @@
+// String runs (SPEC §8) on screen, as data: the pipe's stations (angles and colours per
+// element), the scene state, torque levels, validation, scales, the layout with the
+// depth-time plot and its reveal (no GL).
+#include <gtest/gtest.h>
+
+#include "render/frame.hpp"
+#include "synthetic_string.hpp"
+
+namespace stickslip::render {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+// Four elements of unequal length (two sections), so stations must follow the depths.
+struct FourElements {
+    std::vector<double> depth = {0.0, 100.0, 300.0, 600.0, 1000.0};
+    std::vector<double> twist = {0.1, 0.2, 0.3, 0.4};
+    std::vector<double> torque = {1000.0, 2000.0, 3000.0, 4000.0};
+    SceneStyle style;
+    SceneState state() const {
+        SceneState s;
+        s.phi_b = 7.0;
+        s.phi_r = 8.0;
+        s.string = {4, twist.data(), torque.data(), depth.data()};
+        return s;
+    }
+    FourElements() { style.torque_max_Nm = 5000.0; }
+};
+
+TEST(StringStations, EndsMeetTheMarksAndAnglesFollowTheNodes) {
+    const FourElements f;
+    StringStations st;
+    string_stations(f.state(), f.style, st);
+    const double bit = 7.0 - kTwoPi;
+    EXPECT_NEAR(st.turn.front(), bit, 1e-6);              // bit end: the bit's angle
+    EXPECT_NEAR(st.turn.back(), bit + 1.0, 1e-6);         // top: bit + all the twist = phi_r
+    for (int k = 0; k < kStringStations; ++k) {
+        const double depth = (1.0 - double(k) / (kStringStations - 1)) * 1000.0;
+        // theta(depth) - theta_N, linear between nodes.
+        double expected = 0.0;
+        int element = 4;
+        while (element > 1 && depth < f.depth[std::size_t(element) - 1]) {
+            expected += f.twist[std::size_t(element) - 1];
+            --element;
+        }
+        const double top = f.depth[std::size_t(element) - 1], bottom = f.depth[std::size_t(element)];
+        expected += (bottom - depth) / (bottom - top) * f.twist[std::size_t(element) - 1];
+        EXPECT_NEAR(st.turn[std::size_t(k)], bit + expected, 1e-5) << "station " << k;
+        const Color c = torque_color(f.torque[std::size_t(element) - 1], f.style);
+        EXPECT_FLOAT_EQ(st.color[std::size_t(k)][0], c.r / 255.0f) << "station " << k;
+        EXPECT_FLOAT_EQ(st.color[std::size_t(k)][2], c.b / 255.0f) << "station " << k;
+    }
+    // A station at 450 m (element 3) and one at 50 m (element 1) differ in colour.
+    EXPECT_NE(st.color[std::size_t(0.55 * (kStringStations - 1))][1], st.color[kStringStations - 3][1]);
+}
+
+TEST(StringSceneState, TakesTheSampleOfEveryElementAndTheTopTorque) {
+    const Scenario sc = test::synthetic_string_scenario(3.0, 20);
+    const RunResult run = test::synthetic_string_run(sc, ControllerKind::Pid);
+    const Trace& t = run.trace;
+    const std::vector<double> depth = string_node_depths(sc);
+    ASSERT_EQ(depth.size(), 21u);
+    EXPECT_DOUBLE_EQ(depth.back(), 1991.5);
+    const std::size_t k = 123;
+    const SceneState s = scene_state(t, k, sc.plant, depth);
+    EXPECT_EQ(s.string.elements, 20);
+    EXPECT_EQ(s.string.element_torque, t.string.element_torque.data() + k * 20);
+    EXPECT_EQ(s.string.element_twist, t.string.element_twist.data() + k * 20);
+    EXPECT_EQ(s.string.node_depth_m, depth.data());
+    EXPECT_DOUBLE_EQ(s.string_torque_Nm, t.T_t[k]);
+    // A two-mass trace gets no snapshot and the two-mass string torque.
+    const Scenario two = test::synthetic_scenario(3.0);
+    const RunResult tm = test::synthetic_run(two, ControllerKind::Pid);
+    const SceneState a = scene_state(tm.trace, k, two.plant, {});
+    EXPECT_EQ(a.string.elements, 0);
+    EXPECT_DOUBLE_EQ(a.string_torque_Nm, scene_state(tm.trace, k, two.plant).string_torque_Nm);
+}
+
+TEST(TorqueLevels, FilledContoursOnlyWhenAsked) {
+    SceneStyle s;
+    s.torque_min_Nm = 0;
+    s.torque_max_Nm = 15000;
+    const Color continuous = torque_color(1500, s);
+    EXPECT_EQ(continuous, torque_colormap(0.1f));
+    s.torque_level_Nm = 1000;
+    EXPECT_EQ(torque_color(1500, s), torque_colormap(1.5f / 15));   // middle of level 1
+    EXPECT_EQ(torque_color(1999, s), torque_color(1001, s));
+    EXPECT_NE(torque_color(2001, s), torque_color(1999, s));
+    EXPECT_EQ(torque_color(-500, s), torque_colormap(0.5f / 15));  // below: the first level
+    EXPECT_EQ(torque_color(9e9, s), torque_colormap(14.5f / 15));  // above: the last
+}
+
+struct StringFixture {
+    Scenario sc = test::synthetic_string_scenario(30.0, 20);
+    RunResult run = test::synthetic_string_run(sc, ControllerKind::Pid);
+    std::vector<RunResult> quad_runs = [this] {
+        std::vector<RunResult> r;
+        for (ControllerKind k : {ControllerKind::Pid, ControllerKind::Smc, ControllerKind::TfSmc, ControllerKind::TfSmcPid}) {
+            r.push_back(test::synthetic_string_run(sc, k));
+        }
+        return r;
+    }();
+    View single() const { return {&sc, {&run}, Layout::Single}; }
+    View quad() const { return {&sc, {&quad_runs[0], &quad_runs[1], &quad_runs[2], &quad_runs[3]}, Layout::Quad}; }
+};
+
+TEST(StringView, RejectsStringSamplesThatDoNotFitTheScenario) {
+    StringFixture f;
+    EXPECT_NO_THROW(validate_view(f.single()));
+    Scenario no_string = f.sc;
+    no_string.string.reset();
+    EXPECT_THROW(validate_view({&no_string, {&f.run}, Layout::Single}), InvalidView);
+    Scenario other = f.sc;
+    other.string->elements = 10;
+    EXPECT_THROW(validate_view({&other, {&f.run}, Layout::Single}), InvalidView);
+    RunResult ragged = f.run;
+    ragged.trace.string.element_torque.pop_back();
+    EXPECT_THROW(validate_view({&f.sc, {&ragged}, Layout::Single}), InvalidView);
+    RunResult no_top = f.run;
+    no_top.trace.T_t.clear();
+    EXPECT_THROW(validate_view({&f.sc, {&no_top}, Layout::Single}), InvalidView);
+}
+
+TEST(StringView, ColourRangeCoversEveryElementAndLevelsDivideIt) {
+    StringFixture f;
+    const FrameScales s = frame_scales(f.single());
+    for (double T : f.run.trace.string.element_torque) {
+        EXPECT_GE(T, s.string_torque.min);
+        EXPECT_LE(T, s.string_torque.max);
+    }
+    Canvas c(1280, 720);
+    const FramePlan plan = plan_frame(c, f.single());
+    const double levels = (plan.scene_style.torque_max_Nm - plan.scene_style.torque_min_Nm) / plan.scene_style.torque_level_Nm;
+    EXPECT_NEAR(levels, std::round(levels), 1e-9);
+    EXPECT_GE(levels, 5.0);
+    // Two-mass runs keep the continuous map.
+    const Scenario two = test::synthetic_scenario(30.0);
+    const RunResult tm = test::synthetic_run(two, ControllerKind::Pid);
+    EXPECT_EQ(plan_frame(c, {&two, {&tm}, Layout::Single}).scene_style.torque_level_Nm, 0.0);
+}
+
+void expect_clean_text(const Canvas& c) {
+    const auto& texts = c.list().texts;
+    ASSERT_FALSE(texts.empty());
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        const Rect& a = texts[i].bounds;
+        EXPECT_TRUE(c.bounds().contains(a)) << "'" << texts[i].text << "' leaves the frame";
+        for (std::size_t j = i + 1; j < texts.size(); ++j) {
+            EXPECT_FALSE(a.inset(1).intersects(texts[j].bounds.inset(1)))
+                << "'" << texts[i].text << "' overlaps '" << texts[j].text << "'";
+        }
+    }
+}
+
+class StringLayout : public ::testing::TestWithParam<std::tuple<Layout, int, int>> {};
+
+TEST_P(StringLayout, DepthPlotUnderTheOthersOnOneTimeAxisNoTextOverlaps) {
+    StringFixture f;
+    const auto [layout, w, h] = GetParam();
+    const View view = layout == Layout::Single ? f.single() : f.quad();
+    Canvas c{float(w), float(h)};
+    const FramePlan plan = plan_frame(c, view);
+    draw_static_layer(c, view, plan);
+    draw_dynamic_layer(c, view, plan, 1400);
+    expect_clean_text(c);
+    if (layout == Layout::Quad) {
+        EXPECT_TRUE(plan.depth_plots.empty());
+        return;
+    }
+    ASSERT_EQ(plan.depth_plots.size(), 1u);
+    const TileLayout& t = plan.layout.tiles[0];
+    EXPECT_TRUE(c.bounds().contains(t.depth_card));
+    EXPECT_TRUE(t.depth_card.contains(t.depth_plot));
+    EXPECT_TRUE(t.depth_card.contains(t.depth_colorbar));
+    EXPECT_GE(t.depth_card.y, t.torque_card.bottom());
+    EXPECT_GE(t.torque_card.y, t.speed_card.bottom());
+    EXPECT_LE(t.depth_card.bottom(), t.card.bottom());
+    // The three plots share one time axis: the same data columns.
+    const Rect d = plan.depth_plots[0].area();
+    for (const Plot* p : {&plan.speed_plots[0], &plan.torque_plots[0]}) {
+        EXPECT_FLOAT_EQ(p->area().x, d.x);
+        EXPECT_FLOAT_EQ(p->area().w, d.w);
+    }
+    // Depth runs down: the top drive at the top of the plot, the bit below.
+    EXPECT_FLOAT_EQ(plan.depth_plots[0].to_px_y(0.0), d.y);
+    EXPECT_GT(plan.depth_plots[0].to_px_y(1991.5), d.y + 0.9f * d.h);
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, StringLayout,
+                         ::testing::Values(std::make_tuple(Layout::Single, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 1280, 720),
+                                           std::make_tuple(Layout::Single, 1920, 1080),
+                                           std::make_tuple(Layout::Single, 640, 360)));
+
+TEST(StringView, TwoMassSingleLayoutHasNoDepthPlot) {
+    const FrameLayout a = frame_layout(Layout::Single, 1280, 720, 1);
+    EXPECT_EQ(a.tiles[0].depth_card.w, 0.0f);
+    const FrameLayout b = frame_layout(Layout::Single, 1280, 720, 1, true);
+    EXPECT_GT(b.tiles[0].depth_card.h, b.tiles[0].speed_card.h);
+    EXPECT_EQ(a.tiles[0].card, b.tiles[0].card);  // the rig card stays where it was
+}
+
+TEST(StringView, DepthTimePlotIsRevealedUpToNow) {
+    StringFixture f;
+    const View view = f.single();
+    Canvas c(1280, 720);
+    const FramePlan plan = plan_frame(c, view);
+    draw_series_layer(c, view, plan);
+    const DrawList& list = c.list();
+    ASSERT_FALSE(list.reveals.empty());
+    // The heat map is the last reveal: a column of 20 cells per pixel column of the run.
+    const DrawList::Reveal& cells = list.reveals.back();
+    const Rect area = plan.depth_plots[0].area();
+    const float run_px = plan.depth_plots[0].to_px_x(30.0) - area.x;
+    EXPECT_NEAR(double(cells.keys.size()), 20.0 * std::round(run_px), 20.0);
+    EXPECT_EQ(cells.count_at(-1.0f), 0u);
+    const std::uint32_t half = cells.count_at(15.0f), all = cells.count_at(30.0f);
+    EXPECT_GT(half, all * 45 / 100);
+    EXPECT_LT(half, all * 55 / 100);
+    EXPECT_EQ(all, cells.index_counts.back());
+}
+
+TEST(StringView, DynamicLayerAllocatesNothingOnceWarm) {
+    StringFixture f;
+    const View view = f.single();
+    Canvas c(1280, 720);
+    c.set_record_text(false);
+    const FramePlan plan = plan_frame(c, view);
+    for (std::size_t k : {100u, 2000u}) {
+        c.clear();
+        draw_dynamic_layer(c, view, plan, k);
+    }
+    const std::size_t vcap = c.list().vertices.capacity();
+    for (std::size_t k = 0; k < 3000; k += 97) {
+        c.clear();
+        draw_dynamic_layer(c, view, plan, k);
+    }
+    EXPECT_EQ(c.list().vertices.capacity(), vcap);
+}
+
+}  // namespace
+}  // namespace stickslip::render
