@@ -193,37 +193,17 @@ void Canvas::stroke_circle(Vec2 centre, float radius, float width, Color c) {
 
 void Canvas::fill_convex(std::span<const Vec2> points, Color c) { fill_convex_aa(points, c); }
 
-void Canvas::fill_cells(std::span<const Rect> cells, std::span<const Color> colors, std::span<const float> keys) {
+void Canvas::fill_cells(std::span<const Rect> cells, std::span<const Color> colors) {
     assert(colors.size() == cells.size());
-    const bool revealed = !keys.empty();
-    assert(!revealed || keys.size() == cells.size());
-    if (revealed) {
-        flush_command();
-        list_.reveals.emplace_back();
-    }
     for (std::size_t i = 0; i < cells.size(); ++i) {
         const Rect& r = cells[i];
-        if (r.w > 0 && r.h > 0) {
-            const std::uint32_t a = vertex({r.x, r.y}, colors[i]);
-            vertex({r.right(), r.y}, colors[i]);
-            vertex({r.right(), r.bottom()}, colors[i]);
-            vertex({r.x, r.bottom()}, colors[i]);
-            triangle(a, a + 1, a + 2);
-            triangle(a, a + 2, a + 3);
-        }
-        if (revealed) {
-            list_.reveals.back().keys.push_back(keys[i]);
-            list_.reveals.back().index_counts.push_back(static_cast<std::uint32_t>(list_.indices.size()) - command_start_);
-        }
-    }
-    if (revealed) {
-        DrawList::Command cmd;
-        cmd.kind = DrawList::Command::Kind::Triangles;
-        cmd.first_index = command_start_;
-        cmd.index_count = static_cast<std::uint32_t>(list_.indices.size()) - command_start_;
-        cmd.reveal = static_cast<int>(list_.reveals.size() - 1);
-        if (cmd.index_count > 0) list_.commands.push_back(cmd);
-        command_start_ = static_cast<std::uint32_t>(list_.indices.size());
+        if (r.w <= 0 || r.h <= 0 || colors[i].a == 0) continue;
+        const std::uint32_t a = vertex({r.x, r.y}, colors[i]);
+        vertex({r.right(), r.y}, colors[i]);
+        vertex({r.right(), r.bottom()}, colors[i]);
+        vertex({r.x, r.bottom()}, colors[i]);
+        triangle(a, a + 1, a + 2);
+        triangle(a, a + 2, a + 3);
     }
 }
 

@@ -117,10 +117,8 @@ public:
     /// A convex polygon, points in either winding.
     void fill_convex(std::span<const Vec2> points, Color c);
     /// Rectangles without the anti-aliasing fringe, for heat maps whose cells tile on whole
-    /// pixels (fringes would leave seams between neighbours). With `reveal_keys` (one per cell,
-    /// non-decreasing) they are recorded as one Reveal: cell i is drawn once the renderer's
-    /// reveal key reaches reveal_keys[i].
-    void fill_cells(std::span<const Rect> cells, std::span<const Color> colors, std::span<const float> reveal_keys = {});
+    /// pixels (fringes would leave seams between neighbours).
+    void fill_cells(std::span<const Rect> cells, std::span<const Color> colors);
 
     /// A straight line, butt ends; a 1 px line on a pixel centre (x + 0.5) is one pixel wide.
     void line(Vec2 a, Vec2 b, const Stroke& stroke);

@@ -308,6 +308,8 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
             PlotStyle depth_style = style;
             depth_style.grid_y = false;
             plan.depth_plots.emplace_back(canvas, t.depth_plot, time, depth, depth_style);
+            plan.depth_map =
+                depth_time_map(view.runs[0]->trace, plan.depth_plots.back(), plan.node_depth_m, plan.scene_style);
             continue;
         }
         plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
@@ -533,56 +535,58 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         plan.torque_plots[i].draw_axes(c);
     }
     for (const Plot& p : plan.depth_plots) p.draw_axes(c);
+    // The whole depth-time map; each frame covers the columns after "now".
+    if (!plan.depth_map.cells.empty()) c.fill_cells(plan.depth_map.cells, plan.depth_map.colors);
 }
 
-namespace {
+std::size_t DepthTimeMap::columns_at(float now) const {
+    return static_cast<std::size_t>(std::upper_bound(column_keys.begin(), column_keys.end(), now) - column_keys.begin());
+}
 
-// The depth-time plot of string torque: one pixel column per time bin (the mean of its samples,
-// so no wave is aliased away), one cell per element spanning its depths, revealed up to "now"
-// column by column. Cells sit on whole pixels, so they tile without seams.
-void draw_depth_time(Canvas& c, const Trace& t, const FramePlan& plan) {
-    const Plot& p = plan.depth_plots.front();
+DepthTimeMap depth_time_map(const Trace& t, const Plot& p, const std::vector<double>& depth, const SceneStyle& style) {
+    DepthTimeMap m;
     const auto n = static_cast<std::size_t>(t.string.elements);
-    const std::vector<double>& depth = plan.node_depth_m;
+    if (n == 0 || depth.size() != n + 1 || t.size() == 0) return m;
+    // Inside the axes: right of the y axis line, above the x axis line.
+    const Rect& a = p.area();
+    const float top = a.y, bottom = a.bottom() - 1;
     std::vector<float> rows(n + 1);
-    for (std::size_t e = 0; e <= n; ++e) rows[e] = std::round(p.to_px_y(depth[e]));
-    const int x0 = static_cast<int>(std::round(p.to_px_x(t.t_s.front())));
-    const int x1 = static_cast<int>(std::round(p.to_px_x(t.t_s.back())));
-    const double dt_px = (p.x_axis().range.max - p.x_axis().range.min) / double(p.area().w);
-    std::vector<Rect> cells;
-    std::vector<Color> colors;
-    std::vector<float> keys;
-    std::vector<double> sum(n);
+    for (std::size_t e = 0; e <= n; ++e) rows[e] = std::clamp(std::round(p.to_px_y(depth[e])), top, bottom);
+    const int first_x = static_cast<int>(std::max(std::round(p.to_px_x(t.t_s.front())), a.x + 1));
+    const int end_x = std::max(static_cast<int>(std::round(p.to_px_x(t.t_s.back()))), first_x + 1);
+    const double s_per_px = (p.x_axis().range.max - p.x_axis().range.min) / double(a.w);
+    std::vector<double> mean(n);
     std::size_t first = 0;
-    for (int x = x0; x < std::max(x1, x0 + 1); ++x) {
-        // Samples whose time falls in this column.
-        const double t_hi = p.x_axis().range.min + (x + 1 - p.area().x) * dt_px;
+    for (int x = first_x; x < end_x; ++x) {
+        // The samples whose time falls in this column (the last column takes the rest).
+        const double t_end = p.x_axis().range.min + (x + 1 - a.x) * s_per_px;
         std::size_t last = first;
-        while (last < t.size() && (t.t_s[last] < t_hi || x + 1 >= x1)) ++last;
+        while (last < t.size() && (t.t_s[last] < t_end || x + 1 == end_x)) ++last;
         std::size_t from = first, to = last;
-        if (to == from) {
-            // Fewer samples than columns: the nearest one.
+        if (to == from) {  // fewer samples than columns: the nearest one
             from = std::min(first, t.size() - 1);
             to = from + 1;
         }
-        std::fill(sum.begin(), sum.end(), 0.0);
+        std::fill(mean.begin(), mean.end(), 0.0);
         for (std::size_t k = from; k < to; ++k) {
-            for (std::size_t e = 0; e < n; ++e) sum[e] += t.string.element_torque[k * n + e];
+            for (std::size_t e = 0; e < n; ++e) mean[e] += t.string.element_torque[k * n + e];
         }
-        const float key = static_cast<float>(t.t_s[to - 1]);
-        for (std::size_t e = 0; e < n; ++e) {
-            cells.push_back({float(x), rows[e], 1.0f, rows[e + 1] - rows[e]});
-            colors.push_back(torque_color(sum[e] / double(to - from), plan.scene_style));
-            keys.push_back(key);
+        for (double& v : mean) v /= double(to - from);
+        // Neighbouring elements on one colour level make one cell (fewer triangles).
+        for (std::size_t e = 0; e < n;) {
+            const Color color = torque_color(mean[e], style);
+            std::size_t end = e + 1;
+            while (end < n && torque_color(mean[end], style) == color) ++end;
+            m.cells.push_back({float(x), rows[e], 1.0f, rows[end] - rows[e]});
+            m.colors.push_back(color);
+            e = end;
         }
+        m.column_keys.push_back(static_cast<float>(t.t_s[to - 1]));
         first = last;
     }
-    c.push_clip(p.area());
-    c.fill_cells(cells, colors, keys);
-    c.pop_clip();
+    m.extent = {float(first_x), top, float(end_x - first_x), rows[n] - top};
+    return m;
 }
-
-}  // namespace
 
 void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
     const float u = plan.layout.unit;
@@ -599,7 +603,6 @@ void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
         tp.draw_series(c, t.t_s, t.T_m, {main, palette::top_drive}, true);
         tp.draw_series(c, t.t_s, t.T_f, {main, palette::bit}, true);
     }
-    if (!plan.depth_plots.empty()) draw_depth_time(c, trace_of(view, 0), plan);
 }
 
 float reveal_key(const View& view, std::size_t sample) {
@@ -623,6 +626,23 @@ void draw_badge(Canvas& c, const Rect& anchor, bool stuck, float u, float font) 
     const Rect r{anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
     c.fill_rounded_rect(r, h * 0.5f, stuck ? palette::stick : palette::slip);
     c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
+}
+
+// The depth-time map is drawn whole in the static layer; the columns not yet reached are
+// covered here with the plot's background and its vertical grid lines, as the empty plot shows
+// them (one rectangle a frame instead of the map's cells).
+void cover_depth_map_after(Canvas& c, const Plot& p, const DepthTimeMap& m, float now) {
+    const float x = m.extent.x + float(m.columns_at(now));
+    if (x >= m.extent.right()) return;
+    const Rect cover{x, m.extent.y, m.extent.right() - x, m.extent.h};
+    const PlotStyle& style = p.style();
+    c.fill_cells(std::span<const Rect>(&cover, 1), std::span<const Color>(&style.background, 1));
+    if (!style.grid_x) return;
+    for (double tick : p.x_axis().range.ticks) {
+        const float px = std::floor(p.to_px_x(tick)) + 0.5f;
+        if (std::abs(px - p.area().x) < 1.0f || px < cover.x || px > cover.right()) continue;
+        c.line({px, cover.y}, {px, cover.bottom()}, {style.line_width, style.grid});
+    }
 }
 
 void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u, bool quad) {
@@ -682,7 +702,10 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
-        if (i < plan.depth_plots.size()) plan.depth_plots[i].draw_cursor(c, t.t_s[k], ui::cursor, std::max(1.0f, u));
+        if (i < plan.depth_plots.size()) {
+            cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
+            plan.depth_plots[i].draw_cursor(c, t.t_s[k], ui::cursor, std::max(1.0f, u));
+        }
         draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {

@@ -67,6 +67,22 @@ bool is_string_run(const Trace& trace);
 /// chain; empty without a string.
 std::vector<double> string_node_depths(const Scenario& scenario);
 
+/// The depth-time plot's cells (string runs): drawn whole with the static layer, and each
+/// frame covers the columns after "now", so a frame costs one rectangle, not the map.
+struct DepthTimeMap {
+    std::vector<Rect> cells;         ///< whole pixels; neighbouring elements on one colour level merged
+    std::vector<Color> colors;       ///< per cell: the torque colour of the column's mean torque
+    std::vector<float> column_keys;  ///< per pixel column from extent.x: time of its last sample, s
+    Rect extent;                     ///< all columns by the string's depth, px (inside the axes)
+    /// Columns shown at time `now`, s: those whose last sample is at or before it.
+    std::size_t columns_at(float now) const;
+};
+
+/// One pixel column of plot `p` per time bin (the mean torque of its samples, so no wave is
+/// aliased away), each element's cell spanning its depths; empty for a two-mass trace.
+DepthTimeMap depth_time_map(const Trace& trace, const Plot& p, const std::vector<double>& node_depth_m,
+                            const SceneStyle& style);
+
 /// Everything about a view that stays the same from frame to frame.
 struct FramePlan {
     FrameLayout layout;
@@ -74,6 +90,7 @@ struct FramePlan {
     std::vector<Plot> speed_plots, torque_plots;  ///< per tile
     std::vector<Plot> depth_plots;                ///< single string run: the depth-time plot
     std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
+    DepthTimeMap depth_map;                       ///< single string run: the depth-time plot's cells
     SceneStyle scene_style;
     std::string title, subtitle;
     std::vector<std::string> run_titles;          ///< per tile

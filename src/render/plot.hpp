@@ -73,6 +73,7 @@ public:
     const Rect& area() const { return area_; }
     const AxisSpec& x_axis() const { return x_; }
     const AxisSpec& y_axis() const { return y_; }
+    const PlotStyle& style() const { return style_; }
     float to_px_x(double x) const;
     float to_px_y(double y) const;
 

@@ -200,24 +200,42 @@ TEST(StringView, TwoMassSingleLayoutHasNoDepthPlot) {
     EXPECT_EQ(a.tiles[0].card, b.tiles[0].card);  // the rig card stays where it was
 }
 
-TEST(StringView, DepthTimePlotIsRevealedUpToNow) {
+TEST(StringView, DepthTimeMapShownUpToNow) {
     StringFixture f;
     const View view = f.single();
     Canvas c(1280, 720);
     const FramePlan plan = plan_frame(c, view);
-    draw_series_layer(c, view, plan);
-    const DrawList& list = c.list();
-    ASSERT_FALSE(list.reveals.empty());
-    // The heat map is the last reveal: a column of 20 cells per pixel column of the run.
-    const DrawList::Reveal& cells = list.reveals.back();
+    const DepthTimeMap& m = plan.depth_map;
     const Rect area = plan.depth_plots[0].area();
-    const float run_px = plan.depth_plots[0].to_px_x(30.0) - area.x;
-    EXPECT_NEAR(double(cells.keys.size()), 20.0 * std::round(run_px), 20.0);
-    EXPECT_EQ(cells.count_at(-1.0f), 0u);
-    const std::uint32_t half = cells.count_at(15.0f), all = cells.count_at(30.0f);
-    EXPECT_GT(half, all * 45 / 100);
-    EXPECT_LT(half, all * 55 / 100);
-    EXPECT_EQ(all, cells.index_counts.back());
+    // One column per pixel of the run, inside the axes; one to 20 cells a column (elements on
+    // one colour level merged), and the torque does vary along the pipe.
+    const std::size_t columns = m.column_keys.size();
+    EXPECT_NEAR(double(columns), plan.depth_plots[0].to_px_x(30.0) - area.x, 1.5);
+    EXPECT_TRUE(area.contains(m.extent));
+    EXPECT_GT(m.extent.x, area.x);
+    EXPECT_LT(m.extent.bottom(), area.bottom());
+    EXPECT_GE(m.cells.size(), columns);
+    EXPECT_LE(m.cells.size(), 20 * columns);
+    EXPECT_GT(double(m.cells.size()), 1.5 * double(columns));
+    for (const Rect& cell : m.cells) EXPECT_TRUE(m.extent.contains(cell));
+    EXPECT_TRUE(std::is_sorted(m.column_keys.begin(), m.column_keys.end()));
+    EXPECT_EQ(m.columns_at(-1.0f), 0u);
+    EXPECT_EQ(m.columns_at(30.0f), columns);
+    EXPECT_NEAR(double(m.columns_at(15.0f)), 0.5 * double(columns), 2.0);
+    // A frame at 15 s covers the columns after it with one background cell.
+    Canvas d(1280, 720);
+    draw_dynamic_layer(d, view, plan, 1500);
+    const DrawList& list = d.list();
+    const float cover_x = m.extent.x + float(m.columns_at(15.0f));
+    bool covered = false;
+    for (std::size_t i = 0; i + 3 < list.vertices.size(); ++i) {
+        const DrawVertex& v = list.vertices[i];
+        if (v.x == cover_x && v.y == m.extent.y && list.vertices[i + 1].x == m.extent.right() &&
+            list.vertices[i + 2].y == m.extent.bottom()) {
+            covered = true;
+        }
+    }
+    EXPECT_TRUE(covered);
 }
 
 TEST(StringView, DynamicLayerAllocatesNothingOnceWarm) {
