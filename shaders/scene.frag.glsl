@@ -9,7 +9,8 @@ in vec3 v_params;  // along, angle, material
 uniform vec3 u_pipe_color;
 uniform vec3 u_angles;  // top drive, bit, twist (rad)
 // A string run's pipe (u_string_elements > 0): kStringStations texels along the drawn pipe,
-// bit end first; r = body angle (rad), gba = the element's torque colour (scene.hpp).
+// bit end first. Row 0: r = body angle (rad), gba = the element's torque colour; row 1: r = the
+// nearest inner node's position along the pipe (-1: none) (scene.hpp).
 uniform int u_string_elements;
 uniform sampler2D u_string;
 out vec4 frag_color;
@@ -71,6 +72,12 @@ void main() {
             vec4 b = texelFetch(u_string, ivec2(i0 + 1, 0), 0);
             turn = mix(a.r, b.r, x - float(i0));
             base = (x - float(i0) < 0.5 ? a : b).gba;
+            // A faint seam at each node between elements, about a pixel wide.
+            float node = texelFetch(u_string, ivec2(int(x + 0.5), 1), 0).r;
+            float d = abs(v_params.x - node);
+            float px = max(fwidth(v_params.x), 1e-5);
+            float seam = node < 0.0 ? 0.0 : 1.0 - smoothstep(0.5 * px, 1.5 * px, d);
+            base = mix(base, base * 0.84, seam);
         }
         float body = atan(v_world.z, v_world.x) - turn;
         body = body - 6.28318530718 * floor((body + 3.14159265359) / 6.28318530718);

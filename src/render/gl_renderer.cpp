@@ -82,11 +82,11 @@ GlRenderer::GlRenderer(GlContext& context) : context_(context) {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
     // A string run's per-station angles and colours (read with texelFetch: no filtering).
-    station_texels_.assign(std::size_t{4} * kStringStations, 0.0f);
+    station_texels_.assign(std::size_t{8} * kStringStations, 0.0f);
     gl_.ActiveTexture(GL_TEXTURE1);
     gl_.GenTextures(1, &string_texture_);
     gl_.BindTexture(GL_TEXTURE_2D, string_texture_);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kStringStations, 1, 0, GL_RGBA, GL_FLOAT, station_texels_.data());
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kStringStations, 2, 0, GL_RGBA, GL_FLOAT, station_texels_.data());
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.ActiveTexture(GL_TEXTURE0);
@@ -359,10 +359,11 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
         for (std::size_t k = 0; k < std::size_t{kStringStations}; ++k) {
             station_texels_[4 * k] = stations_.turn[k];
             for (std::size_t c = 0; c < 3; ++c) station_texels_[4 * k + 1 + c] = stations_.color[k][c];
+            station_texels_[4 * (kStringStations + k)] = stations_.seam[k];
         }
         gl_.ActiveTexture(GL_TEXTURE1);
         gl_.BindTexture(GL_TEXTURE_2D, string_texture_);
-        gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kStringStations, 1, GL_RGBA, GL_FLOAT, station_texels_.data());
+        gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kStringStations, 2, GL_RGBA, GL_FLOAT, station_texels_.data());
         gl_.ActiveTexture(GL_TEXTURE0);
     }
     gl_.BindVertexArray(scene_vertex_array_);

@@ -69,7 +69,7 @@ private:
     GLint scene_view_projection_ = -1, scene_angles_ = -1, scene_pipe_color_ = -1;
     GLint scene_string_elements_ = -1, scene_string_ = -1;
     GLuint atlas_texture_ = 0;
-    GLuint string_texture_ = 0;  // kStringStations x 1 RGBA32F on texture unit 1
+    GLuint string_texture_ = 0;  // kStringStations x 2 RGBA32F on texture unit 1
     StringStations stations_;
     std::vector<float> station_texels_;
     std::uint64_t atlas_version_ = 0;

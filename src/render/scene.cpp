@@ -231,6 +231,9 @@ void string_stations(const SceneState& state, const SceneStyle& style, StringSta
         out.turn[at] = static_cast<float>(bit + below + f * st.element_twist[element - 1]);
         const Color c = torque_color(st.element_torque[element - 1], style);
         out.color[at] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+        // The nearer of the element's two nodes, unless it is the top drive's or the bit's.
+        const int node = (depth - top < bottom - depth) ? element - 1 : element;
+        out.seam[at] = node > 0 && node < n ? static_cast<float>(1.0 - st.node_depth_m[node] / length) : -1.0f;
     }
 }
 

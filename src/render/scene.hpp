@@ -141,6 +141,9 @@ struct StringStations {
     std::array<float, kStringStations> turn{};
     /// Torque colour of the element the station lies in, sRGB in [0, 1].
     std::array<std::array<float, 3>, kStringStations> color{};
+    /// Position along the drawn pipe (0 bit end .. 1 top) of the inner node nearest the
+    /// station, where the shader draws a seam between elements; -1 with no inner node.
+    std::array<float, kStringStations> seam{};
 };
 /// Fills `out` from state.string (which must have elements > 0).
 void string_stations(const SceneState& state, const SceneStyle& style, StringStations& out);

@@ -50,6 +50,12 @@ TEST(StringStations, EndsMeetTheMarksAndAnglesFollowTheNodes) {
         EXPECT_FLOAT_EQ(st.color[std::size_t(k)][0], c.r / 255.0f) << "station " << k;
         EXPECT_FLOAT_EQ(st.color[std::size_t(k)][2], c.b / 255.0f) << "station " << k;
     }
+    // Seams at the inner nodes only (100, 300 and 600 m: along 0.9, 0.7, 0.4), the nearest.
+    EXPECT_FLOAT_EQ(st.seam[kStringStations - 1], -1.0f);  // top: the top drive's node
+    EXPECT_FLOAT_EQ(st.seam[0], -1.0f);                    // bit end: the bit's node
+    EXPECT_FLOAT_EQ(st.seam[std::size_t(0.41 * (kStringStations - 1))], 0.4f);
+    EXPECT_FLOAT_EQ(st.seam[std::size_t(0.69 * (kStringStations - 1))], 0.7f);
+    EXPECT_FLOAT_EQ(st.seam[std::size_t(0.88 * (kStringStations - 1))], 0.9f);
     // A station at 450 m (element 3) and one at 50 m (element 1) differ in colour.
     EXPECT_NE(st.color[std::size_t(0.55 * (kStringStations - 1))][1], st.color[kStringStations - 3][1]);
 }
