@@ -76,7 +76,9 @@ void main() {
             float node = texelFetch(u_string, ivec2(int(x + 0.5), 1), 0).r;
             float d = abs(v_params.x - node);
             float px = max(fwidth(v_params.x), 1e-5);
-            float seam = node < 0.0 ? 0.0 : 1.0 - smoothstep(0.5 * px, 1.5 * px, d);
+            // Only where elements are at least six pixels long: dense seams would hatch the pipe.
+            bool sparse = 1.0 / float(u_string_elements) >= 6.0 * px;
+            float seam = node < 0.0 || !sparse ? 0.0 : 1.0 - smoothstep(0.5 * px, 1.5 * px, d);
             base = mix(base, base * 0.84, seam);
         }
         float body = atan(v_world.z, v_world.x) - turn;

@@ -49,7 +49,8 @@ const Trace& trace_of(const View& view, std::size_t tile) { return view.runs[til
 std::string_view format_into(char (&buf)[48], double value, int decimals) {
     const bool negative = value < 0 && std::abs(value) >= 0.5 * std::pow(10.0, -decimals);
     int n = std::snprintf(buf, sizeof buf, "%s%.*f", negative ? "\xE2\x88\x92" : "", decimals, std::abs(value));
-    return {buf, static_cast<std::size_t>(std::max(0, n))};
+    // snprintf returns the length it wanted: never read past what it wrote.
+    return {buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1))};
 }
 
 Rect round_rect(Rect r) {

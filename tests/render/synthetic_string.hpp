@@ -4,6 +4,7 @@
 // friction) under the synthetic speed controller. It starts from rest, so the top drive's
 // first torque runs down the pipe as a wave, reflects at the stuck bit and comes back; later
 // the bit sticks and slips. Only the look of the data matters; it is not the simulator.
+#include <algorithm>
 #include <cmath>
 
 #include "sim/drill_string.hpp"
@@ -31,7 +32,8 @@ inline RunResult synthetic_string_run(const Scenario& sc, ControllerKind kind) {
     const int N = chain.elements();
     const auto n1 = static_cast<std::size_t>(N) + 1;
     const SyntheticGains g = synthetic_gains(kind);
-    const int steps_per_sample = 20;
+    // Explicit steps must resolve the stiffest element damping, d / J, which grows as N².
+    const int steps_per_sample = std::max(20, N * N / 50);
     const double dt = 1.0 / (sc.output_rate_hz * steps_per_sample);
     const double T_sb = p.mu_sb * p.W_ob * p.R_b;
     const int samples = static_cast<int>(std::lround(sc.duration_s * sc.output_rate_hz)) + 1;
