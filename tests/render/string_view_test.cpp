@@ -3,6 +3,7 @@
 // depth-time plot and its reveal (no GL).
 #include <gtest/gtest.h>
 
+#include "io/scenario_json.hpp"
 #include "render/frame.hpp"
 #include "synthetic_string.hpp"
 
@@ -260,6 +261,26 @@ TEST(StringView, DynamicLayerAllocatesNothingOnceWarm) {
         draw_dynamic_layer(c, view, plan, k);
     }
     EXPECT_EQ(c.list().vertices.capacity(), vcap);
+}
+
+// The simulator's string runs fit the renderer: element count, depths and columns agree.
+TEST(StringView, ShippedStringScenarioSimulatedFitsTheView) {
+    Scenario sc = load_scenario(std::string(STICKSLIP_SOURCE_DIR) + "/scenarios/string-nominal.json");
+    sc.duration_s = 2.0;
+    ASSERT_FALSE(sc.controllers.empty());
+    const RunResult run = simulate(sc, sc.controllers.front());
+    ASSERT_TRUE(is_string_run(run.trace));
+    const View view{&sc, {&run}, Layout::Single};
+    EXPECT_NO_THROW(validate_view(view));
+    Canvas c(1280, 720);
+    const FramePlan plan = plan_frame(c, view);
+    EXPECT_EQ(plan.node_depth_m.size(), std::size_t(run.trace.string.elements) + 1);
+    EXPECT_FALSE(plan.depth_map.cells.empty());
+    // Node angles from the twists reach the bit: phi_r - sum of the twists = phi_b.
+    const std::size_t k = run.trace.size() - 1, n = std::size_t(run.trace.string.elements);
+    double theta = run.trace.phi_r[k];
+    for (std::size_t e = 0; e < n; ++e) theta -= run.trace.string.element_twist[k * n + e];
+    EXPECT_NEAR(theta, run.trace.phi_b[k], 1e-6 * (1.0 + std::abs(run.trace.phi_b[k])));
 }
 
 }  // namespace
