@@ -139,7 +139,11 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
     s.omega_r = at(trace.omega_r, i);
     s.omega_b = at(trace.omega_b, i);
     s.twist = at(trace.twist, i);
-    s.string_torque_Nm = string_torque(plant, s.omega_r, s.omega_b, s.twist);
+    // A string run's torque at the top drive is a column of its own; the two-mass formula
+    // would be the equivalent model's, not the string's.
+    s.string_torque_Nm = trace.string.elements > 0 && i < trace.T_t.size()
+                             ? trace.T_t[i]
+                             : string_torque(plant, s.omega_r, s.omega_b, s.twist);
     s.top_torque_Nm = at(trace.T_m, i);
     s.bit_torque_Nm = at(trace.T_f, i);
     s.stuck = i < trace.stuck.size() && trace.stuck[i] != 0;
@@ -158,9 +162,6 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
     s.string.element_twist = st.element_twist.data() + i * n;
     s.string.element_torque = st.element_torque.data() + i * n;
     s.string.node_depth_m = node_depth_m.data();
-    // The torque at the top drive is a column of its own; the two-mass formula would be the
-    // equivalent model's, not the string's.
-    if (i < trace.T_t.size()) s.string_torque_Nm = trace.T_t[i];
     return s;
 }
 

@@ -36,7 +36,8 @@ struct SceneState {
 };
 
 /// Sample `index` of the trace (clamped to the last sample). The string torque comes from the
-/// plant's stiffness and damping; for a string run it is the trace's T_t.
+/// plant's stiffness and damping; for a string run it is the trace's T_t (the pipe is drawn in
+/// one colour without the node depths: pass them, below, to draw its elements).
 SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant);
 /// The same with the string's elements at that sample (node_depth_m: N + 1 depths, m, kept
 /// alive by the caller); a two-mass trace gets no string snapshot.

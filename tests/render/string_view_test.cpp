@@ -75,6 +75,8 @@ TEST(StringSceneState, TakesTheSampleOfEveryElementAndTheTopTorque) {
     EXPECT_EQ(s.string.element_twist, t.string.element_twist.data() + k * 20);
     EXPECT_EQ(s.string.node_depth_m, depth.data());
     EXPECT_DOUBLE_EQ(s.string_torque_Nm, t.T_t[k]);
+    EXPECT_DOUBLE_EQ(scene_state(t, k, sc.plant).string_torque_Nm, t.T_t[k]);  // without depths too
+    EXPECT_NE(t.T_t[k], string_torque(sc.plant, t.omega_r[k], t.omega_b[k], t.twist[k]));
     // A two-mass trace gets no snapshot and the two-mass string torque.
     const Scenario two = test::synthetic_scenario(3.0);
     const RunResult tm = test::synthetic_run(two, ControllerKind::Pid);
