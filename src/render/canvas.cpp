@@ -193,6 +193,20 @@ void Canvas::stroke_circle(Vec2 centre, float radius, float width, Color c) {
 
 void Canvas::fill_convex(std::span<const Vec2> points, Color c) { fill_convex_aa(points, c); }
 
+void Canvas::fill_cells(std::span<const Rect> cells, std::span<const Color> colors) {
+    assert(colors.size() == cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        const Rect& r = cells[i];
+        if (r.w <= 0 || r.h <= 0 || colors[i].a == 0) continue;
+        const std::uint32_t a = vertex({r.x, r.y}, colors[i]);
+        vertex({r.right(), r.y}, colors[i]);
+        vertex({r.right(), r.bottom()}, colors[i]);
+        vertex({r.x, r.bottom()}, colors[i]);
+        triangle(a, a + 1, a + 2);
+        triangle(a, a + 2, a + 3);
+    }
+}
+
 void Canvas::line(Vec2 a, Vec2 b, const Stroke& stroke) {
     const Vec2 pts[2] = {a, b};
     polyline(pts, stroke, {});

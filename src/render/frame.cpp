@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sim/controller_registry.hpp"
+#include "sim/drill_string.hpp"
 
 namespace stickslip::render {
 
@@ -49,7 +50,8 @@ const Trace& trace_of(const View& view, std::size_t tile) { return view.runs[til
 std::string_view format_into(char (&buf)[48], double value, int decimals) {
     const bool negative = value < 0 && std::abs(value) >= 0.5 * std::pow(10.0, -decimals);
     int n = std::snprintf(buf, sizeof buf, "%s%.*f", negative ? "\xE2\x88\x92" : "", decimals, std::abs(value));
-    return {buf, static_cast<std::size_t>(std::max(0, n))};
+    // snprintf returns the length it wanted: never read past what it wrote.
+    return {buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1))};
 }
 
 Rect round_rect(Rect r) {
@@ -89,7 +91,27 @@ void validate_view(const View& view) {
         for (const std::vector<double>* v : {&t.omega_r, &t.omega_b, &t.twist, &t.phi_r, &t.phi_b, &t.T_m, &t.T_f}) {
             if (v->size() != n) throw InvalidView("run " + std::to_string(i) + ": trace columns differ in length");
         }
+        if (!is_string_run(t)) continue;
+        const std::string run_name = "run " + std::to_string(i);
+        if (!view.scenario->string) throw InvalidView(run_name + " has string samples but the scenario has no string");
+        const auto e = static_cast<std::size_t>(t.string.elements);
+        const std::size_t nodes = string_node_depths(*view.scenario).size();
+        if (nodes != e + 1) {
+            throw InvalidView(run_name + " has " + std::to_string(e) + " string elements, the scenario's chain " +
+                              std::to_string(nodes - 1));
+        }
+        if (t.string.element_twist.size() != n * e || t.string.element_torque.size() != n * e ||
+            t.T_t.size() != n) {
+            throw InvalidView(run_name + ": string columns (element twist, torque, T_t) differ in length");
+        }
     }
+}
+
+bool is_string_run(const Trace& trace) { return trace.string.elements > 0; }
+
+std::vector<double> string_node_depths(const Scenario& scenario) {
+    if (!scenario.string) return {};
+    return build_chain(*scenario.string, scenario.plant).depth_m;
 }
 
 FrameScales frame_scales(const View& view) {
@@ -105,6 +127,12 @@ FrameScales frame_scales(const View& view) {
         extend(torque_lo, torque_hi, t.T_m);
         extend(torque_lo, torque_hi, t.T_f);
         const PlantParams& p = view.scenario->plant;
+        if (is_string_run(t)) {
+            // The colour map spans every element's torque, the top drive's included.
+            extend(string_lo, string_hi, t.string.element_torque);
+            extend(string_lo, string_hi, t.T_t);
+            continue;
+        }
         for (std::size_t i = 0; i < t.size(); ++i) {
             const double tt = string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
             if (!std::isfinite(tt)) continue;
@@ -124,7 +152,7 @@ FrameScales frame_scales(const View& view) {
     return s;
 }
 
-FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
+FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel) {
     FrameLayout L;
     L.layout = layout;
     L.width = width;
@@ -147,6 +175,27 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
         const float px = c.right() + m;
         const float pw = width - px - m;
         const float gap = std::round(12 * u);
+        if (depth_panel) {
+            // Three cards sharing one time axis: speeds and torques compact (no time labels),
+            // the depth-time plot largest, at the bottom with the time axis.
+            const float g = std::round(10 * u);
+            const float avail = c.h - 2 * g;
+            const float sh = std::floor(avail * 0.28f);
+            t.speed_card = round_rect({px, top, pw, sh});
+            t.torque_card = round_rect({px, t.speed_card.bottom() + g, pw, sh});
+            t.depth_card = round_rect({px, t.torque_card.bottom() + g, pw, c.bottom() - t.torque_card.bottom() - g});
+            const auto compact = [u](const Rect& card) {
+                return round_rect({card.x + 14 * u, card.y + 36 * u, card.w - 28 * u, card.h - 42 * u});
+            };
+            t.speed_plot = compact(t.speed_card);
+            t.torque_plot = compact(t.torque_card);
+            t.depth_plot = round_rect({t.depth_card.x + 14 * u, t.depth_card.y + 40 * u, t.depth_card.w - 28 * u,
+                                       t.depth_card.h - 46 * u});
+            t.depth_colorbar = round_rect({t.depth_card.right() - 16 * u - 52 * u - 130 * u, t.depth_card.y + 17 * u,
+                                           130 * u, 10 * u});
+            L.tiles.push_back(t);
+            return L;
+        }
         const float ph = std::floor((c.h - gap) * 0.5f);
         t.speed_card = round_rect({px, top, pw, ph});
         t.torque_card = round_rect({px, top + ph + gap, pw, c.h - ph - gap});
@@ -188,9 +237,14 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles) {
 FramePlan plan_frame(const Canvas& canvas, const View& view) {
     FramePlan plan;
     plan.scales = frame_scales(view);
-    plan.layout = frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()));
-    const float u = plan.layout.unit;
     const Scenario& sc = *view.scenario;
+    bool any_string = false;
+    for (const RunResult* run : view.runs) any_string = any_string || is_string_run(run->trace);
+    if (any_string) plan.node_depth_m = string_node_depths(sc);
+    const bool depth_panel = view.layout == Layout::Single && any_string;
+    plan.layout =
+        frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()), depth_panel);
+    const float u = plan.layout.unit;
     plan.title = sc.title.empty() ? sc.name : sc.title;
     char buf[160];
     if (sc.drive.open_loop) {
@@ -212,6 +266,9 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
     plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
     plan.scene_style.background = ui::card;
+    // String runs: filled contours, five levels per colour-bar interval (a wave of a tenth of
+    // the range then moves a level edge along the pipe and across the depth-time plot).
+    if (any_string) plan.scene_style.torque_level_Nm = plan.scales.string_torque.step / 5.0;
 
     PlotStyle style;
     const bool quad = view.layout == Layout::Quad;
@@ -226,11 +283,28 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     if (quad) time.label.clear();
     AxisSpec time_hidden = time;
     time_hidden.tick_labels = false;
-    const float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
+    float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
+    // Depth down the string, m: 0 at the top drive at the top of the plot.
+    AxisSpec depth{nice_axis(0.0, plan.node_depth_m.empty() ? 1.0 : plan.node_depth_m.back(), 4), 1.0, "m", "depth"};
+    depth.reversed = true;
+    if (depth_panel) left = std::max(left, Plot::left_margin_for(canvas, depth, style));
     style.margin_left = left;
     for (const TileLayout& t : plan.layout.tiles) {
         PlotStyle speed_style = style, torque_style = style;
         if (quad) speed_style.margin_bottom = std::round(6 * u);
+        if (depth_panel) {
+            // The three plots share the depth plot's time axis below: no time labels here.
+            speed_style.margin_top = torque_style.margin_top = std::round(16 * u);
+            speed_style.margin_bottom = torque_style.margin_bottom = std::round(6 * u);
+            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, speed, speed_style);
+            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, torque, torque_style);
+            PlotStyle depth_style = style;
+            depth_style.grid_y = false;
+            plan.depth_plots.emplace_back(canvas, t.depth_plot, time, depth, depth_style);
+            plan.depth_map =
+                depth_time_map(view.runs[0]->trace, plan.depth_plots.back(), plan.node_depth_m, plan.scene_style);
+            continue;
+        }
         plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
         plan.torque_plots.emplace_back(canvas, t.torque_plot, time, torque, torque_style);
     }
@@ -269,14 +343,28 @@ void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
     c.text({x, L.header.y + std::round((quad ? 42 : 48) * u)}, plan.subtitle, sub);
 }
 
+// Colour levels of the string's torque map (string runs), or 0 for a continuous one.
+int torque_levels(const FramePlan& plan) {
+    const SceneStyle& s = plan.scene_style;
+    if (s.torque_level_Nm <= 0) return 0;
+    return static_cast<int>(std::lround((s.torque_max_Nm - s.torque_min_Nm) / s.torque_level_Nm));
+}
+
 void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& t) {
     const float u = plan.layout.unit;
     const Rect& r = t.colorbar;
     const NiceAxis& a = plan.scales.string_torque;
-    const int slices = std::max(8, static_cast<int>(r.h / 4));
+    const int levels = torque_levels(plan);
+    const int slices = levels > 0 ? levels : std::max(8, static_cast<int>(r.h / 4));
     for (int i = 0; i < slices; ++i) {
         const float t0 = float(i) / slices, t1 = float(i + 1) / slices;
         const float y0 = r.bottom() - r.h * t1, y1 = r.bottom() - r.h * t0;
+        if (levels > 0) {
+            // One flat step per level, on whole pixels so the steps tile.
+            const Color level = torque_colormap((i + 0.5f) / slices);
+            c.fill_rect({r.x, std::round(y0), r.w, std::round(y1) - std::round(y0)}, level);
+            continue;
+        }
         c.fill_rect_gradient({r.x, std::floor(y0), r.w, std::ceil(y1) - std::floor(y0)}, torque_colormap(t1),
                              torque_colormap(t0));
     }
@@ -305,13 +393,19 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
     c.text({cx, r.bottom() + 20 * u}, plan.scales.torque_unit, title);
 }
 
-void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan) {
+// A horizontal colour bar at r: min and max (with the unit) at its ends, `label` (if any)
+// before them.
+void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan, const Rect& r, const char* label) {
     const float u = plan.layout.unit;
-    const Rect& r = plan.layout.colorbar;
     const NiceAxis& a = plan.scales.string_torque;
-    const int slices = std::max(8, static_cast<int>(r.w / 2));
+    const int levels = torque_levels(plan);
+    const int slices = levels > 0 ? levels : std::max(8, static_cast<int>(r.w / 2));
     for (int i = 0; i < slices; ++i) {
         const float x0 = r.x + r.w * float(i) / slices, x1 = r.x + r.w * float(i + 1) / slices;
+        if (levels > 0) {
+            c.fill_rect({std::round(x0), r.y, std::round(x1) - std::round(x0), r.h}, torque_colormap((i + 0.5f) / slices));
+            continue;
+        }
         c.fill_rect({std::floor(x0), r.y, std::ceil(x1) - std::floor(x0), r.h}, torque_colormap((i + 0.5f) / slices));
     }
     c.stroke_rect(r.inset(-1), 1, ui::card_border);
@@ -326,9 +420,26 @@ void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan) {
     c.text({r.x - 5 * u, cy}, format_number(a.min / scale, decimals), ts);
     ts.halign = HAlign::Left;
     c.text({r.right() + 5 * u, cy}, format_number(a.max / scale, decimals) + " " + plan.scales.torque_unit, ts);
+    if (!label) return;
     ts.halign = HAlign::Right;
     const float label_x = r.x - 5 * u - c.text_width(format_number(a.min / scale, decimals), ts) - 8 * u;
-    c.text({label_x, cy}, "String torque", ts);
+    c.text({label_x, cy}, label, ts);
+}
+
+// The depth-time card of a string run: title, what the colours are, the colour bar.
+void draw_depth_card(Canvas& c, const FramePlan& plan, const TileLayout& t, const TextStyle& card_title) {
+    const float u = plan.layout.unit;
+    draw_card(c, t.depth_card, u);
+    const Vec2 at{t.depth_card.x + 16 * u, t.depth_card.y + 27 * u};
+    const char* title = "String torque along the pipe";
+    c.text(at, title, card_title);
+    TextStyle note = card_title;
+    note.face = FontFace::Regular;
+    note.size = std::round(12 * u);
+    note.color = ui::muted;
+    note.subscripts = true;
+    c.text({at.x + c.text_width(title, card_title) + 8 * u, at.y}, "T_i by depth and time", note);
+    draw_colorbar_horizontal(c, plan, t.depth_colorbar, nullptr);
 }
 
 }  // namespace
@@ -375,16 +486,27 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         TextStyle caption;
         caption.size = std::round(11 * u * 2) / 2;
         caption.color = ui::muted;
-        c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
-               "Schematic: string shortened (real ones are km long); twist to scale.", caption);
-        c.text({t.speed_card.x + 16 * u, t.speed_card.y + 27 * u}, "Speeds", card_title);
-        c.text({t.torque_card.x + 16 * u, t.torque_card.y + 27 * u}, "Torques", card_title);
+        const bool depth_panel = !plan.depth_plots.empty();
+        if (depth_panel) {
+            char line[160];
+            std::snprintf(line, sizeof line, "Schematic: %g m of pipe in %d elements, drawn shortened.",
+                          plan.node_depth_m.back(), static_cast<int>(plan.node_depth_m.size()) - 1);
+            c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u}, line, caption);
+        } else {
+            c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
+                   "Schematic: string shortened (real ones are km long); twist to scale.", caption);
+        }
+        // Compact cards (string runs) put their titles higher.
+        const float title_dy = (depth_panel ? 24 : 27) * u, legend_dy = (depth_panel ? 19 : 22) * u;
+        c.text({t.speed_card.x + 16 * u, t.speed_card.y + title_dy}, "Speeds", card_title);
+        c.text({t.torque_card.x + 16 * u, t.torque_card.y + title_dy}, "Torques", card_title);
         const auto sl = speed_legend(u, !view.scenario->drive.open_loop);
         const auto tl = torque_legend(u);
-        Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + 22 * u}, sl, legend_font,
+        Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + legend_dy}, sl, legend_font,
                           ui::text_secondary, HAlign::Right);
-        Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + 22 * u}, tl, legend_font,
+        Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + legend_dy}, tl, legend_font,
                           ui::text_secondary, HAlign::Right);
+        if (depth_panel) draw_depth_card(c, plan, t, card_title);
     } else {
         auto entries = speed_legend(u, !view.scenario->drive.open_loop);
         const std::size_t first_torque = entries.size();
@@ -394,7 +516,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         entries[first_torque].stroke.width = entries[first_torque + 1].stroke.width = 1.5f * u;
         Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
                           ui::text_secondary, HAlign::Left);
-        draw_colorbar_horizontal(c, plan);
+        draw_colorbar_horizontal(c, plan, L.colorbar, "String torque");
         for (std::size_t i = 0; i < L.tiles.size(); ++i) {
             const TileLayout& t = L.tiles[i];
             draw_card(c, t.card, u);
@@ -405,6 +527,58 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         plan.speed_plots[i].draw_axes(c);
         plan.torque_plots[i].draw_axes(c);
     }
+    for (const Plot& p : plan.depth_plots) p.draw_axes(c);
+    // The whole depth-time map; each frame covers the columns after "now".
+    if (!plan.depth_map.cells.empty()) c.fill_cells(plan.depth_map.cells, plan.depth_map.colors);
+}
+
+std::size_t DepthTimeMap::columns_at(float now) const {
+    return static_cast<std::size_t>(std::upper_bound(column_keys.begin(), column_keys.end(), now) - column_keys.begin());
+}
+
+DepthTimeMap depth_time_map(const Trace& t, const Plot& p, const std::vector<double>& depth, const SceneStyle& style) {
+    DepthTimeMap m;
+    const auto n = static_cast<std::size_t>(t.string.elements);
+    if (n == 0 || depth.size() != n + 1 || t.size() == 0) return m;
+    // Inside the axes: right of the y axis line, above the x axis line.
+    const Rect& a = p.area();
+    const float top = a.y, bottom = a.bottom() - 1;
+    std::vector<float> rows(n + 1);
+    for (std::size_t e = 0; e <= n; ++e) rows[e] = std::clamp(std::round(p.to_px_y(depth[e])), top, bottom);
+    const int first_x = static_cast<int>(std::max(std::round(p.to_px_x(t.t_s.front())), a.x + 1));
+    const int end_x = std::max(static_cast<int>(std::round(p.to_px_x(t.t_s.back()))), first_x + 1);
+    const double s_per_px = (p.x_axis().range.max - p.x_axis().range.min) / double(a.w);
+    std::vector<double> mean(n);
+    std::size_t first = 0;
+    for (int x = first_x; x < end_x; ++x) {
+        // The samples whose time falls in this column (the last column takes the rest).
+        const double t_end = p.x_axis().range.min + (x + 1 - a.x) * s_per_px;
+        std::size_t last = first;
+        while (last < t.size() && (t.t_s[last] < t_end || x + 1 == end_x)) ++last;
+        std::size_t from = first, to = last;
+        if (to == from) {  // fewer samples than columns: the nearest one
+            from = std::min(first, t.size() - 1);
+            to = from + 1;
+        }
+        std::fill(mean.begin(), mean.end(), 0.0);
+        for (std::size_t k = from; k < to; ++k) {
+            for (std::size_t e = 0; e < n; ++e) mean[e] += t.string.element_torque[k * n + e];
+        }
+        for (double& v : mean) v /= double(to - from);
+        // Neighbouring elements on one colour level make one cell (fewer triangles).
+        for (std::size_t e = 0; e < n;) {
+            const Color color = torque_color(mean[e], style);
+            std::size_t end = e + 1;
+            while (end < n && torque_color(mean[end], style) == color) ++end;
+            m.cells.push_back({float(x), rows[e], 1.0f, rows[end] - rows[e]});
+            m.colors.push_back(color);
+            e = end;
+        }
+        m.column_keys.push_back(static_cast<float>(t.t_s[to - 1]));
+        first = last;
+    }
+    m.extent = {float(first_x), top, float(end_x - first_x), rows[n] - top};
+    return m;
 }
 
 void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
@@ -445,6 +619,23 @@ void draw_badge(Canvas& c, const Rect& anchor, bool stuck, float u, float font) 
     const Rect r{anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
     c.fill_rounded_rect(r, h * 0.5f, stuck ? palette::stick : palette::slip);
     c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
+}
+
+// The depth-time map is drawn whole in the static layer; the columns not yet reached are
+// covered here with the plot's background and its vertical grid lines, as the empty plot shows
+// them (one rectangle a frame instead of the map's cells).
+void cover_depth_map_after(Canvas& c, const Plot& p, const DepthTimeMap& m, float now) {
+    const float x = m.extent.x + float(m.columns_at(now));
+    if (x >= m.extent.right()) return;
+    const Rect cover{x, m.extent.y, m.extent.right() - x, m.extent.h};
+    const PlotStyle& style = p.style();
+    c.fill_cells(std::span<const Rect>(&cover, 1), std::span<const Color>(&style.background, 1));
+    if (!style.grid_x) return;
+    for (double tick : p.x_axis().range.ticks) {
+        const float px = std::floor(p.to_px_x(tick)) + 0.5f;
+        if (std::abs(px - p.area().x) < 1.0f || px < cover.x || px > cover.right()) continue;
+        c.line({px, cover.y}, {px, cover.bottom()}, {style.line_width, style.grid});
+    }
 }
 
 void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u, bool quad) {
@@ -501,9 +692,13 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const TileLayout& tile = L.tiles[i];
         const Trace& t = trace_of(view, i);
         const std::size_t k = std::min(sample, t.size() - 1);
-        const SceneState state = scene_state(t, k, view.scenario->plant);
+        const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
+        if (i < plan.depth_plots.size()) {
+            cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
+            plan.depth_plots[i].draw_cursor(c, t.t_s[k], ui::cursor, std::max(1.0f, u));
+        }
         draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {

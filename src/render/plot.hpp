@@ -30,6 +30,7 @@ struct AxisSpec {
     std::string label;          ///< e.g. "time", drawn with the unit: "time (s)"
     bool tick_labels = true;
     bool categorical = false;   ///< groups of bars: no numeric ticks or vertical grid
+    bool reversed = false;      ///< y only: the maximum at the bottom (depth down)
 };
 
 struct PlotStyle {
@@ -72,6 +73,7 @@ public:
     const Rect& area() const { return area_; }
     const AxisSpec& x_axis() const { return x_; }
     const AxisSpec& y_axis() const { return y_; }
+    const PlotStyle& style() const { return style_; }
     float to_px_x(double x) const;
     float to_px_y(double y) const;
 

@@ -139,10 +139,29 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
     s.omega_r = at(trace.omega_r, i);
     s.omega_b = at(trace.omega_b, i);
     s.twist = at(trace.twist, i);
-    s.string_torque_Nm = string_torque(plant, s.omega_r, s.omega_b, s.twist);
+    // A string run's torque at the top drive is a column of its own; the two-mass formula
+    // would be the equivalent model's, not the string's.
+    s.string_torque_Nm = trace.string.elements > 0 && i < trace.T_t.size()
+                             ? trace.T_t[i]
+                             : string_torque(plant, s.omega_r, s.omega_b, s.twist);
     s.top_torque_Nm = at(trace.T_m, i);
     s.bit_torque_Nm = at(trace.T_f, i);
     s.stuck = i < trace.stuck.size() && trace.stuck[i] != 0;
+    return s;
+}
+
+SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant,
+                       const std::vector<double>& node_depth_m) {
+    SceneState s = scene_state(trace, index, plant);
+    const StringTrace& st = trace.string;
+    const auto n = static_cast<std::size_t>(std::max(st.elements, 0));
+    if (n == 0 || trace.size() == 0 || node_depth_m.size() != n + 1) return s;
+    const std::size_t i = std::min(index, trace.size() - 1);
+    if (st.element_twist.size() < (i + 1) * n || st.element_torque.size() < (i + 1) * n) return s;
+    s.string.elements = st.elements;
+    s.string.element_twist = st.element_twist.data() + i * n;
+    s.string.element_torque = st.element_torque.data() + i * n;
+    s.string.node_depth_m = node_depth_m.data();
     return s;
 }
 
@@ -167,6 +186,12 @@ Color torque_colormap(float t) {
 Color torque_color(double torque_Nm, const SceneStyle& style) {
     const double span = style.torque_max_Nm - style.torque_min_Nm;
     const double t = span > 0 ? (torque_Nm - style.torque_min_Nm) / span : 0.0;
+    if (style.torque_level_Nm > 0 && span > 0) {
+        // The level's middle colour; levels = span / width, rounded (the width divides the span).
+        const double levels = std::max(1.0, std::round(span / style.torque_level_Nm));
+        const double level = std::clamp(std::floor(t * levels), 0.0, levels - 1);
+        return torque_colormap(static_cast<float>((level + 0.5) / levels));
+    }
     return torque_colormap(static_cast<float>(t));
 }
 
@@ -182,6 +207,35 @@ SceneAngles scene_angles(const SceneState& state) {
     // The helix joins the two marks exactly: the twist drawn is phi_r - phi_b itself.
     a.twist = static_cast<float>(state.phi_r - state.phi_b);
     return a;
+}
+
+void string_stations(const SceneState& state, const SceneStyle& style, StringStations& out) {
+    const StringSnapshot& st = state.string;
+    const int n = st.elements;
+    const double length = st.node_depth_m[n];
+    double bit = std::fmod(state.phi_b, kTwoPi);
+    if (bit < 0) bit += kTwoPi;
+    // Walk up from the bit: `element` (1..N) holds the station's depth, `below` is the twist of
+    // the elements under it (theta of its bottom node minus theta_N), in double.
+    int element = n;
+    double below = 0.0;
+    for (int k = 0; k < kStringStations; ++k) {
+        const double along = double(k) / double(kStringStations - 1);
+        const double depth = (1.0 - along) * length;
+        while (element > 1 && depth < st.node_depth_m[element - 1]) {
+            below += st.element_twist[element - 1];
+            --element;
+        }
+        const double top = st.node_depth_m[element - 1], bottom = st.node_depth_m[element];
+        const double f = bottom > top ? std::clamp((bottom - depth) / (bottom - top), 0.0, 1.0) : 1.0;
+        const auto at = static_cast<std::size_t>(k);
+        out.turn[at] = static_cast<float>(bit + below + f * st.element_twist[element - 1]);
+        const Color c = torque_color(st.element_torque[element - 1], style);
+        out.color[at] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+        // The nearer of the element's two nodes, unless it is the top drive's or the bit's.
+        const int node = (depth - top < bottom - depth) ? element - 1 : element;
+        out.seam[at] = node > 0 && node < n ? static_cast<float>(1.0 - st.node_depth_m[node] / length) : -1.0f;
+    }
 }
 
 SceneMesh build_rig_mesh(SceneDetail detail) {
