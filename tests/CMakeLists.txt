@@ -34,6 +34,14 @@ if(TARGET test_fault)
     target_compile_definitions(test_fault PRIVATE STICKSLIP_HAVE_RENDER=1)
   endif()
 endif()
+if(STICKSLIP_RENDER)
+  # Which libraries each command loads: no OSMesa or FFmpeg for the commands that draw nothing
+  # (issue 11); the module found beside the executable and after `cmake --install`.
+  add_test(NAME cli_lazy_loading
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lazy_loading_test.sh $<TARGET_FILE:stickslip>
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(cli_lazy_loading PROPERTIES TIMEOUT 300)
+endif()
 stickslip_test_dir(map stickslip_map)
 if(TARGET test_map)
   add_dependencies(test_map stickslip)  # the CLI tests run the built binary

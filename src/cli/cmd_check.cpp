@@ -9,6 +9,7 @@
 #include "check/junit.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/draw_module.hpp"
 #include "io/atomic_file.hpp"
 #include "io/interrupt.hpp"
 #include "run/runner.hpp"
@@ -16,19 +17,11 @@
 namespace stickslip::cli {
 namespace {
 
-struct CheckArgs {
-    std::string check_file;
-    std::string baseline;
-    std::string out;
-    std::string junit;
-    bool update = false;
-    int threads = 0;
-};
-
 const char* verdict(const check::ItemResult& r, bool update) {
     if (update) return r.passed ? (r.update_note == "kept" ? "KEEP " : "WRITE") : "FAIL ";
     return r.passed ? "PASS " : (r.missing ? "MISS " : "FAIL ");
 }
+}  // namespace
 
 int run_check(const CheckArgs& a) {
     const PolledInterrupts polled;  // the runner polls the flag
@@ -80,25 +73,6 @@ int run_check(const CheckArgs& a) {
     std::fflush(stdout);
     if (!a.junit.empty()) write_file_atomically(a.junit, check::junit_xml(spec, summary));
     return failed ? kExitFailure : 0;
-}
-
-}  // namespace
-
-void add_check_command(CLI::App& app, std::function<int()>& action) {
-    auto a = std::make_shared<CheckArgs>();
-    CLI::App* cmd = app.add_subcommand(
-        "check", "Check frames, report pages and metrics against committed baselines (golden images, for CI)");
-    cmd->add_option("check", a->check_file, "Check file (JSON): scenarios, their frames, pages and metric tolerances")
-        ->required();
-    cmd->add_option("--baseline", a->baseline, "Baseline folder (written by --update)")->required();
-    auto* update = cmd->add_flag("--update", a->update,
-                                 "Write the actual results as the new baselines (atomically; items within tolerance keep their files)");
-    auto* out = cmd->add_option("--out", a->out, "Folder for the actual, expected and diff images of failing items (default: DIR-diff beside the baseline folder)");
-    update->excludes(out);
-    cmd->add_option("--junit", a->junit, "Also write the results as JUnit XML (GitLab, GitHub Actions, Jenkins)");
-    cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core; the results do not depend on it)")
-        ->check(CLI::Range(0, 256));
-    cmd->callback([a, &action] { action = [a] { return run_check(*a); }; });
 }
 
 }  // namespace stickslip::cli

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cli/commands.hpp"
+#include "cli/draw_module.hpp"
 #include "cli/view_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
@@ -10,15 +10,6 @@
 #include "render/image.hpp"
 
 namespace stickslip::cli {
-namespace {
-
-struct FrameArgs {
-    ViewOptions view;
-    double time_s = 0.0;
-    std::string out;
-    int fps = 30;
-    double speed = 1.0;
-};
 
 int run_frame(const FrameArgs& a) {
     const auto [width, height] = parse_size(a.view.size);
@@ -38,19 +29,6 @@ int run_frame(const FrameArgs& a) {
     render::write_png(a.out, renderer.render(prepared->view, sample));
     std::fprintf(stderr, "wrote %s (t = %.3f s, %dx%d)\n", a.out.c_str(), sample / prepared->trace_rate_hz(), width, height);
     return 0;
-}
-
-}  // namespace
-
-void add_frame_command(CLI::App& app, std::function<int()>& action) {
-    auto a = std::make_shared<FrameArgs>();
-    CLI::App* cmd = app.add_subcommand("frame", "Render one still (PNG): the frame the video shows at time T");
-    add_view_options(*cmd, a->view);
-    cmd->add_option("--time", a->time_s, "Simulated time of the still, s")->required();
-    cmd->add_option("--out", a->out, "Output image file (.png)")->required();
-    cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
-    cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
-    cmd->callback([a, &action] { action = [a] { return run_frame(*a); }; });
 }
 
 }  // namespace stickslip::cli

@@ -8,15 +8,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/draw_module.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
-#include "io/json_reader.hpp"
 #include "io/results.hpp"
 #include "map/map_files.hpp"
-#include "render/frame_renderer.hpp"
-#include "render/image.hpp"
-#include "report/page_map.hpp"
 
 namespace stickslip::cli {
 namespace {
@@ -100,7 +97,7 @@ void print_envelopes(const map::MapSpec& spec, const std::vector<map::RunOutcome
     std::printf("%s (%zu cells x %zu controllers)\n", spec.title.c_str(), spec.cell_count(), spec.controllers.size());
     for (std::size_t c = 0; c < spec.controllers.size(); ++c)
         std::printf("  %-11s %s\n", controller_name(spec.controllers[c].kind),
-                    report::envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
+                    draw_module().envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
 }
 
 /// map.png, map.json and map.csv in DIR (each written atomically).
@@ -108,19 +105,6 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw RuntimeFailure("cannot create " + dir.string() + ": " + ec.message());
-    constexpr int width = 1920, height = 1080;
-    render::Canvas canvas(width, height);
-    canvas.set_record_text(false);
-    report::PageHeader header;
-    header.title = spec.title;
-    header.title_subscripts = true;
-    header.subtitle = "Each cell: one " + json::format_number(spec.base.duration_s) + " s run from rest at fixed gains (" +
-                      spec.base.name + "); SSI over the last " + json::format_number(spec.base.metrics_window_s) + " s";
-    header.report_title = "stickslip map " + spec.name;
-    header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
-    report::draw_map_page(canvas, spec, runs, header);
-    render::Image image;
-    render::FrameRenderer(width, height).render(canvas, image);
     // All three under temporary names first, renamed together: never a partial set.
     const fs::path names[] = {dir / "map.png", dir / "map.json", dir / "map.csv"};
     std::vector<fs::path> temps;
@@ -132,7 +116,7 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
         }
     } cleanup{temps};
     for (const auto& n : names) temps.push_back(temporary_sibling(n));
-    render::write_png(temps[0].string(), image);
+    draw_module().write_map_png(temps[0], spec, runs);  // the renderer is loaded only now
     // After the picture: the GL renderer's memory and the JSON's are never held at once.
     write_file_atomically(temps[1], dump_json(map::map_json(spec, runs)));
     write_file_atomically(temps[2], map::map_csv(spec, runs));
@@ -211,6 +195,7 @@ int run_map_command(const MapArgs& a) {
     }
     const map::ShardRange range = a.shard.empty() ? map::ShardRange{0, 1, 0, spec.run_count()}
                                                   : parse_shard(a.shard, spec.run_count());
+    if (a.shard.empty()) find_draw_module();  // map.png needs it: fail now, not after the runs
     const std::vector<map::RunOutcome> runs =
         map::run_map(spec, range.first, range.end, run_options(a, spec, range.end - range.first));
     if (!a.shard.empty()) {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/draw_module.hpp"
 #include "cli/view_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
@@ -17,21 +17,13 @@
 namespace stickslip::cli {
 namespace {
 
-struct VideoArgs {
-    ViewOptions view;
-    std::string out;
-    int fps = 30;
-    int crf = 20;
-    std::string preset = "medium";
-    double speed = 1.0;
-};
-
 void print_progress(int done, int total, double elapsed) {
     const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
     const double left = rate > 0.0 ? (total - done) / rate : 0.0;
     std::fprintf(stderr, "\rvideo: frame %d/%d  %.0f frames/s  %.0f s left   ", done, total, rate, left);
     if (done == total) std::fputc('\n', stderr);
 }
+}  // namespace
 
 int run_video(const VideoArgs& a) {
     const auto [width, height] = parse_size(a.view.size);
@@ -65,20 +57,6 @@ int run_video(const VideoArgs& a) {
     video::encode_video(settings, a.out, frames, render_frame, progress, &interrupt_flag());
     std::fprintf(stderr, "wrote %s (%d frames, %dx%d, %.1f s)\n", a.out.c_str(), frames, width, height, frames / double(a.fps));
     return 0;
-}
-
-}  // namespace
-
-void add_video_command(CLI::App& app, std::function<int()>& action) {
-    auto a = std::make_shared<VideoArgs>();
-    CLI::App* cmd = app.add_subcommand("video", "Render a scenario's runs as an H.264 MP4 video (rig, live plots)");
-    add_view_options(*cmd, a->view);
-    cmd->add_option("--out", a->out, "Output video file (.mp4)")->required();
-    cmd->add_option("--fps", a->fps, "Frames per second (default 30)");
-    cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
-    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
-    cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
-    cmd->callback([a, &action] { action = [a] { return run_video(*a); }; });
 }
 
 }  // namespace stickslip::cli

@@ -1,26 +1,16 @@
 #pragma once
 // What `video` and `frame` share: which runs to show, at what size, and the mapping from
 // video time to trace samples (so a still is the very frame the video has at that time).
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli/view_args.hpp"
 #include "render/frame_renderer.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip::cli {
-
-struct ViewOptions {
-    std::string scenario_file;
-    std::string controller;  ///< one run (single layout)
-    bool quad = false;       ///< all runs of the scenario (quad layout)
-    std::string size = "1280x720";
-};
-
-/// Adds the scenario argument, --controller, --quad and --size to a subcommand.
-void add_view_options(CLI::App& cmd, ViewOptions& options);
 
 /// Parses "WxH" and checks it with the renderer (even sizes, 64..8192): InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

@@ -1,0 +1,64 @@
+// The command lines of the commands that draw (frame, video, report, check). They are
+// parsed here, so that --help and a bad flag need no renderer; the work runs in the
+// drawing module (draw_module.hpp), opened only once the command line is good.
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/draw_module.hpp"
+
+namespace stickslip::cli {
+
+void add_frame_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<FrameArgs>();
+    CLI::App* cmd = app.add_subcommand("frame", "Render one still (PNG): the frame the video shows at time T");
+    add_view_options(*cmd, a->view);
+    cmd->add_option("--time", a->time_s, "Simulated time of the still, s")->required();
+    cmd->add_option("--out", a->out, "Output image file (.png)")->required();
+    cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
+    cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
+    cmd->callback([a, &action] { action = [a] { return draw_module().frame(*a); }; });
+}
+
+void add_video_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<VideoArgs>();
+    CLI::App* cmd = app.add_subcommand("video", "Render a scenario's runs as an H.264 MP4 video (rig, live plots)");
+    add_view_options(*cmd, a->view);
+    cmd->add_option("--out", a->out, "Output video file (.mp4)")->required();
+    cmd->add_option("--fps", a->fps, "Frames per second (default 30)");
+    cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
+    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
+    cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
+    cmd->callback([a, &action] { action = [a] { return draw_module().video(*a); }; });
+}
+
+void add_report_command(CLI::App& app, std::function<int()>& action) {
+    auto args = std::make_shared<ReportArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "report", "Build the controller comparison report: pages (PNG), videos (MP4), data and index.html");
+    cmd->add_option("report", args->report,
+                    "Report file (JSON; default: reports/paper.json of the source tree, the paper's report)");
+    cmd->add_option("--out", args->out, "Output folder (created, or an earlier report there replaced)")->required();
+    cmd->add_option("--preview", args->preview,
+                    "Also write the README stills (quad-video.png, report-page.png; 960x540) into this folder");
+    cmd->add_flag("--no-videos", args->no_videos, "Leave the videos out (pages, data and index.html only)");
+    cmd->callback([args, &action] { action = [args] { return draw_module().report(*args); }; });
+}
+
+void add_check_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<CheckArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "check", "Check frames, report pages and metrics against committed baselines (golden images, for CI)");
+    cmd->add_option("check", a->check_file, "Check file (JSON): scenarios, their frames, pages and metric tolerances")
+        ->required();
+    cmd->add_option("--baseline", a->baseline, "Baseline folder (written by --update)")->required();
+    auto* update = cmd->add_flag("--update", a->update,
+                                 "Write the actual results as the new baselines (atomically; items within tolerance keep their files)");
+    auto* out = cmd->add_option("--out", a->out, "Folder for the actual, expected and diff images of failing items (default: DIR-diff beside the baseline folder)");
+    update->excludes(out);
+    cmd->add_option("--junit", a->junit, "Also write the results as JUnit XML (GitLab, GitHub Actions, Jenkins)");
+    cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core; the results do not depend on it)")
+        ->check(CLI::Range(0, 256));
+    cmd->callback([a, &action] { action = [a] { return draw_module().check(*a); }; });
+}
+
+}  // namespace stickslip::cli

@@ -1,0 +1,22 @@
+#pragma once
+// The view flags of `video` and `frame` as parsed (no renderer needed): the executable
+// parses them, the drawing module (draw_module.hpp) uses them.
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace stickslip::cli {
+
+struct ViewOptions {
+    std::string scenario_file;
+    std::string controller;  ///< one run (single layout)
+    bool quad = false;       ///< all runs of the scenario (quad layout)
+    std::string size = "1280x720";
+};
+
+/// Adds the scenario argument, --controller, --quad and --size to a subcommand.
+void add_view_options(CLI::App& cmd, ViewOptions& options);
+
+}  // namespace stickslip::cli
