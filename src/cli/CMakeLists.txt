@@ -1,17 +1,18 @@
 # The command-line tool. Runs from the build tree: shaders and fonts are compiled in.
 #
-# Two files (issue 11; draw_module.hpp): the executable `stickslip` parses every command line
-# and runs the commands that draw nothing; the module stickslip-draw.so holds the renderer,
-# the encoder, the report and the check, with OSMesa (LLVM) and FFmpeg, and is opened only
-# by frame, video, report, check and map's map.png. Linking those libraries into the
-# executable cost every call 0.1 s of dynamic relocation, `simulate` and `--version` too.
+# Three files (issue 11; draw_module.hpp): the executable `stickslip` parses every command
+# line and runs the commands that draw nothing; stickslip-render.so (the renderer, OSMesa
+# and LLVM) is opened only by frame and map's map.png, stickslip-video.so (renderer and
+# encoder, report, check: OSMesa and FFmpeg) only by video, report and check. Linking
+# those libraries into the executable cost every call 0.1 s of dynamic relocation,
+# `simulate` and `--version` too.
 include(GNUInstallDirs)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# In the module: the bodies of the drawing commands.
+# In the modules: the bodies of the drawing commands.
 set(draw_sources cmd_frame.cpp cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp map_picture.cpp
-    draw_module.cpp)
-list(TRANSFORM draw_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-list(REMOVE_ITEM cli_sources ${draw_sources})
+    render_module.cpp video_module.cpp)
+list(TRANSFORM draw_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE draw_paths)
+list(REMOVE_ITEM cli_sources ${draw_paths})
 if(NOT STICKSLIP_RENDER)
   list(FILTER cli_sources EXCLUDE REGEX "/(cmd_map|draw_commands|draw_loader|view_args)\\.cpp$")
 endif()
@@ -24,10 +25,10 @@ if(NOT STICKSLIP_RENDER)
   return()
 endif()
 
-# The executable: what the module takes from it (the simulation, io, the runner, maps, the
-# paper's claims) whole, and exported, so that both share one copy and one state (the
+# The executable: what the modules take from it (the simulation, io, the runner, maps, the
+# paper's claims) whole, and exported, so that all share one copy and one state (the
 # interrupt flag, the files to remove on a signal). Only names in namespace stickslip are
-# exported; the module is loaded with RTLD_NOW, so a missing one fails at load, by name.
+# exported; the modules are loaded with RTLD_NOW, so a missing one fails at load, by name.
 set(shared_with_module stickslip_sim stickslip_io stickslip_run stickslip_map stickslip_paper)
 target_link_libraries(stickslip PRIVATE ${shared_with_module})
 # Whole: one --whole-archive group (CMake's WHOLE_ARCHIVE feature repeats archives that
@@ -37,30 +38,46 @@ target_link_options(stickslip PRIVATE "LINKER:--whole-archive" ${shared_archives
 target_link_options(stickslip PRIVATE "LINKER:--export-dynamic-symbol=*stickslip*")
 target_link_libraries(stickslip PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(stickslip PRIVATE STICKSLIP_HAVE_RENDER=1)
-# Where the installed module is, relative to the installed executable.
+# Where the installed modules are, relative to the installed executable.
 file(RELATIVE_PATH draw_module_dir /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/stickslip)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_DRAW_MODULE_DIR="${draw_module_dir}")
 
-# The module: the drawing commands' bodies and the drawing libraries, compiled as
-# position-independent code. Its link names those libraries' archives and system
+# The modules: the drawing commands' bodies and the drawing libraries, compiled as
+# position-independent code. Their links name those libraries' archives and system
 # libraries only, not the libraries above: those symbols stay undefined here and are
-# bound to the executable's when it is opened (two copies would mean two interrupt flags).
-set(drawing_libraries stickslip_check stickslip_report stickslip_video stickslip_render)
+# bound to the executable's when a module is opened (two copies would mean two interrupt
+# flags). The render module leaves FFmpeg out (map.png and frame need only the renderer:
+# FFmpeg's libraries alone are ~20 MB of a process's memory).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(DRAW_SYSTEM_LIBS REQUIRED IMPORTED_TARGET osmesa libavcodec libavformat libswscale libavutil)
-add_library(stickslip_draw MODULE ${draw_sources})
-set_target_properties(stickslip_draw PROPERTIES PREFIX "" OUTPUT_NAME stickslip-draw)
-target_include_directories(stickslip_draw PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(stickslip_draw PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
-# Header-only: include paths, nothing linked.
-target_link_libraries(stickslip_draw PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
-foreach(lib ${drawing_libraries})
+pkg_check_modules(OSMESA_FOR_MODULES REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV_FOR_MODULES REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+foreach(lib stickslip_check stickslip_report stickslip_video stickslip_render)
   set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(stickslip_draw PRIVATE $<TARGET_FILE:${lib}>)
-  set_property(TARGET stickslip_draw APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:${lib}>)
-  add_dependencies(stickslip_draw ${lib})
 endforeach()
-target_link_libraries(stickslip_draw PRIVATE PkgConfig::DRAW_SYSTEM_LIBS Threads::Threads)
-# `cmake --build build --target stickslip` (README, .ci/main) builds the module too.
-add_dependencies(stickslip stickslip_draw)
-install(TARGETS stickslip_draw LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stickslip)
+function(stickslip_draw_module target file)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;ARCHIVES;SYSTEM")
+  list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_library(${target} MODULE ${arg_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${file} SUFFIX ".so")
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
+  # Header-only: include paths, nothing linked.
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)
+  foreach(lib ${arg_ARCHIVES})
+    target_link_libraries(${target} PRIVATE $<TARGET_FILE:${lib}>)
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:${lib}>)
+    add_dependencies(${target} ${lib})
+  endforeach()
+  target_link_libraries(${target} PRIVATE ${arg_SYSTEM} Threads::Threads)
+  # `cmake --build build --target stickslip` (README, .ci/main) builds the modules too.
+  add_dependencies(stickslip ${target})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stickslip)
+endfunction()
+stickslip_draw_module(stickslip_render_module stickslip-render
+  SOURCES cmd_frame.cpp view_options.cpp map_picture.cpp render_module.cpp
+  ARCHIVES stickslip_report stickslip_render
+  SYSTEM PkgConfig::OSMESA_FOR_MODULES)
+stickslip_draw_module(stickslip_video_module stickslip-video
+  SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp video_module.cpp
+  ARCHIVES stickslip_check stickslip_report stickslip_video stickslip_render
+  SYSTEM PkgConfig::OSMESA_FOR_MODULES PkgConfig::LIBAV_FOR_MODULES)

@@ -97,7 +97,7 @@ void print_envelopes(const map::MapSpec& spec, const std::vector<map::RunOutcome
     std::printf("%s (%zu cells x %zu controllers)\n", spec.title.c_str(), spec.cell_count(), spec.controllers.size());
     for (std::size_t c = 0; c < spec.controllers.size(); ++c)
         std::printf("  %-11s %s\n", controller_name(spec.controllers[c].kind),
-                    draw_module().envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
+                    render_module().envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
 }
 
 /// map.png, map.json and map.csv in DIR (each written atomically).
@@ -116,7 +116,7 @@ void write_outputs(const fs::path& dir, const map::MapSpec& spec, const std::vec
         }
     } cleanup{temps};
     for (const auto& n : names) temps.push_back(temporary_sibling(n));
-    draw_module().write_map_png(temps[0], spec, runs);  // the renderer is loaded only now
+    render_module().write_map_png(temps[0], spec, runs);  // the renderer is loaded only now
     // After the picture: the GL renderer's memory and the JSON's are never held at once.
     write_file_atomically(temps[1], dump_json(map::map_json(spec, runs)));
     write_file_atomically(temps[2], map::map_csv(spec, runs));
@@ -195,7 +195,7 @@ int run_map_command(const MapArgs& a) {
     }
     const map::ShardRange range = a.shard.empty() ? map::ShardRange{0, 1, 0, spec.run_count()}
                                                   : parse_shard(a.shard, spec.run_count());
-    if (a.shard.empty()) find_draw_module();  // map.png needs it: fail now, not after the runs
+    if (a.shard.empty()) find_draw_module(kRenderModuleFile);  // map.png needs it: fail now, not after the runs
     const std::vector<map::RunOutcome> runs =
         map::run_map(spec, range.first, range.end, run_options(a, spec, range.end - range.first));
     if (!a.shard.empty()) {

@@ -1,6 +1,6 @@
 // The command lines of the commands that draw (frame, video, report, check). They are
 // parsed here, so that --help and a bad flag need no renderer; the work runs in the
-// drawing module (draw_module.hpp), opened only once the command line is good.
+// drawing modules (draw_module.hpp), opened only once the command line is good.
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -16,7 +16,7 @@ void add_frame_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--out", a->out, "Output image file (.png)")->required();
     cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
     cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
-    cmd->callback([a, &action] { action = [a] { return draw_module().frame(*a); }; });
+    cmd->callback([a, &action] { action = [a] { return render_module().frame(*a); }; });
 }
 
 void add_video_command(CLI::App& app, std::function<int()>& action) {
@@ -28,7 +28,7 @@ void add_video_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
     cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
     cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
-    cmd->callback([a, &action] { action = [a] { return draw_module().video(*a); }; });
+    cmd->callback([a, &action] { action = [a] { return video_module().video(*a); }; });
 }
 
 void add_report_command(CLI::App& app, std::function<int()>& action) {
@@ -41,7 +41,7 @@ void add_report_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--preview", args->preview,
                     "Also write the README stills (quad-video.png, report-page.png; 960x540) into this folder");
     cmd->add_flag("--no-videos", args->no_videos, "Leave the videos out (pages, data and index.html only)");
-    cmd->callback([args, &action] { action = [args] { return draw_module().report(*args); }; });
+    cmd->callback([args, &action] { action = [args] { return video_module().report(*args); }; });
 }
 
 void add_check_command(CLI::App& app, std::function<int()>& action) {
@@ -58,7 +58,7 @@ void add_check_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--junit", a->junit, "Also write the results as JUnit XML (GitLab, GitHub Actions, Jenkins)");
     cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core; the results do not depend on it)")
         ->check(CLI::Range(0, 256));
-    cmd->callback([a, &action] { action = [a] { return draw_module().check(*a); }; });
+    cmd->callback([a, &action] { action = [a] { return video_module().check(*a); }; });
 }
 
 }  // namespace stickslip::cli

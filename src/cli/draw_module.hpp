@@ -1,14 +1,15 @@
 #pragma once
-// The drawing module, stickslip-draw.so: the renderer, the video encoder, the report and
-// the check, with OSMesa (LLVM) and FFmpeg behind them. The executable parses every
-// command line and runs what draws nothing (simulate, tune, map's runs, --help) without
-// ever loading these libraries, whose relocation alone took 0.1 s per call (issue 11);
-// `frame`, `video`, `report`, `check` and map's map.png open the module on first use.
+// The drawing modules: stickslip-render.so (the renderer, OSMesa/LLVM) and
+// stickslip-video.so (renderer, encoder, report and check: OSMesa and FFmpeg). The
+// executable parses every command line and runs what draws nothing (simulate, tune, map's
+// runs, --help) without ever loading these libraries, whose relocation alone took 0.1 s
+// per call (issue 11). `frame` and map's map.png open the render module, `video`, `report`
+// and `check` the video module; a process opens at most one of them.
 //
-// The module is built with the executable and from the same sources: what it does not
-// define itself (the simulation, io, the runner, maps, the paper's claims) it takes from
-// the executable, so there is one interrupt flag, one set of temporary files to remove on
-// a signal, one type for each exception.
+// The modules are built with the executable and from the same sources: what they do not
+// define themselves (the simulation, io, the runner, maps, the paper's claims) they take
+// from the executable, so there is one interrupt flag, one set of temporary files to
+// remove on a signal, one type for each exception.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -56,14 +57,11 @@ struct CheckArgs {
     int threads = 0;
 };
 
-/// The module's entry points. Each returns the command's exit code or throws as a command
-/// does (main() maps the exceptions).
-struct DrawModule {
+/// stickslip-render.so: the renderer alone (OSMesa), for `frame` and map's map.png. Each
+/// entry returns the command's exit code or throws as a command does (main() maps that).
+struct RenderModule {
     const char* build;  ///< kDrawModuleBuild of the build that made the module
     int (*frame)(const FrameArgs&);
-    int (*video)(const VideoArgs&);
-    int (*report)(const ReportArgs&);
-    int (*check)(const CheckArgs&);
     /// The map page (1920x1080 PNG) of `runs` into `file`.
     void (*write_map_png)(const std::filesystem::path& file, const map::MapSpec& spec,
                           const std::vector<map::RunOutcome>& runs);
@@ -71,24 +69,35 @@ struct DrawModule {
     std::string (*envelope_summary)(const map::MapSpec& spec, const map::Envelope& envelope);
 };
 
-/// The module and the executable must come from the same build (the entry points pass C++
-/// objects). Bump the number when DrawModule or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw module 1";
+/// stickslip-video.so: the renderer and the encoder (OSMesa, FFmpeg), for the commands
+/// that make videos or may (report, check).
+struct VideoModule {
+    const char* build;  ///< kDrawModuleBuild of the build that made the module
+    int (*video)(const VideoArgs&);
+    int (*report)(const ReportArgs&);
+    int (*check)(const CheckArgs&);
+};
 
-/// The module's file name, found beside the executable (build tree) or in
+/// The modules and the executable must come from the same build (the entry points pass C++
+/// objects). Bump the number when a module struct or an argument struct changes.
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 1";
+
+/// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).
-inline constexpr const char* kDrawModuleFile = "stickslip-draw.so";
+inline constexpr const char* kRenderModuleFile = "stickslip-render.so";
+inline constexpr const char* kVideoModuleFile = "stickslip-video.so";
 
-/// Where the module is, without loading it; RuntimeFailure naming the places looked in
+/// Where module `file` is, without loading it; RuntimeFailure naming the places looked in
 /// when it is in neither. `map` calls it before its runs so that a missing module fails
 /// at once, not after minutes of work.
-std::filesystem::path find_draw_module();
+std::filesystem::path find_draw_module(const char* file);
 
-/// The module, loaded on first use and kept to the end of the process. RuntimeFailure
-/// (exit 1) when it is missing, cannot be loaded, or comes from another build.
-const DrawModule& draw_module();
+/// The modules, each loaded on first use and kept to the end of the process. RuntimeFailure
+/// (exit 1) when missing, not loadable, or from another build.
+const RenderModule& render_module();
+const VideoModule& video_module();
 
-// Inside the module (cmd_frame.cpp, cmd_video.cpp, cmd_report.cpp, cmd_check.cpp, map_picture.cpp).
+// Inside the modules (cmd_frame.cpp, map_picture.cpp; cmd_video.cpp, cmd_report.cpp, cmd_check.cpp).
 int run_frame(const FrameArgs& args);
 int run_video(const VideoArgs& args);
 int run_report(const ReportArgs& args);
@@ -97,5 +106,6 @@ void write_map_png(const std::filesystem::path& file, const map::MapSpec& spec, 
 
 }  // namespace stickslip::cli
 
-/// The module's one exported entry (dlsym name "stickslip_draw_module").
-extern "C" const stickslip::cli::DrawModule* stickslip_draw_module();
+/// Each module's one exported entry (render_module.cpp, video_module.cpp).
+extern "C" const stickslip::cli::RenderModule* stickslip_render_module();
+extern "C" const stickslip::cli::VideoModule* stickslip_video_module();

@@ -1,4 +1,4 @@
-// map.png of `stickslip map` (in the drawing module: the rest of the command is not).
+// map.png of `stickslip map` (in the render module; the rest of the command is not).
 #include <string>
 
 #include "cli/draw_module.hpp"

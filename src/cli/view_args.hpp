@@ -1,6 +1,6 @@
 #pragma once
 // The view flags of `video` and `frame` as parsed (no renderer needed): the executable
-// parses them, the drawing module (draw_module.hpp) uses them.
+// parses them, the drawing modules (draw_module.hpp) use them.
 #include <string>
 
 namespace CLI {

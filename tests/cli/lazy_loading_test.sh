@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Which shared libraries each command loads (issue 11): the commands that draw nothing
 # (--version, --help, simulate, tune, map's runs) must not load OSMesa (LLVM), FFmpeg or
-# the drawing module; frame and map's map.png must load them (which shows the check
-# below sees them). Also: a copy of the executable without its module fails clearly
-# (exit 1) in the drawing commands and still runs the others, and `cmake --install`
-# gives a tree whose executable finds its own module.
+# a drawing module; frame and map's map.png load OSMesa and stickslip-render.so but no
+# FFmpeg; video loads stickslip-video.so, OSMesa and FFmpeg (which shows the check below
+# sees them). Also: a copy of the executable without its modules fails clearly (exit 1)
+# in the drawing commands and still runs the others, and `cmake --install` gives a tree
+# whose executable finds its own modules.
 #
 #     tests/cli/lazy_loading_test.sh STICKSLIP_BINARY SOURCE_DIR BUILD_DIR
 # The dynamic loader's own log (LD_DEBUG=libs) names every library it maps, dlopen too.
@@ -14,7 +15,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-heavy='libOSMesa|libLLVM|libavcodec|libavformat|libswscale|stickslip-draw\.so'
+heavy='libOSMesa|libLLVM|libavcodec|libavformat|libswscale|stickslip-render\.so|stickslip-video\.so'
+ffmpeg='libavcodec|libavformat|libswscale|stickslip-video\.so'
 
 # A map of two short runs, and its scenario.
 cat >"$work/tiny.json" <<'EOF'
@@ -45,12 +47,20 @@ loads_nothing_heavy() {
         echo "ok: $1 loads no OSMesa/LLVM, FFmpeg or drawing module ($(grep -c 'calling init' "$work/log") libraries initialised)"
     fi
 }
-loads_drawing() {
+# loads_render / loads_video WHAT CODE ARGS...: the libraries seen, so the checks above could see them.
+loads_render() {
     run "$@"
-    for lib in libOSMesa libavcodec stickslip-draw.so; do
-        grep -q "$lib" "$work/log" || fail "$1 did not load $lib (the check above could not see it either)"
-    done
-    echo "ok: $1 loads OSMesa, FFmpeg and the drawing module"
+    for lib in libOSMesa stickslip-render.so; do grep -q "$lib" "$work/log" || fail "$1 did not load $lib"; done
+    if grep -Eq "$ffmpeg" "$work/log"; then
+        fail "$1 loaded: $(grep -Eo "$ffmpeg[^ ]*" "$work/log" | sort -u | tr '\n' ' ')"
+    else
+        echo "ok: $1 loads OSMesa and stickslip-render.so, no FFmpeg"
+    fi
+}
+loads_video() {
+    run "$@"
+    for lib in libOSMesa libavcodec stickslip-video.so; do grep -q "$lib" "$work/log" || fail "$1 did not load $lib"; done
+    echo "ok: $1 loads OSMesa, FFmpeg and stickslip-video.so"
 }
 
 loads_nothing_heavy "--version" 0 "$bin" --version
@@ -62,37 +72,46 @@ loads_nothing_heavy "simulate --json" 0 "$bin" simulate "$work/tiny.json" --json
 loads_nothing_heavy "tune" 0 "$bin" tune "$work/tiny.json" --controller pid --budget 10 --out "$work/g.json"
 loads_nothing_heavy "map --shard (the runs of a map)" 0 "$bin" map "$work/tiny-map.json" --out "$work/shards" --shard 0/1
 loads_nothing_heavy "map --slurm-script" 0 "$bin" map "$work/tiny-map.json" --out "$work/slurm" --slurm-script
-loads_drawing "map (draws map.png)" 0 "$bin" map "$work/tiny-map.json" --out "$work/map"
+loads_render "map (draws map.png)" 0 "$bin" map "$work/tiny-map.json" --out "$work/map"
 [ -s "$work/map/map.png" ] || fail "map wrote no map.png"
-loads_drawing "frame" 0 "$bin" frame "$work/tiny.json" --time 1 --out "$work/f.png" --size 320x180
+loads_render "frame" 0 "$bin" frame "$work/tiny.json" --time 1 --out "$work/f.png" --size 320x180
 [ -s "$work/f.png" ] || fail "frame wrote no f.png"
+loads_video "video" 0 "$bin" video "$work/tiny.json" --out "$work/v.mp4" --size 128x72 --fps 5 --preset ultrafast
+[ -s "$work/v.mp4" ] || fail "video wrote no v.mp4"
 
-# Without its module: the drawing commands fail with exit 1 and say so; the others work.
+# Without its modules: the drawing commands fail with exit 1 and say so; the others work.
 mkdir -p "$work/alone"
 cp "$bin" "$work/alone/stickslip"
 alone=$work/alone/stickslip
 run "frame without the module" 1 "$alone" frame "$work/tiny.json" --time 1 --out "$work/alone/f.png"
-grep -q "drawing module stickslip-draw.so is missing" "$work/out" || fail "frame without the module: $(cat "$work/out")"
+grep -q "drawing module stickslip-render.so is missing" "$work/out" || fail "frame without the module: $(cat "$work/out")"
 echo "ok: frame without the module: $(cat "$work/out")"
 grep -Eq "terminate called|Segmentation" "$work/out" && fail "frame without the module crashed"
 [ -e "$work/alone/f.png" ] && fail "frame without the module wrote f.png"
+run "video without the module" 1 "$alone" video "$work/tiny.json" --out "$work/alone/v.mp4"
+grep -q "drawing module stickslip-video.so is missing" "$work/out" || fail "video without the module: $(cat "$work/out")"
+[ -e "$work/alone/v.mp4" ] && fail "video without the module wrote v.mp4"
 run "map without the module" 1 "$alone" map "$work/tiny-map.json" --out "$work/alone/map"
 grep -q "is missing" "$work/out" || fail "map without the module: $(cat "$work/out")"
 [ -e "$work/alone/map" ] && fail "map without the module created its folder"
-: >"$work/alone/stickslip-draw.so"  # not a shared object
+: >"$work/alone/stickslip-render.so"  # not a shared object
 run "frame with a broken module" 1 "$alone" frame "$work/tiny.json" --time 1 --out "$work/alone/f.png"
 grep -q "cannot load the drawing module" "$work/out" || fail "frame with a broken module: $(cat "$work/out")"
 echo "ok: frame with a broken module: $(cat "$work/out")"
-rm "$work/alone/stickslip-draw.so"
+rm "$work/alone/stickslip-render.so"
 loads_nothing_heavy "simulate without the module" 0 "$alone" simulate "$work/tiny.json"
 
-# Installed: bin/stickslip finds lib*/stickslip/stickslip-draw.so, not the build tree's.
+# Installed: bin/stickslip finds lib*/stickslip/stickslip-*.so, not the build tree's.
 if cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" 2>&1; then
     installed=$work/prefix/bin/stickslip
-    loads_drawing "installed frame" 0 "$installed" frame "$work/tiny.json" --time 1 --out "$work/g.png" --size 320x180
-    grep -q "$work/prefix/lib[^ ]*/stickslip/stickslip-draw.so" "$work/log" ||
-        fail "installed frame did not load the installed module: $(grep -o '[^ ]*stickslip-draw.so' "$work/log" | sort -u)"
+    loads_render "installed frame" 0 "$installed" frame "$work/tiny.json" --time 1 --out "$work/g.png" --size 320x180
+    grep -q "$work/prefix/lib[^ ]*/stickslip/stickslip-render.so" "$work/log" ||
+        fail "installed frame did not load the installed module: $(grep -o '[^ ]*stickslip-render.so' "$work/log" | sort -u)"
     cmp -s "$work/f.png" "$work/g.png" || fail "installed frame: not the same bytes as the build tree's"
+    loads_video "installed video" 0 "$installed" video "$work/tiny.json" --out "$work/w.mp4" --size 128x72 --fps 5 --preset ultrafast
+    grep -q "$work/prefix/lib[^ ]*/stickslip/stickslip-video.so" "$work/log" ||
+        fail "installed video did not load the installed module: $(grep -o '[^ ]*stickslip-video.so' "$work/log" | sort -u)"
+    cmp -s "$work/v.mp4" "$work/w.mp4" || fail "installed video: not the same bytes as the build tree's"
     loads_nothing_heavy "installed simulate" 0 "$installed" simulate "$src/scenarios/nominal.json"
 else
     fail "cmake --install: $(tail -3 "$work/install.log")"

@@ -1,0 +1,8 @@
+// The entry point of stickslip-video.so (draw_module.hpp): video, report and check.
+#include "cli/draw_module.hpp"
+
+extern "C" const stickslip::cli::VideoModule* stickslip_video_module() {
+    using namespace stickslip::cli;
+    static const VideoModule module{kDrawModuleBuild, run_video, run_report, run_check};
+    return &module;
+}
