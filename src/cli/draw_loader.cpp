@@ -66,3 +66,13 @@ const VideoModule& video_module() {
 }
 
 }  // namespace stickslip::cli
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer reads this hook from the executable at start-up, before any module is
+// opened, so render/osmesa_context.cpp's definition (in the modules now) is not seen:
+// the same suppressions, here. OSMesa keeps a few small allocations per context made
+// current until exit; they are Mesa's, not ours.
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libOSMesa.so\nleak:libgallium\nleak:libLLVM\n";
+}
+#endif
