@@ -39,7 +39,7 @@ if(STICKSLIP_RENDER)
   # (issue 11); the module found beside the executable and after `cmake --install`.
   add_test(NAME cli_lazy_loading
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lazy_loading_test.sh $<TARGET_FILE:stickslip>
-                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
   set_tests_properties(cli_lazy_loading PROPERTIES TIMEOUT 300)
 endif()
 stickslip_test_dir(map stickslip_map)

@@ -7,10 +7,10 @@
 # in the drawing commands and still runs the others, and `cmake --install` gives a tree
 # whose executable finds its own modules.
 #
-#     tests/cli/lazy_loading_test.sh STICKSLIP_BINARY SOURCE_DIR BUILD_DIR
+#     tests/cli/lazy_loading_test.sh STICKSLIP_BINARY SOURCE_DIR BUILD_DIR [CMAKE]
 # The dynamic loader's own log (LD_DEBUG=libs) names every library it maps, dlopen too.
 set -uo pipefail
-bin=$1 src=$2 build=$3
+bin=$1 src=$2 build=$3 cmake=${4:-cmake}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -102,7 +102,7 @@ rm "$work/alone/stickslip-render.so"
 loads_nothing_heavy "simulate without the module" 0 "$alone" simulate "$work/tiny.json"
 
 # Installed: bin/stickslip finds lib*/stickslip/stickslip-*.so, not the build tree's.
-if cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" 2>&1; then
+if "$cmake" --install "$build" --prefix "$work/prefix" >"$work/install.log" 2>&1; then
     installed=$work/prefix/bin/stickslip
     loads_render "installed frame" 0 "$installed" frame "$work/tiny.json" --time 1 --out "$work/g.png" --size 320x180
     grep -q "$work/prefix/lib[^ ]*/stickslip/stickslip-render.so" "$work/log" ||
