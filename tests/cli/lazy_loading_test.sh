@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Which shared libraries each command loads (issue 11): the commands that draw nothing
-# (--version, --help, simulate, tune, map's runs) must not load OSMesa (LLVM), FFmpeg or
+# (--version, --help, simulate, modes, tune, map's runs) must not load OSMesa (LLVM), FFmpeg or
 # a drawing module; frame and map's map.png load OSMesa and stickslip-render.so but no
 # FFmpeg; video loads stickslip-video.so, OSMesa and FFmpeg (which shows the check below
 # sees them). Also: a copy of the executable without its modules fails clearly (exit 1)
@@ -69,6 +69,8 @@ loads_nothing_heavy "frame --help" 0 "$bin" frame --help
 loads_nothing_heavy "video with a bad flag" 2 "$bin" video "$work/tiny.json" --out "$work/v.mp4" --frobnicate
 loads_nothing_heavy "simulate" 0 "$bin" simulate "$src/scenarios/nominal.json"
 loads_nothing_heavy "simulate --json" 0 "$bin" simulate "$work/tiny.json" --json "$work/r.json"
+loads_nothing_heavy "modes" 0 "$bin" modes "$src/scenarios/string-nominal.json"
+loads_nothing_heavy "modes --json" 0 "$bin" modes "$src/scenarios/nominal.json" --json
 loads_nothing_heavy "tune" 0 "$bin" tune "$work/tiny.json" --controller pid --budget 10 --out "$work/g.json"
 loads_nothing_heavy "map --shard (the runs of a map)" 0 "$bin" map "$work/tiny-map.json" --out "$work/shards" --shard 0/1
 loads_nothing_heavy "map --slurm-script" 0 "$bin" map "$work/tiny-map.json" --out "$work/slurm" --slurm-script
