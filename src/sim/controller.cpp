@@ -21,6 +21,7 @@ Controller::Controller(const ControllerSpec& spec, const Scenario& scenario) : k
             throw std::invalid_argument("controller " + e.name + ": " + e.choices[i].name + " '" + spec.choices[i] +
                                         "' is not one of its values");
     }
+    for (const MemorySlot& m : e.memory) memory_slots_ = std::max(memory_slots_, m.slot + 1);
     law_ = e.make_law(spec, scenario);
 }
 

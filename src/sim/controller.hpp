@@ -18,7 +18,8 @@ struct ControlInput {
     ObserverEstimate estimate;    ///< observer state
 };
 
-/// Slots of controller memory in the simulated state (integrators, filter states).
+/// Slots of controller memory (integrators, filter states) a law may use. The simulated state
+/// holds the first Controller::memory_slots() of them (see kStateMemorySlots in dynamics.hpp).
 inline constexpr int kControllerMemorySlots = 6;
 
 /// Controller memory. Which slot holds what (and in which unit) is the kind's memory layout,
@@ -48,6 +49,8 @@ public:
     /// std::invalid_argument if the spec's gains do not fit its kind's schema.
     Controller(const ControllerSpec& spec, const Scenario& scenario);
     ControllerKind kind() const { return kind_; }
+    /// 1 + the highest memory slot the kind's layout declares (0 for none).
+    int memory_slots() const { return memory_slots_; }
     /// Unclamped torque, N m.
     double torque(const ControlInput& in, const ControllerMemory& m) const { return law_->torque(in, m); }
     void memory_rates(const ControlInput& in, const ControllerMemory& m, int saturation,
@@ -58,6 +61,7 @@ public:
 
 private:
     ControllerKind kind_;
+    int memory_slots_ = 0;
     std::shared_ptr<const ControlLaw> law_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace stickslip {
 
@@ -16,7 +18,12 @@ Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::a
       omega_target_(s.drive.open_loop ? 0.0 : s.drive.omega_ref),
       ramp_s_(s.drive.ramp_s),
       torque_limit_(s.torque_limit_Nm.value_or(std::numeric_limits<double>::infinity())),
-      breakaway_(breakaway_torque(s.plant)) {}
+      breakaway_(breakaway_torque(s.plant)) {
+    if (controller.memory_slots() > kStateMemorySlots)
+        throw std::invalid_argument(std::string("controller ") + controller_name(controller.kind()) + " uses " +
+                                    std::to_string(controller.memory_slots()) + " memory slots, the state holds " +
+                                    std::to_string(kStateMemorySlots) + " (raise kStateMemorySlots in sim/dynamics.hpp)");
+}
 
 Reference Dynamics::reference(double t) const {
     if (open_loop_) return {};
@@ -32,7 +39,7 @@ ControlInput Dynamics::control_input(double t, const State& x) const {
 
 static ControllerMemory memory_of(const State& x) {
     ControllerMemory m;
-    for (int i = 0; i < kControllerMemorySlots; ++i) m.slot[i] = x[kControllerMemory + i];
+    for (int i = 0; i < kStateMemorySlots; ++i) m.slot[i] = x[kControllerMemory + i];
     return m;
 }
 
@@ -76,7 +83,7 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
 
     ControllerMemory dm;
     controller_.memory_rates(in, memory, saturation, dm);
-    for (int i = 0; i < kControllerMemorySlots; ++i) dx[kControllerMemory + i] = dm.slot[i];
+    for (int i = 0; i < kStateMemorySlots; ++i) dx[kControllerMemory + i] = dm.slot[i];
 
     const double relative = w_r - w_b;
     dx[kWorkIn] = top * w_r;

@@ -9,12 +9,17 @@
 
 namespace stickslip {
 
+/// Controller-memory slots the fixed-size state holds: the paper's laws use 3, and each slot
+/// more costs the two-mass run time (RK4 runs over the whole state). A controller declaring
+/// more is refused by Dynamics until the state has a runtime size.
+inline constexpr int kStateMemorySlots = 3;
+
 /// Indices into the simulated state vector.
 enum StateIndex : int {
     kOmegaR, kOmegaB, kTwist, kPhiR, kPhiB,                   // plant
     kHatOmegaR, kHatOmegaB, kHatTwist, kHatFriction,          // observer
-    kControllerMemory,                                        // first of kControllerMemorySlots
-    kWorkIn = kControllerMemory + kControllerMemorySlots, kWorkLost,  // energy audit, J
+    kControllerMemory,                                        // first of kStateMemorySlots
+    kWorkIn = kControllerMemory + kStateMemorySlots, kWorkLost,  // energy audit, J
     kStateSize
 };
 using State = std::array<double, kStateSize>;

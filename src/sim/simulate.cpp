@@ -80,7 +80,7 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
     x[kTwist] = scenario.initial.twist;
     BitMode mode = stepper.initial_mode(0.0, x);
     const ControllerMemory memory = controller.initial_memory(dynamics.control_input(0.0, x));
-    for (int i = 0; i < kControllerMemorySlots; ++i) x[kControllerMemory + i] = memory.slot[i];
+    for (int i = 0; i < kStateMemorySlots; ++i) x[kControllerMemory + i] = memory.slot[i];
 
     const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
     std::optional<double> reference;

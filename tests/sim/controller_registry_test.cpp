@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/controller_registry.hpp"
+#include "sim/dynamics.hpp"
 #include "test_scenarios.hpp"
 
 namespace stickslip {
@@ -117,6 +118,8 @@ TEST(ControllerRegistry, MemoryLayoutsFitAndLawsTouchOnlyTheirSlots) {
         for (const MemorySlot& slot : e.memory) {
             EXPECT_GE(slot.slot, 0) << e.name;
             EXPECT_LT(slot.slot, kControllerMemorySlots) << e.name;
+            EXPECT_LT(slot.slot, kStateMemorySlots) << e.name << ": the simulated state holds only "
+                                                    << kStateMemorySlots << " slots (sim/dynamics.hpp)";
             EXPECT_TRUE(used.insert(slot.slot).second) << e.name << ": slot twice";
             EXPECT_TRUE(names.insert(slot.name).second) << e.name << ": " << slot.name << " twice";
             EXPECT_FALSE(slot.unit.empty()) << e.name << "." << slot.name;
