@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace stickslip {
 
@@ -13,7 +15,12 @@ Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::a
       controller_(controller),
       gains_(gains),
       drive_(s),
-      breakaway_(breakaway_torque(s.plant)) {}
+      breakaway_(breakaway_torque(s.plant)) {
+    if (controller.memory_slots() > kStateMemorySlots)
+        throw std::invalid_argument(std::string("controller ") + controller_name(controller.kind()) + " uses " +
+                                    std::to_string(controller.memory_slots()) + " memory slots, the state holds " +
+                                    std::to_string(kStateMemorySlots) + " (raise kStateMemorySlots in sim/dynamics.hpp)");
+}
 
 TopDrive::TopDrive(const Scenario& s)
     : open_loop_(s.drive.open_loop),
@@ -31,7 +38,7 @@ ControlInput Dynamics::control_input(double t, const State& x) const {
 
 static ControllerMemory memory_of(const State& x) {
     ControllerMemory m;
-    for (int i = 0; i < kControllerMemorySlots; ++i) m.slot[i] = x[kControllerMemory + i];
+    for (int i = 0; i < kStateMemorySlots; ++i) m.slot[i] = x[kControllerMemory + i];
     return m;
 }
 
@@ -75,7 +82,7 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
 
     ControllerMemory dm;
     controller_.memory_rates(in, memory, saturation, dm);
-    for (int i = 0; i < kControllerMemorySlots; ++i) dx[kControllerMemory + i] = dm.slot[i];
+    for (int i = 0; i < kStateMemorySlots; ++i) dx[kControllerMemory + i] = dm.slot[i];
 
     const double relative = w_r - w_b;
     dx[kWorkIn] = top * w_r;

@@ -11,12 +11,17 @@
 
 namespace stickslip {
 
+/// Controller-memory slots the fixed-size state holds: the paper's laws use 3, and each slot
+/// more costs the two-mass run time (RK4 runs over the whole state). A controller declaring
+/// more is refused by Dynamics until the state has a runtime size.
+inline constexpr int kStateMemorySlots = 3;
+
 /// Indices into the simulated state vector.
 enum StateIndex : int {
     kOmegaR, kOmegaB, kTwist, kPhiR, kPhiB,                   // plant
     kHatOmegaR, kHatOmegaB, kHatTwist, kHatFriction,          // observer
-    kControllerMemory,                                        // first of kControllerMemorySlots
-    kWorkIn = kControllerMemory + kControllerMemorySlots, kWorkLost,  // energy audit, J
+    kControllerMemory,                                        // first of kStateMemorySlots
+    kWorkIn = kControllerMemory + kStateMemorySlots, kWorkLost,  // energy audit, J
     kStateSize
 };
 using State = std::array<double, kStateSize>;
@@ -70,17 +75,16 @@ template <class S>
 void store_estimate(const ObserverEstimate& e, S& x, std::size_t first) {
     x[first] = e.omega_r; x[first + 1] = e.omega_b; x[first + 2] = e.twist; x[first + 3] = e.friction;
 }
-/// Controller memory in the state from index `first` on (kMemorySize values).
-inline constexpr std::size_t kMemorySize = kControllerMemorySlots;
+/// The first `count` controller-memory slots, held in the state from index `first` on.
 template <class S>
-ControllerMemory memory_at(const S& x, std::size_t first) {
+ControllerMemory memory_at(const S& x, std::size_t first, int count) {
     ControllerMemory m;
-    for (std::size_t i = 0; i < kMemorySize; ++i) m.slot[i] = x[first + i];
+    for (int i = 0; i < count; ++i) m.slot[i] = x[first + i];
     return m;
 }
 template <class S>
-void store_memory(const ControllerMemory& m, S& x, std::size_t first) {
-    for (std::size_t i = 0; i < kMemorySize; ++i) x[first + i] = m.slot[i];
+void store_memory(const ControllerMemory& m, S& x, std::size_t first, int count) {
+    for (int i = 0; i < count; ++i) x[first + i] = m.slot[i];
 }
 
 /// The two-mass plant of SPEC §1 with its observer and controller (a stepper model, see

@@ -101,6 +101,8 @@ StringDynamics::State initial_state_of(const StringDynamics& d, const InitialSta
 
 std::size_t memory_index(const Dynamics&) { return kControllerMemory; }
 std::size_t memory_index(const StringDynamics& d) { return d.memory(); }
+int memory_slots(const Dynamics&) { return kStateMemorySlots; }
+int memory_slots(const StringDynamics&) { return kControllerMemorySlots; }
 std::size_t estimate_index(const Dynamics&) { return kHatOmegaR; }
 std::size_t estimate_index(const StringDynamics& d) { return d.estimate(); }
 
@@ -114,7 +116,8 @@ void run(const Scenario& scenario, const ControllerSpec& spec, const Controller&
 
     typename Model::State x = initial_state_of(dynamics, scenario.initial);
     BitMode mode = stepper.initial_mode(0.0, x);
-    store_memory(controller.initial_memory(dynamics.control_input(0.0, x)), x, memory_index(dynamics));
+    store_memory(controller.initial_memory(dynamics.control_input(0.0, x)), x, memory_index(dynamics),
+                 memory_slots(dynamics));
 
     const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
     std::optional<double> reference;

@@ -36,7 +36,7 @@ ControlInput StringDynamics::control_input(double t, const State& x) const {
 
 Torques StringDynamics::torques(double t, const State& x, const BitMode& mode) const {
     Torques q;
-    q.unclamped = controller_.torque(control_input(t, x), memory_at(x, memory()));
+    q.unclamped = controller_.torque(control_input(t, x), memory_at(x, memory(), kControllerMemorySlots));
     q.top = drive_.clamp(q.unclamped);
     q.resisted = resisted(x);
     q.friction = mode.stuck ? q.resisted : mode.direction * stribeck_(bit_speed(x));
@@ -44,7 +44,7 @@ Torques StringDynamics::torques(double t, const State& x, const BitMode& mode) c
 }
 
 double StringDynamics::top_torque(double t, const State& x) const {
-    return drive_.clamp(controller_.torque(control_input(t, x), memory_at(x, memory())));
+    return drive_.clamp(controller_.torque(control_input(t, x), memory_at(x, memory(), kControllerMemorySlots)));
 }
 
 double StringDynamics::total_twist(const State& x) const {
@@ -62,7 +62,7 @@ double StringDynamics::stored_energy(const State& x) const {
 
 void StringDynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
     const ControlInput in = control_input(t, x);
-    const ControllerMemory memory = memory_at(x, this->memory());
+    const ControllerMemory memory = memory_at(x, this->memory(), kControllerMemorySlots);
     const double unclamped = controller_.torque(in, memory);
     const double top = drive_.clamp(unclamped);
 
@@ -92,7 +92,7 @@ void StringDynamics::rates(double t, const State& x, const BitMode& mode, State&
     store_estimate(observer_rates(plant_, gains_, in.estimate, x[omega(0)], top), dx, estimate());
     ControllerMemory dm;
     controller_.memory_rates(in, memory, drive_.saturation(unclamped), dm);
-    store_memory(dm, dx, this->memory());
+    store_memory(dm, dx, this->memory(), kControllerMemorySlots);
     dx[work_in()] = top * x[omega(0)];
     dx[work_lost()] = lost;
 }

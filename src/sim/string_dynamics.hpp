@@ -30,7 +30,7 @@ public:
     std::size_t phi_bit() const { return phi_top() + 1; }
     std::size_t estimate() const { return phi_top() + 2; }
     std::size_t memory() const { return estimate() + 4; }
-    std::size_t work_in() const { return memory() + kMemorySize; }
+    std::size_t work_in() const { return memory() + kControllerMemorySlots; }  // the whole memory: the state is sized at run time
     std::size_t work_lost() const { return work_in() + 1; }
 
     /// The state at rest with the scenario's initial speeds and twist: node speeds from the
