@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "clean_text.hpp"
 #include "synthetic_trace.hpp"
 
 namespace stickslip::render {
@@ -54,19 +55,7 @@ TEST(FrameScales, FixedRoundAxesCoveringEveryRun) {
     EXPECT_NEAR(std::remainder(s.speed.range.max, s.speed.range.step), 0.0, 1e-9);
 }
 
-void expect_clean_text(const Canvas& c) {
-    const auto& texts = c.list().texts;
-    ASSERT_FALSE(texts.empty());
-    for (std::size_t i = 0; i < texts.size(); ++i) {
-        const Rect& a = texts[i].bounds;
-        EXPECT_TRUE(c.bounds().contains(a)) << "'" << texts[i].text << "' leaves the frame";
-        for (std::size_t j = i + 1; j < texts.size(); ++j) {
-            // Shrink by a pixel: boxes include line spacing, touching is fine.
-            EXPECT_FALSE(a.inset(1).intersects(texts[j].bounds.inset(1)))
-                << "'" << texts[i].text << "' overlaps '" << texts[j].text << "'";
-        }
-    }
-}
+using testing::expect_clean_text;
 
 class FrameText : public ::testing::TestWithParam<std::tuple<Layout, int, int>> {};
 

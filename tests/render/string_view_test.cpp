@@ -5,6 +5,7 @@
 
 #include "io/scenario_json.hpp"
 #include "render/frame.hpp"
+#include "clean_text.hpp"
 #include "synthetic_string.hpp"
 
 namespace stickslip::render {
@@ -148,18 +149,7 @@ TEST(StringView, ColourRangeCoversEveryElementAndLevelsDivideIt) {
     EXPECT_EQ(plan_frame(c, {&two, {&tm}, Layout::Single}).scene_style.torque_level_Nm, 0.0);
 }
 
-void expect_clean_text(const Canvas& c) {
-    const auto& texts = c.list().texts;
-    ASSERT_FALSE(texts.empty());
-    for (std::size_t i = 0; i < texts.size(); ++i) {
-        const Rect& a = texts[i].bounds;
-        EXPECT_TRUE(c.bounds().contains(a)) << "'" << texts[i].text << "' leaves the frame";
-        for (std::size_t j = i + 1; j < texts.size(); ++j) {
-            EXPECT_FALSE(a.inset(1).intersects(texts[j].bounds.inset(1)))
-                << "'" << texts[i].text << "' overlaps '" << texts[j].text << "'";
-        }
-    }
-}
+using testing::expect_clean_text;
 
 class StringLayout : public ::testing::TestWithParam<std::tuple<Layout, int, int>> {};
 
