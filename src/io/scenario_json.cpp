@@ -211,14 +211,38 @@ std::string gains_expected() {
     return "an object with one or more of " + list;
 }
 
+/// The design inputs a block may write out (entry.design_inputs): they override the plant's.
+DesignContext read_design_inputs(Object& g, DesignContext c) {
+    if (auto zeta = g.optional_number("zeta", Range::positive("N m s/rad"))) c.zeta = zeta;
+    if (auto f_c = g.optional_number("f_c", Range::positive("Hz"))) c.f_c_Hz = f_c;
+    return c;
+}
+
+/// A derived gain that is not written out and cannot be derived: say which input is missing.
+[[noreturn]] void fail_underived(Object& g, const ControllerEntry& e, const GainSpec& gs, const DesignContext* c) {
+    const std::string name = e.name + "'s " + gs.name;
+    if (!c)
+        g.fail(gs.name, name + " is not written out; it defaults to " + gs.derived_as +
+                            " from the scenario's plant, and a gain-set file read on its own has none",
+               "\"" + gs.name + "\" in " + gs.unit + ", or this gain set named by a scenario");
+    const std::string needs = !c->zeta ? "zeta (the top pipe section's impedance, N m s/rad)"
+                                       : "f_c (the string's first torsional mode, Hz)";
+    g.fail(gs.name, name + " is not written out, and its default " + gs.derived_as + " needs " + needs +
+                        ", which only a string plant gives",
+           "on the two-mass plant, \"" + gs.name + "\" in " + gs.unit + ", or \"" + (!c->zeta ? "zeta" : "f_c") +
+               "\" in this controller's block");
+}
+
 /// One controller's block, as its registry entry declares it: refused keys, then the allowed
-/// keys (choices, then gains), then each choice and each gain in schema order.
-ControllerSpec read_controller(Object& g, ControllerKind kind) {
+/// keys (choices, design inputs, gains), then each choice and each gain in schema order.
+/// `design`: the scenario's plant for derived gains; null for a gain-set file read on its own.
+ControllerSpec read_controller(Object& g, ControllerKind kind, const DesignContext* design) {
     const ControllerEntry& e = controller_entry(kind);
     for (const RefusedKey& r : e.refused)
         if (g.has(r.key)) g.fail(r.key, r.what, r.expected);
     std::vector<std::string> allowed;
     for (const ChoiceSpec& c : e.choices) allowed.push_back(c.name);
+    if (e.design_inputs) allowed.insert(allowed.end(), {"zeta", "f_c"});
     for (const GainSpec& gs : e.gains) allowed.push_back(gs.name);
     g.allow_only(allowed);
     ControllerSpec spec = default_spec(kind);
@@ -230,17 +254,27 @@ ControllerSpec read_controller(Object& g, ControllerKind kind) {
             g.fail(c.name, "unknown " + c.name + " '" + *value + "'", c.expected);
         spec.choices[i] = *value;
     }
+    std::optional<DesignContext> context;
+    if (e.design_inputs) context = read_design_inputs(g, design ? *design : DesignContext{});
     // Required gains have no default: a forgotten gain must not silently become zero.
     for (std::size_t i = 0; i < e.gains.size(); ++i) {
         const GainSpec& gs = e.gains[i];
         const Range range = gs.positive ? Range::positive(gs.unit) : Range::non_negative(gs.unit);
-        spec.gains[i] = gs.default_value ? g.number_or(gs.name, *gs.default_value, range) : g.number(gs.name, range);
+        if (gs.default_value) {
+            spec.gains[i] = g.number_or(gs.name, *gs.default_value, range);
+        } else if (gs.derive && !g.has(gs.name)) {
+            const auto value = design && context ? gs.derive(*context) : std::nullopt;
+            if (!value) fail_underived(g, e, gs, design && context ? &*context : nullptr);
+            spec.gains[i] = *value;
+        } else {
+            spec.gains[i] = g.number(gs.name, range);
+        }
     }
     return spec;
 }
 
 /// A closed-loop "controllers" object: controller name -> gains, in file order.
-std::vector<ControllerSpec> read_gains(Object& obj) {
+std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design) {
     const std::string expected = gains_expected();
     std::vector<ControllerSpec> specs;
     const auto keys = obj.keys();
@@ -256,12 +290,12 @@ std::vector<ControllerSpec> read_gains(Object& obj) {
             obj.fail(key, what, expected);
         }
         Object g = obj.object(key);
-        specs.push_back(read_controller(g, *kind));
+        specs.push_back(read_controller(g, *kind, design));
     }
     return specs;
 }
 
-std::vector<ControllerSpec> read_gain_set(const json::Document& doc) {
+std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const DesignContext* design) {
     Object root = doc.root();
     root.allow_only({"description", "tuned_on", "budget", "controllers"});
     root.optional_string("description", 1000);
@@ -269,20 +303,21 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc) {
         for (const auto& v : *names) v.string(lim::max_name_length);
     root.optional_integer("budget", 1, 1'000'000'000);
     Object obj = root.require("controllers", gains_expected()).object();
-    auto specs = read_gains(obj);
+    auto specs = read_gains(obj, design);
     root.finish();
     return specs;
 }
 
 /// "controllers": the gains inline, or the path of a gain-set file relative to the scenario file.
 void read_closed_loop_controllers(Object& root, Scenario& s) {
+    const DesignContext design = design_context(s);
     const std::string expected = gains_expected() + ", or the path of a gain-set file relative to the scenario "
                                  "file (e.g. \"gains/joint.json\")";
     const json::Value v = root.require("controllers", expected);
     if (!v.json().is_string()) {
         if (!v.json().is_object()) v.fail("expected " + expected + ", found " + v.describe());
         Object obj = v.object();
-        s.controllers = read_gains(obj);
+        s.controllers = read_gains(obj, &design);
         return;
     }
     const std::string text = v.string();
@@ -294,7 +329,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
                    (std::filesystem::exists(file, ec) ? " (not a regular file)" : " (no such file)"),
                expected);
     try {
-        s.controllers = load_gain_set(file);
+        s.controllers = read_gain_set(json::Document::load(file), &design);
     } catch (const InputError& e) {
         throw InputError(std::string(e.what()) + " (gain-set file named by " + v.file() + ": " + v.path() + ")");
     }
@@ -321,6 +356,7 @@ Scenario read_scenario(const json::Document& doc) {
         read_open_loop_controllers(root, s);
     else
         read_closed_loop_controllers(root, s);
+    check_controller_step(root, s);
     s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
     root.finish();
     return s;
@@ -334,12 +370,13 @@ Scenario parse_scenario(std::string_view text, std::string_view file_name) {
     return read_scenario(json::Document::parse(text, file_name));
 }
 
-std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file) {
-    return read_gain_set(json::Document::load(file));
+std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file, const Scenario* plant) {
+    const std::optional<DesignContext> design = plant ? std::optional(design_context(*plant)) : std::nullopt;
+    return read_gain_set(json::Document::load(file), design ? &*design : nullptr);
 }
 
 std::vector<ControllerSpec> parse_gain_set(std::string_view text, std::string_view file_name) {
-    return read_gain_set(json::Document::parse(text, file_name));
+    return read_gain_set(json::Document::parse(text, file_name), nullptr);
 }
 
 }  // namespace stickslip

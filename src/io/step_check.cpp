@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/scenario_json.hpp"
+#include "sim/controller_registry.hpp"
 #include "sim/drill_string.hpp"
 #include "sim/modes.hpp"
 
@@ -28,7 +29,49 @@ bool divides(long long n, double rate) {
     return whole >= 1.0 && std::abs(whole * rate - static_cast<double>(n)) <= 1e-9 * static_cast<double>(n);
 }
 
+/// The fewest steps per second within `allowed`, then the fewest that also keep the output rate.
+struct StepSuggestion {
+    long long least = 0, suggested = 0;
+};
+StepSuggestion suggest(double allowed, const Scenario& s) {
+    StepSuggestion r;
+    r.least = static_cast<long long>(std::ceil(1.0 / allowed));
+    while (1.0 / static_cast<double>(r.least) > allowed) ++r.least;
+    r.suggested = r.least;
+    while (r.suggested <= lim::max_steps_per_second && !divides(r.suggested, s.output_rate_hz)) ++r.suggested;
+    return r;
+}
+
+std::string step_given(json::Object& root, const Scenario& s) {
+    const auto solver = root.optional_object("solver");
+    const bool given = solver && solver->has("dt_s");
+    return std::string(given ? "dt_s = " : "the default dt_s = ") + one_over(s.steps_per_second) + " s";
+}
+
+// Where RK4's stability region meets the negative real axis: |R(z)| = 1 at z = -2.7853.
+constexpr double kRk4RealLimit = 2.785293563405282;
+
 }  // namespace
+
+void check_controller_step(json::Object& root, const Scenario& s) {
+    for (const ControllerSpec& spec : s.controllers) {
+        const ControllerEntry& e = controller_entry(spec.kind);
+        const double pole = e.fastest_pole_1_s ? e.fastest_pole_1_s(spec) : 0.0;
+        const double allowed = kStepMargin * kRk4RealLimit / pole;
+        if (pole <= 0.0 || 1.0 / s.steps_per_second <= allowed) continue;
+        const StepSuggestion r = suggest(allowed, s);
+        const std::string what = step_given(root, s) + " is too long for " + e.name + "'s fastest filter (time constant " +
+                                 approx(1000.0 / pole, 4) + " ms): RK4 is stable on it up to dt_s = " +
+                                 approx(kRk4RealLimit / pole) + " s";
+        std::string expected = "dt_s <= " + one_over(r.least) + " s (" + approx(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
+        if (r.suggested <= lim::max_steps_per_second)
+            expected += ", e.g. dt_s = " + one_over(r.suggested) + " s (write " +
+                        json::format_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
+                        json::format_number(s.output_rate_hz) + " Hz a whole divisor";
+        expected += "; or a longer filter time constant in " + e.name + "'s gains";
+        json::fail_at(root.file(), "$.solver.dt_s", what, expected);
+    }
+}
 
 void check_string_step(json::Object& root, const Scenario& s) {
     if (!s.string) return;
@@ -36,17 +79,9 @@ void check_string_step(json::Object& root, const Scenario& s) {
     const StepLimit limit = rk4_step_limit(chain);
     const double allowed = kStepMargin * limit.max_stable_dt_s;
     if (1.0 / s.steps_per_second <= allowed) return;
+    const auto [least, suggested] = suggest(allowed, s);
 
-    // The fewest steps per second that work, then the fewest that also keep the output rate.
-    long long least = static_cast<long long>(std::ceil(1.0 / allowed));
-    while (1.0 / static_cast<double>(least) > allowed) ++least;
-    long long suggested = least;
-    while (suggested <= lim::max_steps_per_second && !divides(suggested, s.output_rate_hz)) ++suggested;
-
-    const auto solver = root.optional_object("solver");
-    const bool given = solver && solver->has("dt_s");
-    const std::string what = std::string(given ? "dt_s = " : "the default dt_s = ") + one_over(s.steps_per_second) +
-                             " s is too long for this string's highest mode (" + approx(limit.omega_max_rad_s) +
+    const std::string what = step_given(root, s) + " is too long for this string's highest mode (" + approx(limit.omega_max_rad_s) +
                              " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add real "
                              "eigenvalues down to -" + approx(limit.damping_rate_1_s) +
                              " 1/s): RK4 is stable up to dt_s = " + approx(limit.max_stable_dt_s) + " s";

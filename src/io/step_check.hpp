@@ -11,4 +11,8 @@ namespace stickslip {
 /// that works and one that also keeps output.rate_hz a whole divisor. Two-mass: no check.
 void check_string_step(json::Object& root, const Scenario& s);
 
+/// Refuses (InputError at $.solver.dt_s) a step RK4 cannot integrate a controller's own
+/// filters with (ControllerEntry::fastest_pole_1_s), with the same margin. Any plant.
+void check_controller_step(json::Object& root, const Scenario& s);
+
 }  // namespace stickslip

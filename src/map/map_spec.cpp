@@ -241,7 +241,7 @@ MapSpec load_map(const std::filesystem::path& file) {
         const std::filesystem::path gain_file = file.parent_path() / g->string(4096);
         if (!std::filesystem::is_regular_file(gain_file, ec))
             g->fail("no gain-set file " + gain_file.string(), "a gain-set file path, relative to the map file");
-        gains = load_gain_set(gain_file);
+        gains = load_gain_set(gain_file, &m.base);
         gain_source = gain_file.string();
         gain_files.push_back(gain_file);
     }

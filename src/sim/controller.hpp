@@ -16,6 +16,10 @@ struct ControlInput {
     double omega_ref_rate = 0.0;  ///< its time derivative, rad/s²
     double omega_r = 0.0;         ///< measured top-drive speed, rad/s
     ObserverEstimate estimate;    ///< observer state
+    double pipe_torque = 0.0;     ///< measured pipe torque at the top τ_0 (the top element's), N m
+    /// Applied (clamped) top-drive torque T_m, N m. Known only after torque(): the simulator
+    /// sets it for memory_rates(); 0 in torque() and initial_memory().
+    double top_torque = 0.0;
 };
 
 /// Slots of controller memory (integrators, filter states) a law may use. The simulated state

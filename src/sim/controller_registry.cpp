@@ -1,6 +1,9 @@
 #include "sim/controller_registry.hpp"
 
+#include <numbers>
 #include <stdexcept>
+
+#include "sim/modes.hpp"
 
 namespace stickslip {
 
@@ -10,14 +13,28 @@ ControllerEntry pid_controller();
 ControllerEntry smc_controller();
 ControllerEntry tf_smc_controller();
 ControllerEntry tf_smc_pid_controller();
+ControllerEntry stiff_pi_controller();
+ControllerEntry soft_torque_controller();
+ControllerEntry z_torque_controller();
 
 const std::vector<ControllerEntry>& controller_registry() {
     // Registry order is ControllerKind::index(): the paper's five first, in the paper's order,
     // at the positions ControllerKind's named constants give. New controllers go after them.
     static const std::vector<ControllerEntry> entries = {
-        open_loop_controller(), pid_controller(), smc_controller(), tf_smc_controller(), tf_smc_pid_controller(),
+        open_loop_controller(), pid_controller(),          smc_controller(),         tf_smc_controller(),
+        tf_smc_pid_controller(), stiff_pi_controller(), soft_torque_controller(), z_torque_controller(),
     };
     return entries;
+}
+
+DesignContext design_context(const Scenario& s) {
+    DesignContext c;
+    c.J_r = s.plant.J_r;
+    if (!s.string || s.string->sections.empty()) return c;
+    c.zeta = impedance(s.string->sections.front(), s.string->material);
+    const auto modes = natural_frequencies(build_chain(*s.string, s.plant), TopEnd::Clamped);
+    if (!modes.empty()) c.f_c_Hz = modes.front() / (2.0 * std::numbers::pi);
+    return c;
 }
 
 const ControllerEntry& controller_entry(ControllerKind kind) {

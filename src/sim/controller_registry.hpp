@@ -21,6 +21,17 @@ struct TuneRange {
     double high = 0.0;  ///< > low, in the gain's unit
 };
 
+/// What a gain's default may be derived from (SPEC §9): the scenario's plant, and the two
+/// design inputs a controller block may write out ("zeta", "f_c").
+struct DesignContext {
+    double J_r = 0.0;              ///< top-drive inertia, kg m²
+    std::optional<double> zeta;    ///< impedance of the top pipe section, N m s/rad (string plants, or written out)
+    std::optional<double> f_c_Hz;  ///< the string's first torsional mode, top clamped, Hz (string plants, or written out)
+};
+
+/// A default computed from the design context; nullopt when an input it needs is unknown.
+using DerivedGain = std::function<std::optional<double>(const DesignContext&)>;
+
 /// One number in the kind's "controllers" block of a scenario file.
 struct GainSpec {
     std::string name;            ///< JSON key, e.g. "K_p"
@@ -32,6 +43,9 @@ struct GainSpec {
     std::string symbol;          ///< cover page, UTF-8 (e.g. "λ"); empty: not printed
     std::string display_unit;    ///< cover page, UTF-8 (e.g. "rad/s²")
     int cover_line = 0;          ///< cover page: gains with the same line print together
+    /// Set (with no default_value): not written out, the gain is derived from the scenario.
+    DerivedGain derive = {};
+    std::string derived_as = {};  ///< how, for messages and the README, e.g. "100 zeta"
 };
 
 /// A named choice among strings in the kind's block (e.g. tf-smc's "form").
@@ -61,15 +75,24 @@ struct ControllerEntry {
     std::string display_name;  ///< pages and videos, e.g. "TF-SMC-PID"
     std::uint32_t color_rgb = 0;  ///< line, bar and title colour, 0xRRGGBB
     std::string blurb;         ///< one line on what it does (cover page, index.html)
+    std::string measures;      ///< what it feeds back, e.g. "top-drive speed" (cover page)
     /// true: runs only with a torque drive (drive.torque_Nm); false: needs a speed drive.
     bool torque_drive = false;
     std::vector<ChoiceSpec> choices;  ///< read before the gains, in this order
     std::vector<GainSpec> gains;      ///< read and written in this order
     std::vector<RefusedKey> refused;
     std::vector<MemorySlot> memory;
+    /// true: the block may write out the design inputs "zeta" and "f_c" (DesignContext).
+    bool design_inputs = false;
+    /// The fastest real pole of the law's own filters for these gains, 1/s (0: none). The
+    /// loader refuses a solver step RK4 cannot integrate it with.
+    std::function<double(const ControllerSpec&)> fastest_pole_1_s;
     /// Builds the law; the spec's gains are already checked against the schema.
     std::function<std::shared_ptr<const ControlLaw>(const ControllerSpec&, const Scenario&)> make_law;
 };
+
+/// The design context of a scenario's plant: ζ and f_c are known for a string plant only.
+DesignContext design_context(const Scenario& scenario);
 
 /// Every entry, in registry order (ControllerKind::index()).
 const std::vector<ControllerEntry>& controller_registry();

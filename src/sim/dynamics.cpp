@@ -33,7 +33,8 @@ Reference Dynamics::reference(double t) const { return drive_.reference(t); }
 ControlInput Dynamics::control_input(double t, const State& x) const {
     const Reference ref = reference(t);
     return {t, ref.value, ref.rate, x[kOmegaR],
-            {x[kHatOmegaR], x[kHatOmegaB], x[kHatTwist], x[kHatFriction]}};
+            {x[kHatOmegaR], x[kHatOmegaB], x[kHatTwist], x[kHatFriction]},
+            string_torque(plant_, x[kOmegaR], x[kOmegaB], x[kTwist])};
 }
 
 static ControllerMemory memory_of(const State& x) {
@@ -58,11 +59,12 @@ double Dynamics::top_torque(double t, const State& x) const {
 
 void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
     const PlantParams& p = plant_;
-    const ControlInput in = control_input(t, x);
+    ControlInput in = control_input(t, x);
     const ControllerMemory memory = memory_of(x);
     const double unclamped = controller_.torque(in, memory);
     const double top = drive_.clamp(unclamped);
     const int saturation = drive_.saturation(unclamped);
+    in.top_torque = top;
 
     const double w_r = x[kOmegaR], w_b = x[kOmegaB];
     const double carried = string_torque(p, w_r, w_b, x[kTwist]);

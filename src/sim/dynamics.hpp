@@ -11,10 +11,10 @@
 
 namespace stickslip {
 
-/// Controller-memory slots the fixed-size state holds: the paper's laws use 3, and each slot
-/// more costs the two-mass run time (RK4 runs over the whole state). A controller declaring
-/// more is refused by Dynamics until the state has a runtime size.
-inline constexpr int kStateMemorySlots = 3;
+/// Controller-memory slots the fixed-size state holds: the paper's laws use 3, the industrial
+/// PI loops (SPEC §9) 4, and each slot more costs the two-mass run time (RK4 runs over the
+/// whole state). A controller declaring more is refused by Dynamics.
+inline constexpr int kStateMemorySlots = 4;
 
 /// Indices into the simulated state vector.
 enum StateIndex : int {

@@ -31,7 +31,7 @@ StringDynamics::State StringDynamics::initial_state(const InitialState& initial)
 
 ControlInput StringDynamics::control_input(double t, const State& x) const {
     const Reference ref = reference(t);
-    return {t, ref.value, ref.rate, x[omega(0)], estimate_at(x, estimate())};
+    return {t, ref.value, ref.rate, x[omega(0)], estimate_at(x, estimate()), element_torque(x, 1)};
 }
 
 Torques StringDynamics::torques(double t, const State& x, const BitMode& mode) const {
@@ -61,10 +61,11 @@ double StringDynamics::stored_energy(const State& x) const {
 }
 
 void StringDynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {
-    const ControlInput in = control_input(t, x);
+    ControlInput in = control_input(t, x);
     const ControllerMemory memory = memory_at(x, this->memory(), kControllerMemorySlots);
     const double unclamped = controller_.torque(in, memory);
     const double top = drive_.clamp(unclamped);
+    in.top_torque = top;
 
     // torque_[i] is T_i for i = 1..N; T_{N+1} = 0 below the bit.
     std::vector<double>& T = torque_;

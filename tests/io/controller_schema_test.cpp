@@ -15,8 +15,9 @@ namespace {
 
 const char* kFile = "c.json";
 
+// A 1 ms step: short enough for every entry's own filters (z-torque's T_lp = 1 ms needs <= 1/449 s).
 std::string scenario_with(const std::string& controllers) {
-    return R"({"name": "t", "drive": {"omega_ref": 9.32}, "controllers": )" + controllers + "}";
+    return R"({"name": "t", "drive": {"omega_ref": 9.32}, "solver": {"dt_s": 0.001}, "controllers": )" + controllers + "}";
 }
 
 std::string refusal(const std::string& text) {
@@ -81,10 +82,13 @@ TEST(ControllerSchema, EachRequiredGainIsRefusedWhenMissingOrOutOfRange) {
             EXPECT_NE(m.find("-2 is out of range"), std::string::npos) << m;
             EXPECT_NE(m.find(missing.unit), std::string::npos) << m;
             if (missing.default_value) continue;
+            // Derived from the two-mass plant alone (stiff-pi's K_i = 5 J_r): not required.
+            if (missing.derive && missing.derive(DesignContext{PlantParams{}.J_r, {}, {}})) continue;
             block.erase(missing.name);
             m = refusal(scenario_with(nlohmann::json{{e.name, block}}.dump()));
             EXPECT_NE(m.find(path), std::string::npos) << m;
-            EXPECT_NE(m.find("missing"), std::string::npos) << m;
+            // A derived gain is refused on the two-mass plant for the design input it lacks.
+            EXPECT_NE(m.find(missing.derive ? "is not written out" : "missing"), std::string::npos) << m;
         }
     }
 }
@@ -116,6 +120,7 @@ TEST(ControllerSchema, UnknownKeysNameTheEntrysKeys) {
         const std::string m = refusal(scenario_with(nlohmann::json{{e.name, {{"zzz", 1}}}}.dump()));
         std::string keys;
         for (const ChoiceSpec& c : e.choices) keys += (keys.empty() ? "" : ", ") + c.name;
+        if (e.design_inputs) keys += (keys.empty() ? "" : ", ") + std::string("zeta, f_c");
         for (const GainSpec& g : e.gains) keys += (keys.empty() ? "" : ", ") + g.name;
         EXPECT_NE(m.find("$.controllers." + e.name + ".zzz: unknown key"), std::string::npos) << m;
         EXPECT_NE(m.find("one of: " + keys), std::string::npos) << m;

@@ -14,22 +14,10 @@
 namespace stickslip {
 namespace {
 
-constexpr double kFiveInchOd = 0.127, kFiveInchId = 0.1086104;  // 5" drill pipe, ID 4.276"
-
-/// `length_m` of 5" pipe in `elements` elements, Table 1 for the rest.
-StringParams five_inch(double length_m, int elements, double J_bha = 312.1) {
-    StringParams s;
-    s.sections = {{length_m, kFiveInchOd, kFiveInchId}};
-    s.elements = elements;
-    s.J_bha = J_bha;
-    return s;
-}
-
-Scenario with_string(Scenario s, const StringParams& string) {
-    s.plant = equivalent_two_mass(string, s.plant);
-    s.string = string;
-    return s;
-}
+using testing::five_inch;
+using testing::with_string;
+using testing::kFiveInchId;
+using testing::kFiveInchOd;
 
 TEST(DrillString, PaperEquivalentStringMatchesTable1) {
     const StringParams s = five_inch(1991.5, 20);

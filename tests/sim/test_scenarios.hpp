@@ -2,6 +2,8 @@
 // Scenarios built in code, so the simulator tests do not depend on the JSON loader.
 #include <utility>
 
+#include "sim/controller_registry.hpp"
+#include "sim/drill_string.hpp"
 #include "sim/scenario.hpp"
 
 namespace stickslip::testing {
@@ -36,6 +38,34 @@ inline Scenario closed_loop_scenario(double omega_ref = 9.32, int steps_per_seco
         s.controllers.push_back(example_controller(kind));
     s.steps_per_second = steps_per_second;
     return s;
+}
+
+constexpr double kFiveInchOd = 0.127, kFiveInchId = 0.1086104;  // 5" drill pipe, ID 4.276"
+
+/// `length_m` of 5" pipe in `elements` elements, Table 1 for the rest.
+inline StringParams five_inch(double length_m, int elements, double J_bha = 312.1) {
+    StringParams s;
+    s.sections = {{length_m, kFiveInchOd, kFiveInchId}};
+    s.elements = elements;
+    s.J_bha = J_bha;
+    return s;
+}
+
+/// s on the string plant, with its equivalent two-mass design model (SPEC §8).
+inline Scenario with_string(Scenario s, const StringParams& string) {
+    s.plant = equivalent_two_mass(string, s.plant);
+    s.string = string;
+    return s;
+}
+
+/// The kind with every gain the registry derives (SPEC §9) at its textbook value for the
+/// scenario's plant; the rest at their defaults.
+inline ControllerSpec textbook_controller(ControllerKind kind, const Scenario& s) {
+    ControllerSpec c = default_spec(kind);
+    const DesignContext design = design_context(s);
+    for (const GainSpec& g : controller_entry(kind).gains)
+        if (g.derive) c.set_gain(g.name, g.derive(design).value());
+    return c;
 }
 
 }  // namespace stickslip::testing
