@@ -51,7 +51,7 @@ void add_simulate_command(CLI::App& app, std::function<int()>& action) {
     CLI::App* cmd = app.add_subcommand("simulate", "Simulate a scenario's controllers and print their metrics (SPEC §6)");
     cmd->add_option("scenario", args->scenario, "Scenario file (JSON)")->required();
     cmd->add_option("--controller", args->controllers,
-                    "Run only this controller (repeatable): open-loop, pid, smc, tf-smc, tf-smc-pid");
+                    "Run only this controller (repeatable): " + join_names(controller_names()));
     cmd->add_option("--json", args->json, "Write metrics, observer design and traces to FILE (JSON)");
     cmd->add_option("--csv", args->csv, "Write the traces to FILE (CSV, long format: one row per controller and sample)");
     cmd->add_option("--rate", args->rate_hz, "Trace sample rate, Hz (default: the scenario's output.rate_hz)");

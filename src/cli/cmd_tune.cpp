@@ -12,8 +12,10 @@
 #include "cli/flag_values.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/json_reader.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
+#include "io/step_check.hpp"
 #include "sim/controller_registry.hpp"
 #include "tune/report.hpp"
 #include "tune/search.hpp"
@@ -41,13 +43,17 @@ std::vector<ControllerKind> tunable_controllers() {
     return kinds;
 }
 
+std::vector<std::string> tunable_names() {
+    std::vector<std::string> names;
+    for (ControllerKind k : tunable_controllers()) names.emplace_back(controller_name(k));
+    return names;
+}
+
 std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& names) {
     const std::vector<ControllerKind> all = tunable_controllers();
     if (names.empty()) return all;
-    std::vector<std::string> all_names;
-    for (ControllerKind k : all) all_names.emplace_back(controller_name(k));
-    std::string list;
-    for (const auto& n : all_names) list += (list.empty() ? "" : ", ") + n;
+    const std::vector<std::string> all_names = tunable_names();
+    const std::string list = join_names(all_names);
     std::vector<ControllerKind> kinds;
     for (const auto& name : names) {
         const auto kind = controller_from_name(name);
@@ -62,6 +68,43 @@ std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& n
         kinds.push_back(*kind);
     }
     return kinds;
+}
+
+/// The kinds whose own filters every scenario's step can integrate. A kind named with
+/// --controller that cannot run is refused; by default it is left out with a note.
+std::vector<ControllerKind> runnable_controllers(const std::vector<ControllerKind>& kinds,
+                                                 const std::vector<Scenario>& scenarios,
+                                                 const std::vector<std::string>& files, bool named) {
+    std::vector<ControllerKind> out;
+    for (ControllerKind k : kinds) {
+        ControllerSpec probe = default_spec(k);  // as the search runs it: every searched gain nonzero
+        for (const GainSpec* g : tuned_gains(k)) probe.set_gain(g->name, g->tune->low);
+        std::optional<StepProblem> problem;
+        std::size_t at = 0;
+        for (; at < scenarios.size() && !problem; ++at) problem = controller_step_problem(scenarios[at], probe, true);
+        if (!problem) {
+            out.push_back(k);
+            continue;
+        }
+        const std::string why = files[at - 1] + ": " + problem->what + " (expected " + problem->expected + ")";
+        if (named) throw InputError("--controller " + std::string(controller_name(k)) + ": " + why);
+        std::fprintf(stderr, "stickslip: note: not tuning %s: %s\n", controller_name(k), why.c_str());
+    }
+    if (out.empty()) throw InputError("no controller can run at these scenarios' solver step (see the notes above)");
+    return out;
+}
+
+/// The search boxes of every tunable kind, from the registry.
+std::string tune_boxes() {
+    std::string text;
+    for (ControllerKind k : tunable_controllers()) {
+        std::string box;
+        for (const GainSpec* g : tuned_gains(k))
+            box += (box.empty() ? "" : ", ") + g->name + " " + json::format_number(g->tune->low) + ".." +
+                   json::format_number(g->tune->high);
+        text += (text.empty() ? "" : "; ") + std::string(controller_name(k)) + ": " + box;
+    }
+    return text;
 }
 
 int run_tune(const TuneArgs& a) {
@@ -82,6 +125,7 @@ int run_tune(const TuneArgs& a) {
         scenarios.push_back(std::move(s));
     }
     if (!a.out.empty()) check_output_path(a.out, "--out");
+    const auto runnable = runnable_controllers(kinds, scenarios, a.scenarios, !a.controllers.empty());
 
     tune::SearchOptions options;
     options.budget = a.budget;
@@ -96,7 +140,7 @@ int run_tune(const TuneArgs& a) {
 
     const auto started = std::chrono::steady_clock::now();
     std::vector<tune::SearchResult> results;
-    for (const ControllerKind kind : kinds) {
+    for (const ControllerKind kind : runnable) {
         results.push_back(tune::search_gains(kind, scenarios, options));
         if (show) std::fputs("\n", stderr);
     }
@@ -121,8 +165,7 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
     const std::string details =
         tune::describe_objective() +
         "\n\nSearch (deterministic, no randomness): half the budget on a Halton sequence over the log-scaled gain "
-        "box (pid: K_p 10..1e5, K_i 1..1e5, K_d 1..1e4; smc/tf-smc: lambda 0.01..10, epsilon 0.001..10, eta "
-        "0.001..100; tf-smc-pid: both; N = 20 1/s and boundary = 1 rad/s fixed), then compass search in log space "
+        "box (" + tune_boxes() + "; the other gains fixed at their defaults), then compass search in log space "
         "from the 3 best well-separated points, halving the step down to 0.01 decade. Gains are rounded to 3 "
         "significant digits before they are run. The scenarios' own gains are ignored. Prints the winners' "
         "objective terms and a gain-set file (which --out writes), for scenarios to name in \"controllers\".";
@@ -132,7 +175,8 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("scenarios", args->scenarios, "Closed-loop scenario files (JSON) the gains must serve together")
         ->required();
     cmd->add_option("--controller", args->controllers,
-                    "Tune only this controller (repeatable): pid, smc, tf-smc, tf-smc-pid (default: all four)");
+                    "Tune only this controller (repeatable): " + join_names(tunable_names()) +
+                        " (default: all those the scenarios' step can run)");
     cmd->add_option("--budget", args->budget,
                     "Distinct gain sets scored per controller (default " + std::to_string(kDefaultBudget) + ")");
     cmd->add_option("--threads", args->threads, "Worker threads (default 0: all cores); results do not depend on it");

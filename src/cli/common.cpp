@@ -34,6 +34,12 @@ std::vector<RunResult> run_controllers(const Scenario& scenario, const std::vect
     return run::map_jobs<RunResult>(specs.size(), [&](std::size_t i) { return simulate(scenario, specs[i], options); });
 }
 
+std::string join_names(const std::vector<std::string>& names) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 }  // namespace stickslip::cli

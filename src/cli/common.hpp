@@ -17,6 +17,9 @@ std::vector<ControllerSpec> select_controllers(const Scenario& scenario, const s
 std::vector<RunResult> run_controllers(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
                                        const SimulateOptions& options);
 
+/// "a, b, c": names for help texts and messages.
+std::string join_names(const std::vector<std::string>& names);
+
 /// True when stderr is a terminal (progress lines are printed only then).
 bool stderr_is_terminal();
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "io/scenario_json.hpp"
@@ -53,24 +54,31 @@ constexpr double kRk4RealLimit = 2.785293563405282;
 
 }  // namespace
 
+std::optional<StepProblem> controller_step_problem(const Scenario& s, const ControllerSpec& spec, bool step_written) {
+    const ControllerEntry& e = controller_entry(spec.kind);
+    const double pole = e.fastest_pole_1_s ? e.fastest_pole_1_s(spec) : 0.0;
+    if (pole <= 0.0) return std::nullopt;
+    const double allowed = kStepMargin * kRk4RealLimit / pole;
+    if (1.0 / s.steps_per_second <= allowed) return std::nullopt;
+    const StepSuggestion r = suggest(allowed, s);
+    StepProblem p;
+    p.what = std::string(step_written ? "dt_s = " : "the default dt_s = ") + one_over(s.steps_per_second) +
+             " s is too long for " + e.name + "'s fastest filter (time constant " + approx(1000.0 / pole, 4) +
+             " ms): RK4 is stable on it up to dt_s = " + approx(kRk4RealLimit / pole) + " s";
+    p.expected = "dt_s <= " + one_over(r.least) + " s (" + approx(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
+    if (r.suggested <= lim::max_steps_per_second)
+        p.expected += ", e.g. dt_s = " + one_over(r.suggested) + " s (write " +
+                      json::format_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
+                      json::format_number(s.output_rate_hz) + " Hz a whole divisor";
+    p.expected += "; or a longer filter time constant in " + e.name + "'s gains";
+    return p;
+}
+
 void check_controller_step(json::Object& root, const Scenario& s) {
-    for (const ControllerSpec& spec : s.controllers) {
-        const ControllerEntry& e = controller_entry(spec.kind);
-        const double pole = e.fastest_pole_1_s ? e.fastest_pole_1_s(spec) : 0.0;
-        const double allowed = kStepMargin * kRk4RealLimit / pole;
-        if (pole <= 0.0 || 1.0 / s.steps_per_second <= allowed) continue;
-        const StepSuggestion r = suggest(allowed, s);
-        const std::string what = step_given(root, s) + " is too long for " + e.name + "'s fastest filter (time constant " +
-                                 approx(1000.0 / pole, 4) + " ms): RK4 is stable on it up to dt_s = " +
-                                 approx(kRk4RealLimit / pole) + " s";
-        std::string expected = "dt_s <= " + one_over(r.least) + " s (" + approx(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
-        if (r.suggested <= lim::max_steps_per_second)
-            expected += ", e.g. dt_s = " + one_over(r.suggested) + " s (write " +
-                        json::format_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
-                        json::format_number(s.output_rate_hz) + " Hz a whole divisor";
-        expected += "; or a longer filter time constant in " + e.name + "'s gains";
-        json::fail_at(root.file(), "$.solver.dt_s", what, expected);
-    }
+    const auto solver = root.optional_object("solver");
+    const bool written = solver && solver->has("dt_s");
+    for (const ControllerSpec& spec : s.controllers)
+        if (const auto p = controller_step_problem(s, spec, written)) json::fail_at(root.file(), "$.solver.dt_s", p->what, p->expected);
 }
 
 void check_string_step(json::Object& root, const Scenario& s) {

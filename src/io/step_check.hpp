@@ -1,6 +1,9 @@
 #pragma once
 // The loader's check that a string scenario's solver step resolves the chain's highest
 // mode (SPEC §8): RK4 must be stable, with a margin, on every eigenvalue of the linear chain.
+#include <optional>
+#include <string>
+
 #include "io/json_reader.hpp"
 #include "sim/scenario.hpp"
 
@@ -10,6 +13,14 @@ namespace stickslip {
 /// kStepMargin times RK4's stability limit on its chain; the message gives the longest step
 /// that works and one that also keeps output.rate_hz a whole divisor. Two-mass: no check.
 void check_string_step(json::Object& root, const Scenario& s);
+
+/// What is wrong with a step too long for a controller's own filters, in a message's two parts.
+struct StepProblem {
+    std::string what, expected;
+};
+/// nullopt when RK4 integrates spec's filters (ControllerEntry::fastest_pole_1_s) at the
+/// scenario's step with kStepMargin to spare. `step_written`: the file gives solver.dt_s.
+std::optional<StepProblem> controller_step_problem(const Scenario& s, const ControllerSpec& spec, bool step_written);
 
 /// Refuses (InputError at $.solver.dt_s) a step RK4 cannot integrate a controller's own
 /// filters with (ControllerEntry::fastest_pole_1_s), with the same margin. Any plant.

@@ -243,10 +243,24 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     std::snprintf(buf, sizeof buf, "%s", differences.empty() ? "Every scenario uses these values."
                                                               : ("Every scenario uses these values, except " + differences + ".").c_str());
     y = draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
+    // The step most scenarios use, and the ones that differ (a 1 ms controller filter needs a finer one).
+    int common = s0.steps_per_second;
+    std::size_t most = 0;
+    for (const auto& e : entries) {
+        const auto n = static_cast<std::size_t>(std::count_if(entries.begin(), entries.end(), [&](const auto& o) {
+            return o.scenario.steps_per_second == e.scenario.steps_per_second;
+        }));
+        if (n > most) most = n, common = e.scenario.steps_per_second;
+    }
+    std::string steps = "1/" + std::to_string(common) + " s", others;
+    for (const auto& e : entries)
+        if (e.scenario.steps_per_second != common)
+            others += (others.empty() ? "" : ", ") + e.scenario.name + ": 1/" + std::to_string(e.scenario.steps_per_second) + " s";
+    if (!others.empty()) steps += " (" + others + ")";
     std::snprintf(buf, sizeof buf,
-                  "Integrator step 1/%d s (Karnopp band kept), traces at %g Hz, start from rest unless a scenario says "
+                  "Integrator step %s (Karnopp band kept), traces at %g Hz, start from rest unless a scenario says "
                   "otherwise.",
-                  s0.steps_per_second, s0.output_rate_hz);
+                  steps.c_str(), s0.output_rate_hz);
     y = draw_wrapped(c, {inner.x, y + 4 * u}, buf, note, inner.w, 22 * u);
 
     // The observer every run carries.
@@ -273,6 +287,18 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
 }
 
+/// "pipe_torque" -> "pipe torque": a choice's key as words (no subscript).
+std::string spaced(std::string key) {
+    std::replace(key.begin(), key.end(), '_', ' ');
+    return key;
+}
+
+/// A gain as written in the file; a derived one (29637.02751328663) to 4 significant digits.
+std::string gain_text(double v) {
+    const std::string exact = num(v);
+    return exact.size() > 7 ? sig(v, 4) : exact;
+}
+
 /// The cover lines of a spec's gains, as its registry entry lays them out: on each line its
 /// choices ("paper form"), then its gains ("λ = 0.5 1/s"), joined by middle dots.
 std::vector<std::string> gain_lines(const ControllerSpec& spec) {
@@ -285,10 +311,10 @@ std::vector<std::string> gain_lines(const ControllerSpec& spec) {
         std::string text;
         const auto add = [&](const std::string& item) { text += (text.empty() ? "" : kMiddleDot) + item; };
         for (std::size_t i = 0; i < e.choices.size(); ++i)
-            if (e.choices[i].cover_line == line) add(spec.choices.at(i) + " " + e.choices[i].name);
+            if (e.choices[i].cover_line == line) add(spec.choices.at(i) + " " + spaced(e.choices[i].name));
         for (std::size_t i = 0; i < e.gains.size(); ++i)
             if (e.gains[i].cover_line == line && !e.gains[i].symbol.empty())
-                add(e.gains[i].symbol + " = " + num(spec.gains.at(i)) + " " + e.gains[i].display_unit);
+                add(e.gains[i].symbol + " = " + gain_text(spec.gains.at(i)) + " " + e.gains[i].display_unit);
         if (!text.empty()) lines.push_back(text);
     }
     return lines;
@@ -296,8 +322,13 @@ std::vector<std::string> gain_lines(const ControllerSpec& spec) {
 
 bool same_gains(const ControllerSpec& a, const ControllerSpec& b) { return a == b; }
 
+/// More controllers than the paper's four: the Controllers card takes the whole column and
+/// each entry is tighter (name and what it measures on one line, then blurb and gains).
+bool compact_cover(const ReportContext& ctx) { return ctx.spec->controllers.size() > 4; }
+
 void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
+    const bool compact = compact_cover(ctx);
     const ScenarioRuns* closed = nullptr;
     for (const ScenarioRuns& r : *ctx.runs)
         if (!r.scenario().drive.open_loop) {
@@ -314,19 +345,31 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     if (closed && one_set && !closed->scenario().gain_set.empty()) note += " (" + closed->scenario().gain_set + ")";
     if (one_set) note += "; one set serves every scenario";
     const Rect inner = draw_card(c, card, "Controllers", note);
-    TextStyle name = text_style(c, type::body + 2, theme::text, render::FontFace::Bold);
-    TextStyle blurb = text_style(c, type::body, theme::text_secondary);
-    TextStyle gains = text_style(c, type::small, theme::muted);
-    float y = inner.y + 14 * u;
+    TextStyle name = text_style(c, compact ? type::body : type::body + 2, theme::text, render::FontFace::Bold);
+    TextStyle blurb = text_style(c, compact ? type::small : type::body, theme::text_secondary);
+    TextStyle gains = text_style(c, compact ? type::small - 1 : type::small, theme::muted);
+    TextStyle measures = text_style(c, type::small, theme::muted);
+    float y = inner.y + (compact ? 8 : 14) * u;
     const float text_x = inner.x + 28 * u;
-    const float step = std::round(30 * u);
+    const float step = std::round((compact ? 24 : 30) * u);
+    const float blurb_line = (compact ? 21 : 26) * u, gain_line = (compact ? 19 : 24) * u;
     const auto entry = [&](ControllerKind kind, const std::vector<std::string>& lines) {
         c.fill_rounded_rect({inner.x, std::round(y - 16 * u), 14 * u, 14 * u}, 3 * u, controller_color(kind));
         c.text({text_x, y}, display_name(kind), name);
+        if (compact) {
+            // What it measures: beside the name if it fits, else on a line of its own.
+            const std::string what = "measures " + controller_entry(kind).measures;
+            const float beside = text_x + c.text_width(display_name(kind), name) + 12 * u;
+            if (beside + c.text_width(what, measures) <= inner.right()) {
+                c.text({beside, y}, what, measures);
+            } else {
+                y = draw_wrapped(c, {text_x, y + step}, what, measures, inner.w - 28 * u, blurb_line) - step;
+            }
+        }
         y += step;
-        y = draw_wrapped(c, {text_x, y}, controller_blurb(kind), blurb, inner.w - 28 * u, 26 * u);
-        for (const std::string& l : lines) y = draw_wrapped(c, {text_x, y}, l, gains, inner.w - 28 * u, 24 * u);
-        y += 18 * u;
+        y = draw_wrapped(c, {text_x, y}, controller_blurb(kind), blurb, inner.w - 28 * u, blurb_line);
+        for (const std::string& l : lines) y = draw_wrapped(c, {text_x, y}, l, gains, inner.w - 28 * u, gain_line);
+        y += (compact ? 12 : 18) * u;
     };
     bool any_open = false;
     for (const ScenarioRuns& r : *ctx.runs) any_open |= r.scenario().drive.open_loop;
@@ -379,12 +422,13 @@ void draw_cover(Canvas& c, const ReportContext& ctx, const Rect& content) {
     const Rect params{content.x + w1 + gap, content.y, w2, content.h};
     const float x3 = params.right() + gap, w3 = content.right() - x3;
     const float list_h = std::round(std::min(content.h * 0.36f, (58 + 20 + 42 * float(ctx.runs->size())) * u));
-    const Rect ctrl{x3, content.y, w3, content.h - list_h - gap};
+    const bool compact = compact_cover(ctx);
+    const Rect ctrl{x3, content.y, w3, compact ? content.h : content.h - list_h - gap};
     const Rect list{x3, ctrl.bottom() + gap, w3, list_h};
     draw_rig(c, ctx, rig);
     draw_parameters(c, ctx, params);
     draw_controllers(c, ctx, ctrl);
-    draw_scenario_list(c, ctx, list);
+    if (!compact) draw_scenario_list(c, ctx, list);  // compact: the summary page lists them
 }
 
 }  // namespace stickslip::report::detail

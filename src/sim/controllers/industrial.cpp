@@ -91,7 +91,7 @@ GainSpec ki_soft_spec() {
 }
 
 GainSpec encoder_spec() {
-    return {"T_enc", "s", false, IndustrialGains{}.T_enc, false, std::nullopt, "T_enc", "s", 0};
+    return {"T_enc", "s", false, IndustrialGains{}.T_enc, false, std::nullopt, "T_{enc}", "s", 0};
 }
 
 IndustrialGains gains_of(const ControllerSpec& s) {
@@ -163,8 +163,8 @@ ControllerEntry z_torque_controller() {
     e.name = "z-torque";
     e.display_name = "Z-Torque";
     e.color_rgb = 0x00A6D6;
-    e.blurb = "Stiff PI plus band-passed pipe-torque feedback Z = 1/zeta: the top matches the pipe's impedance.";
-    e.measures = "top-drive speed and pipe torque at the top (measured, or estimated from T_m)";
+    e.blurb = "Stiff PI plus band-passed pipe-torque feedback Z = 1/\xCE\xB6: the top matches the pipe's impedance.";
+    e.measures = "top-drive speed and pipe torque at the top";
     e.choices = {{"pipe_torque",
                   {"measured", "estimated"},
                   "\"measured\" (the top element's torque, the default) or \"estimated\" (T_m - c_r w_r - J_r dw_r/dt)",
@@ -178,8 +178,8 @@ ControllerEntry z_torque_controller() {
     e.gains = {kp_spec(100.0, "100 zeta"),
                ki_stiff_spec(),
                z,
-               {"T_lp", "s", true, IndustrialGains{}.T_lp, false, std::nullopt, "T_lp", "s", 1},
-               {"T_hp", "s", true, IndustrialGains{}.T_hp, false, std::nullopt, "T_hp", "s", 1},
+               {"T_lp", "s", true, IndustrialGains{}.T_lp, false, std::nullopt, "T_{lp}", "s", 1},
+               {"T_hp", "s", true, IndustrialGains{}.T_hp, false, std::nullopt, "T_{hp}", "s", 1},
                encoder_spec()};
     e.memory.push_back({kTorqueLowPassSlot, "torque_low_pass", "N m"});
     e.memory.push_back({kTorqueSlowSlot, "torque_slow", "N m"});

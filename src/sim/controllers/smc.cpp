@@ -9,7 +9,7 @@ ControllerEntry smc_controller() {
     e.display_name = "SMC";
     e.color_rgb = 0x1F9E89;
     e.blurb = "Integral sliding mode on top-drive speed and the observed bit speed.";
-    e.measures = "top-drive speed and torque; the observer estimates the bit speed";
+    e.measures = "top-drive speed and torque (observer: bit speed)";
     e.gains = smc_gain_specs();
     e.refused = {{"form", "form given for smc",
                   "form only for tf-smc and tf-smc-pid (the torque feedforward's two forms, SPEC section 3)"}};

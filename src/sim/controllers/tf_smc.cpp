@@ -9,7 +9,7 @@ ControllerEntry tf_smc_controller() {
     e.display_name = "TF-SMC";
     e.color_rgb = 0xD39200;
     e.blurb = "SMC plus torque feedforward of the observed bit friction (eq 18).";
-    e.measures = "top-drive speed and torque; the observer estimates bit speed and friction";
+    e.measures = "top-drive speed and torque (observer: bit speed, friction)";
     e.choices = {tf_form_choice()};
     e.gains = smc_gain_specs();
     e.memory = smc_memory();

@@ -9,7 +9,7 @@ ControllerEntry tf_smc_pid_controller() {
     e.display_name = "TF-SMC-PID";
     e.color_rgb = 0xD1344B;
     e.blurb = "TF-SMC with a PID loop in parallel: the paper's proposal (fig 2).";
-    e.measures = "top-drive speed and torque; the observer estimates bit speed and friction";
+    e.measures = "top-drive speed and torque (observer: bit speed, friction)";
     e.choices = {tf_form_choice()};
     e.gains = smc_gain_specs();
     for (GainSpec& g : pid_gain_specs()) e.gains.push_back(g);
