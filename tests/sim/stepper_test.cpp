@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
@@ -160,6 +163,26 @@ TEST(Determinism, TraceHashIsPinned) {
     const RunResult closed = simulate(testing::closed_loop_scenario(5.5), testing::example_controller(ControllerKind::TfSmcPid));
     EXPECT_EQ(trace_hash(open.trace), 0x1b85e62662a63e9bull) << std::hex << trace_hash(open.trace);
     EXPECT_EQ(trace_hash(closed.trace), 0x520bde1ec061afb2ull) << std::hex << trace_hash(closed.trace);
+}
+
+TEST(Determinism, IndustrialTraceHashesArePinned) {
+    // The three industrial loops (SPEC §9) at their textbook gains on the paper-equivalent
+    // string, 10 s from rest: a golden of each law's trace, bit for bit.
+    Scenario s = testing::with_string(testing::closed_loop_scenario(9.32, 500), testing::five_inch(1991.5, 20));
+    s.duration_s = 10.0;
+    const std::pair<const char*, std::uint64_t> pinned[] = {
+        {"stiff-pi", 0xbba12565af157038ull}, {"soft-torque", 0xe6e00c29d0f145e3ull}, {"z-torque", 0x23a2a4d5fa48d22full}};
+    for (const auto& [name, hash] : pinned) {
+        // Gains to 6 digits: f_c comes from an eigenvalue solve, whose last bit may differ by build.
+        ControllerSpec spec = testing::textbook_controller(*controller_from_name(name), s);
+        for (double& g : spec.gains) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.6g", g);
+            g = std::strtod(text, nullptr);
+        }
+        const RunResult r = simulate(s, spec);
+        EXPECT_EQ(trace_hash(r.trace), hash) << name << " 0x" << std::hex << trace_hash(r.trace);
+    }
 }
 
 TEST(Determinism, LockstepRunsAreBitIdentical) {
