@@ -150,18 +150,48 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     // Marked operating points.
     TextStyle ml = text_style(c, type::small, theme::text, render::FontFace::Bold);
     ml.valign = VAlign::Middle;
+    std::vector<Vec2> at;  // the marks on the map, then their labels (a label must not hide a mark)
+    std::vector<const map::Mark*> shown;
     for (const map::Mark& m : spec.marks) {
         const double fx = grid_position(ax, m.at[0]), fy = two ? grid_position(*ay, m.at[1]) : 0.0;
         if (fx < -0.5 || fx > g.nx - 0.5 || fy < -0.5 || fy > g.ny - 0.5) continue;
-        const Vec2 p{g.area.x + static_cast<float>(fx + 0.5) * g.cw, g.area.bottom() - static_cast<float>(fy + 0.5) * g.ch};
+        at.push_back({g.area.x + static_cast<float>(fx + 0.5) * g.cw, g.area.bottom() - static_cast<float>(fy + 0.5) * g.ch});
+        shown.push_back(&m);
+    }
+    for (const Vec2& p : at) {
         c.fill_circle(p, 7 * u, Color::hex(0xFFFFFF));
         c.stroke_circle(p, 7 * u, std::max(2.0f, 2 * u), kBoundary);
         c.fill_circle(p, 2.5f * u, kBoundary);
-        const float w = c.text_width(m.label, ml);
-        const bool right_side = p.x + 12 * u + w < g.area.right();
-        const Rect pill{right_side ? p.x + 11 * u : p.x - 15 * u - w, p.y - 11 * u, w + 8 * u, 22 * u};
+    }
+    // Each label right of its mark if it fits there, else left, above or below: the first
+    // place that hides no other mark and no label placed before it.
+    std::vector<Rect> placed;
+    const auto overlaps = [](const Rect& a, const Rect& b) {
+        return a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom();
+    };
+    for (std::size_t k = 0; k < at.size(); ++k) {
+        const Vec2 p = at[k];
+        const float w = c.text_width(shown[k]->label, ml), pw = w + 8 * u, ph = 22 * u;
+        const Rect right{p.x + 11 * u, p.y - 11 * u, pw, ph}, left{p.x - 15 * u - w, p.y - 11 * u, pw, ph};
+        const Rect above{p.x - pw / 2, p.y - 12 * u - ph, pw, ph}, below{p.x - pw / 2, p.y + 12 * u, pw, ph};
+        const auto clear = [&](const Rect& r) {
+            for (std::size_t j = 0; j < at.size(); ++j)
+                if (j != k && overlaps(r, {at[j].x - 8 * u, at[j].y - 8 * u, 16 * u, 16 * u})) return false;
+            for (const Rect& q : placed)
+                if (overlaps(r, q)) return false;
+            return true;
+        };
+        const bool right_fits = p.x + 12 * u + w < g.area.right();
+        Rect pill = right_fits ? right : left;
+        if (!clear(pill))
+            for (const Rect& r : {left, above, below})
+                if (r.x >= g.area.x && r.right() <= g.area.right() && r.y >= g.area.y && r.bottom() <= g.area.bottom() && clear(r)) {
+                    pill = r;
+                    break;
+                }
+        placed.push_back(pill);
         c.fill_rounded_rect(pill, 5 * u, Color::hex(0xFFFFFF, 225));
-        c.text({pill.x + 4 * u, p.y}, m.label, ml);
+        c.text({pill.x + 4 * u, pill.y + ph / 2}, shown[k]->label, ml);
     }
 }
 
@@ -228,16 +258,25 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
     const Rect panels{content.x, content.y, content.w, content.h - 56 * u};
     const std::size_t n = spec.controllers.size();
     const bool two = spec.axes.size() == 2;
-    const int cols = two ? (n == 1 ? 1 : 2) : 1;
+    // Two axes: 2 columns up to four controllers, then 3 or 4, so each heatmap keeps its aspect;
+    // one axis: a strip per row, in 2 columns beyond four (a strip keeps its height).
+    const int cols = two ? (n == 1 ? 1 : n <= 4 ? 2 : n <= 6 ? 3 : 4) : (n <= 4 ? 1 : 2);
     const int rows = static_cast<int>((n + cols - 1) / cols);
     const float gap = 20 * u;
     const float pw = (panels.w - gap * (cols - 1)) / cols, ph = (panels.h - gap * (rows - 1)) / rows;
+    const bool narrow = cols > 2 || (!two && cols > 1);  // the envelope figures go under the title, wrapped
     for (std::size_t i = 0; i < n; ++i) {
         const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
         const Rect card{panels.x + col * (pw + gap), panels.y + row * (ph + gap), pw, ph};
         const map::Envelope e = map::envelope(spec, runs, i);
-        const Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), envelope_summary(spec, e));
+        const std::string summary = envelope_summary(spec, e);
+        Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), narrow ? "" : summary);
         c.fill_rect({card.x + 1, card.y + 8 * u, 5 * u, 40 * u}, controller_color(spec.controllers[i].kind));
+        if (narrow) {
+            const float below = draw_wrapped(c, {inner.x, inner.y - 2 * u}, summary, text_style(c, type::small, theme::muted),
+                                             inner.w, 20 * u);
+            inner = {inner.x, below, inner.w, inner.bottom() - below};
+        }
         draw_heatmap(c, spec, runs, i, {inner.x, inner.y + (two ? 18 * u : 0), inner.w, inner.h - (two ? 18 * u : 0)});
     }
     draw_scale(c, scale_row);
