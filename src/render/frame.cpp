@@ -32,6 +32,9 @@ constexpr Color observer = Color::hex(0x7FA8D8);
 
 constexpr float kDesignWidth = 1280, kDesignHeight = 720;
 
+// The 4 x 2 quad grid (five to eight runs).
+bool is_narrow(const FrameLayout& L) { return L.layout == Layout::Quad && L.tiles.size() > 4; }
+
 double value_at(const std::vector<double>& v, std::size_t i) {
     return v.empty() ? std::numeric_limits<double>::quiet_NaN() : v[std::min(i, v.size() - 1)];
 }
@@ -70,6 +73,41 @@ AxisSpec make_axis(NiceAxis range, double scale, const char* unit, const char* l
     return AxisSpec{std::move(range), scale, std::string(unit), std::string(label), true, false};
 }
 
+// A 2 x 2 tile: title, readouts and badge on one header row; the scene left of the plots.
+TileLayout quad_tile(const Rect& c, float u) {
+    TileLayout t;
+    t.card = c;
+    t.title_at = {c.x + 12 * u, c.y + 23 * u};
+    t.badge_anchor = round_rect({c.x, c.y + 7 * u, c.w - 10 * u, 22 * u});
+    t.readouts = round_rect({c.x + 150 * u, c.y + 7 * u, c.w - 150 * u - 82 * u, 22 * u});
+    t.scene = round_rect({c.x + 4 * u, c.y + 34 * u, 124 * u, c.h - 38 * u});
+    const float px = t.scene.right() + 2 * u;
+    const float pw = c.right() - 8 * u - px;
+    const float avail = c.h - 34 * u - 6 * u;
+    const float speed_h = std::floor(avail * 0.47f);
+    t.speed_plot = round_rect({px, c.y + 34 * u, pw, speed_h});
+    t.torque_plot = round_rect({px, t.speed_plot.bottom(), pw, c.bottom() - 6 * u - t.speed_plot.bottom()});
+    return t;
+}
+
+// A 4 x 2 tile (a quarter of the width): the readouts get a second header row under the
+// title and badge; the scene, narrower, stays left of the plots (the rig is tall).
+TileLayout narrow_quad_tile(const Rect& c, float u) {
+    TileLayout t;
+    t.card = c;
+    t.title_at = {c.x + 10 * u, c.y + 21 * u};
+    t.badge_anchor = round_rect({c.x, c.y + 6 * u, c.w - 8 * u, 20 * u});
+    t.readouts = round_rect({c.x + 10 * u, c.y + 28 * u, c.w - 18 * u, 18 * u});
+    const float body = c.y + 48 * u;
+    t.scene = round_rect({c.x + 4 * u, body, 78 * u, c.bottom() - 4 * u - body});
+    const float px = t.scene.right() + 2 * u;
+    const float pw = c.right() - 6 * u - px;
+    const float speed_h = std::floor((c.bottom() - 6 * u - body) * 0.47f);
+    t.speed_plot = round_rect({px, body, pw, speed_h});
+    t.torque_plot = round_rect({px, t.speed_plot.bottom(), pw, c.bottom() - 6 * u - t.speed_plot.bottom()});
+    return t;
+}
+
 }  // namespace
 
 const char* controller_display_name(ControllerKind kind) { return controller_entry(kind).display_name.c_str(); }
@@ -79,8 +117,9 @@ void validate_view(const View& view) {
     if (view.layout == Layout::Single && view.runs.size() != 1) {
         throw InvalidView("single layout needs exactly one run, got " + std::to_string(view.runs.size()));
     }
-    if (view.layout == Layout::Quad && (view.runs.empty() || view.runs.size() > 4)) {
-        throw InvalidView("quad layout needs one to four runs, got " + std::to_string(view.runs.size()));
+    if (view.layout == Layout::Quad && (view.runs.empty() || view.runs.size() > kMaxQuadRuns)) {
+        throw InvalidView("quad layout shows 1 to " + std::to_string(kMaxQuadRuns) + " runs, got " +
+                          std::to_string(view.runs.size()));
     }
     for (std::size_t i = 0; i < view.runs.size(); ++i) {
         const RunResult* run = view.runs[i];
@@ -160,6 +199,7 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bo
     const float u = std::min(width / kDesignWidth, height / kDesignHeight);
     L.unit = u;
     const float m = std::round(16 * u);
+    L.title_size = std::round(15 * u);
     if (layout == Layout::Single) {
         L.header = round_rect({0, 0, width, 60 * u});
         L.progress = round_rect({0, L.header.bottom(), width, 3 * u});
@@ -212,24 +252,22 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bo
     L.colorbar = round_rect({L.legend.right() - 172 * u, L.legend.y + 9 * u, 110 * u, 9 * u});
     const float top = L.legend.bottom() + std::round(6 * u);
     const float gap = std::round(10 * u);
-    const float tw = std::floor((width - 2 * m - gap) * 0.5f);
-    const float th = std::floor((height - top - m - gap) * 0.5f);
-    for (int i = 0; i < std::clamp(tiles, 1, 4); ++i) {
-        TileLayout t;
-        const float x = m + (i % 2) * (tw + gap), y = top + float(i / 2) * (th + gap);
-        t.card = round_rect({x, y, tw, th});
-        const Rect& c = t.card;
-        t.title_at = {c.x + 12 * u, c.y + 23 * u};
-        t.badge_anchor = round_rect({c.x, c.y + 7 * u, c.w - 10 * u, 22 * u});
-        t.readouts = round_rect({c.x + 150 * u, c.y + 7 * u, c.w - 150 * u - 82 * u, 22 * u});
-        t.scene = round_rect({c.x + 4 * u, c.y + 34 * u, 124 * u, c.h - 38 * u});
-        const float px = t.scene.right() + 2 * u;
-        const float pw = c.right() - 8 * u - px;
-        const float avail = c.h - 34 * u - 6 * u;
-        const float speed_h = std::floor(avail * 0.47f);
-        t.speed_plot = round_rect({px, c.y + 34 * u, pw, speed_h});
-        t.torque_plot = round_rect({px, t.speed_plot.bottom(), pw, c.bottom() - 6 * u - t.speed_plot.bottom()});
-        L.tiles.push_back(t);
+    const int n = std::clamp(tiles, 1, kMaxQuadRuns);
+    if (n <= 4) {
+        const float tw = std::floor((width - 2 * m - gap) * 0.5f);
+        const float th = std::floor((height - top - m - gap) * 0.5f);
+        for (int i = 0; i < n; ++i) {
+            const float x = m + (i % 2) * (tw + gap), y = top + float(i / 2) * (th + gap);
+            L.tiles.push_back(quad_tile(round_rect({x, y, tw, th}), u));
+        }
+        return L;
+    }
+    // 4 x 2: edges rounded from fractional widths, so the margins match the 2 x 2's.
+    L.title_size = std::round(14 * u);
+    const float tw = (width - 2 * m - 3 * gap) / 4, th = std::floor((height - top - m - gap) * 0.5f);
+    for (int i = 0; i < n; ++i) {
+        const float x = m + float(i % 4) * (tw + gap), y = top + float(i / 4) * (th + gap);
+        L.tiles.push_back(narrow_quad_tile(round_rect({x, y, tw, th}), u));
     }
     return L;
 }
@@ -281,6 +319,8 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     style.x_title_inline = quad;
     AxisSpec speed = plan.scales.speed, torque = plan.scales.torque, time = plan.scales.time;
     if (quad) time.label.clear();
+    // Narrow 4 x 2 plots: about half the time ticks, so their labels keep apart.
+    if (is_narrow(plan.layout)) time.range = nice_axis(0.0, plan.scales.end_time_s, 3);
     AxisSpec time_hidden = time;
     time_hidden.tick_labels = false;
     float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
@@ -517,10 +557,12 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
                           ui::text_secondary, HAlign::Left);
         draw_colorbar_horizontal(c, plan, L.colorbar, "String torque");
+        TextStyle tile_title = card_title;
+        tile_title.size = L.title_size;
         for (std::size_t i = 0; i < L.tiles.size(); ++i) {
             const TileLayout& t = L.tiles[i];
             draw_card(c, t.card, u);
-            c.text(t.title_at, plan.run_titles[i], card_title);
+            c.text(t.title_at, plan.run_titles[i], tile_title);
         }
     }
     for (std::size_t i = 0; i < L.tiles.size(); ++i) {

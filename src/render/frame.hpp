@@ -24,6 +24,9 @@ struct FrameScales {
     double end_time_s = 0.0;
 };
 
+/// Most runs a quad view shows: up to four in a 2 x 2 grid, five to eight in 4 x 2.
+inline constexpr int kMaxQuadRuns = 8;
+
 /// Throws InvalidView if the view cannot be drawn.
 void validate_view(const View& view);
 
@@ -54,6 +57,7 @@ struct FrameLayout {
     Rect progress;      ///< thin bar under the header showing t / duration
     Rect legend;        ///< quad only: shared legend strip
     Rect colorbar;      ///< quad only: horizontal colour bar in the legend strip
+    float title_size = 0;  ///< px: the tiles' run titles (bold); set by frame_layout
     std::vector<TileLayout> tiles;
 };
 

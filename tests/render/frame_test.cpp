@@ -15,6 +15,12 @@ struct Fixture {
     std::vector<RunResult> runs = test::synthetic_quad(sc);
     View single() const { return {&sc, {&runs[0]}, Layout::Single}; }
     View quad() const { return {&sc, {&runs[0], &runs[1], &runs[2], &runs[3]}, Layout::Quad}; }
+    /// `n` tiles, the four runs repeated (the layout does not care which controller a run is).
+    View quad(int n) const {
+        View v{&sc, {}, Layout::Quad};
+        for (int i = 0; i < n; ++i) v.runs.push_back(&runs[static_cast<std::size_t>(i) % runs.size()]);
+        return v;
+    }
 };
 
 TEST(FrameView, RejectsViewsItCannotDraw) {
@@ -23,8 +29,14 @@ TEST(FrameView, RejectsViewsItCannotDraw) {
     EXPECT_THROW(validate_view({&f.sc, {}, Layout::Single}), InvalidView);
     EXPECT_THROW(validate_view({&f.sc, {&f.runs[0], &f.runs[1]}, Layout::Single}), InvalidView);
     EXPECT_THROW(validate_view({&f.sc, {nullptr}, Layout::Single}), InvalidView);
-    std::vector<const RunResult*> five(5, &f.runs[0]);
-    EXPECT_THROW(validate_view({&f.sc, five, Layout::Quad}), InvalidView);
+    std::vector<const RunResult*> nine(9, &f.runs[0]);
+    try {
+        validate_view({&f.sc, nine, Layout::Quad});
+        ADD_FAILURE() << "nine runs accepted";
+    } catch (const InvalidView& e) {
+        EXPECT_NE(std::string(e.what()).find("1 to 8 runs, got 9"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(validate_view({&f.sc, {}, Layout::Quad}), InvalidView);
     RunResult empty;
     EXPECT_THROW(validate_view({&f.sc, {&empty}, Layout::Single}), InvalidView);
     RunResult ragged = f.runs[0];
@@ -32,6 +44,7 @@ TEST(FrameView, RejectsViewsItCannotDraw) {
     EXPECT_THROW(validate_view({&f.sc, {&ragged}, Layout::Single}), InvalidView);
     EXPECT_NO_THROW(validate_view(f.single()));
     EXPECT_NO_THROW(validate_view(f.quad()));
+    for (int n : {1, 5, 8}) EXPECT_NO_THROW(validate_view(f.quad(n))) << n;
 }
 
 TEST(FrameScales, FixedRoundAxesCoveringEveryRun) {
@@ -57,31 +70,88 @@ TEST(FrameScales, FixedRoundAxesCoveringEveryRun) {
 
 using testing::expect_clean_text;
 
-class FrameText : public ::testing::TestWithParam<std::tuple<Layout, int, int>> {};
+// Layout, tiles (quad), width, height.
+class FrameText : public ::testing::TestWithParam<std::tuple<Layout, int, int, int>> {};
 
 TEST_P(FrameText, NoOverlapsAndNothingOutside) {
     Fixture f;
-    const auto [layout, w, h] = GetParam();
-    const View view = layout == Layout::Single ? f.single() : f.quad();
+    const auto [layout, tiles, w, h] = GetParam();
+    const View view = layout == Layout::Single ? f.single() : f.quad(tiles);
     Canvas c{float(w), float(h)};
-    const FramePlan plan = plan_frame(c, view);
+    FramePlan plan = plan_frame(c, view);
+    // The longest titles the registry may give (the lead's new controllers' names).
+    if (layout == Layout::Quad)
+        for (std::size_t i = 0; i < plan.run_titles.size(); i += 2) plan.run_titles[i] = "Soft-torque PID";
     draw_static_layer(c, view, plan);
     draw_dynamic_layer(c, view, plan, 1400);
     expect_clean_text(c);
-    // Scenes sit inside their cards; plots inside the frame.
-    for (const TileLayout& t : plan.layout.tiles) {
+    ASSERT_EQ(plan.layout.tiles.size(), view.runs.size());
+    // Scenes and plots sit inside their cards; cards inside the frame, apart.
+    for (std::size_t i = 0; i < plan.layout.tiles.size(); ++i) {
+        const TileLayout& t = plan.layout.tiles[i];
         EXPECT_TRUE(t.card.contains(t.scene));
+        EXPECT_TRUE(c.bounds().contains(t.card));
         EXPECT_TRUE(c.bounds().contains(t.speed_plot));
         EXPECT_TRUE(c.bounds().contains(t.torque_plot));
         EXPECT_FALSE(t.speed_plot.intersects(t.torque_plot.inset(1)));
+        if (layout == Layout::Single) continue;
+        EXPECT_TRUE(t.card.contains(t.speed_plot));
+        EXPECT_TRUE(t.card.contains(t.torque_plot));
+        EXPECT_FALSE(t.scene.intersects(t.speed_plot));
+        for (std::size_t j = i + 1; j < plan.layout.tiles.size(); ++j) EXPECT_FALSE(t.card.intersects(plan.layout.tiles[j].card));
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, FrameText,
-                         ::testing::Values(std::make_tuple(Layout::Single, 1280, 720),
-                                           std::make_tuple(Layout::Quad, 1280, 720),
-                                           std::make_tuple(Layout::Single, 1920, 1080),
-                                           std::make_tuple(Layout::Quad, 1920, 1080)));
+                         ::testing::Values(std::make_tuple(Layout::Single, 1, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 4, 1280, 720),
+                                           std::make_tuple(Layout::Single, 1, 1920, 1080),
+                                           std::make_tuple(Layout::Quad, 4, 1920, 1080),
+                                           std::make_tuple(Layout::Quad, 5, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 7, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 8, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 7, 1920, 1080),
+                                           std::make_tuple(Layout::Quad, 8, 1920, 1080),
+                                           std::make_tuple(Layout::Quad, 8, 640, 360)));
+
+// Up to four: the 2 x 2 grid; five to eight: 4 x 2, filled row by row, the same outer
+// margins (the legend strip's), every tile the same size to a pixel.
+TEST(FrameLayout, FiveToEightRunsInFourColumnsOfTwoRows) {
+    for (auto [w, h] : {std::pair{1280.0f, 720.0f}, {1920.0f, 1080.0f}, {640.0f, 360.0f}}) {
+        const FrameLayout four = frame_layout(Layout::Quad, w, h, 4);
+        EXPECT_EQ(four.tiles[1].card.y, four.tiles[0].card.y);
+        EXPECT_GT(four.tiles[2].card.y, four.tiles[0].card.y);
+        for (int n = 5; n <= 8; ++n) {
+            const FrameLayout L = frame_layout(Layout::Quad, w, h, n);
+            ASSERT_EQ(L.tiles.size(), static_cast<std::size_t>(n));
+            for (int i = 0; i < n; ++i) {
+                const Rect& card = L.tiles[static_cast<std::size_t>(i)].card;
+                EXPECT_EQ(card.y, four.tiles[i < 4 ? 0 : 2].card.y) << n << " tiles, tile " << i;
+                EXPECT_EQ(card.h, four.tiles[0].card.h);
+                EXPECT_NEAR(card.w, L.tiles[0].card.w, 1.0f);
+                if (i % 4) {
+                    EXPECT_GT(card.x, L.tiles[static_cast<std::size_t>(i - 1)].card.right());
+                }
+            }
+            EXPECT_EQ(L.tiles[0].card.x, four.tiles[0].card.x);
+            EXPECT_EQ(L.tiles[3].card.right(), L.legend.right());  // the 2 x 2 may end a pixel short
+            EXPECT_LT(L.title_size, four.title_size);
+        }
+    }
+    const FrameLayout nine = frame_layout(Layout::Quad, 1280, 720, 9);
+    EXPECT_EQ(nine.tiles.size(), static_cast<std::size_t>(kMaxQuadRuns));
+}
+
+// The 4 x 2 plots are narrow: about three time intervals instead of six.
+TEST(FrameLayout, NarrowPlotsThinTheTimeTicks) {
+    Fixture f;
+    Canvas c(1280, 720);
+    const FramePlan four = plan_frame(c, f.quad(4));
+    const FramePlan eight = plan_frame(c, f.quad(8));
+    EXPECT_EQ(four.torque_plots[0].x_axis().range.ticks.size(), 7u);   // 0, 5, .. 30 s
+    EXPECT_EQ(eight.torque_plots[0].x_axis().range.ticks.size(), 4u);  // 0, 10, 20, 30 s
+    EXPECT_DOUBLE_EQ(eight.torque_plots[0].x_axis().range.max, 30.0);
+}
 
 TEST(FrameLayers, DynamicLayerAllocatesNothingOnceWarm) {
     Fixture f;

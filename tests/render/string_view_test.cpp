@@ -111,7 +111,12 @@ struct StringFixture {
         return r;
     }();
     View single() const { return {&sc, {&run}, Layout::Single}; }
-    View quad() const { return {&sc, {&quad_runs[0], &quad_runs[1], &quad_runs[2], &quad_runs[3]}, Layout::Quad}; }
+    /// `n` tiles (4 x 2 from five): the four runs repeated.
+    View quad(int n) const {
+        View v{&sc, {}, Layout::Quad};
+        for (int i = 0; i < n; ++i) v.runs.push_back(&quad_runs[static_cast<std::size_t>(i) % quad_runs.size()]);
+        return v;
+    }
 };
 
 TEST(StringView, RejectsStringSamplesThatDoNotFitTheScenario) {
@@ -151,12 +156,13 @@ TEST(StringView, ColourRangeCoversEveryElementAndLevelsDivideIt) {
 
 using testing::expect_clean_text;
 
-class StringLayout : public ::testing::TestWithParam<std::tuple<Layout, int, int>> {};
+// Layout, tiles (quad), width, height.
+class StringLayout : public ::testing::TestWithParam<std::tuple<Layout, int, int, int>> {};
 
 TEST_P(StringLayout, DepthPlotUnderTheOthersOnOneTimeAxisNoTextOverlaps) {
     StringFixture f;
-    const auto [layout, w, h] = GetParam();
-    const View view = layout == Layout::Single ? f.single() : f.quad();
+    const auto [layout, tiles, w, h] = GetParam();
+    const View view = layout == Layout::Single ? f.single() : f.quad(tiles);
     Canvas c{float(w), float(h)};
     const FramePlan plan = plan_frame(c, view);
     draw_static_layer(c, view, plan);
@@ -186,10 +192,13 @@ TEST_P(StringLayout, DepthPlotUnderTheOthersOnOneTimeAxisNoTextOverlaps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, StringLayout,
-                         ::testing::Values(std::make_tuple(Layout::Single, 1280, 720),
-                                           std::make_tuple(Layout::Quad, 1280, 720),
-                                           std::make_tuple(Layout::Single, 1920, 1080),
-                                           std::make_tuple(Layout::Single, 640, 360)));
+                         ::testing::Values(std::make_tuple(Layout::Single, 1, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 4, 1280, 720),
+                                           std::make_tuple(Layout::Single, 1, 1920, 1080),
+                                           std::make_tuple(Layout::Single, 1, 640, 360),
+                                           std::make_tuple(Layout::Quad, 5, 1280, 720),
+                                           std::make_tuple(Layout::Quad, 7, 1920, 1080),
+                                           std::make_tuple(Layout::Quad, 8, 640, 360)));
 
 TEST(StringView, TwoMassSingleLayoutHasNoDepthPlot) {
     const FrameLayout a = frame_layout(Layout::Single, 1280, 720, 1);
