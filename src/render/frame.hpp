@@ -24,9 +24,6 @@ struct FrameScales {
     double end_time_s = 0.0;
 };
 
-/// Most runs a quad view shows: up to four in a 2 x 2 grid, five to eight in 4 x 2.
-inline constexpr int kMaxQuadRuns = 8;
-
 /// Throws InvalidView if the view cannot be drawn.
 void validate_view(const View& view);
 

@@ -1,5 +1,6 @@
 #pragma once
-// Public entry point of the renderer: frames of a run (or four) and canvas pages as RGB images.
+// Public entry point of the renderer: frames of a run (or several side by side) and canvas
+// pages as RGB images.
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -21,15 +22,18 @@ struct InvalidView : std::invalid_argument {
 
 enum class Layout {
     Single,  ///< one run: rig scene on the left, speed and torque plots on the right
-    Quad,    ///< up to four runs of one scenario in a 2x2 grid, in sync, shared scales
+    Quad,    ///< runs of one scenario side by side, in sync, shared scales: 1-4 in 2x2, 5-8 in 4x2
 };
+
+/// Most runs a quad view shows: up to four in a 2 x 2 grid, five to eight in 4 x 2.
+inline constexpr int kMaxQuadRuns = 8;
 
 /// What a video shows. The pointers must outlive the render calls; the renderer caches the
 /// static parts (axes, labels, the plot lines' geometry) per view and rebuilds them when the
 /// view changes.
 struct View {
     const Scenario* scenario = nullptr;
-    std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to four
+    std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns)
     Layout layout = Layout::Single;
 };
 

@@ -1,5 +1,5 @@
-// Golden images (320 x 180) of the scene in stick and slip, a plot panel, the quad layout and
-// text; and proof that the comparison's tolerance still catches real regressions.
+// Golden images (320 x 180) of the scene in stick and slip, a plot panel, the quad layout (four
+// and seven runs) and text; and proof that the comparison's tolerance still catches real regressions.
 #include <gtest/gtest.h>
 
 #include "golden_util.hpp"
@@ -73,6 +73,17 @@ TEST(Golden, QuadLayout) {
     const View view{&sc, {&runs[0], &runs[1], &runs[2], &runs[3]}, Layout::Quad};
     // The layout as watched (1280 x 720), reduced 4x for a small baseline.
     test::expect_golden("quad_layout", downsample(renderer.render(view, 1400), 4));
+}
+
+// Seven runs (the report's seven controllers) in the 4 x 2 grid; the four synthetic runs
+// repeated, which is all the layout needs.
+TEST(Golden, QuadSeven) {
+    const Scenario sc = test::synthetic_scenario(30.0);
+    const std::vector<RunResult> runs = test::synthetic_quad(sc);
+    View view{&sc, {}, Layout::Quad};
+    for (std::size_t i = 0; i < 7; ++i) view.runs.push_back(&runs[i % runs.size()]);
+    FrameRenderer renderer(1280, 720);
+    test::expect_golden("quad_seven", downsample(renderer.render(view, 1400), 4));
 }
 
 TEST(Golden, Text) {
