@@ -109,8 +109,9 @@ FrameItem read_frame(const Value& item, const ScenarioCheck& sc) {
         f.controller = s.controllers.front().kind;
     }
     f.layout = f.controller ? render::Layout::Single : render::Layout::Quad;
-    if (f.layout == render::Layout::Quad && available.size() > 4)
-        o.fail("the quad view shows at most four controllers; " + sc.file_text + " has " + std::to_string(available.size()),
+    if (f.layout == render::Layout::Quad && available.size() > render::kMaxQuadRuns)
+        o.fail("the quad view shows at most " + std::to_string(render::kMaxQuadRuns) + " controllers; " + sc.file_text +
+                   " has " + std::to_string(available.size()),
                "a \"controller\" for the single view");
     f.name = "frame-t" + json::format_number(f.time_s) + "s-" + (f.controller ? controller_name(*f.controller) : "quad") +
              "-" + std::to_string(f.width) + "x" + std::to_string(f.height) + ".png";

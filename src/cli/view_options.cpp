@@ -30,8 +30,9 @@ std::unique_ptr<PreparedView> prepare_view(const ViewOptions& o) {
     if (!o.controller.empty()) names.push_back(o.controller);
     const auto specs = select_controllers(p->scenario, names, o.scenario_file);
     const bool quad = o.quad || (o.controller.empty() && specs.size() > 1);
-    if (quad && specs.size() > 4)
-        throw InputError(o.scenario_file + ": the quad view shows at most four controllers; pick one with --controller");
+    if (quad && specs.size() > render::kMaxQuadRuns)
+        throw InputError(o.scenario_file + ": the quad view shows at most " + std::to_string(render::kMaxQuadRuns) +
+                         " controllers, it has " + std::to_string(specs.size()) + "; pick one with --controller");
     // One trace sample per integrator step: every video frame time is on the sample grid.
     SimulateOptions options;
     options.output_rate_hz = p->scenario.steps_per_second;

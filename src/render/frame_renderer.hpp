@@ -25,9 +25,6 @@ enum class Layout {
     Quad,    ///< runs of one scenario side by side, in sync, shared scales: 1-4 in 2x2, 5-8 in 4x2
 };
 
-/// Most runs a quad view shows: up to four in a 2 x 2 grid, five to eight in 4 x 2.
-inline constexpr int kMaxQuadRuns = 8;
-
 /// What a video shows. The pointers must outlive the render calls; the renderer caches the
 /// static parts (axes, labels, the plot lines' geometry) per view and rebuilds them when the
 /// view changes.

@@ -77,12 +77,12 @@ void read_scenarios(Object& root, const fs::path& base_dir, ReportSpec& spec) {
 
 void read_controllers(Object& root, ReportSpec& spec) {
     const std::vector<std::string> closed = closed_loop_controller_names();
-    const auto items = root.optional_array("controllers", 4);
+    const auto items = root.optional_array("controllers", render::kMaxQuadRuns);
     if (!items) {
-        // Without a list, a report compares the paper's four (the quad view holds four).
+        // Without a list, a report compares the paper's four.
         spec.controllers = {ControllerKind::Pid, ControllerKind::Smc, ControllerKind::TfSmc, ControllerKind::TfSmcPid};
     } else {
-        if (items->empty()) root.fail("controllers", "the list is empty", "1 to 4 of: " + join(closed));
+        if (items->empty()) root.fail("controllers", "the list is empty", "1 to " + std::to_string(render::kMaxQuadRuns) + " of: " + join(closed));
         for (const Value& item : *items) {
             const ControllerKind kind = *controller_from_name(pick(item, closed, "controller"));
             if (std::find(spec.controllers.begin(), spec.controllers.end(), kind) != spec.controllers.end())

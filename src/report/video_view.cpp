@@ -16,7 +16,8 @@ VideoView::VideoView(const VideoSettings& video, const ScenarioRuns& r) {
     view_.scenario = &r.scenario();
     view_.layout = r.scenario().drive.open_loop || r.runs.size() == 1 ? render::Layout::Single : render::Layout::Quad;
     for (const RunResult& run : r.runs) {
-        if (view_.runs.size() == 4 || (view_.layout == render::Layout::Single && !view_.runs.empty())) break;
+        if (view_.runs.size() == render::kMaxQuadRuns || (view_.layout == render::Layout::Single && !view_.runs.empty()))
+            break;
         view_.runs.push_back(&run);
     }
     per_frame_ = samples_per_frame(video, r.scenario());
@@ -43,10 +44,10 @@ void draw_title_chips(const render::View& view, int width, int height, std::uint
         render::frame_layout(render::Layout::Quad, static_cast<float>(width), static_cast<float>(height),
                              static_cast<int>(view.runs.size()));
     const float u = L.unit;
-    // The frame draws tile titles bold at round(15 u) px (src/render/frame.cpp).
+    // Measured as the frame draws the tile titles: bold at the layout's title size.
     static render::Canvas measure(64, 64);
     render::TextStyle title;
-    title.size = std::round(15 * u);
+    title.size = L.title_size;
     title.face = render::FontFace::Bold;
     for (std::size_t i = 0; i < L.tiles.size() && i < view.runs.size(); ++i) {
         const render::TileLayout& t = L.tiles[i];

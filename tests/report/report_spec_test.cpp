@@ -112,6 +112,20 @@ TEST(ReportSpec, VideoFramesMustFallOnTraceSamples) {
     EXPECT_NE(m.find("samples per frame"), std::string::npos) << m;
 }
 
+// The quad video holds eight: a longer list is refused naming the limit, an empty one too.
+TEST(ReportSpec, OneToEightControllers) {
+    const std::string nine = refusal(std::string("{") + kScenarios +
+                                     R"(, "controllers": ["pid", "smc", "tf-smc", "tf-smc-pid", "pid", "smc", "tf-smc", "tf-smc-pid", "pid"]})");
+    EXPECT_NE(nine.find("$.controllers"), std::string::npos) << nine;
+    EXPECT_NE(nine.find("at most 8"), std::string::npos) << nine;
+    const std::string none = refusal(std::string("{") + kScenarios + R"(, "controllers": []})");
+    EXPECT_NE(none.find("1 to 8 of"), std::string::npos) << none;
+    // Eight (before the duplicate check) pass the length check.
+    const std::string dup = refusal(std::string("{") + kScenarios +
+                                    R"(, "controllers": ["pid", "smc", "tf-smc", "tf-smc-pid", "pid", "smc", "tf-smc", "tf-smc-pid"]})");
+    EXPECT_NE(dup.find("listed twice"), std::string::npos) << dup;
+}
+
 TEST(ReportSpec, ControllersMustExistInEveryClosedLoopScenario) {
     const std::string unknown = refusal(std::string("{") + kScenarios + R"(, "controllers": ["pid", "smcc"]})");
     EXPECT_NE(unknown.find("$.controllers[1]"), std::string::npos) << unknown;
