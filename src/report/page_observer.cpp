@@ -139,34 +139,52 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     ts.header_height = 40;
     draw_table(c, {din.x, y + 4 * u}, din.w, cols, rows, ts);
 
-    // RMSE of every run: scenarios down, controllers across.
+    // RMSE of every run: scenarios down, controllers across; past four controllers the other
+    // way round (the columns would not fit the card's width).
     const Rect tin = draw_card(c, table, "Estimation error of every run", "RMS of estimate \xE2\x88\x92 true bit speed, rad/s");
-    std::vector<TableColumn> rc = {{"Scenario", "", HAlign::Left, 0}};
     std::vector<ControllerKind> kinds;
     bool any_open = false;
     for (const ScenarioRuns& r : *ctx.runs) any_open |= r.scenario().drive.open_loop;
     if (any_open) kinds.push_back(ControllerKind::OpenLoop);
     for (ControllerKind k : ctx.spec->controllers) kinds.push_back(k);
-    for (ControllerKind k : kinds) rc.push_back({display_name(k), "rad/s", HAlign::Right, 0});
+    const bool across = ctx.spec->controllers.size() <= 4;
+    const auto cell = [&](const ScenarioRuns& r, ControllerKind k) {
+        TableCell t;
+        const RunResult* x = r.find(k);
+        t.text = x ? fixed(x->metrics.observer_rmse_rad_s, 3) : "";
+        t.best = x && x == run;  // the run plotted on the left
+        return t;
+    };
+    const auto head_cell = [](const std::string& text, bool literal) {
+        TableCell t;
+        t.text = text;
+        t.bold = true;
+        t.literal = literal;
+        return t;
+    };
+    std::vector<TableColumn> rc = {{across ? "Scenario" : "Controller", "", HAlign::Left, 0}};
     std::vector<std::vector<TableCell>> rr;
-    for (const ScenarioRuns& r : *ctx.runs) {
-        std::vector<TableCell> row(1 + kinds.size());
-        row[0].text = r.scenario().name;
-        row[0].bold = true;
-        row[0].literal = true;
-        for (std::size_t j = 0; j < kinds.size(); ++j) {
-            const RunResult* x = r.find(kinds[j]);
-            row[j + 1].text = x ? fixed(x->metrics.observer_rmse_rad_s, 3) : "";
-            if (x == run) {
-                row[j + 1].best = true;  // the run plotted on the left
-            }
+    if (across) {
+        for (ControllerKind k : kinds) rc.push_back({display_name(k), "rad/s", HAlign::Right, 0});
+        for (const ScenarioRuns& r : *ctx.runs) {
+            std::vector<TableCell> row = {head_cell(r.scenario().name, true)};
+            for (ControllerKind k : kinds) row.push_back(cell(r, k));
+            rr.push_back(row);
         }
-        rr.push_back(row);
+    } else {
+        for (const ScenarioRuns& r : *ctx.runs) rc.push_back({r.scenario().name, "rad/s", HAlign::Right, 0});
+        for (ControllerKind k : kinds) {
+            std::vector<TableCell> row = {head_cell(display_name(k), false)};
+            row[0].has_chip = true;
+            row[0].chip = controller_color(k);
+            for (const ScenarioRuns& r : *ctx.runs) row.push_back(cell(r, k));
+            rr.push_back(row);
+        }
     }
     TableStyle rs;
-    rs.row_height = 40;
-    rs.header_height = 54;
-    rs.font = type::table - 1;
+    rs.row_height = across ? 40 : 28;
+    rs.header_height = across ? 54 : 46;
+    rs.font = type::table - (across ? 1 : 2);
     const float th = draw_table(c, {tin.x, tin.y}, tin.w, rc, rr, rs);
     TextStyle note2 = text_style(c, type::small, theme::muted);
     draw_wrapped(c, {tin.x, tin.y + th + 30 * u}, "Highlighted: the run plotted on the left. The open loop's observer sees the same plant without feedback.",

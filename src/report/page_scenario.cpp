@@ -14,6 +14,9 @@ namespace stickslip::report::detail {
 namespace {
 
 constexpr float kGap = 24;  // between cards, design px
+// Metrics table: the card's title row and the table's two-line header, then one row per run;
+// rows tighten past four runs so seven or eight still leave the plots room.
+constexpr float kTableChrome = 124, kRowHeight = 44, kDenseRowHeight = 36;  // design px
 
 std::vector<LegendEntry> controller_legend(const Canvas& c, const ScenarioRuns& r, bool reference) {
     const float u = unit_of(c);
@@ -97,7 +100,9 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const float u = unit_of(c);
     const Scenario& s = r.scenario();
     const float gap = std::round(kGap * u);
-    const float table_h = std::round(300 * u);
+    const std::size_t rows = std::max<std::size_t>(r.runs.size(), 4);
+    const float row_h = rows > 4 ? kDenseRowHeight : kRowHeight;
+    const float table_h = std::round((kTableChrome + float(rows) * row_h) * u);
     const float plots_h = content.h - table_h - gap;
     const float left_w = std::round(content.w * 0.6f);
     const Rect big{content.x, content.y, left_w, plots_h};
@@ -127,8 +132,10 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
                     {2 * u, theme::reference, 7 * u, 5 * u});
     for (const RunResult& run : r.runs) bit.draw_series(c, run.trace.t_s, run.trace.omega_b, {main_w, controller_color(run.controller)});
 
-    const AxisSpec top_axis = value_axis(top_lo, top_hi, "rad/s");
-    const AxisSpec torque_axis = value_axis(torque_lo, torque_hi, "kN m", true, 1000.0);
+    // The small plots shorten under a long table: fewer y ticks keep their labels apart.
+    const int small_ticks = rows > 4 ? 3 : 5;
+    const AxisSpec top_axis = value_axis(top_lo, top_hi, "rad/s", true, 1.0, small_ticks);
+    const AxisSpec torque_axis = value_axis(torque_lo, torque_hi, "kN m", true, 1000.0, small_ticks);
     const float right_margin = shared_left_margin(c, {top_axis, torque_axis});
     const Plot top = plot_card(c, top_card, "Top-drive speed \xCF\x89_r", "measured", time, top_axis, {}, right_margin);
     draw_window_band(c, top, end, s.metrics_window_s, false);
@@ -149,7 +156,7 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const Rect inner = draw_card(c, table_card, "Metrics", note);
     std::vector<const RunResult*> runs;
     for (const RunResult& run : r.runs) runs.push_back(&run);
-    draw_metrics_table(c, {inner.x, inner.y}, inner.w, runs, 44);
+    draw_metrics_table(c, {inner.x, inner.y}, inner.w, runs, row_h);
 }
 
 void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, const Rect& content) {

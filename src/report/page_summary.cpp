@@ -159,11 +159,15 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
         TextStyle name = text_style(c, type::body, theme::text, render::FontFace::Bold);
         name.valign = VAlign::Middle;
         float y = in.y + 14 * u;
-        for (ControllerKind k : controllers) {
-            c.fill_rounded_rect({in.x, std::round(y - 9 * u), 18 * u, 18 * u}, 3 * u, controller_color(k));
-            c.text({in.x + 30 * u, y}, display_name(k), name);
-            y += 34 * u;
+        // One column of names; two past four controllers (the notes below need the room).
+        const std::size_t per_column = controllers.size() > 4 ? (controllers.size() + 1) / 2 : controllers.size();
+        for (std::size_t i = 0; i < controllers.size(); ++i) {
+            const float x = in.x + float(i / per_column) * std::round(in.w * 0.5f);
+            const float row_y = y + float(i % per_column) * 34 * u;
+            c.fill_rounded_rect({x, std::round(row_y - 9 * u), 18 * u, 18 * u}, 3 * u, controller_color(controllers[i]));
+            c.text({x + 30 * u, row_y}, display_name(controllers[i]), name);
         }
+        y += float(per_column) * 34 * u;
         TextStyle note = text_style(c, type::small, theme::text_secondary);
         y += 14 * u;
         y = draw_wrapped(c, {in.x, y},

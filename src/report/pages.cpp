@@ -29,17 +29,48 @@ PlotStyle plot_style(const Canvas& c) {
     return s;
 }
 
+namespace {
+
+// Entries in order, as many to a row as fit `width`.
+std::vector<std::vector<LegendEntry>> legend_rows(const Canvas& c, const std::vector<LegendEntry>& legend, float font,
+                                                  float width) {
+    std::vector<std::vector<LegendEntry>> rows(1);
+    for (const LegendEntry& e : legend) {
+        rows.back().push_back(e);
+        if (rows.back().size() > 1 && Plot::legend_width(c, rows.back(), font) > width) {
+            rows.back().pop_back();
+            rows.push_back({e});
+        }
+    }
+    return rows;
+}
+
+}  // namespace
+
 // A card with a title, a legend at the right of its title row and a plot below.
 Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std::string& note, const AxisSpec& x,
                const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left) {
     const float u = unit_of(c);
     const Rect inner = draw_card(c, card, title, note);
-    if (!legend.empty())
-        Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, std::round(type::legend * u * 2) / 2,
-                          theme::text_secondary, HAlign::Right);
+    const float font = std::round(type::legend * u * 2) / 2;
+    float top = inner.y;  // of the plot
+    if (!legend.empty()) {
+        float title_w = c.text_width(title, text_style(c, type::card_title, theme::text, render::FontFace::Bold));
+        if (!note.empty()) title_w += 12 * u + c.text_width(note, text_style(c, type::small, theme::muted));
+        if (Plot::legend_width(c, legend, font) <= card.w - 48 * u - title_w - 24 * u) {
+            Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, font, theme::text_secondary, HAlign::Right);
+        } else {
+            // Too many entries (seven or eight controllers) for the title row: rows of their
+            // own above the plot.
+            for (const auto& row : legend_rows(c, legend, font, inner.w)) {
+                Plot::draw_legend(c, {inner.x, std::round(top + 8 * u)}, row, font, theme::text_secondary, HAlign::Left);
+                top += std::round(26 * u);
+            }
+        }
+    }
     PlotStyle style = plot_style(c);
     style.margin_left = margin_left;
-    return Plot(c, {inner.x - 8 * u, inner.y - 4 * u, inner.w + 8 * u, inner.h + 8 * u}, x, y, style);
+    return Plot(c, {inner.x - 8 * u, top - 4 * u, inner.w + 8 * u, inner.bottom() - top + 8 * u}, x, y, style);
 }
 
 AxisSpec time_axis(double duration_s) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 
 #include "render/frame_renderer.hpp"
 #include "render/image.hpp"
@@ -30,6 +31,33 @@ const Fixture& fixture() {
         auto* x = new Fixture;
         x->spec = load_report(test::fixtures() / "golden" / "report.json");
         x->runs = simulate_report(x->spec);
+        x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs), {}};
+        x->pages = plan_pages(x->ctx);
+        return x;
+    }();
+    return *f;
+}
+
+// The fixture with `n` compared controllers (the paper's four, then again from PID: only the
+// page layout is under test, and the registry has four closed-loop laws). Kept for the process.
+const Fixture& many_controllers(std::size_t n) {
+    static std::map<std::size_t, const Fixture*> made;
+    const Fixture*& f = made[n];
+    if (!f) f = [n] {
+        const Fixture& four = fixture();
+        auto* x = new Fixture;
+        x->spec = four.spec;
+        x->runs = four.runs;
+        for (std::size_t c = 0; c + 4 < n; ++c) x->spec.controllers.push_back(four.spec.controllers[c]);
+        for (std::size_t i = 0; i < x->runs.size(); ++i) {
+            ScenarioRuns& r = x->runs[i];
+            r.entry = &x->spec.scenarios[static_cast<std::size_t>(r.entry - four.spec.scenarios.data())];
+            if (r.scenario().drive.open_loop) continue;
+            for (std::size_t c = 0; c + 4 < n; ++c) {
+                r.specs.push_back(r.specs[c]);
+                r.runs.push_back(r.runs[c]);
+            }
+        }
         x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs), {}};
         x->pages = plan_pages(x->ctx);
         return x;
@@ -75,8 +103,7 @@ TEST(ReportPagesLayout, PlanNamesPagesInOrder) {
     EXPECT_EQ(f.pages[7].file, "pages/08-observer.png");
 }
 
-TEST(ReportPagesLayout, TextStaysOnThePageAndDoesNotOverlap) {
-    const Fixture& f = fixture();
+void expect_clean_pages(const Fixture& f) {
     for (std::size_t i = 0; i < f.pages.size(); ++i) {
         for (const float width : {1920.0f, 960.0f}) {
             render::Canvas canvas(width, width * 9 / 16);
@@ -93,6 +120,18 @@ TEST(ReportPagesLayout, TextStaysOnThePageAndDoesNotOverlap) {
                 }
             }
         }
+    }
+}
+
+TEST(ReportPagesLayout, TextStaysOnThePageAndDoesNotOverlap) { expect_clean_pages(fixture()); }
+
+// The quad video holds up to eight controllers; every page must too.
+TEST(ReportPagesLayout, SevenAndEightControllersFitEveryPage) {
+    for (std::size_t n : {7u, 8u}) {
+        const Fixture& f = many_controllers(n);
+        ASSERT_EQ(f.spec.controllers.size(), n);
+        ASSERT_EQ(f.runs[1].runs.size(), n);  // nominal
+        expect_clean_pages(f);
     }
 }
 
