@@ -108,5 +108,34 @@ TEST_F(VideoCli, BadFlagsAreRefusedAndWriteNothing) {
     EXPECT_EQ(left, 0u);
 }
 
+// Seven controllers (the paper's four and the industrial three, on the string): the quad
+// view's 4 x 2 grid, seven tiles and the eighth place left empty.
+TEST_F(VideoCli, SevenControllersFillSevenOfEightTiles) {
+    std::ofstream(dir / "seven.json") << R"({"name": "seven", "duration_s": 1,
+      "plant": {"model": "string", "sections": [{"length_m": 1991.5, "od_m": 0.127, "id_m": 0.1086104}],
+                "bha": {"J": 312.1}, "elements": 20},
+      "drive": {"omega_ref": 9.32}, "solver": {"dt_s": 0.001},
+      "controllers": {"pid": {"K_p": 637, "K_i": 1880, "K_d": 1, "N": 20},
+                      "smc": {"lambda": 0.353, "epsilon": 0.391, "eta": 0.00891, "boundary": 1},
+                      "tf-smc": {"lambda": 0.42, "epsilon": 0.575, "eta": 0.344, "boundary": 1},
+                      "tf-smc-pid": {"lambda": 0.825, "epsilon": 0.786, "eta": 0.35, "boundary": 1,
+                                     "K_p": 70.7, "K_i": 1, "K_d": 3740, "N": 20},
+                      "stiff-pi": {}, "soft-torque": {}, "z-torque": {}}})";
+    const Outcome f = run("frame " + file("seven.json") + " --time 0.5 --size 640x360 --out " + file("q.png"));
+    ASSERT_EQ(f.exit_code, 0) << f.out;
+    const auto still = stickslip::render::read_png(file("q.png"));
+    ASSERT_EQ(still.width, 640);
+    ASSERT_EQ(still.height, 360);
+    const auto is_page = [&](int x, int y) {  // the page background, 0xEEF1F5, around the tiles
+        const std::uint8_t* p = &still.rgb[(std::size_t(y) * 640 + x) * 3];
+        return p[0] == 0xEE && p[1] == 0xF1 && p[2] == 0xF5;
+    };
+    // Centres of the grid's right column: tile 4 on top, the empty eighth place below; tile 7
+    // left of it.
+    EXPECT_FALSE(is_page(556, 130));
+    EXPECT_TRUE(is_page(556, 280));
+    EXPECT_FALSE(is_page(400, 280));
+}
+
 }  // namespace
 #endif
