@@ -262,7 +262,7 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bo
         }
         return L;
     }
-    // 4 x 2: edges rounded from fractional widths, so the margins match the 2 x 2's.
+    // 4 x 2: edges rounded from fractional widths, so both outer margins are m exactly.
     L.title_size = std::round(14 * u);
     const float tw = (width - 2 * m - 3 * gap) / 4, th = std::floor((height - top - m - gap) * 0.5f);
     for (int i = 0; i < n; ++i) {

@@ -38,7 +38,7 @@ struct TileLayout {
     Rect scene;         ///< the 3-D viewport
     Rect badge_anchor;  ///< STICK/SLIP badge: right end at x + w, centred on y + h/2
     Rect colorbar;      ///< single only: the vertical colour bar
-    Rect readouts;      ///< single: 2x2 readout grid; quad: the header row's right part
+    Rect readouts;      ///< single: 2x2 readout grid; quad: the header row's right part (4 x 2: a second header row)
     Rect speed_card, torque_card;  ///< single only: the plot cards
     Rect speed_plot, torque_plot;  ///< plot frames (axes and labels inside)
     Rect depth_card, depth_plot;   ///< single string run only: the depth-time plot of string torque (else empty)
@@ -58,8 +58,9 @@ struct FrameLayout {
     std::vector<TileLayout> tiles;
 };
 
-/// Layout for `tiles` runs at this size. `depth_panel` (single only): a third plot card, the
-/// depth-time plot of a string run, under the speeds and torques.
+/// Layout for `tiles` runs at this size (quad: 1 to 4 in 2 x 2, 5 to kMaxQuadRuns in 4 x 2,
+/// row by row). `depth_panel` (single only): a third plot card, the depth-time plot of a
+/// string run, under the speeds and torques.
 FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel = false);
 
 /// Whether a run has per-element samples (a string plant, SPEC §8).
