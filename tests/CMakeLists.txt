@@ -73,6 +73,11 @@ if(STICKSLIP_RENDER)
            COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/paper.json
                    --baseline ${PROJECT_SOURCE_DIR}/tests/check/baseline
                    --out ${PROJECT_BINARY_DIR}/check-diff --junit ${PROJECT_BINARY_DIR}/check-report.xml)
+  # The seven controllers on the string: the industrial loops' metrics, stills and page.
+  add_test(NAME CheckShippedStringScenarios
+           COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/string.json
+                   --baseline ${PROJECT_SOURCE_DIR}/tests/check/string-baseline
+                   --out ${PROJECT_BINARY_DIR}/check-string-diff)
 endif()
 
 # The fuzz targets' seeds and regression inputs, replayed through their invariant checks

@@ -291,7 +291,9 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         std::snprintf(buf, sizeof buf, "speed reference %.2f rad/s", sc.drive.omega_ref);
     }
     std::string drive = buf;
-    std::snprintf(buf, sizeof buf, "weight on bit %.1f kN", sc.plant.W_ob / 1000.0);
+    // Off bottom (W_ob of a few newtons) in N, so it does not read "0.0 kN".
+    if (sc.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "weight on bit %g N", sc.plant.W_ob);
+    else std::snprintf(buf, sizeof buf, "weight on bit %.1f kN", sc.plant.W_ob / 1000.0);
     const std::string wob = buf;
     if (view.layout == Layout::Single) {
         plan.subtitle = std::string(controller_display_name(view.runs[0]->controller)) + " controller  \xC2\xB7  " +

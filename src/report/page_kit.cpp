@@ -206,6 +206,18 @@ std::string fixed(double value, int decimals) {
     return render::format_number(value, decimals);
 }
 
+std::vector<std::string> without_common_prefix(std::vector<std::string> names) {
+    if (names.size() < 2) return names;
+    std::size_t cut = names.front().rfind('-') == std::string::npos ? 0 : names.front().rfind('-') + 1;
+    for (const auto& n : names)
+        while (cut > 0 && n.compare(0, cut, names.front(), 0, cut) != 0)
+            cut = cut >= 2 ? names.front().rfind('-', cut - 2) + 1 : 0;  // npos + 1 = 0: no prefix
+    for (const auto& n : names)
+        if (n.size() <= cut) return names;  // a name would vanish
+    for (auto& n : names) n = n.substr(cut);
+    return names;
+}
+
 std::string sig(double value, int digits) {
     if (!std::isfinite(value)) return "\xE2\x80\x94";
     const double a = std::abs(value);

@@ -89,4 +89,8 @@ std::string fixed(double value, int decimals);
 /// About `digits` significant digits without exponent for |value| >= 0.001, else scientific.
 std::string sig(double value, int digits = 3);
 
+/// Names without the dash-ended prefix they all share ("string-nominal", "string-high-wob"
+/// -> "nominal", "high-wob"), for labels that must be short; unchanged when there is none.
+std::vector<std::string> without_common_prefix(std::vector<std::string> names);
+
 }  // namespace stickslip::report

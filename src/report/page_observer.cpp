@@ -172,7 +172,9 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
             rr.push_back(row);
         }
     } else {
-        for (const ScenarioRuns& r : *ctx.runs) rc.push_back({r.scenario().name, "rad/s", HAlign::Right, 0});
+        std::vector<std::string> names;  // column heads: short ("nominal", not "string-nominal")
+        for (const ScenarioRuns& r : *ctx.runs) names.push_back(r.scenario().name);
+        for (const std::string& name : without_common_prefix(names)) rc.push_back({name, "rad/s", HAlign::Right, 0});
         for (ControllerKind k : kinds) {
             std::vector<TableCell> row = {head_cell(display_name(k), false)};
             row[0].has_chip = true;

@@ -77,8 +77,19 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, const std::vecto
     gl.subscripts = false;
     gl.halign = HAlign::Center;
     gl.valign = VAlign::Top;
+    // Names wider than their group ("string-low-speed" five times over) lose the prefix they
+    // share ("string-"), then alternate between two rows.
+    const float group_w = p.to_px_x(1.0) - p.to_px_x(0.0);
+    const auto too_wide = [&] {
+        for (const auto& l : labels)
+            if (c.text_width(l, gl) > group_w - 6 * u) return true;
+        return false;
+    };
+    if (too_wide()) labels = without_common_prefix(labels);
+    const bool stagger = too_wide();
     for (std::size_t g = 0; g < labels.size(); ++g)
-        c.text({p.to_px_x(double(g) + 0.5), p.area().bottom() + style.tick_length + 3}, labels[g], gl);
+        c.text({p.to_px_x(double(g) + 0.5), p.area().bottom() + style.tick_length + 3 + (stagger && g % 2 ? 16 * u : 0)},
+               labels[g], gl);
     // "Never" (settling) as a hollow full-height bar with ∞ over it; no value as "n/a".
     const float group_fill = 0.75f;
     TextStyle mark = text_style(c, type::small, theme::text_secondary, render::FontFace::Bold);

@@ -177,7 +177,8 @@ std::string scenario_summary(const Scenario& s, bool with_window) {
         std::snprintf(buf, sizeof buf, "\xCF\x89_{ref} = %.2f rad/s", s.drive.omega_ref);
     }
     out += buf;
-    std::snprintf(buf, sizeof buf, "W_{ob} = %.1f kN", s.plant.W_ob / 1000.0);
+    if (s.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "W_{ob} = %g N", s.plant.W_ob);  // off bottom
+    else std::snprintf(buf, sizeof buf, "W_{ob} = %.1f kN", s.plant.W_ob / 1000.0);
     out += kMiddleDot;
     out += buf;
     std::snprintf(buf, sizeof buf, "%g s simulated", s.duration_s);
