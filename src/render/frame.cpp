@@ -564,7 +564,11 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         for (std::size_t i = 0; i < L.tiles.size(); ++i) {
             const TileLayout& t = L.tiles[i];
             draw_card(c, t.card, u);
-            c.text(t.title_at, plan.run_titles[i], tile_title);
+            const float w = c.text(t.title_at, plan.run_titles[i], tile_title);
+            // Underlined in the controller's colour, the colour of its lines on the report pages.
+            const float x0 = std::round(t.title_at.x), y0 = std::round(t.title_at.y + 4 * u);
+            c.fill_rect({x0, y0, std::round(t.title_at.x + w) - x0, std::max(2.0f, std::round(3 * u))},
+                        Color::hex(controller_entry(view.runs[i]->controller).color_rgb));
         }
     }
     for (std::size_t i = 0; i < L.tiles.size(); ++i) {

@@ -33,39 +33,9 @@ void VideoView::render(render::FrameRenderer& renderer, int frame, std::uint8_t*
 
 void VideoView::render_sample(render::FrameRenderer& renderer, int sample, std::uint8_t* rgb) const {
     renderer.render_rgb(view_, sample, rgb);
-    draw_title_chips(view_, renderer.width(), renderer.height(), rgb);
 }
 
 int video_frames(const VideoSettings& video, const ScenarioRuns& runs) { return VideoView(video, runs).frame_count(); }
-
-void draw_title_chips(const render::View& view, int width, int height, std::uint8_t* rgb) {
-    if (view.layout != render::Layout::Quad) return;
-    const render::FrameLayout L =
-        render::frame_layout(render::Layout::Quad, static_cast<float>(width), static_cast<float>(height),
-                             static_cast<int>(view.runs.size()));
-    const float u = L.unit;
-    // Measured as the frame draws the tile titles: bold at the layout's title size.
-    static render::Canvas measure(64, 64);
-    render::TextStyle title;
-    title.size = L.title_size;
-    title.face = render::FontFace::Bold;
-    for (std::size_t i = 0; i < L.tiles.size() && i < view.runs.size(); ++i) {
-        const render::TileLayout& t = L.tiles[i];
-        const float w = measure.text_width(render::controller_display_name(view.runs[i]->controller), title);
-        const int x0 = static_cast<int>(std::round(t.title_at.x));
-        const int x1 = std::min(width, static_cast<int>(std::round(t.title_at.x + w)));
-        const int y0 = static_cast<int>(std::round(t.title_at.y + 4 * u));
-        const int y1 = std::min(height, y0 + std::max(2, static_cast<int>(std::round(3 * u))));
-        const render::Color c = controller_color(view.runs[i]->controller);
-        for (int y = std::max(0, y0); y < y1; ++y)
-            for (int x = std::max(0, x0); x < x1; ++x) {
-                std::uint8_t* p = rgb + (static_cast<std::size_t>(y) * width + x) * 3;
-                p[0] = c.r;
-                p[1] = c.g;
-                p[2] = c.b;
-            }
-    }
-}
 
 void write_previews(const ReportContext& ctx, const std::vector<PagePlan>& pages, const fs::path& dir) {
     std::error_code ec;

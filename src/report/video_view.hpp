@@ -1,7 +1,7 @@
 #pragma once
 // One scenario's video: the renderer's quad view of the compared controllers (the single view
-// for an open-loop scenario), sampled every `speed * rate / fps` trace samples, with each
-// tile's title underlined in its controller's colour (the colours of the report pages).
+// for an open-loop scenario), sampled every `speed * rate / fps` trace samples. Its frames are
+// the renderer's (tile titles underlined in the controllers' colours by the frame itself).
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -39,9 +39,6 @@ private:
 
 /// Frames of a scenario's video.
 int video_frames(const VideoSettings& video, const ScenarioRuns& runs);
-
-/// Colours each quad tile's title underline, in place (rgb is width x height RGB24).
-void draw_title_chips(const render::View& view, int width, int height, std::uint8_t* rgb);
 
 /// README stills: quad-video.png (a quad frame at 960 x 540) and report-page.png (a scenario
 /// page at 960 x 540), written atomically into `dir` (created if missing).

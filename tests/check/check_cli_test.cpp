@@ -43,9 +43,16 @@ protected:
             fs::create_directories(d.parent_path());
             const int lock = ::open((d.parent_path() / "shared.lock").c_str(), O_RDWR | O_CREAT, 0644);
             ::flock(lock, LOCK_EX);
-            const fs::path binary = fs::path(STICKSLIP_BINARY_DIR) / "src" / "cli" / "stickslip";
-            const std::string stamp = std::to_string(fs::last_write_time(binary).time_since_epoch().count()) + " " +
-                                      std::to_string(fs::file_size(binary)) + "\n" + kNominal + kCheck;
+            // The binary and the modules it draws with: a change in the renderer alone must
+            // remake the baselines too.
+            std::string stamp;
+            for (const char* file : {"stickslip", "stickslip-render.so", "stickslip-video.so"}) {
+                const fs::path f = fs::path(STICKSLIP_BINARY_DIR) / "src" / "cli" / file;
+                std::error_code ec;
+                stamp += std::to_string(fs::last_write_time(f, ec).time_since_epoch().count()) + " " +
+                         std::to_string(fs::exists(f, ec) ? fs::file_size(f) : 0) + "\n";
+            }
+            stamp += std::string(kNominal) + kCheck;
             if (read_text(d / "stamp") != stamp) {
                 fs::remove_all(d);
                 write_text(d / "sc" / "nominal.json", kNominal);

@@ -69,7 +69,9 @@ TEST_F(VideoCli, TwoSecondsDecodeBackAndMatchTheStills) {
         ASSERT_EQ(f.exit_code, 0) << f.out;
         const auto still = stickslip::render::read_png(file("f.png"));
         const double db = psnr(reader.frame_rgb(frame), still.rgb);
-        EXPECT_GT(db, 35.0) << "frame " << frame;
+        // 34 dB: at 384 x 216 the tile titles' 2 px colour underlines lose most of their
+        // chroma to 4:2:0 (35.0 before the frame drew them, 34.7 since).
+        EXPECT_GT(db, 34.0) << "frame " << frame;
     }
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos);
 }
