@@ -16,6 +16,7 @@
 #include "io/results.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/video_timing.hpp"
 #include "report/pages.hpp"
 #include "report/runs.hpp"
 #include "run/runner.hpp"
@@ -28,13 +29,10 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::ordered_json;
 
 /// `stickslip frame`'s default video timing (30 frames/s, real time): the still at T is
-/// the video frame nearest to T, shown at its trace sample (cli::sample_for_frame).
-constexpr int kVideoFps = 30;
-
+/// the video frame nearest to T, shown at its trace sample.
 int frame_sample(double time_s, double trace_rate_hz, std::size_t samples) {
-    const long frame = std::lround(time_s * kVideoFps);
-    const long sample = std::lround(static_cast<double>(frame) / kVideoFps * trace_rate_hz);
-    return static_cast<int>(std::min<long>(sample, static_cast<long>(samples) - 1));
+    const render::VideoTiming timing{30, 1.0};
+    return timing.sample(timing.frame_at(time_s), trace_rate_hz, static_cast<int>(samples));
 }
 
 struct RunSlot {

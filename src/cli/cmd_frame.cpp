@@ -7,6 +7,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/video_timing.hpp"
 #include "render/image.hpp"
 
 namespace stickslip::cli {
@@ -22,9 +23,9 @@ int run_frame(const FrameArgs& a) {
         throw InputError("--time " + std::to_string(a.time_s) + ": expected a simulated time from 0 to " +
                          std::to_string(duration) + " s");
     // The video frame nearest to T, so the still matches the video pixel for pixel.
-    const int frame = static_cast<int>(std::lround(a.time_s / a.speed * a.fps));
-    const int sample = std::min<int>(sample_for_frame(frame, a.fps, a.speed, prepared->trace_rate_hz()),
-                                     static_cast<int>(prepared->runs.front().trace.size()) - 1);
+    const render::VideoTiming timing{a.fps, a.speed};
+    const int sample = timing.sample(timing.frame_at(a.time_s), prepared->trace_rate_hz(),
+                                     static_cast<int>(prepared->runs.front().trace.size()));
     render::FrameRenderer renderer(width, height);
     render::write_png(a.out, renderer.render(prepared->view, sample));
     std::fprintf(stderr, "wrote %s (t = %.3f s, %dx%d)\n", a.out.c_str(), sample / prepared->trace_rate_hz(), width, height);

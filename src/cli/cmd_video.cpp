@@ -10,6 +10,7 @@
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/video_timing.hpp"
 #include "video/mp4_writer.hpp"
 #include "video/pipeline.hpp"
 #include "video/yuv420.hpp"
@@ -40,14 +41,15 @@ int run_video(const VideoArgs& a) {
     remove_stale_partials(a.out);
 
     const auto prepared = prepare_view(a.view);
-    const double video_seconds = prepared->scenario.duration_s / a.speed;
-    const int frames = std::max(1, static_cast<int>(std::lround(video_seconds * a.fps)));
+    const render::VideoTiming timing{a.fps, a.speed};
+    const int frames = timing.frame_count(prepared->scenario.duration_s);
     const PolledInterrupts polled;  // the encoder removes its partial file itself
     render::FrameRenderer renderer(width, height);
     const double rate = prepared->trace_rate_hz();
+    const int samples = static_cast<int>(prepared->runs.front().trace.size());
     const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
         const video::Yuv420Planes planes = picture.planes();
-        const int sample = sample_for_frame(k, a.fps, a.speed, rate);
+        const int sample = timing.sample(k, rate, samples);
         renderer.render_rows(prepared->view, sample, [&](const render::PixelRows& band) {
             video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
         });

@@ -43,8 +43,4 @@ std::unique_ptr<PreparedView> prepare_view(const ViewOptions& o) {
     return p;
 }
 
-int sample_for_frame(int frame, int fps, double speed, double trace_rate_hz) {
-    return static_cast<int>(std::lround(frame * speed / fps * trace_rate_hz));
-}
-
 }  // namespace stickslip::cli

@@ -29,6 +29,6 @@ std::unique_ptr<PreparedView> prepare_view(const ViewOptions& options);
 
 /// Trace sample shown by video frame `frame` at `fps` frames/s and `speed` simulated seconds
 /// per video second.
-int sample_for_frame(int frame, int fps, double speed, double trace_rate_hz);
+
 
 }  // namespace stickslip::cli

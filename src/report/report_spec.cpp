@@ -291,14 +291,10 @@ ReportSpec parse_report(std::string_view text, std::string_view file_name, const
     return read_report(doc, base_dir);
 }
 
-int samples_per_frame(const VideoSettings& video, const Scenario& scenario) {
-    return std::max(1, static_cast<int>(std::lround(video.speed * scenario.output_rate_hz / video.fps)));
-}
+render::VideoTiming video_timing(const VideoSettings& video) { return {video.fps, video.speed}; }
 
 int video_frame_count(const VideoSettings& video, const Scenario& scenario) {
-    const long samples = std::lround(scenario.duration_s * scenario.output_rate_hz) + 1;
-    const int per = samples_per_frame(video, scenario);
-    return static_cast<int>((samples - 1) / per + 1);
+    return video_timing(video).frame_count(scenario.duration_s);
 }
 
 }  // namespace stickslip::report

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "render/video_timing.hpp"
 #include "map/map_spec.hpp"
 #include "sim/scenario.hpp"
 
@@ -80,8 +81,8 @@ ReportSpec load_report(const std::filesystem::path& file);
 /// The same for text in memory; scenario paths are resolved against `base_dir`.
 ReportSpec parse_report(std::string_view text, std::string_view file_name, const std::filesystem::path& base_dir);
 
-/// Trace samples between video frames for a scenario (speed * rate / fps, a whole number).
-int samples_per_frame(const VideoSettings& video, const Scenario& scenario);
+/// The report videos' timing (render/video_timing.hpp: the same as `stickslip video`'s).
+render::VideoTiming video_timing(const VideoSettings& video);
 /// Frames of a scenario's video.
 int video_frame_count(const VideoSettings& video, const Scenario& scenario);
 

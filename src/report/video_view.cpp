@@ -20,12 +20,13 @@ VideoView::VideoView(const VideoSettings& video, const ScenarioRuns& r) {
             break;
         view_.runs.push_back(&run);
     }
-    per_frame_ = samples_per_frame(video, r.scenario());
+    timing_ = video_timing(video);
     samples_ = r.runs.empty() ? 0 : static_cast<int>(r.runs.front().trace.size());
-    frames_ = samples_ > 0 ? (samples_ - 1) / per_frame_ + 1 : 0;
+    rate_hz_ = r.runs.empty() ? 1.0 : r.runs.front().trace.rate_hz;
+    frames_ = samples_ > 0 ? timing_.frame_count(r.scenario().duration_s) : 0;
 }
 
-int VideoView::sample_of(int frame) const { return std::min(frame * per_frame_, std::max(samples_ - 1, 0)); }
+int VideoView::sample_of(int frame) const { return timing_.sample(frame, rate_hz_, samples_); }
 
 void VideoView::render(render::FrameRenderer& renderer, int frame, std::uint8_t* rgb) const {
     render_sample(renderer, sample_of(frame), rgb);

@@ -1,6 +1,6 @@
 #pragma once
 // One scenario's video: the renderer's quad view of the compared controllers (the single view
-// for an open-loop scenario), sampled every `speed * rate / fps` trace samples. Its frames are
+// for an open-loop scenario), timed as every video (render/video_timing.hpp). Its frames are
 // the renderer's (tile titles underlined in the controllers' colours by the frame itself).
 #include <algorithm>
 #include <cstdint>
@@ -33,7 +33,8 @@ public:
 private:
     render::View view_;
     int frames_ = 0;
-    int per_frame_ = 1;
+    render::VideoTiming timing_;
+    double rate_hz_ = 1.0;
     int samples_ = 0;
 };
 

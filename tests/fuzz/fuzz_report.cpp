@@ -14,6 +14,7 @@
 
 #include "fuzz_check.hpp"
 #include "io/results.hpp"
+#include "render/frame_size.hpp"
 #include "report/report_spec.hpp"
 
 namespace {
@@ -54,11 +55,10 @@ void check_limits(const report::ReportSpec& spec) {
     require(!spec.scenarios.empty() && spec.scenarios.size() <= lim::max_scenarios, "scenario count", spec);
     std::set<std::string> names;
     for (const auto& e : spec.scenarios) require(names.insert(e.scenario.name).second, "distinct scenario names", spec);
-    require(!spec.controllers.empty() && spec.controllers.size() <= 4, "controller count", spec);
+    require(!spec.controllers.empty() && spec.controllers.size() <= render::kMaxQuadRuns, "controller count", spec);
     require(spec.title.size() <= lim::max_title_length, "title length", spec);
     if (spec.video.enabled)
         for (const auto& e : spec.scenarios) {
-            require(report::samples_per_frame(spec.video, e.scenario) >= 1, "samples per frame", spec);
             const int frames = report::video_frame_count(spec.video, e.scenario);
             require(frames >= 1 && frames <= lim::max_video_frames, "video frames", spec);
         }

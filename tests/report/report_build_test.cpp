@@ -46,8 +46,9 @@ TEST(ReportBuild, WritesEveryPromisedFile) {
         EXPECT_EQ(reader.width(), 320);
         EXPECT_EQ(reader.height(), 180);
         EXPECT_EQ(reader.codec(), "h264");
-        // 24 s at 4x speed, 10 fps: a frame every 0.4 s of simulation, both ends included.
-        EXPECT_EQ(reader.count_frames(), 61) << s;
+        // 24 s at 4x speed, 10 fps: 6 s of video, 60 frames 0.4 s of simulation apart (the
+        // timing of every video, render/video_timing.hpp).
+        EXPECT_EQ(reader.count_frames(), 60) << s;
     }
     // Nothing but the report beside it.
     for (const auto& e : fs::directory_iterator(out.parent_path()))

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 
 #include "io/input_error.hpp"
@@ -50,7 +52,11 @@ TEST(ReportSpec, DefaultsForOptionalKeys) {
     EXPECT_EQ(spec.pages.size(), 6u);  // every page kind; "maps" draws nothing without maps
     EXPECT_TRUE(spec.maps.empty());
     EXPECT_TRUE(spec.video.enabled);
-    EXPECT_EQ(samples_per_frame(spec.video, spec.scenarios[1].scenario), 8);  // 2 x 100 Hz / 25 fps (the defaults)
+    // The defaults: 25 frames/s at twice real time (12.5 frames per simulated second), 8
+    // samples of 100 Hz apart.
+    const double duration = spec.scenarios[1].scenario.duration_s;
+    EXPECT_EQ(video_frame_count(spec.video, spec.scenarios[1].scenario), std::lround(duration * 12.5));
+    EXPECT_EQ(video_timing(spec.video).sample(1, 100.0, 6001), 8);
 }
 
 TEST(ReportSpec, SyntaxErrorHasLineAndColumn) {
