@@ -1,4 +1,4 @@
-// stickslip report [REPORT.json] --out DIR [--preview DIR] [--no-videos]
+// stickslip report [REPORT.json] --out DIR [--preview DIR] [--no-videos] [--jobs N]
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -22,6 +22,7 @@ int run_report(const ReportArgs& a) {
     report::BuildOptions options;
     options.cancel = &interrupt_flag();
     options.videos = !a.no_videos;
+    options.video_jobs = a.jobs;
     if (!a.preview.empty()) options.preview_dir = a.preview;
     if (stderr_is_terminal()) {
         options.progress = [](const std::string& line, bool final) {

@@ -1,5 +1,5 @@
 // stickslip video SCENARIO.json --out FILE.mp4 [--controller NAME | --quad] [--size WxH]
-//                 [--fps N] [--crf N] [--preset P] [--speed X]
+//                 [--fps N] [--crf N] [--preset P] [--speed X] [--threads N]
 #include <cmath>
 #include <cstdio>
 
@@ -35,6 +35,7 @@ int run_video(const VideoArgs& a) {
     settings.fps = a.fps;
     settings.crf = a.crf;
     settings.preset = a.preset;
+    settings.threads = a.threads;
     video::Mp4Writer::validate(settings);
     check_output_path(a.out, "--out");
     remove_stale_partials(a.out);

@@ -28,6 +28,10 @@ void add_video_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
     cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
     cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
+    cmd->add_option("--threads", a->threads,
+                    "x264 threads, 1-64 (default 0: 2, on any machine). The frames are the same for every value; "
+                    "the encoded bytes differ from one value to another, and are the same for the same value")
+        ->check(CLI::Range(0, 64));
     cmd->callback([a, &action] { action = [a] { return video_module().video(*a); }; });
 }
 
@@ -41,6 +45,10 @@ void add_report_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--preview", args->preview,
                     "Also write the README stills (quad-video.png, report-page.png; 960x540) into this folder");
     cmd->add_flag("--no-videos", args->no_videos, "Leave the videos out (pages, data and index.html only)");
+    cmd->add_option("--jobs", args->jobs,
+                    "Videos rendered at once, each on its own pipeline (renderer and x264 at the report's video.threads) "
+                    "(default 0: one per 2 cores); the bytes do not depend on it")
+        ->check(CLI::Range(0, 64));
     cmd->callback([args, &action] { action = [args] { return video_module().report(*args); }; });
 }
 

@@ -39,6 +39,7 @@ struct VideoArgs {
     int crf = 20;
     std::string preset = "medium";
     double speed = 1.0;
+    int threads = 0;  ///< x264 threads; 0: video::kDefaultEncoderThreads
 };
 
 struct ReportArgs {
@@ -46,6 +47,7 @@ struct ReportArgs {
     std::string out;
     std::string preview;
     bool no_videos = false;
+    int jobs = 0;  ///< videos rendered at once; 0: from the core count
 };
 
 struct CheckArgs {
@@ -80,7 +82,7 @@ struct VideoModule {
 
 /// The modules and the executable must come from the same build (the entry points pass C++
 /// objects). Bump the number when a module struct or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 1";
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 2";
 
 /// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).

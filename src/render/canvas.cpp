@@ -24,10 +24,12 @@ std::uint32_t DrawList::Reveal::count_at(float key) const {
     return index_counts[static_cast<std::size_t>(it - keys.begin() - 1)];
 }
 
-Canvas::Canvas(float width, float height)
+Canvas::Canvas(float width, float height) : Canvas(width, height, FontAtlas::shared()) {}
+
+Canvas::Canvas(float width, float height, FontAtlas& fonts)
     : width_(width),
       height_(height),
-      fonts_(&FontAtlas::shared()),
+      fonts_(&fonts),
       white_u_(fonts_->white_u()),
       white_v_(fonts_->white_v()) {}
 

@@ -95,6 +95,8 @@ class Canvas {
 public:
     /// A canvas of the given size in pixels; text uses FontAtlas::shared().
     Canvas(float width, float height);
+    /// The same with text from `fonts` (which must outlive the canvas and whatever renders it).
+    Canvas(float width, float height, FontAtlas& fonts);
 
     float width() const { return width_; }
     float height() const { return height_; }

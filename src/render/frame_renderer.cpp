@@ -72,10 +72,15 @@ struct FrameRenderer::Impl {
     std::optional<ViewKey> cached;
     std::optional<FramePlan> plan;
 
-    Impl(int w, int h)
-        : static_canvas(float(w), float(h)), series_canvas(float(w), float(h)), dynamic_canvas(float(w), float(h)) {
+    FontAtlas& fonts;
+
+    Impl(int w, int h, FontAtlas& atlas)
+        : static_canvas(float(w), float(h), atlas),
+          series_canvas(float(w), float(h), atlas),
+          dynamic_canvas(float(w), float(h), atlas),
+          fonts(atlas) {
         context = create_gl_context();
-        gl = std::make_unique<GlRenderer>(*context);
+        gl = std::make_unique<GlRenderer>(*context, fonts);
         frame = gl->create_target(w, h);
         static_layer = gl->create_target(w, h);
         static_buffers = gl->create_buffers();
@@ -116,7 +121,9 @@ struct FrameRenderer::Impl {
     void draw_frame(const View& view, int sample_index);
 };
 
-FrameRenderer::FrameRenderer(int width, int height) : width_(width), height_(height) {
+FrameRenderer::FrameRenderer(int width, int height) : FrameRenderer(width, height, FontAtlas::shared()) {}
+
+FrameRenderer::FrameRenderer(int width, int height, FontAtlas& fonts) : width_(width), height_(height) {
     check_frame_size(width, height);
     // llvmpipe allocates and frees its vertex buffers on every draw; with glibc's default
     // thresholds each frame then maps and faults in fresh pages (thousands of page faults a
@@ -128,7 +135,7 @@ FrameRenderer::FrameRenderer(int width, int height) : width_(width), height_(hei
         return true;
     }();
     (void)tuned;
-    impl_ = std::make_unique<Impl>(width, height);
+    impl_ = std::make_unique<Impl>(width, height, fonts);
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -184,6 +191,7 @@ void FrameRenderer::render(const Canvas& canvas, Image& out) {
     if (static_cast<int>(canvas.width()) != width_ || static_cast<int>(canvas.height()) != height_) {
         throw std::invalid_argument("canvas size differs from the renderer's");
     }
+    if (&canvas.fonts() != &impl_->fonts) throw std::invalid_argument("canvas font atlas differs from the renderer's");
     Impl& m = *impl_;
     m.context->make_current();
     m.gl->clear(m.frame, Color::hex(0xFFFFFF));

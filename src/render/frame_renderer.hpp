@@ -35,11 +35,17 @@ struct View {
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each
-/// call makes its context current on the calling thread).
+/// call makes its context current on the calling thread). Renderers on several threads at
+/// once are fine; each has its own context.
 class FrameRenderer {
 public:
-    /// Throws InvalidFrameSize (before creating any context) or GlError.
+    /// Throws InvalidFrameSize (before creating any context) or GlError. Text comes from
+    /// FontAtlas::shared().
     FrameRenderer(int width, int height);
+    /// The same with text from `fonts`, which must outlive the renderer. Where a glyph lands
+    /// in an atlas depends on the order its font sizes were first asked for, so a video that
+    /// must not depend on what other threads draw at the same time gets an atlas of its own.
+    FrameRenderer(int width, int height, FontAtlas& fonts);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -59,7 +65,7 @@ public:
     void render_rows(const View& view, int sample_index, const RowSink& sink);
 
     /// A page drawn on a canvas of this renderer's size (report pages, stills). Throws
-    /// std::invalid_argument if the canvas size differs.
+    /// std::invalid_argument if the canvas size or its font atlas differs.
     Image render(const Canvas& canvas);
     void render(const Canvas& canvas, Image& out);
 

@@ -60,7 +60,7 @@ void check_framebuffer(const GlApi& gl, const char* what) {
 const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 }  // namespace
 
-GlRenderer::GlRenderer(GlContext& context) : context_(context) {
+GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context), atlas_(atlas) {
     context_.make_current();
     gl_.load(context_);
     canvas_program_ = link(gl_, "canvas.vert.glsl", "canvas.frag.glsl");
@@ -208,9 +208,8 @@ void GlRenderer::upload(const DrawList& list, GlBuffers& b) {
 }
 
 void GlRenderer::sync_atlas() {
-    FontAtlas& atlas = FontAtlas::shared();
-    if (atlas.version() == atlas_version_) return;
-    atlas.with_texels([&](const FontAtlas::Snapshot& snap) {
+    if (atlas_.version() == atlas_version_) return;
+    atlas_.with_texels([&](const FontAtlas::Snapshot& snap) {
         gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
         gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, FontAtlas::kSize, FontAtlas::kSize, GL_RED, GL_UNSIGNED_BYTE,
                           snap.texels);

@@ -30,7 +30,8 @@ struct GlBuffers {
 
 class GlRenderer {
 public:
-    explicit GlRenderer(GlContext& context);
+    /// Text is drawn from `atlas` (uploaded whenever it grew); it must outlive the renderer.
+    GlRenderer(GlContext& context, FontAtlas& atlas);
     ~GlRenderer();
     GlRenderer(const GlRenderer&) = delete;
     GlRenderer& operator=(const GlRenderer&) = delete;
@@ -72,6 +73,7 @@ private:
     GLuint string_texture_ = 0;  // kStringStations x 2 RGBA32F on texture unit 1
     StringStations stations_;
     std::vector<float> station_texels_;
+    FontAtlas& atlas_;
     std::uint64_t atlas_version_ = 0;
     GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
     GLsizei scene_full_count_ = 0, scene_reduced_count_ = 0;

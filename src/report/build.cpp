@@ -1,6 +1,6 @@
 // Building the report folder: simulate, then pages (on a worker thread with its own GL
-// context) while the videos render on the calling thread and encode on the pipeline's
-// worker; everything under a temporary name that is renamed into place at the end.
+// context) while the videos render on their pipelines (report_videos.hpp); everything under
+// a temporary name that is renamed into place at the end.
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,9 +25,9 @@
 #include "report/pages.hpp"
 #include "report/report.hpp"
 #include "report/runs.hpp"
+#include "report/report_videos.hpp"
 #include "report/video_view.hpp"
 #include "video/pipeline.hpp"
-#include "video/yuv420.hpp"
 
 namespace stickslip::report {
 
@@ -57,15 +57,6 @@ bool can_create_in(const fs::path& folder) {
 
 void throw_if_cancelled(const std::atomic<bool>* cancel) {
     if (cancel && cancel->load()) throw Interrupted("interrupted");
-}
-
-std::string format_duration(double s) {
-    char buf[32];
-    if (s >= 60)
-        std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-    else
-        std::snprintf(buf, sizeof buf, "%.0f s", std::ceil(s));
-    return buf;
 }
 
 /// A folder that may exist (and is then written into) or is to be created.
@@ -173,9 +164,10 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     ctx.claims = compute_claims(runs, ctx.envelopes);
     const std::vector<PagePlan> pages = plan_pages(ctx);
 
-    // The pages are drawn (recorded) here, before any video frame: the shared glyph atlas then
-    // grows in the same order on every run, so the PNGs come out byte-identical; a worker with
-    // its own GL context renders and writes them while the videos render here.
+    // The pages are drawn (recorded) here, in page order: the shared glyph atlas then grows in
+    // the same order on every run, so the PNGs come out byte-identical (the videos use atlases
+    // of their own); a worker with its own GL context renders and writes them while the
+    // videos render.
     std::vector<std::unique_ptr<render::Canvas>> page_canvases;
     for (std::size_t i = 0; i < pages.size(); ++i) {
         page_canvases.push_back(std::make_unique<render::Canvas>(static_cast<float>(options.page_width),
@@ -219,58 +211,18 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     };
     try {
         if (videos) {
-            int total_frames = 0;
-            for (const ScenarioRuns& r : runs) total_frames += video_frames(spec.video, r);
-            render::FrameRenderer renderer(spec.video.width, spec.video.height);
-            video::Mp4Writer::Settings settings;
-            settings.width = spec.video.width;
-            settings.height = spec.video.height;
-            settings.fps = spec.video.fps;
-            settings.crf = spec.video.crf;
-            settings.preset = spec.video.preset;
-            settings.threads = spec.video.threads;
-            int frames_before = 0;
-            const auto videos_start = Clock::now();
-            // The title chips are drawn on RGB after rendering, then the frame is converted.
-            std::vector<std::uint8_t> rgb(std::size_t{3} * spec.video.width * spec.video.height);
-            for (std::size_t v = 0; v < runs.size(); ++v) {
-                throw_if_cancelled(options.cancel);
-                const ScenarioRuns& r = runs[v];
-                const VideoView vv(spec.video, r);
-                const int frames = vv.frame_count();
-                char head[160];
-                std::snprintf(head, sizeof head, "video %zu/%zu %s (%s view)", v + 1, runs.size(), r.scenario().name.c_str(),
-                              r.scenario().drive.open_loop ? "single" : "quad");
-                auto last_report = Clock::now() - std::chrono::seconds(1);
-                video::encode_video(
-                    settings, temp.path / video_file(r.scenario()), frames,
-                    [&](int i, video::Yuv420Frame& picture) {
-                        vv.render(renderer, i, rgb.data());
-                        video::rgb_to_yuv420(rgb.data(), 3, std::ptrdiff_t{3} * settings.width, 0, settings.height,
-                                             picture.planes());
-                    },
-                    [&](int done, int count, double) {
-                        if (!options.progress) return;
-                        if (done != count && Clock::now() - last_report < std::chrono::milliseconds(200)) return;
-                        last_report = Clock::now();
-                        const int all_done = frames_before + done;
-                        const double elapsed = seconds_since(videos_start);
-                        const double left = all_done > 0 ? elapsed / all_done * (total_frames - all_done) : 0.0;
-                        char line[320];
-                        std::snprintf(line, sizeof line, "%s: frame %d/%d, pages %d/%zu, %s", head, done, count,
-                                      pages_done.load(), pages.size(),
-                                      all_done > 0 ? ("about " + format_duration(left) + " left").c_str() : "estimating time left");
-                        say(line);
-                    },
-                    options.cancel);
-                frames_before += frames;
-                ++summary.videos;
-                // The poster index.html shows before playback: the same view halfway through.
-                render::Image poster(spec.video.width, spec.video.height);
-                vv.render_sample(renderer, vv.poster_sample(), poster.rgb.data());
-                render::write_png((temp.path / poster_file(r.scenario())).string(), poster);
+            VideoJobs jobs;
+            jobs.video = &spec.video;
+            jobs.runs = &runs;
+            jobs.dir = temp.path;
+            jobs.pipelines = video_pipelines(options.video_jobs, runs.size());
+            jobs.cancel = options.cancel;
+            if (options.progress) {
+                jobs.say = [&](const std::string& line) { say(line); };
+                jobs.also = [&] { return ", pages " + std::to_string(pages_done.load()) + "/" + std::to_string(pages.size()); };
             }
-            summary.video_frames = frames_before;
+            summary.video_frames = render_videos(jobs);
+            summary.videos = static_cast<int>(runs.size());
         }
         if (options.progress && pages_done.load() < static_cast<int>(pages.size()))
             say("pages " + std::to_string(pages_done.load()) + "/" + std::to_string(pages.size()));

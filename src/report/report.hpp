@@ -29,6 +29,9 @@ struct BuildOptions {
     int page_width = 1920;   ///< px; pages are designed at 1920 x 1080 and scale with the width
     int page_height = 1080;  ///< px
     bool videos = true;      ///< false: skip the videos even if the report enables them
+    /// Videos rendered at once (each on its own pipeline); 0: one per kCoresPerPipeline cores.
+    /// The bytes do not depend on it.
+    int video_jobs = 0;
 };
 
 struct BuildSummary {
