@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -152,8 +153,10 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
             last = Clock::now();
             say("maps: " + std::to_string(done) + "/" + std::to_string(total) + " runs");
         };
+        const auto maps_start = Clock::now();
         try {
             maps = run_report_maps(spec, map_options);
+            summary.map_seconds = seconds_since(maps_start);
         } catch (const run::Cancelled&) {
             throw video::Interrupted("interrupted");
         }
@@ -221,7 +224,10 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
                 jobs.say = [&](const std::string& line) { say(line); };
                 jobs.also = [&] { return ", pages " + std::to_string(pages_done.load()) + "/" + std::to_string(pages.size()); };
             }
+            summary.video_pipelines = jobs.pipelines;
+            const auto videos_start = Clock::now();
             summary.video_frames = render_videos(jobs);
+            summary.video_seconds = seconds_since(videos_start);
             summary.videos = static_cast<int>(runs.size());
         }
         if (options.progress && pages_done.load() < static_cast<int>(pages.size()))
@@ -263,9 +269,23 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     temp.keep = true;
     if (moved_old) fs::remove_all(old, ec);
     summary.seconds = seconds_since(t0);
-    char line[200];
+    char line[400];
     std::snprintf(line, sizeof line, "report in %s: %d pages, %d videos (%d frames) in %.1f s", dir_in.string().c_str(),
                   summary.pages, summary.videos, summary.video_frames, summary.seconds);
+    if (!maps.empty() || summary.videos > 0) {
+        std::string parts;
+        char part[120];
+        if (!maps.empty()) {
+            std::snprintf(part, sizeof part, "maps %.1f s", summary.map_seconds);
+            parts += part;
+        }
+        if (summary.videos > 0) {
+            std::snprintf(part, sizeof part, "%svideos %.1f s on %d pipeline%s", parts.empty() ? "" : ", ",
+                          summary.video_seconds, summary.video_pipelines, summary.video_pipelines == 1 ? "" : "s");
+            parts += part;
+        }
+        std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), " (%s)", parts.c_str());
+    }
     say(line, true);
     return summary;
 }

@@ -38,7 +38,10 @@ struct BuildSummary {
     int pages = 0;
     int videos = 0;
     int video_frames = 0;
-    double seconds = 0.0;
+    int video_pipelines = 0;     ///< videos rendered at once
+    double seconds = 0.0;        ///< s, the whole build
+    double map_seconds = 0.0;    ///< s, the map runs
+    double video_seconds = 0.0;  ///< s, from the first video frame to the last video's poster
 };
 
 /// Refuses (InputError) an output folder that cannot be made: no writable existing ancestor,

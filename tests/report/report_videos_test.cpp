@@ -60,6 +60,30 @@ TEST(ReportVideos, SameBytesOnOneAndOnSeveralPipelines) {
     }
 }
 
+// Across processes too (a fresh glyph atlas in each): `report --jobs 4` against the shared
+// small report, built with the default (one pipeline on a 2-core machine).
+TEST(ReportVideos, CliJobsFlagKeepsTheBytes) {
+    REQUIRE_CLI();
+    const fs::path shared = test::shared_small_report();
+    const fs::path dir = test::scratch("videos-jobs");
+    const test::CliResult r = test::run_cli({"report", (test::fixtures() / "small" / "report.json").string(), "--out",
+                                             (dir / "r").string(), "--jobs", "4"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* s : {"open-loop", "nominal", "low-speed", "high-wob"}) {
+        for (const char* ext : {".mp4", ".png"}) {
+            const fs::path file = fs::path("videos") / (std::string(s) + ext);
+            const std::string a = test::read_text(shared / file);
+            ASSERT_GT(a.size(), 1000u) << file;
+            EXPECT_TRUE(a == test::read_text(dir / "r" / file)) << file << " differs with --jobs 4";
+        }
+    }
+    const test::CliResult bad = test::run_cli({"report", (test::fixtures() / "small" / "report.json").string(), "--out",
+                                               (dir / "bad").string(), "--jobs", "-1"});
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+    EXPECT_NE(bad.err.find("--jobs"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 TEST(ReportVideos, PipelinesFromJobsAndVideos) {
     EXPECT_EQ(video_pipelines(3, 4), 3);
     EXPECT_EQ(video_pipelines(8, 4), 4);  // never more than the videos
