@@ -116,6 +116,7 @@ inline fs::path shared_small_report(std::string* build_stderr = nullptr, int* ex
                  std::to_string(st.st_mtim.tv_nsec) + "\n";
     };
     add(cli_binary());
+    add(cli_binary().parent_path() / "stickslip-video.so");  // the report is built in the module
     for (const auto& e : fs::directory_iterator(fixtures() / "small")) add(e.path());
     const fs::path out = base / "small";
     if (read_text(base / "stamp") != stamp || !fs::exists(out / "index.html")) {
