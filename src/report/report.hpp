@@ -29,13 +29,19 @@ struct BuildOptions {
     int page_width = 1920;   ///< px; pages are designed at 1920 x 1080 and scale with the width
     int page_height = 1080;  ///< px
     bool videos = true;      ///< false: skip the videos even if the report enables them
+    /// Videos rendered at once (each on its own pipeline); 0: one per kCoresPerPipeline cores.
+    /// The bytes do not depend on it.
+    int video_jobs = 0;
 };
 
 struct BuildSummary {
     int pages = 0;
     int videos = 0;
     int video_frames = 0;
-    double seconds = 0.0;
+    int video_pipelines = 0;     ///< videos rendered at once
+    double seconds = 0.0;        ///< s, the whole build
+    double map_seconds = 0.0;    ///< s, the map runs
+    double video_seconds = 0.0;  ///< s, from the first video frame to the last video's poster
 };
 
 /// Refuses (InputError) an output folder that cannot be made: no writable existing ancestor,
