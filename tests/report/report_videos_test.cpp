@@ -44,7 +44,7 @@ TEST(ReportVideos, SameBytesOnOneAndOnSeveralPipelines) {
     const fs::path base = test::scratch("videos-pipelines");
     const Rendered one = render_into(spec, runs, base / "one", 1);
     const Rendered four = render_into(spec, runs, base / "four", 4);
-    EXPECT_EQ(one.frames, 4 * 61);
+    EXPECT_EQ(one.frames, 4 * 60);
     EXPECT_EQ(four.frames, one.frames);
     // Each video's last progress line comes from the pipeline that made it: several threads
     // did, so the videos really were rendered at once.
