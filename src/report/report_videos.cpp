@@ -66,8 +66,6 @@ void render_one(Shared& s, std::size_t v) {
     const VideoView vv(*jobs.video, r);
     render::FontAtlas fonts;
     render::FrameRenderer renderer(s.settings.width, s.settings.height, fonts);
-    // The title chips are drawn on RGB after rendering, then the frame is converted.
-    std::vector<std::uint8_t> rgb(std::size_t{3} * s.settings.width * s.settings.height);
     char head[160];
     std::snprintf(head, sizeof head, "video %zu/%zu %s (%s view)", v + 1, jobs.runs->size(), r.scenario().name.c_str(),
                   r.scenario().drive.open_loop ? "single" : "quad");
@@ -75,9 +73,11 @@ void render_one(Shared& s, std::size_t v) {
     video::encode_video(
         s.settings, jobs.dir / video_file(r.scenario()), vv.frame_count(),
         [&](int i, video::Yuv420Frame& picture) {
-            vv.render(renderer, i, rgb.data());
-            video::rgb_to_yuv420(rgb.data(), 3, std::ptrdiff_t{3} * s.settings.width, 0, s.settings.height,
-                                 picture.planes());
+            // The banded path of `stickslip video`: each band converted while it is in cache.
+            const video::Yuv420Planes planes = picture.planes();
+            renderer.render_rows(vv.view(), vv.sample_of(i), [&](const render::PixelRows& band) {
+                video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
+            });
         },
         [&](int done, int count, double) {
             if (s.failed.load()) throw Stopped{};

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "../render/synthetic_trace.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
 #include "report/theme.hpp"
+#include "video/yuv420.hpp"
 
 namespace stickslip::report {
 namespace {
@@ -57,6 +60,29 @@ TEST(VideoView, FramesAreTheRenderersFramesWithTitleChips) {
             EXPECT_NEAR(p[1], c.g, 2) << "tile " << i;
             EXPECT_NEAR(p[2], c.b, 2) << "tile " << i;
         }
+    }
+}
+
+// The report encodes its frames through the renderer's banded path (RGBA bands converted
+// while in cache), as `stickslip video` does: the same YUV as converting the whole RGB frame.
+TEST(VideoView, BandedYuvIsTheWholeFramesYuv) {
+    const Runs r(7);
+    const VideoView v(VideoSettings{}, r.runs);
+    constexpr int kW = 640, kH = 360;
+    render::FrameRenderer renderer(kW, kH);
+    std::vector<std::uint8_t> rgb(std::size_t(kW) * kH * 3);
+    v.render(renderer, 20, rgb.data());
+    video::Yuv420Frame whole(kW, kH), banded(kW, kH);
+    video::rgb_to_yuv420(rgb.data(), 3, std::ptrdiff_t{3} * kW, 0, kH, whole.planes());
+    const video::Yuv420Planes planes = banded.planes();
+    renderer.render_rows(v.view(), v.sample_of(20), [&](const render::PixelRows& band) {
+        video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
+    });
+    const video::Yuv420Planes a = whole.planes(), b = banded.planes();
+    for (int y = 0; y < kH; ++y) ASSERT_EQ(std::memcmp(a.y + y * a.y_stride, b.y + y * b.y_stride, kW), 0) << "row " << y;
+    for (int y = 0; y < kH / 2; ++y) {
+        ASSERT_EQ(std::memcmp(a.u + y * a.uv_stride, b.u + y * b.uv_stride, kW / 2), 0) << "u row " << y;
+        ASSERT_EQ(std::memcmp(a.v + y * a.uv_stride, b.v + y * b.uv_stride, kW / 2), 0) << "v row " << y;
     }
 }
 
