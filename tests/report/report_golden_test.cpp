@@ -41,28 +41,26 @@ const Fixture& fixture() {
 // The fixture with `n` compared controllers (the paper's four, then again from PID: only the
 // page layout is under test, and the registry has four closed-loop laws). Kept for the process.
 const Fixture& many_controllers(std::size_t n) {
-    static std::map<std::size_t, const Fixture*> made;
-    const Fixture*& f = made[n];
-    if (!f) f = [n] {
-        const Fixture& four = fixture();
-        auto* x = new Fixture;
-        x->spec = four.spec;
-        x->runs = four.runs;
-        for (std::size_t c = 0; c + 4 < n; ++c) x->spec.controllers.push_back(four.spec.controllers[c]);
-        for (std::size_t i = 0; i < x->runs.size(); ++i) {
-            ScenarioRuns& r = x->runs[i];
-            r.entry = &x->spec.scenarios[static_cast<std::size_t>(r.entry - four.spec.scenarios.data())];
-            if (r.scenario().drive.open_loop) continue;
-            for (std::size_t c = 0; c + 4 < n; ++c) {
-                r.specs.push_back(r.specs[c]);
-                r.runs.push_back(r.runs[c]);
-            }
+    static std::map<std::size_t, Fixture> made;  // map nodes do not move: the pointers into them hold
+    auto [it, fresh] = made.try_emplace(n);
+    if (!fresh) return it->second;
+    Fixture* x = &it->second;
+    const Fixture& four = fixture();
+    x->spec = four.spec;
+    x->runs = four.runs;
+    for (std::size_t c = 0; c + 4 < n; ++c) x->spec.controllers.push_back(four.spec.controllers[c]);
+    for (std::size_t i = 0; i < x->runs.size(); ++i) {
+        ScenarioRuns& r = x->runs[i];
+        r.entry = &x->spec.scenarios[static_cast<std::size_t>(r.entry - four.spec.scenarios.data())];
+        if (r.scenario().drive.open_loop) continue;
+        for (std::size_t c = 0; c + 4 < n; ++c) {
+            r.specs.push_back(r.specs[c]);
+            r.runs.push_back(r.runs[c]);
         }
-        x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs), {}};
-        x->pages = plan_pages(x->ctx);
-        return x;
-    }();
-    return *f;
+    }
+    x->ctx = ReportContext{&x->spec, &x->runs, compute_claims(x->runs), {}};
+    x->pages = plan_pages(x->ctx);
+    return *x;
 }
 
 render::FrameRenderer& renderer() {
