@@ -1,6 +1,7 @@
 #pragma once
-// The loader's check that a string scenario's solver step resolves the chain's highest
-// mode (SPEC §8): RK4 must be stable, with a margin, on every eigenvalue of the linear chain.
+// The loader's checks of the solver step: it must resolve a string's highest mode (SPEC §8)
+// and the controllers' own filters (SPEC §9): RK4 must be stable, with a margin, on every
+// eigenvalue of the linear chain and on each filter's pole.
 #include <optional>
 #include <string>
 
