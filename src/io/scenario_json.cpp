@@ -92,11 +92,10 @@ std::string whole_divisors(int n) {
 /// output.rate_hz: a whole number of integrator steps per trace sample.
 void read_output(Object& root, Scenario& s) {
     auto obj = root.optional_object("output");
-    if (!obj) return;
-    obj->allow_only({"rate_hz"});
-    const auto rate = obj->optional_number("rate_hz", Range::positive("Hz"));
-    if (!rate) return;
+    if (obj) obj->allow_only({"rate_hz"});
+    const auto rate = obj ? obj->optional_number("rate_hz", Range::positive("Hz")) : std::nullopt;
     const double sps = s.steps_per_second;
+    if (!rate) return;  // the default: check_default_output, after the step checks
     const double per_sample = sps / *rate;
     const double n = std::round(per_sample);
     if (!(n >= 1.0 && n <= lim::max_steps) || std::abs(n * *rate - sps) > 1e-9 * sps)
@@ -105,6 +104,20 @@ void read_output(Object& root, Scenario& s) {
                   format_number(sps) + " / n Hz for a whole number n; whole-number rates: " +
                       whole_divisors(s.steps_per_second));
     s.output_rate_hz = *rate;
+}
+
+/// Without output.rate_hz, the default rate must divide the step too (a dt_s of 0.004 s is 250
+/// steps per second). Run after the step checks, whose messages say more about a bad step.
+void check_default_output(Object& root, const Scenario& s) {
+    const auto obj = root.optional_object("output");
+    if (obj && obj->has("rate_hz")) return;
+    const double sps = s.steps_per_second, d = s.output_rate_hz, m = std::round(sps / d);
+    if (m >= 1.0 && std::abs(m * d - sps) <= 1e-9 * sps) return;
+    json::fail_at(root.file(), "$.solver.dt_s",
+                  "1/dt_s = " + format_number(sps) + " steps per second is not a whole multiple of the default "
+                  "output.rate_hz = " + format_number(d) + " Hz",
+                  "a dt_s with 1/dt_s a multiple of " + format_number(d) + ", or output.rate_hz, one of the "
+                  "whole-number rates " + whole_divisors(s.steps_per_second));
 }
 
 /// Refuses runs whose trace would not fit in memory or whose step count is absurd.
@@ -357,6 +370,7 @@ Scenario read_scenario(const json::Document& doc) {
     else
         read_closed_loop_controllers(root, s);
     check_controller_step(root, s);
+    check_default_output(root, s);
     s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
     root.finish();
     return s;
