@@ -55,7 +55,9 @@ vec3 rock(vec3 p, vec3 n) {
 void main() {
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
-    int material = int(v_params.z + 0.5);
+    // Each material is a program of its own (gl_renderer.cpp defines MATERIAL): llvmpipe would
+    // otherwise run every branch below for every pixel.
+    const int material = MATERIAL;
     vec3 base = v_color.rgb;
     float shininess = 24.0, spec_strength = 0.12;
     if (material == 1) {

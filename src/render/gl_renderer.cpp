@@ -13,11 +13,14 @@ namespace {
 constexpr int kSceneSamples = 4;
 constexpr int kFullDetailHeight = 360;  // px; below, the reduced mesh
 
-GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char* name) {
+// `defines` go after the source's first line (its #version).
+GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char* name, std::string_view defines = {}) {
     const GLuint shader = gl.CreateShader(type);
-    const GLchar* text = source.data();
-    const GLint length = static_cast<GLint>(source.size());
-    gl.ShaderSource(shader, 1, &text, &length);
+    const std::size_t eol = std::min(source.find('\n'), source.size());
+    const std::string_view head = source.substr(0, eol), tail = source.substr(eol);
+    const GLchar* parts[4] = {head.data(), "\n", defines.empty() ? "" : defines.data(), tail.data()};
+    const GLint lengths[4] = {GLint(head.size()), 1, GLint(defines.size()), GLint(tail.size())};
+    gl.ShaderSource(shader, 4, parts, lengths);
     gl.CompileShader(shader);
     GLint ok = 0;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -30,9 +33,9 @@ GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char
     return shader;
 }
 
-GLuint link(const GlApi& gl, const char* vertex, const char* fragment) {
+GLuint link(const GlApi& gl, const char* vertex, const char* fragment, std::string_view fragment_defines = {}) {
     const GLuint vs = compile(gl, GL_VERTEX_SHADER, embedded::text_asset(vertex), vertex);
-    const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, embedded::text_asset(fragment), fragment);
+    const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, embedded::text_asset(fragment), fragment, fragment_defines);
     const GLuint program = gl.CreateProgram();
     gl.AttachShader(program, vs);
     gl.AttachShader(program, fs);
@@ -58,20 +61,41 @@ void check_framebuffer(const GlApi& gl, const char* what) {
 }
 
 const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+
+/// Appends `triangles` to `out` grouped by material, keeping their order within one, so that
+/// each material's triangles are one index range; returns each range as (first, count).
+std::array<std::pair<std::size_t, std::size_t>, kSceneMaterials> append_by_material(
+    const std::vector<SceneVertex>& vertices, const std::vector<std::uint32_t>& triangles,
+    std::vector<std::uint32_t>& out) {
+    std::array<std::pair<std::size_t, std::size_t>, kSceneMaterials> ranges{};
+    for (int m = 0; m < kSceneMaterials; ++m) {
+        ranges[m].first = out.size();
+        for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+            if (static_cast<int>(vertices[triangles[t]].material + 0.5f) != m) continue;
+            out.insert(out.end(), triangles.begin() + std::ptrdiff_t(t), triangles.begin() + std::ptrdiff_t(t + 3));
+        }
+        ranges[m].second = out.size() - ranges[m].first;
+    }
+    return ranges;
+}
 }  // namespace
 
 GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context), atlas_(atlas) {
     context_.make_current();
     gl_.load(context_);
     canvas_program_ = link(gl_, "canvas.vert.glsl", "canvas.frag.glsl");
-    scene_program_ = link(gl_, "scene.vert.glsl", "scene.frag.glsl");
+    for (int m = 0; m < kSceneMaterials; ++m) {
+        ScenePass& pass = scene_passes_[m];
+        const std::string define = std::string("#define MATERIAL ").append(1, char('0' + m));
+        pass.program = link(gl_, "scene.vert.glsl", "scene.frag.glsl", define);
+        pass.view_projection = gl_.GetUniformLocation(pass.program, "u_view_projection");
+        pass.angles = gl_.GetUniformLocation(pass.program, "u_angles");
+        pass.pipe_color = gl_.GetUniformLocation(pass.program, "u_pipe_color");
+        pass.string_elements = gl_.GetUniformLocation(pass.program, "u_string_elements");
+        pass.string = gl_.GetUniformLocation(pass.program, "u_string");
+    }
     canvas_target_size_ = gl_.GetUniformLocation(canvas_program_, "u_target_size");
     canvas_atlas_ = gl_.GetUniformLocation(canvas_program_, "u_atlas");
-    scene_view_projection_ = gl_.GetUniformLocation(scene_program_, "u_view_projection");
-    scene_angles_ = gl_.GetUniformLocation(scene_program_, "u_angles");
-    scene_pipe_color_ = gl_.GetUniformLocation(scene_program_, "u_pipe_color");
-    scene_string_elements_ = gl_.GetUniformLocation(scene_program_, "u_string_elements");
-    scene_string_ = gl_.GetUniformLocation(scene_program_, "u_string");
 
     gl_.GenTextures(1, &atlas_texture_);
     gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_);
@@ -91,16 +115,22 @@ GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context)
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.ActiveTexture(GL_TEXTURE0);
 
-    // The rig never changes shape: its meshes (full and reduced detail, one after the other)
-    // stay in GL buffers for the renderer's lifetime.
+    // The rig never changes shape: its meshes (full and reduced detail, one after the other,
+    // each grouped by material) stay in GL buffers for the renderer's lifetime.
     SceneMesh mesh = build_rig_mesh(SceneDetail::Full);
-    const SceneMesh reduced = build_rig_mesh(SceneDetail::Reduced);
-    scene_full_count_ = static_cast<GLsizei>(mesh.indices.size());
-    scene_reduced_first_ = mesh.indices.size();
-    scene_reduced_count_ = static_cast<GLsizei>(reduced.indices.size());
+    SceneMesh reduced = build_rig_mesh(SceneDetail::Reduced);
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    for (std::uint32_t& i : reduced.indices) i += base;
     mesh.vertices.insert(mesh.vertices.end(), reduced.vertices.begin(), reduced.vertices.end());
-    for (std::uint32_t i : reduced.indices) mesh.indices.push_back(base + i);
+    std::vector<std::uint32_t> grouped;
+    const std::vector<std::uint32_t>* levels[2] = {&mesh.indices, &reduced.indices};
+    for (int level = 0; level < 2; ++level) {
+        const auto ranges = append_by_material(mesh.vertices, *levels[level], grouped);
+        for (int m = 0; m < kSceneMaterials; ++m) {
+            scene_ranges_[level][m] = {ranges[m].first, static_cast<GLsizei>(ranges[m].second)};
+        }
+    }
+    mesh.indices = std::move(grouped);
     gl_.GenVertexArrays(1, &scene_vertex_array_);
     gl_.BindVertexArray(scene_vertex_array_);
     gl_.GenBuffers(1, &scene_vertex_buffer_);
@@ -128,7 +158,7 @@ GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context)
 GlRenderer::~GlRenderer() {
     context_.make_current();
     gl_.DeleteProgram(canvas_program_);
-    gl_.DeleteProgram(scene_program_);
+    for (const ScenePass& pass : scene_passes_) gl_.DeleteProgram(pass.program);
     gl_.DeleteTextures(1, &atlas_texture_);
     gl_.DeleteTextures(1, &string_texture_);
     gl_.DeleteVertexArrays(1, &scene_vertex_array_);
@@ -345,14 +375,8 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     gl_.Disable(GL_BLEND);
     // Every part is closed and wound counter-clockwise outside (scene_test checks it).
     gl_.Enable(GL_CULL_FACE);
-    gl_.UseProgram(scene_program_);
-    gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, camera.data());
     const SceneAngles angles = scene_angles(item.state);
-    gl_.Uniform3f(scene_angles_, angles.top_drive, angles.bit, angles.twist);
     const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
-    gl_.Uniform3f(scene_pipe_color_, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
-    gl_.Uniform1i(scene_string_, 1);
-    gl_.Uniform1i(scene_string_elements_, item.state.string.elements);
     if (item.state.string.elements > 0) {
         string_stations(item.state, item.style, stations_);
         for (std::size_t k = 0; k < std::size_t{kStringStations}; ++k) {
@@ -367,11 +391,17 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     }
     gl_.BindVertexArray(scene_vertex_array_);
     // Small viewports get the reduced mesh: fewer triangles, the same look at that size.
-    if (h >= kFullDetailHeight) {
-        gl_.DrawElements(GL_TRIANGLES, scene_full_count_, GL_UNSIGNED_INT, nullptr);
-    } else {
-        gl_.DrawElements(GL_TRIANGLES, scene_reduced_count_, GL_UNSIGNED_INT,
-                         offset(scene_reduced_first_ * sizeof(std::uint32_t)));
+    const auto& ranges = scene_ranges_[h >= kFullDetailHeight ? 0 : 1];
+    for (int m = 0; m < kSceneMaterials; ++m) {
+        if (ranges[m].count == 0) continue;
+        const ScenePass& pass = scene_passes_[m];
+        gl_.UseProgram(pass.program);
+        gl_.UniformMatrix4fv(pass.view_projection, 1, GL_FALSE, camera.data());
+        gl_.Uniform3f(pass.angles, angles.top_drive, angles.bit, angles.twist);
+        gl_.Uniform3f(pass.pipe_color, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
+        gl_.Uniform1i(pass.string, 1);
+        gl_.Uniform1i(pass.string_elements, item.state.string.elements);
+        gl_.DrawElements(GL_TRIANGLES, ranges[m].count, GL_UNSIGNED_INT, offset(ranges[m].first * sizeof(std::uint32_t)));
     }
     gl_.BindVertexArray(0);
     gl_.Disable(GL_DEPTH_TEST);

@@ -1,6 +1,7 @@
 #pragma once
 // Draws DrawLists and rig scenes with GL. Internal to src/render: the public entry points are
 // FrameRenderer and PageRenderer. Everything here needs the context current.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "render/canvas.hpp"
 #include "render/gl_api.hpp"
 #include "render/image.hpp"
+#include "render/scene.hpp"
 
 namespace stickslip::render {
 
@@ -65,10 +67,21 @@ private:
 
     GlContext& context_;
     GlApi gl_;
-    GLuint canvas_program_ = 0, scene_program_ = 0;
+    GLuint canvas_program_ = 0;
     GLint canvas_target_size_ = -1, canvas_atlas_ = -1;
-    GLint scene_view_projection_ = -1, scene_angles_ = -1, scene_pipe_color_ = -1;
-    GLint scene_string_elements_ = -1, scene_string_ = -1;
+    /// The rig's shader, compiled once per material: llvmpipe runs every branch a pixel
+    /// block touches, so one shader for all would shade each pixel as rock, pipe and paint.
+    struct ScenePass {
+        GLuint program = 0;
+        GLint view_projection = -1, angles = -1, pipe_color = -1, string_elements = -1, string = -1;
+    };
+    std::array<ScenePass, kSceneMaterials> scene_passes_{};
+    /// Per detail level (full, reduced), per material: the triangles' index range.
+    struct IndexRange {
+        std::size_t first = 0;
+        GLsizei count = 0;
+    };
+    std::array<std::array<IndexRange, kSceneMaterials>, 2> scene_ranges_{};
     GLuint atlas_texture_ = 0;
     GLuint string_texture_ = 0;  // kStringStations x 2 RGBA32F on texture unit 1
     StringStations stations_;
@@ -76,8 +89,6 @@ private:
     FontAtlas& atlas_;
     std::uint64_t atlas_version_ = 0;
     GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
-    GLsizei scene_full_count_ = 0, scene_reduced_count_ = 0;
-    std::size_t scene_reduced_first_ = 0;
     GLuint scene_framebuffer_ = 0, scene_color_ = 0, scene_depth_ = 0;
     int scene_width_ = 0, scene_height_ = 0;
     std::vector<std::uint8_t> band_;

@@ -73,6 +73,7 @@ inline constexpr Color slip = Color::hex(0x2E8B57);
 enum class SceneGroup : std::uint8_t { Static = 0, TopDrive = 1, Bit = 2, String = 3 };
 /// How the fragment shader colours a vertex's surface.
 enum class SceneMaterial : std::uint8_t { Paint = 0, Pipe = 1, Rock = 2, Metal = 3 };
+inline constexpr int kSceneMaterials = 4;
 
 struct SceneVertex {
     float position[3];     ///< scene units, y up, the string on the y axis
