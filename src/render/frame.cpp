@@ -12,24 +12,6 @@ namespace stickslip::render {
 
 namespace {
 
-// Design tokens (a calm, light theme; top drive orange and bit blue as in the scene).
-namespace ui {
-constexpr Color page = Color::hex(0xEEF1F5);
-constexpr Color card = Color::hex(0xFFFFFF);
-constexpr Color card_border = Color::hex(0xD8DEE6);
-constexpr Color header = Color::hex(0x1F2D3D);
-constexpr Color header_text = Color::hex(0xFFFFFF);
-constexpr Color header_muted = Color::hex(0xB8C4D1);
-constexpr Color progress_track = Color::hex(0x2F4154);
-constexpr Color progress_fill = Color::hex(0x5FA8D3);
-constexpr Color text = Color::hex(0x1F2933);
-constexpr Color text_secondary = Color::hex(0x52606D);
-constexpr Color muted = Color::hex(0x7B8794);
-constexpr Color cursor = Color::hex(0x1F2D3D, 150);
-constexpr Color reference = Color::hex(0x5B6770);
-constexpr Color observer = Color::hex(0x7FA8D8);
-}  // namespace ui
-
 constexpr float kDesignWidth = 1280, kDesignHeight = 720;
 
 // The 4 x 2 quad grid (five to eight runs).
@@ -64,9 +46,9 @@ Rect round_rect(Rect r) {
 
 void draw_card(Canvas& c, const Rect& r, float u) {
     // A soft shadow line below, then the card with a hairline border.
-    c.fill_rounded_rect({r.x, r.y + 1, r.w, r.h}, 8 * u, Color::hex(0xC9D1DB, 120));
-    c.fill_rounded_rect(r, 8 * u, ui::card_border);
-    c.fill_rounded_rect(r.inset(1), 8 * u - 1, ui::card);
+    c.fill_rounded_rect({r.x, r.y + 1, r.w, r.h}, 8 * u, theme::card_shadow);
+    c.fill_rounded_rect(r, 8 * u, theme::card_border);
+    c.fill_rounded_rect(r.inset(1), 8 * u - 1, theme::card);
 }
 
 AxisSpec make_axis(NiceAxis range, double scale, const char* unit, const char* label) {
@@ -305,7 +287,7 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
 
     plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
     plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
-    plan.scene_style.background = ui::card;
+    plan.scene_style.background = theme::card;
     // String runs: filled contours, five levels per colour-bar interval (a wave of a tenth of
     // the range then moves a level edge along the pipe and across the depth-time plot).
     if (any_string) plan.scene_style.torque_level_Nm = plan.scales.string_torque.step / 5.0;
@@ -358,9 +340,9 @@ namespace {
 // An open-loop run has no speed reference: no reference line, no legend entry.
 std::vector<LegendEntry> speed_legend(float u, bool with_reference) {
     std::vector<LegendEntry> entries = {{"Bit speed \xCF\x89_b", {2 * u, palette::bit}, false},
-                                        {"observer", {1.5f * u, ui::observer, 5 * u, 3 * u}, false},
+                                        {"observer", {1.5f * u, theme::observer, 5 * u, 3 * u}, false},
                                         {"Top drive \xCF\x89_r", {2 * u, palette::top_drive}, false}};
-    if (with_reference) entries.push_back({"reference", {1.5f * u, ui::reference, 5 * u, 3 * u}, false});
+    if (with_reference) entries.push_back({"reference", {1.5f * u, theme::reference, 5 * u, 3 * u}, false});
     return entries;
 }
 std::vector<LegendEntry> torque_legend(float u) {
@@ -371,17 +353,17 @@ std::vector<LegendEntry> torque_legend(float u) {
 void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
     const FrameLayout& L = plan.layout;
     const float u = L.unit;
-    c.fill_rect(L.header, ui::header);
-    c.fill_rect(L.progress, ui::progress_track);
+    c.fill_rect(L.header, theme::header);
+    c.fill_rect(L.progress, theme::progress_track);
     TextStyle title;
     title.size = std::round((quad ? 19 : 21) * u);
     title.face = FontFace::Bold;
-    title.color = ui::header_text;
+    title.color = theme::header_text;
     const float x = std::round(16 * u) + std::round(8 * u);
     c.text({x, L.header.y + std::round((quad ? 23 : 27) * u)}, plan.title, title);
     TextStyle sub;
     sub.size = std::round(13 * u);
-    sub.color = ui::header_muted;
+    sub.color = theme::header_muted;
     c.text({x, L.header.y + std::round((quad ? 42 : 48) * u)}, plan.subtitle, sub);
 }
 
@@ -410,28 +392,28 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
         c.fill_rect_gradient({r.x, std::floor(y0), r.w, std::ceil(y1) - std::floor(y0)}, torque_colormap(t1),
                              torque_colormap(t0));
     }
-    c.stroke_rect(r.inset(-1), 1, ui::card_border);
+    c.stroke_rect(r.inset(-1), 1, theme::card_border);
     TextStyle ts;
     ts.size = std::round(11 * u * 2) / 2;
-    ts.color = ui::text_secondary;
+    ts.color = theme::text_secondary;
     ts.valign = VAlign::Middle;
     const double scale = plan.scales.torque_scale;
     const double step = a.step / scale;
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
     for (double v : a.ticks) {
         const float y = std::floor(r.bottom() - float((v - a.min) / (a.max - a.min)) * r.h) + 0.5f;
-        c.line({r.right(), y}, {r.right() + 3 * u, y}, {1, ui::muted});
+        c.line({r.right(), y}, {r.right() + 3 * u, y}, {1, theme::muted});
         c.text({r.right() + 5 * u, y}, format_number(v / scale, decimals), ts);
     }
     TextStyle title = ts;
     title.valign = VAlign::Baseline;
     title.halign = HAlign::Center;
-    title.color = ui::text_secondary;
+    title.color = theme::text_secondary;
     title.subscripts = true;
     const float cx = r.x + r.w * 0.5f + 6 * u;
     c.text({cx, r.y - 24 * u}, "String", title);
     c.text({cx, r.y - 11 * u}, "torque", title);
-    title.color = ui::muted;
+    title.color = theme::muted;
     c.text({cx, r.bottom() + 20 * u}, plan.scales.torque_unit, title);
 }
 
@@ -450,10 +432,10 @@ void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan, const Rect& r, c
         }
         c.fill_rect({std::floor(x0), r.y, std::ceil(x1) - std::floor(x0), r.h}, torque_colormap((i + 0.5f) / slices));
     }
-    c.stroke_rect(r.inset(-1), 1, ui::card_border);
+    c.stroke_rect(r.inset(-1), 1, theme::card_border);
     TextStyle ts;
     ts.size = std::round(11 * u * 2) / 2;
-    ts.color = ui::text_secondary;
+    ts.color = theme::text_secondary;
     ts.valign = VAlign::Middle;
     const double scale = plan.scales.torque_scale;
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(a.step / scale) + 1e-9)));
@@ -478,7 +460,7 @@ void draw_depth_card(Canvas& c, const FramePlan& plan, const TileLayout& t, cons
     TextStyle note = card_title;
     note.face = FontFace::Regular;
     note.size = std::round(12 * u);
-    note.color = ui::muted;
+    note.color = theme::muted;
     note.subscripts = true;
     c.text({at.x + c.text_width(title, card_title) + 8 * u, at.y}, "T_i by depth and time", note);
     draw_colorbar_horizontal(c, plan, t.depth_colorbar, nullptr);
@@ -490,13 +472,13 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
     const FrameLayout& L = plan.layout;
     const float u = L.unit;
     const bool quad = view.layout == Layout::Quad;
-    c.fill_rect(c.bounds(), ui::page);
+    c.fill_rect(c.bounds(), theme::page);
     draw_header(c, plan, quad);
 
     TextStyle card_title;
     card_title.size = std::round(15 * u);
     card_title.face = FontFace::Bold;
-    card_title.color = ui::text;
+    card_title.color = theme::text;
     const float legend_font = std::round(12 * u * 2) / 2;
     if (!quad) {
         const TileLayout& t = L.tiles[0];
@@ -507,19 +489,19 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         TextStyle note = card_title;
         note.face = FontFace::Regular;
         note.size = std::round(12 * u);
-        note.color = ui::muted;
+        note.color = theme::muted;
         c.text({t.title_at.x + c.text_width("Rig", card_title) + 8 * u, t.title_at.y}, "schematic", note);
         draw_colorbar_vertical(c, plan, t);
         // Readout labels (values are dynamic).
         TextStyle label;
         label.size = std::round(12 * u);
-        label.color = ui::text_secondary;
+        label.color = theme::text_secondary;
         label.subscripts = true;
         const char* names[4] = {"Bit speed \xCF\x89_b", "Top-drive speed \xCF\x89_r", "String torque T_t",
                                 "Bit friction torque T_f"};
         const Color chips[4] = {palette::bit, palette::top_drive, torque_colormap(0.8f), palette::bit};
         const Rect& r = t.readouts;
-        c.line({r.x, std::floor(r.y) - 8 * u + 0.5f}, {r.right(), std::floor(r.y) - 8 * u + 0.5f}, {1, ui::card_border});
+        c.line({r.x, std::floor(r.y) - 8 * u + 0.5f}, {r.right(), std::floor(r.y) - 8 * u + 0.5f}, {1, theme::card_border});
         for (int i = 0; i < 4; ++i) {
             const float cx = r.x + (i % 2) * (r.w * 0.5f), cy = r.y + (i / 2) * (r.h * 0.5f);
             c.fill_rounded_rect({cx, cy + 4 * u, 4 * u, 40 * u}, 2 * u, chips[i]);
@@ -527,7 +509,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         }
         TextStyle caption;
         caption.size = std::round(11 * u * 2) / 2;
-        caption.color = ui::muted;
+        caption.color = theme::muted;
         const bool depth_panel = !plan.depth_plots.empty();
         if (depth_panel) {
             char line[160];
@@ -545,9 +527,9 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         const auto sl = speed_legend(u, !view.scenario->drive.open_loop);
         const auto tl = torque_legend(u);
         Plot::draw_legend(c, {t.speed_card.right() - 16 * u, t.speed_card.y + legend_dy}, sl, legend_font,
-                          ui::text_secondary, HAlign::Right);
+                          theme::text_secondary, HAlign::Right);
         Plot::draw_legend(c, {t.torque_card.right() - 16 * u, t.torque_card.y + legend_dy}, tl, legend_font,
-                          ui::text_secondary, HAlign::Right);
+                          theme::text_secondary, HAlign::Right);
         if (depth_panel) draw_depth_card(c, plan, t, card_title);
     } else {
         auto entries = speed_legend(u, !view.scenario->drive.open_loop);
@@ -557,7 +539,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         entries[first_torque + 1].label = "T_f";
         entries[first_torque].stroke.width = entries[first_torque + 1].stroke.width = 1.5f * u;
         Plot::draw_legend(c, {L.legend.x + 8 * u, L.legend.y + L.legend.h * 0.5f}, entries, legend_font,
-                          ui::text_secondary, HAlign::Left);
+                          theme::text_secondary, HAlign::Left);
         draw_colorbar_horizontal(c, plan, L.colorbar, "String torque");
         TextStyle tile_title = card_title;
         tile_title.size = L.title_size;
@@ -637,9 +619,9 @@ void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
         const Trace& t = trace_of(view, i);
         const Plot& sp = plan.speed_plots[i];
         const Plot& tp = plan.torque_plots[i];
-        if (!t.omega_ref.empty() && !view.scenario->drive.open_loop) sp.draw_series(c, t.t_s, t.omega_ref, {thin, ui::reference, 5 * u, 3 * u}, true);
+        if (!t.omega_ref.empty() && !view.scenario->drive.open_loop) sp.draw_series(c, t.t_s, t.omega_ref, {thin, theme::reference, 5 * u, 3 * u}, true);
         sp.draw_series(c, t.t_s, t.omega_r, {main, palette::top_drive}, true);
-        if (!t.omega_b_hat.empty()) sp.draw_series(c, t.t_s, t.omega_b_hat, {thin, ui::observer, 5 * u, 3 * u}, true);
+        if (!t.omega_b_hat.empty()) sp.draw_series(c, t.t_s, t.omega_b_hat, {thin, theme::observer, 5 * u, 3 * u}, true);
         sp.draw_series(c, t.t_s, t.omega_b, {main, palette::bit}, true);
         tp.draw_series(c, t.t_s, t.T_m, {main, palette::top_drive}, true);
         tp.draw_series(c, t.t_s, t.T_f, {main, palette::bit}, true);
@@ -657,7 +639,7 @@ void draw_badge(Canvas& c, const Rect& anchor, bool stuck, float u, float font) 
     TextStyle ts;
     ts.size = font;
     ts.face = FontFace::Bold;
-    ts.color = Color::hex(0xFFFFFF);
+    ts.color = theme::on_fill;
     ts.valign = VAlign::Middle;
     ts.halign = HAlign::Center;
     const char* label = stuck ? "STICK" : "SLIP";
@@ -693,8 +675,8 @@ void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::
     sp.draw_series_tail(c, t.t_s, t.omega_b, {main, palette::bit}, k);
     tp.draw_series_tail(c, t.t_s, t.T_m, {main, palette::top_drive}, k);
     tp.draw_series_tail(c, t.t_s, t.T_f, {main, palette::bit}, k);
-    sp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
-    tp.draw_cursor(c, now, ui::cursor, std::max(1.0f, u));
+    sp.draw_cursor(c, now, theme::cursor, std::max(1.0f, u));
+    tp.draw_cursor(c, now, theme::cursor, std::max(1.0f, u));
     const float r = 3.0f * u;
     sp.draw_marker(c, now, value_at(t.omega_r, k), palette::top_drive, r);
     sp.draw_marker(c, now, value_at(t.omega_b, k), palette::bit, r);
@@ -717,7 +699,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
     TextStyle time_style;
     time_style.size = std::round((quad ? 20 : 24) * u);
     time_style.face = FontFace::Bold;
-    time_style.color = ui::header_text;
+    time_style.color = theme::header_text;
     time_style.halign = HAlign::Right;
     const float right = L.width - std::round(24 * u);
     const float unit_w = std::round(c.text_width(" s", time_style));
@@ -729,12 +711,12 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
     TextStyle of = time_style;
     of.size = std::round(12 * u);
     of.face = FontFace::Regular;
-    of.color = ui::header_muted;
+    of.color = theme::header_muted;
     char total[48];
     std::snprintf(total, sizeof total, "of %.1f s", plan.scales.end_time_s);
     c.text({right, L.header.y + std::round((quad ? 44 : 50) * u)}, total, of);
     const double fraction = plan.scales.end_time_s > 0 ? std::clamp(now / plan.scales.end_time_s, 0.0, 1.0) : 0.0;
-    c.fill_rect({L.progress.x, L.progress.y, std::round(float(L.progress.w * fraction)), L.progress.h}, ui::progress_fill);
+    c.fill_rect({L.progress.x, L.progress.y, std::round(float(L.progress.w * fraction)), L.progress.h}, theme::accent);
 
     for (std::size_t i = 0; i < L.tiles.size(); ++i) {
         const TileLayout& tile = L.tiles[i];
@@ -745,7 +727,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
         if (i < plan.depth_plots.size()) {
             cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
-            plan.depth_plots[i].draw_cursor(c, t.t_s[k], ui::cursor, std::max(1.0f, u));
+            plan.depth_plots[i].draw_cursor(c, t.t_s[k], theme::cursor, std::max(1.0f, u));
         }
         draw_badge(c, tile.badge_anchor, state.stuck, u, std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
@@ -754,10 +736,10 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             TextStyle value;
             value.size = std::round(20 * u);
             value.face = FontFace::Bold;
-            value.color = ui::text;
+            value.color = theme::text;
             TextStyle unit_style;
             unit_style.size = std::round(12 * u);
-            unit_style.color = ui::muted;
+            unit_style.color = theme::muted;
             const double values[4] = {state.omega_b, state.omega_r, state.string_torque_Nm / tscale,
                                       state.bit_torque_Nm / tscale};
             const char* units[4] = {"rad/s", "rad/s", plan.scales.torque_unit, plan.scales.torque_unit};
@@ -773,12 +755,12 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             const float f = std::clamp(float((state.string_torque_Nm - a.min) / (a.max - a.min)), 0.0f, 1.0f);
             const float y = cb.bottom() - f * cb.h;
             const Vec2 tri[3] = {{cb.x - 2 * u, y}, {cb.x - 9 * u, y - 5 * u}, {cb.x - 9 * u, y + 5 * u}};
-            c.fill_convex(tri, ui::text);
+            c.fill_convex(tri, theme::text);
             // Part labels with leader lines, over the scene.
             const auto cam = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
             TextStyle part;
             part.size = std::round(12 * u);
-            part.color = ui::text_secondary;
+            part.color = theme::text_secondary;
             part.valign = VAlign::Middle;
             struct Label {
                 const char* text;
@@ -795,13 +777,13 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
                 const float w = c.text_width(lb.text, part);
                 const float ly = std::round(p.y);
                 c.text({lx, ly}, lb.text, part);
-                c.line({p.x + 3 * u, ly + 0.5f}, {lx - w - 5 * u, ly + 0.5f}, {std::max(1.0f, u), Color::hex(0x9AA5B1)});
-                c.fill_circle({p.x + 2 * u, ly + 0.5f}, 2 * u, Color::hex(0x52606D));
+                c.line({p.x + 3 * u, ly + 0.5f}, {lx - w - 5 * u, ly + 0.5f}, {std::max(1.0f, u), theme::leader});
+                c.fill_circle({p.x + 2 * u, ly + 0.5f}, 2 * u, theme::text_secondary);
             }
         } else {
             TextStyle ts;
             ts.size = std::round(12 * u);
-            ts.color = ui::text_secondary;
+            ts.color = theme::text_secondary;
             ts.valign = VAlign::Middle;
             ts.halign = HAlign::Right;
             ts.subscripts = true;

@@ -310,7 +310,7 @@ void Plot::draw_cursor(Canvas& canvas, double x, Color color, float width) const
 void Plot::draw_marker(Canvas& canvas, double x, double y, Color color, float radius) const {
     const Vec2 p{to_px_x(x), to_px_y(y)};
     if (!area_.inset(-radius).contains(p)) return;
-    canvas.fill_circle(p, radius + 1.5f, Color::hex(0xFFFFFF));
+    canvas.fill_circle(p, radius + 1.5f, theme::card);
     canvas.fill_circle(p, radius, color);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/canvas.hpp"
+#include "render/theme.hpp"
 
 namespace stickslip::render {
 
@@ -38,11 +39,11 @@ struct PlotStyle {
     float label_font_size = 12.0f;
     float tick_length = 4.0f;
     float line_width = 1.0f;    ///< axes and grid, px
-    Color text = Color::hex(0x3E4C59);
-    Color muted = Color::hex(0x7B8794);
-    Color grid = Color::hex(0xE6EAEF);
-    Color axis = Color::hex(0x9AA5B1);
-    Color background = Color::hex(0xFFFFFF);
+    Color text = theme::plot_text;
+    Color muted = theme::muted;
+    Color grid = theme::grid;
+    Color axis = theme::axis;
+    Color background = theme::card;
     bool grid_x = true, grid_y = true;
     bool x_title_inline = false;  ///< x title after the last tick label instead of a row below
     /// Space between the frame and the data area, px; negative: computed from the labels.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/theme.hpp"
 #include "render/types.hpp"
 #include "sim/plant.hpp"
 #include "sim/simulate.hpp"
@@ -48,7 +49,7 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
 struct SceneStyle {
     double torque_min_Nm = 0.0;       ///< string colour map: lowest torque, N m
     double torque_max_Nm = 15000.0;   ///< string colour map: highest torque, N m
-    Color background = Color::hex(0xFFFFFF);  ///< cleared behind the rig (the card colour)
+    Color background = theme::card;  ///< cleared behind the rig (the card colour)
     float zoom = 1.0f;                ///< > 1 moves the camera closer
     /// > 0: torques coloured in levels of this width from torque_min_Nm (filled contours, so a
     /// travelling wave shows as a moving edge), N m; 0: a continuous map (two-mass runs).
@@ -62,13 +63,6 @@ Color torque_colormap(float t);
 Color torque_color(double torque_Nm, const SceneStyle& style);
 
 /// Colours the scene shares with the plots: top drive orange, bit blue.
-namespace palette {
-inline constexpr Color top_drive = Color::hex(0xD9731F);
-inline constexpr Color bit = Color::hex(0x1F5FA8);
-inline constexpr Color stick = Color::hex(0xC0392B);
-inline constexpr Color slip = Color::hex(0x2E8B57);
-}  // namespace palette
-
 /// Which rigid body a vertex moves with.
 enum class SceneGroup : std::uint8_t { Static = 0, TopDrive = 1, Bit = 2, String = 3 };
 /// How the fragment shader colours a vertex's surface.

@@ -107,8 +107,8 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     for (const Label& lb : labels) {
         const Vec2 p = render::project_to_viewport(cam, scene, lb.point[0], lb.point[1], lb.point[2]);
         const float ly = std::round(p.y);
-        c.line({p.x + 3 * u, ly + 0.5f}, {lx - 8 * u, ly + 0.5f}, {std::max(1.0f, u), Color::hex(0x9AA5B1)});
-        c.fill_circle({p.x + 2 * u, ly + 0.5f}, 3 * u, Color::hex(0x52606D));
+        c.line({p.x + 3 * u, ly + 0.5f}, {lx - 8 * u, ly + 0.5f}, {std::max(1.0f, u), theme::leader});
+        c.fill_circle({p.x + 2 * u, ly + 0.5f}, 3 * u, theme::text_secondary);
         c.text({lx, ly - 10 * u}, lb.text, part);
         c.text({lx, ly + 12 * u}, lb.detail, detail);
     }

@@ -57,7 +57,7 @@ Rect draw_card(Canvas& c, const Rect& r0, std::string_view title, std::string_vi
     const float u = unit_of(c);
     const Rect r = round_rect(r0);
     const float radius = 10 * u;
-    c.fill_rounded_rect({r.x, r.y + std::max(1.0f, u), r.w, r.h}, radius, Color::hex(0xC9D1DB, 120));
+    c.fill_rounded_rect({r.x, r.y + std::max(1.0f, u), r.w, r.h}, radius, theme::card_shadow);
     c.fill_rounded_rect(r, radius, theme::card_border);
     c.fill_rounded_rect(r.inset(std::max(1.0f, std::round(u))), radius - 1, theme::card);
     if (title.empty()) return r.inset(20 * u);
@@ -103,7 +103,7 @@ float draw_wrapped(Canvas& c, Vec2 at, std::string_view text, const TextStyle& s
 
 Rect draw_badge(Canvas& c, float x, float cy, std::string_view text, Color fill, float size, HAlign anchor) {
     const float u = unit_of(c);
-    TextStyle ts = text_style(c, size, Color::hex(0xFFFFFF), render::FontFace::Bold);
+    TextStyle ts = text_style(c, size, theme::on_fill, render::FontFace::Bold);
     ts.halign = HAlign::Center;
     ts.valign = VAlign::Middle;
     ts.subscripts = false;

@@ -12,7 +12,6 @@ namespace stickslip::report::detail {
 
 namespace {
 
-constexpr Color kEstimate = Color::hex(0x7FA8D8);  // the videos' observer colour
 
 
 std::string pole_text(std::complex<double> p) {
@@ -62,18 +61,18 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
                    error_axis = value_axis(-emax, emax, "rad/s");
     const float margin = shared_left_margin(c, {speed_axis, torque_axis, error_axis});
     const std::vector<LegendEntry> speed_legend = {{"true \xCF\x89_b", {2.5f * u, render::palette::bit}, false},
-                                                   {"observer estimate", {6 * u, kEstimate}, false}};
+                                                   {"observer estimate", {6 * u, theme::observer}, false}};
     const Plot sp = plot_card(c, speed_card, "Bit speed", run_name, time, speed_axis, speed_legend, margin);
     sp.draw_axes(c);
-    sp.draw_series(c, t.t_s, t.omega_b_hat, {6 * u, kEstimate});
+    sp.draw_series(c, t.t_s, t.omega_b_hat, {6 * u, theme::observer});
     sp.draw_series(c, t.t_s, t.omega_b, {2.5f * u, render::palette::bit});
 
     const std::vector<LegendEntry> torque_legend = {{"true T_f", {2.5f * u, render::palette::bit}, false},
-                                                    {"observer estimate", {6 * u, kEstimate}, false}};
+                                                    {"observer estimate", {6 * u, theme::observer}, false}};
     const Plot tp = plot_card(c, torque_card, "Bit friction torque", "a slowly varying disturbance to the observer", time,
                               torque_axis, torque_legend, margin);
     tp.draw_axes(c);
-    tp.draw_series(c, t.t_s, t.T_f_hat, {6 * u, kEstimate});
+    tp.draw_series(c, t.t_s, t.T_f_hat, {6 * u, theme::observer});
     tp.draw_series(c, t.t_s, t.T_f, {2.5f * u, render::palette::bit});
 
     char note[96];

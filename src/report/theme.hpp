@@ -1,8 +1,9 @@
 #pragma once
-// Report look: colours (one per controller, the same on every page and in the videos), type
-// sizes and the page grid. Pages are designed at 1920 x 1080; `u` scales them to any 16:9 size.
+// Report look: controller colours (one per controller, the same on every page and in the
+// videos), type sizes and the page grid. Pages are designed at 1920 x 1080; `u` scales them to any 16:9 size.
 #include "render/canvas.hpp"
 #include "render/scene.hpp"
+#include "render/theme.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/scenario.hpp"
 
@@ -10,29 +11,8 @@ namespace stickslip::report {
 
 using render::Color;
 
-namespace theme {
-// Same light theme as the video frames (src/render/frame.cpp).
-inline constexpr Color page = Color::hex(0xEEF1F5);
-inline constexpr Color card = Color::hex(0xFFFFFF);
-inline constexpr Color card_border = Color::hex(0xD8DEE6);
-inline constexpr Color header = Color::hex(0x1F2D3D);
-inline constexpr Color header_text = Color::hex(0xFFFFFF);
-inline constexpr Color header_muted = Color::hex(0xB8C4D1);
-inline constexpr Color accent = Color::hex(0x5FA8D3);
-inline constexpr Color text = Color::hex(0x1F2933);
-inline constexpr Color text_secondary = Color::hex(0x52606D);
-inline constexpr Color muted = Color::hex(0x7B8794);
-inline constexpr Color rule = Color::hex(0xE4E8EE);
-inline constexpr Color zebra = Color::hex(0xF7F9FB);
-inline constexpr Color best_fill = Color::hex(0xE3F4EA);
-inline constexpr Color best_text = Color::hex(0x1E7A46);
-inline constexpr Color reference = Color::hex(0x5B6770);
-inline constexpr Color pass = Color::hex(0x2E8B57);
-inline constexpr Color fail = Color::hex(0xC0392B);
-inline constexpr Color partial = Color::hex(0xC98A00);
-inline constexpr Color not_evaluated = Color::hex(0x7B8794);
-inline constexpr Color estimate = Color::hex(0xD9731F);  // observer estimates (dashed) over true values
-}  // namespace theme
+// The colours are the videos' (render/theme.hpp), defined once for both.
+namespace theme = render::theme;
 
 /// One colour per controller: line, bar and video title colour, from its registry entry.
 /// Chosen apart from the signal colours of the videos (top drive orange, bit blue) and
