@@ -11,7 +11,8 @@ namespace stickslip::render {
 
 namespace {
 constexpr int kSceneSamples = 4;
-constexpr int kFullDetailHeight = 360;  // px; below, the reduced mesh
+constexpr int kFullDetailHeight = 600;     // px; below, the reduced mesh
+constexpr int kReducedDetailHeight = 300;  // px; below, the small mesh
 
 // `defines` go after the source's first line (its #version).
 GLuint compile(const GlApi& gl, GLenum type, std::string_view source, const char* name, std::string_view defines = {}) {
@@ -115,17 +116,16 @@ GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context)
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.ActiveTexture(GL_TEXTURE0);
 
-    // The rig never changes shape: its meshes (full and reduced detail, one after the other,
-    // each grouped by material) stay in GL buffers for the renderer's lifetime.
-    SceneMesh mesh = build_rig_mesh(SceneDetail::Full);
-    SceneMesh reduced = build_rig_mesh(SceneDetail::Reduced);
-    const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-    for (std::uint32_t& i : reduced.indices) i += base;
-    mesh.vertices.insert(mesh.vertices.end(), reduced.vertices.begin(), reduced.vertices.end());
+    // The rig never changes shape: its meshes (each detail level, one after the other, each
+    // grouped by material) stay in GL buffers for the renderer's lifetime.
+    SceneMesh mesh;
     std::vector<std::uint32_t> grouped;
-    const std::vector<std::uint32_t>* levels[2] = {&mesh.indices, &reduced.indices};
-    for (int level = 0; level < 2; ++level) {
-        const auto ranges = append_by_material(mesh.vertices, *levels[level], grouped);
+    for (int level = 0; level < kSceneDetails; ++level) {
+        SceneMesh part = build_rig_mesh(static_cast<SceneDetail>(level));
+        const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+        for (std::uint32_t& i : part.indices) i += base;
+        mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+        const auto ranges = append_by_material(mesh.vertices, part.indices, grouped);
         for (int m = 0; m < kSceneMaterials; ++m) {
             scene_ranges_[level][m] = {ranges[m].first, static_cast<GLsizei>(ranges[m].second)};
         }
@@ -390,8 +390,11 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
         gl_.ActiveTexture(GL_TEXTURE0);
     }
     gl_.BindVertexArray(scene_vertex_array_);
-    // Small viewports get the reduced mesh: fewer triangles, the same look at that size.
-    const auto& ranges = scene_ranges_[h >= kFullDetailHeight ? 0 : 1];
+    // Smaller viewports get coarser meshes: fewer triangles, the same look at that size.
+    const SceneDetail detail = h >= kFullDetailHeight      ? SceneDetail::Full
+                               : h >= kReducedDetailHeight ? SceneDetail::Reduced
+                                                           : SceneDetail::Small;
+    const auto& ranges = scene_ranges_[static_cast<std::size_t>(detail)];
     for (int m = 0; m < kSceneMaterials; ++m) {
         if (ranges[m].count == 0) continue;
         const ScenePass& pass = scene_passes_[m];

@@ -76,12 +76,12 @@ private:
         GLint view_projection = -1, angles = -1, pipe_color = -1, string_elements = -1, string = -1;
     };
     std::array<ScenePass, kSceneMaterials> scene_passes_{};
-    /// Per detail level (full, reduced), per material: the triangles' index range.
+    /// Per detail level (SceneDetail), per material: the triangles' index range.
     struct IndexRange {
         std::size_t first = 0;
         GLsizei count = 0;
     };
-    std::array<std::array<IndexRange, kSceneMaterials>, 2> scene_ranges_{};
+    std::array<std::array<IndexRange, kSceneMaterials>, kSceneDetails> scene_ranges_{};
     GLuint atlas_texture_ = 0;
     GLuint string_texture_ = 0;  // kStringStations x 2 RGBA32F on texture unit 1
     StringStations stations_;

@@ -240,8 +240,10 @@ void string_stations(const SceneState& state, const SceneStyle& style, StringSta
 
 SceneMesh build_rig_mesh(SceneDetail detail) {
     MeshBuilder b;
-    const bool full = detail == SceneDetail::Full;
-    const auto seg = [full](int n) { return full ? n : std::max(8, n / 2); };
+    const auto seg = [detail](int n) {
+        if (detail == SceneDetail::Full) return n;
+        return detail == SceneDetail::Reduced ? std::max(8, n / 2) : std::max(6, n / 4);
+    };
     const Color steel = Color::hex(0x9AA5B1), steel_dark = Color::hex(0x6B7785), cutter = Color::hex(0x2A2F36);
     const Color housing = Color::hex(0x5A6B7C), motor = Color::hex(0x47576A);
 

@@ -89,7 +89,10 @@ struct SceneMesh {
 /// The rig: rock block, bit with blades and cutters, collar, drill pipe with tool joints, top
 /// drive with its housing. Index marks (bit blade, top-drive flag) sit at body angle 0, where
 /// the pipe's stripe is, so the stripe's helix joins them: twist = phi_r - phi_b, to scale.
-enum class SceneDetail { Full, Reduced };
+/// Fewer segments for smaller viewports: a rig's cost on llvmpipe is mostly per vertex and per
+/// triangle (about 0.35 us each), not per pixel.
+enum class SceneDetail { Full, Reduced, Small };
+inline constexpr int kSceneDetails = 3;
 SceneMesh build_rig_mesh(SceneDetail detail = SceneDetail::Full);
 
 /// Parts of the rig as boxes in scene units {min xyz, max xyz}: everything lies inside their

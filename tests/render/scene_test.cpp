@@ -89,10 +89,11 @@ TEST_P(RigMesh, ClosedPartsWoundOutwardInsideTheirBoxes) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Detail, RigMesh, ::testing::Values(SceneDetail::Full, SceneDetail::Reduced));
+INSTANTIATE_TEST_SUITE_P(Detail, RigMesh, ::testing::Values(SceneDetail::Full, SceneDetail::Reduced, SceneDetail::Small));
 
-TEST(RigMesh, ReducedHasFewerTriangles) {
+TEST(RigMesh, EachLevelHasFewerTriangles) {
     EXPECT_LT(build_rig_mesh(SceneDetail::Reduced).indices.size(), build_rig_mesh(SceneDetail::Full).indices.size() * 3 / 4);
+    EXPECT_LT(build_rig_mesh(SceneDetail::Small).indices.size(), build_rig_mesh(SceneDetail::Reduced).indices.size() * 3 / 4);
 }
 
 TEST(RigCamera, FramesTheRigInsideTheViewport) {
