@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "render/frame.hpp"
+#include "render/frame_damage.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
 
@@ -66,11 +67,21 @@ struct ViewKey {
 struct FrameRenderer::Impl {
     std::unique_ptr<GlContext> context;
     std::unique_ptr<GlRenderer> gl;
-    GlTarget frame, static_layer;
+    // `clean` is the static layer with the plot lines' whole chunks; `frame` is clean with the
+    // last frame's unfinished chunk and dynamic layer over it, inside the boxes `drawn_over`.
+    // A later frame of the same view adds the chunks finished since to clean, restores
+    // frame from clean where either changed, and draws its own overlay: the same triangles in
+    // the same order as a redraw from scratch, so the same pixels, at a fraction of the cost.
+    GlTarget frame, static_layer, clean;
     GlBuffers static_buffers, series_buffers, dynamic_buffers;
     Canvas static_canvas, series_canvas, dynamic_canvas;
     std::optional<ViewKey> cached;
     std::optional<FramePlan> plan;
+    bool frame_valid = false;  // frame holds the overlay of key last_key over clean
+    int clean_chunks = 0;      // whole line chunks drawn into clean
+    float last_key = 0;
+    std::vector<PixelBox> drawn_over, restore;
+    std::vector<LinePiece> pieces;
 
     FontAtlas& fonts;
 
@@ -83,6 +94,7 @@ struct FrameRenderer::Impl {
         gl = std::make_unique<GlRenderer>(*context, fonts);
         frame = gl->create_target(w, h);
         static_layer = gl->create_target(w, h);
+        clean = gl->create_target(w, h);
         static_buffers = gl->create_buffers();
         series_buffers = gl->create_buffers();
         dynamic_buffers = gl->create_buffers();
@@ -92,6 +104,7 @@ struct FrameRenderer::Impl {
         context->make_current();
         gl->destroy_target(frame);
         gl->destroy_target(static_layer);
+        gl->destroy_target(clean);
         gl->destroy_buffers(static_buffers);
         gl->destroy_buffers(series_buffers);
         gl->destroy_buffers(dynamic_buffers);
@@ -104,6 +117,7 @@ struct FrameRenderer::Impl {
         validate_view(view);
         plan.reset();
         cached.reset();
+        frame_valid = false;
         plan = plan_frame(static_canvas, view);
         static_canvas.clear();
         draw_static_layer(static_canvas, view, *plan);
@@ -173,12 +187,43 @@ void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
                                 std::to_string(longest - 1) + ")");
     }
     const auto k = static_cast<std::size_t>(sample_index);
-    gl->copy(static_layer, frame);
-    gl->draw(frame, series_canvas.list(), series_buffers, reveal_key(view, k));
+    const float key = reveal_key(view, k);
+    const DrawList& lines = series_canvas.list();
+    const int chunks = chunks_at(key);
+    const int w = frame.width, h = frame.height;
+    const bool incremental = frame_valid && key >= last_key;
+    frame_valid = false;  // until this frame is complete
+    pieces.clear();
+    if (incremental) {
+        chunk_pieces(lines, clean_chunks, chunks, pieces);
+        gl->draw_pieces(clean, series_buffers, pieces);
+        restore.assign(drawn_over.begin(), drawn_over.end());
+        piece_boxes(lines, pieces, w, h, restore);
+    } else {
+        gl->copy(static_layer, clean);
+        chunk_pieces(lines, 0, chunks, pieces);
+        gl->draw_pieces(clean, series_buffers, pieces);
+    }
+    clean_chunks = chunks;
     dynamic_canvas.clear();
     draw_dynamic_layer(dynamic_canvas, view, *plan, k);
-    gl->upload(dynamic_canvas.list(), dynamic_buffers);
-    gl->draw(frame, dynamic_canvas.list(), dynamic_buffers, std::numeric_limits<float>::infinity());
+    const DrawList& dynamic = dynamic_canvas.list();
+    // Outside the previous overlay and the new chunks, frame already equals clean.
+    if (incremental) {
+        gl->copy_boxes(clean, frame, restore);
+    } else {
+        gl->copy(clean, frame);
+    }
+    pieces.clear();
+    line_pieces(lines, chunk_start(chunks), key, pieces);
+    drawn_over.clear();
+    piece_boxes(lines, pieces, w, h, drawn_over);
+    list_boxes(dynamic, w, h, drawn_over);
+    gl->draw_pieces(frame, series_buffers, pieces);
+    gl->upload(dynamic, dynamic_buffers);
+    gl->draw(frame, dynamic, dynamic_buffers, std::numeric_limits<float>::infinity());
+    frame_valid = true;
+    last_key = key;
 }
 
 Image FrameRenderer::render(const Canvas& canvas) {
@@ -194,6 +239,7 @@ void FrameRenderer::render(const Canvas& canvas, Image& out) {
     if (&canvas.fonts() != &impl_->fonts) throw std::invalid_argument("canvas font atlas differs from the renderer's");
     Impl& m = *impl_;
     m.context->make_current();
+    m.frame_valid = false;  // the page replaces the video frame's pixels
     m.gl->clear(m.frame, Color::hex(0xFFFFFF));
     m.gl->upload(canvas.list(), m.dynamic_buffers);
     m.gl->draw(m.frame, canvas.list(), m.dynamic_buffers, std::numeric_limits<float>::infinity());
@@ -206,6 +252,7 @@ void FrameRenderer::render(const Canvas& canvas, Image& out) {
 void FrameRenderer::invalidate_cache() {
     impl_->cached.reset();
     impl_->plan.reset();
+    impl_->frame_valid = false;
 }
 
 std::string FrameRenderer::gl_description() const { return impl_->context->description(); }

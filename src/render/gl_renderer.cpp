@@ -436,6 +436,38 @@ void GlRenderer::copy(const GlTarget& from, const GlTarget& to) {
     gl_.BlitFramebuffer(0, 0, from.width, from.height, 0, 0, to.width, to.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void GlRenderer::draw_pieces(const GlTarget& target, const GlBuffers& buffers, std::span<const LinePiece> pieces) {
+    if (pieces.empty()) return;
+    sync_atlas();
+    begin_canvas(target, buffers);
+    for (const LinePiece& p : pieces) {
+        if (p.clip_enabled) {
+            const int x0 = static_cast<int>(std::floor(p.clip.x)), x1 = static_cast<int>(std::ceil(p.clip.right()));
+            const int y0 = static_cast<int>(std::floor(p.clip.y)), y1 = static_cast<int>(std::ceil(p.clip.bottom()));
+            gl_.Enable(GL_SCISSOR_TEST);
+            gl_.Scissor(x0, target.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
+        } else {
+            gl_.Disable(GL_SCISSOR_TEST);
+        }
+        gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
+                         offset(p.first_index * sizeof(std::uint32_t)));
+    }
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.BindVertexArray(0);
+}
+
+void GlRenderer::copy_boxes(const GlTarget& from, const GlTarget& to, std::span<const PixelBox> boxes) {
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
+    for (const PixelBox& b : boxes) {
+        if (b.empty()) continue;
+        // GL rows go up.
+        const int gy0 = from.height - b.y1, gy1 = from.height - b.y0;
+        gl_.BlitFramebuffer(b.x0, gy0, b.x1, gy1, b.x0, gy0, b.x1, gy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+}
+
 void GlRenderer::read_rows(const GlTarget& target, const RowSink& sink) {
     const int w = target.width, h = target.height;
     const std::ptrdiff_t row_bytes = std::ptrdiff_t{4} * w;

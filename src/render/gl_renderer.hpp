@@ -4,9 +4,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "render/canvas.hpp"
+#include "render/frame_damage.hpp"
 #include "render/gl_api.hpp"
 #include "render/image.hpp"
 #include "render/scene.hpp"
@@ -47,9 +49,13 @@ public:
     void upload(const DrawList& list, GlBuffers& buffers);
     /// Draws an uploaded list into the target; revealed runs up to `reveal_key`.
     void draw(const GlTarget& target, const DrawList& list, const GlBuffers& buffers, float reveal_key);
+    /// Draws pieces of an uploaded list (its revealed lines), each under its own clip.
+    void draw_pieces(const GlTarget& target, const GlBuffers& buffers, std::span<const LinePiece> pieces);
     void clear(const GlTarget& target, Color color);
     /// Copies all of `from` onto `to` (same size).
     void copy(const GlTarget& from, const GlTarget& to);
+    /// Copies the boxes of `from` onto the same boxes of `to` (same size).
+    void copy_boxes(const GlTarget& from, const GlTarget& to, std::span<const PixelBox> boxes);
     /// Waits for GL and reads the target as RGB24, top row first, into width * height * 3 bytes.
     void read(const GlTarget& target, std::uint8_t* rgb);
     /// Waits for GL and hands the target to `sink` in bands of kReadBandRows rows (the last
