@@ -63,16 +63,19 @@ void check_framebuffer(const GlApi& gl, const char* what) {
 
 const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
-/// Appends `triangles` to `out` grouped by material, keeping their order within one, so that
-/// each material's triangles are one index range; returns each range as (first, count).
+/// Appends those of `triangles` that stand still (or those that move) to `out` grouped by
+/// material, keeping their order within one, so that each material's triangles are one index
+/// range; returns each range as (first, count).
 std::array<std::pair<std::size_t, std::size_t>, kSceneMaterials> append_by_material(
-    const std::vector<SceneVertex>& vertices, const std::vector<std::uint32_t>& triangles,
+    const std::vector<SceneVertex>& vertices, const std::vector<std::uint32_t>& triangles, bool still,
     std::vector<std::uint32_t>& out) {
     std::array<std::pair<std::size_t, std::size_t>, kSceneMaterials> ranges{};
     for (int m = 0; m < kSceneMaterials; ++m) {
         ranges[m].first = out.size();
         for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-            if (static_cast<int>(vertices[triangles[t]].material + 0.5f) != m) continue;
+            const SceneVertex& v = vertices[triangles[t]];
+            if (static_cast<int>(v.material + 0.5f) != m) continue;
+            if ((static_cast<int>(v.group + 0.5f) == static_cast<int>(SceneGroup::Static)) != still) continue;
             out.insert(out.end(), triangles.begin() + std::ptrdiff_t(t), triangles.begin() + std::ptrdiff_t(t + 3));
         }
         ranges[m].second = out.size() - ranges[m].first;
@@ -125,9 +128,11 @@ GlRenderer::GlRenderer(GlContext& context, FontAtlas& atlas) : context_(context)
         const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
         for (std::uint32_t& i : part.indices) i += base;
         mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-        const auto ranges = append_by_material(mesh.vertices, part.indices, grouped);
-        for (int m = 0; m < kSceneMaterials; ++m) {
-            scene_ranges_[level][m] = {ranges[m].first, static_cast<GLsizei>(ranges[m].second)};
+        for (int moving = 0; moving < 2; ++moving) {
+            const auto ranges = append_by_material(mesh.vertices, part.indices, moving == 0, grouped);
+            for (int m = 0; m < kSceneMaterials; ++m) {
+                scene_ranges_[level][moving][m] = {ranges[m].first, static_cast<GLsizei>(ranges[m].second)};
+            }
         }
     }
     mesh.indices = std::move(grouped);
@@ -164,10 +169,11 @@ GlRenderer::~GlRenderer() {
     gl_.DeleteVertexArrays(1, &scene_vertex_array_);
     gl_.DeleteBuffers(1, &scene_vertex_buffer_);
     gl_.DeleteBuffers(1, &scene_index_buffer_);
-    if (scene_framebuffer_) {
-        gl_.DeleteFramebuffers(1, &scene_framebuffer_);
-        gl_.DeleteRenderbuffers(1, &scene_color_);
-        gl_.DeleteRenderbuffers(1, &scene_depth_);
+    for (MsaaTarget* t : {&scene_, &still_}) {
+        if (!t->framebuffer) continue;
+        gl_.DeleteFramebuffers(1, &t->framebuffer);
+        gl_.DeleteRenderbuffers(1, &t->color);
+        gl_.DeleteRenderbuffers(1, &t->depth);
     }
 }
 
@@ -306,28 +312,50 @@ void GlRenderer::draw(const GlTarget& target, const DrawList& list, const GlBuff
 }
 
 void GlRenderer::ensure_scene_target(int width, int height) {
-    if (scene_framebuffer_ && width <= scene_width_ && height <= scene_height_) return;
+    if (scene_.framebuffer && width <= scene_width_ && height <= scene_height_) return;
     width = std::max(width, scene_width_);
     height = std::max(height, scene_height_);
-    if (!scene_framebuffer_) {
-        gl_.GenFramebuffers(1, &scene_framebuffer_);
-        gl_.GenRenderbuffers(1, &scene_color_);
-        gl_.GenRenderbuffers(1, &scene_depth_);
+    for (MsaaTarget* t : {&scene_, &still_}) {
+        if (!t->framebuffer) {
+            gl_.GenFramebuffers(1, &t->framebuffer);
+            gl_.GenRenderbuffers(1, &t->color);
+            gl_.GenRenderbuffers(1, &t->depth);
+        }
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, t->color);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_RGBA8, width, height);
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, t->depth);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_DEPTH_COMPONENT24, width, height);
+        gl_.BindFramebuffer(GL_FRAMEBUFFER, t->framebuffer);
+        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t->color);
+        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t->depth);
+        check_framebuffer(gl_, "4x multisampled scene");
     }
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, scene_color_);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_RGBA8, width, height);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, kSceneSamples, GL_DEPTH_COMPONENT24, width, height);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_);
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scene_color_);
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
-    check_framebuffer(gl_, "4x multisampled scene");
+    still_key_.reset();
     scene_width_ = width;
     scene_height_ = height;
 }
 
+void GlRenderer::draw_rig_ranges(const MaterialRanges& ranges, const std::array<float, 16>& camera,
+                                 const SceneItem& item) {
+    const SceneAngles angles = scene_angles(item.state);
+    const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
+    gl_.BindVertexArray(scene_vertex_array_);
+    for (int m = 0; m < kSceneMaterials; ++m) {
+        if (ranges[m].count == 0) continue;
+        const ScenePass& pass = scene_passes_[m];
+        gl_.UseProgram(pass.program);
+        gl_.UniformMatrix4fv(pass.view_projection, 1, GL_FALSE, camera.data());
+        gl_.Uniform3f(pass.angles, angles.top_drive, angles.bit, angles.twist);
+        gl_.Uniform3f(pass.pipe_color, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
+        gl_.Uniform1i(pass.string, 1);
+        gl_.Uniform1i(pass.string_elements, item.state.string.elements);
+        gl_.DrawElements(GL_TRIANGLES, ranges[m].count, GL_UNSIGNED_INT, offset(ranges[m].first * sizeof(std::uint32_t)));
+    }
+    gl_.BindVertexArray(0);
+}
+
 // The rig is drawn 4x multisampled into its own framebuffer, then resolved by blits into the
-// target. Only the screen rectangles of the rig's parts are cleared and resolved: the rest of
+// target. Only the screen rectangles of the rig's parts are filled and resolved: the rest of
 // the viewport keeps what is below (the card, of the same colour as the scene's background).
 void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
     const int x0 = static_cast<int>(std::lround(item.viewport.x));
@@ -356,27 +384,47 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
         parts[1] = {};
     }
     ensure_scene_target(uw, uh);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_);
-    // GL rows go up: the union's bottom edge (uy1, y down) is framebuffer row 0.
-    gl_.Viewport(-ux0, uy1 - h, w, h);
+    // Smaller viewports get coarser meshes: fewer triangles, the same look at that size.
+    const SceneDetail detail = h >= kFullDetailHeight      ? SceneDetail::Full
+                               : h >= kReducedDetailHeight ? SceneDetail::Reduced
+                                                           : SceneDetail::Small;
+    const auto& ranges = scene_ranges_[static_cast<std::size_t>(detail)];
     const Color bg = item.style.background;
-    gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-    gl_.ClearDepth(1.0);
-    gl_.DepthMask(GL_TRUE);
-    gl_.Enable(GL_SCISSOR_TEST);
+    // GL rows go up: the union's bottom edge (uy1, y down) is framebuffer row 0.
+    const auto begin_rig = [&](const MsaaTarget& t) {
+        gl_.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        gl_.Viewport(-ux0, uy1 - h, w, h);
+        gl_.Enable(GL_SCISSOR_TEST);
+        gl_.Scissor(0, 0, uw, uh);
+        gl_.Enable(GL_DEPTH_TEST);
+        gl_.DepthFunc(GL_LESS);
+        gl_.DepthMask(GL_TRUE);
+        gl_.Disable(GL_BLEND);
+        // Every part is closed and wound counter-clockwise outside (scene_test checks it).
+        gl_.Enable(GL_CULL_FACE);
+    };
+    // The parts that stand still (rock, housing, motor), once per viewport: drawn first,
+    // then copied, depth too, under each frame's moving parts. They are always drawn first,
+    // so a frame's pixels do not depend on whether they came from this copy.
+    const StillKey key{w, h, ux0, uy1, item.style.zoom, bg};
+    if (!still_key_ || !(*still_key_ == key)) {
+        begin_rig(still_);
+        gl_.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+        gl_.ClearDepth(1.0);
+        gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw_rig_ranges(ranges[0], camera, item);
+        still_key_ = key;
+    }
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, still_.framebuffer);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_.framebuffer);
     for (const Rect& r : parts) {
         if (r.w <= 0 || r.h <= 0) continue;
-        gl_.Scissor(int(r.x) - ux0, uy1 - int(r.bottom()), int(r.w), int(r.h));
-        gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        const int sx0 = int(r.x) - ux0, sy0 = uy1 - int(r.bottom());
+        gl_.BlitFramebuffer(sx0, sy0, sx0 + int(r.w), sy0 + int(r.h), sx0, sy0, sx0 + int(r.w), sy0 + int(r.h),
+                            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     }
-    gl_.Scissor(0, 0, uw, uh);
-    gl_.Enable(GL_DEPTH_TEST);
-    gl_.DepthFunc(GL_LESS);
-    gl_.Disable(GL_BLEND);
-    // Every part is closed and wound counter-clockwise outside (scene_test checks it).
-    gl_.Enable(GL_CULL_FACE);
-    const SceneAngles angles = scene_angles(item.state);
-    const Color pipe = torque_color(item.state.string_torque_Nm, item.style);
+    begin_rig(scene_);
     if (item.state.string.elements > 0) {
         string_stations(item.state, item.style, stations_);
         for (std::size_t k = 0; k < std::size_t{kStringStations}; ++k) {
@@ -389,28 +437,11 @@ void GlRenderer::draw_scene(const GlTarget& target, const SceneItem& item) {
         gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kStringStations, 2, GL_RGBA, GL_FLOAT, station_texels_.data());
         gl_.ActiveTexture(GL_TEXTURE0);
     }
-    gl_.BindVertexArray(scene_vertex_array_);
-    // Smaller viewports get coarser meshes: fewer triangles, the same look at that size.
-    const SceneDetail detail = h >= kFullDetailHeight      ? SceneDetail::Full
-                               : h >= kReducedDetailHeight ? SceneDetail::Reduced
-                                                           : SceneDetail::Small;
-    const auto& ranges = scene_ranges_[static_cast<std::size_t>(detail)];
-    for (int m = 0; m < kSceneMaterials; ++m) {
-        if (ranges[m].count == 0) continue;
-        const ScenePass& pass = scene_passes_[m];
-        gl_.UseProgram(pass.program);
-        gl_.UniformMatrix4fv(pass.view_projection, 1, GL_FALSE, camera.data());
-        gl_.Uniform3f(pass.angles, angles.top_drive, angles.bit, angles.twist);
-        gl_.Uniform3f(pass.pipe_color, pipe.r / 255.0f, pipe.g / 255.0f, pipe.b / 255.0f);
-        gl_.Uniform1i(pass.string, 1);
-        gl_.Uniform1i(pass.string_elements, item.state.string.elements);
-        gl_.DrawElements(GL_TRIANGLES, ranges[m].count, GL_UNSIGNED_INT, offset(ranges[m].first * sizeof(std::uint32_t)));
-    }
-    gl_.BindVertexArray(0);
+    draw_rig_ranges(ranges[1], camera, item);
     gl_.Disable(GL_DEPTH_TEST);
     gl_.Disable(GL_CULL_FACE);
     gl_.Disable(GL_SCISSOR_TEST);
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, scene_framebuffer_);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, scene_.framebuffer);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
     for (const Rect& r : parts) {
         if (r.w <= 0 || r.h <= 0) continue;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -82,12 +83,15 @@ private:
         GLint view_projection = -1, angles = -1, pipe_color = -1, string_elements = -1, string = -1;
     };
     std::array<ScenePass, kSceneMaterials> scene_passes_{};
-    /// Per detail level (SceneDetail), per material: the triangles' index range.
+    /// Per detail level (SceneDetail), still or moving (SceneGroup::Static or not), per
+    /// material: the triangles' index range.
     struct IndexRange {
         std::size_t first = 0;
         GLsizei count = 0;
     };
-    std::array<std::array<IndexRange, kSceneMaterials>, kSceneDetails> scene_ranges_{};
+    using MaterialRanges = std::array<IndexRange, kSceneMaterials>;
+    std::array<std::array<MaterialRanges, 2>, kSceneDetails> scene_ranges_{};
+    void draw_rig_ranges(const MaterialRanges& ranges, const std::array<float, 16>& camera, const SceneItem& item);
     GLuint atlas_texture_ = 0;
     GLuint string_texture_ = 0;  // kStringStations x 2 RGBA32F on texture unit 1
     StringStations stations_;
@@ -95,7 +99,21 @@ private:
     FontAtlas& atlas_;
     std::uint64_t atlas_version_ = 0;
     GLuint scene_vertex_array_ = 0, scene_vertex_buffer_ = 0, scene_index_buffer_ = 0;
-    GLuint scene_framebuffer_ = 0, scene_color_ = 0, scene_depth_ = 0;
+    /// A 4x multisampled colour + depth framebuffer.
+    struct MsaaTarget {
+        GLuint framebuffer = 0, color = 0, depth = 0;
+    };
+    MsaaTarget scene_;
+    /// The rig's parts that never move (rock, housing, motor) drawn once for one viewport size
+    /// and copied under each frame's moving parts, depth included.
+    MsaaTarget still_;
+    struct StillKey {
+        int w = 0, h = 0, ux0 = 0, uy1 = 0;
+        float zoom = 0;
+        Color background;
+        bool operator==(const StillKey&) const = default;
+    };
+    std::optional<StillKey> still_key_;
     int scene_width_ = 0, scene_height_ = 0;
     std::vector<std::uint8_t> band_;
 };

@@ -272,7 +272,9 @@ SceneMesh build_rig_mesh(SceneDetail detail) {
         const float angle = 2 * kPi * float(k) / 5.0f;
         b.box(0.42f, 0.72f, 0.02f, 0.62f, 0.085f, angle, k == 0 ? palette::bit : steel, SceneGroup::Bit,
               k == 0 ? SceneMaterial::Paint : SceneMaterial::Metal);
-        for (int c = 0; c < 3; ++c) {
+        // Cutters are a pixel or two in small viewports, and a third of the mesh: left out there.
+        const int cutters = detail == SceneDetail::Small ? 0 : 3;
+        for (int c = 0; c < cutters; ++c) {
             const float y = 0.12f + 0.18f * float(c);
             const float r = 0.64f;
             // A short cylinder on the blade's leading face, axis tangential.

@@ -23,21 +23,22 @@ std::size_t first_breakaway(const Trace& t) {
 }
 
 // Plays the view as a 30 fps video on one renderer and compares the frames at `checks`
-// (frame numbers) with a renderer that redraws each from scratch.
+// (frame numbers) with a new renderer for each, which has nothing cached (not even the rig's
+// still parts).
 void expect_incremental_equals_full(const View& view, int width, int height, std::vector<int> checks) {
     const Trace& t = view.runs.front()->trace;
     const VideoTiming timing{30, 1.0};
     const int frames = timing.frame_count(t.t_s.back());
     checks.push_back(0);
     checks.push_back(frames - 1);
-    FrameRenderer video(width, height), fresh(width, height);
+    FrameRenderer video(width, height);
     Image a, b;
     int compared = 0;
     for (int f = 0; f < frames; ++f) {
         const int sample = timing.sample(f, t.rate_hz, static_cast<int>(t.size()));
         video.render(view, sample, a);
         if (std::find(checks.begin(), checks.end(), f) == checks.end()) continue;
-        fresh.invalidate_cache();
+        FrameRenderer fresh(width, height);
         fresh.render(view, sample, b);
         EXPECT_TRUE(a == b) << "frame " << f << " (t = " << t.t_s[sample] << " s) differs from a full redraw";
         ++compared;
