@@ -9,6 +9,7 @@
 #include "render/frame_damage.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_renderer.hpp"
+#include "render/theme.hpp"
 
 namespace stickslip::render {
 
@@ -72,7 +73,7 @@ struct FrameRenderer::Impl {
     // A later frame of the same view adds the chunks finished since to clean, restores
     // frame from clean where either changed, and draws its own overlay: the same triangles in
     // the same order as a redraw from scratch, so the same pixels, at a fraction of the cost.
-    GlTarget frame, static_layer, clean;
+    GlTarget frame, clean;
     GlBuffers static_buffers, series_buffers, dynamic_buffers;
     Canvas static_canvas, series_canvas, dynamic_canvas;
     std::optional<ViewKey> cached;
@@ -93,7 +94,6 @@ struct FrameRenderer::Impl {
         context = create_gl_context();
         gl = std::make_unique<GlRenderer>(*context, fonts);
         frame = gl->create_target(w, h);
-        static_layer = gl->create_target(w, h);
         clean = gl->create_target(w, h);
         static_buffers = gl->create_buffers();
         series_buffers = gl->create_buffers();
@@ -103,7 +103,6 @@ struct FrameRenderer::Impl {
     ~Impl() {
         context->make_current();
         gl->destroy_target(frame);
-        gl->destroy_target(static_layer);
         gl->destroy_target(clean);
         gl->destroy_buffers(static_buffers);
         gl->destroy_buffers(series_buffers);
@@ -123,10 +122,8 @@ struct FrameRenderer::Impl {
         draw_static_layer(static_canvas, view, *plan);
         series_canvas.clear();
         draw_series_layer(series_canvas, view, *plan);
-        // The static layer is drawn once into its own target and copied under every frame.
+        // Drawn into `clean` by the frame that starts from scratch; later frames keep it.
         gl->upload(static_canvas.list(), static_buffers);
-        gl->clear(static_layer, Color::hex(0xFFFFFF));
-        gl->draw(static_layer, static_canvas.list(), static_buffers, std::numeric_limits<float>::infinity());
         gl->upload(series_canvas.list(), series_buffers);
         cached = std::move(key);
     }
@@ -200,7 +197,8 @@ void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
         restore.assign(drawn_over.begin(), drawn_over.end());
         piece_boxes(lines, pieces, w, h, restore);
     } else {
-        gl->copy(static_layer, clean);
+        gl->clear(clean, theme::card);
+        gl->draw(clean, static_canvas.list(), static_buffers, std::numeric_limits<float>::infinity());
         chunk_pieces(lines, 0, chunks, pieces);
         gl->draw_pieces(clean, series_buffers, pieces);
     }

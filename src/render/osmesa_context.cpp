@@ -1,6 +1,8 @@
 // OSMesa back end of GlContext. The only file that includes OSMesa's header.
 #include <GL/osmesa.h>
 
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #include "render/gl_context.hpp"
@@ -9,9 +11,19 @@ namespace stickslip::render {
 
 namespace {
 
+// llvmpipe rasterises on the calling thread with LP_NUM_THREADS=0. Its own threads cost more
+// than they give here: a frame is many small draws and copies, each handed to the threads and
+// waited for, while x264 wants the other cores (quad 720p: 7.6 ms of CPU a frame with them,
+// 4.1 ms without). Set before the first context, when Mesa reads it; a user's value wins.
+void render_on_calling_thread() {
+    static std::once_flag once;
+    std::call_once(once, [] { setenv("LP_NUM_THREADS", "0", 0); });
+}
+
 class OsMesaContext final : public GlContext {
 public:
     OsMesaContext(int major, int minor) {
+        render_on_calling_thread();
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
