@@ -43,7 +43,8 @@ struct Clusterer {
 };
 
 void triangle_boxes(const DrawList& list, std::uint32_t first, std::uint32_t count, Clusterer& c) {
-    for (std::uint32_t i = first; i + 2 < first + count + 0u && i + 2 < list.indices.size(); i += 3) {
+    const std::size_t end = std::min<std::size_t>(std::size_t{first} + count, list.indices.size());
+    for (std::size_t i = first; i + 3 <= end; i += 3) {
         const DrawVertex& a = list.vertices[list.indices[i]];
         const DrawVertex& b = list.vertices[list.indices[i + 1]];
         const DrawVertex& d = list.vertices[list.indices[i + 2]];
