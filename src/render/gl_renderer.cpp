@@ -269,21 +269,24 @@ void GlRenderer::begin_canvas(const GlTarget& target, const GlBuffers& buffers) 
     gl_.BindVertexArray(buffers.vertex_array);
 }
 
+void GlRenderer::set_clip(const GlTarget& target, bool enabled, const Rect& clip) {
+    if (!enabled) {
+        gl_.Disable(GL_SCISSOR_TEST);
+        return;
+    }
+    // Whole pixels covering the clip; GL rows go up.
+    const int x0 = static_cast<int>(std::floor(clip.x)), x1 = static_cast<int>(std::ceil(clip.right()));
+    const int y0 = static_cast<int>(std::floor(clip.y)), y1 = static_cast<int>(std::ceil(clip.bottom()));
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x0, target.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
+}
+
 void GlRenderer::draw(const GlTarget& target, const DrawList& list, const GlBuffers& buffers, float reveal_key) {
     sync_atlas();
     begin_canvas(target, buffers);
     bool clip_on = false;
     Rect clip;
-    const auto apply_clip = [&] {
-        if (!clip_on) {
-            gl_.Disable(GL_SCISSOR_TEST);
-            return;
-        }
-        const int x0 = static_cast<int>(std::floor(clip.x)), x1 = static_cast<int>(std::ceil(clip.right()));
-        const int y0 = static_cast<int>(std::floor(clip.y)), y1 = static_cast<int>(std::ceil(clip.bottom()));
-        gl_.Enable(GL_SCISSOR_TEST);
-        gl_.Scissor(x0, target.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
-    };
+    const auto apply_clip = [&] { set_clip(target, clip_on, clip); };
     for (const DrawList::Command& cmd : list.commands) {
         switch (cmd.kind) {
             case DrawList::Command::Kind::Triangles: {
@@ -461,10 +464,8 @@ void GlRenderer::clear(const GlTarget& target, Color c) {
 }
 
 void GlRenderer::copy(const GlTarget& from, const GlTarget& to) {
-    gl_.Disable(GL_SCISSOR_TEST);
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
-    gl_.BlitFramebuffer(0, 0, from.width, from.height, 0, 0, to.width, to.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const PixelBox all{0, 0, from.width, from.height};
+    copy_boxes(from, to, std::span<const PixelBox>(&all, 1));
 }
 
 void GlRenderer::draw_pieces(const GlTarget& target, const GlBuffers& buffers, std::span<const LinePiece> pieces) {
@@ -472,14 +473,7 @@ void GlRenderer::draw_pieces(const GlTarget& target, const GlBuffers& buffers, s
     sync_atlas();
     begin_canvas(target, buffers);
     for (const LinePiece& p : pieces) {
-        if (p.clip_enabled) {
-            const int x0 = static_cast<int>(std::floor(p.clip.x)), x1 = static_cast<int>(std::ceil(p.clip.right()));
-            const int y0 = static_cast<int>(std::floor(p.clip.y)), y1 = static_cast<int>(std::ceil(p.clip.bottom()));
-            gl_.Enable(GL_SCISSOR_TEST);
-            gl_.Scissor(x0, target.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
-        } else {
-            gl_.Disable(GL_SCISSOR_TEST);
-        }
+        set_clip(target, p.clip_enabled, p.clip);
         gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
                          offset(p.first_index * sizeof(std::uint32_t)));
     }

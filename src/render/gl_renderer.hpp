@@ -71,6 +71,8 @@ private:
     void ensure_scene_target(int width, int height);
     void sync_atlas();
     void begin_canvas(const GlTarget& target, const GlBuffers& buffers);
+    /// Scissors to the whole pixels of `clip` (off when not `enabled`).
+    void set_clip(const GlTarget& target, bool enabled, const Rect& clip);
 
     GlContext& context_;
     GlApi gl_;
