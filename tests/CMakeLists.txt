@@ -10,12 +10,33 @@ function(stickslip_test_dir dir)
     STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STICKSLIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  add_dependencies(test_${dir} stickslip_test_plugins)
 endfunction()
+
+# Test plugins (tests/plugins): the discrete PI every front end must run alike, and one bad
+# plugin per way of going wrong. Built into build/test-plugins/.
+function(stickslip_test_plugin name source)
+  add_library(${name} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/include)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins
+                        C_VISIBILITY_PRESET hidden)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  list(APPEND stickslip_test_plugins ${name})
+  set(stickslip_test_plugins ${stickslip_test_plugins} PARENT_SCOPE)
+endfunction()
+stickslip_test_plugin(discrete_pi discrete_pi.c)
+set(bad_kinds none abi null_entry no_step refuse fail_step nan crash)
+foreach(i RANGE 7)
+  list(GET bad_kinds ${i} kind)
+  stickslip_test_plugin(bad_${kind} bad_plugins.c BAD_KIND=${i})
+endforeach()
+add_custom_target(stickslip_test_plugins DEPENDS ${stickslip_test_plugins})
 
 stickslip_test_dir(run stickslip_run)
 stickslip_test_dir(sim stickslip_sim)
 stickslip_test_dir(paper stickslip_paper)
 stickslip_test_dir(io stickslip_io stickslip_paper)
+stickslip_test_dir(plugin stickslip_io)
 stickslip_test_dir(tune stickslip_tune)
 stickslip_test_dir(cli stickslip_io)
 if(TARGET test_cli)

@@ -29,7 +29,7 @@ endif()
 # paper's claims) whole, and exported, so that all share one copy and one state (the
 # interrupt flag, the files to remove on a signal). Only names in namespace stickslip are
 # exported; the modules are loaded with RTLD_NOW, so a missing one fails at load, by name.
-set(shared_with_module stickslip_sim stickslip_io stickslip_run stickslip_map stickslip_paper)
+set(shared_with_module stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper)
 target_link_libraries(stickslip PRIVATE ${shared_with_module})
 # Whole: one --whole-archive group (CMake's WHOLE_ARCHIVE feature repeats archives that
 # depend on each other, and their objects would then be defined twice).
@@ -59,7 +59,7 @@ function(stickslip_draw_module target file)
   list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   add_library(${target} MODULE ${arg_SOURCES})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${file} SUFFIX ".so")
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/include)
   target_compile_definitions(${target} PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
   # Header-only: include paths, nothing linked.
   target_link_libraries(${target} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -49,41 +49,61 @@ std::vector<std::string> tunable_names() {
     return names;
 }
 
-std::vector<ControllerKind> chosen_controllers(const std::vector<std::string>& names) {
-    const std::vector<ControllerKind> all = tunable_controllers();
+/// The scenarios' own controllers (plugins), each once, in the order they first appear.
+std::vector<ControllerSpec> user_controllers(const std::vector<Scenario>& scenarios) {
+    std::vector<ControllerSpec> out;
+    for (const Scenario& s : scenarios)
+        for (const ControllerSpec& c : s.controllers)
+            if (is_user_controller(c.kind) &&
+                std::none_of(out.begin(), out.end(), [&](const ControllerSpec& o) { return o.kind == c.kind; }))
+                out.push_back(c);
+    return out;
+}
+
+/// What to tune: the built-in kinds as they start (every gain at its default), a user's
+/// controller from the scenario that names it (its law and its gains).
+std::vector<ControllerSpec> chosen_controllers(const std::vector<std::string>& names,
+                                               const std::vector<Scenario>& scenarios) {
+    std::vector<ControllerSpec> all;
+    for (ControllerKind k : tunable_controllers()) all.push_back(default_spec(k));
+    for (const ControllerSpec& c : user_controllers(scenarios)) all.push_back(c);
     if (names.empty()) return all;
-    const std::vector<std::string> all_names = tunable_names();
+    std::vector<std::string> all_names;
+    for (const ControllerSpec& c : all) all_names.emplace_back(controller_name(c.kind));
     const std::string list = join_names(all_names);
-    std::vector<ControllerKind> kinds;
+    std::vector<ControllerSpec> chosen;
     for (const auto& name : names) {
-        const auto kind = controller_from_name(name);
-        if (!kind) refuse_flag_value("--controller", "controller", name, all_names);
-        if (std::find(all.begin(), all.end(), *kind) == all.end()) {
+        const auto it = std::find(all_names.begin(), all_names.end(), name);
+        if (it == all_names.end()) {
+            const auto kind = controller_from_name(name);
+            if (!kind || is_user_controller(*kind)) refuse_flag_value("--controller", "controller", name, all_names);
             std::string who = controller_entry(*kind).display_name;  // "Open loop" -> "open loop"
             std::transform(who.begin(), who.end(), who.begin(), [](unsigned char ch) { return std::tolower(ch); });
             throw InputError("--controller " + name + ": " + who + " has no gains to tune (choose " + list + ")");
         }
-        if (std::find(kinds.begin(), kinds.end(), *kind) != kinds.end())
+        const ControllerSpec& c = all[static_cast<std::size_t>(it - all_names.begin())];
+        if (std::any_of(chosen.begin(), chosen.end(), [&](const ControllerSpec& o) { return o.kind == c.kind; }))
             throw InputError("--controller " + name + ": given twice");
-        kinds.push_back(*kind);
+        chosen.push_back(c);
     }
-    return kinds;
+    return chosen;
 }
 
-/// The kinds whose own filters every scenario's step can integrate. A kind named with
+/// The controllers whose own filters every scenario's step can integrate. One named with
 /// --controller that cannot run is refused; by default it is left out with a note.
-std::vector<ControllerKind> runnable_controllers(const std::vector<ControllerKind>& kinds,
+std::vector<ControllerSpec> runnable_controllers(const std::vector<ControllerSpec>& bases,
                                                  const std::vector<Scenario>& scenarios,
                                                  const std::vector<std::string>& files, bool named) {
-    std::vector<ControllerKind> out;
-    for (ControllerKind k : kinds) {
-        ControllerSpec probe = default_spec(k);  // as the search runs it: every searched gain nonzero
-        for (const GainSpec* g : tuned_gains(k)) probe.set_gain(g->name, g->tune->low);
+    std::vector<ControllerSpec> out;
+    for (const ControllerSpec& base : bases) {
+        const ControllerKind k = base.kind;
+        ControllerSpec probe = base;  // as the search runs it: every searched gain nonzero
+        for (const tune::Parameter& p : tune::search_space(base)) probe.set_gain(p.name, p.low);
         std::optional<StepProblem> problem;
         std::size_t at = 0;
         for (; at < scenarios.size() && !problem; ++at) problem = controller_step_problem(scenarios[at], probe, true);
         if (!problem) {
-            out.push_back(k);
+            out.push_back(base);
             continue;
         }
         const std::string why = files[at - 1] + ": " + problem->what + " (expected " + problem->expected + ")";
@@ -113,7 +133,6 @@ int run_tune(const TuneArgs& a) {
                          std::to_string(kMaxBudget) + " evaluations per controller");
     if (a.threads < 0 || a.threads > 256)
         throw InputError("--threads " + std::to_string(a.threads) + ": expected 0 (all cores) to 256");
-    const auto kinds = chosen_controllers(a.controllers);
     std::vector<Scenario> scenarios;
     std::set<std::string> names;
     for (const auto& file : a.scenarios) {
@@ -125,7 +144,8 @@ int run_tune(const TuneArgs& a) {
         scenarios.push_back(std::move(s));
     }
     if (!a.out.empty()) check_output_path(a.out, "--out");
-    const auto runnable = runnable_controllers(kinds, scenarios, a.scenarios, !a.controllers.empty());
+    const auto chosen = chosen_controllers(a.controllers, scenarios);
+    const auto runnable = runnable_controllers(chosen, scenarios, a.scenarios, !a.controllers.empty());
 
     tune::SearchOptions options;
     options.budget = a.budget;
@@ -140,8 +160,8 @@ int run_tune(const TuneArgs& a) {
 
     const auto started = std::chrono::steady_clock::now();
     std::vector<tune::SearchResult> results;
-    for (const ControllerKind kind : runnable) {
-        results.push_back(tune::search_gains(kind, scenarios, options));
+    for (const ControllerSpec& base : runnable) {
+        results.push_back(tune::search_gains(base, scenarios, options));
         if (show) std::fputs("\n", stderr);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -176,7 +196,8 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
         ->required();
     cmd->add_option("--controller", args->controllers,
                     "Tune only this controller (repeatable): " + join_names(tunable_names()) +
-                        " (default: all those the scenarios' step can run)");
+                        ", or a controller of your own that the scenarios name (default: all those the scenarios' "
+                        "step can run)");
     cmd->add_option("--budget", args->budget,
                     "Distinct gain sets scored per controller (default " + std::to_string(kDefaultBudget) + ")");
     cmd->add_option("--threads", args->threads, "Worker threads (default 0: all cores); results do not depend on it");

@@ -5,6 +5,7 @@
 
 #include "cli/flag_values.hpp"
 #include "io/input_error.hpp"
+#include "sim/sampled.hpp"
 #include "run/runner.hpp"
 
 namespace stickslip::cli {
@@ -31,7 +32,8 @@ std::vector<ControllerSpec> select_controllers(const Scenario& scenario, const s
 std::vector<RunResult> run_controllers(const Scenario& scenario, const std::vector<ControllerSpec>& specs,
                                        const SimulateOptions& options) {
     // One job per controller: results in the given order, identical to a serial run.
-    return run::map_jobs<RunResult>(specs.size(), [&](std::size_t i) { return simulate(scenario, specs[i], options); });
+    return run::map_jobs<RunResult>(specs.size(), [&](std::size_t i) { return simulate(scenario, specs[i], options); },
+                                    {.threads = runs_concurrently(specs) ? 0 : 1});
 }
 
 std::string join_names(const std::vector<std::string>& names) {

@@ -1,7 +1,9 @@
 #include "io/metrics_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace stickslip {
 namespace {
@@ -25,16 +27,18 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
                       scenario.name.c_str(), scenario.title.c_str(), scenario.drive.omega_ref,
                       scenario.plant.W_ob, scenario.duration_s, scenario.metrics_window_s);
     out += line;
-    std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", "controller",
+    int width = 11;  // the controller column fits the longest name (a user's may be long)
+    for (const RunResult& r : runs) width = std::max(width, static_cast<int>(std::strlen(controller_name(r.controller))));
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", "controller",
                   "SSI", "p2p", "overshoot", "settling", "stick", "sticks", "T_m max", "T_m rms", "ITAE",
                   "obs RMSE", "stick-slip");
     out += line;
-    std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", "", "-", "rad/s", "%",
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", width, "", "-", "rad/s", "%",
                   "s", "%", "count", "N m", "N m", "rad s", "rad/s");
     out += line;
     for (const RunResult& r : runs) {
         const Metrics& m = r.metrics;
-        std::snprintf(line, sizeof line, "%-11s %8s %9s %10s %10s %7s %6d %10s %10s %9s %9s  %s\n",
+        std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6d %10s %10s %9s %9s  %s\n", width,
                       controller_name(r.controller), cell(m.ssi, "%.4f").c_str(), cell(m.p2p_rad_s, "%.3f").c_str(),
                       cell(m.overshoot_pct, "%.1f").c_str(),
                       m.settling_time_s ? cell(*m.settling_time_s, "%.2f").c_str() : "never",

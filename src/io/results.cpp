@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/controller_registry.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip {
 using nlohmann::ordered_json;
@@ -51,6 +52,13 @@ ordered_json controller_gains_to_json(const ControllerSpec& spec) {
     return j;
 }
 
+ordered_json sampled_law_to_json(const SampledSource& source) {
+    ordered_json j;
+    j["sample_rate_hz"] = source.sample_rate_hz();
+    for (const auto& [key, value] : source.provenance()) j[key] = value;
+    return j;
+}
+
 ordered_json plant_summary_json(const Scenario& scenario) {
     const PlantParams& p = scenario.plant;
     ordered_json design = {{"J_r", p.J_r}, {"J_b", p.J_b}, {"k", p.k}, {"c", p.c}, {"c_r", p.c_r}, {"c_b", p.c_b}};
@@ -85,6 +93,7 @@ ordered_json results_to_json(const Scenario& scenario, const std::vector<Control
         ordered_json r;
         r["controller"] = controller_name(run.controller);
         if (i < specs.size()) r["gains"] = controller_gains_to_json(specs[i]);
+        if (i < specs.size() && specs[i].sampled) r["law"] = sampled_law_to_json(*specs[i].sampled);
         r["observer"] = observer_to_json(run.observer);
         r["metrics"] = metrics_to_json(run.metrics);
         if (with_trace) {

@@ -17,6 +17,10 @@ nlohmann::ordered_json observer_to_json(const ObserverDesign& d);
 /// The gains the controller ran with (only the parts it uses).
 nlohmann::ordered_json controller_gains_to_json(const ControllerSpec& spec);
 
+/// A sampled controller's law: {"sample_rate_hz", and its provenance (a plugin: "plugin"
+/// with the absolute path, "sha256")}.
+nlohmann::ordered_json sampled_law_to_json(const SampledSource& source);
+
 /// {"model": "two-mass"}, or for a string {"model": "string", "elements", "length_m", "depth_m"
 /// (of each node), "design_model": the equivalent two-mass parameters (SPEC §8)}.
 nlohmann::ordered_json plant_summary_json(const Scenario& scenario);

@@ -11,6 +11,7 @@
 #include "io/json_reader.hpp"
 #include "io/plant_json.hpp"
 #include "io/step_check.hpp"
+#include "io/user_controller_json.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/plant.hpp"
 
@@ -208,6 +209,9 @@ void read_open_loop_controllers(Object& root, Scenario& s) {
     if (keys.empty()) obj->fail("an empty object", expected);
     for (const auto& key : keys) {
         if (key == "open-loop") continue;
+        if (obj->get(key)->json().is_object() && is_plugin_block(obj->object(key)))
+            obj->fail(key, key + ": a controller of your own given with drive.torque_Nm",
+                      expected + "; to run it, drive by speed: drive.omega_ref or drive.target_torque_Nm");
         if (controller_from_name(key))
             obj->fail(key, key + " given with drive.torque_Nm",
                       expected + "; to run " + key + ", drive by speed: drive.omega_ref or drive.target_torque_Nm");
@@ -221,7 +225,8 @@ void read_open_loop_controllers(Object& root, Scenario& s) {
 std::string gains_expected() {
     std::string list;
     for (const auto& n : closed_loop_controller_names()) list += (list.empty() ? "" : ", ") + n;
-    return "an object with one or more of " + list;
+    return "an object with one or more of " + list + ", or a controller of your own: \"NAME\": {\"plugin\": "
+           "\"law.so\", \"sample_rate_hz\": 100, \"gains\": {...}}";
 }
 
 /// The design inputs a block may write out (entry.design_inputs): they override the plant's.
@@ -286,14 +291,27 @@ ControllerSpec read_controller(Object& g, ControllerKind kind, const DesignConte
     return spec;
 }
 
-/// A closed-loop "controllers" object: controller name -> gains, in file order.
-std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design) {
+/// A closed-loop "controllers" object: controller name -> gains, in file order. A block that
+/// names a plugin is a user controller (`scenario`: its step and design; null for a gain set
+/// read on its own).
+std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design, const Scenario* scenario) {
     const std::string expected = gains_expected();
     std::vector<ControllerSpec> specs;
     const auto keys = obj.keys();
     if (keys.empty()) obj.fail("an empty object: no controller to run", expected);
     for (const auto& key : keys) {
-        const auto kind = controller_from_name(key);
+        const bool builtin = std::find(controller_names().begin(), controller_names().end(), key) !=
+                             controller_names().end();
+        if (!builtin && obj.get(key)->json().is_object()) {
+            Object g = obj.object(key);
+            if (is_plugin_block(g)) {
+                for (const ControllerSpec& other : specs)
+                    if (controller_name(other.kind) == key) obj.fail(key, "controller '" + key + "' given twice", expected);
+                specs.push_back(read_plugin_controller(g, key, scenario));
+                continue;
+            }
+        }
+        const auto kind = builtin ? controller_from_name(key) : std::nullopt;
         if (kind && controller_entry(*kind).torque_drive)
             obj.fail(key, key + " given with a speed drive",
                      expected + "; " + key + " runs a constant torque: give drive.torque_Nm in a scenario of its own");
@@ -308,7 +326,8 @@ std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design)
     return specs;
 }
 
-std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const DesignContext* design) {
+std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const DesignContext* design,
+                                          const Scenario* scenario) {
     Object root = doc.root();
     root.allow_only({"description", "tuned_on", "budget", "controllers"});
     root.optional_string("description", 1000);
@@ -316,7 +335,7 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const Desig
         for (const auto& v : *names) v.string(lim::max_name_length);
     root.optional_integer("budget", 1, 1'000'000'000);
     Object obj = root.require("controllers", gains_expected()).object();
-    auto specs = read_gains(obj, design);
+    auto specs = read_gains(obj, design, scenario);
     root.finish();
     return specs;
 }
@@ -330,7 +349,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
     if (!v.json().is_string()) {
         if (!v.json().is_object()) v.fail("expected " + expected + ", found " + v.describe());
         Object obj = v.object();
-        s.controllers = read_gains(obj, &design);
+        s.controllers = read_gains(obj, &design, &s);
         return;
     }
     const std::string text = v.string();
@@ -342,7 +361,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
                    (std::filesystem::exists(file, ec) ? " (not a regular file)" : " (no such file)"),
                expected);
     try {
-        s.controllers = read_gain_set(json::Document::load(file), &design);
+        s.controllers = read_gain_set(json::Document::load(file), &design, &s);
     } catch (const InputError& e) {
         throw InputError(std::string(e.what()) + " (gain-set file named by " + v.file() + ": " + v.path() + ")");
     }
@@ -365,13 +384,14 @@ Scenario read_scenario(const json::Document& doc) {
     read_metrics(root, s);
     read_drive(root, s);
     read_observer(root, s.observer);
+    // Before the controllers: a plugin's create() is given the torque limit.
+    s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
     if (s.drive.open_loop)
         read_open_loop_controllers(root, s);
     else
         read_closed_loop_controllers(root, s);
     check_controller_step(root, s);
     check_default_output(root, s);
-    s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
     root.finish();
     return s;
 }
@@ -386,11 +406,11 @@ Scenario parse_scenario(std::string_view text, std::string_view file_name) {
 
 std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file, const Scenario* plant) {
     const std::optional<DesignContext> design = plant ? std::optional(design_context(*plant)) : std::nullopt;
-    return read_gain_set(json::Document::load(file), design ? &*design : nullptr);
+    return read_gain_set(json::Document::load(file), design ? &*design : nullptr, plant);
 }
 
 std::vector<ControllerSpec> parse_gain_set(std::string_view text, std::string_view file_name) {
-    return read_gain_set(json::Document::parse(text, file_name), nullptr);
+    return read_gain_set(json::Document::parse(text, file_name), nullptr, nullptr);
 }
 
 }  // namespace stickslip

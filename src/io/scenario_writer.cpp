@@ -2,6 +2,7 @@
 
 #include "io/plant_json.hpp"
 #include "io/results.hpp"
+#include "io/user_controller_json.hpp"
 
 namespace stickslip {
 using nlohmann::ordered_json;
@@ -30,7 +31,8 @@ ordered_json scenario_to_json(const Scenario& s) {
         j["controllers"] = s.gain_set;  // the gain-set file, as the scenario named it
     } else {
         ordered_json controllers = ordered_json::object();
-        for (const ControllerSpec& c : s.controllers) controllers[controller_name(c.kind)] = controller_gains_to_json(c);
+        for (const ControllerSpec& c : s.controllers)
+            controllers[controller_name(c.kind)] = c.sampled ? plugin_controller_to_json(c) : controller_gains_to_json(c);
         j["controllers"] = controllers;
     }
     if (s.torque_limit_Nm) j["torque_limit_Nm"] = *s.torque_limit_Nm;

@@ -124,6 +124,7 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
         ordered_json cj;
         cj["controller"] = controller_name(c.kind);
         cj["gains"] = controller_gains_to_json(c);
+        if (c.sampled) cj["law"] = sampled_law_to_json(*c.sampled);
         j["controllers"].push_back(cj);
     }
     j["axes"] = ordered_json::array();

@@ -1,6 +1,7 @@
 #include "map/map_run.hpp"
 
 #include <cmath>
+#include "sim/sampled.hpp"
 
 namespace stickslip::map {
 
@@ -18,7 +19,9 @@ RunOutcome run_job(const MapSpec& spec, std::size_t job) {
 }
 
 std::vector<RunOutcome> run_map(const MapSpec& spec, std::size_t first, std::size_t end, const run::Options& options) {
-    return run::map_jobs<RunOutcome>(end - first, [&](std::size_t i) { return run_job(spec, first + i); }, options);
+    run::Options o = options;
+    if (!runs_concurrently(spec.controllers)) o.threads = 1;
+    return run::map_jobs<RunOutcome>(end - first, [&](std::size_t i) { return run_job(spec, first + i); }, o);
 }
 
 int find_axis(const MapSpec& spec, const std::string& key) {

@@ -11,6 +11,7 @@
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip::map {
 namespace {
@@ -295,6 +296,11 @@ MapSpec load_map(const std::filesystem::path& file) {
     m.hash = fnv1a(fnv1a(0xcbf29ce484222325ull, map_text), scenario_text);
     // The gains count too: a gain-set file edited between shards is another spec.
     for (const auto& g : gain_files) m.hash = fnv1a(m.hash, read_bytes(g));
+    // And a plugin's code: rebuilt between shards, it is another spec.
+    for (const ControllerSpec& c : m.controllers)
+        if (c.sampled)
+            for (const auto& [key, value] : c.sampled->provenance())
+                if (key == "sha256") m.hash = fnv1a(m.hash, value);
     m.cells = build_cells(m, scenario_text, root);
     return m;
 }

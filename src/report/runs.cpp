@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "io/input_error.hpp"
+#include "sim/sampled.hpp"
 #include "run/runner.hpp"
 
 namespace stickslip::report {
@@ -38,6 +39,8 @@ std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads) {
         for (std::size_t r = 0; r < all[i].specs.size(); ++r) jobs.push_back({i, r});
     }
     // Each run is independent and deterministic: threads change only the wall time.
+    for (const ScenarioRuns& r : all)
+        if (!runs_concurrently(r.specs)) threads = 1;
     run::for_each_job(
         jobs.size(),
         [&](std::size_t j) {
@@ -45,6 +48,8 @@ std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads) {
             try {
                 all[job.scenario].runs[job.run] =
                     simulate(spec.scenarios[job.scenario].scenario, all[job.scenario].specs[job.run]);
+            } catch (const ControllerFailure&) {
+                throw;  // names the controller and the time already (and keeps a Python error)
             } catch (const std::exception& e) {
                 // Name the run: a blow-up is a runtime failure (exit code 1).
                 throw RuntimeFailure(spec.scenarios[job.scenario].scenario.name + ", " +

@@ -1,6 +1,8 @@
 #include "sim/controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +25,33 @@ Controller::Controller(const ControllerSpec& spec, const Scenario& scenario) : k
     }
     for (const MemorySlot& m : e.memory) memory_slots_ = std::max(memory_slots_, m.slot + 1);
     law_ = e.make_law(spec, scenario);
+    if (is_user_controller(spec.kind) != static_cast<bool>(spec.sampled))
+        throw std::invalid_argument("controller " + e.name + (spec.sampled ? ": a built-in kind given a sampled law"
+                                                                             : ": a user controller without its law"));
+    if (!spec.sampled) return;
+    const double rate = spec.sampled->sample_rate_hz();
+    const auto per = stickslip::steps_per_sample(scenario.steps_per_second, rate);
+    if (!per) {
+        const auto [what, expected] = sample_rate_problem(scenario.steps_per_second, rate);
+        throw InputError(e.name + ": " + what + " (expected " + expected + ")");
+    }
+    steps_per_sample_ = *per;
+    std::vector<std::string> keys;
+    for (const GainSpec& g : e.gains) keys.push_back(g.name);
+    sampled_ = spec.sampled->create(e.name, sampled_design(scenario, rate), keys, spec.gains);
+}
+
+Controller::Controller(ControllerKind kind) : kind_(kind), memory_slots_(kHeldTorqueSlot + 1), law_(held_torque_law()) {}
+
+double Controller::sample(const stickslip_measurement& m) {
+    const double torque = sampled_->step(m);
+    if (!std::isfinite(torque)) {
+        char message[200];
+        std::snprintf(message, sizeof message, "%s: the torque at t = %.4f s is not finite (%g); the run stopped",
+                      controller_name(kind_), m.t_s, torque);
+        throw ControllerFailure(message, m.t_s);
+    }
+    return torque;
 }
 
 }  // namespace stickslip

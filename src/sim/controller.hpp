@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/observer.hpp"
+#include "sim/sampled.hpp"
 #include "sim/scenario.hpp"
 
 namespace stickslip {
@@ -48,11 +49,22 @@ public:
 
 /// A controller as registered under its scenario name. One virtual call per evaluation; the
 /// laws hold their parts by value, so the inner loop of a law calls them directly.
+/// A sampled controller (spec.sampled) also holds its law's instance for this run.
 class Controller {
 public:
-    /// std::invalid_argument if the spec's gains do not fit its kind's schema.
+    /// std::invalid_argument if the spec's gains do not fit its kind's schema; for a sampled
+    /// controller InputError if its rate does not fit the step, ControllerFailure if its law
+    /// refuses the gains.
     Controller(const ControllerSpec& spec, const Scenario& scenario);
+    /// A controller that holds whatever torque is written into its memory slot
+    /// kHeldTorqueSlot (co-simulation: the torque comes from outside).
+    explicit Controller(ControllerKind kind);
     ControllerKind kind() const { return kind_; }
+    /// Solver steps per sample of a sampled controller; 0 for a continuous law.
+    long steps_per_sample() const { return steps_per_sample_; }
+    /// The sampled law's torque for the measurements of t_k, N m; ControllerFailure when the
+    /// law fails or the torque is not finite.
+    double sample(const stickslip_measurement& m);
     /// 1 + the highest memory slot the kind's layout declares (0 for none).
     int memory_slots() const { return memory_slots_; }
     /// Unclamped torque, N m.
@@ -67,6 +79,8 @@ private:
     ControllerKind kind_;
     int memory_slots_ = 0;
     std::shared_ptr<const ControlLaw> law_;
+    long steps_per_sample_ = 0;
+    std::unique_ptr<SampledLaw> sampled_;
 };
 
 }  // namespace stickslip

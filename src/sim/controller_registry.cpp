@@ -1,9 +1,13 @@
 #include "sim/controller_registry.hpp"
 
+#include <array>
+#include <atomic>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
 #include "sim/modes.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip {
 
@@ -37,11 +41,76 @@ DesignContext design_context(const Scenario& s) {
     return c;
 }
 
+// --- User controllers: entries made at run time, after the built-in ones ---
+
+namespace {
+constexpr std::size_t kMaxUserControllers = 4096;
+
+/// Registered entries never move or change, so readers need no lock: a slot is written
+/// once, before the count that publishes it.
+struct UserEntries {
+    std::mutex writing;
+    std::array<std::unique_ptr<const ControllerEntry>, kMaxUserControllers> entries;
+    std::array<std::vector<UserGain>, kMaxUserControllers> gains;
+    std::atomic<std::size_t> count{0};
+    std::vector<std::string> names;  // distinct names in first-use order: their colours
+};
+
+UserEntries& user_entries() {
+    static UserEntries users;
+    return users;
+}
+
+// Told apart from the built-in colours and from each other.
+constexpr std::uint32_t kUserColours[] = {0xE8590C, 0x2F5FD0, 0x8D5A2B, 0xC2185B, 0x2E7D32, 0x6A1B9A, 0x455A64, 0xF06292};
+
+ControllerEntry user_entry(const std::string& name, const std::vector<UserGain>& gains, std::size_t name_ordinal) {
+    ControllerEntry e;
+    e.name = name;
+    e.display_name = name;
+    e.color_rgb = kUserColours[name_ordinal % std::size(kUserColours)];
+    e.blurb = "Your controller: a sampled law, its torque held between samples.";
+    e.measures = "top-drive speed, pipe torque and the observer, sampled";
+    for (const UserGain& g : gains) {
+        GainSpec s{g.name, "", false, 0.0, g.scaled, g.tune, g.name, "", 0};
+        e.gains.push_back(s);
+    }
+    e.memory = {{kHeldTorqueSlot, "held_torque", "N m"}};
+    e.make_law = [](const ControllerSpec&, const Scenario&) { return held_torque_law(); };
+    return e;
+}
+}  // namespace
+
+ControllerKind user_controller(const std::string& name, const std::vector<UserGain>& gains) {
+    UserEntries& u = user_entries();
+    std::lock_guard lock(u.writing);
+    const std::size_t n = u.count.load(std::memory_order_relaxed);
+    for (std::size_t i = n; i-- > 0;)
+        if (u.entries[i]->name == name && u.gains[i] == gains)
+            return ControllerKind(static_cast<int>(controller_registry().size() + i));
+    if (n == kMaxUserControllers)
+        throw std::length_error("more than " + std::to_string(kMaxUserControllers) + " user controllers registered");
+    std::size_t ordinal = 0;
+    while (ordinal < u.names.size() && u.names[ordinal] != name) ++ordinal;
+    if (ordinal == u.names.size()) u.names.push_back(name);
+    u.gains[n] = gains;
+    u.entries[n] = std::make_unique<const ControllerEntry>(user_entry(name, gains, ordinal));
+    u.count.store(n + 1, std::memory_order_release);
+    return ControllerKind(static_cast<int>(controller_registry().size() + n));
+}
+
+bool is_user_controller(ControllerKind kind) {
+    return kind.index() >= static_cast<int>(controller_registry().size());
+}
+
 const ControllerEntry& controller_entry(ControllerKind kind) {
     const auto& all = controller_registry();
-    if (kind.index() < 0 || static_cast<std::size_t>(kind.index()) >= all.size())
-        throw std::out_of_range("no controller with registry index " + std::to_string(kind.index()));
-    return all[static_cast<std::size_t>(kind.index())];
+    const auto index = static_cast<std::size_t>(kind.index());
+    if (kind.index() >= 0 && index < all.size()) return all[index];
+    const UserEntries& u = user_entries();
+    if (kind.index() >= 0 && index - all.size() < u.count.load(std::memory_order_acquire))
+        return *u.entries[index - all.size()];
+    throw std::out_of_range("no controller with registry index " + std::to_string(kind.index()));
 }
 
 std::vector<ControllerKind> all_controllers() {
@@ -75,6 +144,10 @@ const char* controller_name(ControllerKind kind) { return controller_entry(kind)
 std::optional<ControllerKind> controller_from_name(const std::string& name) {
     for (ControllerKind k : all_controllers())
         if (controller_entry(k).name == name) return k;
+    // A user controller: the latest kind registered under the name.
+    const UserEntries& u = user_entries();
+    for (std::size_t i = u.count.load(std::memory_order_acquire); i-- > 0;)
+        if (u.entries[i]->name == name) return ControllerKind(static_cast<int>(controller_registry().size() + i));
     return std::nullopt;
 }
 
@@ -132,6 +205,11 @@ void ControllerSpec::set_choice(std::string_view name, std::string value) {
     const std::size_t i = index_in(controller_entry(kind).choices, name, kind, "choice");
     check_sizes(*this);
     choices[i] = std::move(value);
+}
+
+bool ControllerSpec::operator==(const ControllerSpec& o) const {
+    if (kind != o.kind || gains != o.gains || choices != o.choices || !sampled != !o.sampled) return false;
+    return !sampled || sampled == o.sampled || sampled->identity() == o.sampled->identity();
 }
 
 ControllerSpec default_spec(ControllerKind kind) {

@@ -19,6 +19,7 @@ namespace stickslip {
 struct TuneRange {
     double low = 0.0;   ///< > 0, in the gain's unit
     double high = 0.0;  ///< > low, in the gain's unit
+    bool operator==(const TuneRange&) const = default;
 };
 
 /// What a gain's default may be derived from (SPEC §9): the scenario's plant, and the two
@@ -94,11 +95,12 @@ struct ControllerEntry {
 /// The design context of a scenario's plant: ζ and f_c are known for a string plant only.
 DesignContext design_context(const Scenario& scenario);
 
-/// Every entry, in registry order (ControllerKind::index()).
+/// The built-in entries, in registry order (ControllerKind::index()). User controllers
+/// (user_controller) follow them and are not in this list.
 const std::vector<ControllerEntry>& controller_registry();
-/// The entry of a kind; std::out_of_range for a handle outside the registry.
+/// The entry of a kind, built in or a user's; std::out_of_range for a handle outside the registry.
 const ControllerEntry& controller_entry(ControllerKind kind);
-/// Every kind, in registry order.
+/// Every built-in kind, in registry order.
 std::vector<ControllerKind> all_controllers();
 /// The kinds that run with a speed drive, in registry order (the closed-loop controllers).
 std::vector<ControllerKind> closed_loop_controllers();
@@ -106,5 +108,22 @@ std::vector<ControllerKind> closed_loop_controllers();
 std::vector<std::string> closed_loop_controller_names();
 /// The searched gains of a kind (those with a tune range), in schema order.
 std::vector<const GainSpec*> tuned_gains(ControllerKind kind);
+
+/// One gain of a user controller's block ("gains"), in file order. Its value is in the spec.
+struct UserGain {
+    std::string name;               ///< the block's key, passed to the law as is
+    bool scaled = true;             ///< a map's gain_scale multiplies it
+    std::optional<TuneRange> tune;  ///< searched by `stickslip tune`; nullopt: held
+    bool operator==(const UserGain&) const = default;
+};
+
+/// The kind of the user controller `name` (a sampled law: a plugin, a Python object) with
+/// these gains. Registered on first use; the same name and gains give the same kind again,
+/// other gains a new kind that the name then stands for. Its entry has the name as display
+/// name, a colour of its own, the held torque as memory, and runs the law of the spec's
+/// SampledSource. Thread-safe. std::length_error past 4096 registrations.
+ControllerKind user_controller(const std::string& name, const std::vector<UserGain>& gains);
+/// True for a kind made by user_controller.
+bool is_user_controller(ControllerKind kind);
 
 }  // namespace stickslip

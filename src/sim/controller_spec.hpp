@@ -3,6 +3,7 @@
 // ranges, defaults) is declared by its entry in the controller registry
 // (sim/controller_registry.hpp); a spec only holds the values, in that declared order.
 #include <compare>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,11 +34,15 @@ inline constexpr ControllerKind ControllerKind::Smc{2};
 inline constexpr ControllerKind ControllerKind::TfSmc{3};
 inline constexpr ControllerKind ControllerKind::TfSmcPid{4};
 
+class SampledSource;  // sim/sampled.hpp
+
 /// One controller to run, with its gains.
 struct ControllerSpec {
     ControllerKind kind;
     std::vector<double> gains;         ///< one per gain of the kind's schema, in its order, SI units
     std::vector<std::string> choices;  ///< one per choice of the kind's schema (e.g. "form"), in its order
+    /// A user controller's law (a plugin, a Python object); null for the built-in kinds.
+    std::shared_ptr<const SampledSource> sampled = {};
 
     /// The gain called `name`; std::out_of_range if the kind has no such gain.
     double gain(std::string_view name) const;
@@ -47,7 +52,8 @@ struct ControllerSpec {
     const std::string& choice(std::string_view name) const;
     void set_choice(std::string_view name, std::string value);
 
-    bool operator==(const ControllerSpec&) const = default;
+    /// Same kind, gains and choices, and a law of the same identity (SampledSource::identity).
+    bool operator==(const ControllerSpec&) const;
 };
 
 /// A spec of this kind with every gain at its default (required gains 0) and every choice

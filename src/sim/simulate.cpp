@@ -7,6 +7,8 @@
 #include "io/input_error.hpp"  // header only: a bad output rate is bad input (exit code 2)
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/measurement.hpp"
+#include "sim/model_access.hpp"
 #include "sim/metrics.hpp"
 #include "sim/stepper.hpp"
 #include "sim/string_dynamics.hpp"
@@ -14,57 +16,9 @@
 namespace stickslip {
 namespace {
 
-// A drill string never turns this fast; past it the run has diverged.
-constexpr double kRunawaySpeed = 1.0e3;   // rad/s
-constexpr double kRunawayTorque = 1.0e9;  // N m
-
-template <class S>
-void check_state(const S& x, double omega_r, double omega_b, double top_torque, double t, ControllerKind kind) {
-    const char* what = nullptr;
-    double value = 0.0;
-    for (const double v : x)
-        if (!std::isfinite(v)) { what = "a non-finite state"; value = v; }
-    if (!what && std::abs(omega_b) > kRunawaySpeed) { what = "runaway bit speed"; value = omega_b; }
-    if (!what && std::abs(omega_r) > kRunawaySpeed) { what = "runaway top-drive speed"; value = omega_r; }
-    if (!what && !(std::abs(top_torque) <= kRunawayTorque)) { what = "runaway top-drive torque"; value = top_torque; }
-    if (!what) return;
-    char message[256];
-    std::snprintf(message, sizeof message, "%s: simulation diverged at t = %.4f s (%s, value %g); "
-                  "check the gains and the solver step", controller_name(kind), t, what, value);
-    throw SimulationError(message, t);
-}
-
 void reserve(Trace& trace, std::size_t n) {
     for (const TraceColumn& c : kTraceColumns) (trace.*c.values).reserve(n);
     trace.stuck.reserve(n);
-}
-
-/// What the trace records of a state besides the torques: the two-mass plant's own slots,
-/// or the string's top and bit nodes (and every node into trace.string).
-struct Sample {
-    double omega_r, omega_b, twist, phi_r, phi_b, T_t, omega_b_hat, T_f_hat;
-};
-
-Sample sample_of(const Dynamics& d, const State& x) {
-    return {x[kOmegaR], x[kOmegaB], x[kTwist], x[kPhiR], x[kPhiB],
-            string_torque(d.plant(), x[kOmegaR], x[kOmegaB], x[kTwist]), x[kHatOmegaB], x[kHatFriction]};
-}
-
-Sample sample_of(const StringDynamics& d, const StringDynamics::State& x) {
-    const ObserverEstimate e = estimate_at(x, d.estimate());
-    return {x[d.omega(0)], d.bit_speed(x), d.total_twist(x), x[d.phi_top()], x[d.phi_bit()],
-            d.element_torque(x, 1), e.omega_b, e.friction};
-}
-
-void record_nodes(const Dynamics&, const State&, StringTrace&) {}
-
-void record_nodes(const StringDynamics& d, const StringDynamics::State& x, StringTrace& s) {
-    s.elements = d.elements();
-    for (int i = 0; i <= d.elements(); ++i) s.node_speed.push_back(x[d.omega(i)]);
-    for (int i = 1; i <= d.elements(); ++i) {
-        s.element_twist.push_back(x[d.twist(i)]);
-        s.element_torque.push_back(d.element_torque(x, i));
-    }
 }
 
 template <class Model>
@@ -87,28 +41,9 @@ void record(Trace& trace, double t, const Model& model, const typename Model::St
     record_nodes(model, x, trace.string);
 }
 
-State initial_state_of(const Dynamics&, const InitialState& initial) {
-    State x{};
-    x[kOmegaR] = initial.omega_r;
-    x[kOmegaB] = initial.omega_b;
-    x[kTwist] = initial.twist;
-    return x;
-}
-
-StringDynamics::State initial_state_of(const StringDynamics& d, const InitialState& initial) {
-    return d.initial_state(initial);
-}
-
-std::size_t memory_index(const Dynamics&) { return kControllerMemory; }
-std::size_t memory_index(const StringDynamics& d) { return d.memory(); }
-int memory_slots(const Dynamics&) { return kStateMemorySlots; }
-int memory_slots(const StringDynamics&) { return kControllerMemorySlots; }
-std::size_t estimate_index(const Dynamics&) { return kHatOmegaR; }
-std::size_t estimate_index(const StringDynamics& d) { return d.estimate(); }
-
 /// The fixed-step run of one model: the same loop for every plant.
 template <class Model>
-void run(const Scenario& scenario, const ControllerSpec& spec, const Controller& controller, const Model& dynamics,
+void run(const Scenario& scenario, const ControllerSpec& spec, Controller& controller, const Model& dynamics,
          long steps, long steps_per_sample, bool keep_trace, RunResult& result) {
     const int steps_per_second = scenario.steps_per_second;
     const double dt = 1.0 / steps_per_second;
@@ -126,9 +61,15 @@ void run(const Scenario& scenario, const ControllerSpec& spec, const Controller&
     Trace& trace = result.trace;
     if (keep_trace) reserve(trace, steps / steps_per_sample + 1);
     const std::size_t hat_omega_b = estimate_index(dynamics) + 1;
+    // A sampled controller's torque is held from one sample instant to the next.
+    const long sample_every = controller.steps_per_sample();
+    const double sample_period = static_cast<double>(sample_every) / steps_per_second;
 
     for (long k = 0;; ++k) {
         const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
+        if (sample_every > 0 && k % sample_every == 0)
+            x[memory_index(dynamics) + kHeldTorqueSlot] =
+                controller.sample(measurement_of(dynamics, t, x, sample_period, scenario.plant.W_ob));
         const double top = dynamics.top_torque(t, x);
         const double omega_b = dynamics.bit_speed(x);
         check_state(x, x[0], omega_b, top, t, spec.kind);
@@ -157,7 +98,7 @@ RunResult simulate(const Scenario& scenario, const ControllerSpec& spec, const S
     result.controller = spec.kind;
     result.observer = design_observer(scenario.plant, scenario.observer);
     result.trace.rate_hz = rate;
-    const Controller controller(spec, scenario);
+    Controller controller(spec, scenario);
     if (scenario.string)
         run(scenario, spec, controller, StringDynamics(scenario, controller, result.observer.gains), steps,
             steps_per_sample, options.keep_trace, result);

@@ -4,13 +4,17 @@
 #include <optional>
 
 #include "io/results.hpp"
+#include "io/user_controller_json.hpp"
 
 namespace stickslip::tune {
 
 nlohmann::ordered_json gain_set_json(const std::vector<SearchResult>& results, const std::vector<Scenario>& scenarios,
                                      int budget) {
     nlohmann::ordered_json block = nlohmann::ordered_json::object();
-    for (const auto& r : results) block[controller_name(r.kind)] = controller_gains_to_json(r.best.spec);
+    // A plugin's block names its file absolutely: the gain-set file may be written anywhere.
+    for (const auto& r : results)
+        block[controller_name(r.kind)] =
+            r.best.spec.sampled ? plugin_controller_to_json(r.best.spec, true) : controller_gains_to_json(r.best.spec);
     nlohmann::ordered_json j;
     j["description"] = "Gains found by stickslip tune (same objective and budget for every controller)";
     j["tuned_on"] = nlohmann::ordered_json::array();

@@ -27,8 +27,8 @@ struct Point {
 
 class Searcher {
 public:
-    Searcher(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& o)
-        : kind_(kind), scenarios_(scenarios), o_(o), space_(search_space(kind)) {
+    Searcher(const ControllerSpec& base, const std::vector<Scenario>& scenarios, const SearchOptions& o)
+        : base_(base), kind_(base.kind), scenarios_(scenarios), o_(o), space_(search_space(base)) {
         for (const auto& p : space_) {
             lo_.push_back(std::log10(p.low));
             hi_.push_back(std::log10(p.high));
@@ -61,7 +61,7 @@ public:
             if (pending.count(points[i].values)) continue;
             if (static_cast<int>(fresh.size()) >= allowance) continue;
             pending[points[i].values] = fresh.size();
-            fresh.push_back(make_spec(kind_, points[i].values));
+            fresh.push_back(make_spec(base_, points[i].values));
             fresh_of.push_back(i);
         }
         auto results = evaluate_all(fresh, scenarios_, o_.threads, o_.weights);
@@ -189,6 +189,7 @@ private:
         return allowance;
     }
 
+    ControllerSpec base_;
     ControllerKind kind_;
     const std::vector<Scenario>& scenarios_;
     SearchOptions o_;
@@ -201,25 +202,39 @@ private:
 
 }  // namespace
 
-// The boxes are the registry entries' tune ranges (src/sim/controllers/).
-std::vector<Parameter> search_space(ControllerKind kind) {
+// The boxes are the registry entries' tune ranges (src/sim/controllers/); a user controller's
+// gain without a box of its own is searched a decade either side of its value when that is > 0.
+std::vector<Parameter> search_space(const ControllerSpec& base) {
     std::vector<Parameter> space;
-    for (const GainSpec* g : tuned_gains(kind)) space.push_back({g->name, g->tune->low, g->tune->high, g->unit});
-    if (space.empty()) throw std::invalid_argument(std::string(controller_name(kind)) + " has no gains to search");
+    const ControllerEntry& e = controller_entry(base.kind);
+    for (std::size_t i = 0; i < e.gains.size(); ++i) {
+        const GainSpec& g = e.gains[i];
+        if (g.tune)
+            space.push_back({g.name, g.tune->low, g.tune->high, g.unit});
+        else if (is_user_controller(base.kind) && i < base.gains.size() && base.gains[i] > 0.0)
+            space.push_back({g.name, base.gains[i] / 10.0, base.gains[i] * 10.0, g.unit});
+    }
+    if (space.empty()) throw std::invalid_argument(std::string(controller_name(base.kind)) + " has no gains to search");
     return space;
 }
 
-ControllerSpec make_spec(ControllerKind kind, const std::vector<double>& values) {
-    const auto space = search_space(kind);
+std::vector<Parameter> search_space(ControllerKind kind) { return search_space(default_spec(kind)); }
+
+ControllerSpec make_spec(const ControllerSpec& base, const std::vector<double>& values) {
+    const auto space = search_space(base);
     if (values.size() != space.size()) throw std::invalid_argument("make_spec: wrong number of gains");
-    ControllerSpec spec = default_spec(kind);
+    ControllerSpec spec = base;
     for (std::size_t i = 0; i < space.size(); ++i) spec.set_gain(space[i].name, values[i]);
     return spec;
 }
 
+ControllerSpec make_spec(ControllerKind kind, const std::vector<double>& values) {
+    return make_spec(default_spec(kind), values);
+}
+
 std::vector<double> spec_values(const ControllerSpec& spec) {
     std::vector<double> v;
-    for (const GainSpec* g : tuned_gains(spec.kind)) v.push_back(spec.gain(g->name));
+    for (const Parameter& p : search_space(spec)) v.push_back(spec.gain(p.name));
     return v;
 }
 
@@ -247,12 +262,17 @@ double radical_inverse(unsigned long index, unsigned base) {
     return result;
 }
 
-SearchResult search_gains(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& options) {
+SearchResult search_gains(const ControllerSpec& base, const std::vector<Scenario>& scenarios,
+                          const SearchOptions& options) {
     if (scenarios.empty()) throw std::invalid_argument("search_gains: no scenarios");
     for (const auto& s : scenarios)
         if (s.drive.open_loop) throw std::invalid_argument("search_gains: scenario '" + s.name + "' is open loop");
-    Searcher searcher(kind, scenarios, options);
+    Searcher searcher(base, scenarios, options);
     return searcher.run();
+}
+
+SearchResult search_gains(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& options) {
+    return search_gains(default_spec(kind), scenarios, options);
 }
 
 }  // namespace stickslip::tune

@@ -25,9 +25,14 @@ struct Parameter {
 /// order. The others stay at their defaults (PID's N 20 1/s, the SMC boundary layer Phi 1 rad/s).
 /// std::invalid_argument for a kind with none (open-loop).
 std::vector<Parameter> search_space(ControllerKind kind);
+/// The same from a base spec: a user controller's gains without a box of their own are
+/// searched a decade either side of the base's value when it is > 0, and held otherwise.
+std::vector<Parameter> search_space(const ControllerSpec& base);
 
 /// The controller with these gains (one value per search_space entry), other fields default.
 ControllerSpec make_spec(ControllerKind kind, const std::vector<double>& values);
+/// The base spec (its law, its held gains) with these searched gains.
+ControllerSpec make_spec(const ControllerSpec& base, const std::vector<double>& values);
 
 /// The searched gains of a spec, in search_space order.
 std::vector<double> spec_values(const ControllerSpec& spec);
@@ -74,5 +79,8 @@ struct SearchResult {
 
 /// Searches the gains of one controller on the scenarios (all closed loop).
 SearchResult search_gains(ControllerKind kind, const std::vector<Scenario>& scenarios, const SearchOptions& options);
+/// The same from a base spec (a user controller: its law and the gains it holds).
+SearchResult search_gains(const ControllerSpec& base, const std::vector<Scenario>& scenarios,
+                          const SearchOptions& options);
 
 }  // namespace stickslip::tune

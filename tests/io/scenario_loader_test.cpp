@@ -12,6 +12,7 @@
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/plant.hpp"
+#include "../shipped_scenarios.hpp"
 
 namespace stickslip {
 namespace {
@@ -208,7 +209,7 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
     for (const auto& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".json") continue;
         SCOPED_TRACE(entry.path().string());
-        EXPECT_NO_THROW(load_scenario(entry.path()));
+        EXPECT_NO_THROW(testing::load_shipped_scenario(entry.path()));
     }
 }
 

@@ -10,6 +10,7 @@
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
+#include "../shipped_scenarios.hpp"
 
 namespace stickslip {
 namespace {
@@ -49,8 +50,7 @@ TEST(ScenarioWriter, EveryShippedScenarioWritesBackToTheSameScenario) {
             // "gains/joint.json" resolves; the others where they are.
             const bool seed = std::string(folder).find("fuzz") != std::string::npos;
             const std::string name = seed ? std::string(STICKSLIP_SOURCE_DIR "/scenarios/fuzz.json") : e.path().string();
-            std::ifstream in(e.path(), std::ios::binary);
-            const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            const std::string text = testing::shipped_scenario_text(e.path());
             const Scenario first = parse_scenario(text, name);
             const std::string written = dump_json(scenario_to_json(first));
             // Under the same name, so a gain-set reference resolves as before.

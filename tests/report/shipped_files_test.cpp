@@ -8,6 +8,7 @@
 #include "io/scenario_json.hpp"
 #include "map/map_spec.hpp"
 #include "report/report_spec.hpp"
+#include "../shipped_scenarios.hpp"
 
 namespace stickslip {
 namespace {
@@ -26,7 +27,7 @@ const fs::path kSource = STICKSLIP_SOURCE_DIR;
 TEST(ShippedFiles, EveryScenarioLoads) {
     const auto files = json_files(kSource / "scenarios");
     EXPECT_GE(files.size(), 10u);
-    for (const fs::path& f : files) EXPECT_NO_THROW(load_scenario(f)) << f;
+    for (const fs::path& f : files) EXPECT_NO_THROW(testing::load_shipped_scenario(f)) << f;
 }
 
 TEST(ShippedFiles, EveryReportLoads) {

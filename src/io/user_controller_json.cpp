@@ -1,0 +1,130 @@
+#include "io/user_controller_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/input_error.hpp"
+#include "plugin/plugin_source.hpp"
+#include "sim/controller_registry.hpp"
+#include "sim/sampled.hpp"
+
+namespace stickslip {
+namespace {
+
+using json::Object;
+using json::Range;
+
+constexpr std::size_t kMaxNameLength = 64;
+constexpr std::size_t kMaxGains = 64;
+constexpr double kMaxSampleRateHz = 1.0e6;
+const char* kGainExpected = "a finite number, or {\"value\": number, \"scaled\": true|false, \"tune\": [low, high]}";
+
+void check_name(const Object& parent_block, const std::string& name) {
+    const bool ok = !name.empty() && name.size() <= kMaxNameLength && name[0] != '-' && name[0] != '_' &&
+                    std::all_of(name.begin(), name.end(), [](char ch) {
+                        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+                    });
+    if (!ok)
+        parent_block.fail("'" + name + "' cannot name a controller",
+                          "1 to 64 characters from a-z 0-9 _ -, starting with a letter or digit (it names files and "
+                          "table rows)");
+}
+
+/// One gain: a number, or an object with its value, whether gain_scale scales it, its tune box.
+void read_gain(Object& gains, const std::string& key, std::vector<UserGain>& out, std::vector<double>& values) {
+    const json::Value v = *gains.get(key);
+    UserGain g{key, true, std::nullopt};
+    double value = 0.0;
+    if (v.json().is_number()) {
+        value = v.number(Range::any(""));
+    } else if (v.json().is_object()) {
+        Object o = v.object();
+        o.allow_only({"value", "scaled", "tune"});
+        value = o.number("value", Range::any(""));
+        g.scaled = o.optional_boolean("scaled").value_or(true);
+        if (auto box = o.optional_array("tune", 2)) {
+            if (box->size() != 2) o.fail("tune", "a tune box needs two numbers", "[low, high] with 0 < low < high");
+            const double low = (*box)[0].number(Range::positive("")), high = (*box)[1].number(Range::positive(""));
+            if (!(low < high)) o.fail("tune", "low is not below high", "[low, high] with 0 < low < high");
+            g.tune = TuneRange{low, high};
+        }
+        o.finish();
+    } else {
+        v.fail(std::string("expected ") + kGainExpected + ", found " + v.describe());
+    }
+    out.push_back(std::move(g));
+    values.push_back(value);
+}
+
+}  // namespace
+
+bool is_plugin_block(const json::Object& block) { return block.has("plugin"); }
+
+ControllerSpec read_plugin_controller(Object& g, const std::string& name, const Scenario* scenario) {
+    check_name(g, name);
+    g.allow_only({"plugin", "sample_rate_hz", "gains"});
+    const json::Value where = g.require("plugin", "the path of the plugin (.so), relative to this file");
+    const std::string written = where.string(4096);
+    if (written.empty()) where.fail("the path is empty", "the path of the plugin (.so), relative to this file");
+    const std::filesystem::path file = std::filesystem::path(g.file()).parent_path() / written;
+    std::shared_ptr<const plugin::Library> library;
+    try {
+        library = plugin::load_library(file);
+    } catch (const plugin::LoadError& e) {
+        where.fail(e.what(), e.expected);
+    }
+    const double rate = g.number("sample_rate_hz", Range::positive("Hz").at_most(kMaxSampleRateHz));
+
+    std::vector<UserGain> gains;
+    std::vector<double> values;
+    if (auto obj = g.optional_object("gains")) {
+        const auto keys = obj->keys();
+        if (keys.size() > kMaxGains) obj->fail(std::to_string(keys.size()) + " gains", "at most 64");
+        for (const std::string& key : keys) read_gain(*obj, key, gains, values);
+    }
+    g.finish();
+
+    ControllerSpec spec{user_controller(name, gains), values, {},
+                        std::make_shared<const plugin::PluginSource>(library, written, rate)};
+    if (scenario) {
+        if (!steps_per_sample(scenario->steps_per_second, rate)) {
+            const auto [what, expected] = sample_rate_problem(scenario->steps_per_second, rate);
+            g.fail("sample_rate_hz", what, expected);
+        }
+        // create() once with these gains: a refusal is bad input, found before any run.
+        std::vector<std::string> keys;
+        for (const UserGain& u : gains) keys.push_back(u.name);
+        try {
+            spec.sampled->create(name, sampled_design(*scenario, rate), keys, values);
+        } catch (const ControllerFailure& e) {
+            json::fail_at(g.file(), g.path(), e.what(), "gains and a design the plugin accepts");
+        }
+    }
+    plugin::notify_loaded(name, *library);
+    return spec;
+}
+
+json::Json plugin_controller_to_json(const ControllerSpec& spec, bool absolute_path) {
+    const auto& source = dynamic_cast<const plugin::PluginSource&>(*spec.sampled);
+    const ControllerEntry& e = controller_entry(spec.kind);
+    json::Json j;
+    j["plugin"] = absolute_path ? source.library().path.string() : source.written_path();
+    j["sample_rate_hz"] = source.sample_rate_hz();
+    json::Json gains = json::Json::object();
+    for (std::size_t i = 0; i < e.gains.size(); ++i) {
+        const GainSpec& g = e.gains[i];
+        const double v = spec.gains.at(i);
+        if (g.scaled && !g.tune) {
+            gains[g.name] = v;
+            continue;
+        }
+        json::Json o = {{"value", v}};
+        if (!g.scaled) o["scaled"] = false;
+        if (g.tune) o["tune"] = {g.tune->low, g.tune->high};
+        gains[g.name] = std::move(o);
+    }
+    j["gains"] = std::move(gains);
+    return j;
+}
+
+}  // namespace stickslip

@@ -1,0 +1,14 @@
+# Controller plugins: loading a user's compiled law (the C ABI in
+# src/include/stickslip/controller_plugin.h), its checks, its SHA-256, and the crash guard.
+add_library(stickslip_plugin STATIC plugin_library.cpp plugin_source.cpp crash_guard.cpp sha256.cpp)
+target_include_directories(stickslip_plugin PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(stickslip_plugin PUBLIC stickslip_sim PRIVATE ${CMAKE_DL_LIBS})
+install(FILES ${PROJECT_SOURCE_DIR}/src/include/stickslip/controller_plugin.h DESTINATION include/stickslip)
+
+# The shipped example plugin, built as a user would build it (C, the installed header only),
+# into build/plugins/ where scenarios/own-controller.json finds it.
+add_library(stickslip_example_soft_torque MODULE examples/soft_torque.c)
+target_include_directories(stickslip_example_soft_torque PRIVATE ${PROJECT_SOURCE_DIR}/src/include)
+target_link_libraries(stickslip_example_soft_torque PRIVATE m)
+set_target_properties(stickslip_example_soft_torque PROPERTIES PREFIX "" OUTPUT_NAME soft_torque
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins C_VISIBILITY_PRESET hidden)

@@ -1,0 +1,120 @@
+#include "plugin/plugin_library.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <utility>
+
+#include "plugin/crash_guard.hpp"
+#include "plugin/sha256.hpp"
+
+namespace stickslip::plugin {
+namespace {
+namespace fs = std::filesystem;
+
+struct Loaded {
+    std::mutex mutex;
+    std::map<fs::path, std::shared_ptr<const Library>> libraries;
+    std::set<std::pair<std::string, fs::path>> noticed;
+    std::function<void(const std::string&)> sink = [](const std::string& line) {
+        std::fprintf(stderr, "%s\n", line.c_str());
+    };
+};
+
+Loaded& loaded() {
+    static Loaded l;
+    return l;
+}
+
+const char* kBuild = "cc -O2 -shared -fPIC law.c -o law.so, with stickslip/controller_plugin.h";
+
+std::shared_ptr<const Library> open(const fs::path& path, const std::string& sha) {
+    // RTLD_LOCAL: two plugins may define the same helper names without meeting.
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = ::dlerror();
+        throw LoadError("cannot load plugin " + path.string() + ": " + (why ? why : "dlopen failed"),
+                        std::string("a shared library built for this machine (") + kBuild + ")");
+    }
+    using Entry = const stickslip_controller_v1* (*)();
+    const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "stickslip_controller_v1_entry"));
+    if (!entry)
+        throw LoadError("plugin " + path.string() + " does not export stickslip_controller_v1_entry",
+                        "a plugin defining const stickslip_controller_v1* stickslip_controller_v1_entry(void) "
+                        "with C linkage (extern \"C\" in C++) and default visibility");
+    auto lib = std::make_shared<Library>();
+    lib->path = path;
+    lib->sha256 = sha;
+    lib->entry = guarded_call("stickslip_controller_v1_entry", path.string(), 0.0, [&] { return entry(); });
+    const stickslip_controller_v1* e = lib->entry;
+    if (!e)
+        throw LoadError("plugin " + path.string() + ": stickslip_controller_v1_entry() returned NULL",
+                        "a pointer to the plugin's static stickslip_controller_v1");
+    if (e->abi_version != STICKSLIP_CONTROLLER_ABI)
+        throw LoadError("plugin " + path.string() + " is built for controller ABI " + std::to_string(e->abi_version) +
+                            ", this stickslip runs ABI " + std::to_string(STICKSLIP_CONTROLLER_ABI),
+                        "abi_version = STICKSLIP_CONTROLLER_ABI (" + std::to_string(STICKSLIP_CONTROLLER_ABI) +
+                            "): rebuild the plugin against this stickslip's controller_plugin.h");
+    std::string missing;
+    if (!e->create) missing += " create";
+    if (!e->step) missing += " step";
+    if (!e->destroy) missing += " destroy";
+    if (!missing.empty())
+        throw LoadError("plugin " + path.string() + ": its stickslip_controller_v1 has no" + missing + " function",
+                        "create, step and destroy all set");
+    return lib;
+}
+
+}  // namespace
+
+std::shared_ptr<const Library> load_library(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::exists(file, ec))
+        throw LoadError("no plugin file " + file.string(), "the path of a plugin (.so), relative to the file naming it");
+    if (!fs::is_regular_file(file, ec))
+        throw LoadError("plugin " + file.string() + " is not a regular file", "the path of a plugin (.so)");
+    const fs::path path = fs::canonical(file, ec);
+    if (ec) throw LoadError("cannot resolve plugin path " + file.string() + ": " + ec.message(), "a readable file");
+    std::string sha;
+    try {
+        sha = sha256_file(path);
+    } catch (const std::exception& e) {
+        throw LoadError(std::string("plugin: ") + e.what(), "a readable file");
+    }
+    Loaded& l = loaded();
+    std::lock_guard lock(l.mutex);
+    if (const auto it = l.libraries.find(path); it != l.libraries.end()) {
+        // The same path opens the same library again: a rebuilt file would silently run old code.
+        if (it->second->sha256 != sha)
+            throw LoadError("plugin " + path.string() + " changed since this process loaded it (sha256 " +
+                                it->second->sha256.substr(0, 12) + "... then, " + sha.substr(0, 12) + "... now)",
+                            "a new process (in Python: restart the kernel) to load the rebuilt plugin");
+        return it->second;
+    }
+    install_crash_guard();
+    auto lib = open(path, sha);
+    l.libraries.emplace(path, lib);
+    return lib;
+}
+
+void set_notice_sink(std::function<void(const std::string&)> sink) {
+    Loaded& l = loaded();
+    std::lock_guard lock(l.mutex);
+    l.sink = std::move(sink);
+}
+
+void notify_loaded(const std::string& name, const Library& library) {
+    std::function<void(const std::string&)> sink;
+    {
+        Loaded& l = loaded();
+        std::lock_guard lock(l.mutex);
+        if (!l.noticed.emplace(name, library.path).second) return;
+        sink = l.sink;
+    }
+    sink("stickslip: controller " + name + " runs plugin " + library.path.string() + " (sha256 " + library.sha256 + ")");
+}
+
+}  // namespace stickslip::plugin

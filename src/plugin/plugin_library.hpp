@@ -1,0 +1,40 @@
+#pragma once
+// Loading controller plugins (stickslip/controller_plugin.h): the shared library, its entry
+// symbol and the checks the host owns (symbol, ABI version, the entry's functions). A
+// library is opened once per process and never closed: instances of it may live to the end.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "stickslip/controller_plugin.h"
+
+namespace stickslip::plugin {
+
+/// A plugin file that cannot be used: missing, not loadable, no entry symbol, another ABI.
+/// The scenario loader turns it into bad input (exit code 2) at the block's JSON path.
+struct LoadError : std::runtime_error {
+    LoadError(const std::string& what, std::string expected_) : std::runtime_error(what), expected(std::move(expected_)) {}
+    std::string expected;  ///< what would be right, for the message's "expected ..." part
+};
+
+struct Library {
+    std::filesystem::path path;  ///< absolute, symbolic links resolved
+    std::string sha256;          ///< of the file's bytes when it was loaded, lower-case hex
+    const stickslip_controller_v1* entry = nullptr;
+};
+
+/// The plugin at `file`, opened on first use. LoadError for a file that is missing or not
+/// a regular file, that dlopen refuses (its message), that lacks
+/// stickslip_controller_v1_entry or whose entry is null, has another abi_version or a null
+/// create, step or destroy; also when the file changed since this process opened it.
+std::shared_ptr<const Library> load_library(const std::filesystem::path& file);
+
+/// Where "plugin ... loaded" notices go (one per controller name and file per process).
+/// Default: a line on stderr. The Python module sends them to sys.stderr.
+void set_notice_sink(std::function<void(const std::string&)> sink);
+/// Sends the notice for controller `name` of `library`, unless already sent.
+void notify_loaded(const std::string& name, const Library& library);
+
+}  // namespace stickslip::plugin

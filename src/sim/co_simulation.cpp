@@ -1,0 +1,99 @@
+#include "sim/co_simulation.hpp"
+
+#include <cmath>
+
+#include "io/input_error.hpp"
+#include "sim/controller.hpp"
+#include "sim/controller_registry.hpp"
+#include "sim/measurement.hpp"
+#include "sim/model_access.hpp"
+#include "sim/simulate.hpp"
+#include "sim/stepper.hpp"
+
+namespace stickslip {
+
+struct CoSimulation::Engine {
+    virtual ~Engine() = default;
+    virtual stickslip_measurement step(double torque) = 0;
+    virtual stickslip_measurement measurement() const = 0;
+    virtual PlantState state() const = 0;
+    double time() const { return static_cast<double>(k) / scenario.steps_per_second; }
+
+    Engine(const Scenario& s, long every, double rate)
+        : scenario(s), steps_per_sample(every), period(1.0 / rate), design(sampled_design(s, rate)),
+          controller(user_controller("co-simulation", {})) {}
+    Scenario scenario;
+    long steps_per_sample;
+    double period;
+    stickslip_design design;
+    Controller controller;  // holds whatever torque step() writes into its memory
+    long k = 0;             // steps done
+};
+
+namespace {
+
+template <class Model>
+struct EngineOf final : CoSimulation::Engine {
+    EngineOf(const Scenario& s, long every, double rate)
+        : Engine(s, every, rate), observer(design_observer(s.plant, s.observer)),
+          dynamics(scenario, controller, observer.gains), stepper(dynamics),
+          x(initial_state_of(dynamics, scenario.initial)), mode(stepper.initial_mode(0.0, x)) {}
+
+    stickslip_measurement step(double torque) override {
+        if (!std::isfinite(torque))
+            throw InputError("the torque to hold must be finite, got " + std::to_string(torque) + " N m at t = " +
+                             std::to_string(time()) + " s");
+        x[memory_index(dynamics) + kHeldTorqueSlot] = torque;
+        const double dt = 1.0 / scenario.steps_per_second;
+        for (long i = 0; i < steps_per_sample; ++i) {
+            stepper.step(time(), dt, x, mode);
+            ++k;
+            check_state(x, x[0], dynamics.bit_speed(x), dynamics.top_torque(time(), x), time(), controller.kind());
+        }
+        return measurement();
+    }
+    stickslip_measurement measurement() const override {
+        return measurement_of(dynamics, time(), x, period, scenario.plant.W_ob);
+    }
+    PlantState state() const override {
+        const Sample v = sample_of(dynamics, x);
+        PlantState p;
+        p.values = {{"omega_r", v.omega_r}, {"omega_b", v.omega_b}, {"twist", v.twist},
+                    {"phi_r", v.phi_r},     {"phi_b", v.phi_b},     {"T_t", v.T_t}};
+        p.stuck = mode.stuck;
+        StringTrace nodes;
+        record_nodes(dynamics, x, nodes);
+        p.node_speed = std::move(nodes.node_speed);
+        p.element_twist = std::move(nodes.element_twist);
+        return p;
+    }
+
+    ObserverDesign observer;
+    Model dynamics;
+    BasicHybridStepper<Model> stepper;
+    typename Model::State x;
+    BitMode mode;
+};
+
+}  // namespace
+
+CoSimulation::CoSimulation(const Scenario& s, double rate) {
+    const auto every = steps_per_sample(s.steps_per_second, rate);
+    if (!every) {
+        const auto [what, expected] = sample_rate_problem(s.steps_per_second, rate);
+        throw InputError(what + " (expected " + expected + ")");
+    }
+    if (s.string)
+        engine_ = std::make_unique<EngineOf<StringDynamics>>(s, *every, rate);
+    else
+        engine_ = std::make_unique<EngineOf<Dynamics>>(s, *every, rate);
+}
+
+CoSimulation::~CoSimulation() = default;
+stickslip_measurement CoSimulation::step(double torque) { return engine_->step(torque); }
+stickslip_measurement CoSimulation::measurement() const { return engine_->measurement(); }
+double CoSimulation::time_s() const { return engine_->time(); }
+PlantState CoSimulation::state() const { return engine_->state(); }
+const stickslip_design& CoSimulation::design() const { return engine_->design; }
+
+}  // namespace stickslip

@@ -1,0 +1,48 @@
+#pragma once
+// The plant driven from outside, one sample period at a time (co-simulation with MPC, RL or
+// another tool): step(T) holds the torque T for one period and returns the measurements at
+// its end, the same fields a sampled controller reads. The observer runs as in every run.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "stickslip/controller_plugin.h"
+
+namespace stickslip {
+
+/// The true states at the current time.
+struct PlantState {
+    std::vector<std::pair<std::string, double>> values;  ///< omega_r, omega_b (rad/s), twist, phi_r, phi_b (rad), T_t (N m)
+    bool stuck = false;                                   ///< the bit sticks
+    std::vector<double> node_speed;     ///< string plant: nodes 0 (top drive) .. N (bit), rad/s
+    std::vector<double> element_twist;  ///< string plant: elements 1..N, rad
+};
+
+class CoSimulation {
+public:
+    /// The scenario's plant at its initial state, t = 0. InputError when 1 / sample_rate_hz
+    /// is not a whole number of solver steps.
+    CoSimulation(const Scenario& scenario, double sample_rate_hz);
+    ~CoSimulation();
+    CoSimulation(const CoSimulation&) = delete;
+    CoSimulation& operator=(const CoSimulation&) = delete;
+
+    /// Holds torque_Nm (clipped by the scenario's torque limit) for one sample period and
+    /// returns the measurements at its end. InputError for a non-finite torque;
+    /// SimulationError when the plant diverges.
+    stickslip_measurement step(double torque_Nm);
+    /// The measurements now (at t = 0: before any torque).
+    stickslip_measurement measurement() const;
+    double time_s() const;
+    PlantState state() const;
+    const stickslip_design& design() const;
+
+    struct Engine;  // one per plant model (co_simulation.cpp)
+
+private:
+    std::unique_ptr<Engine> engine_;
+};
+
+}  // namespace stickslip

@@ -1,0 +1,19 @@
+#pragma once
+// What a sampled controller reads at a sample instant (sim/sampled.hpp), from a stepper
+// model's state: the same for every plant and for co-simulation.
+#include "sim/controller.hpp"
+#include "stickslip/controller_plugin.h"
+
+namespace stickslip {
+
+/// The measurements at t of state x. `period_s` is the sample period; the top torque is
+/// the one held over the period that ends at t.
+template <class Model>
+stickslip_measurement measurement_of(const Model& dynamics, double t, const typename Model::State& x,
+                                     double period_s, double W_ob_N) {
+    const ControlInput in = dynamics.control_input(t, x);
+    return {t, period_s, in.omega_ref, in.omega_ref_rate, in.omega_r, in.pipe_torque, dynamics.top_torque(t, x),
+            W_ob_N, in.estimate.omega_b, in.estimate.friction};
+}
+
+}  // namespace stickslip
