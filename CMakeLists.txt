@@ -21,6 +21,7 @@ option(STICKSLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(STICKSLIP_RENDER "Build the renderer, video encoder and report (OSMesa, FFmpeg)" ON)
 option(STICKSLIP_TESTS "Build the tests" ON)
 option(STICKSLIP_BENCHMARKS "Build the benchmarks" ON)
+option(STICKSLIP_PYTHON "Build the Python module (pybind11, numpy) into build/python/stickslip" ON)
 # The libFuzzer targets alone (tests/fuzz, clang only), in a build of their own: build-fuzz/.
 option(STICKSLIP_FUZZ "Build only the fuzz targets of the input loaders (clang, libFuzzer, ASan, UBSan)" OFF)
 
@@ -65,6 +66,13 @@ if(STICKSLIP_RENDER)
   add_subdirectory(src/check)
 endif()
 add_subdirectory(src/cli)
+if(STICKSLIP_PYTHON)
+  # The libraries the extension holds are position-independent code (a shared object).
+  foreach(lib stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper stickslip_tune)
+    set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
+  endforeach()
+  add_subdirectory(src/python)
+endif()
 
 if(STICKSLIP_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "io/modes_json.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/drill_string.hpp"
@@ -21,58 +22,6 @@ struct ModesArgs {
     bool json = false;
     int count = 5;
 };
-
-/// One plant's modes: the first `count` of each boundary condition (fewer if it has fewer).
-struct ModesTable {
-    std::vector<double> clamped_rad_s, free_rad_s;
-    StepLimit step;
-    TorsionalChain chain;
-};
-
-ModesTable modes_of(const Scenario& s, int count) {
-    ModesTable t;
-    t.chain = s.string ? build_chain(*s.string, s.plant) : two_mass_chain(s.plant);
-    t.clamped_rad_s = natural_frequencies(t.chain, TopEnd::Clamped);
-    t.free_rad_s = natural_frequencies(t.chain, TopEnd::Free);
-    for (auto* v : {&t.clamped_rad_s, &t.free_rad_s})
-        if (v->size() > static_cast<std::size_t>(count)) v->resize(static_cast<std::size_t>(count));
-    t.step = rk4_step_limit(t.chain);
-    return t;
-}
-
-double hz(double omega) { return omega / (2.0 * std::numbers::pi); }
-double rpm(double omega) { return hz(omega) * 60.0; }  // one turn per cycle: the critical rotary speed
-
-double string_length(const StringParams& sp) {
-    double L = 0.0;
-    for (const PipeSection& sec : sp.sections) L += sec.length_m;
-    return L;
-}
-
-nlohmann::ordered_json modes_json(const std::vector<double>& omega) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < omega.size(); ++i)
-        list.push_back({{"mode", i + 1}, {"f_Hz", hz(omega[i])}, {"omega_rad_s", omega[i]}, {"critical_rpm", rpm(omega[i])}});
-    return list;
-}
-
-std::string to_json(const Scenario& s, const ModesTable& t) {
-    nlohmann::ordered_json j;
-    j["scenario"] = s.name;
-    j["plant"] = s.string ? "string" : "two-mass";
-    if (s.string) {
-        j["length_m"] = string_length(*s.string);
-        j["elements"] = t.chain.elements();
-    }
-    j["J_r_kg_m2"] = s.plant.J_r;
-    j["top_clamped"] = modes_json(t.clamped_rad_s);
-    j["top_free"] = modes_json(t.free_rad_s);
-    j["step"] = {{"highest_mode_rad_s", t.step.omega_max_rad_s},
-                 {"damping_rate_1_s", t.step.damping_rate_1_s},
-                 {"rk4_max_dt_s", t.step.max_stable_dt_s},
-                 {"dt_s", 1.0 / s.steps_per_second}};
-    return dump_json(j);
-}
 
 std::string printf_string(const char* format, auto... values) {
     char line[256];
@@ -119,7 +68,7 @@ std::string to_text(const Scenario& s, const ModesTable& t) {
 int run_modes(const ModesArgs& a) {
     const Scenario s = load_scenario(a.scenario);
     const ModesTable t = modes_of(s, a.count);
-    std::fputs((a.json ? to_json(s, t) : to_text(s, t)).c_str(), stdout);
+    std::fputs((a.json ? dump_json(modes_to_json(s, t)) : to_text(s, t)).c_str(), stdout);
     return 0;
 }
 

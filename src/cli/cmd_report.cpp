@@ -7,16 +7,49 @@
 #include "cli/draw_module.hpp"
 #include "report/report.hpp"
 #include "report/report_spec.hpp"
+#include "io/input_error.hpp"
 #include "io/interrupt.hpp"
+#include "render/frame_renderer.hpp"
+#include "sim/controller_registry.hpp"
+#include "sim/sampled.hpp"
 #include "video/pipeline.hpp"
 
 namespace stickslip::cli {
 
-int run_report(const ReportArgs& a) {
+namespace {
+
+/// Adds each of `more` to the compared controllers and to every closed-loop scenario.
+void add_controllers(report::ReportSpec& spec, const std::vector<ControllerSpec>& more) {
+    for (const ControllerSpec& c : more) {
+        const std::string name = controller_name(c.kind);
+        for (ControllerKind k : spec.controllers)
+            if (controller_name(k) == name) throw InputError("controllers: the report compares '" + name + "' already");
+        if (spec.controllers.size() >= static_cast<std::size_t>(render::kMaxQuadRuns))
+            throw InputError("controllers: a report compares at most " + std::to_string(render::kMaxQuadRuns) +
+                             " controllers, " + spec.file.string() + " has " + std::to_string(spec.controllers.size()));
+        spec.controllers.push_back(c.kind);
+        for (report::ScenarioEntry& e : spec.scenarios) {
+            if (e.scenario.drive.open_loop) continue;
+            if (c.sampled && !steps_per_sample(e.scenario.steps_per_second, c.sampled->sample_rate_hz())) {
+                const auto [what, expected] = sample_rate_problem(e.scenario.steps_per_second, c.sampled->sample_rate_hz());
+                throw InputError("controller '" + name + "' on scenario '" + e.scenario.name + "': " + what +
+                                 " (expected " + expected + ")");
+            }
+            e.scenario.controllers.push_back(c);
+        }
+    }
+}
+
+}  // namespace
+
+int run_report(const ReportArgs& a) { return run_report_with(a, {}); }
+
+int run_report_with(const ReportArgs& a, const std::vector<ControllerSpec>& more) {
     const PolledInterrupts polled;  // the build removes its temporary folder itself
     const std::filesystem::path file = a.report.empty() ? report::default_report_path() : std::filesystem::path(a.report);
     // Everything is read and checked before anything is run or written.
-    const report::ReportSpec spec = report::load_report(file);
+    report::ReportSpec spec = report::load_report(file);
+    add_controllers(spec, more);
     report::check_output_dir(a.out);
 
     report::BuildOptions options;

@@ -26,7 +26,10 @@ void print_progress(int done, int total, double elapsed) {
 }
 }  // namespace
 
-int run_video(const VideoArgs& a) {
+namespace {
+
+/// The encoder's settings from the flags, checked (InputError).
+video::Mp4Writer::Settings checked_settings(const VideoArgs& a) {
     const auto [width, height] = parse_size(a.view.size);
     if (!(a.speed > 0.0 && a.speed <= 1000.0))
         throw InputError("--speed " + std::to_string(a.speed) + ": expected simulated seconds per video second in (0, 1000]");
@@ -38,20 +41,32 @@ int run_video(const VideoArgs& a) {
     settings.preset = a.preset;
     settings.threads = a.threads;
     video::Mp4Writer::validate(settings);
+    return settings;
+}
+
+}  // namespace
+
+int run_video(const VideoArgs& a) {
+    checked_settings(a);
+    check_output_path(a.out, "--out");
+    return video_of(*prepare_view(a.view), a);
+}
+
+int video_of(const PreparedView& view, const VideoArgs& a) {
+    const video::Mp4Writer::Settings settings = checked_settings(a);
+    const int width = settings.width, height = settings.height;
     check_output_path(a.out, "--out");
     remove_stale_partials(a.out);
-
-    const auto prepared = prepare_view(a.view);
     const render::VideoTiming timing{a.fps, a.speed};
-    const int frames = timing.frame_count(prepared->scenario.duration_s);
+    const int frames = timing.frame_count(view.scenario.duration_s);
     const PolledInterrupts polled;  // the encoder removes its partial file itself
     render::FrameRenderer renderer(width, height);
-    const double rate = prepared->trace_rate_hz();
-    const int samples = static_cast<int>(prepared->runs.front().trace.size());
+    const double rate = view.trace_rate_hz();
+    const int samples = static_cast<int>(view.runs.front().trace.size());
     const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
         const video::Yuv420Planes planes = picture.planes();
         const int sample = timing.sample(k, rate, samples);
-        renderer.render_rows(prepared->view, sample, [&](const render::PixelRows& band) {
+        renderer.render_rows(view.view, sample, [&](const render::PixelRows& band) {
             video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
         });
     };

@@ -41,10 +41,17 @@ const Module& load(const char* file, const char* entry_name) {
     return *module;
 }
 
+fs::path& module_dir() {
+    static fs::path dir;
+    return dir;
+}
+
 }  // namespace
 
+void set_draw_module_dir(const fs::path& dir) { module_dir() = dir; }
+
 fs::path find_draw_module(const char* file) {
-    const fs::path dir = executable_dir();
+    const fs::path dir = module_dir().empty() ? executable_dir() : module_dir();
     const fs::path places[] = {dir / file, (dir / STICKSLIP_DRAW_MODULE_DIR / file).lexically_normal()};
     std::error_code ec;
     for (const fs::path& p : places)

@@ -22,7 +22,13 @@ struct RunOutcome;
 struct Envelope;
 }  // namespace stickslip::map
 
+namespace stickslip {
+struct ControllerSpec;
+}
+
 namespace stickslip::cli {
+
+struct PreparedView;  // view_options.hpp
 
 struct FrameArgs {
     ViewOptions view;
@@ -64,6 +70,9 @@ struct CheckArgs {
 struct RenderModule {
     const char* build;  ///< kDrawModuleBuild of the build that made the module
     int (*frame)(const FrameArgs&);
+    /// The still of `view` at args.time_s (args.view.size, fps and speed as `frame` reads them)
+    /// into `rgb`, width x height x 3 bytes, top row first (Python's stickslip.frame).
+    void (*frame_rgb)(const PreparedView& view, const FrameArgs& args, unsigned char* rgb);
     /// The map page (1920x1080 PNG) of `runs` into `file`.
     void (*write_map_png)(const std::filesystem::path& file, const map::MapSpec& spec,
                           const std::vector<map::RunOutcome>& runs);
@@ -78,16 +87,24 @@ struct VideoModule {
     int (*video)(const VideoArgs&);
     int (*report)(const ReportArgs&);
     int (*check)(const CheckArgs&);
+    /// `video` of runs made already (args.view only gives the size): Python's stickslip.video.
+    int (*video_of)(const PreparedView& view, const VideoArgs& args);
+    /// `report` with more controllers on each closed-loop scenario (Python controllers).
+    int (*report_with)(const ReportArgs& args, const std::vector<ControllerSpec>& more);
 };
 
 /// The modules and the executable must come from the same build (the entry points pass C++
 /// objects). Bump the number when a module struct or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 2";
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 3";
 
 /// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).
 inline constexpr const char* kRenderModuleFile = "stickslip-render.so";
 inline constexpr const char* kVideoModuleFile = "stickslip-video.so";
+
+/// Looks for the modules in `dir` instead of beside the executable (the Python module: its
+/// own folder). Call before the first module is loaded.
+void set_draw_module_dir(const std::filesystem::path& dir);
 
 /// Where module `file` is, without loading it; RuntimeFailure naming the places looked in
 /// when it is in neither. `map` calls it before its runs so that a missing module fails
@@ -101,8 +118,11 @@ const VideoModule& video_module();
 
 // Inside the modules (cmd_frame.cpp, map_picture.cpp; cmd_video.cpp, cmd_report.cpp, cmd_check.cpp).
 int run_frame(const FrameArgs& args);
+void frame_rgb(const PreparedView& view, const FrameArgs& args, unsigned char* rgb);
 int run_video(const VideoArgs& args);
+int video_of(const PreparedView& view, const VideoArgs& args);
 int run_report(const ReportArgs& args);
+int run_report_with(const ReportArgs& args, const std::vector<ControllerSpec>& more);
 int run_check(const CheckArgs& args);
 void write_map_png(const std::filesystem::path& file, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs);
 

@@ -5,7 +5,7 @@
 
 extern "C" const stickslip::cli::RenderModule* stickslip_render_module() {
     using namespace stickslip;
-    static const cli::RenderModule module{cli::kDrawModuleBuild, cli::run_frame, cli::write_map_png,
+    static const cli::RenderModule module{cli::kDrawModuleBuild, cli::run_frame, cli::frame_rgb, cli::write_map_png,
                                           report::envelope_summary};
     return &module;
 }

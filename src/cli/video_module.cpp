@@ -3,6 +3,6 @@
 
 extern "C" const stickslip::cli::VideoModule* stickslip_video_module() {
     using namespace stickslip::cli;
-    static const VideoModule module{kDrawModuleBuild, run_video, run_report, run_check};
+    static const VideoModule module{kDrawModuleBuild, run_video, run_report, run_check, video_of, run_report_with};
     return &module;
 }

@@ -58,6 +58,12 @@ int interrupted_exit_code() {
     return 128 + (signal != 0 ? signal : SIGINT);
 }
 
+void raise_interrupt(int signal) {
+    int none = 0;
+    g_signal.compare_exchange_strong(none, signal);
+    g_interrupted.store(true);
+}
+
 void clear_interrupt() {
     g_interrupted.store(false);
     g_signal.store(0);

@@ -40,6 +40,10 @@ int interrupted_exit_code();
 /// Forgets an earlier interrupt (tests; a program that goes on after one).
 void clear_interrupt();
 
+/// Sets interrupt_flag() as `signal` arriving would, without ending the program: for a front
+/// end that handles the signals itself (Python) and hands them on.
+void raise_interrupt(int signal);
+
 /// While alive, the first signal only sets interrupt_flag() (the work polls it); nestable.
 class PolledInterrupts {
 public:

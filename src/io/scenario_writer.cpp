@@ -7,7 +7,7 @@
 namespace stickslip {
 using nlohmann::ordered_json;
 
-ordered_json scenario_to_json(const Scenario& s) {
+ordered_json scenario_to_json(const Scenario& s, bool self_contained) {
     ordered_json j;
     j["name"] = s.name;
     j["title"] = s.title;
@@ -27,12 +27,13 @@ ordered_json scenario_to_json(const Scenario& s) {
     }
     j["drive"] = drive;
     j["observer"] = {{"D_2", s.observer.D_2}, {"D_3", s.observer.D_3}, {"D_4", s.observer.D_4}, {"T_e", s.observer.T_e}};
-    if (!s.gain_set.empty()) {
+    if (!s.gain_set.empty() && !self_contained) {
         j["controllers"] = s.gain_set;  // the gain-set file, as the scenario named it
     } else {
         ordered_json controllers = ordered_json::object();
         for (const ControllerSpec& c : s.controllers)
-            controllers[controller_name(c.kind)] = c.sampled ? plugin_controller_to_json(c) : controller_gains_to_json(c);
+            controllers[controller_name(c.kind)] =
+                c.sampled ? plugin_controller_to_json(c, self_contained) : controller_gains_to_json(c);
         j["controllers"] = controllers;
     }
     if (s.torque_limit_Nm) j["torque_limit_Nm"] = *s.torque_limit_Nm;

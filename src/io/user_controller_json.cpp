@@ -14,20 +14,12 @@ namespace {
 using json::Object;
 using json::Range;
 
-constexpr std::size_t kMaxNameLength = 64;
 constexpr std::size_t kMaxGains = 64;
 constexpr double kMaxSampleRateHz = 1.0e6;
 const char* kGainExpected = "a finite number, or {\"value\": number, \"scaled\": true|false, \"tune\": [low, high]}";
 
-void check_name(const Object& parent_block, const std::string& name) {
-    const bool ok = !name.empty() && name.size() <= kMaxNameLength && name[0] != '-' && name[0] != '_' &&
-                    std::all_of(name.begin(), name.end(), [](char ch) {
-                        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
-                    });
-    if (!ok)
-        parent_block.fail("'" + name + "' cannot name a controller",
-                          "1 to 64 characters from a-z 0-9 _ -, starting with a letter or digit (it names files and "
-                          "table rows)");
+void check_name(const Object& block, const std::string& name) {
+    if (const auto problem = user_controller_name_problem(name)) block.fail(*problem, "");
 }
 
 /// One gain: a number, or an object with its value, whether gain_scale scales it, its tune box.

@@ -210,8 +210,9 @@ ControllerSpec scale_gains(const ControllerSpec& spec, double factor) {
     return s;
 }
 
-MapSpec load_map(const std::filesystem::path& file) {
-    const json::Document doc = json::Document::load(file);
+namespace {
+
+MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, const std::string& map_text) {
     Object root = doc.root();
     root.allow_only({"title", "scenario", "gains", "controllers", "axes", "marks"});
     MapSpec m;
@@ -292,7 +293,7 @@ MapSpec load_map(const std::filesystem::path& file) {
     m.title = root.optional_string("title", 120).value_or("Stick-slip map: " + m.base.title);
     root.finish();
 
-    const std::string map_text = read_bytes(file), scenario_text = read_bytes(m.scenario_file);
+    const std::string scenario_text = read_bytes(m.scenario_file);
     m.hash = fnv1a(fnv1a(0xcbf29ce484222325ull, map_text), scenario_text);
     // The gains count too: a gain-set file edited between shards is another spec.
     for (const auto& g : gain_files) m.hash = fnv1a(m.hash, read_bytes(g));
@@ -303,6 +304,17 @@ MapSpec load_map(const std::filesystem::path& file) {
                 if (key == "sha256") m.hash = fnv1a(m.hash, value);
     m.cells = build_cells(m, scenario_text, root);
     return m;
+}
+
+}  // namespace
+
+MapSpec load_map(const std::filesystem::path& file) {
+    const json::Document doc = json::Document::load(file);
+    return read_map(doc, file, read_bytes(file));
+}
+
+MapSpec parse_map(std::string_view text, const std::filesystem::path& file) {
+    return read_map(json::Document::parse(text, file.string()), file, std::string(text));
 }
 
 }  // namespace stickslip::map

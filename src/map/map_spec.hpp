@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/scenario.hpp"
@@ -65,6 +66,10 @@ const std::vector<std::string>& axis_keys();
 
 /// Reads and validates a map file; InputError naming the file and JSON path of the problem.
 MapSpec load_map(const std::filesystem::path& file);
+
+/// The same for text in memory, as if it were the file `file` (its name and folder: the
+/// scenario path is relative to it).
+MapSpec parse_map(std::string_view text, const std::filesystem::path& file);
 
 /// Every gain its registry entry marks `scaled`, times `factor` (the paper's: K_p, K_i, K_d,
 /// lambda, epsilon, eta; not the boundary layer Phi nor the derivative filter N).

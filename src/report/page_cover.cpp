@@ -7,6 +7,7 @@
 #include "io/json_reader.hpp"
 #include "render/scene.hpp"
 #include "report/pages_detail.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip::report::detail {
 
@@ -320,6 +321,15 @@ std::vector<std::string> gain_lines(const ControllerSpec& spec) {
     return lines;
 }
 
+/// A user's law: where its code comes from (a plugin's path and SHA-256) and its rate; "" for
+/// a built-in kind. Plain text: a path's '_' is not a subscript.
+std::string law_line(const ControllerSpec& spec) {
+    if (!spec.sampled) return {};
+    std::string origin;
+    for (const auto& [key, value] : spec.sampled->provenance()) origin += (origin.empty() ? "" : kMiddleDot) + key + " " + value;
+    return origin + kMiddleDot + "sampled at " + num(spec.sampled->sample_rate_hz()) + " Hz";
+}
+
 bool same_gains(const ControllerSpec& a, const ControllerSpec& b) { return a == b; }
 
 /// More controllers than the paper's four: the Controllers card takes the whole column and
@@ -353,7 +363,9 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float text_x = inner.x + 28 * u;
     const float step = std::round((compact ? 24 : 30) * u);
     const float blurb_line = (compact ? 21 : 26) * u, gain_line = (compact ? 19 : 24) * u;
-    const auto entry = [&](ControllerKind kind, const std::vector<std::string>& lines) {
+    TextStyle law = gains;
+    law.subscripts = false;
+    const auto entry = [&](ControllerKind kind, const std::vector<std::string>& lines, const std::string& origin = {}) {
         c.fill_rounded_rect({inner.x, std::round(y - 16 * u), 14 * u, 14 * u}, 3 * u, controller_color(kind));
         c.text({text_x, y}, display_name(kind), name);
         if (compact) {
@@ -368,6 +380,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
         }
         y += step;
         y = draw_wrapped(c, {text_x, y}, controller_blurb(kind), blurb, inner.w - 28 * u, blurb_line);
+        if (!origin.empty()) y = draw_wrapped(c, {text_x, y}, origin, law, inner.w - 28 * u, gain_line);
         for (const std::string& l : lines) y = draw_wrapped(c, {text_x, y}, l, gains, inner.w - 28 * u, gain_line);
         y += (compact ? 12 : 18) * u;
     };
@@ -388,7 +401,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
             for (const ControllerSpec& other : r.specs)
                 if (other.kind == spec.kind && !same_gains(other, spec)) differs = true;
         if (differs) lines.push_back("(" + closed->scenario().name + "; other scenarios use other gains: see data/metrics.json)");
-        entry(spec.kind, lines);
+        entry(spec.kind, lines, law_line(spec));
     }
 }
 

@@ -76,7 +76,15 @@ void read_scenarios(Object& root, const fs::path& base_dir, ReportSpec& spec) {
 }
 
 void read_controllers(Object& root, ReportSpec& spec) {
-    const std::vector<std::string> closed = closed_loop_controller_names();
+    // The built-in closed-loop names, and the user controllers (plugins) the scenarios name.
+    std::vector<std::string> closed = closed_loop_controller_names();
+    std::vector<ControllerKind> kinds = closed_loop_controllers();
+    for (const ScenarioEntry& e : spec.scenarios)
+        for (const ControllerSpec& c : e.scenario.controllers)
+            if (is_user_controller(c.kind) && std::find(closed.begin(), closed.end(), controller_name(c.kind)) == closed.end()) {
+                closed.emplace_back(controller_name(c.kind));
+                kinds.push_back(c.kind);
+            }
     const auto items = root.optional_array("controllers", render::kMaxQuadRuns);
     if (!items) {
         // Without a list, a report compares the paper's four.
@@ -84,7 +92,8 @@ void read_controllers(Object& root, ReportSpec& spec) {
     } else {
         if (items->empty()) root.fail("controllers", "the list is empty", "1 to " + std::to_string(render::kMaxQuadRuns) + " of: " + join(closed));
         for (const Value& item : *items) {
-            const ControllerKind kind = *controller_from_name(pick(item, closed, "controller"));
+            const std::string name = pick(item, closed, "controller");
+            const ControllerKind kind = kinds[static_cast<std::size_t>(std::find(closed.begin(), closed.end(), name) - closed.begin())];
             if (std::find(spec.controllers.begin(), spec.controllers.end(), kind) != spec.controllers.end())
                 item.fail(std::string("controller '") + controller_name(kind) + "' is listed twice", "each controller once");
             spec.controllers.push_back(kind);
@@ -140,7 +149,11 @@ void read_observer(Object& root, ReportSpec& spec) {
         if (closed_names.empty()) v->fail("the report has no closed-loop scenario", "a closed-loop scenario's name");
         spec.observer_scenario = pick(*v, closed_names, "closed-loop scenario");
     }
-    if (auto v = obj->get("controller")) spec.observer_controller = *controller_from_name(pick(*v, controller_list, "controller"));
+    if (auto v = obj->get("controller")) {
+        const std::string name = pick(*v, controller_list, "controller");
+        for (ControllerKind k : spec.controllers)
+            if (name == controller_name(k)) spec.observer_controller = k;
+    }
 }
 
 void read_video(Object& root, ReportSpec& spec) {

@@ -1,5 +1,6 @@
 #include "sim/controller_registry.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <mutex>
@@ -97,6 +98,21 @@ ControllerKind user_controller(const std::string& name, const std::vector<UserGa
     u.entries[n] = std::make_unique<const ControllerEntry>(user_entry(name, gains, ordinal));
     u.count.store(n + 1, std::memory_order_release);
     return ControllerKind(static_cast<int>(controller_registry().size() + n));
+}
+
+std::optional<std::string> user_controller_name_problem(const std::string& name) {
+    const bool chars = std::all_of(name.begin(), name.end(), [](char ch) {
+        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-';
+    });
+    if (name.empty() || name.size() > 64 || name[0] == '-' || !chars)
+        return "'" + name + "' cannot name a controller (expected 1 to 64 characters from a-z 0-9 -, starting with a "
+               "letter or digit: it names files, table rows and legends" +
+               (name.find('_') != std::string::npos ? ", where '_' would print as a subscript; write '-'" : "") + ")";
+    for (const ControllerEntry& e : controller_registry())
+        if (e.name == name)
+            return "'" + name + "' is a built-in controller's name (give your controller a name of its own, or give " +
+                   name + " its gains as a block of its kind)";
+    return std::nullopt;
 }
 
 bool is_user_controller(ControllerKind kind) {

@@ -126,4 +126,9 @@ ControllerKind user_controller(const std::string& name, const std::vector<UserGa
 /// True for a kind made by user_controller.
 bool is_user_controller(ControllerKind kind);
 
+/// What is wrong with `name` as a user controller's name (nullopt: nothing): 1 to 64 of a-z 0-9
+/// and '-', starting with a letter or digit, and not a built-in's name. It names files, table
+/// rows and plot legends, where '_' would print as a subscript.
+std::optional<std::string> user_controller_name_problem(const std::string& name);
+
 }  // namespace stickslip

@@ -1,0 +1,32 @@
+#pragma once
+// `stickslip modes`: a plant's torsional natural frequencies and its RK4 step limit, and their
+// JSON form (`modes --json`, Python's stickslip.modes).
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/drill_string.hpp"
+#include "sim/modes.hpp"
+#include "sim/scenario.hpp"
+
+namespace stickslip {
+
+/// One plant's modes: the first `count` of each boundary condition (fewer if it has fewer).
+struct ModesTable {
+    std::vector<double> clamped_rad_s, free_rad_s;
+    StepLimit step;
+    TorsionalChain chain;
+};
+
+ModesTable modes_of(const Scenario& s, int count);
+
+/// Hz of an angular frequency, and the critical rotary speed (one turn per cycle) in rpm.
+double hz(double omega_rad_s);
+double rpm(double omega_rad_s);
+/// Total length of the string's sections, m.
+double string_length(const StringParams& string);
+
+/// {"scenario", "plant", ("length_m", "elements"), "J_r_kg_m2", "top_clamped", "top_free", "step"}.
+nlohmann::ordered_json modes_to_json(const Scenario& s, const ModesTable& t);
+
+}  // namespace stickslip

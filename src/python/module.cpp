@@ -1,0 +1,114 @@
+// The extension module stickslip._stickslip: the bindings, the exception types, and running
+// native work with the GIL released. The public API and its docstrings are in
+// stickslip/__init__.py.
+#include <pybind11/pybind11.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <csignal>
+#include <exception>
+#include <thread>
+
+#include "bindings.hpp"
+#include "io/input_error.hpp"
+#include "io/interrupt.hpp"
+#include "plugin/plugin_library.hpp"
+#include "python_controller.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::python {
+
+void run_interruptible(const std::function<void()>& fn) {
+    std::exception_ptr error;
+    bool done = false;
+    std::mutex mutex;
+    std::condition_variable finished;
+    clear_interrupt();
+    {
+        py::gil_scoped_release release;
+        std::thread worker([&] {
+            try {
+                fn();
+            } catch (...) {
+                error = std::current_exception();
+            }
+            std::lock_guard lock(mutex);
+            done = true;
+            finished.notify_one();
+        });
+        std::unique_lock lock(mutex);
+        while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+            lock.unlock();
+            {
+                py::gil_scoped_acquire gil;
+                if (PyErr_CheckSignals() != 0) {  // Ctrl-C: the work stops as the CLI's does
+                    PyErr_Clear();
+                    raise_interrupt(SIGINT);
+                }
+            }
+            lock.lock();
+        }
+        lock.unlock();
+        worker.join();
+    }
+    const bool interrupted = interrupt_flag().load();
+    clear_interrupt();
+    if (error) std::rethrow_exception(error);
+    if (interrupted) throw Interrupted("interrupted");
+}
+
+}  // namespace stickslip::python
+
+PYBIND11_MODULE(_stickslip, m) {
+    using namespace stickslip;
+    using namespace stickslip::python;
+    m.doc() = "stickslip's native core; use the stickslip package.";
+    m.attr("__version__") = STICKSLIP_VERSION;
+
+    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+    static py::exception<SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
+    static py::exception<ControllerFailure> controller_error(m, "ControllerError", PyExc_RuntimeError);
+    for (PyObject* type : {input_error.ptr(), simulation_error.ptr(), controller_error.ptr()})
+        py::handle(type).attr("__module__") = "stickslip";
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (PythonControllerFailure& e) {
+            // The controller's own exception, its type and traceback kept, with a note.
+            char at[64];
+            std::snprintf(at, sizeof at, "%.4f", e.time_s);
+            const std::string what = e.what();
+            const std::string name = what.substr(0, what.find(':'));
+            if (py::hasattr(e.error.value(), "add_note"))
+                e.error.value().attr("add_note")("in stickslip controller '" + name + "' at t = " + at + " s");
+            e.error.restore();
+        } catch (const ControllerFailure& e) {
+            py::object error = py::reinterpret_borrow<py::object>(controller_error.ptr())(e.what());
+            error.attr("time_s") = e.time_s;
+            PyErr_SetObject(controller_error.ptr(), error.ptr());
+        } catch (const SimulationError& e) {
+            py::object error = py::reinterpret_borrow<py::object>(simulation_error.ptr())(e.what());
+            error.attr("time_s") = e.time_s;
+            PyErr_SetObject(simulation_error.ptr(), error.ptr());
+        } catch (const InputError& e) {
+            input_error(e.what());
+        } catch (const Interrupted&) {
+            PyErr_SetNone(PyExc_KeyboardInterrupt);
+        } catch (const RuntimeFailure& e) {
+            PyErr_SetString(PyExc_RuntimeError, e.what());
+        }
+    });
+
+    // Plugin notices on sys.stderr, where a notebook shows them.
+    plugin::set_notice_sink([](const std::string& line) {
+        py::gil_scoped_acquire gil;
+        py::module_::import("sys").attr("stderr").attr("write")(line + "\n");
+    });
+
+    bind_scenario(m);
+    bind_controllers(m);
+    bind_simulate(m);
+    bind_cosim(m);
+    bind_draw(m);
+}

@@ -1,0 +1,32 @@
+#pragma once
+// Python controllers: any object with a sample_rate_hz attribute and __call__(m) -> torque,
+// run as a sampled controller (sim/sampled.hpp) at that rate. reset(design), when it has one,
+// starts each run. The same object serves every run, so its runs never overlap.
+#include <pybind11/pybind11.h>
+
+#include <optional>
+#include <string>
+
+#include "sim/sampled.hpp"
+
+namespace stickslip::python {
+
+namespace py = pybind11;
+
+/// A Python controller's exception, kept to be raised again at the Python boundary with a
+/// note naming the controller and the time.
+struct PythonControllerFailure : ControllerFailure {
+    PythonControllerFailure(const std::string& message, double time, py::error_already_set e)
+        : ControllerFailure(message, time), error(std::move(e)) {}
+    py::error_already_set error;
+};
+
+/// The spec of Python controller `name`, its rate checked against steps of 1 / steps_per_second
+/// s when given. TypeError when `law` has no sample_rate_hz or is not callable; InputError
+/// (ValueError) for a rate that does not fit the step or a bad name.
+ControllerSpec python_controller(const std::string& name, py::handle law, std::optional<int> steps_per_second);
+
+/// True when `value` looks like a Python controller (not a dict, None or str).
+bool is_python_controller(py::handle value);
+
+}  // namespace stickslip::python

@@ -1,0 +1,226 @@
+"""stickslip: drill-string torsional stick-slip, simulated, shown and measured.
+
+The same engine as the ``stickslip`` command, from Python::
+
+    import stickslip
+    sc = stickslip.Scenario.load("scenarios/nominal.json")
+    runs = stickslip.simulate(sc)                      # every controller of the scenario
+    runs["pid"].metrics["ssi"], runs["pid"].trace["omega_b"]   # a dict, numpy arrays
+
+Bring your own controller: any object with a ``sample_rate_hz`` attribute and
+``__call__(m) -> torque_Nm``, where ``m`` is a :class:`Measurement`::
+
+    class MyPi:
+        sample_rate_hz = 100
+        def reset(self, design):           # optional: called at the start of each run
+            self.integral = 0.0
+        def __call__(self, m):
+            e = m.omega_ref - m.omega_r
+            self.integral += e * m.dt_s
+            return 600 * e + 1900 * self.integral
+
+    runs = stickslip.simulate(sc, controllers={"mine": MyPi(), "tf-smc-pid": None})
+
+The torque is held between samples (zero-order hold) and clipped by the torque limit. Also
+:func:`map` (stick-slip maps), :func:`modes`, :func:`frame` (an RGB image), :func:`video`,
+:func:`report` and :class:`Simulation` (step the plant yourself). Units are SI throughout.
+Bad input raises :class:`InputError` (a ValueError) naming the file or key and JSON path.
+"""
+import io as _io
+import os as _os
+import pathlib as _pathlib
+
+import numpy as _np
+
+from ._stickslip import (  # noqa: F401  (the public names)
+    ControllerError,
+    Design,
+    InputError,
+    Measurement,
+    Scenario,
+    Simulation,
+    SimulationError,
+    __version__,
+)
+from . import _stickslip as _core
+
+__all__ = [
+    "Scenario", "Simulation", "Measurement", "Design", "Result", "Results",
+    "simulate", "modes", "map", "frame", "video", "report",
+    "InputError", "SimulationError", "ControllerError", "__version__",
+]
+
+
+def _scenario(scenario):
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, (str, _os.PathLike)):
+        return Scenario.load(_os.fspath(scenario))
+    if isinstance(scenario, dict):
+        return Scenario.from_dict(scenario)
+    raise TypeError("scenario: expected a stickslip.Scenario, a path or a dict, found %s" % type(scenario).__name__)
+
+
+class Result:
+    """One controller's run.
+
+    Attributes:
+        controller: its name in the scenario.
+        metrics: dict of the metric keys of ``stickslip simulate --json`` (``ssi``,
+            ``p2p_rad_s``, ``overshoot_pct``, ``settling_time_s``, ``stick_fraction``,
+            ``stick_events``, ``torque_max_Nm``, ``torque_rms_Nm``, ``itae``,
+            ``observer_rmse_rad_s``, ``suppressed``, ``reference_rad_s``,
+            ``oscillation_p2p_rad_s``, ``utr``); None where a metric does not exist.
+        trace: dict of numpy arrays under the JSON trace keys (``t_s``, ``omega_r``,
+            ``omega_b``, ``twist``, ``phi_r``, ``phi_b``, ``T_m``, ``T_f``, ``omega_b_hat``,
+            ``T_f_hat``, ``omega_ref``, ``T_t``; ``stuck`` as bool), and ``rate_hz``.
+            With ``nodes=True`` on a string: ``node_speed``, ``element_twist``,
+            ``element_torque`` (samples x nodes or elements).
+        gains: the gains it ran with. law: for a plugin or Python controller its sample
+            rate and origin (a plugin's path and SHA-256), else None. observer: the
+            observer's gains and poles.
+    """
+
+    def __init__(self, run):
+        self.controller = run["controller"]
+        self.metrics = run["metrics"]
+        self.trace = run["trace"]
+        self.gains = run["gains"]
+        self.law = run["law"]
+        self.observer = run["observer"]
+
+    def to_pandas(self):
+        """The trace as a pandas DataFrame, one row per sample (needs pandas)."""
+        import pandas as pd
+
+        columns = {k: v for k, v in self.trace.items() if isinstance(v, _np.ndarray) and v.ndim == 1}
+        return pd.DataFrame(columns)
+
+    def __repr__(self):
+        m = self.metrics
+        verdict = "suppressed" if m["suppressed"] else "stick-slip"
+        ssi = "-" if m["ssi"] is None else "%.4f" % m["ssi"]
+        return "<stickslip.Result %s: SSI %s (%s), %d samples at %g Hz>" % (
+            self.controller, ssi, verdict, len(self.trace["t_s"]), self.trace["rate_hz"])
+
+
+class Results(dict):
+    """The runs of one call, by controller name, in the order they ran."""
+
+    def metrics(self):
+        """The metrics of every run as a pandas DataFrame, one row per controller (needs pandas)."""
+        import pandas as pd
+
+        return pd.DataFrame({name: r.metrics for name, r in self.items()}).T
+
+    def __repr__(self):
+        return "Results(%s)" % ", ".join(repr(r) for r in self.values())
+
+
+def simulate(scenario, controllers=None, *, rate_hz=None, nodes=False):
+    """Runs controllers on a scenario; returns :class:`Results` (name -> :class:`Result`).
+
+    Args:
+        scenario: a :class:`Scenario`, or the path of a scenario file.
+        controllers: None for the scenario's own; a list of their names; or a dict from
+            name to None (the scenario's), a block as in a scenario file (a built-in's
+            gains, e.g. ``{"K_p": 600, "K_i": 1900, "K_d": 0}`` under ``"pid"``, or a
+            plugin ``{"plugin": "law.so", "sample_rate_hz": 100, "gains": {...}}``), or a
+            Python controller (an object with ``sample_rate_hz`` and ``__call__(m)``).
+        rate_hz: trace sample rate, a divisor of the step rate (default: the scenario's).
+        nodes: string plants: add every node's speed, element twist and torque.
+
+    Built-in and plugin controllers run in parallel without the GIL; Python controllers
+    one run at a time. Raises InputError (bad input), SimulationError (the run diverged,
+    with ``time_s``), ControllerError (a plugin failed), or a Python controller's own
+    exception with a note naming the controller and the time.
+    """
+    runs = _core.simulate(_scenario(scenario), controllers, rate_hz, nodes)
+    return Results((r["controller"], Result(r)) for r in runs)
+
+
+def modes(scenario, count=5):
+    """The plant's torsional natural frequencies, as ``stickslip modes --json`` prints them.
+
+    Returns a dict: ``top_clamped`` and ``top_free`` lists of ``{"mode", "f_Hz",
+    "omega_rad_s", "critical_rpm"}``, and ``step`` (highest mode, the longest stable RK4 step).
+    """
+    return _core.modes(_scenario(scenario), count)
+
+
+def _csv_columns(text):
+    lines = text.strip().split("\n")
+    header = lines[0].split(",")
+    rows = [line.split(",") for line in lines[1:]]
+    columns = {}
+    for i, name in enumerate(header):
+        values = [row[i] for row in rows]
+        if name == "controller":
+            columns[name] = _np.array(values)
+        else:
+            columns[name] = _np.array([float(v) if v not in ("", "null") else _np.nan for v in values])
+    return columns
+
+
+def map(spec, controllers=None, *, base_dir=None, threads=0):  # noqa: A001 (stickslip.map, as the command)
+    """A stick-slip map: every controller over a grid of operating points or gain scales.
+
+    Args:
+        spec: the path of a map file, or a dict with its keys (its scenario path then
+            relative to base_dir, default the current directory).
+        controllers: more controllers, as for :func:`simulate` (a dict), added to the map's
+            (one of the same name is replaced). Python controllers run one at a time.
+        threads: worker threads, 0 for every core (results do not depend on it).
+
+    Returns a pandas DataFrame with the columns of map.csv, one row per controller and cell
+    (a dict of numpy arrays when pandas is not installed). ``df.attrs["envelope"]`` holds
+    each controller's envelope figures, ``df.attrs["map"]`` the rest of map.json.
+    """
+    if not isinstance(spec, dict):
+        spec = _os.fspath(spec)
+    out = _core.map(spec, None if base_dir is None else _os.fspath(base_dir), controllers, threads)
+    info = {k: v for k, v in out["json"].items() if k != "cells"}
+    try:
+        import pandas as pd
+    except ImportError:
+        columns = _csv_columns(out["csv"])
+        columns["envelope"] = info["envelope"]
+        return columns
+    df = pd.read_csv(_io.StringIO(out["csv"]), float_precision="round_trip")
+    df.attrs["envelope"] = info["envelope"]
+    df.attrs["map"] = info
+    return df
+
+
+def frame(scenario, time, controller=None, quad=False, size=(1280, 720), controllers=None):
+    """The video frame at simulated time ``time`` (s) as an (H, W, 3) uint8 RGB array.
+
+    The same pixels as ``stickslip frame``. ``controller`` picks one run (single view);
+    ``quad`` shows them all side by side (the default when there are several);
+    ``controllers`` as for :func:`simulate`. Loads the renderer (OSMesa) on first use.
+    """
+    return _core.frame(_scenario(scenario), float(time), controllers, controller, quad, tuple(size))
+
+
+def video(scenario, out, controller=None, quad=False, size=(1280, 720), fps=30, crf=20, preset="medium",
+          speed=1.0, threads=0, controllers=None):
+    """Writes an H.264/MP4 video of the rig and live plots to ``out``; returns its path.
+
+    The options are those of ``stickslip video``; ``controllers`` as for :func:`simulate`.
+    Ctrl-C stops it and leaves no file.
+    """
+    _core.video(_scenario(scenario), _os.fspath(out), controllers, controller, quad, tuple(size), fps, crf, preset,
+                float(speed), threads)
+    return _pathlib.Path(out)
+
+
+def report(report=None, out="out/report", controllers=None, jobs=0, no_videos=False):
+    """Builds a comparison report (pages, videos, data, index.html) in the folder ``out``.
+
+    ``report``: a report file (default: the paper's). ``controllers``: a dict of Python
+    controllers to compare on every closed-loop scenario beside the report's own (they
+    appear on the pages and in the videos; the maps keep the report file's controllers).
+    Returns the folder's path.
+    """
+    _core.report(_os.fspath(out), None if report is None else _os.fspath(report), controllers, jobs, no_videos)
+    return _pathlib.Path(out)
