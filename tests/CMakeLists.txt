@@ -36,7 +36,7 @@ stickslip_test_dir(run stickslip_run)
 stickslip_test_dir(sim stickslip_sim)
 stickslip_test_dir(paper stickslip_paper)
 stickslip_test_dir(io stickslip_io stickslip_paper)
-stickslip_test_dir(plugin stickslip_io)
+stickslip_test_dir(plugin stickslip_io stickslip_map)
 stickslip_test_dir(tune stickslip_tune)
 stickslip_test_dir(cli stickslip_io)
 if(TARGET test_cli)
@@ -99,6 +99,21 @@ if(STICKSLIP_RENDER)
            COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/string.json
                    --baseline ${PROJECT_SOURCE_DIR}/tests/check/string-baseline
                    --out ${PROJECT_BINARY_DIR}/check-string-diff)
+endif()
+
+# The Python module: pytest, `pip install .` offline into a virtual environment, and the worked
+# notebook executed headless (Debian's python3-pytest, python3-venv, jupyter-nbconvert).
+if(STICKSLIP_PYTHON)
+  set(python_env PYTHONPATH=${PROJECT_BINARY_DIR}/python STICKSLIP_BINARY_DIR=${PROJECT_BINARY_DIR}
+      PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+  add_test(NAME python_pytest COMMAND ${STICKSLIP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh
+           ${STICKSLIP_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  add_test(NAME python_notebook COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/notebook_test.sh
+           ${STICKSLIP_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(python_pytest python_pip_install python_notebook PROPERTIES
+                       ENVIRONMENT "${python_env}" LABELS python TIMEOUT 900)
 endif()
 
 # The fuzz targets' seeds and regression inputs, replayed through their invariant checks

@@ -39,11 +39,15 @@ target_link_options(stickslip_python PRIVATE "LINKER:--whole-archive" ${python_a
 # The pure-Python part, and the drawing modules beside the extension (links in the build tree;
 # a wheel holds copies), where the extension looks for them.
 file(GLOB python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stickslip/*.py)
+set(python_copies)
 foreach(f ${python_files})
   get_filename_component(name ${f} NAME)
-  add_custom_command(TARGET stickslip_python POST_BUILD
+  add_custom_command(OUTPUT ${package_dir}/${name} DEPENDS ${f}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${package_dir}/${name})
+  list(APPEND python_copies ${package_dir}/${name})
 endforeach()
+add_custom_target(stickslip_python_files ALL DEPENDS ${python_copies})
+add_dependencies(stickslip_python stickslip_python_files)
 if(STICKSLIP_RENDER)
   foreach(module stickslip_render_module stickslip_video_module)
     add_dependencies(stickslip_python ${module})

@@ -20,6 +20,14 @@ if(STICKSLIP_RENDER)
   target_compile_definitions(bench_pipeline PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Sampled controllers: a plugin and a C++ sampled law against the built-in law (issue 17).
+add_executable(bench_sampled bench_sampled.cpp)
+target_link_libraries(bench_sampled PRIVATE stickslip_io benchmark::benchmark_main)
+target_include_directories(bench_sampled PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_sampled PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           STICKSLIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bench_sampled stickslip_test_plugins)
+
 # Scenario loading with the string plant's step check (the cost a map pays per cell).
 add_executable(bench_load bench_load.cpp)
 target_link_libraries(bench_load PRIVATE stickslip_io benchmark::benchmark_main)

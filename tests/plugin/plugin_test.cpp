@@ -8,12 +8,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "../sim/discrete_pi.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
+#include "map/map_files.hpp"
+#include "map/map_run.hpp"
+#include "map/map_spec.hpp"
 #include "plugin/plugin_library.hpp"
 #include "plugin/sha256.hpp"
 #include "sim/simulate.hpp"
@@ -179,6 +183,27 @@ TEST(PluginRunDeathTest, ACrashInThePluginIsReportedAndExitsOne) {
     EXPECT_EXIT(simulate(s, s.controllers[0]), ::testing::ExitedWithCode(1),
                 "stickslip: error: controller my-law: plugin .*bad_crash.so crashed \\(SIGSEGV, invalid memory "
                 "access\\) in its step at t = 1.0000 s; the fault is in the plugin's code");
+}
+
+TEST(PluginMap, TwoThreadsGiveTheBytesOfOne) {
+    // One plugin instance per run: the map's runs of a plugin on every thread at once.
+    const fs::path dir = fs::temp_directory_path() / ("stickslip-plugin-map-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "s.json") << scenario_with(pi_block());
+    std::ofstream(dir / "m.json") << R"({"scenario": "s.json", "axes": [
+        {"key": "drive.omega_ref", "from": 4, "to": 12, "count": 5}, {"key": "gain_scale", "from": 0.5, "to": 2,
+         "count": 3, "spacing": "log"}]})";
+    const map::MapSpec spec = map::load_map(dir / "m.json");
+    const auto one = map::run_map(spec, 0, spec.run_count(), {.threads = 1});
+    const auto two = map::run_map(spec, 0, spec.run_count(), {.threads = 2});
+    const std::string text = dump_json(map::map_json(spec, one));
+    EXPECT_EQ(text, dump_json(map::map_json(spec, two)));
+    EXPECT_EQ(map::map_csv(spec, one), map::map_csv(spec, two));
+    // The map records the plugin, and gain_scale reached its gains.
+    const auto j = map::map_json(spec, one);
+    EXPECT_EQ(j["controllers"][0]["law"]["sha256"], plugin::sha256_file(plugin_path("discrete_pi")));
+    EXPECT_NE(one[0].metrics->itae, one[1].metrics->itae);
+    fs::remove_all(dir);
 }
 
 TEST(PluginNotice, PrintedOncePerControllerAndFile) {

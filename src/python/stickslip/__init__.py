@@ -126,7 +126,9 @@ def simulate(scenario, controllers=None, *, rate_hz=None, nodes=False):
             name to None (the scenario's), a block as in a scenario file (a built-in's
             gains, e.g. ``{"K_p": 600, "K_i": 1900, "K_d": 0}`` under ``"pid"``, or a
             plugin ``{"plugin": "law.so", "sample_rate_hz": 100, "gains": {...}}``), or a
-            Python controller (an object with ``sample_rate_hz`` and ``__call__(m)``).
+            Python controller: an object with ``sample_rate_hz`` (Hz) and ``__call__(m)``
+            returning the torque in N m, ``m`` a :class:`Measurement`; an optional
+            ``reset(design)`` gets the :class:`Design` at the start of each run.
         rate_hz: trace sample rate, a divisor of the step rate (default: the scenario's).
         nodes: string plants: add every node's speed, element twist and torque.
 

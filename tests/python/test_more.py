@@ -1,0 +1,97 @@
+"""stickslip.map, modes, frame, video and the co-simulation API."""
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import stickslip
+
+
+def test_modes_is_modes_json(cli, source_dir):
+    path = source_dir / "scenarios" / "string-nominal.json"
+    printed = json.loads(subprocess.run([str(cli), "modes", str(path), "--json"], check=True, capture_output=True,
+                                        text=True).stdout)
+    assert stickslip.modes(path) == printed
+
+
+def test_map_is_map_csv(cli, source_dir, tmp_path):
+    spec = source_dir / "tests" / "map" / "fixtures" / "small.json"
+    subprocess.run([str(cli), "map", str(spec), "--out", str(tmp_path / "m")], check=True, capture_output=True)
+    import pandas as pd
+
+    written = pd.read_csv(tmp_path / "m" / "map.csv", float_precision="round_trip")
+    df = stickslip.map(spec, threads=2)
+    pd.testing.assert_frame_equal(df, written)
+    envelope = json.loads((tmp_path / "m" / "map.json").read_text())["envelope"]
+    assert df.attrs["envelope"] == envelope
+
+
+def test_map_with_a_python_controller(source_dir, discrete_pi):
+    spec = source_dir / "tests" / "map" / "fixtures" / "small.json"
+    df = stickslip.map(spec, {"mine": discrete_pi()})
+    assert list(df.controller.unique()) == ["pid", "smc", "tf-smc", "tf-smc-pid", "mine"]
+    mine = df[df.controller == "mine"]
+    pid = stickslip.map(spec, {"pid": {"K_p": 637, "K_i": 1880, "K_d": 0}})
+    assert len(mine) == 12 and len(pid) == 48
+
+
+def test_map_from_a_dict(source_dir):
+    d = {"scenario": "short.json", "controllers": ["pid"],
+         "axes": [{"key": "drive.omega_ref", "from": 6, "to": 10, "count": 3}]}
+    df = stickslip.map(d, base_dir=source_dir / "tests" / "map" / "fixtures")
+    assert list(df["drive.omega_ref"]) == [6, 8, 10]
+    with pytest.raises(stickslip.InputError, match=r"<map>.json: \$.axes\[0\]"):
+        stickslip.map({**d, "axes": [{"key": "drive.omega_rf", "from": 1, "to": 2, "count": 2}]},
+                      base_dir=source_dir / "tests" / "map" / "fixtures")
+
+
+def test_frame_is_the_cli_frame(cli, source_dir, tmp_path, nominal):
+    png = tmp_path / "f.png"
+    subprocess.run([str(cli), "frame", str(source_dir / "scenarios" / "nominal.json"), "--time", "12.5", "--size",
+                    "640x360", "--out", str(png)], check=True, capture_output=True)
+    import matplotlib.image
+
+    written = np.round(matplotlib.image.imread(png)[:, :, :3] * 255).astype(np.uint8)
+    image = stickslip.frame(nominal, 12.5, size=(640, 360))
+    assert image.shape == (360, 640, 3) and image.dtype == np.uint8
+    assert np.array_equal(image, written)
+
+
+def test_frame_and_video_with_a_python_controller(nominal, discrete_pi, tmp_path):
+    image = stickslip.frame(nominal, 30, controllers={"mine": discrete_pi(), "pid": None}, size=(640, 360))
+    assert image.std() > 10
+    single = stickslip.frame(nominal, 30, controllers={"mine": discrete_pi()}, size=(640, 360))
+    assert not np.array_equal(single, image)
+    path = stickslip.video(nominal, tmp_path / "v.mp4", controllers={"mine": discrete_pi()}, size=(320, 180),
+                           fps=10, speed=10, preset="ultrafast")
+    assert path.stat().st_size > 10000
+    with pytest.raises(stickslip.InputError, match="--size 100x101"):
+        stickslip.frame(nominal, 1, size=(100, 101))
+    with pytest.raises(stickslip.InputError, match="--time 99"):
+        stickslip.frame(nominal, 99)
+
+
+def test_simulation_steps_the_plant(nominal, discrete_pi):
+    sim = stickslip.Simulation(nominal, sample_rate_hz=100)
+    law = discrete_pi()
+    m = sim.measurement
+    assert m.t_s == 0 and sim.time == 0
+    while sim.time < 60 - 1e-9:
+        m = sim.step(law(m))
+    inside = stickslip.simulate(nominal, {"pi": discrete_pi()})["pi"]
+    assert sim.time == 60 and sim.state["omega_b"] == inside.trace["omega_b"][-1]
+    assert set(sim.state) == {"omega_r", "omega_b", "twist", "phi_r", "phi_b", "T_t", "stuck"}
+    assert sim.design.J_b == 374
+    with pytest.raises(stickslip.InputError, match="sample_rate_hz = 70 Hz"):
+        stickslip.Simulation(nominal, sample_rate_hz=70)
+    with pytest.raises(stickslip.InputError, match="must be finite"):
+        sim.step(float("nan"))
+
+
+def test_simulation_reports_divergence(nominal):
+    sim = stickslip.Simulation(nominal, sample_rate_hz=100)
+    with pytest.raises(stickslip.SimulationError, match="diverged") as e:
+        for _ in range(6000):
+            sim.step(5.0e8)
+    assert e.value.time_s > 0
