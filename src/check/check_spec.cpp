@@ -96,7 +96,8 @@ FrameItem read_frame(const Value& item, const ScenarioCheck& sc) {
             if (!controller_from_name(name)) pick(*v, controller_names(), "controller");
             v->fail(sc.file_text + " has no '" + name + "' controller", "one of its controllers: " + join(available));
         }
-        f.controller = controller_from_name(name);
+        for (const ControllerSpec& c : s.controllers)
+            if (name == controller_name(c.kind)) f.controller = c.kind;  // a user's kind too
     }
     std::string view;
     if (const auto v = o.get("view")) view = pick(*v, {"single", "quad"}, "view");

@@ -49,12 +49,22 @@ std::vector<std::string> tunable_names() {
     return names;
 }
 
-/// The scenarios' own controllers (plugins), each once, in the order they first appear.
+/// True when tune has something to search in the spec's gains.
+bool has_searched_gains(const ControllerSpec& spec) {
+    try {
+        return !tune::search_space(spec).empty();
+    } catch (const std::invalid_argument&) {
+        return false;
+    }
+}
+
+/// The scenarios' own controllers (plugins) with gains to search, each once, in the order they
+/// first appear.
 std::vector<ControllerSpec> user_controllers(const std::vector<Scenario>& scenarios) {
     std::vector<ControllerSpec> out;
     for (const Scenario& s : scenarios)
         for (const ControllerSpec& c : s.controllers)
-            if (is_user_controller(c.kind) &&
+            if (is_user_controller(c.kind) && has_searched_gains(c) &&
                 std::none_of(out.begin(), out.end(), [&](const ControllerSpec& o) { return o.kind == c.kind; }))
                 out.push_back(c);
     return out;
@@ -75,6 +85,11 @@ std::vector<ControllerSpec> chosen_controllers(const std::vector<std::string>& n
     for (const auto& name : names) {
         const auto it = std::find(all_names.begin(), all_names.end(), name);
         if (it == all_names.end()) {
+            for (const Scenario& s : scenarios)
+                for (const ControllerSpec& c : s.controllers)
+                    if (controller_name(c.kind) == name)
+                        throw InputError("--controller " + name + ": it has no gains to tune (give its block \"gains\" "
+                                         "with a positive value, or a \"tune\" box, for each gain to search)");
             const auto kind = controller_from_name(name);
             if (!kind || is_user_controller(*kind)) refuse_flag_value("--controller", "controller", name, all_names);
             std::string who = controller_entry(*kind).display_name;  // "Open loop" -> "open loop"
