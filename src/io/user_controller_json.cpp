@@ -58,14 +58,11 @@ ControllerSpec read_plugin_controller(Object& g, const std::string& name, const 
     const json::Value where = g.require("plugin", "the path of the plugin (.so), relative to this file");
     const std::string written = where.string(4096);
     if (written.empty()) where.fail("the path is empty", "the path of the plugin (.so), relative to this file");
-    const std::filesystem::path file = std::filesystem::path(g.file()).parent_path() / written;
-    std::shared_ptr<const plugin::Library> library;
-    try {
-        library = plugin::load_library(file);
-    } catch (const plugin::LoadError& e) {
-        where.fail(e.what(), e.expected);
-    }
     const double rate = g.number("sample_rate_hz", Range::positive("Hz").at_most(kMaxSampleRateHz));
+    if (scenario && !steps_per_sample(scenario->steps_per_second, rate)) {
+        const auto [what, expected] = sample_rate_problem(scenario->steps_per_second, rate);
+        g.fail("sample_rate_hz", what, expected);
+    }
 
     std::vector<UserGain> gains;
     std::vector<double> values;
@@ -76,13 +73,17 @@ ControllerSpec read_plugin_controller(Object& g, const std::string& name, const 
     }
     g.finish();
 
+    // The library last: every key is checked before any code of the user's runs.
+    const std::filesystem::path file = std::filesystem::path(g.file()).parent_path() / written;
+    std::shared_ptr<const plugin::Library> library;
+    try {
+        library = plugin::load_library(file);
+    } catch (const plugin::LoadError& e) {
+        where.fail(e.what(), e.expected);
+    }
     ControllerSpec spec{user_controller(name, gains), values, {},
                         std::make_shared<const plugin::PluginSource>(library, written, rate)};
     if (scenario) {
-        if (!steps_per_sample(scenario->steps_per_second, rate)) {
-            const auto [what, expected] = sample_rate_problem(scenario->steps_per_second, rate);
-            g.fail("sample_rate_hz", what, expected);
-        }
         // create() once with these gains: a refusal is bad input, found before any run.
         std::vector<std::string> keys;
         for (const UserGain& u : gains) keys.push_back(u.name);
