@@ -66,7 +66,7 @@ std::string to_text(const Scenario& s, const ModesTable& t) {
 }
 
 int run_modes(const ModesArgs& a) {
-    const Scenario s = load_scenario(a.scenario);
+    const Scenario s = load_scenario(a.scenario, {.controllers = false});  // modes runs no controller
     const ModesTable t = modes_of(s, a.count);
     std::fputs((a.json ? dump_json(modes_to_json(s, t)) : to_text(s, t)).c_str(), stdout);
     return 0;

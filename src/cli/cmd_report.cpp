@@ -30,11 +30,9 @@ void add_controllers(report::ReportSpec& spec, const std::vector<ControllerSpec>
         spec.controllers.push_back(c.kind);
         for (report::ScenarioEntry& e : spec.scenarios) {
             if (e.scenario.drive.open_loop) continue;
-            if (c.sampled && !steps_per_sample(e.scenario.steps_per_second, c.sampled->sample_rate_hz())) {
-                const auto [what, expected] = sample_rate_problem(e.scenario.steps_per_second, c.sampled->sample_rate_hz());
-                throw InputError("controller '" + name + "' on scenario '" + e.scenario.name + "': " + what +
-                                 " (expected " + expected + ")");
-            }
+            if (c.sampled)
+                checked_control_period_steps(e.scenario.steps_per_second, c.sampled->sample_rate_hz(),
+                                             "controller '" + name + "' on scenario '" + e.scenario.name + "'");
             e.scenario.controllers.push_back(c);
         }
     }

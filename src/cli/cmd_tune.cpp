@@ -17,6 +17,7 @@
 #include "io/scenario_json.hpp"
 #include "io/step_check.hpp"
 #include "sim/controller_registry.hpp"
+#include "sim/sampled.hpp"
 #include "tune/report.hpp"
 #include "tune/search.hpp"
 
@@ -104,6 +105,23 @@ std::vector<ControllerSpec> chosen_controllers(const std::vector<std::string>& n
     return chosen;
 }
 
+/// A user controller must be the same law on every scenario that names it, and its rate must
+/// fit every scenario's step: the search runs the first scenario's law on all of them.
+void check_user_controller(const ControllerSpec& base, const std::vector<Scenario>& scenarios,
+                           const std::vector<std::string>& files) {
+    if (!base.sampled) return;
+    const std::string name = controller_name(base.kind);
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        for (const ControllerSpec& c : scenarios[i].controllers)
+            if (controller_name(c.kind) == name && c.sampled && c.sampled->identity() != base.sampled->identity())
+                throw InputError("--controller " + name + ": " + files[i] + " gives '" + name + "' another law (" +
+                                 c.sampled->origin() + ") than the first scenario naming it (" +
+                                 base.sampled->origin() + "); tune one law at a time");
+        checked_control_period_steps(scenarios[i].steps_per_second, base.sampled->sample_rate_hz(),
+                                     files[i] + ": " + name);
+    }
+}
+
 /// The controllers whose own filters every scenario's step can integrate. One named with
 /// --controller that cannot run is refused; by default it is left out with a note.
 std::vector<ControllerSpec> runnable_controllers(const std::vector<ControllerSpec>& bases,
@@ -112,6 +130,7 @@ std::vector<ControllerSpec> runnable_controllers(const std::vector<ControllerSpe
     std::vector<ControllerSpec> out;
     for (const ControllerSpec& base : bases) {
         const ControllerKind k = base.kind;
+        check_user_controller(base, scenarios, files);
         ControllerSpec probe = base;  // as the search runs it: every searched gain nonzero
         for (const tune::Parameter& p : tune::search_space(base)) probe.set_gain(p.name, p.low);
         std::optional<StepProblem> problem;

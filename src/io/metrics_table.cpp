@@ -29,7 +29,7 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
     out += line;
     int width = 11;  // the controller column fits the longest name (a user's may be long)
     for (const RunResult& r : runs) width = std::max(width, static_cast<int>(std::strlen(controller_name(r.controller))));
-    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", "controller",
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", width, "controller",
                   "SSI", "p2p", "overshoot", "settling", "stick", "sticks", "T_m max", "T_m rms", "ITAE",
                   "obs RMSE", "stick-slip");
     out += line;

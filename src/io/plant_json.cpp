@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "io/schedule_json.hpp"
 #include "sim/drill_string.hpp"
 
 namespace stickslip {
@@ -21,12 +22,22 @@ const std::vector<std::string> string_only_keys = {"sections", "material", "bha"
 
 double read_J_r(Object& obj, const PlantParams& p) { return obj.number_or("J_r", p.J_r, Range::positive("kg m^2")); }
 
-/// Table 1's top-drive and bit damping and bit friction: keys of both models.
-void read_damping_and_friction(Object& obj, PlantParams& p) {
+/// Table 1's top-drive and bit damping and bit friction: keys of both models. W_ob is a number
+/// or a schedule (0: off bottom); the bit is its radius R_b or its size bit_diameter_m.
+void read_damping_and_friction(Object& obj, PlantParams& p, Schedule& wob) {
     p.c_r = obj.number_or("c_r", p.c_r, Range::non_negative("N m s/rad"));
     p.c_b = obj.number_or("c_b", p.c_b, Range::non_negative("N m s/rad"));
-    p.W_ob = obj.number_or("W_ob", p.W_ob, Range::positive("N"));
-    p.R_b = obj.number_or("R_b", p.R_b, Range::positive("m"));
+    if (obj.has("W_ob")) {
+        ScheduledValue w = read_scheduled(obj, "W_ob", Range::non_negative("N").at_most(1.0e7));
+        p.W_ob = w.final_value;
+        wob = std::move(w.schedule);
+    }
+    if (obj.has("R_b") && obj.has("bit_diameter_m"))
+        obj.fail("bit_diameter_m", "both R_b and bit_diameter_m given", "one of them: the bit's radius or its diameter");
+    if (const auto d = obj.optional_number("bit_diameter_m", Range::positive("m").at_most(2.0)))
+        p.R_b = *d / 2.0;
+    else
+        p.R_b = obj.number_or("R_b", p.R_b, Range::positive("m"));
     p.mu_cb = obj.number_or("mu_cb", p.mu_cb, Range::non_negative(""));
     p.mu_sb = obj.number_or("mu_sb", p.mu_sb, Range::non_negative(""));
     p.gamma_b = obj.number_or("gamma_b", p.gamma_b, Range::non_negative(""));
@@ -38,18 +49,18 @@ void read_damping_and_friction(Object& obj, PlantParams& p) {
                  "0 <= mu_cb <= mu_sb: kinetic friction does not exceed static friction");
 }
 
-void read_two_mass(Object& obj, PlantParams& p) {
+void read_two_mass(Object& obj, PlantParams& p, Schedule& wob) {
     for (const std::string& key : string_only_keys)
         if (obj.has(key))
             obj.fail(key, "'" + key + "' is a key of the string plant",
                      "\"model\": \"string\" in the plant to give pipe sections; the two-mass plant has J_b, c and k");
-    obj.allow_only({"model", "J_r", "J_b", "c", "k", "c_r", "c_b", "W_ob", "R_b", "mu_cb", "mu_sb", "gamma_b", "v_f",
-                    "D_v"});
+    obj.allow_only({"model", "J_r", "J_b", "c", "k", "c_r", "c_b", "W_ob", "R_b", "bit_diameter_m", "mu_cb", "mu_sb",
+                    "gamma_b", "v_f", "D_v"});
     p.J_r = read_J_r(obj, p);
     p.J_b = obj.number_or("J_b", p.J_b, Range::positive("kg m^2"));
     p.c = obj.number_or("c", p.c, Range::non_negative("N m s/rad"));
     p.k = obj.number_or("k", p.k, Range::positive("N m/rad"));
-    read_damping_and_friction(obj, p);
+    read_damping_and_friction(obj, p, wob);
 }
 
 /// length_m, od_m, id_m of a pipe section or of the BHA, with 0 <= ID < OD.
@@ -145,7 +156,7 @@ void read_string(Object& obj, Scenario& s) {
                      "no J_b, c or k with \"model\": \"string\": they follow from the geometry (k = 1 / sum of "
                      "l / (G I_p), c = c_string, J_b = J_BHA + J_pipe / 3)");
     obj.allow_only({"model", "sections", "material", "bha", "elements", "element_length_m", "c_string", "c_mud_per_m",
-                    "J_r", "c_r", "c_b", "W_ob", "R_b", "mu_cb", "mu_sb", "gamma_b", "v_f", "D_v"});
+                    "J_r", "c_r", "c_b", "W_ob", "R_b", "bit_diameter_m", "mu_cb", "mu_sb", "gamma_b", "v_f", "D_v"});
     StringParams sp;
     sp.sections = read_sections(obj);
     read_material(obj, sp.material);
@@ -155,7 +166,7 @@ void read_string(Object& obj, Scenario& s) {
     sp.c_mud_per_m = obj.number_or("c_mud_per_m", sp.c_mud_per_m, Range::non_negative("N m s/rad per m").at_most(1e4));
     PlantParams p;
     p.J_r = read_J_r(obj, p);
-    read_damping_and_friction(obj, p);
+    read_damping_and_friction(obj, p, s.W_ob_schedule);
 
     // Every node needs inertia: massless pipe (rho = 0) only as a single element, a BHA of
     // zero inertia only on pipe with mass.
@@ -191,14 +202,15 @@ void read_plant(Object& root, Scenario& s) {
     if (model == "string")
         read_string(*obj, s);
     else
-        read_two_mass(*obj, s.plant);
+        read_two_mass(*obj, s.plant, s.W_ob_schedule);
 }
 
 nlohmann::ordered_json plant_to_json(const Scenario& s) {
     const PlantParams& p = s.plant;
+    const json::Json wob = s.W_ob_schedule.empty() ? json::Json(p.W_ob) : schedule_to_json(s.W_ob_schedule);
     if (!s.string)
         return {{"J_r", p.J_r},     {"J_b", p.J_b},     {"c", p.c},         {"k", p.k},         {"c_r", p.c_r},
-                {"c_b", p.c_b},     {"W_ob", p.W_ob},   {"R_b", p.R_b},     {"mu_cb", p.mu_cb}, {"mu_sb", p.mu_sb},
+                {"c_b", p.c_b},     {"W_ob", wob},      {"R_b", p.R_b},     {"mu_cb", p.mu_cb}, {"mu_sb", p.mu_sb},
                 {"gamma_b", p.gamma_b}, {"v_f", p.v_f}, {"D_v", p.D_v}};
     const StringParams& sp = *s.string;
     nlohmann::ordered_json sections = nlohmann::ordered_json::array();
@@ -211,7 +223,7 @@ nlohmann::ordered_json plant_to_json(const Scenario& s) {
             {"elements", sp.elements},
             {"c_string", sp.c_string},
             {"c_mud_per_m", sp.c_mud_per_m},
-            {"J_r", p.J_r},     {"c_r", p.c_r},     {"c_b", p.c_b},         {"W_ob", p.W_ob}, {"R_b", p.R_b},
+            {"J_r", p.J_r},     {"c_r", p.c_r},     {"c_b", p.c_b},         {"W_ob", wob},    {"R_b", p.R_b},
             {"mu_cb", p.mu_cb}, {"mu_sb", p.mu_sb}, {"gamma_b", p.gamma_b}, {"v_f", p.v_f},   {"D_v", p.D_v}};
 }
 

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/plant_json.hpp"
+#include "io/schedule_json.hpp"
 #include "io/step_check.hpp"
 #include "io/user_controller_json.hpp"
 #include "sim/controller_registry.hpp"
@@ -147,11 +149,11 @@ void read_metrics(Object& root, Scenario& s) {
 }
 
 void read_drive(Object& root, Scenario& s) {
-    const std::string forms = "exactly one of omega_ref (rad/s), target_torque_Nm (N m) or torque_Nm (N m)";
+    const std::string forms = "exactly one of omega_ref (rad/s), rpm (rev/min), target_torque_Nm (N m) or torque_Nm (N m)";
     Object d = root.require("drive", "an object with " + forms).object();
-    d.allow_only({"omega_ref", "ramp_s", "target_torque_Nm", "torque_Nm"});
+    d.allow_only({"omega_ref", "rpm", "ramp_s", "target_torque_Nm", "torque_Nm"});
     std::vector<std::string> given;
-    for (const char* key : {"omega_ref", "target_torque_Nm", "torque_Nm"})
+    for (const char* key : {"omega_ref", "rpm", "target_torque_Nm", "torque_Nm"})
         if (d.has(key)) given.emplace_back(key);
     if (given.empty()) d.fail("no drive form given", forms);
     if (given.size() > 1) d.fail(given[1], "both '" + given[0] + "' and '" + given[1] + "' given", forms);
@@ -161,13 +163,25 @@ void read_drive(Object& root, Scenario& s) {
     if (given[0] == "torque_Nm") {
         if (d.has("ramp_s"))
             d.fail("ramp_s", "ramp_s given with a torque drive",
-                   "ramp_s only with omega_ref or target_torque_Nm: an open-loop torque is constant");
+                   "ramp_s only with omega_ref, rpm or target_torque_Nm: an open-loop torque is constant");
         drive.open_loop = true;
         drive.torque_Nm = d.number("torque_Nm", torque);
         return;
     }
-    if (given[0] == "omega_ref") {
-        drive.omega_ref = d.number("omega_ref", Range::positive("rad/s").at_most(lim::max_speed_rad_s));
+    if (given[0] == "omega_ref" || given[0] == "rpm") {
+        // A speed or a schedule of speeds; rpm is the driller's unit, one turn a minute.
+        const bool rpm = given[0] == "rpm";
+        const double max = rpm ? lim::max_speed_rad_s * 60.0 / (2.0 * std::numbers::pi) : lim::max_speed_rad_s;
+        const double factor = rpm ? 2.0 * std::numbers::pi / 60.0 : 1.0;
+        const std::string unit = rpm ? "rpm" : "rad/s";
+        ScheduledValue w = read_scheduled(d, given[0], Range::non_negative(unit).at_most(max), factor);
+        if (!(w.final_value > 0.0))
+            d.fail(given[0], w.schedule.empty() ? "the speed reference is 0" : "the schedule ends at 0",
+                   "a speed reference that ends above 0 (the metrics compare the bit speed with it)");
+        if (!w.schedule.empty() && d.has("ramp_s"))
+            d.fail("ramp_s", "ramp_s given with a schedule", "either a schedule or ramp_s (a schedule ramps as it says)");
+        drive.omega_ref = w.final_value;
+        drive.omega_ref_schedule = std::move(w.schedule);
     } else {
         const double T = d.number("target_torque_Nm", torque);
         double w = std::nan("");
@@ -294,7 +308,8 @@ ControllerSpec read_controller(Object& g, ControllerKind kind, const DesignConte
 /// A closed-loop "controllers" object: controller name -> gains, in file order. A block that
 /// names a plugin is a user controller (`scenario`: its step and design; null for a gain set
 /// read on its own).
-std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design, const Scenario* scenario) {
+std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design, const Scenario* scenario,
+                                       std::vector<PluginBlock>& plugins) {
     const std::string expected = gains_expected();
     std::vector<ControllerSpec> specs;
     const auto keys = obj.keys();
@@ -307,7 +322,7 @@ std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design,
             if (is_plugin_block(g)) {
                 for (const ControllerSpec& other : specs)
                     if (controller_name(other.kind) == key) obj.fail(key, "controller '" + key + "' given twice", expected);
-                specs.push_back(read_plugin_controller(g, key, scenario));
+                specs.push_back(read_plugin_controller(g, key, scenario, specs.size(), plugins));
                 continue;
             }
         }
@@ -327,7 +342,7 @@ std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design,
 }
 
 std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const DesignContext* design,
-                                          const Scenario* scenario) {
+                                          const Scenario* scenario, std::vector<PluginBlock>& plugins) {
     Object root = doc.root();
     root.allow_only({"description", "tuned_on", "budget", "controllers"});
     root.optional_string("description", 1000);
@@ -335,13 +350,13 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const Desig
         for (const auto& v : *names) v.string(lim::max_name_length);
     root.optional_integer("budget", 1, 1'000'000'000);
     Object obj = root.require("controllers", gains_expected()).object();
-    auto specs = read_gains(obj, design, scenario);
+    auto specs = read_gains(obj, design, scenario, plugins);
     root.finish();
     return specs;
 }
 
 /// "controllers": the gains inline, or the path of a gain-set file relative to the scenario file.
-void read_closed_loop_controllers(Object& root, Scenario& s) {
+void read_closed_loop_controllers(Object& root, Scenario& s, std::vector<PluginBlock>& plugins) {
     const DesignContext design = design_context(s);
     const std::string expected = gains_expected() + ", or the path of a gain-set file relative to the scenario "
                                  "file (e.g. \"gains/joint.json\")";
@@ -349,7 +364,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
     if (!v.json().is_string()) {
         if (!v.json().is_object()) v.fail("expected " + expected + ", found " + v.describe());
         Object obj = v.object();
-        s.controllers = read_gains(obj, &design, &s);
+        s.controllers = read_gains(obj, &design, &s, plugins);
         return;
     }
     const std::string text = v.string();
@@ -361,14 +376,14 @@ void read_closed_loop_controllers(Object& root, Scenario& s) {
                    (std::filesystem::exists(file, ec) ? " (not a regular file)" : " (no such file)"),
                expected);
     try {
-        s.controllers = read_gain_set(json::Document::load(file), &design, &s);
+        s.controllers = read_gain_set(json::Document::load(file), &design, &s, plugins);
     } catch (const InputError& e) {
         throw InputError(std::string(e.what()) + " (gain-set file named by " + v.file() + ": " + v.path() + ")");
     }
     s.gain_set = text;
 }
 
-Scenario read_scenario(const json::Document& doc) {
+Scenario read_scenario(const json::Document& doc, const ScenarioOptions& options) {
     Object root = doc.root();
     root.allow_only({"name", "title", "duration_s", "plant", "initial", "drive", "observer", "controllers",
                      "torque_limit_Nm", "solver", "output", "metrics"});
@@ -384,33 +399,46 @@ Scenario read_scenario(const json::Document& doc) {
     read_metrics(root, s);
     read_drive(root, s);
     read_observer(root, s.observer);
-    // Before the controllers: a plugin's create() is given the torque limit.
     s.torque_limit_Nm = root.optional_number("torque_limit_Nm", Range::positive("N m"));
-    if (s.drive.open_loop)
+    std::vector<PluginBlock> plugins;
+    if (!options.controllers) {
+        root.get("controllers");  // the plant alone: the key is allowed and not read
+    } else if (s.drive.open_loop) {
         read_open_loop_controllers(root, s);
-    else
-        read_closed_loop_controllers(root, s);
-    check_controller_step(root, s);
+    } else {
+        read_closed_loop_controllers(root, s, plugins);
+    }
+    if (options.controllers) check_controller_step(root, s);
     check_default_output(root, s);
     root.finish();
+    // Only now, with the whole file checked, does any code of the user's run.
+    if (options.open_plugins) open_plugins(s.controllers, plugins, &s);
     return s;
 }
 
 }  // namespace
 
-Scenario load_scenario(const std::filesystem::path& file) { return read_scenario(json::Document::load(file)); }
+Scenario load_scenario(const std::filesystem::path& file, const ScenarioOptions& options) {
+    return read_scenario(json::Document::load(file), options);
+}
 
-Scenario parse_scenario(std::string_view text, std::string_view file_name) {
-    return read_scenario(json::Document::parse(text, file_name));
+Scenario parse_scenario(std::string_view text, std::string_view file_name, const ScenarioOptions& options) {
+    return read_scenario(json::Document::parse(text, file_name), options);
 }
 
 std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file, const Scenario* plant) {
     const std::optional<DesignContext> design = plant ? std::optional(design_context(*plant)) : std::nullopt;
-    return read_gain_set(json::Document::load(file), design ? &*design : nullptr, plant);
+    std::vector<PluginBlock> plugins;
+    auto specs = read_gain_set(json::Document::load(file), design ? &*design : nullptr, plant, plugins);
+    open_plugins(specs, plugins, plant);
+    return specs;
 }
 
 std::vector<ControllerSpec> parse_gain_set(std::string_view text, std::string_view file_name) {
-    return read_gain_set(json::Document::parse(text, file_name), nullptr, nullptr);
+    std::vector<PluginBlock> plugins;
+    auto specs = read_gain_set(json::Document::parse(text, file_name), nullptr, nullptr, plugins);
+    open_plugins(specs, plugins, nullptr);
+    return specs;
 }
 
 }  // namespace stickslip

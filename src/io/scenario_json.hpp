@@ -20,13 +20,24 @@ inline constexpr std::size_t max_name_length = 64;
 inline constexpr std::size_t max_title_length = 200;
 }  // namespace scenario_limits
 
+/// What a reader of scenario files needs of it.
+struct ScenarioOptions {
+    /// false: "controllers" is not read (stickslip modes needs the plant alone; a controller's
+    /// step limit or a missing plugin does not concern it).
+    bool controllers = true;
+    /// false: plugin blocks are read and checked, their libraries never opened (a reader that
+    /// must run no user code: the fuzz targets). Such specs cannot run.
+    bool open_plugins = true;
+};
+
 /// Reads and validates a scenario file. Throws InputError (exit code 2) with the file
-/// name and JSON path of the first problem.
-Scenario load_scenario(const std::filesystem::path& file);
+/// name and JSON path of the first problem. Plugins are opened last, once the whole file
+/// is checked.
+Scenario load_scenario(const std::filesystem::path& file, const ScenarioOptions& options = {});
 
 /// The same for text already in memory; file_name is used in messages and to find a
 /// gain-set file the scenario refers to (relative to file_name's folder).
-Scenario parse_scenario(std::string_view text, std::string_view file_name);
+Scenario parse_scenario(std::string_view text, std::string_view file_name, const ScenarioOptions& options = {});
 
 /// Reads a gain-set file: {"controllers": {NAME: GAINS, ...}} with the same controller keys
 /// as a scenario's inline "controllers" (closed loop only), plus optional "description"

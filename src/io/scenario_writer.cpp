@@ -2,6 +2,7 @@
 
 #include "io/plant_json.hpp"
 #include "io/results.hpp"
+#include "io/schedule_json.hpp"
 #include "io/user_controller_json.hpp"
 
 namespace stickslip {
@@ -21,9 +22,11 @@ ordered_json scenario_to_json(const Scenario& s, bool self_contained) {
         // The torque form is written as given: the loader derives omega_ref from it (eq 21).
         if (s.drive.target_torque_Nm)
             drive["target_torque_Nm"] = *s.drive.target_torque_Nm;
+        else if (!s.drive.omega_ref_schedule.empty())
+            drive["omega_ref"] = schedule_to_json(s.drive.omega_ref_schedule);
         else
             drive["omega_ref"] = s.drive.omega_ref;
-        drive["ramp_s"] = s.drive.ramp_s;
+        if (s.drive.omega_ref_schedule.empty()) drive["ramp_s"] = s.drive.ramp_s;
     }
     j["drive"] = drive;
     j["observer"] = {{"D_2", s.observer.D_2}, {"D_3", s.observer.D_3}, {"D_4", s.observer.D_4}, {"T_e", s.observer.T_e}};

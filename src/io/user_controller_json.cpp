@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "io/input_error.hpp"
 #include "plugin/plugin_source.hpp"
@@ -19,7 +20,7 @@ constexpr double kMaxSampleRateHz = 1.0e6;
 const char* kGainExpected = "a finite number, or {\"value\": number, \"scaled\": true|false, \"tune\": [low, high]}";
 
 void check_name(const Object& block, const std::string& name) {
-    if (const auto problem = user_controller_name_problem(name)) block.fail(*problem, "");
+    if (const auto problem = user_controller_name_problem(name)) block.fail(*problem, "a name of your own: a-z 0-9 -");
 }
 
 /// One gain: a number, or an object with its value, whether gain_scale scales it, its tune box.
@@ -52,56 +53,68 @@ void read_gain(Object& gains, const std::string& key, std::vector<UserGain>& out
 
 bool is_plugin_block(const json::Object& block) { return block.has("plugin"); }
 
-ControllerSpec read_plugin_controller(Object& g, const std::string& name, const Scenario* scenario) {
+ControllerSpec read_plugin_controller(Object& g, const std::string& name, const Scenario* scenario, std::size_t index,
+                                      std::vector<PluginBlock>& blocks) {
     check_name(g, name);
     g.allow_only({"plugin", "sample_rate_hz", "gains"});
     const json::Value where = g.require("plugin", "the path of the plugin (.so), relative to this file");
     const std::string written = where.string(4096);
     if (written.empty()) where.fail("the path is empty", "the path of the plugin (.so), relative to this file");
     const double rate = g.number("sample_rate_hz", Range::positive("Hz").at_most(kMaxSampleRateHz));
-    if (scenario && !steps_per_sample(scenario->steps_per_second, rate)) {
+    if (scenario && !control_period_steps(scenario->steps_per_second, rate)) {
         const auto [what, expected] = sample_rate_problem(scenario->steps_per_second, rate);
         g.fail("sample_rate_hz", what, expected);
     }
-
     std::vector<UserGain> gains;
     std::vector<double> values;
     if (auto obj = g.optional_object("gains")) {
         const auto keys = obj->keys();
-        if (keys.size() > kMaxGains) obj->fail(std::to_string(keys.size()) + " gains", "at most 64");
+        if (keys.size() > kMaxGains)
+            obj->fail(std::to_string(keys.size()) + " gains", "at most " + std::to_string(kMaxGains));
         for (const std::string& key : keys) read_gain(*obj, key, gains, values);
     }
     g.finish();
-
-    // The library last: every key is checked before any code of the user's runs.
+    blocks.push_back({index, g.file(), g.path(), where.path()});
     const std::filesystem::path file = std::filesystem::path(g.file()).parent_path() / written;
-    std::shared_ptr<const plugin::Library> library;
-    try {
-        library = plugin::load_library(file);
-    } catch (const plugin::LoadError& e) {
-        where.fail(e.what(), e.expected);
-    }
-    ControllerSpec spec{user_controller(name, gains), values, {},
-                        std::make_shared<const plugin::PluginSource>(library, written, rate)};
-    if (scenario) {
-        // create() once with these gains: a refusal is bad input, found before any run.
-        std::vector<std::string> keys;
-        for (const UserGain& u : gains) keys.push_back(u.name);
+    return {user_controller(name, gains), values, {}, std::make_shared<const plugin::PluginSource>(file, written, rate)};
+}
+
+void open_plugins(std::vector<ControllerSpec>& specs, const std::vector<PluginBlock>& blocks, const Scenario* scenario) {
+    for (const PluginBlock& b : blocks) {
+        ControllerSpec& spec = specs.at(b.index);
+        const auto& read = dynamic_cast<const plugin::PluginSource&>(*spec.sampled);
+        std::shared_ptr<const plugin::Library> library;
         try {
-            spec.sampled->create(name, sampled_design(*scenario, rate), keys, values);
-        } catch (const ControllerFailure& e) {
-            json::fail_at(g.file(), g.path(), e.what(), "gains and a design the plugin accepts");
+            library = plugin::load_library(read.file());
+        } catch (const plugin::LoadError& e) {
+            json::fail_at(b.file, b.plugin_path, e.what(), e.expected);
         }
+        spec.sampled = std::make_shared<const plugin::PluginSource>(library, read.written_path(), read.sample_rate_hz());
+        const std::string name = controller_name(spec.kind);
+        if (scenario) {
+            // create() once with these gains: a refusal is bad input, found before any run.
+            std::vector<std::string> keys;
+            for (const GainSpec& g : controller_entry(spec.kind).gains) keys.push_back(g.name);
+            const long steps = *control_period_steps(scenario->steps_per_second, read.sample_rate_hz());
+            try {
+                spec.sampled->create(name, sampled_design(*scenario, steps), keys, spec.gains);
+            } catch (const ControllerFailure& e) {
+                json::fail_at(b.file, b.block_path, e.what(), "gains and a design the plugin accepts");
+            }
+        }
+        plugin::notify_loaded(name, *library);
     }
-    plugin::notify_loaded(name, *library);
-    return spec;
 }
 
 json::Json plugin_controller_to_json(const ControllerSpec& spec, bool absolute_path) {
-    const auto& source = dynamic_cast<const plugin::PluginSource&>(*spec.sampled);
+    const auto* plugin = dynamic_cast<const plugin::PluginSource*>(spec.sampled.get());
+    if (!plugin)
+        throw std::logic_error(std::string(controller_name(spec.kind)) + " is a " + spec.sampled->origin() +
+                               ": it has no scenario-file form");
+    const auto& source = *plugin;
     const ControllerEntry& e = controller_entry(spec.kind);
     json::Json j;
-    j["plugin"] = absolute_path ? source.library().path.string() : source.written_path();
+    j["plugin"] = absolute_path ? std::filesystem::absolute(source.file()).lexically_normal().string() : source.written_path();
     j["sample_rate_hz"] = source.sample_rate_hz();
     json::Json gains = json::Json::object();
     for (std::size_t i = 0; i < e.gains.size(); ++i) {

@@ -13,12 +13,27 @@ namespace stickslip {
 /// True for a block that names a plugin (the loader then reads it here).
 bool is_plugin_block(const json::Object& block);
 
-/// Reads the block of user controller `name`. With `scenario` (its solver step, design data and
-/// torque limit known) the rate is checked against the step and the plugin's create() is tried
-/// with the gains, so that a refusal costs nothing; a gain-set file read on its own only loads
-/// the plugin. InputError naming the file and JSON path: a bad name, a missing file, a missing
-/// symbol, another ABI version, a rate that does not fit the step, the plugin's own message.
-ControllerSpec read_plugin_controller(json::Object& block, const std::string& name, const Scenario* scenario);
+/// Where a plugin block is, for the refusals found when its library is opened.
+struct PluginBlock {
+    std::size_t index = 0;    ///< of its spec in the list being read
+    std::string file;         ///< the file naming it
+    std::string block_path;   ///< "$.controllers.my-law"
+    std::string plugin_path;  ///< "$.controllers.my-law.plugin"
+};
+
+/// Reads the block of user controller `name`, its library not opened yet (the spec's source
+/// is an unopened PluginSource); appends where it is to `blocks`. With `scenario` (its step
+/// known) the rate is checked against the step. InputError naming the file and JSON path: a
+/// bad name, a key, a gain, a rate that does not fit the step.
+ControllerSpec read_plugin_controller(json::Object& block, const std::string& name, const Scenario* scenario,
+                                      std::size_t index, std::vector<PluginBlock>& blocks);
+
+/// Opens the libraries of `blocks` in `specs` once the whole file is checked, so no code of the
+/// user's runs for a file that is refused. With `scenario` (design data and torque limit known)
+/// each plugin's create() is tried with its gains, so that its refusal costs nothing too.
+/// InputError at the block's path: a missing file, a library that does not load, a missing
+/// symbol, another ABI version, the plugin's own message.
+void open_plugins(std::vector<ControllerSpec>& specs, const std::vector<PluginBlock>& blocks, const Scenario* scenario);
 
 /// The block as read_plugin_controller reads it back: "plugin" as written, or with
 /// `absolute_path` the plugin's absolute path (for a file written elsewhere, e.g. by tune).

@@ -14,6 +14,12 @@ RunOutcome run_job(const MapSpec& spec, std::size_t job) {
     } catch (const SimulationError& e) {
         out.diverged_at_s = e.time_s;
         out.error = e.what();
+    } catch (const ControllerFailure& e) {
+        // A plugin refusing the cell's gains (gain_scale) is that cell's outcome; a law failing
+        // mid-run stops the map.
+        if (!e.refused_to_start) throw;
+        out.diverged_at_s = 0.0;
+        out.error = e.what();
     }
     return out;
 }

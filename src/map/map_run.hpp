@@ -11,7 +11,8 @@
 
 namespace stickslip::map {
 
-/// One run of the map: its metrics, or the time it diverged (a result, not a failure).
+/// One run of the map: its metrics, or the time it diverged (a result, not a failure); a plugin
+/// that refuses the cell's gains is recorded the same way, at t = 0, with its message.
 struct RunOutcome {
     std::optional<Metrics> metrics;       ///< nullopt when the run diverged
     std::optional<double> diverged_at_s;  ///< s

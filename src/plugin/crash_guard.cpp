@@ -5,11 +5,12 @@
 
 #include <cstring>
 #include <mutex>
+#include <vector>
 
 namespace stickslip::plugin {
 namespace {
 
-constexpr int kFaults[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL};
+constexpr int kFaults[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 struct sigaction previous_actions[sizeof kFaults / sizeof kFaults[0]];
 thread_local const CallSite* current = nullptr;
 
@@ -39,6 +40,7 @@ const char* fault_name(int sig) {
         case SIGSEGV: return "SIGSEGV, invalid memory access";
         case SIGBUS: return "SIGBUS, bad memory access";
         case SIGFPE: return "SIGFPE, arithmetic fault";
+        case SIGABRT: return "SIGABRT, it called abort()";
         default: return "SIGILL, illegal instruction";
     }
 }
@@ -83,8 +85,28 @@ void install_crash_guard() {
     });
 }
 
+namespace {
+
+/// An alternate signal stack for this thread, so that a plugin that overflows its stack still
+/// gets its message. A stack the thread has already (Python's faulthandler) is kept.
+void ensure_signal_stack() {
+    thread_local bool ready = false;
+    if (ready) return;
+    ready = true;
+    stack_t old{};
+    if (::sigaltstack(nullptr, &old) == 0 && !(old.ss_flags & SS_DISABLE)) return;
+    thread_local std::vector<char> memory(64 * 1024);
+    stack_t alt{};
+    alt.ss_sp = memory.data();
+    alt.ss_size = memory.size();
+    ::sigaltstack(&alt, nullptr);
+}
+
+}  // namespace
+
 namespace detail {
 const CallSite* enter(const CallSite* site) {
+    ensure_signal_stack();
     const CallSite* previous = current;
     current = site;
     return previous;

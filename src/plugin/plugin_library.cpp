@@ -1,6 +1,11 @@
 #include "plugin/plugin_library.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cstdio>
 #include <map>
@@ -29,16 +34,10 @@ Loaded& loaded() {
     return l;
 }
 
-const char* kBuild = "cc -O2 -shared -fPIC law.c -o law.so, with stickslip/controller_plugin.h";
+const char* kBuild = "cc -O2 -shared -fPIC -I<stickslip>/src/include law.c -o law.so -lm";
 
-std::shared_ptr<const Library> open(const fs::path& path, const std::string& sha) {
-    // RTLD_LOCAL: two plugins may define the same helper names without meeting.
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-        const char* why = ::dlerror();
-        throw LoadError("cannot load plugin " + path.string() + ": " + (why ? why : "dlopen failed"),
-                        std::string("a shared library built for this machine (") + kBuild + ")");
-    }
+/// The entry of an opened library, checked: symbol, ABI version, functions.
+std::shared_ptr<const Library> checked(void* handle, const fs::path& path, const std::string& sha) {
     using Entry = const stickslip_controller_v1* (*)();
     const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "stickslip_controller_v1_entry"));
     if (!entry)
@@ -68,6 +67,24 @@ std::shared_ptr<const Library> open(const fs::path& path, const std::string& sha
     return lib;
 }
 
+std::shared_ptr<const Library> open(const fs::path& path, const std::string& opened_as, const std::string& sha) {
+    // RTLD_LOCAL: two plugins may define the same helper names without meeting. The library's
+    // constructors run here: under the guard too.
+    void* handle = guarded_call("constructors (while loading)", path.string(), 0.0,
+                                [&] { return ::dlopen(opened_as.c_str(), RTLD_NOW | RTLD_LOCAL); });
+    if (!handle) {
+        const char* why = ::dlerror();
+        throw LoadError("cannot load plugin " + path.string() + ": " + (why ? why : "dlopen failed"),
+                        std::string("a shared library built for this machine (") + kBuild + ")");
+    }
+    try {
+        return checked(handle, path, sha);
+    } catch (...) {
+        ::dlclose(handle);  // refused: its name /proc/self/fd/N must not outlive its descriptor
+        throw;
+    }
+}
+
 }  // namespace
 
 std::shared_ptr<const Library> load_library(const fs::path& file) {
@@ -78,9 +95,23 @@ std::shared_ptr<const Library> load_library(const fs::path& file) {
         throw LoadError("plugin " + file.string() + " is not a regular file", "the path of a plugin (.so)");
     const fs::path path = fs::canonical(file, ec);
     if (ec) throw LoadError("cannot resolve plugin path " + file.string() + ": " + ec.message(), "a readable file");
+    // The bytes hashed are the bytes loaded: one open file for both, so a rebuild in between
+    // cannot make the recorded SHA-256 another file's. The descriptor stays open with the
+    // library (never closed): the loader knows a library by its name, /proc/self/fd/N, and a
+    // reused N would name another plugin.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw LoadError("cannot open plugin " + path.string() + ": " + std::strerror(errno), "a readable file");
+    struct CloseUnlessKept {
+        int fd;
+        bool keep = false;
+        ~CloseUnlessKept() {
+            if (!keep) ::close(fd);
+        }
+    } descriptor{fd};
+    const std::string opened_as = "/proc/self/fd/" + std::to_string(fd);
     std::string sha;
     try {
-        sha = sha256_file(path);
+        sha = sha256_file(opened_as);
     } catch (const std::exception& e) {
         throw LoadError(std::string("plugin: ") + e.what(), "a readable file");
     }
@@ -95,7 +126,8 @@ std::shared_ptr<const Library> load_library(const fs::path& file) {
         return it->second;
     }
     install_crash_guard();
-    auto lib = open(path, sha);
+    auto lib = open(path, opened_as, sha);
+    descriptor.keep = true;
     l.libraries.emplace(path, lib);
     return lib;
 }

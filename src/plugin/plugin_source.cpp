@@ -2,11 +2,26 @@
 
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "plugin/crash_guard.hpp"
 
 namespace stickslip::plugin {
 namespace {
+
+/// fn() under the crash guard; a C++ exception thrown across the C ABI (a plugin written in
+/// C++ that lets its own escape) stops the run with a message instead of terminating.
+template <class Fn>
+auto call(const CallSite& site, Fn&& fn) {
+    try {
+        return guarded(site, fn);
+    } catch (...) {
+        throw ControllerFailure(*site.controller + ": the plugin's " + site.function + " threw a C++ exception at t = " +
+                                    std::to_string(site.t_s) + " s (plugin " + *site.path +
+                                    "); a plugin must catch its own exceptions",
+                                site.t_s);
+    }
+}
 
 class PluginLaw final : public SampledLaw {
 public:
@@ -19,22 +34,29 @@ public:
         for (std::size_t i = 0; i < keys_.size() && i < gains.size(); ++i) list.push_back({keys_[i].c_str(), gains[i]});
         char err[512] = "";
         const CallSite site{"create", &name_, &path_, 0.0};
-        self_ = guarded(site, [&] { return library_->entry->create(&design, list.data(), list.size(), err, sizeof err); });
+        self_ = call(site, [&] { return library_->entry->create(&design, list.data(), list.size(), err, sizeof err); });
         err[sizeof err - 1] = '\0';
-        if (!self_)
-            throw ControllerFailure(name_ + ": plugin " + path_ + " refused to start: " +
-                                        (err[0] ? std::string(err) : std::string("create returned NULL with no message")),
-                                    0.0);
+        if (!self_) {
+            ControllerFailure refused(
+                name_ + ": plugin " + path_ + " refused to start: " +
+                    (err[0] ? std::string(err) : std::string("create returned NULL with no message")),
+                0.0);
+            refused.refused_to_start = true;
+            throw refused;
+        }
     }
     ~PluginLaw() override {
         const CallSite site{"destroy", &name_, &path_, last_t_};
-        guarded(site, [&] { library_->entry->destroy(self_); });
+        try {
+            call(site, [&] { library_->entry->destroy(self_); });
+        } catch (const ControllerFailure&) {  // nothing to stop any more: the run is over
+        }
     }
     double step(const stickslip_measurement& m) override {
         last_t_ = m.t_s;
         const CallSite site{"step", &name_, &path_, m.t_s};
         double torque = 0.0;
-        const int status = guarded(site, [&] { return library_->entry->step(self_, &m, &torque); });
+        const int status = call(site, [&] { return library_->entry->step(self_, &m, &torque); });
         if (status != 0) {
             char message[160];
             std::snprintf(message, sizeof message, "the plugin's step returned %d at t = %.4f s; the run stopped",
@@ -55,25 +77,35 @@ private:
 }  // namespace
 
 PluginSource::PluginSource(std::shared_ptr<const Library> library, std::string written, double rate)
-    : library_(std::move(library)), written_(std::move(written)), rate_(rate) {}
+    : library_(std::move(library)), file_(library_->path), written_(std::move(written)), rate_(rate) {}
+
+PluginSource::PluginSource(std::filesystem::path file, std::string written, double rate)
+    : file_(std::move(file)), written_(std::move(written)), rate_(rate) {}
 
 std::string PluginSource::origin() const {
+    if (!opened()) return "plugin " + written_ + " (not opened)";
     return "plugin " + library_->path.filename().string() + " (sha256 " + library_->sha256.substr(0, 12) + "...)";
 }
 
 std::string PluginSource::identity() const {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.17g", rate_);
+    if (!opened()) return "plugin file:" + file_.string() + "@" + rate;
     return "plugin:" + library_->path.string() + ":" + library_->sha256 + "@" + rate;
 }
 
 std::vector<std::pair<std::string, std::string>> PluginSource::provenance() const {
+    if (!opened()) return {{"plugin", file_.string()}};
     return {{"plugin", library_->path.string()}, {"sha256", library_->sha256}};
 }
 
 std::unique_ptr<SampledLaw> PluginSource::create(const std::string& name, const stickslip_design& design,
                                                  const std::vector<std::string>& keys,
                                                  const std::vector<double>& gains) const {
+    if (!opened()) throw ControllerFailure(name + ": plugin " + written_ + " was read but not opened", 0.0);
+    if (keys.size() != gains.size())
+        throw std::logic_error(name + ": " + std::to_string(keys.size()) + " gain names for " +
+                               std::to_string(gains.size()) + " gains");
     return std::make_unique<PluginLaw>(library_, name, design, keys, gains);
 }
 

@@ -18,8 +18,10 @@ endif()
 set(package_dir ${PROJECT_BINARY_DIR}/python/stickslip)
 # The executable's pieces the drawing modules call (cli/common.cpp) and the module loader,
 # compiled with default visibility: the modules bind to them as to the executable's.
+# render/frame_size.cpp: the size check, which needs no GL, before any run.
 add_library(stickslip_python_cli OBJECT ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
-            ${PROJECT_SOURCE_DIR}/src/cli/flag_values.cpp ${PROJECT_SOURCE_DIR}/src/cli/draw_loader.cpp)
+            ${PROJECT_SOURCE_DIR}/src/cli/flag_values.cpp ${PROJECT_SOURCE_DIR}/src/cli/draw_loader.cpp
+            ${PROJECT_SOURCE_DIR}/src/render/frame_size.cpp)
 set_target_properties(stickslip_python_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(stickslip_python_cli PRIVATE stickslip_io stickslip_run CLI11::CLI11)
 target_compile_definitions(stickslip_python_cli PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}"

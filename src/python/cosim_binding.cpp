@@ -21,7 +21,9 @@ returns the Measurement at its end: the fields a controller reads. The observer 
 every run. sim.state gives the true states; sim.design the design data.)")
         .def(py::init([](const PyScenario& s, double rate) { return std::make_unique<CoSimulation>(s.scenario, rate); }),
              "scenario"_a, "sample_rate_hz"_a = 100.0,
-             "InputError (a ValueError) when 1 / sample_rate_hz is not a whole number of solver steps.")
+             "The scenario's plant at its initial state, t = 0 s, to be stepped every 1 / sample_rate_hz s (a "
+             "whole number of the scenario's solver steps, else InputError, a ValueError). The scenario's "
+             "controllers are not run: the torque comes from step().")
         .def("step", &CoSimulation::step, "torque_Nm"_a,
              "Holds torque_Nm (N m) for one sample period; returns the Measurement at its end. SimulationError "
              "when the plant diverges.")

@@ -39,6 +39,18 @@ std::string size_text(const std::pair<int, int>& size) {
     return std::to_string(size.first) + "x" + std::to_string(size.second);
 }
 
+/// The size and time checked before anything is run or allocated (InputError).
+void check_request(const PyScenario& s, std::pair<int, int> size, std::optional<double> time_s) {
+    try {
+        render::check_frame_size(size.first, size.second);
+    } catch (const InputError& e) {
+        throw InputError("size=(" + std::to_string(size.first) + ", " + std::to_string(size.second) + "): " + e.what());
+    }
+    if (time_s && !(*time_s >= 0.0 && *time_s <= s.scenario.duration_s))
+        throw InputError("time=" + std::to_string(*time_s) + ": expected a simulated time from 0 to " +
+                         std::to_string(s.scenario.duration_s) + " s");
+}
+
 /// The runs a view shows, made here (Python controllers need this process), one trace sample
 /// per step as `frame` and `video` make them.
 std::unique_ptr<cli::PreparedView> prepare(const PyScenario& s, py::object controllers,
@@ -80,6 +92,7 @@ void bind_draw(py::module_& m) {
         "frame",
         [](const PyScenario& s, double time_s, py::object controllers, std::optional<std::string> controller, bool quad,
            std::pair<int, int> size) {
+            check_request(s, size, time_s);
             prepare_modules();
             cli::FrameArgs args;
             args.view.size = size_text(size);
@@ -101,6 +114,7 @@ void bind_draw(py::module_& m) {
         [](const PyScenario& s, const std::filesystem::path& out, py::object controllers,
            std::optional<std::string> controller, bool quad, std::pair<int, int> size, int fps, int crf,
            const std::string& preset, double speed, int threads) {
+            check_request(s, size, std::nullopt);
             prepare_modules();
             cli::VideoArgs args;
             args.view.size = size_text(size);
@@ -130,6 +144,7 @@ void bind_draw(py::module_& m) {
             // Python controllers: checked against each scenario's step by the report itself.
             std::vector<ControllerSpec> more;
             if (!controllers.is_none()) {
+                require_reset(controllers, "a report runs it on every scenario");
                 if (!py::isinstance<py::dict>(controllers))
                     throw py::type_error("controllers: expected a dict {name: Python controller}");
                 for (const auto& [key, law] : controllers.cast<py::dict>()) {

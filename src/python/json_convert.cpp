@@ -15,12 +15,12 @@ py::object to_python(const nlohmann::ordered_json& j) {
         case nlohmann::ordered_json::value_t::array: {
             py::list list;
             for (const auto& v : j) list.append(to_python(v));
-            return std::move(list);
+            return list;
         }
         case nlohmann::ordered_json::value_t::object: {
             py::dict dict;
             for (auto it = j.begin(); it != j.end(); ++it) dict[py::str(it.key())] = to_python(it.value());
-            return std::move(dict);
+            return dict;
         }
         default: return py::none();
     }

@@ -78,10 +78,8 @@ PYBIND11_MODULE(_stickslip, m) {
             // The controller's own exception, its type and traceback kept, with a note.
             char at[64];
             std::snprintf(at, sizeof at, "%.4f", e.time_s);
-            const std::string what = e.what();
-            const std::string name = what.substr(0, what.find(':'));
             if (py::hasattr(e.error.value(), "add_note"))
-                e.error.value().attr("add_note")("in stickslip controller '" + name + "' at t = " + at + " s");
+                e.error.value().attr("add_note")("in stickslip controller '" + e.controller + "' at t = " + at + " s");
             e.error.restore();
         } catch (const ControllerFailure& e) {
             py::object error = py::reinterpret_borrow<py::object>(controller_error.ptr())(e.what());

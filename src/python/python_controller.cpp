@@ -49,6 +49,21 @@ constexpr Field<stickslip_design> kDesignFields[] = {
 
 template <class S, std::size_t N>
 void bind_fields(py::class_<S>& c, const Field<S> (&fields)[N], const char* type_name) {
+    // Keywords only, every field 0 unless given: a law can be tried on made-up values.
+    c.def(py::init([&fields, type_name](const py::kwargs& values) {
+              S s{};
+              for (const auto& [key, value] : values) {
+                  const std::string name = py::str(key);
+                  const Field<S>* f = nullptr;
+                  for (const Field<S>& field : fields)
+                      if (name == field.name) f = &field;
+                  if (!f) throw py::type_error(std::string(type_name) + " has no field '" + name + "'");
+                  s.*(f->member) = value.template cast<double>();
+              }
+              return s;
+          }),
+          (std::string(type_name) + "(**fields): every field is 0 unless given, e.g. " + type_name + "(" +
+           fields[0].name + "=1.0)").c_str());
     for (const Field<S>& f : fields) c.def_readonly(f.name, f.member, f.doc);
     c.def("to_dict", [&fields](const S& s) {
         py::dict d;
@@ -109,7 +124,7 @@ public:
             // The message first: the error is moved into the exception after.
             const std::string message = name_ + ": the Python controller raised " + error_text(e) + " at t = " +
                                         time_text(m.t_s) + " s";
-            throw PythonControllerFailure(message, m.t_s, std::move(e));
+            throw PythonControllerFailure(name_, message, m.t_s, std::move(e));
         }
     }
 
@@ -142,7 +157,7 @@ public:
                 law_.attr("reset")(py::cast(design, py::return_value_policy::copy));
             } catch (py::error_already_set& e) {
                 const std::string message = name + ": the Python controller's reset(design) raised " + error_text(e);
-                throw PythonControllerFailure(message, 0.0, std::move(e));
+                throw PythonControllerFailure(name, message, 0.0, std::move(e));
             }
         }
         return std::make_unique<PythonLaw>(law_, name);
@@ -161,7 +176,15 @@ void check_name(const std::string& name) {
 }  // namespace
 
 bool is_python_controller(py::handle value) {
-    return !value.is_none() && !py::isinstance<py::dict>(value) && !py::isinstance<py::str>(value);
+    return PyCallable_Check(value.ptr()) || py::hasattr(value, "sample_rate_hz");
+}
+
+void require_reset(py::handle controllers, const std::string& why) {
+    if (!py::isinstance<py::dict>(controllers)) return;
+    for (const auto& [key, value] : controllers.cast<py::dict>())
+        if (is_python_controller(value) && !py::hasattr(value, "reset"))
+            throw py::type_error("controller '" + std::string(py::str(key)) + "': " + why +
+                                 " with the same object: give it reset(design), which starts each run afresh");
 }
 
 ControllerSpec python_controller(const std::string& name, py::handle law, std::optional<int> steps_per_second) {
@@ -172,8 +195,8 @@ ControllerSpec python_controller(const std::string& name, py::handle law, std::o
     if (!PyCallable_Check(law.ptr()))
         throw py::type_error("controller '" + name + "': a Python controller must be callable, law(m) -> torque in N m");
     const py::object rate_value = law.attr("sample_rate_hz");
-    const double rate = PyFloat_AsDouble(rate_value.ptr());
-    if (rate == -1.0 && PyErr_Occurred()) {
+    const double rate = py::isinstance<py::bool_>(rate_value) ? -1.0 : PyFloat_AsDouble(rate_value.ptr());
+    if ((rate == -1.0 && PyErr_Occurred()) || py::isinstance<py::bool_>(rate_value)) {
         PyErr_Clear();
         throw py::type_error("controller '" + name + "': sample_rate_hz must be a number in Hz, found " +
                              std::string(py::repr(rate_value)));
@@ -181,10 +204,7 @@ ControllerSpec python_controller(const std::string& name, py::handle law, std::o
     if (!(rate > 0.0) || !std::isfinite(rate))
         throw InputError("controller '" + name + "': sample_rate_hz = " + std::string(py::repr(rate_value)) +
                          " (expected a rate > 0 in Hz)");
-    if (steps_per_second && !steps_per_sample(*steps_per_second, rate)) {
-        const auto [what, expected] = sample_rate_problem(*steps_per_second, rate);
-        throw InputError("controller '" + name + "': " + what + " (expected " + expected + ")");
-    }
+    if (steps_per_second) checked_control_period_steps(*steps_per_second, rate, "controller '" + name + "'");
     return {user_controller(name, {}), {}, {},
             std::make_shared<const PythonSource>(py::reinterpret_borrow<py::object>(law), rate)};
 }
@@ -206,7 +226,10 @@ std::vector<ControllerSpec> resolve_controllers(const PyScenario& s, py::handle 
         for (const py::handle item : controllers) {
             if (!py::isinstance<py::str>(item))
                 throw py::type_error("controllers: a list holds names; give Python controllers in a dict, {name: law}");
-            out.push_back(from_scenario(item.cast<std::string>()));
+            const std::string name = item.cast<std::string>();
+            for (const ControllerSpec& c : out)
+                if (name == controller_name(c.kind)) throw InputError("controllers: '" + name + "' given twice");
+            out.push_back(from_scenario(name));
         }
         return out;
     }
@@ -215,8 +238,11 @@ std::vector<ControllerSpec> resolve_controllers(const PyScenario& s, py::handle 
                              "plugin block | Python controller}");
     // Blocks are read by the scenario loader, as if the scenario file had them.
     nlohmann::ordered_json blocks = nlohmann::ordered_json::object();
-    for (const auto& [key, value] : controllers.cast<py::dict>())
+    for (const auto& [key, value] : controllers.cast<py::dict>()) {
+        if (!py::isinstance<py::str>(key))
+            throw py::type_error("controllers: names must be strings, found " + std::string(py::repr(key)));
         if (py::isinstance<py::dict>(value)) blocks[key.cast<std::string>()] = to_json(value, "controllers." + key.cast<std::string>());
+    }
     std::vector<ControllerSpec> read;
     if (!blocks.empty()) {
         nlohmann::ordered_json j = scenario_to_json(scenario, true);
@@ -226,17 +252,17 @@ std::vector<ControllerSpec> resolve_controllers(const PyScenario& s, py::handle 
     }
     std::size_t next_read = 0;
     for (const auto& [key, value] : controllers.cast<py::dict>()) {
-        if (!py::isinstance<py::str>(key)) throw py::type_error("controllers: names must be strings");
         const std::string name = key.cast<std::string>();
         if (value.is_none())
             out.push_back(from_scenario(name));
         else if (py::isinstance<py::dict>(value))
             out.push_back(read.at(next_read++));
-        else if (py::isinstance<py::str>(value))
-            throw py::type_error("controllers['" + name + "']: expected None, a dict of gains, a plugin block or a "
-                                 "Python controller, found a str");
-        else
+        else if (is_python_controller(value))
             out.push_back(python_controller(name, value, scenario.steps_per_second));
+        else
+            throw py::type_error("controllers['" + name + "']: expected None (the scenario's), a dict (gains, or a "
+                                 "plugin block) or a Python controller (an object with sample_rate_hz and __call__), "
+                                 "found " + std::string(py::str(py::type::of(value).attr("__name__"))));
     }
     return out;
 }

@@ -16,8 +16,9 @@ namespace py = pybind11;
 /// A Python controller's exception, kept to be raised again at the Python boundary with a
 /// note naming the controller and the time.
 struct PythonControllerFailure : ControllerFailure {
-    PythonControllerFailure(const std::string& message, double time, py::error_already_set e)
-        : ControllerFailure(message, time), error(std::move(e)) {}
+    PythonControllerFailure(std::string name, const std::string& message, double time, py::error_already_set e)
+        : ControllerFailure(message, time), controller(std::move(name)), error(std::move(e)) {}
+    std::string controller;
     py::error_already_set error;
 };
 
@@ -26,7 +27,12 @@ struct PythonControllerFailure : ControllerFailure {
 /// (ValueError) for a rate that does not fit the step or a bad name.
 ControllerSpec python_controller(const std::string& name, py::handle law, std::optional<int> steps_per_second);
 
-/// True when `value` looks like a Python controller (not a dict, None or str).
+/// True when `value` is meant as a Python controller: callable, or with a sample_rate_hz.
 bool is_python_controller(py::handle value);
+
+/// TypeError unless every Python controller of `controllers` (a dict) has reset(design): a
+/// map or a report runs one object many times, and without reset its state would carry from
+/// run to run.
+void require_reset(py::handle controllers, const std::string& why);
 
 }  // namespace stickslip::python

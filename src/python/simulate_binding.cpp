@@ -33,7 +33,7 @@ py::array adopt(std::vector<T>&& values, std::vector<py::ssize_t> shape, const c
     return py::array(type, shape, strides, owned->data(), owner);
 }
 
-py::dict run_to_python(const Scenario& scenario, const ControllerSpec& spec, RunResult& run, bool nodes) {
+py::dict run_to_python(const ControllerSpec& spec, RunResult& run, bool nodes) {
     py::dict r;
     r["controller"] = controller_name(run.controller);
     r["gains"] = to_python(controller_gains_to_json(spec));
@@ -53,7 +53,6 @@ py::dict run_to_python(const Scenario& scenario, const ControllerSpec& spec, Run
         trace["element_torque"] = adopt(std::move(t.string.element_torque), {n, e});
     }
     r["trace"] = std::move(trace);
-    (void)scenario;
     return r;
 }
 
@@ -86,7 +85,7 @@ void bind_simulate(py::module_& m) {
                 runs = cli::run_controllers(s.scenario, specs, o);  // a Python law: one run at a time
             }
             py::list out;
-            for (std::size_t i = 0; i < runs.size(); ++i) out.append(run_to_python(s.scenario, specs[i], runs[i], nodes));
+            for (std::size_t i = 0; i < runs.size(); ++i) out.append(run_to_python(specs[i], runs[i], nodes));
             return out;
         },
         "scenario"_a, "controllers"_a = py::none(), "rate_hz"_a = py::none(), "nodes"_a = false);
@@ -106,6 +105,7 @@ void bind_simulate(py::module_& m) {
                 map = map::load_map(spec.cast<std::filesystem::path>());
             }
             if (!controllers.is_none()) {
+                require_reset(controllers, "a map runs it once per cell");
                 // Added to the map's controllers (a name it has already is replaced).
                 PyScenario base{map.base, map.scenario_file.string()};
                 for (const ControllerSpec& c : resolve_controllers(base, controllers)) {

@@ -19,11 +19,12 @@ struct CoSimulation::Engine {
     virtual PlantState state() const = 0;
     double time() const { return static_cast<double>(k) / scenario.steps_per_second; }
 
-    Engine(const Scenario& s, long every, double rate)
-        : scenario(s), steps_per_sample(every), period(1.0 / rate), design(sampled_design(s, rate)),
-          controller(user_controller("co-simulation", {})) {}
+    // The controller's kind: a user entry no user can name (not a-z 0-9 -), for messages.
+    Engine(const Scenario& s, long steps)
+        : scenario(s), period_steps(steps), period(static_cast<double>(steps) / s.steps_per_second),
+          design(sampled_design(s, steps)), controller(user_controller("(co-simulation)", {})) {}
     Scenario scenario;
-    long steps_per_sample;
+    long period_steps;
     double period;
     stickslip_design design;
     Controller controller;  // holds whatever torque step() writes into its memory
@@ -34,8 +35,8 @@ namespace {
 
 template <class Model>
 struct EngineOf final : CoSimulation::Engine {
-    EngineOf(const Scenario& s, long every, double rate)
-        : Engine(s, every, rate), observer(design_observer(s.plant, s.observer)),
+    EngineOf(const Scenario& s, long steps)
+        : Engine(s, steps), observer(design_observer(s.plant, s.observer)),
           dynamics(scenario, controller, observer.gains), stepper(dynamics),
           x(initial_state_of(dynamics, scenario.initial)), mode(stepper.initial_mode(0.0, x)) {}
 
@@ -45,7 +46,7 @@ struct EngineOf final : CoSimulation::Engine {
                              std::to_string(time()) + " s");
         x[memory_index(dynamics) + kHeldTorqueSlot] = torque;
         const double dt = 1.0 / scenario.steps_per_second;
-        for (long i = 0; i < steps_per_sample; ++i) {
+        for (long i = 0; i < period_steps; ++i) {
             stepper.step(time(), dt, x, mode);
             ++k;
             check_state(x, x[0], dynamics.bit_speed(x), dynamics.top_torque(time(), x), time(), controller.kind());
@@ -53,7 +54,7 @@ struct EngineOf final : CoSimulation::Engine {
         return measurement();
     }
     stickslip_measurement measurement() const override {
-        return measurement_of(dynamics, time(), x, period, scenario.plant.W_ob);
+        return measurement_of(dynamics, time(), x, period);
     }
     PlantState state() const override {
         const Sample v = sample_of(dynamics, x);
@@ -78,15 +79,11 @@ struct EngineOf final : CoSimulation::Engine {
 }  // namespace
 
 CoSimulation::CoSimulation(const Scenario& s, double rate) {
-    const auto every = steps_per_sample(s.steps_per_second, rate);
-    if (!every) {
-        const auto [what, expected] = sample_rate_problem(s.steps_per_second, rate);
-        throw InputError(what + " (expected " + expected + ")");
-    }
+    const long steps = checked_control_period_steps(s.steps_per_second, rate, "co-simulation");
     if (s.string)
-        engine_ = std::make_unique<EngineOf<StringDynamics>>(s, *every, rate);
+        engine_ = std::make_unique<EngineOf<StringDynamics>>(s, steps);
     else
-        engine_ = std::make_unique<EngineOf<Dynamics>>(s, *every, rate);
+        engine_ = std::make_unique<EngineOf<Dynamics>>(s, steps);
 }
 
 CoSimulation::~CoSimulation() = default;

@@ -29,16 +29,10 @@ Controller::Controller(const ControllerSpec& spec, const Scenario& scenario) : k
         throw std::invalid_argument("controller " + e.name + (spec.sampled ? ": a built-in kind given a sampled law"
                                                                              : ": a user controller without its law"));
     if (!spec.sampled) return;
-    const double rate = spec.sampled->sample_rate_hz();
-    const auto per = stickslip::steps_per_sample(scenario.steps_per_second, rate);
-    if (!per) {
-        const auto [what, expected] = sample_rate_problem(scenario.steps_per_second, rate);
-        throw InputError(e.name + ": " + what + " (expected " + expected + ")");
-    }
-    steps_per_sample_ = *per;
+    period_steps_ = checked_control_period_steps(scenario.steps_per_second, spec.sampled->sample_rate_hz(), e.name);
     std::vector<std::string> keys;
     for (const GainSpec& g : e.gains) keys.push_back(g.name);
-    sampled_ = spec.sampled->create(e.name, sampled_design(scenario, rate), keys, spec.gains);
+    sampled_ = spec.sampled->create(e.name, sampled_design(scenario, period_steps_), keys, spec.gains);
 }
 
 Controller::Controller(ControllerKind kind) : kind_(kind), memory_slots_(kHeldTorqueSlot + 1), law_(held_torque_law()) {}

@@ -60,8 +60,8 @@ public:
     /// kHeldTorqueSlot (co-simulation: the torque comes from outside).
     explicit Controller(ControllerKind kind);
     ControllerKind kind() const { return kind_; }
-    /// Solver steps per sample of a sampled controller; 0 for a continuous law.
-    long steps_per_sample() const { return steps_per_sample_; }
+    /// Solver steps per control period of a sampled controller; 0 for a continuous law.
+    long period_steps() const { return period_steps_; }
     /// The sampled law's torque for the measurements of t_k, N m; ControllerFailure when the
     /// law fails or the torque is not finite.
     double sample(const stickslip_measurement& m);
@@ -79,7 +79,7 @@ private:
     ControllerKind kind_;
     int memory_slots_ = 0;
     std::shared_ptr<const ControlLaw> law_;
-    long steps_per_sample_ = 0;
+    long period_steps_ = 0;
     std::unique_ptr<SampledLaw> sampled_;
 };
 

@@ -52,9 +52,7 @@ constexpr std::size_t kMaxUserControllers = 4096;
 struct UserEntries {
     std::mutex writing;
     std::array<std::unique_ptr<const ControllerEntry>, kMaxUserControllers> entries;
-    std::array<std::vector<UserGain>, kMaxUserControllers> gains;
     std::atomic<std::size_t> count{0};
-    std::vector<std::string> names;  // distinct names in first-use order: their colours
 };
 
 UserEntries& user_entries() {
@@ -63,19 +61,33 @@ UserEntries& user_entries() {
 }
 
 // Told apart from the built-in colours and from each other.
-constexpr std::uint32_t kUserColours[] = {0xE8590C, 0x2F5FD0, 0x8D5A2B, 0xC2185B, 0x2E7D32, 0x6A1B9A, 0x455A64, 0xF06292};
+constexpr std::uint32_t kUserColours[] = {0xE8590C, 0x2F5FD0, 0x8D5A2B, 0xC2185B, 0x2E7D32,
+                                          0x6A1B9A, 0x455A64, 0xF06292, 0x00897B, 0xAFB42B};
 
-ControllerEntry user_entry(const std::string& name, const std::vector<UserGain>& gains, std::size_t name_ordinal) {
+/// A colour of its own from the name alone, so that it is the same in every process whatever
+/// ran before (a Python session's pictures do not depend on its history).
+std::uint32_t user_colour(const std::string& name) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (const unsigned char ch : name) h = (h ^ ch) * 0x100000001b3ull;
+    return kUserColours[h % std::size(kUserColours)];
+}
+
+std::vector<UserGain> gains_of(const ControllerEntry& e) {
+    std::vector<UserGain> gains;
+    for (const GainSpec& g : e.gains) gains.push_back({g.name, g.scaled, g.tune});
+    return gains;
+}
+
+ControllerEntry user_entry(const std::string& name, const std::vector<UserGain>& gains) {
     ControllerEntry e;
     e.name = name;
     e.display_name = name;
-    e.color_rgb = kUserColours[name_ordinal % std::size(kUserColours)];
+    e.color_rgb = user_colour(name);
     e.blurb = "Your controller: a sampled law, its torque held between samples.";
     e.measures = "top-drive speed, pipe torque and the observer, sampled";
-    for (const UserGain& g : gains) {
-        GainSpec s{g.name, "", false, 0.0, g.scaled, g.tune, g.name, "", 0};
-        e.gains.push_back(s);
-    }
+    for (const UserGain& g : gains)
+        e.gains.push_back({.name = g.name, .unit = "", .positive = false, .default_value = std::nullopt,
+                           .scaled = g.scaled, .tune = g.tune, .symbol = g.name, .display_unit = "", .cover_line = 0});
     e.memory = {{kHeldTorqueSlot, "held_torque", "N m"}};
     e.make_law = [](const ControllerSpec&, const Scenario&) { return held_torque_law(); };
     return e;
@@ -87,15 +99,12 @@ ControllerKind user_controller(const std::string& name, const std::vector<UserGa
     std::lock_guard lock(u.writing);
     const std::size_t n = u.count.load(std::memory_order_relaxed);
     for (std::size_t i = n; i-- > 0;)
-        if (u.entries[i]->name == name && u.gains[i] == gains)
+        if (u.entries[i]->name == name && gains_of(*u.entries[i]) == gains)
             return ControllerKind(static_cast<int>(controller_registry().size() + i));
     if (n == kMaxUserControllers)
-        throw std::length_error("more than " + std::to_string(kMaxUserControllers) + " user controllers registered");
-    std::size_t ordinal = 0;
-    while (ordinal < u.names.size() && u.names[ordinal] != name) ++ordinal;
-    if (ordinal == u.names.size()) u.names.push_back(name);
-    u.gains[n] = gains;
-    u.entries[n] = std::make_unique<const ControllerEntry>(user_entry(name, gains, ordinal));
+        throw RuntimeFailure("more than " + std::to_string(kMaxUserControllers) +
+                             " different user controllers in one process (names and gain lists)");
+    u.entries[n] = std::make_unique<const ControllerEntry>(user_entry(name, gains));
     u.count.store(n + 1, std::memory_order_release);
     return ControllerKind(static_cast<int>(controller_registry().size() + n));
 }

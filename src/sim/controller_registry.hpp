@@ -120,8 +120,9 @@ struct UserGain {
 /// The kind of the user controller `name` (a sampled law: a plugin, a Python object) with
 /// these gains. Registered on first use; the same name and gains give the same kind again,
 /// other gains a new kind that the name then stands for. Its entry has the name as display
-/// name, a colour of its own, the held torque as memory, and runs the law of the spec's
-/// SampledSource. Thread-safe. std::length_error past 4096 registrations.
+/// name, a colour from the name, the held torque as memory, and runs the law of the spec's
+/// SampledSource (the law is the spec's, not the kind's: two scenarios may give one name
+/// different laws). Thread-safe. RuntimeFailure past 4096 registrations.
 ControllerKind user_controller(const std::string& name, const std::vector<UserGain>& gains);
 /// True for a kind made by user_controller.
 bool is_user_controller(ControllerKind kind);

@@ -9,13 +9,12 @@ namespace stickslip {
 
 Dynamics::Dynamics(const Scenario& s, const Controller& controller, const std::array<double, 4>& gains)
     : plant_(s.plant),
-      stribeck_(s.plant),
       inv_J_r_(1.0 / s.plant.J_r),
       inv_J_b_(1.0 / s.plant.J_b),
       controller_(controller),
       gains_(gains),
       drive_(s),
-      breakaway_(breakaway_torque(s.plant)) {
+      bit_(s) {
     if (controller.memory_slots() > kStateMemorySlots)
         throw std::invalid_argument(std::string("controller ") + controller_name(controller.kind()) + " uses " +
                                     std::to_string(controller.memory_slots()) + " memory slots, the state holds " +
@@ -26,7 +25,11 @@ TopDrive::TopDrive(const Scenario& s)
     : open_loop_(s.drive.open_loop),
       omega_target_(s.drive.open_loop ? 0.0 : s.drive.omega_ref),
       ramp_s_(s.drive.ramp_s),
+      schedule_(s.drive.omega_ref_schedule),
       torque_limit_(s.torque_limit_Nm.value_or(std::numeric_limits<double>::infinity())) {}
+
+BitContact::BitContact(const Scenario& s)
+    : plant_(s.plant), stribeck_(s.plant), breakaway_(breakaway_torque(s.plant)), schedule_(s.W_ob_schedule) {}
 
 Reference Dynamics::reference(double t) const { return drive_.reference(t); }
 
@@ -49,7 +52,7 @@ Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
     q.unclamped = controller_.torque(control_input(t, x), memory_of(x));
     q.top = drive_.clamp(q.unclamped);
     q.resisted = string_torque(p, x[kOmegaR], x[kOmegaB], x[kTwist]) - p.c_b * x[kOmegaB];
-    q.friction = mode.stuck ? q.resisted : mode.direction * stribeck_(x[kOmegaB]);
+    q.friction = mode.stuck ? q.resisted : mode.direction * bit_.kinetic_friction(t, x[kOmegaB]);
     return q;
 }
 
@@ -68,7 +71,7 @@ void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) c
 
     const double w_r = x[kOmegaR], w_b = x[kOmegaB];
     const double carried = string_torque(p, w_r, w_b, x[kTwist]);
-    const double friction = mode.stuck ? carried - p.c_b * w_b : mode.direction * stribeck_(w_b);
+    const double friction = mode.stuck ? carried - p.c_b * w_b : mode.direction * bit_.kinetic_friction(t, w_b);
 
     dx[kOmegaR] = (top - p.c_r * w_r - carried) * inv_J_r_;
     dx[kOmegaB] = mode.stuck ? 0.0 : (carried - p.c_b * w_b - friction) * inv_J_b_;

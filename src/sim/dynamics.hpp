@@ -47,12 +47,14 @@ struct Reference {
     double rate = 0.0;   ///< rad/s²
 };
 
-/// What every plant model shares: the speed reference and the top-drive torque limit.
+/// What every plant model shares at the top: the speed reference (a step, a ramp or a
+/// schedule) and the top-drive torque limit.
 class TopDrive {
 public:
     explicit TopDrive(const Scenario& s);
     Reference reference(double t) const {
         if (open_loop_) return {};
+        if (!schedule_.empty()) return {schedule_.at(t), schedule_.slope(t)};
         if (ramp_s_ > 0.0 && t < ramp_s_) return {omega_target_ * t / ramp_s_, omega_target_ / ramp_s_};
         return {omega_target_, 0.0};
     }
@@ -63,7 +65,32 @@ public:
 private:
     bool open_loop_;
     double omega_target_, ramp_s_;
+    Schedule schedule_;
     double torque_limit_;  // +inf when none
+};
+
+/// What every plant model shares at the bit: the weight on bit (constant, or a schedule: off
+/// bottom at 0, tagging bottom, building weight), the Karnopp break-away torque mu_sb W_ob R_b
+/// it gives and the Stribeck friction. At W_ob = 0 the bit feels no friction.
+class BitContact {
+public:
+    explicit BitContact(const Scenario& s);
+    /// N
+    double weight_on_bit(double t) const { return schedule_.empty() ? plant_.W_ob : schedule_.at(t); }
+    /// T_sb(t), N m
+    double breakaway(double t) const {
+        return schedule_.empty() ? breakaway_ : plant_.mu_sb * schedule_.at(t) * plant_.R_b;
+    }
+    /// Kinetic friction torque magnitude mu_b(|w|) W_ob(t) R_b, N m.
+    double kinetic_friction(double t, double bit_speed) const {
+        return schedule_.empty() ? stribeck_(bit_speed) : StribeckCurve(plant_, schedule_.at(t))(bit_speed);
+    }
+
+private:
+    PlantParams plant_;
+    StribeckCurve stribeck_;
+    double breakaway_;
+    Schedule schedule_;  // empty: plant_.W_ob throughout
 };
 
 /// The observer estimate held in the state from index `first` on.
@@ -101,7 +128,8 @@ public:
     double top_torque(double t, const State& x) const;
     void rates(double t, const State& x, const BitMode& mode, State& dx) const;
     const PlantParams& plant() const { return plant_; }
-    double breakaway() const { return breakaway_; }
+    double weight_on_bit(double t) const { return bit_.weight_on_bit(t); }
+    double breakaway(double t) const { return bit_.breakaway(t); }
     double stick_band() const { return plant_.D_v; }
     double bit_speed(const State& x) const { return x[kOmegaB]; }
     /// T_eb = T_t - c_b w_b: what the friction must hold, N m.
@@ -115,12 +143,11 @@ public:
 
 private:
     PlantParams plant_;
-    StribeckCurve stribeck_;
     double inv_J_r_, inv_J_b_;  // the inner loop multiplies instead of dividing
     const Controller& controller_;
     std::array<double, 4> gains_;
     TopDrive drive_;
-    double breakaway_;
+    BitContact bit_;
 };
 
 }  // namespace stickslip

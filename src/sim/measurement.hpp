@@ -7,13 +7,14 @@
 namespace stickslip {
 
 /// The measurements at t of state x. `period_s` is the sample period; the top torque is
-/// the one held over the period that ends at t.
+/// the one held over the period that ends at t; the weight on bit is its value at t (as the
+/// surface measures it: a schedule's).
 template <class Model>
 stickslip_measurement measurement_of(const Model& dynamics, double t, const typename Model::State& x,
-                                     double period_s, double W_ob_N) {
+                                     double period_s) {
     const ControlInput in = dynamics.control_input(t, x);
     return {t, period_s, in.omega_ref, in.omega_ref_rate, in.omega_r, in.pipe_torque, dynamics.top_torque(t, x),
-            W_ob_N, in.estimate.omega_b, in.estimate.friction};
+            dynamics.weight_on_bit(t), in.estimate.omega_b, in.estimate.friction};
 }
 
 }  // namespace stickslip

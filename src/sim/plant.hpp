@@ -29,8 +29,10 @@ double breakaway_torque(const PlantParams& p);
 
 /// The Stribeck curve with its constants folded, for the integrator's inner loop.
 struct StribeckCurve {
-    explicit StribeckCurve(const PlantParams& p)
-        : coulomb(p.mu_cb * p.W_ob * p.R_b), drop((p.mu_sb - p.mu_cb) * p.W_ob * p.R_b), decay(p.gamma_b / p.v_f) {}
+    explicit StribeckCurve(const PlantParams& p) : StribeckCurve(p, p.W_ob) {}
+    /// The same at weight on bit W_ob, N.
+    StribeckCurve(const PlantParams& p, double W_ob)
+        : coulomb(p.mu_cb * W_ob * p.R_b), drop((p.mu_sb - p.mu_cb) * W_ob * p.R_b), decay(p.gamma_b / p.v_f) {}
     /// Kinetic friction torque magnitude mu_b(|w|) W_ob R_b, N m.
     double operator()(double bit_speed) const {
         return coulomb + drop * portable_exp_nonpositive(-decay * std::abs(bit_speed));

@@ -24,6 +24,9 @@ namespace stickslip {
 struct ControllerFailure : RuntimeFailure {
     ControllerFailure(const std::string& message, double time) : RuntimeFailure(message), time_s(time) {}
     double time_s;  ///< simulated time of the failing sample, s
+    /// The law refused the gains it was started with (a plugin's create returned NULL): a
+    /// map's cell or a tune candidate with gains out of the law's range, not a failed run.
+    bool refused_to_start = false;
 };
 
 /// One run's instance of a sampled law.
@@ -60,18 +63,21 @@ public:
 /// The memory slot that holds the torque of the current sample period, N m.
 inline constexpr int kHeldTorqueSlot = 0;
 
-/// The design data a sampled law gets at the start of a run at `sample_rate_hz`: the
-/// scenario's design model, ζ and f_c on a string plant (0 on the two-mass plant), the
-/// torque limit (+infinity when there is none) and the sample period.
-stickslip_design sampled_design(const Scenario& scenario, double sample_rate_hz);
+/// The design data a sampled law gets at the start of a run whose control period is
+/// `period_steps` solver steps: the scenario's design model, ζ and f_c on a string plant (0 on
+/// the two-mass plant), the torque limit (+infinity when there is none) and the sample period.
+stickslip_design sampled_design(const Scenario& scenario, long period_steps);
 
-/// Solver steps per sample period at `steps_per_second`; nullopt when 1 / sample_rate_hz is
-/// not a whole multiple of the step.
-std::optional<long> steps_per_sample(int steps_per_second, double sample_rate_hz);
+/// Solver steps per control period at `steps_per_second`; nullopt when 1 / sample_rate_hz is
+/// not a whole multiple of the step. The period is then exactly that many steps.
+std::optional<long> control_period_steps(int steps_per_second, double sample_rate_hz);
 
 /// Why `sample_rate_hz` does not fit the step, in a message's two parts (what, expected):
-/// the rates that do, the nearest, and a solver.dt_s that would take this one.
+/// the whole-number rates that do, the nearest, and a solver.dt_s that would take this one.
 std::pair<std::string, std::string> sample_rate_problem(int steps_per_second, double sample_rate_hz);
+
+/// control_period_steps, or InputError "who: what (expected ...)" when the rate does not fit.
+long checked_control_period_steps(int steps_per_second, double sample_rate_hz, const std::string& who);
 
 /// False when a spec's law must not run in several runs at once (SampledSource::concurrent):
 /// the runner then takes one thread.

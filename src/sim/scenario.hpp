@@ -8,6 +8,7 @@
 #include "controller_spec.hpp"
 #include "drill_string.hpp"
 #include "plant.hpp"
+#include "schedule.hpp"
 
 namespace stickslip {
 
@@ -28,8 +29,9 @@ struct InitialState {
 /// How the top drive is driven: a speed reference for the controllers, or a fixed torque.
 struct Drive {
     bool open_loop = false;          ///< true: constant torque, the only controller is open-loop
-    double omega_ref = 0.0;          ///< closed loop: target speed, rad/s
+    double omega_ref = 0.0;          ///< closed loop: target speed, rad/s (a schedule's final value)
     double ramp_s = 0.0;             ///< closed loop: reference ramps linearly from 0 over this time, s
+    Schedule omega_ref_schedule;     ///< closed loop: omega_ref(t), rad/s; empty: omega_ref (and ramp_s)
     double torque_Nm = 0.0;          ///< open loop: constant top-drive torque, N m
     std::optional<double> target_torque_Nm;  ///< closed loop: omega_ref was solved from this (eq 21)
 };
@@ -42,6 +44,8 @@ struct Scenario {
     /// which the observer and the controllers are designed on.
     PlantParams plant;
     std::optional<StringParams> string;  ///< set: the plant simulated is this N-element string
+    /// W_ob(t), N: tag bottom, build weight (plant.W_ob is its final value); empty: plant.W_ob.
+    Schedule W_ob_schedule;
     InitialState initial;
     Drive drive;
     ObserverParams observer;

@@ -62,14 +62,13 @@ void run(const Scenario& scenario, const ControllerSpec& spec, Controller& contr
     if (keep_trace) reserve(trace, steps / steps_per_sample + 1);
     const std::size_t hat_omega_b = estimate_index(dynamics) + 1;
     // A sampled controller's torque is held from one sample instant to the next.
-    const long sample_every = controller.steps_per_sample();
-    const double sample_period = static_cast<double>(sample_every) / steps_per_second;
+    const long period_steps = controller.period_steps();
+    const double period_s = static_cast<double>(period_steps) / steps_per_second;
 
     for (long k = 0;; ++k) {
         const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
-        if (sample_every > 0 && k % sample_every == 0)
-            x[memory_index(dynamics) + kHeldTorqueSlot] =
-                controller.sample(measurement_of(dynamics, t, x, sample_period, scenario.plant.W_ob));
+        if (period_steps > 0 && k % period_steps == 0)
+            x[memory_index(dynamics) + kHeldTorqueSlot] = controller.sample(measurement_of(dynamics, t, x, period_s));
         const double top = dynamics.top_torque(t, x);
         const double omega_b = dynamics.bit_speed(x);
         check_state(x, x[0], omega_b, top, t, spec.kind);

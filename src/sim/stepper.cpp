@@ -30,8 +30,8 @@ void BasicHybridStepper<Model>::rk4(double t, double h, const State& x, const Bi
 }
 
 template <class Model>
-bool BasicHybridStepper<Model>::switches(const State& x, const BitMode& mode) const {
-    if (mode.stuck) return std::abs(dyn_.resisted(x)) >= dyn_.breakaway();
+bool BasicHybridStepper<Model>::switches(double t, const State& x, const BitMode& mode) const {
+    if (mode.stuck) return std::abs(dyn_.resisted(x)) >= dyn_.breakaway(t);
     // Slipping: the switch is reaching the Karnopp band (or, just after break-away, before
     // the speed has left the band, falling back through zero).
     const double speed = mode.direction * dyn_.bit_speed(x);
@@ -39,11 +39,11 @@ bool BasicHybridStepper<Model>::switches(const State& x, const BitMode& mode) co
 }
 
 template <class Model>
-int BasicHybridStepper<Model>::switch_mode(State& x, BitMode& mode) const {
+int BasicHybridStepper<Model>::switch_mode(double t, State& x, BitMode& mode) const {
     // Inside the band Karnopp holds the bit still: the speed left (< D_v) goes to zero.
     if (!mode.stuck) dyn_.stop_bit(x);
     const double resisted = dyn_.resisted(x);
-    if (std::abs(resisted) < dyn_.breakaway()) {
+    if (std::abs(resisted) < dyn_.breakaway(t)) {
         const bool entered = !mode.stuck;
         mode = {true, 1.0, false};
         return entered ? 1 : 0;
@@ -53,11 +53,11 @@ int BasicHybridStepper<Model>::switch_mode(State& x, BitMode& mode) const {
 }
 
 template <class Model>
-BitMode BasicHybridStepper<Model>::initial_mode(double, State& x) const {
+BitMode BasicHybridStepper<Model>::initial_mode(double t, State& x) const {
     const double w = dyn_.bit_speed(x);
     if (std::abs(w) >= dyn_.stick_band()) return {false, w > 0.0 ? 1.0 : -1.0, true};
     BitMode mode{false, 1.0, true};
-    switch_mode(x, mode);
+    switch_mode(t, x, mode);
     return mode;
 }
 
@@ -69,7 +69,7 @@ int BasicHybridStepper<Model>::step(double t, double h, State& x, BitMode& mode)
     for (int switches_left = kMaxSwitchesPerStep;; --switches_left) {
         const double rest = h - done;
         rk4(t + done, rest, x, mode, end);
-        if (switches_left == 0 || !switches(end, mode)) {
+        if (switches_left == 0 || !switches(t + h, end, mode)) {
             x = end;
             if (!mode.stuck && !mode.armed && mode.direction * dyn_.bit_speed(x) >= dyn_.stick_band()) mode.armed = true;
             return entries;
@@ -79,11 +79,11 @@ int BasicHybridStepper<Model>::step(double t, double h, State& x, BitMode& mode)
         for (int i = 0; i < kBisections; ++i) {
             const double mid = 0.5 * (lo + hi);
             rk4(t + done, mid, x, mode, probe);
-            if (switches(probe, mode)) { hi = mid; end = probe; } else lo = mid;
+            if (switches(t + done + mid, probe, mode)) { hi = mid; end = probe; } else lo = mid;
         }
         x = end;
         done += hi;
-        entries += switch_mode(x, mode);
+        entries += switch_mode(t + done, x, mode);
         if (done >= h) return entries;
     }
 }

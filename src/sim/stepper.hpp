@@ -9,7 +9,8 @@
 // vector, both without virtual calls in the inner loop. A model provides:
 //   State (an array or vector of doubles), rates(t, x, mode, dx), resisted(x) (the torque
 //   on the bit besides friction, T_eb), bit_speed(x), stop_bit(x) (zeroes the bit speed,
-//   booking its kinetic energy as lost), breakaway() and stick_band().
+//   booking its kinetic energy as lost), breakaway(t) (it follows a weight-on-bit schedule)
+//   and stick_band().
 #include "sim/dynamics.hpp"
 #include "sim/string_dynamics.hpp"
 
@@ -29,9 +30,9 @@ public:
 
 private:
     void rk4(double t, double h, const State& x, const BitMode& mode, State& out) const;
-    bool switches(const State& x, const BitMode& mode) const;
-    /// Applies the switch at x: returns 1 if the bit entered stick.
-    int switch_mode(State& x, BitMode& mode) const;
+    bool switches(double t, const State& x, const BitMode& mode) const;
+    /// Applies the switch at (t, x): returns 1 if the bit entered stick.
+    int switch_mode(double t, State& x, BitMode& mode) const;
 
     const Model& dyn_;
     // Scratch for rk4 and the bisection, kept so a vector state allocates once per run.

@@ -6,11 +6,10 @@ StringDynamics::StringDynamics(const Scenario& s, const Controller& controller, 
     : plant_(s.plant),
       chain_(build_chain(*s.string, s.plant)),
       n_(chain_.elements()),
-      stribeck_(s.plant),
       controller_(controller),
       gains_(gains),
       drive_(s),
-      breakaway_(breakaway_torque(s.plant)),
+      bit_(s),
       torque_(static_cast<std::size_t>(n_) + 2, 0.0) {
     for (double j : chain_.inertia) inv_inertia_.push_back(1.0 / j);
 }
@@ -39,7 +38,7 @@ Torques StringDynamics::torques(double t, const State& x, const BitMode& mode) c
     q.unclamped = controller_.torque(control_input(t, x), memory_at(x, memory(), kControllerMemorySlots));
     q.top = drive_.clamp(q.unclamped);
     q.resisted = resisted(x);
-    q.friction = mode.stuck ? q.resisted : mode.direction * stribeck_(bit_speed(x));
+    q.friction = mode.stuck ? q.resisted : mode.direction * bit_.kinetic_friction(t, bit_speed(x));
     return q;
 }
 
@@ -84,7 +83,8 @@ void StringDynamics::rates(double t, const State& x, const BitMode& mode, State&
         lost += drag * w * w;
     }
     const double w_b = bit_speed(x), bit_drag = chain_.drag.back();
-    const double friction = mode.stuck ? T[static_cast<std::size_t>(n_)] - bit_drag * w_b : mode.direction * stribeck_(w_b);
+    const double friction =
+        mode.stuck ? T[static_cast<std::size_t>(n_)] - bit_drag * w_b : mode.direction * bit_.kinetic_friction(t, w_b);
     dx[omega(n_)] = mode.stuck ? 0.0 : (T[static_cast<std::size_t>(n_)] - bit_drag * w_b - friction) * inv_inertia_.back();
     lost += bit_drag * w_b * w_b + friction * w_b;
     dx[phi_top()] = x[omega(0)];

@@ -54,7 +54,8 @@ public:
     double stored_energy(const State& x) const;
 
     // The stepper's view of the bit (node N).
-    double breakaway() const { return breakaway_; }
+    double weight_on_bit(double t) const { return bit_.weight_on_bit(t); }
+    double breakaway(double t) const { return bit_.breakaway(t); }
     double stick_band() const { return plant_.D_v; }
     double bit_speed(const State& x) const { return x[omega(n_)]; }
     double resisted(const State& x) const { return element_torque(x, n_) - chain_.drag.back() * x[omega(n_)]; }
@@ -68,11 +69,10 @@ private:
     TorsionalChain chain_;
     int n_;
     std::vector<double> inv_inertia_;
-    StribeckCurve stribeck_;
     const Controller& controller_;
     std::array<double, 4> gains_;
     TopDrive drive_;
-    double breakaway_;
+    BitContact bit_;
     mutable std::vector<double> torque_;  // element torques of one rates() call
 };
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "run/runner.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip::tune {
 
@@ -49,6 +50,10 @@ ScenarioScore run_one(const ControllerSpec& spec, const Scenario& scenario, cons
         s.metrics = r.metrics;
         s.terms = score_metrics(r.metrics, scenario, w);
     } catch (const SimulationError& e) {
+        s.error = e.what();
+        s.terms = score_diverged(w);
+    } catch (const ControllerFailure& e) {
+        if (!e.refused_to_start) throw;  // a plugin refusing these gains: outside its range, scored as failed
         s.error = e.what();
         s.terms = score_diverged(w);
     }

@@ -66,12 +66,15 @@ const std::string kName = STICKSLIP_SOURCE_DIR "/scenarios/fuzz.json";
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     std::optional<Scenario> first;
-    if (!fuzz::loads([&] { first.emplace(parse_scenario(text, kName)); }, kName)) return 0;
+    // Plugin blocks are read and checked; their libraries are never opened: a fuzzed path must
+    // not run whatever library it names.
+    const ScenarioOptions no_plugins{.controllers = true, .open_plugins = false};
+    if (!fuzz::loads([&] { first.emplace(parse_scenario(text, kName, no_plugins)); }, kName)) return 0;
     check_limits(*first);
     const std::string written = dump_json(scenario_to_json(*first));
     std::optional<Scenario> second;
     try {
-        second.emplace(parse_scenario(written, kName));
+        second.emplace(parse_scenario(written, kName, no_plugins));
     } catch (const std::exception& e) {
         fuzz::finding("the written-back scenario is refused", std::string(e.what()) + "\n" + written);
     }

@@ -66,9 +66,11 @@ def test_frame_and_video_with_a_python_controller(nominal, discrete_pi, tmp_path
     path = stickslip.video(nominal, tmp_path / "v.mp4", controllers={"mine": discrete_pi()}, size=(320, 180),
                            fps=10, speed=10, preset="ultrafast")
     assert path.stat().st_size > 10000
-    with pytest.raises(stickslip.InputError, match="--size 100x101"):
+    with pytest.raises(stickslip.InputError, match=r"size=\(100, 101\)"):
         stickslip.frame(nominal, 1, size=(100, 101))
-    with pytest.raises(stickslip.InputError, match="--time 99"):
+    with pytest.raises(stickslip.InputError, match="size=.99999, 99999"):
+        stickslip.frame(nominal, 1, size=(99999, 99999))  # refused before anything is allocated
+    with pytest.raises(stickslip.InputError, match="time=99"):
         stickslip.frame(nominal, 99)
 
 

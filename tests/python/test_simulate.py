@@ -95,7 +95,7 @@ def test_python_controller_without_a_rate_is_refused(nominal):
 
 
 def test_rate_that_does_not_divide_the_step_is_refused(nominal, discrete_pi):
-    with pytest.raises(stickslip.InputError, match=r"sample_rate_hz = 120 Hz.*nearest below: 100 Hz"):
+    with pytest.raises(stickslip.InputError, match=r"sample_rate_hz = 120 Hz.*nearest: 150 Hz or 100 Hz"):
         stickslip.simulate(nominal, {"mine": discrete_pi(sample_rate_hz=120)})
     with pytest.raises(ValueError):  # InputError is a ValueError
         stickslip.simulate(nominal, {"mine": discrete_pi(sample_rate_hz=7)})

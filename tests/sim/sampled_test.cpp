@@ -87,7 +87,7 @@ TEST(Sampled, RateThatDoesNotDivideTheStepIsBadInput) {
     } catch (const InputError& e) {
         const std::string m = e.what();
         EXPECT_NE(m.find("discrete-pi: sample_rate_hz = 120 Hz"), std::string::npos) << m;
-        EXPECT_NE(m.find("nearest below: 100 Hz"), std::string::npos) << m;
+        EXPECT_NE(m.find("(nearest: 150 Hz or 100 Hz)"), std::string::npos) << m;
         EXPECT_NE(m.find("solver.dt_s = 1/600 s"), std::string::npos) << m;
     }
     for (double ok : {300.0, 150.0, 100.0, 75.0}) EXPECT_NO_THROW(simulate(s, discrete_pi(kKp, kKi, ok)));

@@ -134,8 +134,9 @@ def simulate(scenario, controllers=None, *, rate_hz=None, nodes=False):
 
     Built-in and plugin controllers run in parallel without the GIL; Python controllers
     one run at a time. Raises InputError (bad input), SimulationError (the run diverged,
-    with ``time_s``), ControllerError (a plugin failed), or a Python controller's own
-    exception with a note naming the controller and the time.
+    with ``time_s``), ControllerError (a plugin's step failed, or a torque was not finite;
+    with ``time_s``), or a Python controller's own exception with a note naming the
+    controller and the time.
     """
     runs = _core.simulate(_scenario(scenario), controllers, rate_hz, nodes)
     return Results((r["controller"], Result(r)) for r in runs)
@@ -171,12 +172,14 @@ def map(spec, controllers=None, *, base_dir=None, threads=0):  # noqa: A001 (sti
         spec: the path of a map file, or a dict with its keys (its scenario path then
             relative to base_dir, default the current directory).
         controllers: more controllers, as for :func:`simulate` (a dict), added to the map's
-            (one of the same name is replaced). Python controllers run one at a time.
+            (one of the same name is replaced). Python controllers run one at a time, one
+            object for every cell: they need ``reset(design)`` to start each run afresh.
         threads: worker threads, 0 for every core (results do not depend on it).
 
-    Returns a pandas DataFrame with the columns of map.csv, one row per controller and cell
-    (a dict of numpy arrays when pandas is not installed). ``df.attrs["envelope"]`` holds
-    each controller's envelope figures, ``df.attrs["map"]`` the rest of map.json.
+    Returns a pandas DataFrame with the columns of map.csv, one row per controller and cell;
+    ``df.attrs["envelope"]`` holds each controller's envelope figures, ``df.attrs["map"]``
+    the rest of map.json. Without pandas: ``{"cells": {column: numpy array},
+    "envelope": {...}}``.
     """
     if not isinstance(spec, dict):
         spec = _os.fspath(spec)
@@ -185,9 +188,7 @@ def map(spec, controllers=None, *, base_dir=None, threads=0):  # noqa: A001 (sti
     try:
         import pandas as pd
     except ImportError:
-        columns = _csv_columns(out["csv"])
-        columns["envelope"] = info["envelope"]
-        return columns
+        return {"cells": _csv_columns(out["csv"]), "envelope": info["envelope"]}
     df = pd.read_csv(_io.StringIO(out["csv"]), float_precision="round_trip")
     df.attrs["envelope"] = info["envelope"]
     df.attrs["map"] = info
@@ -221,8 +222,9 @@ def report(report=None, out="out/report", controllers=None, jobs=0, no_videos=Fa
 
     ``report``: a report file (default: the paper's). ``controllers``: a dict of Python
     controllers to compare on every closed-loop scenario beside the report's own (they
-    appear on the pages and in the videos; the maps keep the report file's controllers).
-    Returns the folder's path.
+    appear on the pages and in the videos; the maps keep the report file's controllers);
+    each needs ``reset(design)``, since one object runs every scenario. Returns the
+    folder's path.
     """
     _core.report(_os.fspath(out), None if report is None else _os.fspath(report), controllers, jobs, no_videos)
     return _pathlib.Path(out)

@@ -1,0 +1,41 @@
+#include "io/schedule_json.hpp"
+
+#include <string>
+
+namespace stickslip {
+
+ScheduledValue read_scheduled(json::Object& obj, std::string_view key, const json::Range& range, double factor) {
+    const json::Value v = *obj.get(key);
+    ScheduledValue out;
+    if (!v.json().is_array()) {
+        out.final_value = v.number(range) * factor;
+        return out;
+    }
+    const std::string expected = "a number, or a schedule [[t_s, value], ...]: the first time 0, times strictly "
+                                 "increasing, at most " + std::to_string(schedule_limits::max_points) + " points";
+    const auto items = v.array(schedule_limits::max_points);
+    if (items.empty()) v.fail("an empty schedule", expected);
+    std::vector<SchedulePoint> points;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const json::Value& item = items[i];
+        const auto pair = item.array(2);
+        if (pair.size() != 2) item.fail("a point needs a time and a value", "[t_s, value]");
+        const double t = pair[0].number(json::Range::non_negative("s"));
+        if (i == 0 && t != 0.0) pair[0].fail("the schedule starts at t = " + json::format_number(t) + " s", "0: a schedule gives the value from the start");
+        if (i > 0 && !(t > points.back().t_s))
+            pair[0].fail("t = " + json::format_number(t) + " s does not follow " + json::format_number(points.back().t_s) +
+                             " s", "strictly increasing times");
+        points.push_back({t, pair[1].number(range) * factor});
+    }
+    out.final_value = points.back().value;
+    out.schedule = Schedule(std::move(points));
+    return out;
+}
+
+json::Json schedule_to_json(const Schedule& schedule, double factor) {
+    json::Json list = json::Json::array();
+    for (const SchedulePoint& p : schedule.points()) list.push_back({p.t_s, p.value / factor});
+    return list;
+}
+
+}  // namespace stickslip
