@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include "io/atomic_file.hpp"
@@ -136,6 +137,20 @@ fs::path OutDir::folder(const std::string& sub) {
     if (!fs::exists(dir_ / kOutMarker, ec))
         write_file_atomically(dir_ / kOutMarker, "Failure output of stickslip check: replaced by the next check.\n");
     return p;
+}
+
+namespace {
+constexpr std::string_view kRendererKey = "renderer: ";
+}
+
+std::string renderer_marker_line(const std::string& renderer) { return std::string(kRendererKey) + renderer + "\n"; }
+
+std::string baseline_renderer(const fs::path& dir) {
+    std::ifstream in(dir / kBaselineMarker);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.starts_with(kRendererKey)) return line.substr(kRendererKey.size());
+    return "";
 }
 
 std::string read_bytes(const fs::path& file) {

@@ -59,6 +59,14 @@ struct BaselineFile {
 void replace_baseline(const std::filesystem::path& dir, const std::vector<BaselineFile>& files,
                       const std::string& marker_text);
 
+/// The marker's line naming the GL renderer (GL_RENDERER) that drew a baseline folder's
+/// images: frames differ between renderers (a GPU antialiases otherwise than llvmpipe), so a
+/// check says when it draws with another one.
+std::string renderer_marker_line(const std::string& renderer);
+/// The renderer the marker of baseline folder `dir` names; empty when it names none (no
+/// images, baselines older than the line, or no folder).
+std::string baseline_renderer(const std::filesystem::path& dir);
+
 /// The bytes of a file; RuntimeFailure if it cannot be read.
 std::string read_bytes(const std::filesystem::path& file);
 

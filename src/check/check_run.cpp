@@ -16,6 +16,7 @@
 #include "io/results.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/gl_context.hpp"
 #include "render/video_timing.hpp"
 #include "report/pages.hpp"
 #include "report/runs.hpp"
@@ -363,6 +364,12 @@ std::string update_command(const CheckSpec& spec, const fs::path& baseline) {
     return "stickslip check " + shell_word(spec.file.string()) + " --baseline " + shell_word(baseline.string()) + " --update";
 }
 
+bool draws_images(const CheckSpec& spec) {
+    for (const ScenarioCheck& sc : spec.scenarios)
+        if (!sc.frames.empty() || !sc.pages.empty()) return true;
+    return false;
+}
+
 CheckSummary run_check(const CheckSpec& spec, const CheckOptions& options) {
     const auto t0 = Clock::now();
     check_baseline_dir(options.baseline, options.update);
@@ -388,11 +395,18 @@ CheckSummary run_check(const CheckSpec& spec, const CheckOptions& options) {
 
     std::vector<RenderJob> jobs = plan_render_jobs(states, spec);
     ImageJudge judge(options.baseline, out ? &*out : nullptr, options.update, spec.image, create_hint);
+    CheckSummary summary;
+    if (!jobs.empty()) summary.renderer = render::gl_info().renderer;  // GlError: nothing can be drawn
     render_all(jobs, states, items, judge, options);
 
-    CheckSummary summary;
+    const std::string baseline_by = options.update ? "" : baseline_renderer(options.baseline);
+    if (!summary.renderer.empty() && !baseline_by.empty() && baseline_by != summary.renderer)
+        summary.renderer_note = "the baselines were drawn by " + baseline_by + ", this check draws with " +
+                                summary.renderer + ": images may differ beyond the tolerance";
     for (ItemWork& w : items) {
         if (!w.result.passed) ++summary.failed;
+        if (!w.result.passed && w.result.kind != ItemKind::Metrics && !summary.renderer_note.empty())
+            w.result.figures += " (baselines drawn by " + baseline_by + ", this check by " + summary.renderer + ")";
         summary.items.push_back(w.result);
     }
     if (options.update && summary.failed == 0) {
@@ -407,7 +421,8 @@ CheckSummary run_check(const CheckSpec& spec, const CheckOptions& options) {
         }
         replace_baseline(options.baseline, files,
                          "Baselines of stickslip check (" + spec.file.filename().string() + "). Regenerate them with\n    " +
-                             create_hint + "\nand look at the changed PNGs before committing them.\n");
+                             create_hint + "\nand look at the changed PNGs before committing them.\n" +
+                             (summary.renderer.empty() ? "" : renderer_marker_line(summary.renderer)));
     }
     summary.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return summary;

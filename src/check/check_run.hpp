@@ -45,7 +45,14 @@ struct CheckSummary {
     std::vector<ItemResult> items;   ///< per scenario: metrics per controller, frames, pages
     int failed = 0;
     double seconds = 0.0;            ///< wall time
+    /// The GL renderer that drew the images (GL_RENDERER; empty when none were drawn), and
+    /// when the baselines' marker names another one, a line that says so.
+    std::string renderer;
+    std::string renderer_note;
 };
+
+/// Whether the check draws anything (frames or pages), so needs a GL back end.
+bool draws_images(const CheckSpec& spec);
 
 /// Runs the check (or the update) described by `spec`. Throws InputError for refused
 /// folders (before any work), RuntimeFailure for I/O errors on the outputs, run::Cancelled.

@@ -1,16 +1,17 @@
 # The command-line tool. Runs from the build tree: shaders and fonts are compiled in.
 #
 # Three files (issue 11; draw_module.hpp): the executable `stickslip` parses every command
-# line and runs the commands that draw nothing; stickslip-render.so (the renderer, OSMesa
-# and LLVM) is opened only by frame and map's map.png, stickslip-video.so (renderer and
-# encoder, report, check: OSMesa and FFmpeg) only by video, report and check. Linking
-# those libraries into the executable cost every call 0.1 s of dynamic relocation,
-# `simulate` and `--version` too.
+# line and runs the commands that draw nothing; stickslip-render.so (the renderer) is opened
+# only by frame, gl-info and map's map.png, stickslip-video.so (renderer and encoder, report,
+# check: FFmpeg) only by video, report and check. The renderer opens its GL back end's
+# libraries (EGL or OSMesa, and Mesa's LLVM) itself, when it draws. Linking those libraries
+# into the executable cost every call 0.1 s of dynamic relocation, `simulate` and
+# `--version` too.
 include(GNUInstallDirs)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # In the modules: the bodies of the drawing commands.
 set(draw_sources cmd_frame.cpp cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp map_picture.cpp
-    render_module.cpp video_module.cpp)
+    gl_start.cpp render_module.cpp video_module.cpp)
 list(TRANSFORM draw_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE draw_paths)
 list(REMOVE_ITEM cli_sources ${draw_paths})
 if(NOT STICKSLIP_RENDER)
@@ -49,7 +50,6 @@ target_compile_definitions(stickslip PRIVATE STICKSLIP_DRAW_MODULE_DIR="${draw_m
 # flags). The render module leaves FFmpeg out (map.png and frame need only the renderer:
 # FFmpeg's libraries alone are ~20 MB of a process's memory).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA_FOR_MODULES REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV_FOR_MODULES REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 foreach(lib stickslip_check stickslip_report stickslip_video stickslip_render)
   set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
@@ -74,10 +74,10 @@ function(stickslip_draw_module target file)
   install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stickslip)
 endfunction()
 stickslip_draw_module(stickslip_render_module stickslip-render
-  SOURCES cmd_frame.cpp view_options.cpp map_picture.cpp render_module.cpp
+  SOURCES cmd_frame.cpp view_options.cpp map_picture.cpp gl_start.cpp render_module.cpp
   ARCHIVES stickslip_report stickslip_render
-  SYSTEM PkgConfig::OSMESA_FOR_MODULES)
+  SYSTEM ${CMAKE_DL_LIBS})
 stickslip_draw_module(stickslip_video_module stickslip-video
-  SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp video_module.cpp
+  SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp gl_start.cpp video_module.cpp
   ARCHIVES stickslip_check stickslip_report stickslip_video stickslip_render
-  SYSTEM PkgConfig::OSMESA_FOR_MODULES PkgConfig::LIBAV_FOR_MODULES)
+  SYSTEM ${CMAKE_DL_LIBS} PkgConfig::LIBAV_FOR_MODULES)

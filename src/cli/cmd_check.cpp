@@ -34,6 +34,10 @@ int run_check(const CheckArgs& a) {
     check::CheckOptions options;
     options.baseline = a.baseline;
     options.out = a.out.empty() ? check::default_out_dir(a.baseline) : std::filesystem::path(a.out);
+    // Bad folders (exit 2) before a GL back end that cannot start (exit 1); metrics alone need no GL.
+    check::check_baseline_dir(options.baseline, a.update);
+    if (!a.update) check::check_out_dir(options.out, options.baseline);
+    if (check::draws_images(spec)) start_gl_backend();
     options.update = a.update;
     options.threads = a.threads;
     options.cancel = &interrupt_flag();
@@ -58,6 +62,7 @@ int run_check(const CheckArgs& a) {
         else if (!r.files.empty()) line += "; actual " + r.files.front();
         std::printf("%s\n", line.c_str());
     }
+    if (!summary.renderer_note.empty()) std::printf("NOTE  %s\n", summary.renderer_note.c_str());
     const std::size_t total = summary.items.size();
     const int failed = summary.failed;
     if (a.update) {

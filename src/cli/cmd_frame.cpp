@@ -26,6 +26,7 @@ int run_frame(const FrameArgs& a) {
     const render::VideoTiming timing{a.fps, a.speed};
     const int sample = timing.sample(timing.frame_at(a.time_s), prepared->trace_rate_hz(),
                                      static_cast<int>(prepared->runs.front().trace.size()));
+    start_gl_backend();
     render::FrameRenderer renderer(width, height);
     render::write_png(a.out, renderer.render(prepared->view, sample));
     std::fprintf(stderr, "wrote %s (t = %.3f s, %dx%d)\n", a.out.c_str(), sample / prepared->trace_rate_hz(), width, height);

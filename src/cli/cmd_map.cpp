@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/draw_module.hpp"
+#include "cli/view_args.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
@@ -28,6 +29,7 @@ struct MapArgs {
     int threads = 0;
     std::string shard;
     bool slurm_script = false;
+    std::string gl;  // --gl: map.png's GL back end
     int shards = 16;
     int throttle = 0;                     // 0: no limit
     const CLI::Option* shards_flag = nullptr;    // to tell "given" from the default
@@ -195,7 +197,12 @@ int run_map_command(const MapArgs& a) {
     }
     const map::ShardRange range = a.shard.empty() ? map::ShardRange{0, 1, 0, spec.run_count()}
                                                   : parse_shard(a.shard, spec.run_count());
-    if (a.shard.empty()) find_draw_module(kRenderModuleFile);  // map.png needs it: fail now, not after the runs
+    if (a.shard.empty()) {
+        // map.png needs the renderer and its GL back end: fail now, not after the runs.
+        use_gl_flag(a.gl);
+        find_draw_module(kRenderModuleFile);
+        render_module().start_gl();
+    }
     const std::vector<map::RunOutcome> runs =
         map::run_map(spec, range.first, range.end, run_options(a, spec, range.end - range.first));
     if (!a.shard.empty()) {
@@ -226,6 +233,7 @@ void add_map_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores); results do not depend on it");
     cmd->add_option("--shard", a->shard, "Compute only shard I of N (I/N, 0-based), or 'slurm' for the array task");
     cmd->add_flag("--slurm-script", a->slurm_script, "Print an sbatch array script for this map and exit");
+    add_gl_option(*cmd, a->gl);
     a->shards_flag = cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
     a->throttle_flag = cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");
     cmd->callback([a, &action] { action = [a] { return run_map_command(*a); }; });

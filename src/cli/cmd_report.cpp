@@ -18,6 +18,7 @@ int run_report(const ReportArgs& a) {
     // Everything is read and checked before anything is run or written.
     const report::ReportSpec spec = report::load_report(file);
     report::check_output_dir(a.out);
+    start_gl_backend();  // the pages record its renderer
 
     report::BuildOptions options;
     options.cancel = &interrupt_flag();

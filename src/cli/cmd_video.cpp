@@ -2,6 +2,7 @@
 //                 [--fps N] [--crf N] [--preset P] [--speed X] [--threads N]
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "cli/common.hpp"
 #include "cli/draw_module.hpp"
@@ -44,6 +45,7 @@ int run_video(const VideoArgs& a) {
     const auto prepared = prepare_view(a.view);
     const render::VideoTiming timing{a.fps, a.speed};
     const int frames = timing.frame_count(prepared->scenario.duration_s);
+    start_gl_backend();
     const PolledInterrupts polled;  // the encoder removes its partial file itself
     render::FrameRenderer renderer(width, height);
     const double rate = prepared->trace_rate_hz();
@@ -51,7 +53,9 @@ int run_video(const VideoArgs& a) {
     const auto render_frame = [&](int k, video::Yuv420Frame& picture) {
         const video::Yuv420Planes planes = picture.planes();
         const int sample = timing.sample(k, rate, samples);
-        renderer.render_rows(prepared->view, sample, [&](const render::PixelRows& band) {
+        // Frame k + 1 is drawn (and its read-back started) before frame k is converted.
+        const std::optional<int> next = k + 1 < frames ? std::optional(timing.sample(k + 1, rate, samples)) : std::nullopt;
+        renderer.render_rows_ahead(prepared->view, sample, next, [&](const render::PixelRows& band) {
             video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
         });
     };

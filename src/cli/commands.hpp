@@ -24,7 +24,8 @@ void add_video_command(CLI::App& app, std::function<int()>& action);     // cmd_
 void add_frame_command(CLI::App& app, std::function<int()>& action);     // cmd_frame.cpp
 void add_report_command(CLI::App& app, std::function<int()>& action);    // cmd_report.cpp
 void add_map_command(CLI::App& app, std::function<int()>& action);       // cmd_map.cpp
-void add_check_command(CLI::App& app, std::function<int()>& action);     // cmd_check.cpp
+void add_check_command(CLI::App& app, std::function<int()>& action);     // draw_commands.cpp
+void add_gl_info_command(CLI::App& app, std::function<int()>& action);   // draw_commands.cpp
 #endif
 }  // namespace stickslip::cli
 

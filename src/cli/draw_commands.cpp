@@ -1,4 +1,4 @@
-// The command lines of the commands that draw (frame, video, report, check). They are
+// The command lines of the commands that draw (frame, video, report, check, gl-info). They are
 // parsed here, so that --help and a bad flag need no renderer; the work runs in the
 // drawing modules (draw_module.hpp), opened only once the command line is good.
 #include <memory>
@@ -16,7 +16,9 @@ void add_frame_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--out", a->out, "Output image file (.png)")->required();
     cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
     cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
-    cmd->callback([a, &action] { action = [a] { return render_module().frame(*a); }; });
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return render_module().frame(*a); }; });
 }
 
 void add_video_command(CLI::App& app, std::function<int()>& action) {
@@ -32,7 +34,9 @@ void add_video_command(CLI::App& app, std::function<int()>& action) {
                     "x264 threads, 1-64 (default 0: 2, on any machine). The frames are the same for every value; "
                     "the encoded bytes differ from one value to another, and are the same for the same value")
         ->check(CLI::Range(0, 64));
-    cmd->callback([a, &action] { action = [a] { return video_module().video(*a); }; });
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return video_module().video(*a); }; });
 }
 
 void add_report_command(CLI::App& app, std::function<int()>& action) {
@@ -49,7 +53,9 @@ void add_report_command(CLI::App& app, std::function<int()>& action) {
                     "Videos rendered at once, each on its own pipeline (renderer and x264 at the report's video.threads) "
                     "(default 0: one per 2 cores); the bytes do not depend on it")
         ->check(CLI::Range(0, 64));
-    cmd->callback([args, &action] { action = [args] { return video_module().report(*args); }; });
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([args, gl, &action] { action = [args, gl] { use_gl_flag(*gl); return video_module().report(*args); }; });
 }
 
 void add_check_command(CLI::App& app, std::function<int()>& action) {
@@ -66,7 +72,19 @@ void add_check_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--junit", a->junit, "Also write the results as JUnit XML (GitLab, GitHub Actions, Jenkins)");
     cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core; the results do not depend on it)")
         ->check(CLI::Range(0, 256));
-    cmd->callback([a, &action] { action = [a] { return video_module().check(*a); }; });
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return video_module().check(*a); }; });
+}
+
+void add_gl_info_command(CLI::App& app, std::function<int()>& action) {
+    CLI::App* cmd = app.add_subcommand(
+        "gl-info", "Show the GL back end the drawing commands use: its GL_RENDERER and GL_VERSION, and EGL's devices");
+    cmd->footer("STICKSLIP_GL=auto|egl|osmesa (or --gl) chooses the back end, STICKSLIP_EGL_DEVICE=N an EGL device "
+                "by its number here. Exit 1 when the back end cannot start (the reason is given).");
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([gl, &action] { action = [gl] { use_gl_flag(*gl); return render_module().gl_info(); }; });
 }
 
 }  // namespace stickslip::cli

@@ -1,10 +1,11 @@
 #pragma once
-// The drawing modules: stickslip-render.so (the renderer, OSMesa/LLVM) and
-// stickslip-video.so (renderer, encoder, report and check: OSMesa and FFmpeg). The
-// executable parses every command line and runs what draws nothing (simulate, tune, map's
-// runs, --help) without ever loading these libraries, whose relocation alone took 0.1 s
-// per call (issue 11). `frame` and map's map.png open the render module, `video`, `report`
-// and `check` the video module; a process opens at most one of them.
+// The drawing modules: stickslip-render.so (the renderer) and stickslip-video.so (renderer,
+// encoder, report and check: FFmpeg). The renderer opens its GL back end's libraries (EGL or
+// OSMesa, with Mesa's LLVM) only when it draws. The executable parses every command line and
+// runs what draws nothing (simulate, tune, map's runs, --help) without ever loading these
+// libraries, whose relocation alone took 0.1 s per call (issue 11). `frame`, `gl-info` and
+// map's map.png open the render module, `video`, `report` and `check` the video module; a
+// process opens at most one of them.
 //
 // The modules are built with the executable and from the same sources: what they do not
 // define themselves (the simulation, io, the runner, maps, the paper's claims) they take
@@ -59,11 +60,15 @@ struct CheckArgs {
     int threads = 0;
 };
 
-/// stickslip-render.so: the renderer alone (OSMesa), for `frame` and map's map.png. Each
+/// stickslip-render.so: the renderer alone, for `frame`, `gl-info` and map's map.png. Each
 /// entry returns the command's exit code or throws as a command does (main() maps that).
 struct RenderModule {
     const char* build;  ///< kDrawModuleBuild of the build that made the module
     int (*frame)(const FrameArgs&);
+    int (*gl_info)();
+    /// Starts the GL back end once (STICKSLIP_GL, STICKSLIP_EGL_DEVICE): InputError for a bad
+    /// value, RuntimeFailure-like GlError (exit 1) when it cannot start. map calls it before its runs.
+    void (*start_gl)();
     /// The map page (1920x1080 PNG) of `runs` into `file`.
     void (*write_map_png)(const std::filesystem::path& file, const map::MapSpec& spec,
                           const std::vector<map::RunOutcome>& runs);
@@ -71,7 +76,7 @@ struct RenderModule {
     std::string (*envelope_summary)(const map::MapSpec& spec, const map::Envelope& envelope);
 };
 
-/// stickslip-video.so: the renderer and the encoder (OSMesa, FFmpeg), for the commands
+/// stickslip-video.so: the renderer and the encoder (FFmpeg), for the commands
 /// that make videos or may (report, check).
 struct VideoModule {
     const char* build;  ///< kDrawModuleBuild of the build that made the module
@@ -82,7 +87,7 @@ struct VideoModule {
 
 /// The modules and the executable must come from the same build (the entry points pass C++
 /// objects). Bump the number when a module struct or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 2";
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 3";
 
 /// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).
@@ -99,8 +104,14 @@ std::filesystem::path find_draw_module(const char* file);
 const RenderModule& render_module();
 const VideoModule& video_module();
 
-// Inside the modules (cmd_frame.cpp, map_picture.cpp; cmd_video.cpp, cmd_report.cpp, cmd_check.cpp).
+// Inside the modules (cmd_frame.cpp, map_picture.cpp, gl_start.cpp; cmd_video.cpp, cmd_report.cpp,
+// cmd_check.cpp).
 int run_frame(const FrameArgs& args);
+int run_gl_info();
+/// The GL back end the command draws with, started once (and kept for the process) so that
+/// a bad request fails before any work: InputError (exit 2) for a bad STICKSLIP_GL or
+/// STICKSLIP_EGL_DEVICE, GlError (exit 1, with the reason) when it cannot start.
+void start_gl_backend();
 int run_video(const VideoArgs& args);
 int run_report(const ReportArgs& args);
 int run_check(const CheckArgs& args);

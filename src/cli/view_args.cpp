@@ -1,6 +1,7 @@
 #include "cli/view_args.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 
 namespace stickslip::cli {
 
@@ -11,6 +12,17 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
     one->excludes(quad);
     quad->excludes(one);
     cmd.add_option("--size", o.size, "Image size WxH in pixels, even numbers (default 1280x720)");
+}
+
+void add_gl_option(CLI::App& cmd, std::string& gl) {
+    cmd.add_option("--gl", gl,
+                   "GL back end: auto (default: an EGL GPU, else EGL on the CPU, else OSMesa), egl or osmesa; "
+                   "the same as STICKSLIP_GL, which it overrides")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+}
+
+void use_gl_flag(const std::string& gl) {
+    if (!gl.empty()) ::setenv("STICKSLIP_GL", gl.c_str(), 1);
 }
 
 }  // namespace stickslip::cli

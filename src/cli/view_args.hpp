@@ -19,4 +19,10 @@ struct ViewOptions {
 /// Adds the scenario argument, --controller, --quad and --size to a subcommand.
 void add_view_options(CLI::App& cmd, ViewOptions& options);
 
+/// Adds --gl auto|egl|osmesa (the GL back end) to a subcommand that draws.
+void add_gl_option(CLI::App& cmd, std::string& gl);
+/// Puts a given --gl into STICKSLIP_GL, which every renderer of the process reads, on any
+/// thread; called before the drawing module is opened, while there is one thread.
+void use_gl_flag(const std::string& gl);
+
 }  // namespace stickslip::cli

@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <deque>
 #include <limits>
 #include <optional>
 
@@ -83,15 +84,24 @@ struct FrameRenderer::Impl {
     float last_key = 0;
     std::vector<PixelBox> drawn_over, restore;
     std::vector<LinePiece> pieces;
+    // Frames drawn and being read into the ring's slots, oldest first: their samples, and
+    // which view (views_prepared when drawn). The oldest is in slot `first_slot`.
+    struct InFlight {
+        int sample;
+        std::uint64_t view;
+    };
+    std::deque<InFlight> in_flight;
+    int first_slot = 0;
+    std::uint64_t views_prepared = 0;
 
     FontAtlas& fonts;
 
-    Impl(int w, int h, FontAtlas& atlas)
+    Impl(int w, int h, FontAtlas& atlas, const GlRequest& request)
         : static_canvas(float(w), float(h), atlas),
           series_canvas(float(w), float(h), atlas),
           dynamic_canvas(float(w), float(h), atlas),
           fonts(atlas) {
-        context = create_gl_context();
+        context = create_gl_context(request);
         gl = std::make_unique<GlRenderer>(*context, fonts);
         frame = gl->create_target(w, h);
         clean = gl->create_target(w, h);
@@ -126,6 +136,7 @@ struct FrameRenderer::Impl {
         gl->upload(static_canvas.list(), static_buffers);
         gl->upload(series_canvas.list(), series_buffers);
         cached = std::move(key);
+        ++views_prepared;
     }
 
     /// Draws frame `sample_index` of the view into `frame` (read it back next).
@@ -136,6 +147,15 @@ FrameRenderer::FrameRenderer(int width, int height) : FrameRenderer(width, heigh
 
 FrameRenderer::FrameRenderer(int width, int height, FontAtlas& fonts) : width_(width), height_(height) {
     check_frame_size(width, height);
+    start(fonts, gl_request_from_environment());
+}
+
+FrameRenderer::FrameRenderer(int width, int height, FontAtlas& fonts, const GlRequest& gl) : width_(width), height_(height) {
+    check_frame_size(width, height);
+    start(fonts, gl);
+}
+
+void FrameRenderer::start(FontAtlas& fonts, const GlRequest& gl) {
     // llvmpipe allocates and frees its vertex buffers on every draw; with glibc's default
     // thresholds each frame then maps and faults in fresh pages (thousands of page faults a
     // frame, a third of the render time). Keep freed memory in the heap instead (process-wide;
@@ -146,7 +166,7 @@ FrameRenderer::FrameRenderer(int width, int height, FontAtlas& fonts) : width_(w
         return true;
     }();
     (void)tuned;
-    impl_ = std::make_unique<Impl>(width, height, fonts);
+    impl_ = std::make_unique<Impl>(width_, height_, fonts, gl);
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -172,6 +192,29 @@ void FrameRenderer::render_rgb(const View& view, int sample_index, std::uint8_t*
 void FrameRenderer::render_rows(const View& view, int sample_index, const RowSink& sink) {
     impl_->draw_frame(view, sample_index);
     impl_->gl->read_rows(impl_->frame, sink);
+}
+
+void FrameRenderer::render_rows_ahead(const View& view, int sample_index, std::optional<int> next_sample,
+                                      const RowSink& sink) {
+    Impl& m = *impl_;
+    m.context->make_current();
+    const auto queue = [&](int sample) {
+        m.draw_frame(view, sample);
+        const int slot = (m.first_slot + static_cast<int>(m.in_flight.size())) % GlRenderer::kReadSlots;
+        m.gl->start_read(m.frame, slot);
+        m.in_flight.push_back({sample, m.views_prepared});
+    };
+    const bool queued = !m.in_flight.empty() && m.in_flight.front().sample == sample_index && m.cached &&
+                        m.cached->matches(view) && m.in_flight.front().view == m.views_prepared;
+    if (!queued) {
+        m.in_flight.clear();
+        queue(sample_index);
+    }
+    if (next_sample && m.in_flight.size() < std::size_t{GlRenderer::kReadSlots}) queue(*next_sample);
+    const int slot = m.first_slot;
+    m.in_flight.pop_front();
+    m.first_slot = (m.first_slot + 1) % GlRenderer::kReadSlots;
+    m.gl->finish_read(slot, sink);
 }
 
 void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
@@ -248,11 +291,14 @@ void FrameRenderer::render(const Canvas& canvas, Image& out) {
 }
 
 void FrameRenderer::invalidate_cache() {
+    impl_->in_flight.clear();
     impl_->cached.reset();
     impl_->plan.reset();
     impl_->frame_valid = false;
 }
 
 std::string FrameRenderer::gl_description() const { return impl_->context->description(); }
+
+const GlInfo& FrameRenderer::gl_info() const { return impl_->context->info(); }
 
 }  // namespace stickslip::render

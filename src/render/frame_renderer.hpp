@@ -3,12 +3,14 @@
 // pages as RGB images.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "render/canvas.hpp"
 #include "render/frame_size.hpp"
+#include "render/gl_context.hpp"
 #include "render/image.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulate.hpp"
@@ -46,6 +48,9 @@ public:
     /// in an atlas depends on the order its font sizes were first asked for, so a video that
     /// must not depend on what other threads draw at the same time gets an atlas of its own.
     FrameRenderer(int width, int height, FontAtlas& fonts);
+    /// The same on the GL back end `gl` asks for, rather than the environment's
+    /// (STICKSLIP_GL, STICKSLIP_EGL_DEVICE).
+    FrameRenderer(int width, int height, FontAtlas& fonts, const GlRequest& gl);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -63,6 +68,12 @@ public:
     /// The same handed to `sink` band by band as RGBA (see PixelRows): a video converts each
     /// band while it is in cache, and no whole frame is copied.
     void render_rows(const View& view, int sample_index, const RowSink& sink);
+    /// The same for a video's frames in order: before `sink` gets frame `sample_index`, frame
+    /// `next_sample` (the next call's) is drawn and its read-back started (a ring of pixel
+    /// buffers), so a GPU draws it while this one is converted. Each frame's pixels are those
+    /// of render_rows. A call that does not ask for the frame queued last time (another view,
+    /// another sample) drops it and draws its own.
+    void render_rows_ahead(const View& view, int sample_index, std::optional<int> next_sample, const RowSink& sink);
 
     /// A page drawn on a canvas of this renderer's size (report pages, stills). Throws
     /// std::invalid_argument if the canvas size or its font atlas differs.
@@ -74,8 +85,10 @@ public:
 
     /// The GL implementation in use, for logs.
     std::string gl_description() const;
+    const GlInfo& gl_info() const;
 
 private:
+    void start(FontAtlas& fonts, const GlRequest& gl);
     struct Impl;
     int width_, height_;
     std::unique_ptr<Impl> impl_;

@@ -32,7 +32,7 @@ namespace stickslip::render {
     X(BINDVERTEXARRAY, BindVertexArray) X(GENBUFFERS, GenBuffers) X(DELETEBUFFERS, DeleteBuffers)  \
     X(BINDBUFFER, BindBuffer) X(BUFFERDATA, BufferData) X(BUFFERSUBDATA, BufferSubData)            \
     X(VERTEXATTRIBPOINTER, VertexAttribPointer) X(ENABLEVERTEXATTRIBARRAY, EnableVertexAttribArray) \
-    X(DRAWELEMENTS, DrawElements)
+    X(DRAWELEMENTS, DrawElements) X(MAPBUFFERRANGE, MapBufferRange) X(UNMAPBUFFER, UnmapBuffer) X(FLUSH, Flush)
 
 struct GlApi {
 #define STICKSLIP_GL_MEMBER(UPPER, Name) PFNGL##UPPER##PROC Name = nullptr;

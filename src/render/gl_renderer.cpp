@@ -169,6 +169,8 @@ GlRenderer::~GlRenderer() {
     gl_.DeleteVertexArrays(1, &scene_vertex_array_);
     gl_.DeleteBuffers(1, &scene_vertex_buffer_);
     gl_.DeleteBuffers(1, &scene_index_buffer_);
+    for (ReadSlot& slot : read_slots_)
+        if (slot.buffer) gl_.DeleteBuffers(1, &slot.buffer);
     for (MsaaTarget* t : {&scene_, &still_}) {
         if (!t->framebuffer) continue;
         gl_.DeleteFramebuffers(1, &t->framebuffer);
@@ -506,6 +508,48 @@ void GlRenderer::read_rows(const GlTarget& target, const RowSink& sink) {
         const int n = std::min(kReadBandRows, h - top);
         gl_.ReadPixels(0, h - top - n, w, n, GL_RGBA, GL_UNSIGNED_BYTE, band_.data());
         sink(PixelRows{band_.data() + (n - 1) * row_bytes, -row_bytes, top, n, w});
+    }
+}
+
+void GlRenderer::start_read(const GlTarget& target, int slot_index) {
+    ReadSlot& slot = read_slots_.at(static_cast<std::size_t>(slot_index));
+    if (!slot.buffer) gl_.GenBuffers(1, &slot.buffer);
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+    if (slot.width != target.width || slot.height != target.height) {
+        gl_.BufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr{4} * target.width * target.height, nullptr, GL_STREAM_READ);
+        slot.width = target.width;
+        slot.height = target.height;
+    }
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    gl_.ReadPixels(0, 0, target.width, target.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // into the buffer
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl_.Flush();  // a GPU starts on it now, not at the next wait
+}
+
+void GlRenderer::finish_read(int slot_index, const RowSink& sink) {
+    const ReadSlot& slot = read_slots_.at(static_cast<std::size_t>(slot_index));
+    const int w = slot.width, h = slot.height;
+    const std::ptrdiff_t row_bytes = std::ptrdiff_t{4} * w;
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+    // Mapping waits for the copy into the buffer, and only for it.
+    const auto* pixels =
+        static_cast<const std::uint8_t*>(gl_.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, row_bytes * h, GL_MAP_READ_BIT));
+    if (!pixels) {
+        gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        throw GlError("cannot map the read-back buffer (GL error 0x" + std::to_string(gl_.GetError()) + ")");
+    }
+    struct Unmap {
+        const GlApi& gl;
+        ~Unmap() {
+            gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
+            gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        }
+    } unmap{gl_};
+    // GL rows go up: image row r is buffer row h - 1 - r. Bands point into the buffer.
+    for (int top = 0; top < h; top += kReadBandRows) {
+        const int n = std::min(kReadBandRows, h - top);
+        // A read-only mapping: sinks only read (PixelRows has no const view).
+        sink(PixelRows{const_cast<std::uint8_t*>(pixels) + (h - 1 - top) * row_bytes, -row_bytes, top, n, w});
     }
 }
 

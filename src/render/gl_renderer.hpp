@@ -66,6 +66,13 @@ public:
     /// in cache, so no whole-frame copy of the read-back is ever held.
     static constexpr int kReadBandRows = 32;
 
+    /// The read-back ring: pixel-buffer objects GL copies a frame into on its own time, so a
+    /// GPU draws the next frame while this one is converted. start_read returns at once;
+    /// finish_read waits for that copy and hands the slot's frame to `sink` as read_rows does.
+    static constexpr int kReadSlots = 2;
+    void start_read(const GlTarget& target, int slot);
+    void finish_read(int slot, const RowSink& sink);
+
 private:
     void draw_scene(const GlTarget& target, const SceneItem& item);
     void ensure_scene_target(int width, int height);
@@ -118,6 +125,11 @@ private:
     std::optional<StillKey> still_key_;
     int scene_width_ = 0, scene_height_ = 0;
     std::vector<std::uint8_t> band_;
+    struct ReadSlot {
+        GLuint buffer = 0;
+        int width = 0, height = 0;
+    };
+    std::array<ReadSlot, kReadSlots> read_slots_{};
 };
 
 }  // namespace stickslip::render

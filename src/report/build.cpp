@@ -21,6 +21,7 @@
 #include "map/map_files.hpp"
 #include "render/frame.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/gl_context.hpp"
 #include "render/image.hpp"
 #include "report/data_files.hpp"
 #include "report/pages.hpp"
@@ -162,6 +163,7 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
         }
     }
     ReportContext ctx{&spec, &runs, {}};
+    ctx.gl = render::gl_info();  // the renderer every page and video is drawn with
     ctx.maps = &maps;
     ctx.envelopes = envelope_inputs(maps);
     ctx.claims = compute_claims(runs, ctx.envelopes);

@@ -291,8 +291,11 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
                  html_escape(m.entry->spec.name) + ": every cell's metrics per controller, the envelope figures</td></tr>\n";
         }
     h += "</table>\n</main>\n";
-    h += "<footer>Made by <code>stickslip report " + html_escape(spec.file.filename().string()) +
-         "</code>. Works offline: every link is relative.</footer>\n";
+    h += "<footer>Made by <code>stickslip report " + html_escape(spec.file.filename().string()) + "</code>";
+    if (!ctx.gl.renderer.empty())
+        h += "; pages and videos drawn by " + html_escape(ctx.gl.renderer) + ", OpenGL " + html_escape(ctx.gl.version) +
+             " (" + html_escape(ctx.gl.backend) + ")";
+    h += ". Works offline: every link is relative.</footer>\n";
     h += "<pre id=\"selftest-result\" hidden></pre>\n";
     // Self-check for tests: ?selftest in the URL. Waits for every image and video, then writes
     // "SELFTEST PASS ..." or "SELFTEST FAIL ..." into #selftest-result.

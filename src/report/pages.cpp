@@ -346,6 +346,7 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
                 h.subtitle = ctx.spec->subtitle;
             }
             h.subtitle_subscripts = false;
+            if (!ctx.gl.renderer.empty()) h.footer += std::string(kMiddleDot) + "drawn by " + ctx.gl.renderer;
             const Rect content = draw_page_frame(c, h);
             draw_cover(c, ctx, content);
             break;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "render/canvas.hpp"
+#include "render/gl_context.hpp"
 #include "report/report_spec.hpp"
 #include "paper/envelope_claims.hpp"
 #include "report/claim_words.hpp"
@@ -19,6 +20,9 @@ struct ReportContext {
     std::vector<ClaimResult> claims;              ///< compute_claims(runs, envelopes)
     const std::vector<MapRuns>* maps = nullptr;   ///< the report's maps, in spec order
     std::vector<paper::EnvelopeInputs> envelopes = {};  ///< one per gain protocol mapped (from maps); empty: none
+    /// The GL back end that draws the report: its renderer goes in the cover's footer and
+    /// index.html (empty: left out, as in the golden pages).
+    render::GlInfo gl = {};
 };
 
 /// The claims C1-C4, computed from the runs (the scenarios of paper::kClaimScenarios; the

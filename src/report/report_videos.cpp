@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "render/font.hpp"
@@ -73,9 +74,10 @@ void render_one(Shared& s, std::size_t v) {
     video::encode_video(
         s.settings, jobs.dir / video_file(r.scenario()), vv.frame_count(),
         [&](int i, video::Yuv420Frame& picture) {
-            // The banded path of `stickslip video`: each band converted while it is in cache.
+            // The path of `stickslip video`: the next frame drawn before this one is converted.
             const video::Yuv420Planes planes = picture.planes();
-            renderer.render_rows(vv.view(), vv.sample_of(i), [&](const render::PixelRows& band) {
+            const std::optional<int> next = i + 1 < vv.frame_count() ? std::optional(vv.sample_of(i + 1)) : std::nullopt;
+            renderer.render_rows_ahead(vv.view(), vv.sample_of(i), next, [&](const render::PixelRows& band) {
                 video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
             });
         },

@@ -9,7 +9,10 @@
 //   pipeline_fps  encode_video, rendering on this thread while the encoder runs on its own.
 // pipeline_over_encode is their ratio; same_bytes is 1 when both videos are byte-identical
 // (they must be: the frames are); *_cores is the process's CPU time over the wall time.
-// Run: build/tests/bench/bench_pipeline
+// Each on every GL back end (/egl: EGL surfaceless, /osmesa) and read path (/sync: read back
+// after drawing, render_rows; /ring: the next frame drawn before this one is read,
+// render_rows_ahead, as `stickslip video` does).
+// Run: build/tests/bench/bench_pipeline --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -19,6 +22,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -67,13 +72,17 @@ render::View view_of(const Runs& r, render::Layout layout) {
     return v;
 }
 
-void render_picture(render::FrameRenderer& renderer, const render::View& view, int frame, double rate_hz,
-                    video::Yuv420Frame& picture) {
-    const int sample = static_cast<int>(std::lround(frame * rate_hz / kFps));
+int sample_of(int frame, double rate_hz) { return static_cast<int>(std::lround(frame * rate_hz / kFps)); }
+
+void render_picture(render::FrameRenderer& renderer, const render::View& view, int frame, int frames, double rate_hz,
+                    bool ring, video::Yuv420Frame& picture) {
     const video::Yuv420Planes planes = picture.planes();
-    renderer.render_rows(view, sample, [&](const render::PixelRows& band) {
+    const auto sink = [&](const render::PixelRows& band) {
         video::rgb_to_yuv420(band.pixels, 4, band.stride, band.first_row, band.rows, planes);
-    });
+    };
+    if (!ring) return renderer.render_rows(view, sample_of(frame, rate_hz), sink);
+    const std::optional<int> next = frame + 1 < frames ? std::optional(sample_of(frame + 1, rate_hz)) : std::nullopt;
+    renderer.render_rows_ahead(view, sample_of(frame, rate_hz), next, sink);
 }
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -90,7 +99,7 @@ std::string file_bytes(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
+void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout, render::GlBackend gl, bool ring) {
     const Runs& r = nominal();
     const render::View view = view_of(r, layout);
     const double rate = r.runs.front().trace.rate_hz;
@@ -102,16 +111,18 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
     const fs::path dir = fs::temp_directory_path() / ("stickslip-bench-pipeline-" + std::to_string(::getpid()));
     fs::create_directories(dir);
 
-    render::FrameRenderer renderer(kWidth, kHeight);
+    render::FontAtlas fonts;  // each video its own, as in `stickslip video`'s process
+    render::FrameRenderer renderer(kWidth, kHeight, fonts, render::GlRequest{gl, std::nullopt});
+    state.SetLabel(renderer.gl_info().backend);
     std::vector<video::Yuv420Frame> pictures(frames, video::Yuv420Frame(kWidth, kHeight));
-    for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, rate, pictures[k]);
+    for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, frames, rate, ring, pictures[k]);
 
     double render_s = 0, encode_s = 0, pipeline_s = 0, encode_cpu = 0, pipeline_cpu = 0;
     bool same = true;
     for (auto _ : state) {
         auto start = Clock::now();
         video::Yuv420Frame scratch(kWidth, kHeight);
-        for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, rate, scratch);
+        for (int k = 0; k < frames; ++k) render_picture(renderer, view, k, frames, rate, ring, scratch);
         render_s += seconds_since(start);
 
         start = Clock::now();
@@ -127,7 +138,7 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
         start = Clock::now();
         cpu = process_cpu_seconds();
         video::encode_video(settings, dir / "pipeline.mp4", frames, [&](int k, video::Yuv420Frame& picture) {
-            render_picture(renderer, view, k, rate, picture);
+            render_picture(renderer, view, k, frames, rate, ring, picture);
         });
         const double t = seconds_since(start);
         pipeline_s += t;
@@ -148,9 +159,16 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout) {
 }
 
 // Manual time = the pipeline's wall time; one iteration is 300 frames of each kind.
-BENCHMARK_CAPTURE(BM_PipelineVsEncoder, single, render::Layout::Single)
-    ->UseManualTime()->Iterations(1)->Repetitions(5)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_PipelineVsEncoder, quad, render::Layout::Quad)
-    ->UseManualTime()->Iterations(1)->Repetitions(5)->Unit(benchmark::kSecond);
+const bool registered = [] {
+    for (const auto& [layout_name, layout] : {std::pair{"single", render::Layout::Single}, std::pair{"quad", render::Layout::Quad}})
+        for (const render::GlBackend gl : render::gl_backends_built())
+            for (const bool ring : {false, true}) {
+                const std::string name = std::string("BM_PipelineVsEncoder/") + layout_name + "/" +
+                                         render::gl_backend_name(gl) + (ring ? "/ring" : "/sync");
+                benchmark::RegisterBenchmark(name.c_str(), BM_PipelineVsEncoder, layout, gl, ring)
+                    ->UseManualTime()->Iterations(1)->Repetitions(3)->Unit(benchmark::kSecond);
+            }
+    return true;
+}();
 
 }  // namespace

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Which shared libraries each command loads (issue 11): the commands that draw nothing
-# (--version, --help, simulate, modes, tune, map's runs) must not load OSMesa (LLVM), FFmpeg or
-# a drawing module; frame and map's map.png load OSMesa and stickslip-render.so but no
-# FFmpeg; video loads stickslip-video.so, OSMesa and FFmpeg (which shows the check below
-# sees them). Also: a copy of the executable without its modules fails clearly (exit 1)
-# in the drawing commands and still runs the others, and `cmake --install` gives a tree
-# whose executable finds its own modules.
+# Which shared libraries each command loads (issues 11, 20): the commands that draw nothing
+# (--version, --help, simulate, modes, tune, map's runs) must not load EGL, OSMesa (LLVM),
+# FFmpeg or a drawing module; frame and map's map.png load stickslip-render.so and one GL back
+# end (EGL by default, OSMesa with STICKSLIP_GL=osmesa; never both) but no FFmpeg; video loads
+# stickslip-video.so, a GL back end and FFmpeg (which shows the check below sees them). Also: a
+# copy of the executable without its modules fails clearly (exit 1) in the drawing commands
+# and still runs the others, and `cmake --install` gives a tree whose executable finds its
+# own modules.
 #
 #     tests/cli/lazy_loading_test.sh STICKSLIP_BINARY SOURCE_DIR BUILD_DIR [CMAKE]
 # The dynamic loader's own log (LD_DEBUG=libs) names every library it maps, dlopen too.
@@ -15,8 +16,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-heavy='libOSMesa|libLLVM|libavcodec|libavformat|libswscale|stickslip-render\.so|stickslip-video\.so'
+gl='libOSMesa|libEGL|libOpenGL|libGLdispatch|libglapi|swrast_dri|libLLVM'
+heavy="$gl"'|libavcodec|libavformat|libswscale|stickslip-render\.so|stickslip-video\.so'
 ffmpeg='libavcodec|libavformat|libswscale|stickslip-video\.so'
+# The back end a drawing command is expected to load: EGL (auto; on llvmpipe, Mesa's
+# swrast_dri.so) unless this build has OSMesa alone, or STICKSLIP_GL=osmesa asks for it.
+if "$bin" gl-info 2>/dev/null | grep -q '^back end *OSMesa'; then
+    backend=libOSMesa other=libEGL
+else
+    backend=libEGL other=libOSMesa
+fi
 
 # A map of two short runs, and its scenario.
 cat >"$work/tiny.json" <<'EOF'
@@ -44,28 +53,37 @@ loads_nothing_heavy() {
     if grep -Eq "$heavy" "$work/log"; then
         fail "$1 loaded: $(grep -Eo "$heavy[^ ]*" "$work/log" | sort -u | tr '\n' ' ')"
     else
-        echo "ok: $1 loads no OSMesa/LLVM, FFmpeg or drawing module ($(grep -c 'calling init' "$work/log") libraries initialised)"
+        echo "ok: $1 loads no EGL, OSMesa/LLVM, FFmpeg or drawing module ($(grep -c 'calling init' "$work/log") libraries initialised)"
     fi
 }
-# loads_render / loads_video WHAT CODE ARGS...: the libraries seen, so the checks above could see them.
+# loads_render / loads_video WHAT CODE ARGS...: the libraries seen, so the checks above could
+# see them; one GL back end ($backend), not the other ($other).
+one_backend() {
+    grep -q "$backend" "$work/log" || fail "$1 did not load $backend"
+    grep -q "$other" "$work/log" && fail "$1 loaded $other too: $(grep -Eo "$other[^ ]*" "$work/log" | sort -u | tr '\n' ' ')"
+}
 loads_render() {
     run "$@"
-    for lib in libOSMesa stickslip-render.so; do grep -q "$lib" "$work/log" || fail "$1 did not load $lib"; done
+    grep -q stickslip-render.so "$work/log" || fail "$1 did not load stickslip-render.so"
+    one_backend "$1"
     if grep -Eq "$ffmpeg" "$work/log"; then
         fail "$1 loaded: $(grep -Eo "$ffmpeg[^ ]*" "$work/log" | sort -u | tr '\n' ' ')"
     else
-        echo "ok: $1 loads OSMesa and stickslip-render.so, no FFmpeg"
+        echo "ok: $1 loads $backend (not $other) and stickslip-render.so, no FFmpeg"
     fi
 }
 loads_video() {
     run "$@"
-    for lib in libOSMesa libavcodec stickslip-video.so; do grep -q "$lib" "$work/log" || fail "$1 did not load $lib"; done
-    echo "ok: $1 loads OSMesa, FFmpeg and stickslip-video.so"
+    for lib in libavcodec stickslip-video.so; do grep -q "$lib" "$work/log" || fail "$1 did not load $lib"; done
+    one_backend "$1"
+    echo "ok: $1 loads $backend (not $other), FFmpeg and stickslip-video.so"
 }
 
 loads_nothing_heavy "--version" 0 "$bin" --version
 loads_nothing_heavy "--help" 0 "$bin" --help
 loads_nothing_heavy "frame --help" 0 "$bin" frame --help
+loads_nothing_heavy "gl-info --help" 0 "$bin" gl-info --help
+loads_nothing_heavy "frame with a bad --gl" 2 "$bin" frame "$work/tiny.json" --time 1 --out "$work/f.png" --gl glx
 loads_nothing_heavy "video with a bad flag" 2 "$bin" video "$work/tiny.json" --out "$work/v.mp4" --frobnicate
 loads_nothing_heavy "simulate" 0 "$bin" simulate "$src/scenarios/nominal.json"
 loads_nothing_heavy "simulate --json" 0 "$bin" simulate "$work/tiny.json" --json "$work/r.json"
@@ -78,6 +96,15 @@ loads_render "map (draws map.png)" 0 "$bin" map "$work/tiny-map.json" --out "$wo
 [ -s "$work/map/map.png" ] || fail "map wrote no map.png"
 loads_render "frame" 0 "$bin" frame "$work/tiny.json" --time 1 --out "$work/f.png" --size 320x180
 [ -s "$work/f.png" ] || fail "frame wrote no f.png"
+loads_render "gl-info" 0 "$bin" gl-info
+# The other back end, asked for: it alone is loaded.
+if "$bin" gl-info --gl osmesa >/dev/null 2>&1 && "$bin" gl-info --gl egl >/dev/null 2>&1; then
+    saved="$backend $other"
+    if [ "$backend" = libEGL ]; then backend=libOSMesa other=libEGL; else backend=libEGL other=libOSMesa; fi
+    loads_render "frame, the other back end" 0 env STICKSLIP_GL=$([ "$backend" = libEGL ] && echo egl || echo osmesa) \
+        "$bin" frame "$work/tiny.json" --time 1 --out "$work/f2.png" --size 320x180
+    read -r backend other <<<"$saved"
+fi
 loads_video "video" 0 "$bin" video "$work/tiny.json" --out "$work/v.mp4" --size 128x72 --fps 5 --preset ultrafast
 [ -s "$work/v.mp4" ] || fail "video wrote no v.mp4"
 

@@ -1,4 +1,4 @@
-// FrameRenderer end to end with OSMesa: size checks, determinism, caching, errors.
+// FrameRenderer end to end on the environment's GL back end: size checks, determinism, caching, errors.
 #include "render/frame_renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -82,7 +82,8 @@ TEST(FrameRenderer, ErrorsAreClear) {
     EXPECT_THROW(r.render(View{&sc, {}, Layout::Single}, 0), InvalidView);
     Canvas wrong(640, 360);
     EXPECT_THROW(r.render(wrong), std::invalid_argument);
-    EXPECT_NE(r.gl_description().find("OSMesa"), std::string::npos);
+    // "EGL surfaceless: llvmpipe (...), 4.5 (Core Profile) Mesa ..." or "OSMesa: ...".
+    EXPECT_EQ(r.gl_description().rfind(r.gl_info().backend + ": " + r.gl_info().renderer, 0), 0u) << r.gl_description();
 }
 
 TEST(FrameRenderer, PagesFromACanvas) {
