@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <optional>
+
 #include "synthetic_trace.hpp"
 
 namespace stickslip::render {
@@ -70,6 +73,47 @@ TEST(FrameRenderer, BandsAreTheFramesRowsTopDown) {
     });
     EXPECT_EQ(next_row, 180);
     EXPECT_TRUE(banded == expected);
+}
+
+/// A frame handed over band by band, as an image.
+Image from_bands(int w, int h, const std::function<void(const RowSink&)>& read) {
+    Image img(w, h);
+    int next_row = 0;
+    read([&](const PixelRows& band) {
+        EXPECT_EQ(band.first_row, next_row);
+        for (int y = 0; y < band.rows; ++y)
+            for (int x = 0; x < band.width; ++x)
+                for (int c = 0; c < 3; ++c) img.pixel(x, band.first_row + y)[c] = band.pixels[y * band.stride + 4 * x + c];
+        next_row += band.rows;
+    });
+    EXPECT_EQ(next_row, h);
+    return img;
+}
+
+TEST(FrameRenderer, FramesReadAheadAreTheFramesOfRenderRows) {
+    const Scenario sc = test::synthetic_scenario(10.0);
+    const std::vector<RunResult> runs = test::synthetic_quad(sc);
+    const View single{&sc, {&runs[0]}, Layout::Single};
+    const View quad{&sc, {&runs[0], &runs[1], &runs[2], &runs[3]}, Layout::Quad};
+    FrameRenderer ahead(320, 180), plain(320, 180);
+    // A video's order (each call queues the next), then calls that break it: a sample other
+    // than the one queued, another view, a page in between, and no next frame at the end.
+    const std::vector<std::pair<const View*, int>> calls = {
+        {&single, 0}, {&single, 30}, {&single, 60}, {&single, 600}, {&quad, 90}, {&quad, 120}, {&single, 150}, {&single, 180}};
+    for (std::size_t i = 0; i < calls.size(); ++i) {
+        const auto [view, sample] = calls[i];
+        // What the next call asks for, except at 60 (600 comes instead) and at the end; at 600
+        // the next is the quad view's (the ring holds the single view's: dropped).
+        std::optional<int> next;
+        if (i + 1 < calls.size() && sample != 60) next = calls[i + 1].second;
+        if (sample == 150) {  // a page in between
+            plain.render(Canvas(320, 180));
+            ahead.render(Canvas(320, 180));
+        }
+        const Image got = from_bands(320, 180, [&](const RowSink& s) { ahead.render_rows_ahead(*view, sample, next, s); });
+        const Image want = from_bands(320, 180, [&](const RowSink& s) { plain.render_rows(*view, sample, s); });
+        EXPECT_TRUE(got == want) << "call " << i << " (sample " << sample << ")";
+    }
 }
 
 TEST(FrameRenderer, ErrorsAreClear) {
