@@ -69,10 +69,11 @@ const VideoModule& video_module() {
 
 #if defined(__SANITIZE_ADDRESS__)
 // LeakSanitizer reads this hook from the executable at start-up, before any module is
-// opened, so render/osmesa_context.cpp's definition (in the modules now) is not seen:
-// the same suppressions, here. OSMesa keeps a few small allocations per context made
-// current until exit; they are Mesa's, not ours.
+// opened, so render/gl_context.cpp's definition (in the modules now) is not seen: the same
+// suppressions, here. Mesa keeps a few small allocations per context made current until
+// exit, glvnd its vendor tables; they are theirs, not ours.
 extern "C" const char* __lsan_default_suppressions() {
-    return "leak:libOSMesa.so\nleak:libgallium\nleak:libLLVM\n";
+    return "leak:libOSMesa.so\nleak:libgallium\nleak:libLLVM\nleak:libEGL_mesa.so\nleak:swrast_dri.so\n"
+           "leak:libglapi.so\nleak:libEGL.so\nleak:libGLdispatch.so\n";
 }
 #endif

@@ -167,7 +167,9 @@ public:
         if (!api.BindAPI(EGL_OPENGL_API)) throw GlError("eglBindAPI(EGL_OPENGL_API) failed: " + api.error());
         EGLConfig config = EGL_NO_CONFIG_KHR;
         if (!has_extension(extensions, "EGL_KHR_no_config_context")) {
-            const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+            // Pbuffer configs: a device display has no windows, and the default asks for them.
+            const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                   EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};
             EGLint found = 0;
             if (!api.ChooseConfig(display_, want, &config, 1, &found) || found < 1)
                 throw GlError("no EGL config renders OpenGL (eglChooseConfig: " + api.error() + ")");

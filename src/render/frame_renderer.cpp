@@ -197,6 +197,10 @@ void FrameRenderer::render_rows(const View& view, int sample_index, const RowSin
 void FrameRenderer::render_rows_ahead(const View& view, int sample_index, std::optional<int> next_sample,
                                       const RowSink& sink) {
     Impl& m = *impl_;
+    if (read_back_ == ReadBack::AtOnce || (read_back_ == ReadBack::Auto && m.context->info().software)) {
+        m.in_flight.clear();
+        return render_rows(view, sample_index, sink);
+    }
     m.context->make_current();
     const auto queue = [&](int sample) {
         m.draw_frame(view, sample);

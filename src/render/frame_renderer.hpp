@@ -75,6 +75,12 @@ public:
     /// another sample) drops it and draws its own.
     void render_rows_ahead(const View& view, int sample_index, std::optional<int> next_sample, const RowSink& sink);
 
+    /// How render_rows_ahead reads frames back. Auto: the ring on a GPU, at once (as
+    /// render_rows) on llvmpipe, which draws on the calling thread, so nothing overlaps, and
+    /// whose copy into a pixel buffer costs more than reading into memory (tests/bench).
+    enum class ReadBack { Auto, Ring, AtOnce };
+    void set_read_back(ReadBack mode) { read_back_ = mode; }
+
     /// A page drawn on a canvas of this renderer's size (report pages, stills). Throws
     /// std::invalid_argument if the canvas size or its font atlas differs.
     Image render(const Canvas& canvas);
@@ -91,6 +97,7 @@ private:
     void start(FontAtlas& fonts, const GlRequest& gl);
     struct Impl;
     int width_, height_;
+    ReadBack read_back_ = ReadBack::Auto;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -236,6 +236,41 @@ TEST_F(CheckCli, ToleranceCatchesAOnePixelShiftAndAWrongColour) {
     EXPECT_NE(item_line(r.out, kQuad).find("within tolerance: 0 pixels off"), std::string::npos) << r.out;
 }
 
+TEST_F(CheckCli, TheMarkerNamesTheRendererAndACheckOnAnotherSaysSo) {
+    // --update wrote the renderer that drew the baselines into the marker.
+    const std::string marker = read_text(base / ".stickslip-check");
+    const Cli info = run_cli("gl-info");
+    ASSERT_EQ(info.exit_code, 0) << info.out;
+    const std::size_t at = info.out.find("GL_RENDERER");
+    ASSERT_NE(at, std::string::npos) << info.out;
+    const std::size_t from = info.out.find_first_not_of(' ', at + 11);
+    const std::string renderer = info.out.substr(from, info.out.find('\n', from) - from);
+    EXPECT_NE(marker.find("\nrenderer: " + renderer + "\n"), std::string::npos) << marker;
+    // The same renderer: no note.
+    Cli r = check();
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_EQ(r.out.find("NOTE"), std::string::npos) << r.out;
+    // Baselines from another renderer (a GPU): a note, and each failing image names both.
+    std::string other = marker;
+    other.replace(other.find("renderer: "), std::string("renderer: ").size() + renderer.size(), "renderer: Some GPU 9000");
+    write_text(base / ".stickslip-check", other);
+    r = check();
+    EXPECT_EQ(r.exit_code, 0) << r.out;  // the images still match: a note, not a failure
+    EXPECT_NE(r.out.find("NOTE  the baselines were drawn by Some GPU 9000, this check draws with " + renderer +
+                         ": images may differ beyond the tolerance"),
+              std::string::npos)
+        << r.out;
+    render::Image moved = render::read_png((base / kSmc).string());
+    for (std::size_t i = 0; i < moved.rgb.size() / 2; ++i) moved.rgb[i] = 255 - moved.rgb[i];
+    render::write_png((base / kSmc).string(), moved);
+    r = check();
+    EXPECT_EQ(r.exit_code, 1) << r.out;
+    EXPECT_NE(item_line(r.out, kSmc).find("(baselines drawn by Some GPU 9000, this check by " + renderer + ")"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(item_line(r.out, kQuad).find("baselines drawn by"), std::string::npos) << r.out;  // passed
+}
+
 TEST_F(CheckCli, MissingBaselineItemFailsSayingHowToCreateIt) {
     fs::remove(base / kSmc);
     const Snapshot before = snapshot(base);

@@ -96,6 +96,7 @@ TEST(FrameRenderer, FramesReadAheadAreTheFramesOfRenderRows) {
     const View single{&sc, {&runs[0]}, Layout::Single};
     const View quad{&sc, {&runs[0], &runs[1], &runs[2], &runs[3]}, Layout::Quad};
     FrameRenderer ahead(320, 180), plain(320, 180);
+    ahead.set_read_back(FrameRenderer::ReadBack::Ring);  // llvmpipe would read at once
     // A video's order (each call queues the next), then calls that break it: a sample other
     // than the one queued, another view, a page in between, and no next frame at the end.
     const std::vector<std::pair<const View*, int>> calls = {

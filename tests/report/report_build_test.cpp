@@ -20,6 +20,7 @@
 #include "report/report_spec.hpp"
 #include "report/runs.hpp"
 #include "report_test_util.hpp"
+#include "render/gl_context.hpp"
 #include "paper/claims.hpp"
 #include "video/mp4_reader.hpp"
 
@@ -53,6 +54,16 @@ TEST(ReportBuild, WritesEveryPromisedFile) {
     // Nothing but the report beside it.
     for (const auto& e : fs::directory_iterator(out.parent_path()))
         EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
+}
+
+TEST(ReportBuild, IndexNamesTheRendererThatDrewIt) {
+    REQUIRE_CLI();
+    const std::string html = test::read_text(built_report() / "index.html");
+    // The binary ran with this process's environment, so on the same back end.
+    const render::GlInfo gl = render::gl_info();
+    EXPECT_NE(html.find("pages and videos drawn by " + gl.renderer + ", OpenGL " + gl.version + " (" + gl.backend + ")"),
+              std::string::npos)
+        << html.substr(html.find("<footer>"));
 }
 
 TEST(ReportBuild, QuietWhenStderrIsNotATerminal) {

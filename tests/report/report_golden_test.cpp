@@ -123,6 +123,24 @@ void expect_clean_pages(const Fixture& f) {
 
 TEST(ReportPagesLayout, TextStaysOnThePageAndDoesNotOverlap) { expect_clean_pages(fixture()); }
 
+// The renderer that drew a report goes in its cover's footer (the golden pages leave it out),
+// and a long name still fits beside the right-hand note.
+TEST(ReportPagesLayout, CoverFooterNamesTheRenderer) {
+    Fixture f = fixture();  // a copy; its context points into the original, which lives on
+    for (const std::string renderer : {std::string("llvmpipe (LLVM 15.0.6, 256 bits)"),
+                                       std::string("NVIDIA GeForce RTX 4090 Laptop GPU/PCIe/SSE2")}) {
+        f.ctx.gl.renderer = renderer;
+        f.pages.resize(1);
+        ASSERT_EQ(f.pages[0].kind, PageKind::Cover);
+        expect_clean_pages(f);
+        render::Canvas canvas(1920, 1080);
+        draw_page(canvas, f.ctx, f.pages, 0);
+        bool found = false;
+        for (const auto& t : canvas.list().texts) found = found || t.text.ends_with("drawn by " + renderer);
+        EXPECT_TRUE(found) << renderer;
+    }
+}
+
 // The quad video holds up to eight controllers; every page must too.
 TEST(ReportPagesLayout, SevenAndEightControllersFitEveryPage) {
     for (std::size_t n : {7u, 8u}) {
