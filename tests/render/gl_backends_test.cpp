@@ -158,5 +158,27 @@ TEST(GlBackends, ABackEndThatCannotStartSaysWhy) {
     }
 }
 
+TEST(GlBackends, ABackEndLeftOutOfTheBuildSaysSo) {
+    // A build with one back end (-DSTICKSLIP_OSMESA=OFF, or no libegl-dev) refuses the other
+    // by name, and auto still starts.
+    if (!built(GlBackend::OsMesa)) {
+        try {
+            create_gl_context(GlRequest{GlBackend::OsMesa, std::nullopt});
+            ADD_FAILURE() << "an OSMesa context in a build without OSMesa";
+        } catch (const GlError& e) {
+            EXPECT_NE(std::string(e.what()).find("this build has no OSMesa back end"), std::string::npos) << e.what();
+        }
+    }
+    if (!built(GlBackend::Egl)) {
+        try {
+            create_gl_context(GlRequest{GlBackend::Egl, std::nullopt});
+            ADD_FAILURE() << "an EGL context in a build without EGL";
+        } catch (const GlError& e) {
+            EXPECT_NE(std::string(e.what()).find("not in this build"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(create_gl_context(GlRequest{}));
+}
+
 }  // namespace
 }  // namespace stickslip::render
