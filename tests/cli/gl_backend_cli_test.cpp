@@ -129,6 +129,20 @@ TEST(GlBackendCli, NamedBackEndMissingExitsOneAndWritesNothing) {
     EXPECT_EQ(std::count(o.out.begin(), o.out.end(), '\n'), 1) << o.out;
 }
 
+TEST(GlBackendCli, MapFailsBeforeItsRunsWhenItCannotDraw) {
+    // map.png comes after the runs: a back end that cannot start fails first, in no time.
+    const fs::path dir = test_dir();
+    const std::string map = STICKSLIP_SOURCE_DIR "/tests/map/fixtures/small.json";
+    const Outcome o = run_env("STICKSLIP_GL_HIDE=egl,osmesa", "map " + map + " --out " + (dir / "m").string());
+    EXPECT_EQ(o.exit_code, 1) << o.out;
+    EXPECT_NE(o.out.find("no GL back end could start"), std::string::npos) << o.out;
+    EXPECT_EQ(o.out.find("runs"), std::string::npos) << o.out;  // no progress, no runs
+    EXPECT_FALSE(fs::exists(dir / "m"));
+    // Its shards draw nothing and need no GL.
+    const Outcome shard = run_env("STICKSLIP_GL_HIDE=egl,osmesa", "map " + map + " --out " + (dir / "s").string() + " --shard 0/4");
+    EXPECT_EQ(shard.exit_code, 0) << shard.out;
+}
+
 TEST(GlBackendCli, EglWithoutMesaNamesTheMissingExtension) {
     if (!built(GlBackend::Egl)) GTEST_SKIP() << "no EGL back end in this build";
     // glvnd with no vendor library: EGL is there, Mesa's EGL is not.
