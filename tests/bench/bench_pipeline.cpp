@@ -10,12 +10,11 @@
 // pipeline_over_encode is their ratio; same_bytes is 1 when both videos are byte-identical
 // (they must be: the frames are); *_cores is the process's CPU time over the wall time.
 // Each on every GL back end (/egl: EGL surfaceless, /osmesa) and read path (/sync: read back
-// after drawing, render_rows; /ring: the next frame drawn before this one is read, through
-// the pixel-buffer ring, render_rows_ahead with ReadBack::Ring; /nice: sync, the render
-// thread at nice +10 once the encoder's threads exist).
+// after drawing, render_rows, which is what `stickslip video` does on llvmpipe; /ring: the
+// next frame drawn before this one is read, through the pixel-buffer ring, render_rows_ahead
+// with ReadBack::Ring, what it does on a GPU).
 // Run: build/tests/bench/bench_pipeline --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -76,7 +75,7 @@ render::View view_of(const Runs& r, render::Layout layout) {
 
 int sample_of(int frame, double rate_hz) { return static_cast<int>(std::lround(frame * rate_hz / kFps)); }
 
-enum class Variant { Sync, Ring, Nice };
+enum class Variant { Sync, Ring };
 
 void render_picture(render::FrameRenderer& renderer, const render::View& view, int frame, int frames, double rate_hz,
                     bool ring, video::Yuv420Frame& picture) {
@@ -144,10 +143,8 @@ void BM_PipelineVsEncoder(benchmark::State& state, render::Layout layout, render
         start = Clock::now();
         cpu = process_cpu_seconds();
         video::encode_video(settings, dir / "pipeline.mp4", frames, [&](int k, video::Yuv420Frame& picture) {
-            if (k == 0 && variant == Variant::Nice) setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
             render_picture(renderer, view, k, frames, rate, ring, picture);
         });
-        if (variant == Variant::Nice) setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 0);  // root only
         const double t = seconds_since(start);
         pipeline_s += t;
         pipeline_cpu += process_cpu_seconds() - cpu;
@@ -171,7 +168,7 @@ const bool registered = [] {
     for (const auto& [layout_name, layout] : {std::pair{"single", render::Layout::Single}, std::pair{"quad", render::Layout::Quad}})
         for (const render::GlBackend gl : render::gl_backends_built())
             for (const auto& [variant_name, variant] :
-                 {std::pair{"sync", Variant::Sync}, std::pair{"ring", Variant::Ring}, std::pair{"nice", Variant::Nice}}) {
+                 {std::pair{"sync", Variant::Sync}, std::pair{"ring", Variant::Ring}}) {
                 const std::string name = std::string("BM_PipelineVsEncoder/") + layout_name + "/" +
                                          render::gl_backend_name(gl) + "/" + variant_name;
                 benchmark::RegisterBenchmark(name.c_str(), BM_PipelineVsEncoder, layout, gl, variant)

@@ -96,6 +96,15 @@ TEST_F(ExitCodes, Modes) {
 }
 
 #ifdef STICKSLIP_HAVE_RENDER
+// A back end that cannot start (exit 1) needs the environment: tests/cli/gl_backend_cli_test.cpp.
+TEST_F(ExitCodes, GlInfo) {
+    check({
+        {"done", {"gl-info"}, 0, ""},
+        {"GL back end typo", {"gl-info", "--gl", "glx"}, 2, "--gl"},
+        {"unknown flag", {"gl-info", "--frobnicate"}, 2, "frobnicate"},
+    });
+}
+
 TEST_F(ExitCodes, Frame) {
     const std::string nominal = kScenarios + "nominal.json";
     check({
@@ -103,6 +112,7 @@ TEST_F(ExitCodes, Frame) {
         {"output write fails", {"frame", nominal, "--time", "5", "--size", "320x180", "--out", "f.png"}, 1, "f.png", 4 << 10},
         {"time past the end", {"frame", nominal, "--time", "999", "--out", "f.png"}, 2, "--time"},
         {"odd size", {"frame", nominal, "--time", "5", "--size", "321x180", "--out", "f.png"}, 2, "--size"},
+        {"GL back end typo", {"frame", nominal, "--time", "5", "--gl", "osmsa", "--out", "f.png"}, 2, "--gl"},
         {"controller typo", {"frame", nominal, "--time", "5", "--controller", "tf-smcc", "--out", "f.png"}, 2,
          "did you mean 'tf-smc'?"},
         {"bad scenario key", {"frame", (root / "typo.json").string(), "--time", "1", "--out", "f.png"}, 2, "omega_ref"},
