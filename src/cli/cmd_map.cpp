@@ -134,6 +134,7 @@ int run_merge(const MapArgs& a) {
     if (a.args.size() != 2) throw InputError("map merge: expected one folder: stickslip map merge DIR");
     const fs::path dir = a.args[1];
     const map::MergedMap merged = map::merge_shards(dir);
+    render_module().start_gl();  // map.png: a bad or missing GL back end fails before any file is written
     const PolledInterrupts polled;  // write_outputs polls the flag and removes its temporaries
     write_outputs(dir, merged.spec, merged.runs);  // Cancelled: main() exits 128 + signal
     print_envelopes(merged.spec, merged.runs);
@@ -182,6 +183,7 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
 }
 
 int run_map_command(const MapArgs& a) {
+    use_gl_flag(a.gl);  // map.png's back end, for the map or its merge
     if (!a.args.empty() && a.args[0] == "merge") return run_merge(a);
     if (a.args.size() != 1) throw InputError("map: expected one map file (or: stickslip map merge DIR)");
     if (a.out.empty()) throw InputError("map: --out DIR is required");
@@ -199,7 +201,6 @@ int run_map_command(const MapArgs& a) {
                                                   : parse_shard(a.shard, spec.run_count());
     if (a.shard.empty()) {
         // map.png needs the renderer and its GL back end: fail now, not after the runs.
-        use_gl_flag(a.gl);
         find_draw_module(kRenderModuleFile);
         render_module().start_gl();
     }
