@@ -39,6 +39,7 @@ int run_frame(const FrameArgs& a) {
     check_output_path(a.out, "--out");
     const auto prepared = prepare_view(a.view);
     const int sample = frame_sample(*prepared, a);
+    start_gl_backend();
     render::FrameRenderer renderer(width, height);
     render::write_png(a.out, renderer.render(prepared->view, sample));
     std::fprintf(stderr, "wrote %s (t = %.3f s, %dx%d)\n", a.out.c_str(), sample / prepared->trace_rate_hz(), width, height);
@@ -49,6 +50,7 @@ void frame_rgb(const PreparedView& view, const FrameArgs& a, unsigned char* rgb)
     check_frame_args(a);
     const auto [width, height] = parse_size(a.view.size);
     const int sample = frame_sample(view, a);
+    start_gl_backend();
     render::FrameRenderer renderer(width, height);
     renderer.render_rgb(view.view, sample, rgb);
 }

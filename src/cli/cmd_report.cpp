@@ -49,6 +49,7 @@ int run_report_with(const ReportArgs& a, const std::vector<ControllerSpec>& more
     report::ReportSpec spec = report::load_report(file);
     add_controllers(spec, more);
     report::check_output_dir(a.out);
+    start_gl_backend();  // the pages record its renderer
 
     report::BuildOptions options;
     options.cancel = &interrupt_flag();

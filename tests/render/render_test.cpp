@@ -1,7 +1,10 @@
-// FrameRenderer end to end with OSMesa: size checks, determinism, caching, errors.
+// FrameRenderer end to end on the environment's GL back end: size checks, determinism, caching, errors.
 #include "render/frame_renderer.hpp"
 
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <optional>
 
 #include "synthetic_trace.hpp"
 
@@ -72,6 +75,48 @@ TEST(FrameRenderer, BandsAreTheFramesRowsTopDown) {
     EXPECT_TRUE(banded == expected);
 }
 
+/// A frame handed over band by band, as an image.
+Image from_bands(int w, int h, const std::function<void(const RowSink&)>& read) {
+    Image img(w, h);
+    int next_row = 0;
+    read([&](const PixelRows& band) {
+        EXPECT_EQ(band.first_row, next_row);
+        for (int y = 0; y < band.rows; ++y)
+            for (int x = 0; x < band.width; ++x)
+                for (int c = 0; c < 3; ++c) img.pixel(x, band.first_row + y)[c] = band.pixels[y * band.stride + 4 * x + c];
+        next_row += band.rows;
+    });
+    EXPECT_EQ(next_row, h);
+    return img;
+}
+
+TEST(FrameRenderer, FramesReadAheadAreTheFramesOfRenderRows) {
+    const Scenario sc = test::synthetic_scenario(10.0);
+    const std::vector<RunResult> runs = test::synthetic_quad(sc);
+    const View single{&sc, {&runs[0]}, Layout::Single};
+    const View quad{&sc, {&runs[0], &runs[1], &runs[2], &runs[3]}, Layout::Quad};
+    FrameRenderer ahead(320, 180), plain(320, 180);
+    ahead.set_read_back(FrameRenderer::ReadBack::Ring);  // llvmpipe would read at once
+    // A video's order (each call queues the next), then calls that break it: a sample other
+    // than the one queued, another view, a page in between, and no next frame at the end.
+    const std::vector<std::pair<const View*, int>> calls = {
+        {&single, 0}, {&single, 30}, {&single, 60}, {&single, 600}, {&quad, 90}, {&quad, 120}, {&single, 150}, {&single, 180}};
+    for (std::size_t i = 0; i < calls.size(); ++i) {
+        const auto [view, sample] = calls[i];
+        // What the next call asks for, except at 60 (600 comes instead) and at the end; at 600
+        // the next is the quad view's (the ring holds the single view's: dropped).
+        std::optional<int> next;
+        if (i + 1 < calls.size() && sample != 60) next = calls[i + 1].second;
+        if (sample == 150) {  // a page in between
+            plain.render(Canvas(320, 180));
+            ahead.render(Canvas(320, 180));
+        }
+        const Image got = from_bands(320, 180, [&](const RowSink& s) { ahead.render_rows_ahead(*view, sample, next, s); });
+        const Image want = from_bands(320, 180, [&](const RowSink& s) { plain.render_rows(*view, sample, s); });
+        EXPECT_TRUE(got == want) << "call " << i << " (sample " << sample << ")";
+    }
+}
+
 TEST(FrameRenderer, ErrorsAreClear) {
     const Scenario sc = test::synthetic_scenario(2.0);
     const RunResult run = test::synthetic_run(sc, ControllerKind::Pid);
@@ -82,7 +127,8 @@ TEST(FrameRenderer, ErrorsAreClear) {
     EXPECT_THROW(r.render(View{&sc, {}, Layout::Single}, 0), InvalidView);
     Canvas wrong(640, 360);
     EXPECT_THROW(r.render(wrong), std::invalid_argument);
-    EXPECT_NE(r.gl_description().find("OSMesa"), std::string::npos);
+    // "EGL surfaceless: llvmpipe (...), 4.5 (Core Profile) Mesa ..." or "OSMesa: ...".
+    EXPECT_EQ(r.gl_description().rfind(r.gl_info().backend + ": " + r.gl_info().renderer, 0), 0u) << r.gl_description();
 }
 
 TEST(FrameRenderer, PagesFromACanvas) {
