@@ -5,8 +5,15 @@
 #include <cstdio>
 #include <cstring>
 
+#include "sim/metrics.hpp"
+
 namespace stickslip {
 namespace {
+/// The verdict as the table's last column shows it: stick-slip in capitals, to stand out.
+const char* vibration_word(Vibration v) {
+    return v == Vibration::StickSlip ? "STICK-SLIP" : v == Vibration::TorsionalOscillation ? "oscillation" : "suppressed";
+}
+
 std::string cell(double v, const char* format) {
     if (!std::isfinite(v)) return "-";
     char b[64];
@@ -31,7 +38,7 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
     for (const RunResult& r : runs) width = std::max(width, static_cast<int>(std::strlen(controller_name(r.controller))));
     std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", width, "controller",
                   "SSI", "p2p", "overshoot", "settling", "stick", "sticks", "T_m max", "T_m rms", "ITAE",
-                  "obs RMSE", "stick-slip");
+                  "obs RMSE", "verdict");
     out += line;
     std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", width, "", "-", "rad/s", "%",
                   "s", "%", "count", "N m", "N m", "rad s", "rad/s");
@@ -45,7 +52,7 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
                       cell(100.0 * m.stick_fraction, "%.1f").c_str(), m.stick_events,
                       cell(m.torque_max_Nm, "%.0f").c_str(), cell(m.torque_rms_Nm, "%.0f").c_str(),
                       cell(m.itae, "%.1f").c_str(), cell(m.observer_rmse_rad_s, "%.4f").c_str(),
-                      m.suppressed ? "suppressed" : "PRESENT");
+                      vibration_word(vibration_of(m)));
         out += line;
     }
     return out;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <numbers>
+#include <stdexcept>
 
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
@@ -27,8 +29,11 @@ struct KeyInfo {
     double (*value)(const Scenario&);
 };
 
+constexpr double kRpmPerRadS = 60.0 / (2.0 * std::numbers::pi);
+
 const KeyInfo kKeys[] = {
     {"drive.omega_ref", "rad/s", "ω_{ref}", [](const Scenario& s) { return s.drive.omega_ref; }},
+    {"drive.rpm", "rpm", "ω_{ref}", [](const Scenario& s) { return s.drive.omega_ref * kRpmPerRadS; }},
     {"drive.ramp_s", "s", "ramp", [](const Scenario& s) { return s.drive.ramp_s; }},
     {"plant.W_ob", "N", "W_{ob}", [](const Scenario& s) { return s.plant.W_ob; }},
     {"plant.R_b", "m", "R_b", [](const Scenario& s) { return s.plant.R_b; }},
@@ -117,13 +122,39 @@ Axis read_axis(const json::Value& v, const Scenario& base) {
     return a;
 }
 
-/// Sets a dotted key ("plant.W_ob") in a scenario document.
+/// The speed reference as the file gives it: under "omega_ref" (rad/s) or "rpm", and the
+/// factor from the axis's unit to the file's.
+std::pair<std::string, double> speed_key(const nlohmann::ordered_json& drive, const std::string& axis_leaf) {
+    const bool axis_rpm = axis_leaf == "rpm";
+    if (drive.contains("rpm")) return {"rpm", axis_rpm ? 1.0 : kRpmPerRadS};
+    if (drive.contains("omega_ref") || !axis_rpm) return {"omega_ref", axis_rpm ? 1.0 / kRpmPerRadS : 1.0};
+    return {"rpm", 1.0};
+}
+
+/// Sets a dotted key ("plant.W_ob") in a scenario document. A schedule there ([[t, v], ...])
+/// is scaled to end at the value: the drilling sequence stays, its level moves. A speed axis
+/// sets the speed in whichever unit the file gives it (omega_ref or rpm). std::domain_error for
+/// a schedule that ends at 0, which no factor can move.
 void set_key(nlohmann::ordered_json& j, const std::string& key, double value) {
     nlohmann::ordered_json* at = &j;
     std::size_t start = 0;
     for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
         at = &(*at)[key.substr(start, dot - start)];
-    (*at)[key.substr(start)] = value;
+    std::string leaf = key.substr(start);
+    if (key == "drive.omega_ref" || key == "drive.rpm") {
+        const auto [file_leaf, factor] = speed_key(*at, leaf);
+        leaf = file_leaf;
+        value *= factor;
+    }
+    nlohmann::ordered_json& v = (*at)[leaf];
+    if (!v.is_array()) {
+        v = value;
+        return;
+    }
+    const double last = v.back().at(1).get<double>();
+    if (!(last != 0.0)) throw std::domain_error("the base scenario's " + key + " schedule ends at 0, which no axis can scale");
+    for (auto& point : v) point[1] = point[1].get<double>() * (value / last);
+    v.back()[1] = value;  // exactly the grid's value, whatever the rounding of the factor
 }
 
 /// The scenario of every cell: the base file with the axis values written in, read by the
@@ -146,7 +177,11 @@ std::vector<Scenario> build_cells(const MapSpec& m, const std::string& scenario_
         nlohmann::ordered_json j = base_json;
         std::string where;
         for (const std::size_t a : scenario_axes) {
-            set_key(j, m.axes[a].key, values[a]);
+            try {
+                set_key(j, m.axes[a].key, values[a]);
+            } catch (const std::domain_error& e) {
+                root.fail("axes", e.what(), "a schedule that ends above 0, or another axis key");
+            }
             where += (where.empty() ? "" : ", ") + m.axes[a].key + " = " + json::format_number(values[a]);
         }
         try {

@@ -25,6 +25,11 @@ Measured scenario_value(Quantity q, std::optional<double> value, std::string uni
 }
 
 Measured ssi_of(const RunResult& r) { return of(Quantity::Ssi, r.controller, finite(r.metrics.ssi)); }
+Measured stuck_of(const RunResult& r) {
+    Measured m = of(Quantity::StuckShare, r.controller, finite(100.0 * r.metrics.stick_fraction));
+    m.unit = "%";
+    return m;
+}
 
 Measured settling_of(const RunResult& r) {
     return of(Quantity::SettlingTime, r.controller, r.metrics.settling_time_s, "s");
@@ -75,13 +80,17 @@ std::vector<ControllerKind> kinds_of(const std::vector<const RunResult*>& runs) 
     return k;
 }
 
-/// ssi < kSuppressedSsi for each run (want = true) or for none of them (want = false).
+/// No stick-slip in each run (want = true) or stick-slip in each (want = false), by the rule of
+/// the verdicts (sim/metrics.hpp): stick-slip is an SSI of kSuppressedSsi or more with the bit
+/// stuck in the window; without sticking it is torsional oscillation, which passes "suppress".
 ClaimCheck suppression_check(const std::vector<const RunResult*>& runs, bool want) {
     ClaimCheck c = make_check(want ? Rule::Suppress : Rule::DoNotSuppress, kinds_of(runs), {}, kSuppressedSsi);
     c.passed = true;
     for (const RunResult* r : runs) {
         c.measured.push_back(ssi_of(*r));
-        c.passed = c.passed && r->metrics.suppressed == want;
+        c.measured.push_back(stuck_of(*r));
+        const bool stick_slip = vibration_of(r->metrics) == Vibration::StickSlip;
+        c.passed = c.passed && stick_slip != want;
     }
     return c;
 }

@@ -95,8 +95,8 @@ enum class Rule {
     PeakAboutTwiceMean,  ///< C1: peak / mean bit speed in [peak_to_mean_low, peak_to_mean_high]
     TopDriveOscillates,  ///< C1: top-drive swing >= top_oscillation_min
     TopDrivePeriodic,    ///< C1: >= min_top_cycles, within period_tolerance, at the stick-slip period
-    Suppress,            ///< ssi < threshold (kSuppressedSsi) for each subject
-    DoNotSuppress,       ///< ssi >= threshold (or NaN) for each subject
+    Suppress,            ///< no stick-slip for each subject: ssi < threshold (kSuppressedSsi), or never stuck in the window
+    DoNotSuppress,       ///< stick-slip for each subject: ssi >= threshold (or NaN) and stuck in the window
     SettleWithin,        ///< settling time <= threshold for each subject
     ClearlyWorseItae,    ///< the subject's ITAE >= threshold x the largest of the others'
     LowestOvershoot,     ///< the subject's overshoot below each other's by more than threshold

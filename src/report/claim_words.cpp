@@ -146,9 +146,12 @@ std::string check_rule(const ClaimCheck& k) {
             return std::string(kGe) + " " + std::to_string(rules::min_top_cycles) +
                    " upward crossings of its mean in the window, every interval within " + kPm + tol +
                    " of their mean, which is within " + kPm + tol + " of the stick-slip period";
-        case Rule::Suppress: return "SSI < " + num(k.threshold) + (k.subjects.size() > 1 ? " for each" : "");
+        case Rule::Suppress:
+            return "no stick-slip" + std::string(k.subjects.size() > 1 ? " for each" : "") + ": SSI < " + num(k.threshold) +
+                   ", or no stuck time in the window (torsional oscillation, not stick-slip)";
         case Rule::DoNotSuppress:
-            return std::string("SSI ") + kGe + " " + num(k.threshold) + " (or NaN)" + (k.subjects.size() > 1 ? " for each" : "");
+            return "stick-slip" + std::string(k.subjects.size() > 1 ? " for each" : "") + ": SSI " + kGe + " " +
+                   num(k.threshold) + " (or NaN) with the bit stuck in the window";
         case Rule::SettleWithin:
             return "settling time (" + num(100 * kSettlingBand) + " % band, SPEC section 6) " + kLe + " " + num(k.threshold) + " s for each";
         case Rule::ClearlyWorseItae:
@@ -181,7 +184,7 @@ std::string measured_label(const Measured& m) {
     const std::string who = m.controller ? std::string(name(*m.controller)) + " " : "";
     switch (m.quantity) {
         case Quantity::Ssi: return who + "SSI";
-        case Quantity::StuckShare: return "share of the window stuck";
+        case Quantity::StuckShare: return who + "share of the window stuck";
         case Quantity::StickEntries: return "stick entries in the window";
         case Quantity::CyclePeriod: return "limit-cycle period";
         case Quantity::CycleSpread: return "largest deviation of a cycle from the period";

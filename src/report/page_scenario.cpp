@@ -63,7 +63,7 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
     columns.push_back({"Controller", "", HAlign::Left, 150});
     for (const auto& mc : cols) columns.push_back({mc.header, mc.unit, HAlign::Right, 0});
     char rule[32];
-    std::snprintf(rule, sizeof rule, "SSI < %g", kSuppressedSsi);
+    std::snprintf(rule, sizeof rule, "SSI %s %g, stuck", "\xE2\x89\xA5", kSuppressedSsi);
     columns.push_back({"Stick-slip", rule, HAlign::Left, 0});
     std::vector<const Metrics*> ms;
     for (const RunResult* r : runs) ms.push_back(&r->metrics);
@@ -84,9 +84,10 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
             row.push_back(cell);
         }
         TableCell s;
-        s.text = runs[i]->metrics.suppressed ? "suppressed" : "present";
+        const Vibration v = vibration_of(runs[i]->metrics);
+        s.text = v == Vibration::TorsionalOscillation ? "oscillation" : v == Vibration::StickSlip ? "present" : "suppressed";
         s.has_color = true;
-        s.color = runs[i]->metrics.suppressed ? theme::pass : theme::fail;
+        s.color = v == Vibration::Suppressed ? theme::pass : v == Vibration::StickSlip ? theme::fail : theme::partial;
         s.bold = true;
         row.push_back(s);
         rows.push_back(std::move(row));
@@ -263,8 +264,8 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
     add("Bit stuck", buf);
     std::snprintf(buf, sizeof buf, "%.2f rad/s mean, swings \xC2\xB1%.1f %%", lc.top_mean, lc.top_swing * 100.0);
     add("Top-drive speed", buf);
-    std::snprintf(buf, sizeof buf, "%s (SSI = %s)", run.metrics.suppressed ? "suppressed" : "present",
-                  fixed(run.metrics.ssi, 3).c_str());
+    std::snprintf(buf, sizeof buf, "%s (SSI = %s)", vibration_of(run.metrics) == Vibration::StickSlip ? "present" :
+                  vibration_name(vibration_of(run.metrics)), fixed(run.metrics.ssi, 3).c_str());
     add("Stick-slip", buf);
     std::snprintf(buf, sizeof buf, "%s kN m peak, %s kN m RMS", fixed(run.metrics.torque_max_Nm / 1000, 2).c_str(),
                   fixed(run.metrics.torque_rms_Nm / 1000, 2).c_str());

@@ -92,4 +92,18 @@ Metrics compute_metrics(const MetricSeries& s, std::optional<double> reference, 
     return acc.finish();
 }
 
+Vibration vibration_of(const Metrics& m) {
+    if (m.suppressed) return Vibration::Suppressed;
+    return m.stick_fraction > 0.0 ? Vibration::StickSlip : Vibration::TorsionalOscillation;
+}
+
+const char* vibration_name(Vibration v) {
+    switch (v) {
+        case Vibration::Suppressed: return "suppressed";
+        case Vibration::TorsionalOscillation: return "torsional oscillation";
+        case Vibration::StickSlip: return "stick-slip";
+    }
+    return "?";
+}
+
 }  // namespace stickslip

@@ -13,6 +13,14 @@ namespace stickslip {
 
 /// SPEC §6: a run is suppressed iff its stick-slip severity is below this, -.
 inline constexpr double kSuppressedSsi = 0.05;
+/// What a run's metrics say of its torsional vibration. Stick-slip needs the bit to stick:
+/// an SSI above kSuppressedSsi with no stuck time in the window is torsional oscillation
+/// (ringing in the string's modes), not stick-slip.
+enum class Vibration { Suppressed, TorsionalOscillation, StickSlip };
+Vibration vibration_of(const Metrics& m);
+/// "suppressed", "torsional oscillation", "stick-slip"
+const char* vibration_name(Vibration v);
+
 /// SPEC §6: oscillation_p2p_rad_s spans this long after the bit first reaches the reference, s.
 inline constexpr double kOscillationSpan_s = 20.0;
 /// SPEC §6: settling band around the reference, share of it.

@@ -26,6 +26,7 @@ Metrics metrics(double ssi, std::optional<double> settling, double overshoot, do
     Metrics m;
     m.ssi = ssi;
     m.suppressed = ssi < kSuppressedSsi;
+    m.stick_fraction = m.suppressed ? 0.0 : 0.3;  // not suppressed here means stick-slip: the bit sticks
     m.settling_time_s = settling;
     m.overshoot_pct = overshoot;
     m.oscillation_p2p_rad_s = oscillation;
@@ -240,7 +241,20 @@ TEST(ClaimC2, FailsWhenOneControllerLeavesStickSlip) {
     Four f;
     f.pid.ssi = 0.05;  // exactly at the threshold: not suppressed
     f.pid.suppressed = false;
+    f.pid.stick_fraction = 0.01;
     EXPECT_EQ(failing(evaluate_c2(inputs("nominal", f))), std::vector<Rule>{Rule::Suppress});
+}
+
+TEST(ClaimC2, TorsionalOscillationWithoutStickingIsNotStickSlip) {
+    // SSI far above the threshold but the bit never stuck in the window: ringing, which does
+    // not fail "removes stick-slip"; the check shows both numbers.
+    Four f;
+    f.pid.ssi = 0.4;
+    f.pid.suppressed = false;
+    f.pid.stick_fraction = 0.0;
+    const ClaimResult c = evaluate_c2(inputs("nominal", f));
+    EXPECT_TRUE(check(c, Rule::Suppress).passed) << text(c);
+    EXPECT_EQ(check(c, Rule::Suppress).measured.size(), 8u);  // SSI and stuck share of each of the four
 }
 
 TEST(ClaimC2, SettlingWithin20sIncludesExactly20AndExcludesNever) {
@@ -366,7 +380,7 @@ TEST(ClaimC3, ABitThatNeverTurnsIsNotSuppressed) {
     const ClaimResult c = evaluate_c3(inputs("low-speed", f));
     EXPECT_EQ(c.verdict, Verdict::Holds);
     const ClaimCheck& k = check(c, Rule::DoNotSuppress);
-    ASSERT_EQ(k.measured.size(), 2u);
+    ASSERT_EQ(k.measured.size(), 4u);  // SSI and stuck share of SMC and of PID
     EXPECT_EQ(k.measured[0].controller, ControllerKind::Smc);
     EXPECT_FALSE(k.measured[0].value) << text(c);  // NaN is no value
 }
