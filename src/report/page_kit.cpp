@@ -235,4 +235,10 @@ std::string sig(double value, int digits) {
     return render::format_number(value, decimals);
 }
 
+std::string run_start_words(const Scenario& s) {
+    const double tag = s.W_ob_schedule.empty() ? -1.0 : s.W_ob_schedule.first_rise_from_zero();
+    if (tag < 0.0) return s.plant.W_ob == 0.0 ? "off bottom" : "from rest on bottom";
+    return "spinning up off bottom, tagging bottom at " + render::format_number(tag, 0) + " s";
+}
+
 }  // namespace stickslip::report

@@ -3,6 +3,8 @@
 // and tables. Everything is laid out at the 1920 x 1080 design size times `u`.
 #include <string>
 #include <string_view>
+
+#include "sim/scenario.hpp"
 #include <vector>
 
 #include "render/canvas.hpp"
@@ -36,6 +38,10 @@ Rect draw_page_frame(Canvas& c, const PageHeader& header);
 
 /// A white card with a hairline border; with a title, returns the area below the title.
 Rect draw_card(Canvas& c, const Rect& r, std::string_view title = {}, std::string_view note = {});
+
+/// How a scenario's run starts, for captions: "from rest on bottom", or "spinning up off bottom,
+/// tagging bottom at 20 s" when its weight-on-bit schedule starts at 0.
+std::string run_start_words(const Scenario& s);
 
 /// A text style at design size `size` (scaled by u).
 TextStyle text_style(const Canvas& c, float size, Color color = theme::text,

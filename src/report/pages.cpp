@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <cctype>
 #include <cstring>
 #include <limits>
@@ -174,13 +175,25 @@ std::string scenario_summary(const Scenario& s, bool with_window) {
     if (s.drive.open_loop) {
         std::snprintf(buf, sizeof buf, "T_m = %.1f kN m constant", s.drive.torque_Nm / 1000.0);
     } else {
-        std::snprintf(buf, sizeof buf, "\xCF\x89_{ref} = %.2f rad/s", s.drive.omega_ref);
+        // rpm beside rad/s: the driller's unit.
+        std::snprintf(buf, sizeof buf, "\xCF\x89_{ref} = %.2f rad/s (%.0f rpm)", s.drive.omega_ref,
+                      s.drive.omega_ref * 60.0 / (2.0 * std::numbers::pi));
     }
     out += buf;
-    if (s.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "W_{ob} = %g N", s.plant.W_ob);  // off bottom
+    if (s.plant.W_ob == 0.0) std::snprintf(buf, sizeof buf, "off bottom (W_{ob} = 0)");
+    else if (s.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "W_{ob} = %g N", s.plant.W_ob);
     else std::snprintf(buf, sizeof buf, "W_{ob} = %.1f kN", s.plant.W_ob / 1000.0);
     out += kMiddleDot;
     out += buf;
+    // How it starts: in full on a scenario's own page; in the lists only a drilling sequence's.
+    const double tag = s.W_ob_schedule.empty() ? -1.0 : s.W_ob_schedule.first_rise_from_zero();
+    if (with_window && s.plant.W_ob != 0.0) {
+        out += kMiddleDot;
+        out += run_start_words(s);
+    } else if (tag >= 0.0) {
+        out += kMiddleDot;
+        out += "tags bottom at " + render::format_number(tag, 0) + " s";
+    }
     std::snprintf(buf, sizeof buf, "%g s simulated", s.duration_s);
     out += kMiddleDot;
     out += buf;
@@ -257,8 +270,8 @@ namespace {
 std::string map_caption(const MapEntry& m) {
     const map::MapSpec& s = m.spec;
     std::string what = std::to_string(s.cell_count()) + " cells x " + std::to_string(s.controllers.size()) +
-                       " controllers, one " + render::format_number(s.base.duration_s, 0) + " s run from rest each, at the gains of " +
-                       s.base.name;
+                       " controllers, one " + render::format_number(s.base.duration_s, 0) + " s run " +
+                       run_start_words(s.base) + " each, at the gains of " + s.base.name;
     if (!m.protocol.empty()) what += " (" + m.protocol + " protocol)";
     return what;
 }
@@ -387,11 +400,13 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
                 evaluated += cl.verdict != Verdict::NotEvaluated;
             }
             h.title = "The paper's claims, tested";
-            char buf[200];
+            char buf[300];
+            // Which start every verdict assumes: above omega* stick-slip is hard-excited, so a bit
+            // that tags bottom already turning can tell another story (the drilling-sequence map).
             std::snprintf(buf, sizeof buf,
-                          "%d of %zu claims reproduced (%d evaluated)%sverdicts computed from the metrics by "
-                          "src/paper, not written by hand",
-                          held, ctx.claims.size(), evaluated, kMiddleDot);
+                          "%d of %zu claims reproduced (%d evaluated)%severy run starts from rest on bottom, "
+                          "\xCF\x89_{ref} stepped, as the paper's%sverdicts computed, not written",
+                          held, ctx.claims.size(), evaluated, kMiddleDot, kMiddleDot);
             h.subtitle = buf;
             const Rect content = draw_page_frame(c, h);
             draw_claims(c, ctx, content);

@@ -35,7 +35,7 @@ TEST(ReportSpec, ReadsThePaperReport) {
     EXPECT_EQ(spec.scenarios[0].scenario.name, "open-loop");
     EXPECT_EQ(spec.controllers.size(), 4u);
     EXPECT_EQ(spec.pages.size(), 6u);
-    ASSERT_EQ(spec.maps.size(), 5u);
+    ASSERT_EQ(spec.maps.size(), 6u);  // the drilling-sequence envelope beside the from-rest ones
     EXPECT_EQ(spec.maps[0].protocol, "joint");
     EXPECT_EQ(spec.maps[1].protocol, "design-point");
     EXPECT_EQ(spec.maps[2].protocol, "");
