@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -87,5 +89,10 @@ private:
 
 /// Decodes one UTF-8 code point at `i` (advancing it); invalid bytes give U+FFFD.
 char32_t next_code_point(std::string_view s, std::size_t& i);
+
+/// User text with "W_ob"-style symbols (one character, then '_'): the word after '_' as the
+/// subscript ("W_{ob}"). nullopt when some underscore is literal ("weak_pid"): draw the text
+/// without subscripts then.
+std::optional<std::string> symbol_subscripts(const std::string& text);
 
 }  // namespace stickslip::render

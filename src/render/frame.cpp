@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <cstdio>
 #include <limits>
 
@@ -30,6 +32,44 @@ void extend(double& lo, double& hi, const std::vector<double>& v) {
 }
 
 const Trace& trace_of(const View& view, std::size_t tile) { return view.runs[tile]->trace; }
+
+// The share of the torque samples a quad view's axis may leave out at each end: one step's
+// spike at t = 0, not a peak that lasts.
+constexpr double kTorqueTail = 0.002;
+// ... and only a side that reaches beyond the rest by half their span or more.
+constexpr double kTorqueClipGain = 1.5;
+
+/// The torque range of every run's T_m and T_f without their rarest kTorqueTail at each end.
+std::pair<double, double> torque_range_without_spikes(const View& view) {
+    std::vector<double> all;
+    for (const RunResult* run : view.runs)
+        for (const auto* v : {&run->trace.T_m, &run->trace.T_f})
+            for (double x : *v)
+                if (std::isfinite(x)) all.push_back(x);
+    if (all.empty()) return {0.0, 0.0};
+    const auto at = [&](double share) {
+        const auto k = static_cast<std::size_t>(share * static_cast<double>(all.size() - 1));
+        std::nth_element(all.begin(), all.begin() + static_cast<long>(k), all.end());
+        return all[k];
+    };
+    return {std::min(0.0, at(kTorqueTail)), std::max(0.0, at(1.0 - kTorqueTail))};
+}
+
+/// The stretches of `values` beyond [lo, hi], each by its peak (at most a few per series).
+void find_excursions(const Trace& t, const std::vector<double>& values, double lo, double hi,
+                     std::vector<Excursion>& out) {
+    constexpr std::size_t kMost = 6;
+    std::optional<Excursion> open;
+    for (std::size_t i = 0; i <= values.size(); ++i) {
+        const bool outside = i < values.size() && (values[i] > hi || values[i] < lo);
+        if (outside) {
+            if (!open || std::abs(values[i]) > std::abs(open->peak)) open = Excursion{t.t_s[i], values[i]};
+            continue;
+        }
+        if (open && out.size() < kMost) out.push_back(*open);
+        open.reset();
+    }
+}
 
 // "12.34" into a caller's buffer with a true minus sign; no allocation.
 std::string_view format_into(char (&buf)[48], double value, int decimals) {
@@ -161,6 +201,13 @@ FrameScales frame_scales(const View& view) {
             string_hi = std::max(string_hi, tt);
         }
     }
+    if (view.layout == Layout::Quad) {
+        // Each end on its own: only the side with a rare spike far beyond the rest is cut.
+        const auto [lo, hi] = torque_range_without_spikes(view);
+        const double span = hi - lo, spare = (kTorqueClipGain - 1.0) * span;
+        if (span > 0.0 && torque_hi - hi > spare) torque_hi = hi + 0.1 * span, s.torque_clipped = true;
+        if (span > 0.0 && lo - torque_lo > spare) torque_lo = lo - 0.1 * span, s.torque_clipped = true;
+    }
     const double torque_extent = std::max(std::abs(torque_lo), std::abs(torque_hi));
     if (torque_extent >= 2000) {
         s.torque_scale = 1000;
@@ -266,15 +313,24 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()), depth_panel);
     const float u = plan.layout.unit;
     plan.title = sc.title.empty() ? sc.name : sc.title;
+    // "W_ob 97.5 kN" as the pages draw it, W with the subscript ob.
+    if (const auto symbols = symbol_subscripts(plan.title)) {
+        plan.title = *symbols;
+        plan.title_subscripts = true;
+    }
     char buf[160];
     if (sc.drive.open_loop) {
         std::snprintf(buf, sizeof buf, "constant top-drive torque %.1f kN m", sc.drive.torque_Nm / 1000.0);
     } else {
-        std::snprintf(buf, sizeof buf, "speed reference %.2f rad/s", sc.drive.omega_ref);
+        std::snprintf(buf, sizeof buf, "speed reference %.2f rad/s (%.0f rpm)", sc.drive.omega_ref,
+                      sc.drive.omega_ref * 60.0 / (2.0 * std::numbers::pi));
     }
     std::string drive = buf;
-    // Off bottom (W_ob of a few newtons) in N, so it does not read "0.0 kN".
-    if (sc.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "weight on bit %g N", sc.plant.W_ob);
+    // Off bottom in words; a weight of a few newtons in N, so it does not read "0.0 kN".
+    const double tag = sc.W_ob_schedule.empty() ? -1.0 : sc.W_ob_schedule.first_rise_from_zero();
+    if (sc.plant.W_ob == 0.0) std::snprintf(buf, sizeof buf, "off bottom");
+    else if (sc.plant.W_ob < 100.0) std::snprintf(buf, sizeof buf, "weight on bit %g N", sc.plant.W_ob);
+    else if (tag >= 0.0) std::snprintf(buf, sizeof buf, "tags bottom at %.0f s, weight on bit %.1f kN", tag, sc.plant.W_ob / 1000.0);
     else std::snprintf(buf, sizeof buf, "weight on bit %.1f kN", sc.plant.W_ob / 1000.0);
     const std::string wob = buf;
     if (view.layout == Layout::Single) {
@@ -311,6 +367,12 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     // Depth down the string, m: 0 at the top drive at the top of the plot.
     AxisSpec depth{nice_axis(0.0, plan.node_depth_m.empty() ? 1.0 : plan.node_depth_m.back(), 4), 1.0, "m", "depth"};
     depth.reversed = true;
+    if (!plan.node_depth_m.empty()) {
+        // The axis ends at the bit, not at the next round number: no empty band below the pipe.
+        const double length = plan.node_depth_m.back();
+        depth.range.max = length;
+        std::erase_if(depth.range.ticks, [&](double t) { return t > length + 1e-9 * length; });
+    }
     if (depth_panel) left = std::max(left, Plot::left_margin_for(canvas, depth, style));
     style.margin_left = left;
     for (const TileLayout& t : plan.layout.tiles) {
@@ -332,6 +394,14 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
         plan.torque_plots.emplace_back(canvas, t.torque_plot, time, torque, torque_style);
     }
+    plan.torque_excursions.resize(plan.torque_plots.size());
+    if (plan.scales.torque_clipped)
+        for (std::size_t i = 0; i < plan.torque_plots.size(); ++i) {
+            const Trace& t = trace_of(view, i);
+            const NiceAxis& a = plan.scales.torque.range;
+            find_excursions(t, t.T_m, a.min, a.max, plan.torque_excursions[i]);
+            find_excursions(t, t.T_f, a.min, a.max, plan.torque_excursions[i]);
+        }
     return plan;
 }
 
@@ -359,6 +429,7 @@ void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
     title.size = std::round((quad ? 19 : 21) * u);
     title.face = FontFace::Bold;
     title.color = theme::header_text;
+    title.subscripts = plan.title_subscripts;
     const float x = std::round(16 * u) + std::round(8 * u);
     c.text({x, L.header.y + std::round((quad ? 23 : 27) * u)}, plan.title, title);
     TextStyle sub;
@@ -558,6 +629,19 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         plan.torque_plots[i].draw_axes(c);
     }
     for (const Plot& p : plan.depth_plots) p.draw_axes(c);
+    // Tagging bottom, where a weight-on-bit schedule rises from 0: a line across the plots.
+    const double tag = view.scenario->W_ob_schedule.empty() ? -1.0 : view.scenario->W_ob_schedule.first_rise_from_zero();
+    if (tag >= 0.0) {
+        TextStyle note;
+        note.size = std::round(10 * u);
+        note.color = theme::muted;
+        for (std::size_t i = 0; i < L.tiles.size(); ++i)
+            for (const Plot* p : {&plan.speed_plots[i], &plan.torque_plots[i]}) {
+                const float x = std::round(p->to_px_x(tag)) + 0.5f;
+                c.line({x, p->area().y}, {x, p->area().bottom()}, {std::max(1.0f, u), theme::leader, 4 * u, 3 * u});
+                if (p == &plan.speed_plots[i]) c.text({x + 4 * u, p->area().y + 10 * u}, "tag bottom", note);
+            }
+    }
     // The whole depth-time map; each frame covers the columns after "now".
     if (!plan.depth_map.cells.empty()) c.fill_cells(plan.depth_map.cells, plan.depth_map.colors);
 }
@@ -668,6 +752,32 @@ void cover_depth_map_after(Canvas& c, const Plot& p, const DepthTimeMap& m, floa
     }
 }
 
+/// The clipped peaks reached by `now`: a triangle on the plot's edge pointing out, and the
+/// largest one's value beside it.
+void draw_excursions(Canvas& c, const Plot& tp, const std::vector<Excursion>& all, double now, const FrameScales& s,
+                     float u) {
+    const Rect& a = tp.area();
+    const Excursion* largest = nullptr;
+    for (const Excursion& e : all) {
+        if (e.t_s > now) continue;
+        const float x = std::clamp(tp.to_px_x(e.t_s), a.x + 4 * u, a.right() - 4 * u);
+        const bool up = e.peak > 0;
+        const float edge = up ? a.y : a.bottom(), tip = up ? edge - 0 * u : edge, base = up ? edge + 6 * u : edge - 6 * u;
+        const Vec2 tri[3] = {{x, tip}, {x - 4 * u, base}, {x + 4 * u, base}};
+        c.fill_convex(tri, theme::text_secondary);
+        if (!largest || std::abs(e.peak) > std::abs(largest->peak)) largest = &e;
+    }
+    if (!largest) return;
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "peak %s %s", format_number(largest->peak / s.torque_scale, 0).c_str(), s.torque_unit);
+    TextStyle label;
+    label.size = std::round(10 * u);
+    label.color = theme::text_secondary;
+    const bool up = largest->peak > 0;
+    const float x = std::clamp(tp.to_px_x(largest->t_s), a.x + 4 * u, a.right() - 4 * u);
+    c.text({x + 7 * u, up ? a.y + 9 * u : a.bottom() - 3 * u}, buf, label);
+}
+
 void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u, bool quad) {
     const double now = t.t_s[k];
     const float main = (quad ? 1.5f : 2.0f) * u;
@@ -725,6 +835,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
+        draw_excursions(c, plan.torque_plots[i], plan.torque_excursions[i], t.t_s[k], plan.scales, u);
         if (i < plan.depth_plots.size()) {
             cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
             plan.depth_plots[i].draw_cursor(c, t.t_s[k], theme::cursor, std::max(1.0f, u));

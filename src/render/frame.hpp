@@ -22,6 +22,15 @@ struct FrameScales {
     double torque_scale = 1.0;     ///< 1000 when torques are labelled in kN m
     const char* torque_unit = "N m";
     double end_time_s = 0.0;
+    /// The torque axis leaves out rare peaks (a quad view: a step's t = 0 spike must not
+    /// flatten every other curve); the plots clip them and mark where they are.
+    bool torque_clipped = false;
+};
+
+/// A stretch of a torque series beyond its axis, marked where the plot clips it.
+struct Excursion {
+    double t_s = 0.0;   ///< when it peaks, s
+    double peak = 0.0;  ///< its peak, N m
 };
 
 /// Throws InvalidView if the view cannot be drawn.
@@ -90,11 +99,13 @@ struct FramePlan {
     FrameLayout layout;
     FrameScales scales;
     std::vector<Plot> speed_plots, torque_plots;  ///< per tile
+    std::vector<std::vector<Excursion>> torque_excursions;  ///< per tile: T_m and T_f beyond the axis
     std::vector<Plot> depth_plots;                ///< single string run: the depth-time plot
     std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
     DepthTimeMap depth_map;                       ///< single string run: the depth-time plot's cells
     SceneStyle scene_style;
     std::string title, subtitle;
+    bool title_subscripts = false;                ///< the title's "W_ob"-style symbols drawn as subscripts
     std::vector<std::string> run_titles;          ///< per tile
 };
 

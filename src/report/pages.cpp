@@ -125,37 +125,6 @@ float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes) {
     return m;
 }
 
-std::optional<std::string> symbol_subscripts(const std::string& text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char ch = text[i];
-        if (ch != '_') {
-            out += ch;
-            continue;
-        }
-        // The token before '_' must be one character (one code point): W_ob, T_m, ω_ref.
-        std::size_t start = i;
-        while (start > 0 && text[start - 1] != ' ' && text[start - 1] != '(' && text[start - 1] != ',') --start;
-        std::size_t cp = start, count = 0;
-        while (cp < i) {
-            render::next_code_point(text, cp);
-            ++count;
-        }
-        std::size_t j = i + 1;
-        if (j < text.size() && text[j] == '{') {
-            const std::size_t close = text.find('}', j);
-            if (count != 1 || close == std::string::npos) return std::nullopt;
-            out += text.substr(i, close - i + 1);
-            i = close;
-            continue;
-        }
-        while (j < text.size() && std::isalnum(static_cast<unsigned char>(text[j])) != 0) ++j;
-        if (count != 1 || j == i + 1) return std::nullopt;  // "weak_pid": a literal underscore
-        out += "_{" + text.substr(i + 1, j - i - 1) + "}";
-        i = j - 1;
-    }
-    return out;
-}
 
 void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextStyle style) {
     if (const auto conv = symbol_subscripts(text)) {

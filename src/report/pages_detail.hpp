@@ -49,10 +49,7 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
 
 /// Controller display name ("TF-SMC-PID").
 const char* display_name(ControllerKind kind);
-/// User text with "W_ob"-style symbols (one character, then '_'): the word after '_' as the
-/// subscript ("W_{ob}"). nullopt when some underscore is literal ("weak_pid"): draw the text
-/// without subscripts then.
-std::optional<std::string> symbol_subscripts(const std::string& text);
+using render::symbol_subscripts;  // render/font.hpp
 /// Draws user text with symbol subscripts if it has only those, else literally.
 void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextStyle style);
 /// "ω_ref = 9.32 rad/s · W_ob = 97.5 kN · ..." for a scenario.

@@ -57,10 +57,23 @@ TEST(FrameScales, FixedRoundAxesCoveringEveryRun) {
             EXPECT_GE(w, s.speed.range.min);
             EXPECT_LE(w, s.speed.range.max);
         }
-        for (double t : r.trace.T_m) {
-            EXPECT_GE(t, s.torque.range.min);
-            EXPECT_LE(t, s.torque.range.max);
-        }
+    }
+    // The torque axis covers every sample but a quad view's rarest peaks, which the plots clip
+    // and mark: at most the 0.2 % tail at each end.
+    std::size_t outside = 0, total = 0;
+    for (const RunResult& r : f.runs)
+        for (const auto* v : {&r.trace.T_m, &r.trace.T_f})
+            for (double t : *v) {
+                ++total;
+                outside += t < s.torque.range.min || t > s.torque.range.max;
+            }
+    EXPECT_TRUE(s.torque_clipped || outside == 0);
+    EXPECT_LE(outside, 2 * (total / 500 + 1));
+    const FrameScales single = frame_scales(f.single());
+    EXPECT_FALSE(single.torque_clipped);
+    for (double t : f.runs[0].trace.T_m) {
+        EXPECT_GE(t, single.torque.range.min);
+        EXPECT_LE(t, single.torque.range.max);
     }
     EXPECT_STREQ(s.torque_unit, "kN m");
     EXPECT_DOUBLE_EQ(s.torque_scale, 1000.0);
