@@ -33,43 +33,6 @@ void extend(double& lo, double& hi, const std::vector<double>& v) {
 
 const Trace& trace_of(const View& view, std::size_t tile) { return view.runs[tile]->trace; }
 
-// The share of the torque samples a quad view's axis may leave out at each end: one step's
-// spike at t = 0, not a peak that lasts.
-constexpr double kTorqueTail = 0.002;
-// ... and only a side that reaches beyond the rest by half their span or more.
-constexpr double kTorqueClipGain = 1.5;
-
-/// The torque range of every run's T_m and T_f without their rarest kTorqueTail at each end.
-std::pair<double, double> torque_range_without_spikes(const View& view) {
-    std::vector<double> all;
-    for (const RunResult* run : view.runs)
-        for (const auto* v : {&run->trace.T_m, &run->trace.T_f})
-            for (double x : *v)
-                if (std::isfinite(x)) all.push_back(x);
-    if (all.empty()) return {0.0, 0.0};
-    const auto at = [&](double share) {
-        const auto k = static_cast<std::size_t>(share * static_cast<double>(all.size() - 1));
-        std::nth_element(all.begin(), all.begin() + static_cast<long>(k), all.end());
-        return all[k];
-    };
-    return {std::min(0.0, at(kTorqueTail)), std::max(0.0, at(1.0 - kTorqueTail))};
-}
-
-/// The stretches of `values` beyond [lo, hi], each by its peak (at most a few per series).
-void find_excursions(const Trace& t, const std::vector<double>& values, double lo, double hi,
-                     std::vector<Excursion>& out) {
-    constexpr std::size_t kMost = 6;
-    std::optional<Excursion> open;
-    for (std::size_t i = 0; i <= values.size(); ++i) {
-        const bool outside = i < values.size() && (values[i] > hi || values[i] < lo);
-        if (outside) {
-            if (!open || std::abs(values[i]) > std::abs(open->peak)) open = Excursion{t.t_s[i], values[i]};
-            continue;
-        }
-        if (open && out.size() < kMost) out.push_back(*open);
-        open.reset();
-    }
-}
 
 // "12.34" into a caller's buffer with a true minus sign; no allocation.
 std::string_view format_into(char (&buf)[48], double value, int decimals) {
@@ -202,11 +165,13 @@ FrameScales frame_scales(const View& view) {
         }
     }
     if (view.layout == Layout::Quad) {
-        // Each end on its own: only the side with a rare spike far beyond the rest is cut.
-        const auto [lo, hi] = torque_range_without_spikes(view);
-        const double span = hi - lo, spare = (kTorqueClipGain - 1.0) * span;
-        if (span > 0.0 && torque_hi - hi > spare) torque_hi = hi + 0.1 * span, s.torque_clipped = true;
-        if (span > 0.0 && lo - torque_lo > spare) torque_lo = lo - 0.1 * span, s.torque_clipped = true;
+        // A step's spike at t = 0 must not flatten every other curve of the view.
+        std::vector<const std::vector<double>*> torques;
+        for (const RunResult* run : view.runs) torques.insert(torques.end(), {&run->trace.T_m, &run->trace.T_f});
+        const ValueRange r = range_without_spikes(torques);
+        torque_lo = r.lo;
+        torque_hi = r.hi;
+        s.torque_clipped = r.clipped;
     }
     const double torque_extent = std::max(std::abs(torque_lo), std::abs(torque_hi));
     if (torque_extent >= 2000) {
@@ -358,6 +323,13 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     style.margin_right = std::round((quad ? 22 : 10) * u);
     style.x_title_inline = quad;
     AxisSpec speed = plan.scales.speed, torque = plan.scales.torque, time = plan.scales.time;
+    if (!quad) {
+        // A single view has room for rpm, the driller's unit, beside rad/s; every plot keeps one
+        // right margin so their time axes line up.
+        speed.secondary_factor = 60.0 / (2.0 * std::numbers::pi);
+        speed.secondary_unit = "rpm";
+        style.margin_right = std::max(style.margin_right, secondary_margin(canvas, style.tick_font_size));
+    }
     if (quad) time.label.clear();
     // Narrow 4 x 2 plots: about half the time ticks, so their labels keep apart.
     if (is_narrow(plan.layout)) time.range = nice_axis(0.0, plan.scales.end_time_s, 3);
@@ -399,8 +371,8 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         for (std::size_t i = 0; i < plan.torque_plots.size(); ++i) {
             const Trace& t = trace_of(view, i);
             const NiceAxis& a = plan.scales.torque.range;
-            find_excursions(t, t.T_m, a.min, a.max, plan.torque_excursions[i]);
-            find_excursions(t, t.T_f, a.min, a.max, plan.torque_excursions[i]);
+            find_excursions(t.t_s, t.T_m, a.min, a.max, plan.torque_excursions[i]);
+            find_excursions(t.t_s, t.T_f, a.min, a.max, plan.torque_excursions[i]);
         }
     return plan;
 }
@@ -752,31 +724,6 @@ void cover_depth_map_after(Canvas& c, const Plot& p, const DepthTimeMap& m, floa
     }
 }
 
-/// The clipped peaks reached by `now`: a triangle on the plot's edge pointing out, and the
-/// largest one's value beside it.
-void draw_excursions(Canvas& c, const Plot& tp, const std::vector<Excursion>& all, double now, const FrameScales& s,
-                     float u) {
-    const Rect& a = tp.area();
-    const Excursion* largest = nullptr;
-    for (const Excursion& e : all) {
-        if (e.t_s > now) continue;
-        const float x = std::clamp(tp.to_px_x(e.t_s), a.x + 4 * u, a.right() - 4 * u);
-        const bool up = e.peak > 0;
-        const float edge = up ? a.y : a.bottom(), tip = up ? edge - 0 * u : edge, base = up ? edge + 6 * u : edge - 6 * u;
-        const Vec2 tri[3] = {{x, tip}, {x - 4 * u, base}, {x + 4 * u, base}};
-        c.fill_convex(tri, theme::text_secondary);
-        if (!largest || std::abs(e.peak) > std::abs(largest->peak)) largest = &e;
-    }
-    if (!largest) return;
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "peak %s %s", format_number(largest->peak / s.torque_scale, 0).c_str(), s.torque_unit);
-    TextStyle label;
-    label.size = std::round(10 * u);
-    label.color = theme::text_secondary;
-    const bool up = largest->peak > 0;
-    const float x = std::clamp(tp.to_px_x(largest->t_s), a.x + 4 * u, a.right() - 4 * u);
-    c.text({x + 7 * u, up ? a.y + 9 * u : a.bottom() - 3 * u}, buf, label);
-}
 
 void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::size_t k, float u, bool quad) {
     const double now = t.t_s[k];
@@ -835,7 +782,8 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
-        draw_excursions(c, plan.torque_plots[i], plan.torque_excursions[i], t.t_s[k], plan.scales, u);
+        plan.torque_plots[i].draw_excursions(c, plan.torque_excursions[i], t.t_s[k], plan.scales.torque_scale,
+                                             plan.scales.torque_unit, std::round(10 * u));
         if (i < plan.depth_plots.size()) {
             cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
             plan.depth_plots[i].draw_cursor(c, t.t_s[k], theme::cursor, std::max(1.0f, u));

@@ -27,11 +27,7 @@ struct FrameScales {
     bool torque_clipped = false;
 };
 
-/// A stretch of a torque series beyond its axis, marked where the plot clips it.
-struct Excursion {
-    double t_s = 0.0;   ///< when it peaks, s
-    double peak = 0.0;  ///< its peak, N m
-};
+
 
 /// Throws InvalidView if the view cannot be drawn.
 void validate_view(const View& view);

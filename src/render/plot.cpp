@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace stickslip::render {
 
@@ -139,6 +140,12 @@ float Plot::to_px_y(double y) const {
     return area_.bottom() - static_cast<float>(t * area_.h);
 }
 
+float secondary_margin(const Canvas& canvas, float font_size, int digits) {
+    TextStyle t;
+    t.size = font_size;
+    return std::ceil(canvas.text_width(std::string(static_cast<std::size_t>(digits), '0'), t) + 8);
+}
+
 void Plot::draw_axes(Canvas& canvas) const {
     const float lw = style_.line_width;
     TextStyle tick;
@@ -173,6 +180,19 @@ void Plot::draw_axes(Canvas& canvas) const {
         if (y_.tick_labels) {
             canvas.text({area_.x - style_.tick_length - 4, py}, format_number(t / y_.scale, y_decimals), tick);
         }
+    }
+    if (y_.secondary_factor > 0.0 && y_.tick_labels) {
+        // The same ticks in the second unit on the right (rpm beside rad/s).
+        TextStyle right = tick;
+        right.halign = HAlign::Left;
+        for (double t : y_.range.ticks)
+            canvas.text({area_.right() + 4, crisp(to_px_y(t))}, format_number(t / y_.scale * y_.secondary_factor, 0),
+                        right);
+        // The unit above the plot's right end, clear of the labels' column (as the left's is).
+        right.valign = VAlign::Baseline;
+        right.halign = HAlign::Right;
+        right.color = style_.text;
+        canvas.text({area_.right() - 4, area_.y - 5}, y_.secondary_unit, right);
     }
     // X ticks and labels.
     tick.halign = HAlign::Center;
@@ -300,6 +320,74 @@ void Plot::draw_series_tail(Canvas& canvas, std::span<const double> xs, std::spa
     canvas.push_clip({area_.x, area_.y - stroke.width, area_.w, area_.h + 2 * stroke.width});
     canvas.polyline(std::span<const Vec2>(pts, count), stroke);
     canvas.pop_clip();
+}
+
+namespace {
+// The share of the samples an axis may leave out at each end: one step's spike at t = 0, not
+// a peak that lasts; and only at an end that reaches beyond the rest by half their span.
+constexpr double kSpikeTail = 0.002;
+constexpr double kSpikeReach = 0.5;
+}  // namespace
+
+ValueRange range_without_spikes(const std::vector<const std::vector<double>*>& series) {
+    std::vector<double> all;
+    for (const auto* v : series)
+        for (double x : *v)
+            if (std::isfinite(x)) all.push_back(x);
+    ValueRange r;
+    if (all.empty()) return r;
+    const auto [min, max] = std::minmax_element(all.begin(), all.end());
+    r.lo = std::min(0.0, *min);
+    r.hi = std::max(0.0, *max);
+    const auto at = [&](double share) {
+        const auto k = static_cast<std::size_t>(share * static_cast<double>(all.size() - 1));
+        std::nth_element(all.begin(), all.begin() + static_cast<long>(k), all.end());
+        return all[k];
+    };
+    const double lo = std::min(0.0, at(kSpikeTail)), hi = std::max(0.0, at(1.0 - kSpikeTail)), span = hi - lo;
+    if (!(span > 0.0)) return r;
+    if (r.hi - hi > kSpikeReach * span) r.hi = hi + 0.1 * span, r.clipped = true;
+    if (lo - r.lo > kSpikeReach * span) r.lo = lo - 0.1 * span, r.clipped = true;
+    return r;
+}
+
+void find_excursions(std::span<const double> x, std::span<const double> y, double lo, double hi,
+                     std::vector<Excursion>& out) {
+    constexpr std::size_t kMost = 6;
+    std::optional<Excursion> open;
+    for (std::size_t i = 0; i <= y.size(); ++i) {
+        const bool outside = i < y.size() && (y[i] > hi || y[i] < lo);
+        if (outside) {
+            if (!open || std::abs(y[i]) > std::abs(open->peak)) open = Excursion{x[i], y[i]};
+            continue;
+        }
+        if (open && out.size() < kMost) out.push_back(*open);
+        open.reset();
+    }
+}
+
+void Plot::draw_excursions(Canvas& c, const std::vector<Excursion>& all, double now, double scale,
+                           const std::string& unit, float font_size) const {
+    const Rect& a = area_;
+    const float s = font_size / 10.0f;  // marks scale with the labels
+    const Excursion* largest = nullptr;
+    for (const Excursion& e : all) {
+        if (e.x > now) continue;
+        const float x = std::clamp(to_px_x(e.x), a.x + 4 * s, a.right() - 4 * s);
+        const bool up = e.peak > 0;
+        const float edge = up ? a.y : a.bottom(), base = up ? edge + 6 * s : edge - 6 * s;
+        const Vec2 tri[3] = {{x, edge}, {x - 4 * s, base}, {x + 4 * s, base}};
+        c.fill_convex(tri, theme::text_secondary);
+        if (!largest || std::abs(e.peak) > std::abs(largest->peak)) largest = &e;
+    }
+    if (!largest) return;
+    TextStyle label;
+    label.size = font_size;
+    label.color = theme::text_secondary;
+    const bool up = largest->peak > 0;
+    const float x = std::clamp(to_px_x(largest->x), a.x + 4 * s, a.right() - 4 * s);
+    c.text({x + 7 * s, up ? a.y + 9 * s : a.bottom() - 3 * s},
+           "peak " + format_number(largest->peak / scale, 0) + " " + unit, label);
 }
 
 void Plot::draw_cursor(Canvas& canvas, double x, Color color, float width) const {

@@ -32,7 +32,14 @@ struct AxisSpec {
     bool tick_labels = true;
     bool categorical = false;   ///< groups of bars: no numeric ticks or vertical grid
     bool reversed = false;      ///< y only: the maximum at the bottom (depth down)
+    /// y only, > 0: the ticks also labelled on the right in another unit, value x factor
+    /// (rad/s beside rpm: 60 / 2π), whole numbers; leave room with PlotStyle::margin_right.
+    double secondary_factor = 0.0;
+    std::string secondary_unit;
 };
+
+/// Room on the right for secondary tick labels of up to `digits` digits at the style's size, px.
+float secondary_margin(const Canvas& canvas, float font_size, int digits = 3);
 
 struct PlotStyle {
     float tick_font_size = 12.0f;
@@ -49,6 +56,24 @@ struct PlotStyle {
     /// Space between the frame and the data area, px; negative: computed from the labels.
     float margin_left = -1, margin_right = 8, margin_top = 18, margin_bottom = -1;
 };
+
+/// A series' range for an axis that rare spikes must not flatten: an end where the rarest
+/// 0.2 % of the samples reach beyond the rest by more than half their span is cut to the rest
+/// plus a tenth of it (`clipped`); the plots then clip those peaks and mark them.
+struct ValueRange {
+    double lo = 0.0, hi = 0.0;
+    bool clipped = false;
+};
+ValueRange range_without_spikes(const std::vector<const std::vector<double>*>& series);
+
+/// A stretch of a series beyond its axis, by its peak: marked where the plot clips it.
+struct Excursion {
+    double x = 0.0;     ///< where it peaks (time, s)
+    double peak = 0.0;  ///< its value there
+};
+/// Appends the stretches of y beyond [lo, hi] (a few per series).
+void find_excursions(std::span<const double> x, std::span<const double> y, double lo, double hi,
+                     std::vector<Excursion>& out);
 
 struct LegendEntry {
     std::string label;          ///< may use _ subscripts
@@ -95,6 +120,11 @@ public:
     /// whole segment (at most kMaxSegment px back); this joins it to the sample itself.
     void draw_series_tail(Canvas& canvas, std::span<const double> x, std::span<const double> y, const Stroke& stroke,
                           std::size_t now) const;
+
+    /// The excursions reached by `now`: a triangle on the data area's edge pointing out, and
+    /// the largest one's value ("peak 276 kN m", the value / scale in `unit`) beside it.
+    void draw_excursions(Canvas& canvas, const std::vector<Excursion>& all, double now, double scale,
+                         const std::string& unit, float font_size) const;
 
     /// Vertical "now" line across the data area.
     void draw_cursor(Canvas& canvas, double x, Color color, float width = 1.0f) const;

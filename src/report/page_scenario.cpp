@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "paper/limit_cycle.hpp"
 #include "render/scene.hpp"
@@ -125,9 +126,12 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const double end = r.runs.front().trace.t_s.back();
     const float main_w = 2.5f * u;
 
-    const Plot bit = plot_card(c, big, "Bit speed \xCF\x89_b", "", time, value_axis(speed_lo, speed_hi, "rad/s"),
-                                    controller_legend(c, r, true));
+    AxisSpec bit_axis = value_axis(speed_lo, speed_hi, "rad/s");
+    bit_axis.secondary_factor = 60.0 / (2.0 * std::numbers::pi);  // rpm beside rad/s: the driller's unit
+    bit_axis.secondary_unit = "rpm";
+    const Plot bit = plot_card(c, big, "Bit speed \xCF\x89_b", "", time, bit_axis, controller_legend(c, r, true));
     draw_window_band(c, bit, end, s.metrics_window_s);
+    draw_tag_bottom(c, bit, s);
     bit.draw_axes(c);
     bit.draw_series(c, r.runs.front().trace.t_s, r.runs.front().trace.omega_ref,
                     {2 * u, theme::reference, 7 * u, 5 * u});
@@ -136,10 +140,16 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     // The small plots shorten under a long table: fewer y ticks keep their labels apart.
     const int small_ticks = rows > 4 ? 3 : 5;
     const AxisSpec top_axis = value_axis(top_lo, top_hi, "rad/s", true, 1.0, small_ticks);
+    // Several controllers on one axis: a step's spike at t = 0 is clipped and marked, not scaled to.
+    std::vector<const std::vector<double>*> torques;
+    for (const RunResult& run : r.runs) torques.push_back(&run.trace.T_m);
+    const render::ValueRange torque_range = render::range_without_spikes(torques);
+    if (torque_range.clipped) torque_lo = torque_range.lo, torque_hi = torque_range.hi;
     const AxisSpec torque_axis = value_axis(torque_lo, torque_hi, "kN m", true, 1000.0, small_ticks);
     const float right_margin = shared_left_margin(c, {top_axis, torque_axis});
     const Plot top = plot_card(c, top_card, "Top-drive speed \xCF\x89_r", "measured", time, top_axis, {}, right_margin);
     draw_window_band(c, top, end, s.metrics_window_s, false);
+    draw_tag_bottom(c, top, s, false);
     top.draw_axes(c);
     top.draw_series(c, r.runs.front().trace.t_s, r.runs.front().trace.omega_ref, {1.5f * u, theme::reference, 6 * u, 4 * u});
     for (const RunResult& run : r.runs) top.draw_series(c, run.trace.t_s, run.trace.omega_r, {2 * u, controller_color(run.controller)});
@@ -147,8 +157,15 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
     const Plot tq = plot_card(c, torque_card, "Top-drive torque T_m", "the control input", time, torque_axis, {},
                                    right_margin);
     draw_window_band(c, tq, end, s.metrics_window_s, false);
+    draw_tag_bottom(c, tq, s, false);
     tq.draw_axes(c);
     for (const RunResult& run : r.runs) tq.draw_series(c, run.trace.t_s, run.trace.T_m, {2 * u, controller_color(run.controller)});
+    if (torque_range.clipped) {
+        std::vector<render::Excursion> peaks;
+        for (const RunResult& run : r.runs)
+            render::find_excursions(run.trace.t_s, run.trace.T_m, tq.y_axis().range.min, tq.y_axis().range.max, peaks);
+        tq.draw_excursions(c, peaks, s.duration_s, 1000.0, "kN m", std::round((type::small - 1) * u));
+    }
 
     char note[160];
     std::snprintf(note, sizeof note,

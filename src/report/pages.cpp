@@ -71,6 +71,7 @@ Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std:
     }
     PlotStyle style = plot_style(c);
     style.margin_left = margin_left;
+    if (y.secondary_factor > 0.0) style.margin_right = std::max(style.margin_right, render::secondary_margin(c, style.tick_font_size));
     return Plot(c, {inner.x - 8 * u, top - 4 * u, inner.w + 8 * u, inner.bottom() - top + 8 * u}, x, y, style);
 }
 
@@ -116,6 +117,19 @@ void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, b
     char buf[64];
     std::snprintf(buf, sizeof buf, "metrics window W: last %g s", window_s);
     c.text({x1 - 8 * u, a.y + 6 * u}, buf, ts);
+}
+
+void draw_tag_bottom(Canvas& c, const Plot& p, const Scenario& s, bool label) {
+    const double tag = s.W_ob_schedule.empty() ? -1.0 : s.W_ob_schedule.first_rise_from_zero();
+    if (tag < 0.0) return;
+    const float u = unit_of(c);
+    const Rect& a = p.area();
+    const float x = std::round(p.to_px_x(tag)) + 0.5f;
+    c.line({x, a.y}, {x, a.bottom()}, {std::max(1.0f, u), theme::leader, 5 * u, 4 * u});
+    if (!label) return;
+    TextStyle ts = text_style(c, type::small - 1, theme::muted);
+    ts.valign = VAlign::Top;
+    c.text({x + 6 * u, a.y + 6 * u}, "tag bottom", ts);
 }
 
 float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes) {

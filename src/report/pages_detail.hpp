@@ -50,6 +50,8 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
 /// Controller display name ("TF-SMC-PID").
 const char* display_name(ControllerKind kind);
 using render::symbol_subscripts;  // render/font.hpp
+/// A dashed line where the scenario tags bottom (its weight schedule rises from 0), labelled.
+void draw_tag_bottom(Canvas& c, const Plot& p, const Scenario& s, bool label = true);
 /// Draws user text with symbol subscripts if it has only those, else literally.
 void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextStyle style);
 /// "ω_ref = 9.32 rad/s · W_ob = 97.5 kN · ..." for a scenario.
