@@ -39,6 +39,8 @@ int run_simulate(const SimulateArgs& a) {
 
     const auto runs = run_controllers(scenario, specs, options);
     std::fputs(metrics_table(scenario, runs).c_str(), stdout);
+    for (const RunResult& r : runs)
+        if (const std::string w = torque_warning(scenario, r); !w.empty()) std::fprintf(stderr, "%s\n", w.c_str());
     if (!a.json.empty()) write_file_atomically(a.json, dump_json(results_to_json(scenario, specs, runs, true, a.nodes)));
     if (!a.csv.empty()) write_file_atomically(a.csv, results_to_csv(runs, a.nodes));
     return 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "sim/controller_registry.hpp"
 #include "sim/metrics.hpp"
 
 namespace stickslip {
@@ -56,6 +57,26 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
         out += line;
     }
     return out;
+}
+
+std::string torque_warning(const Scenario& s, const RunResult& run) {
+    char line[400];
+    const Metrics& m = run.metrics;
+    if (!s.torque_limit_Nm && m.torque_max_Nm > kImplausibleTopDriveTorque_Nm) {
+        std::snprintf(line, sizeof line,
+                      "stickslip: warning: %s on %s asks the top drive for %.0f kN m at its peak, with no torque limit: "
+                      "no top drive gives that (30 to 70 kN m is typical); set torque_limit_Nm in the scenario",
+                      controller_name(run.controller), s.name.c_str(), m.torque_max_Nm / 1000.0);
+        return line;
+    }
+    if (s.torque_limit_Nm && m.torque_limited_s > 0.1 * s.duration_s) {
+        std::snprintf(line, sizeof line,
+                      "stickslip: warning: %s on %s held the top drive at its %.0f kN m limit for %.1f s of %g s",
+                      controller_name(run.controller), s.name.c_str(), *s.torque_limit_Nm / 1000.0, m.torque_limited_s,
+                      s.duration_s);
+        return line;
+    }
+    return {};
 }
 
 }  // namespace stickslip

@@ -32,6 +32,7 @@ ordered_json metrics_to_json(const Metrics& m) {
     j["oscillation_p2p_rad_s"] =
         m.oscillation_p2p_rad_s ? number_or_null(*m.oscillation_p2p_rad_s) : ordered_json(nullptr);
     j["utr"] = number_or_null(m.utr);
+    j["torque_limited_s"] = number_or_null(m.torque_limited_s);
     return j;
 }
 

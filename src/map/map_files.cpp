@@ -54,6 +54,7 @@ const Column kColumns[] = {
     {"torque_rms_Nm", METRIC(torque_rms_Nm)},
     {"itae", METRIC(itae)},
     {"observer_rmse_rad_s", METRIC(observer_rmse_rad_s)},
+    {"torque_limited_s", METRIC(torque_limited_s)},
     {"diverged_at_s", [](const RunOutcome& r) { return opt(r.diverged_at_s); }},
 };
 #undef METRIC
@@ -109,6 +110,7 @@ RunOutcome outcome_from_json(const ordered_json& j) {
     m.reference_rad_s = number_of(j.at("reference_rad_s"));
     m.oscillation_p2p_rad_s = optional_of(j.at("oscillation_p2p_rad_s"));
     m.utr = number_of(j.at("utr"));
+    m.torque_limited_s = number_of(j.at("torque_limited_s"));
     r.metrics = m;
     return r;
 }

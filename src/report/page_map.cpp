@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "report/pages_detail.hpp"
 #include "sim/metrics.hpp"
+#include "sim/modes.hpp"
 
 namespace stickslip::report {
 namespace {
@@ -54,6 +56,13 @@ std::string with_unit(const map::Axis& a, double v) {
     return a.key == map::kGainScale ? "\xC3\x97" + axis_value(a, v) : axis_value(a, v) + (u.empty() ? "" : " " + u);
 }
 
+/// "W_ob (kN)"; a speed in rad/s gives its rpm too, as drillers read speeds.
+std::string axis_title(const map::Axis& a) {
+    const std::string u = display_unit(a);
+    if (a.key == "drive.omega_ref") return a.label + " (rad/s; 1 rad/s = 9.55 rpm)";
+    return a.label + (u.empty() ? "" : " (" + u + ")");
+}
+
 /// Fractional grid index of a value (for marks between grid points).
 double grid_position(const map::Axis& a, double v) {
     if (a.log) return std::log(v / a.from) / std::log(a.to / a.from) * (a.count - 1);
@@ -71,6 +80,9 @@ std::vector<double> tick_values(const map::Axis& a) {
         if (v >= a.from - 1e-9 * (a.to - a.from) && v <= a.to + 1e-9 * (a.to - a.from)) ticks.push_back(v);
     return ticks;
 }
+
+constexpr Color kCritical = Color::hex(0x1D4ED8);
+render::Stroke critical_stroke(float u) { return {std::max(1.5f, 2 * u), kCritical, 7 * u, 5 * u}; }
 
 struct Grid {
     Rect area;
@@ -123,6 +135,19 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
             if (iy + 1 < g.ny && run_at(ix, iy + 1).suppressed() != s) c.line({r.x, r.y}, {r.right(), r.y}, edge);
         }
     c.stroke_rect(g.area, std::max(1.0f, u), theme::card_border);
+    // Critical rotary speeds, labelled in rpm as a driller reads them.
+    TextStyle crit = text_style(c, type::tick, kCritical, render::FontFace::Bold);
+    crit.halign = HAlign::Center;
+    for (const double v : critical_speeds(spec, ax)) {
+        const float x = g.area.x + static_cast<float>(grid_position(ax, v) + 0.5) * g.cw;
+        c.line({x, g.area.y}, {x, g.area.bottom()}, critical_stroke(u));
+        const double rpm = ax.key == "drive.rpm" ? v : v * 60.0 / (2.0 * std::numbers::pi);
+        char b[32];
+        std::snprintf(b, sizeof b, "%.0f rpm", rpm);
+        const float w = c.text_width(b, crit) + 8 * u;
+        c.fill_rounded_rect({x - w / 2, g.area.y + 4 * u, w, 20 * u}, 4 * u, Color::hex(0xFFFFFF, 225));
+        c.text({x, g.area.y + 19 * u}, b, crit);
+    }
 
     // Ticks at round values (linear axes) or at quarters of the range (log axes).
     tick.halign = HAlign::Center;
@@ -133,8 +158,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     }
     TextStyle title = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
     title.halign = HAlign::Center;
-    const std::string xu = display_unit(ax);
-    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 42 * u}, ax.label + (xu.empty() ? "" : " (" + xu + ")"), title);
+    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 42 * u}, axis_title(ax), title);
     if (two) {
         tick.halign = HAlign::Right;
         tick.valign = VAlign::Middle;
@@ -144,8 +168,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
             c.text({g.area.x - 8 * u, y}, axis_value(*ay, v), tick);
         }
         TextStyle yt = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
-        const std::string yu = display_unit(*ay);
-        c.text({inner.x, inner.y - 8 * u}, ay->label + (yu.empty() ? "" : " (" + yu + ")"), yt);
+        c.text({inner.x, inner.y - 8 * u}, axis_title(*ay), yt);
     }
     // Marked operating points.
     TextStyle ml = text_style(c, type::small, theme::text, render::FontFace::Bold);
@@ -195,7 +218,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     }
 }
 
-void draw_scale(Canvas& c, const Rect& r) {
+void draw_scale(Canvas& c, const Rect& r, bool critical) {
     const float u = unit_of(c);
     TextStyle ts = text_style(c, type::small, theme::text_secondary);
     TextStyle bold = text_style(c, type::small, theme::text, render::FontFace::Bold);
@@ -226,10 +249,25 @@ void draw_scale(Canvas& c, const Rect& r) {
     c.fill_rect({x, top, 16 * u, bar_h}, kDiverged);
     x += 24 * u + c.text({x + 24 * u, top + 13 * u}, "diverged", ts) + 18 * u;
     c.line({x, top + bar_h / 2}, {x + 22 * u, top + bar_h / 2}, {std::max(2.0f, 2.5f * u), kBoundary});
-    c.text({x + 30 * u, top + 13 * u}, "boundary", ts);
+    x += 30 * u + c.text({x + 30 * u, top + 13 * u}, "boundary", ts) + 18 * u;
+    if (critical) {
+        c.line({x, top + bar_h / 2}, {x + 22 * u, top + bar_h / 2}, critical_stroke(u));
+        c.text({x + 30 * u, top + 13 * u}, "critical rotary speed", ts);
+    }
 }
 
 }  // namespace
+
+std::vector<double> critical_speeds(const map::MapSpec& spec, const map::Axis& a) {
+    if (!spec.base.string || (a.key != "drive.omega_ref" && a.key != "drive.rpm")) return {};
+    const double per_rad_s = a.key == "drive.rpm" ? 60.0 / (2.0 * std::numbers::pi) : 1.0;
+    std::vector<double> out;
+    for (const double w : natural_frequencies(build_chain(*spec.base.string, spec.base.plant), TopEnd::Clamped)) {
+        const double v = w * per_rad_s;
+        if (v >= std::min(a.from, a.to) && v <= std::max(a.from, a.to)) out.push_back(v);
+    }
+    return out;
+}
 
 std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
     std::string s;
@@ -279,7 +317,9 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
         }
         draw_heatmap(c, spec, runs, i, {inner.x, inner.y + (two ? 18 * u : 0), inner.w, inner.h - (two ? 18 * u : 0)});
     }
-    draw_scale(c, scale_row);
+    bool critical = false;
+    for (const map::Axis& a : spec.axes) critical = critical || !critical_speeds(spec, a).empty();
+    draw_scale(c, scale_row, critical);
 }
 
 }  // namespace stickslip::report

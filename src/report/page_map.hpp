@@ -15,6 +15,11 @@ namespace stickslip::report {
 void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
                    const PageHeader& header);
 
+/// The critical rotary speeds within a speed axis of a string map, in the axis' unit: one
+/// turn per cycle of a natural frequency with the top drive clamped (as `modes` lists them).
+/// Empty for a two-mass plant (its one mode sits far below any drilling speed) or another key.
+std::vector<double> critical_speeds(const map::MapSpec& spec, const map::Axis& axis);
+
 /// The envelope in one line, e.g. "suppressed down to ω_ref 5.5 rad/s, up to W_ob 180 kN; 62 % of the map".
 std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e);
 

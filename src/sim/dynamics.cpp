@@ -56,8 +56,8 @@ Torques Dynamics::torques(double t, const State& x, const BitMode& mode) const {
     return q;
 }
 
-double Dynamics::top_torque(double t, const State& x) const {
-    return drive_.clamp(controller_.torque(control_input(t, x), memory_of(x)));
+double Dynamics::unclamped_top_torque(double t, const State& x) const {
+    return controller_.torque(control_input(t, x), memory_of(x));
 }
 
 void Dynamics::rates(double t, const State& x, const BitMode& mode, State& dx) const {

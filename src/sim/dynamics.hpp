@@ -125,7 +125,11 @@ public:
     ControlInput control_input(double t, const State& x) const;
     Torques torques(double t, const State& x, const BitMode& mode) const;
     /// Applied top-drive torque alone (no friction evaluation), N m.
-    double top_torque(double t, const State& x) const;
+    double top_torque(double t, const State& x) const { return drive_.clamp(unclamped_top_torque(t, x)); }
+    /// The controller's torque before the torque limit, N m.
+    double unclamped_top_torque(double t, const State& x) const;
+    /// The torque limit applied to a torque, N m.
+    double clamp_torque(double torque) const { return drive_.clamp(torque); }
     void rates(double t, const State& x, const BitMode& mode, State& dx) const;
     const PlantParams& plant() const { return plant_; }
     double weight_on_bit(double t) const { return bit_.weight_on_bit(t); }

@@ -31,7 +31,8 @@ void MetricAccumulator::Tracking::add(std::size_t i, double w, double dt) {
     }
 }
 
-void MetricAccumulator::add(double w, double top_torque, double omega_b_hat) {
+void MetricAccumulator::add(double w, double top_torque, double omega_b_hat, bool limited) {
+    limited_ += limited;
     const std::size_t i = count_++;
     if (i >= window_first_) {
         window_low_ = std::min(window_low_, w);
@@ -81,6 +82,7 @@ Metrics MetricAccumulator::finish() const {
     m.itae = tracking.itae;
     m.torque_max_Nm = torque_peak_;
     m.torque_rms_Nm = std::sqrt(torque_sq_ / n);
+    m.torque_limited_s = static_cast<double>(limited_) * dt_;
     m.observer_rmse_rad_s = std::sqrt(error_sq_ / n);
     return m;
 }

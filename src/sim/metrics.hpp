@@ -13,6 +13,10 @@ namespace stickslip {
 
 /// SPEC §6: a run is suppressed iff its stick-slip severity is below this, -.
 inline constexpr double kSuppressedSsi = 0.05;
+/// A peak top-drive torque no top drive gives (their continuous drilling torque is 30 to 70 kN m):
+/// a scenario without a torque limit that asks for more is warned about, N m.
+inline constexpr double kImplausibleTopDriveTorque_Nm = 100.0e3;
+
 /// What a run's metrics say of its torsional vibration. Stick-slip needs the bit to stick:
 /// an SSI above kSuppressedSsi with no stuck time in the window is torsional oscillation
 /// (ringing in the string's modes), not stick-slip.
@@ -35,7 +39,8 @@ public:
     MetricAccumulator(double dt_s, std::size_t samples, std::optional<double> reference,
                       std::size_t window_samples, double stick_band);
 
-    void add(double omega_b, double top_torque, double omega_b_hat);
+    /// `limited`: the torque limit clipped the controller's torque at this sample.
+    void add(double omega_b, double top_torque, double omega_b_hat, bool limited = false);
     Metrics finish() const;
 
 private:
@@ -61,6 +66,7 @@ private:
     bool was_stuck_ = false;
     int stick_events_ = 0;
     double torque_sq_ = 0.0, torque_peak_ = 0.0, error_sq_ = 0.0;
+    std::size_t limited_ = 0;
 };
 
 /// Signals sampled every dt_s from t = 0 (sample i at t = i dt).

@@ -69,10 +69,11 @@ void run(const Scenario& scenario, const ControllerSpec& spec, Controller& contr
         const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
         if (period_steps > 0 && k % period_steps == 0)
             x[memory_index(dynamics) + kHeldTorqueSlot] = controller.sample(measurement_of(dynamics, t, x, period_s));
-        const double top = dynamics.top_torque(t, x);
+        const double unclamped = dynamics.unclamped_top_torque(t, x);
+        const double top = dynamics.clamp_torque(unclamped);
         const double omega_b = dynamics.bit_speed(x);
         check_state(x, x[0], omega_b, top, t, spec.kind);
-        metrics.add(omega_b, top, x[hat_omega_b]);
+        metrics.add(omega_b, top, x[hat_omega_b], top != unclamped);
         if (keep_trace && k % steps_per_sample == 0)
             record(trace, t, dynamics, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
         if (k == steps) break;

@@ -32,6 +32,8 @@ struct Metrics {
     /// (ref - min omega_b) / ref over the window: the under-speed ratio of SPEC §7 (1: the bit
     /// stops); NaN for a reference <= 0, -
     double utr = 0.0;
+    /// How long the torque limit clipped the drive over the run, s (0 without a limit)
+    double torque_limited_s = 0.0;
 };
 
 struct ObserverDesign {

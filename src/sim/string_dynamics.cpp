@@ -42,8 +42,8 @@ Torques StringDynamics::torques(double t, const State& x, const BitMode& mode) c
     return q;
 }
 
-double StringDynamics::top_torque(double t, const State& x) const {
-    return drive_.clamp(controller_.torque(control_input(t, x), memory_at(x, memory(), kControllerMemorySlots)));
+double StringDynamics::unclamped_top_torque(double t, const State& x) const {
+    return controller_.torque(control_input(t, x), memory_at(x, memory(), kControllerMemorySlots));
 }
 
 double StringDynamics::total_twist(const State& x) const {

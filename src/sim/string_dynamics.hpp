@@ -40,7 +40,10 @@ public:
     Reference reference(double t) const { return drive_.reference(t); }
     ControlInput control_input(double t, const State& x) const;
     Torques torques(double t, const State& x, const BitMode& mode) const;
-    double top_torque(double t, const State& x) const;
+    double top_torque(double t, const State& x) const { return drive_.clamp(unclamped_top_torque(t, x)); }
+    double unclamped_top_torque(double t, const State& x) const;
+    /// The torque limit applied to a torque, N m.
+    double clamp_torque(double torque) const { return drive_.clamp(torque); }
     void rates(double t, const State& x, const BitMode& mode, State& dx) const;
 
     /// Torque in element i (1..N): T_i = d_i (ω_{i-1} − ω_i) + k_i Δ_i, N m.

@@ -50,6 +50,7 @@ void expect_same(const RunOutcome& a, const RunOutcome& b) {
     expect_same(x.reference_rad_s, y.reference_rad_s, "reference_rad_s");
     EXPECT_EQ(x.oscillation_p2p_rad_s, y.oscillation_p2p_rad_s);
     expect_same(x.utr, y.utr, "utr");
+    expect_same(x.torque_limited_s, y.torque_limited_s, "torque_limited_s");
 }
 
 Metrics awkward_metrics() {
@@ -68,6 +69,7 @@ Metrics awkward_metrics() {
     m.reference_rad_s = 9.32;
     m.oscillation_p2p_rad_s = 0.7;
     m.utr = -0.8679696776706038;
+    m.torque_limited_s = 38.002;
     return m;
 }
 

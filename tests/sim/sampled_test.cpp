@@ -48,6 +48,17 @@ TEST(Sampled, TorqueLimitClipsTheHeldValue) {
     EXPECT_EQ(peak, 8000.0);
 }
 
+TEST(Sampled, TorqueLimitedTimeCountsTheClippedSamples) {
+    Scenario s = testing::closed_loop_scenario();
+    EXPECT_EQ(simulate(s, continuous_pi(), {.keep_trace = false}).metrics.torque_limited_s, 0.0);  // no limit
+    s.torque_limit_Nm = 8000.0;
+    const RunResult r = simulate(s, continuous_pi(), {.output_rate_hz = 300.0});  // every step in the trace
+    int at_limit = 0;
+    for (double T : r.trace.T_m) at_limit += std::abs(T) == 8000.0;
+    ASSERT_GT(at_limit, 30);  // the start-up asks for more than 8 kN m
+    EXPECT_NEAR(r.metrics.torque_limited_s, at_limit / 300.0, 1e-12);
+}
+
 TEST(Sampled, PiAtTheStepRateFollowsTheContinuousPi) {
     const Scenario s = testing::closed_loop_scenario();
     const Metrics c = simulate(s, continuous_pi(), {.keep_trace = false}).metrics;

@@ -70,7 +70,8 @@ class Result:
             ``p2p_rad_s``, ``overshoot_pct``, ``settling_time_s``, ``stick_fraction``,
             ``stick_events``, ``torque_max_Nm``, ``torque_rms_Nm``, ``itae``,
             ``observer_rmse_rad_s``, ``suppressed``, ``reference_rad_s``,
-            ``oscillation_p2p_rad_s``, ``utr``); None where a metric does not exist.
+            ``oscillation_p2p_rad_s``, ``utr``, ``torque_limited_s``); None where a metric does
+            not exist.
         trace: dict of numpy arrays under the JSON trace keys (``t_s``, ``omega_r``,
             ``omega_b``, ``twist``, ``phi_r``, ``phi_b``, ``T_m``, ``T_f``, ``omega_b_hat``,
             ``T_f_hat``, ``omega_ref``, ``T_t``; ``stuck`` as bool), and ``rate_hz``.
