@@ -53,6 +53,8 @@ struct EglApi {
     PFNEGLDESTROYCONTEXTPROC DestroyContext = nullptr;
     PFNEGLMAKECURRENTPROC MakeCurrent = nullptr;
     PFNEGLGETCURRENTDISPLAYPROC GetCurrentDisplay = nullptr;
+    PFNEGLGETCURRENTCONTEXTPROC GetCurrentContext = nullptr;
+    PFNEGLRELEASETHREADPROC ReleaseThread = nullptr;
     // Extensions, present only when their names are in client_extensions.
     PFNEGLGETPLATFORMDISPLAYEXTPROC GetPlatformDisplay = nullptr;
     PFNEGLQUERYDEVICESEXTPROC QueryDevices = nullptr;
@@ -86,6 +88,8 @@ const EglApi& egl() {
             load(api.DestroyContext, "eglDestroyContext");
             load(api.MakeCurrent, "eglMakeCurrent");
             load(api.GetCurrentDisplay, "eglGetCurrentDisplay");
+            load(api.GetCurrentContext, "eglGetCurrentContext");
+            load(api.ReleaseThread, "eglReleaseThread");
             // EGL_EXT_client_extensions: without it this query fails and there are none.
             const char* ext = api.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
             api.client_extensions = ext ? ext : "";
@@ -189,7 +193,12 @@ public:
     }
     ~EglContext() override {
         forget();
-        egl().DestroyContext(display_, context_);
+        const EglApi& api = egl();
+        api.DestroyContext(display_, context_);
+        // With no context left current, free this thread's EGL state now rather than in a
+        // thread-exit destructor: a video pipeline's thread ends right after, and glvnd 1.6's
+        // clean-up at thread exit was seen to crash when several pipelines' threads end at once.
+        if (api.GetCurrentContext() == EGL_NO_CONTEXT) api.ReleaseThread();
     }
 
     Proc proc_address(const char* name) const override {
