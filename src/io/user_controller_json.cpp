@@ -82,20 +82,22 @@ ControllerSpec read_plugin_controller(Object& g, const std::string& name, const 
 void open_plugins(std::vector<ControllerSpec>& specs, const std::vector<PluginBlock>& blocks, const Scenario* scenario) {
     for (const PluginBlock& b : blocks) {
         ControllerSpec& spec = specs.at(b.index);
-        const auto& read = dynamic_cast<const plugin::PluginSource&>(*spec.sampled);
+        // The source as read (no library yet) is replaced below: keep it alive until then.
+        const auto read = std::dynamic_pointer_cast<const plugin::PluginSource>(spec.sampled);
+        const double rate_hz = read->sample_rate_hz();
         std::shared_ptr<const plugin::Library> library;
         try {
-            library = plugin::load_library(read.file());
+            library = plugin::load_library(read->file());
         } catch (const plugin::LoadError& e) {
             json::fail_at(b.file, b.plugin_path, e.what(), e.expected);
         }
-        spec.sampled = std::make_shared<const plugin::PluginSource>(library, read.written_path(), read.sample_rate_hz());
+        spec.sampled = std::make_shared<const plugin::PluginSource>(library, read->written_path(), rate_hz);
         const std::string name = controller_name(spec.kind);
         if (scenario) {
             // create() once with these gains: a refusal is bad input, found before any run.
             std::vector<std::string> keys;
             for (const GainSpec& g : controller_entry(spec.kind).gains) keys.push_back(g.name);
-            const long steps = *control_period_steps(scenario->steps_per_second, read.sample_rate_hz());
+            const long steps = *control_period_steps(scenario->steps_per_second, rate_hz);
             try {
                 spec.sampled->create(name, sampled_design(*scenario, steps), keys, spec.gains);
             } catch (const ControllerFailure& e) {

@@ -65,7 +65,7 @@ public:
 private:
     bool open_loop_;
     double omega_target_, ramp_s_;
-    Schedule schedule_;
+    ScheduleReader schedule_;
     double torque_limit_;  // +inf when none
 };
 
@@ -83,14 +83,14 @@ public:
     }
     /// Kinetic friction torque magnitude mu_b(|w|) W_ob(t) R_b, N m.
     double kinetic_friction(double t, double bit_speed) const {
-        return schedule_.empty() ? stribeck_(bit_speed) : StribeckCurve(plant_, schedule_.at(t))(bit_speed);
+        return schedule_.empty() ? stribeck_(bit_speed) : StribeckCurve(plant_, schedule_.at(t), stribeck_.decay)(bit_speed);
     }
 
 private:
     PlantParams plant_;
     StribeckCurve stribeck_;
     double breakaway_;
-    Schedule schedule_;  // empty: plant_.W_ob throughout
+    ScheduleReader schedule_;  // empty: plant_.W_ob throughout
 };
 
 /// The observer estimate held in the state from index `first` on.

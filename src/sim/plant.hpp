@@ -31,8 +31,11 @@ double breakaway_torque(const PlantParams& p);
 struct StribeckCurve {
     explicit StribeckCurve(const PlantParams& p) : StribeckCurve(p, p.W_ob) {}
     /// The same at weight on bit W_ob, N.
-    StribeckCurve(const PlantParams& p, double W_ob)
-        : coulomb(p.mu_cb * W_ob * p.R_b), drop((p.mu_sb - p.mu_cb) * W_ob * p.R_b), decay(p.gamma_b / p.v_f) {}
+    StribeckCurve(const PlantParams& p, double W_ob) : StribeckCurve(p, W_ob, p.gamma_b / p.v_f) {}
+    /// The same with the decay gamma_b / v_f already divided out (a weight-on-bit schedule
+    /// builds a curve at every step).
+    StribeckCurve(const PlantParams& p, double W_ob, double decay)
+        : coulomb(p.mu_cb * W_ob * p.R_b), drop((p.mu_sb - p.mu_cb) * W_ob * p.R_b), decay(decay) {}
     /// Kinetic friction torque magnitude mu_b(|w|) W_ob R_b, N m.
     double operator()(double bit_speed) const {
         return coulomb + drop * portable_exp_nonpositive(-decay * std::abs(bit_speed));

@@ -3,26 +3,35 @@
 #include <algorithm>
 
 namespace stickslip {
-namespace {
-/// The last point at or before t.
-std::size_t segment(const std::vector<SchedulePoint>& p, double t) {
-    const auto after = std::upper_bound(p.begin(), p.end(), t, [](double v, const SchedulePoint& q) { return v < q.t_s; });
-    return after == p.begin() ? 0 : static_cast<std::size_t>(after - p.begin()) - 1;
+std::size_t Schedule::segment(double t) const {
+    const auto after = std::upper_bound(points_.begin(), points_.end(), t,
+                                        [](double v, const SchedulePoint& q) { return v < q.t_s; });
+    return after == points_.begin() ? 0 : static_cast<std::size_t>(after - points_.begin()) - 1;
 }
-}  // namespace
 
-double Schedule::at(double t) const {
-    const std::size_t i = segment(points_, t);
+double Schedule::at(double t) const { return value_in(segment(t), t); }
+
+double Schedule::slope(double t) const { return slope_in(segment(t)); }
+
+double Schedule::value_in(std::size_t i, double t) const {
     if (i + 1 >= points_.size()) return points_[i].value;
     const SchedulePoint &a = points_[i], &b = points_[i + 1];
     // The ramp_s shorthand's arithmetic, (v1 - v0) * (t - t0) / (t1 - t0) + v0, bit for bit.
     return a.value + (b.value - a.value) * (t - a.t_s) / (b.t_s - a.t_s);
 }
 
-double Schedule::slope(double t) const {
-    const std::size_t i = segment(points_, t);
+double Schedule::slope_in(std::size_t i) const {
     if (i + 1 >= points_.size()) return 0.0;
     return (points_[i + 1].value - points_[i].value) / (points_[i + 1].t_s - points_[i].t_s);
+}
+
+std::size_t ScheduleReader::segment(double t) const {
+    const std::vector<SchedulePoint>& p = schedule_.points();
+    const std::size_t i = last_;
+    // t in [t_i, t_{i+1}) (or past the last point): the segment Schedule::segment would find.
+    const bool in_last = p[i].t_s <= t && (i + 1 == p.size() || t < p[i + 1].t_s);
+    if (!in_last) last_ = schedule_.segment(t);
+    return last_;
 }
 
 Schedule Schedule::scaled(double factor) const {

@@ -2,6 +2,7 @@
 // A drilling schedule: a quantity (weight on bit, speed reference) as a piecewise-linear
 // function of time, given as points (t_i, v_i) with t_0 = 0 and strictly increasing times,
 // linear in between and constant after the last point.
+#include <cstddef>
 #include <vector>
 
 namespace stickslip {
@@ -33,8 +34,39 @@ public:
 
     bool operator==(const Schedule&) const = default;
 
+    /// The last point at or before t (0 before the first), found by bisection.
+    std::size_t segment(double t) const;
+    /// The value and slope at t, given t's segment.
+    double value_in(std::size_t segment, double t) const;
+    double slope_in(std::size_t segment) const;
+
 private:
     std::vector<SchedulePoint> points_;
+};
+
+/// Reads a schedule at the times an integrator asks for: several reads at one time (the
+/// friction, the break-away torque and the measurements of one RK4 stage), then a later time.
+/// It keeps the last time's value and segment, so a read costs a comparison or two instead of
+/// a bisection: a long schedule stays nearly as cheap as a constant. One per run, never shared
+/// between threads. Gives the same values as Schedule::at and slope.
+class ScheduleReader {
+public:
+    explicit ScheduleReader(Schedule schedule) : schedule_(std::move(schedule)) {}
+    bool empty() const { return schedule_.empty(); }
+    double at(double t) const {
+        if (t != last_t_) {
+            last_value_ = schedule_.value_in(segment(t), t);
+            last_t_ = t;
+        }
+        return last_value_;
+    }
+    double slope(double t) const { return schedule_.slope_in(segment(t)); }
+
+private:
+    std::size_t segment(double t) const;
+    Schedule schedule_;
+    mutable std::size_t last_ = 0;  // the segment of the last read
+    mutable double last_t_ = -1.0, last_value_ = 0.0;  // no run reads before t = 0
 };
 
 }  // namespace stickslip

@@ -1,10 +1,13 @@
 // One 60-s run of each controller at the default step, and all four of a scenario.
 // Goal (issue 2): the four controllers of one scenario in under 20 ms on one core.
+// Goal (issue 18): a W_ob schedule costs <= 5 % over a constant W_ob (run_wob/constant
+// against run_wob/scheduled, the same run but for the schedule).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "io/scenario_json.hpp"
+#include "sim/schedule.hpp"
 #include "sim/simulate.hpp"
 
 namespace {
@@ -44,6 +47,22 @@ void run_string(benchmark::State& state) {
                    std::to_string(string.elements) + " elements");
 }
 
+/// The four controllers at the nominal point, W_ob constant (range 0) or scheduled (1): held
+/// at its value to 1 s, then ramped by a point a second up to 60 s, each a hair above the last;
+/// 60 segments, more than a drilling sequence has, so the cost of finding the segment shows.
+void run_wob(benchmark::State& state) {
+    Scenario s = scenario("nominal");
+    if (state.range(0) == 1) {
+        std::vector<SchedulePoint> points;
+        for (int t = 0; t <= 60; ++t) points.push_back({double(t), s.plant.W_ob * (1.0 + 1e-9 * t)});
+        s.W_ob_schedule = Schedule(points);
+        s.plant.W_ob = s.W_ob_schedule.final_value();
+    }
+    for (auto _ : state)
+        for (const auto& c : s.controllers) benchmark::DoNotOptimize(simulate(s, c, {.keep_trace = false}));
+    state.SetLabel(state.range(0) == 1 ? "W_ob scheduled" : "W_ob constant");
+}
+
 void run_all_four_with_trace(benchmark::State& state) {
     const Scenario& s = scenario("nominal");
     for (auto _ : state)
@@ -60,4 +79,5 @@ BENCHMARK_CAPTURE(run_one, nominal_tf_smc_pid, std::string("nominal"), 3)->Unit(
 BENCHMARK_CAPTURE(run_all_four, nominal, std::string("nominal"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run_all_four, low_speed, std::string("low-speed"))->Unit(benchmark::kMillisecond);
 BENCHMARK(run_string)->Args({20, 0})->Args({20, 3})->Args({1, 3})->Unit(benchmark::kMillisecond);
+BENCHMARK(run_wob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(run_all_four_with_trace)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "golden_util.hpp"
+#include "io/scenario_json.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/image_compare.hpp"
 #include "synthetic_string.hpp"
@@ -86,6 +87,20 @@ TEST(Golden, StringQuadView) {
     const StringRuns& r = string_runs();
     const View view{&r.sc, {&r.runs[0], &r.runs[1], &r.runs[2], &r.runs[3]}, Layout::Quad};
     test::expect_golden("string_quad", downsample(hd_renderer().render(view, kSample), 2));
+}
+
+// The drilling sequence (issue 18), simulated: the seven controllers at 30 s, the bit on bottom
+// since 20 s (the tag-bottom line) with W_ob half built; textbook Z-Torque already rings. The
+// shared torque axis stays readable: no step start, no spike.
+TEST(Golden, DrillingSequenceSevenTiles) {
+    const Scenario sc = load_scenario(STICKSLIP_SOURCE_DIR "/scenarios/string-drilling-nominal.json");
+    ASSERT_EQ(sc.controllers.size(), 7u);
+    std::vector<RunResult> runs;
+    for (const ControllerSpec& c : sc.controllers) runs.push_back(simulate(sc, c));
+    View view{&sc, {}, Layout::Quad};
+    for (const RunResult& r : runs) view.runs.push_back(&r);
+    FrameRenderer renderer(1280, 720);
+    test::expect_golden("drilling_seven", downsample(renderer.render(view, 3000), 2));
 }
 
 }  // namespace

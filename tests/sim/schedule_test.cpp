@@ -134,3 +134,25 @@ TEST(TagBottom, BelowOmegaStarTheBitSlowsDownAndStaysStuck) {
 
 }  // namespace
 }  // namespace stickslip
+
+namespace stickslip {
+namespace {
+
+// The integrator's reader keeps the last segment; forward, backward, at the points and past
+// the last one it gives Schedule's values bit for bit.
+TEST(ScheduleReader, SameValuesAsTheScheduleInAnyOrder) {
+    const Schedule s({{0, 0}, {10, 0}, {20, 97533}, {25, 100000}});
+    const ScheduleReader r(s);
+    const double times[] = {0, 3, 10, 10.5, 19.999, 20, 24, 25, 40, 0, 12, 11, 25, 2, 20, 21.25};
+    for (const double t : times) {
+        EXPECT_EQ(r.at(t), s.at(t)) << "t = " << t;
+        EXPECT_EQ(r.slope(t), s.slope(t)) << "t = " << t;
+    }
+    for (int k = 0; k <= 9000; ++k) {  // an integrator's steps over 30 s
+        const double t = k / 300.0;
+        ASSERT_EQ(r.at(t), s.at(t)) << "t = " << t;
+    }
+}
+
+}  // namespace
+}  // namespace stickslip
