@@ -21,6 +21,9 @@ function(stickslip_test_plugin name source)
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins
                         C_VISIBILITY_PRESET hidden)
   target_compile_definitions(${name} PRIVATE ${ARGN})
+  # A user's plugin is not built with our sanitizers: bad_crash.so must really crash, not stop
+  # in UBSan's null check, for the crash guard to be tested.
+  set_target_properties(${name} PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
   list(APPEND stickslip_test_plugins ${name})
   set(stickslip_test_plugins ${stickslip_test_plugins} PARENT_SCOPE)
 endfunction()
