@@ -56,7 +56,7 @@ std::vector<ScenarioRuns> simulate_report(const ReportSpec& spec, int threads) {
                                      controller_name(all[job.scenario].specs[job.run].kind) + ": " + e.what());
             }
         },
-        {.threads = threads});
+        {.threads = threads, .cancel = nullptr, .progress = {}});
     return all;
 }
 

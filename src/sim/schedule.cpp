@@ -1,6 +1,7 @@
 #include "sim/schedule.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace stickslip {
 std::size_t Schedule::segment(double t) const {
@@ -25,13 +26,18 @@ double Schedule::slope_in(std::size_t i) const {
     return (points_[i + 1].value - points_[i].value) / (points_[i + 1].t_s - points_[i].t_s);
 }
 
-std::size_t ScheduleReader::segment(double t) const {
+void ScheduleReader::enter(double t) const {
     const std::vector<SchedulePoint>& p = schedule_.points();
-    const std::size_t i = last_;
-    // t in [t_i, t_{i+1}) (or past the last point): the segment Schedule::segment would find.
-    const bool in_last = p[i].t_s <= t && (i + 1 == p.size() || t < p[i + 1].t_s);
-    if (!in_last) last_ = schedule_.segment(t);
-    return last_;
+    const std::size_t i = schedule_.segment(t);
+    from_ = p[i].t_s;
+    v0_ = p[i].value;
+    if (i + 1 < p.size()) {
+        to_ = p[i + 1].t_s;
+        rise_ = p[i + 1].value - p[i].value;
+    } else {
+        to_ = std::numeric_limits<double>::infinity();
+        rise_ = 0.0;
+    }
 }
 
 Schedule Schedule::scaled(double factor) const {

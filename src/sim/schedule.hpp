@@ -36,36 +36,41 @@ public:
 
     /// The last point at or before t (0 before the first), found by bisection.
     std::size_t segment(double t) const;
-    /// The value and slope at t, given t's segment.
-    double value_in(std::size_t segment, double t) const;
-    double slope_in(std::size_t segment) const;
 
 private:
+    double value_in(std::size_t segment, double t) const;
+    double slope_in(std::size_t segment) const;
     std::vector<SchedulePoint> points_;
 };
 
 /// Reads a schedule at the times an integrator asks for: several reads at one time (the
 /// friction, the break-away torque and the measurements of one RK4 stage), then a later time.
-/// It keeps the last time's value and segment, so a read costs a comparison or two instead of
-/// a bisection: a long schedule stays nearly as cheap as a constant. One per run, never shared
-/// between threads. Gives the same values as Schedule::at and slope.
+/// It keeps the last time's value and the segment it lies in, with the segment's ends
+/// subtracted out, so a read costs a comparison or two and no bisection: a long schedule
+/// stays nearly as cheap as a constant. One per run, never shared between threads. Gives
+/// Schedule::at's values bit for bit (the same operations on the same operands).
 class ScheduleReader {
 public:
     explicit ScheduleReader(Schedule schedule) : schedule_(std::move(schedule)) {}
     bool empty() const { return schedule_.empty(); }
     double at(double t) const {
-        if (t != last_t_) {
-            last_value_ = schedule_.value_in(segment(t), t);
-            last_t_ = t;
-        }
+        if (t == last_t_) return last_value_;
+        if (!(t >= from_ && t < to_)) enter(t);
+        last_t_ = t;
+        last_value_ = rise_ == 0.0 ? v0_ : v0_ + rise_ * (t - from_) / (to_ - from_);
         return last_value_;
     }
-    double slope(double t) const { return schedule_.slope_in(segment(t)); }
+    double slope(double t) const {
+        if (!(t >= from_ && t < to_)) enter(t);
+        return rise_ == 0.0 ? 0.0 : rise_ / (to_ - from_);
+    }
 
 private:
-    std::size_t segment(double t) const;
+    void enter(double t) const;  // finds t's segment
     Schedule schedule_;
-    mutable std::size_t last_ = 0;  // the segment of the last read
+    // The segment of the last read: [from_, to_), value v0_ at from_, rising by rise_ to to_
+    // (to_ = +inf past the last point); [0, 0) until the first read.
+    mutable double from_ = 0.0, to_ = 0.0, v0_ = 0.0, rise_ = 0.0;
     mutable double last_t_ = -1.0, last_value_ = 0.0;  // no run reads before t = 0
 };
 
