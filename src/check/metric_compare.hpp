@@ -1,5 +1,5 @@
 #pragma once
-// Metric regression rule of `stickslip check`: a run's SPEC §6 metrics (as metrics_to_json
+// Metric regression rule of `stickslip check`: a run's docs/model.md §6 metrics (as metrics_to_json
 // writes them) against the baseline's, each metric within its tolerance.
 #include <map>
 #include <string>

@@ -222,7 +222,7 @@ int run_map_command(const MapArgs& a) {
 void add_map_command(CLI::App& app, std::function<int()>& action) {
     auto a = std::make_shared<MapArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "map", "Stick-slip map: every controller over a grid of operating points or gain scales (SPEC 7)");
+        "map", "Stick-slip map: every controller over a grid of operating points or gain scales (docs/model.md §7)");
     cmd->footer(
         "Writes DIR/map.json (spec, grid, every run's metrics, envelope figures), DIR/map.csv (one row per "
         "controller and cell) and DIR/map.png (1920x1080).\n"

@@ -1,5 +1,5 @@
 // stickslip modes SCENARIO.json [--json] [--count N]: the torsional natural frequencies of
-// the scenario's plant, linearised (SPEC §8), and the critical rotary speeds they make.
+// the scenario's plant, linearised (docs/model.md §8), and the critical rotary speeds they make.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -76,7 +76,7 @@ int run_modes(const ModesArgs& a) {
 
 void add_modes_command(CLI::App& app, std::function<int()>& action) {
     auto args = std::make_shared<ModesArgs>();
-    CLI::App* cmd = app.add_subcommand("modes", "Torsional natural frequencies and critical rotary speeds (SPEC §8)");
+    CLI::App* cmd = app.add_subcommand("modes", "Torsional natural frequencies and critical rotary speeds (docs/model.md §8)");
     cmd->add_option("scenario", args->scenario, "Scenario file (JSON): a string or a two-mass plant")->required();
     cmd->add_flag("--json", args->json, "Print JSON instead of the table");
     cmd->add_option("--count", args->count, "Modes to list for each top boundary (default 5)")

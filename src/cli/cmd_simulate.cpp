@@ -50,7 +50,7 @@ int run_simulate(const SimulateArgs& a) {
 
 void add_simulate_command(CLI::App& app, std::function<int()>& action) {
     auto args = std::make_shared<SimulateArgs>();
-    CLI::App* cmd = app.add_subcommand("simulate", "Simulate a scenario's controllers and print their metrics (SPEC §6)");
+    CLI::App* cmd = app.add_subcommand("simulate", "Simulate a scenario's controllers and print their metrics (docs/model.md §6)");
     cmd->add_option("scenario", args->scenario, "Scenario file (JSON)")->required();
     cmd->add_option("--controller", args->controllers,
                     "Run only this controller (repeatable): " + join_names(controller_names()));

@@ -196,7 +196,7 @@ void read_plant(Object& root, Scenario& s) {
         if (model != "two-mass" && model != "string") {
             std::string what = "unknown model '" + model + "'";
             if (const auto near = json::nearest(model, model_names)) what += "; did you mean '" + *near + "'?";
-            v->fail(what, "\"two-mass\" (SPEC section 1, the default) or \"string\" (pipe sections, SPEC section 8)");
+            v->fail(what, "\"two-mass\" (docs/model.md section 1, the default) or \"string\" (pipe sections, docs/model.md section 8)");
         }
     }
     if (model == "string")

@@ -1,6 +1,6 @@
 #pragma once
-// A scenario's "plant": the two-mass model of SPEC §1 ("model": "two-mass", the default)
-// or a drill string of pipe sections (SPEC §8, "model": "string"). Reader and writer.
+// A scenario's "plant": the two-mass model of docs/model.md §1 ("model": "two-mass", the default)
+// or a drill string of pipe sections (docs/model.md §8, "model": "string"). Reader and writer.
 #include <nlohmann/json.hpp>
 
 #include "io/json_reader.hpp"

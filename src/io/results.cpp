@@ -70,7 +70,7 @@ ordered_json plant_summary_json(const Scenario& scenario) {
     j["elements"] = chain.elements();
     j["length_m"] = chain.depth_m.back();
     j["depth_m"] = chain.depth_m;
-    // What the observer and the controllers are designed on (SPEC §8).
+    // What the observer and the controllers are designed on (docs/model.md §8).
     j["design_model"] = std::move(design);
     return j;
 }

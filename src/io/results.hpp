@@ -8,7 +8,7 @@
 
 namespace stickslip {
 
-/// SPEC §6 keys; non-finite values and a missing settling time are null.
+/// docs/model.md §6 keys; non-finite values and a missing settling time are null.
 nlohmann::ordered_json metrics_to_json(const Metrics& m);
 
 /// {"gains": [K1..K4], "poles": [[re, im], ...]}
@@ -22,7 +22,7 @@ nlohmann::ordered_json controller_gains_to_json(const ControllerSpec& spec);
 nlohmann::ordered_json sampled_law_to_json(const SampledSource& source);
 
 /// {"model": "two-mass"}, or for a string {"model": "string", "elements", "length_m", "depth_m"
-/// (of each node), "design_model": the equivalent two-mass parameters (SPEC §8)}.
+/// (of each node), "design_model": the equivalent two-mass parameters (docs/model.md §8)}.
 nlohmann::ordered_json plant_summary_json(const Scenario& scenario);
 
 /// {"scenario", "omega_ref_rad_s", "plant", "results": [{"controller", "observer", "metrics",

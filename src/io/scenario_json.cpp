@@ -140,7 +140,7 @@ void check_budget(Object& root, const Scenario& s) {
 }
 
 void read_metrics(Object& root, Scenario& s) {
-    // The window is the last 20 s (SPEC §6), or the whole of a shorter run.
+    // The window is the last 20 s (docs/model.md §6), or the whole of a shorter run.
     s.metrics_window_s = std::min(20.0, s.duration_s);
     auto obj = root.optional_object("metrics");
     if (!obj) return;

@@ -43,7 +43,7 @@ Scenario parse_scenario(std::string_view text, std::string_view file_name, const
 /// as a scenario's inline "controllers" (closed loop only), plus optional "description"
 /// (string), "tuned_on" (scenario names) and "budget" (integer). Specs in file order.
 /// Throws InputError naming the file and JSON path of the first problem. Gains derived from
-/// the plant (SPEC §9) and not written out are derived from `plant`'s; without one they are
+/// the plant (docs/model.md §9) and not written out are derived from `plant`'s; without one they are
 /// refused.
 std::vector<ControllerSpec> load_gain_set(const std::filesystem::path& file, const Scenario* plant = nullptr);
 

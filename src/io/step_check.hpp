@@ -1,6 +1,6 @@
 #pragma once
-// The loader's checks of the solver step: it must resolve a string's highest mode (SPEC §8)
-// and the controllers' own filters (SPEC §9): RK4 must be stable, with a margin, on every
+// The loader's checks of the solver step: it must resolve a string's highest mode (docs/model.md §8)
+// and the controllers' own filters (docs/model.md §9): RK4 must be stable, with a margin, on every
 // eigenvalue of the linear chain and on each filter's pole.
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-# Stick-slip maps (SPEC §7): map files, the sweep on the shared runner, envelope figures,
+# Stick-slip maps (docs/model.md §7): map files, the sweep on the shared runner, envelope figures,
 # map.json / map.csv and the shards of Slurm array jobs. No rendering here.
 file(GLOB map_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_map STATIC ${map_sources})

@@ -1,6 +1,6 @@
 #pragma once
 // Running a map: one 60-s run from rest per cell and controller on the shared runner, and
-// the envelope figures of SPEC §7 read off the grid.
+// the envelope figures of docs/model.md §7 read off the grid.
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,7 +35,7 @@ struct AxisReach {
     std::optional<double> low, high;
 };
 
-/// SPEC §7 envelope figures of one controller.
+/// docs/model.md §7 envelope figures of one controller.
 struct Envelope {
     std::vector<int> design;        ///< grid index per axis nearest the base scenario's value
     std::vector<AxisReach> reach;   ///< per axis, along the line through the design cell

@@ -269,7 +269,7 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
         root.fail("scenario", "scenario '" + m.base.name + "' is open loop (drive.torque_Nm)",
                   "a speed-driven scenario: a map compares controllers at fixed gains");
 
-    // The gains: the base scenario's, or a gain-set file's (a gain protocol, SPEC §7).
+    // The gains: the base scenario's, or a gain-set file's (a gain protocol, docs/model.md §7).
     std::vector<ControllerSpec> gains = m.base.controllers;
     std::string gain_source = m.scenario_file.string();
     std::vector<std::filesystem::path> gain_files;

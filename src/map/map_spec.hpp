@@ -1,5 +1,5 @@
 #pragma once
-// Stick-slip map files (SPEC §7): a base scenario, the controllers, one or two axes over
+// Stick-slip map files (docs/model.md §7): a base scenario, the controllers, one or two axes over
 // scenario keys or `gain_scale`, optional marked points. Loading validates everything,
 // including the scenario of every cell, so a bad map costs nothing (exit code 2).
 #include <cstdint>

@@ -1,4 +1,4 @@
-# The paper's claims (SPEC §5, §7): structured verdicts computed from run results and
+# The paper's claims (docs/model.md §5, §7): structured verdicts computed from run results and
 # envelope figures. No I/O and no words: the report turns the results into text.
 file(GLOB paper_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_paper STATIC ${paper_sources})

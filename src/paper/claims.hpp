@@ -1,5 +1,5 @@
 #pragma once
-// The paper's claims (SPEC §5 C1-C4, §7 C3e/C4e) as verdicts computed from results: each
+// The paper's claims (docs/model.md §5 C1-C4, §7 C3e/C4e) as verdicts computed from results: each
 // claim is a list of checks, each with its rule, the controllers it is about, the numbers it
 // used (quantities with SI units) and pass/fail. A claim holds iff every check passes; a
 // missing scenario, run, trace or envelope makes it "not evaluated", never a pass.
@@ -17,7 +17,7 @@ namespace stickslip::paper {
 /// The thresholds the checks use (one place, so pages can quote them). Suppression is
 /// stickslip::kSuppressedSsi (sim/metrics.hpp), the same constant the metrics use.
 namespace rules {
-inline constexpr double window_s = 20.0;               ///< C1 trace window (SPEC §6 W), s
+inline constexpr double window_s = 20.0;               ///< C1 trace window (docs/model.md §6 W), s
 inline constexpr double min_stick_share = 0.01;        ///< C1: the bit is stuck for at least this share of W, -
 inline constexpr int min_stick_entries = 3;            ///< C1: stick entries in W (>= 2 whole cycles), -
 inline constexpr double period_tolerance = 0.05;       ///< C1: each cycle within +-5 % of the mean period, -
@@ -41,7 +41,7 @@ struct ClaimScenario {
 inline constexpr ClaimScenario kClaimScenarios[] = {
     {"C1", "open-loop"}, {"C2", "nominal"}, {"C3", "low-speed"}, {"C4", "high-wob"}};
 
-/// The gain protocols whose envelopes C3e and C4e are read on (SPEC §7), in report order.
+/// The gain protocols whose envelopes C3e and C4e are read on (docs/model.md §7), in report order.
 inline constexpr const char* kProtocols[] = {"joint", "design-point"};
 
 enum class Verdict { Holds, DoesNotHold, NotEvaluated };
@@ -66,15 +66,15 @@ enum class Quantity {
     TopPeriod,          ///< mean interval between them, s
     TopSpread,          ///< largest deviation of a top-drive cycle, %
     TopPeriodMismatch,  ///< |top-drive period - stick-slip period| / stick-slip period, %
-    SettlingTime,       ///< SPEC §6 settling time, s (none: never settles)
-    Itae,               ///< SPEC §6 ITAE, rad s
+    SettlingTime,       ///< docs/model.md §6 settling time, s (none: never settles)
+    Itae,               ///< docs/model.md §6 ITAE, rad s
     WorstOtherItae,     ///< the largest ITAE of the compared controllers, rad s
     ItaeRatio,          ///< the subject's ITAE over that, -
-    Overshoot,          ///< SPEC §6 overshoot, %
-    OscillationP2p,     ///< SPEC §6 oscillation_p2p_rad_s (none: never reached ω_ref), rad/s
-    ReachLowOmegaRef,   ///< SPEC §7 envelope figure (none: design point not suppressed), rad/s
-    ReachHighWob,       ///< SPEC §7 envelope figure (none: design point not suppressed), N
-    SuppressedFraction, ///< SPEC §7 share of the map's cells suppressed, -
+    Overshoot,          ///< docs/model.md §6 overshoot, %
+    OscillationP2p,     ///< docs/model.md §6 oscillation_p2p_rad_s (none: never reached ω_ref), rad/s
+    ReachLowOmegaRef,   ///< docs/model.md §7 envelope figure (none: design point not suppressed), rad/s
+    ReachHighWob,       ///< docs/model.md §7 envelope figure (none: design point not suppressed), N
+    SuppressedFraction, ///< docs/model.md §7 share of the map's cells suppressed, -
 };
 
 /// A stable token for data files: "ssi", "settling_time_s", "reach_low_omega_ref", ...

@@ -1,5 +1,5 @@
 #pragma once
-// C3e and C4e (SPEC §7): claims C3 and C4 read on the operating envelopes of a stick-slip
+// C3e and C4e (docs/model.md §7): claims C3 and C4 read on the operating envelopes of a stick-slip
 // map at fixed gains, one evaluation per gain protocol. The map code fills the inputs.
 #include <map>
 #include <optional>
@@ -10,7 +10,7 @@
 
 namespace stickslip::paper {
 
-/// One controller's envelope figures on the default map (SPEC §7).
+/// One controller's envelope figures on the default map (docs/model.md §7).
 struct ControllerEnvelope {
     std::optional<double> reach_low_omega_ref;  ///< rad/s; nullopt: the design point is not suppressed
     std::optional<double> reach_high_W_ob;      ///< N; nullopt: the design point is not suppressed

@@ -68,7 +68,7 @@ struct FrameLayout {
 /// string run, under the speeds and torques.
 FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel = false);
 
-/// Whether a run has per-element samples (a string plant, SPEC §8).
+/// Whether a run has per-element samples (a string plant, docs/model.md §8).
 bool is_string_run(const Trace& trace);
 /// Depths of the string's nodes below the top drive, m (top drive .. bit), from the scenario's
 /// chain; empty without a string.

@@ -12,7 +12,7 @@
 
 namespace stickslip::render {
 
-/// One instant of a string run's elements (SPEC §8), pointing into its trace and the chain's
+/// One instant of a string run's elements (docs/model.md §8), pointing into its trace and the chain's
 /// depths; elements == 0 for the two-mass plant, whose string is drawn as one spring.
 struct StringSnapshot {
     int elements = 0;                        ///< N

@@ -153,7 +153,7 @@ std::string check_rule(const ClaimCheck& k) {
             return "stick-slip" + std::string(k.subjects.size() > 1 ? " for each" : "") + ": SSI " + kGe + " " +
                    num(k.threshold) + " (or NaN) with the bit stuck in the window";
         case Rule::SettleWithin:
-            return "settling time (" + num(100 * kSettlingBand) + " % band, SPEC section 6) " + kLe + " " + num(k.threshold) + " s for each";
+            return "settling time (" + num(100 * kSettlingBand) + " % band, docs/model.md section 6) " + kLe + " " + num(k.threshold) + " s for each";
         case Rule::ClearlyWorseItae:
             return list(k.subjects) + " ITAE " + kGe + " " + num(k.threshold) + " " + kTimes + " the largest ITAE of " +
                    list(k.others);

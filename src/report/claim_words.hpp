@@ -12,7 +12,7 @@ using paper::ClaimResult;
 using paper::Measured;
 using paper::Verdict;
 
-/// The claim as the paper states it (SPEC §5, §7), one or two sentences.
+/// The claim as the paper states it (docs/model.md §5, §7), one or two sentences.
 std::string claim_statement(const ClaimResult& claim);
 /// Where it is tested: "on nominal", "map, joint gains".
 std::string claim_context(const ClaimResult& claim);

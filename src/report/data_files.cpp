@@ -277,7 +277,7 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
     h += "</div>\n";
 
     h += "<h2 id=\"data\">Data</h2>\n<table class=\"files\">\n";
-    h += "<tr><td><a href=\"data/metrics.json\">data/metrics.json</a></td><td>every run's metrics (SPEC section 6), "
+    h += "<tr><td><a href=\"data/metrics.json\">data/metrics.json</a></td><td>every run's metrics (docs/model.md section 6), "
          "gains and observer design, and the claims' checks</td></tr>\n";
     for (const ScenarioRuns& r : *ctx.runs) {
         const std::string f = csv_file(r.scenario());

@@ -149,7 +149,7 @@ struct ParamRow {
     std::function<std::string(const Scenario&)> value;
 };
 
-/// Table 1 (SPEC §1), exactly as the paper's two-mass plant is given.
+/// Table 1 (docs/model.md §1), exactly as the paper's two-mass plant is given.
 std::vector<ParamRow> two_mass_rows() {
     const auto field = [](double PlantParams::*f) { return [f](const Scenario& s) { return num(s.plant.*f); }; };
     return {
@@ -169,7 +169,7 @@ std::vector<ParamRow> two_mass_rows() {
     };
 }
 
-/// The string of SPEC §8: geometry, waves, the two-mass design model, top drive and bit.
+/// The string of docs/model.md §8: geometry, waves, the two-mass design model, top drive and bit.
 std::vector<ParamRow> string_rows() {
     const auto str = [](const Scenario& s) -> const StringParams& { return *s.string; };
     const auto length = [str](const Scenario& s) {
@@ -206,7 +206,7 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
     const auto& entries = ctx.spec->scenarios;
     const bool string = entries.front().scenario.string.has_value();
-    const Rect inner = string ? draw_card(c, card, "The string", "SPEC section 8; SI units")
+    const Rect inner = string ? draw_card(c, card, "The string", "docs/model.md section 8; SI units")
                               : draw_card(c, card, "Table 1", "plant parameters (SI)");
     std::vector<TableColumn> cols = {{"Symbol", "", HAlign::Left, 0},
                                      {"Quantity", "", HAlign::Left, 0},

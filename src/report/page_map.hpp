@@ -1,5 +1,5 @@
 #pragma once
-// A stick-slip map page (SPEC §7): one heatmap per controller on a shared severity scale,
+// A stick-slip map page (docs/model.md §7): one heatmap per controller on a shared severity scale,
 // suppressed cells in their own colours, the suppression boundary, the marked operating
 // points and each controller's envelope figures. `stickslip map` writes it as map.png; the
 // report shows it as a page.

@@ -88,7 +88,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     const float design_h = std::round(content.h * 0.5f);
     const Rect design{rx, content.y, rw, design_h};
     const Rect table{rx, content.y + design_h + gap, rw, content.h - design_h - gap};
-    const Rect din = draw_card(c, design, "Design", "damping optimum (SPEC section 2)");
+    const Rect din = draw_card(c, design, "Design", "damping optimum (docs/model.md section 2)");
     TextStyle body = text_style(c, type::body, theme::text_secondary);
     char buf[200];
     std::snprintf(buf, sizeof buf,

@@ -57,7 +57,7 @@ std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& row
 
 }  // namespace
 
-/// The metrics table of runs (SPEC §6), one row per run; returns its height.
+/// The metrics table of runs (docs/model.md §6), one row per run; returns its height.
 float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height) {
     const auto& cols = metric_columns();
     std::vector<TableColumn> columns;
@@ -169,7 +169,7 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
 
     char note[160];
     std::snprintf(note, sizeof note,
-                  "SPEC section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
+                  "docs/model.md section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
                   s.metrics_window_s);
     const Rect inner = draw_card(c, table_card, "Metrics", note);
     std::vector<const RunResult*> runs;

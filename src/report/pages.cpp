@@ -362,7 +362,7 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
         }
         case PageKind::Summary: {
             h.title = "Summary: every controller on every closed-loop scenario";
-            h.subtitle = "Metrics of the true plant states (SPEC, section 6)" + std::string(kMiddleDot) +
+            h.subtitle = "Metrics of the true plant states (docs/model.md, section 6)" + std::string(kMiddleDot) +
                          "lower is better in every chart";
             const Rect content = draw_page_frame(c, h);
             draw_summary(c, ctx, content);

@@ -44,7 +44,7 @@ float shared_left_margin(const Canvas& c, const std::vector<AxisSpec>& y_axes);
 void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, bool label = true);
 
 
-/// The metrics table of runs (SPEC §6), one row per run; returns its height, px.
+/// The metrics table of runs (docs/model.md §6), one row per run; returns its height, px.
 float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height);
 
 /// Controller display name ("TF-SMC-PID").

@@ -46,7 +46,7 @@ struct MapEntry {
     map::MapSpec spec;
 };
 
-/// Gain protocols an envelope map may stand for (SPEC §7).
+/// Gain protocols an envelope map may stand for (docs/model.md §7).
 inline const std::vector<std::string>& gain_protocols() {
     static const std::vector<std::string> p = {"joint", "design-point"};
     return p;

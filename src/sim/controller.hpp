@@ -1,5 +1,5 @@
 #pragma once
-// Controller contract (SPEC §3). Each kind's law is built by its controller-registry entry
+// Controller contract (docs/model.md §3). Each kind's law is built by its controller-registry entry
 // (sim/controller_registry.hpp); the simulator only sees this class.
 #include <array>
 #include <memory>

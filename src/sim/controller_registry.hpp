@@ -22,7 +22,7 @@ struct TuneRange {
     bool operator==(const TuneRange&) const = default;
 };
 
-/// What a gain's default may be derived from (SPEC §9): the scenario's plant, and the two
+/// What a gain's default may be derived from (docs/model.md §9): the scenario's plant, and the two
 /// design inputs a controller block may write out ("zeta", "f_c").
 struct DesignContext {
     double J_r = 0.0;              ///< top-drive inertia, kg m²

@@ -1,5 +1,5 @@
 #pragma once
-// A drill string of N elements from pipe geometry (SPEC §8): the parameters a scenario
+// A drill string of N elements from pipe geometry (docs/model.md §8): the parameters a scenario
 // gives, the lumped chain they make, and the equivalent two-mass design model.
 #include <vector>
 
@@ -57,7 +57,7 @@ std::vector<int> elements_per_section(const StringParams& s);
 /// The chain of s with the top drive and bit of p (J_r, c_r, c_b).
 TorsionalChain build_chain(const StringParams& s, const PlantParams& p);
 
-/// SPEC §8's equivalent two-mass model: p with k = 1/Σ l/(G I_p), c = c_string,
+/// docs/model.md §8's equivalent two-mass model: p with k = 1/Σ l/(G I_p), c = c_string,
 /// J_b = J_BHA + J_pipe/3 (J_r, c_r, c_b and the friction as given).
 PlantParams equivalent_two_mass(const StringParams& s, const PlantParams& p);
 

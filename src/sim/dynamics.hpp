@@ -12,7 +12,7 @@
 namespace stickslip {
 
 /// Controller-memory slots the fixed-size state holds: the paper's laws use 3, the industrial
-/// PI loops (SPEC §9) 4, and each slot more costs the two-mass run time (RK4 runs over the
+/// PI loops (docs/model.md §9) 4, and each slot more costs the two-mass run time (RK4 runs over the
 /// whole state). A controller declaring more is refused by Dynamics.
 inline constexpr int kStateMemorySlots = 4;
 
@@ -114,7 +114,7 @@ void store_memory(const ControllerMemory& m, S& x, std::size_t first, int count)
     for (int i = 0; i < count; ++i) x[first + i] = m.slot[i];
 }
 
-/// The two-mass plant of SPEC §1 with its observer and controller (a stepper model, see
+/// The two-mass plant of docs/model.md §1 with its observer and controller (a stepper model, see
 /// sim/stepper.hpp).
 class Dynamics {
 public:

@@ -1,5 +1,5 @@
 #pragma once
-// SPEC §6 metrics from uniformly sampled true states, accumulated as the run goes so a
+// docs/model.md §6 metrics from uniformly sampled true states, accumulated as the run goes so a
 // sweep keeps O(1) memory per run (open loop buffers the bit speed: its reference, the
 // window's mean speed, is known only at the end).
 #include <cstddef>
@@ -11,7 +11,7 @@
 
 namespace stickslip {
 
-/// SPEC §6: a run is suppressed iff its stick-slip severity is below this, -.
+/// docs/model.md §6: a run is suppressed iff its stick-slip severity is below this, -.
 inline constexpr double kSuppressedSsi = 0.05;
 /// A peak top-drive torque no top drive gives (their continuous drilling torque is 30 to 70 kN m):
 /// a scenario without a torque limit that asks for more is warned about, N m.
@@ -25,9 +25,9 @@ Vibration vibration_of(const Metrics& m);
 /// "suppressed", "torsional oscillation", "stick-slip"
 const char* vibration_name(Vibration v);
 
-/// SPEC §6: oscillation_p2p_rad_s spans this long after the bit first reaches the reference, s.
+/// docs/model.md §6: oscillation_p2p_rad_s spans this long after the bit first reaches the reference, s.
 inline constexpr double kOscillationSpan_s = 20.0;
-/// SPEC §6: settling band around the reference, share of it.
+/// docs/model.md §6: settling band around the reference, share of it.
 inline constexpr double kSettlingBand = 0.05;
 
 /// Feeds one sample per integrator step (sample i at t = i dt) and yields the metrics.

@@ -1,5 +1,5 @@
 #pragma once
-// The linearised torsional chain (SPEC §8): its natural frequencies, and the longest RK4
+// The linearised torsional chain (docs/model.md §8): its natural frequencies, and the longest RK4
 // step that is stable on all of its eigenvalues. Both come from symmetric tridiagonal
 // eigenproblems (M^-1/2 K M^-1/2 and M^-1/2 D M^-1/2); the step limit needs only their
 // largest eigenvalues (bisection, O(N)), so the loader can afford it for every map cell.

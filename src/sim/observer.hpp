@@ -1,6 +1,6 @@
 #pragma once
 // Proportional-integral observer of (w_r, w_b, twist, T_f) from the measured top-drive
-// speed (SPEC §2, paper eq 13). Friction is an extended state with dT_f/dt = K4 e.
+// speed (docs/model.md §2, paper eq 13). Friction is an extended state with dT_f/dt = K4 e.
 #include <array>
 
 #include <Eigen/Dense>

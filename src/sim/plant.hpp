@@ -1,5 +1,5 @@
 #pragma once
-// Two-mass torsional pendulum with Karnopp/Stribeck bit friction (SPEC §1).
+// Two-mass torsional pendulum with Karnopp/Stribeck bit friction (docs/model.md §1).
 
 #include <cmath>
 
@@ -53,7 +53,7 @@ inline double string_torque(const PlantParams& p, double omega_r, double omega_b
     return p.c * (omega_r - omega_b) + p.k * twist;
 }
 
-/// Karnopp friction torque on the bit for the state as given (SPEC §1 eq 6), N m.
+/// Karnopp friction torque on the bit for the state as given (docs/model.md §1 eq 6), N m.
 double karnopp_friction(const PlantParams& p, double omega_r, double omega_b, double twist);
 
 /// Top-drive speed of the steady state for a constant top-drive torque (eq 21 with the

@@ -12,7 +12,7 @@
 
 namespace stickslip {
 
-/// Damping-optimum design of the bit-speed observer (SPEC §2).
+/// Damping-optimum design of the bit-speed observer (docs/model.md §2).
 struct ObserverParams {
     double D_2 = 0.5;   ///< damping-optimum ratio, -
     double D_3 = 0.5;   ///< damping-optimum ratio, -
@@ -40,7 +40,7 @@ struct Scenario {
     std::string name;                ///< short identifier, used in file names
     std::string title;               ///< human title for pages and videos
     double duration_s = 60.0;        ///< simulated time, s
-    /// The two-mass plant; for a string plant its equivalent two-mass design model (SPEC §8),
+    /// The two-mass plant; for a string plant its equivalent two-mass design model (docs/model.md §8),
     /// which the observer and the controllers are designed on.
     PlantParams plant;
     std::optional<StringParams> string;  ///< set: the plant simulated is this N-element string

@@ -12,7 +12,7 @@
 
 namespace stickslip {
 
-/// SPEC §6, on the true states, evaluated at every integrator step.
+/// docs/model.md §6, on the true states, evaluated at every integrator step.
 struct Metrics {
     double ssi = 0.0;                        ///< (max - min) / (2 mean) of omega_b over the window, -
     double p2p_rad_s = 0.0;                  ///< max - min of omega_b over the window, rad/s
@@ -29,7 +29,7 @@ struct Metrics {
     /// max - min of omega_b over the 20 s after omega_b first reaches the reference (the
     /// transient oscillation; shorter if the run ends first); nullopt if never reached, rad/s
     std::optional<double> oscillation_p2p_rad_s;
-    /// (ref - min omega_b) / ref over the window: the under-speed ratio of SPEC §7 (1: the bit
+    /// (ref - min omega_b) / ref over the window: the under-speed ratio of docs/model.md §7 (1: the bit
     /// stops); NaN for a reference <= 0, -
     double utr = 0.0;
     /// How long the torque limit clipped the drive over the run, s (0 without a limit)
@@ -64,7 +64,7 @@ struct SimulateOptions {
 RunResult simulate(const Scenario& scenario, const ControllerSpec& controller,
                    const SimulateOptions& options = {});
 
-/// Observer gains placing the poles of A - K C on the damping-optimum polynomial (SPEC §2).
+/// Observer gains placing the poles of A - K C on the damping-optimum polynomial (docs/model.md §2).
 ObserverDesign design_observer(const PlantParams& plant, const ObserverParams& observer);
 
 }  // namespace stickslip

@@ -1,5 +1,5 @@
 #pragma once
-// The N-element drill string of SPEC §8 as a stepper model (see sim/stepper.hpp): the chain
+// The N-element drill string of docs/model.md §8 as a stepper model (see sim/stepper.hpp): the chain
 // of nodes from the top drive to the bit, with the same observer, controllers and Karnopp
 // bit as the two-mass plant. The observer and controllers see the equivalent two-mass
 // design model (Scenario::plant); only the plant simulated is the chain.

@@ -6,7 +6,7 @@
 
 namespace stickslip {
 
-/// Per-node samples of a string run (SPEC §8); empty for the two-mass plant. Sample s of
+/// Per-node samples of a string run (docs/model.md §8); empty for the two-mass plant. Sample s of
 /// node i is at [s * (N+1) + i], of element i (1..N) at [s * N + i - 1].
 struct StringTrace {
     int elements = 0;                    ///< N

@@ -32,7 +32,7 @@ void run_all_four(benchmark::State& state, const std::string& name) {
         for (const auto& c : s.controllers) benchmark::DoNotOptimize(simulate(s, c, {.keep_trace = false}));
 }
 
-/// The paper-equivalent string of SPEC §8 (1991.5 m of 5" pipe, BHA 312.1 kg m²) at the
+/// The paper-equivalent string of docs/model.md §8 (1991.5 m of 5" pipe, BHA 312.1 kg m²) at the
 /// nominal point, N elements. Goal (issue 9): 20 elements, 60 s, metrics only <= 25 ms.
 void run_string(benchmark::State& state) {
     Scenario s = scenario("nominal");

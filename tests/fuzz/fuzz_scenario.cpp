@@ -25,7 +25,7 @@ void require(bool ok, const char* what, const Scenario& s) {
     if (!ok) fuzz::finding(what, dump_json(scenario_to_json(s)));
 }
 
-/// What the simulator relies on (SPEC and scenario_limits), checked on the loaded value.
+/// What the simulator relies on (docs/model.md and scenario_limits), checked on the loaded value.
 void check_limits(const Scenario& s) {
     namespace lim = scenario_limits;
     require(!s.name.empty() && s.name.size() <= lim::max_name_length, "name length", s);

@@ -98,7 +98,7 @@ TEST(ShippedScenarios, ClaimOutcomesAreThoseTheReadmeReports) {
 }
 
 TEST(ShippedScenarios, ClaimOutcomesUnderTheReachingForm) {
-    // The same (joint) gains with TF-SMC and TF-SMC-PID in the reaching form of SPEC §3.
+    // The same (joint) gains with TF-SMC and TF-SMC-PID in the reaching form of docs/model.md §3.
     const auto claims = evaluate_claims(shipped_results("reaching"));
     ASSERT_EQ(claims.size(), 4u);
     const std::string text = claims_dump(claims);

@@ -1,4 +1,4 @@
-// Loading the industrial controllers (SPEC §9): textbook gains derived from the string,
+// Loading the industrial controllers (docs/model.md §9): textbook gains derived from the string,
 // refused on the two-mass plant unless written out, and the step their filters need.
 #include <gtest/gtest.h>
 

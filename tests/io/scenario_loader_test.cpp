@@ -183,7 +183,7 @@ TEST(ScenarioLoader, TargetTorqueSolvesEquation21) {
                                       "tt.json");
     ASSERT_TRUE(s.drive.target_torque_Nm);
     EXPECT_EQ(*s.drive.target_torque_Nm, 12000.0);
-    EXPECT_NEAR(s.drive.omega_ref, 9.25, 0.01);  // SPEC §1: Table 1 gives 9.25 rad/s
+    EXPECT_NEAR(s.drive.omega_ref, 9.25, 0.01);  // docs/model.md §1: Table 1 gives 9.25 rad/s
     EXPECT_NEAR(steady_torque_for_speed(s.plant, s.drive.omega_ref), 12000.0, 1e-6);
 }
 

@@ -61,7 +61,7 @@ TEST(StringPlant, PaperEquivalentStringLoadsWithItsTwoMassDesignModel) {
     EXPECT_EQ(sp.elements, 20);
     EXPECT_EQ(sp.c_string, 23.2);
     EXPECT_EQ(sp.c_mud_per_m, 0.0);
-    // SPEC §8: G I_p / L = 473 N m/rad and J_BHA + J_pipe/3 = 374 kg m².
+    // docs/model.md §8: G I_p / L = 473 N m/rad and J_BHA + J_pipe/3 = 374 kg m².
     EXPECT_NEAR(s.plant.k, 473.0, 0.5);
     EXPECT_NEAR(s.plant.J_b, 374.0, 0.5);
     EXPECT_EQ(s.plant.c, 23.2);

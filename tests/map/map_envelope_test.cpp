@@ -1,4 +1,4 @@
-// Envelope figures of SPEC §7 on hand-made outcomes: reach along the design row and column,
+// Envelope figures of docs/model.md §7 on hand-made outcomes: reach along the design row and column,
 // the nearest grid row or column to the design point, an unsuppressed design cell, the
 // suppressed fraction, and what map.json reports of them.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Map files (SPEC §7): the shipped maps load, the grid's values, the cells' scenarios, the
+// Map files (docs/model.md §7): the shipped maps load, the grid's values, the cells' scenarios, the
 // gain scaling, the spec hash.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Claims C1-C4 (SPEC §5) on hand-made results: every check passes and fails where its rule
+// Claims C1-C4 (docs/model.md §5) on hand-made results: every check passes and fails where its rule
 // says, a missing scenario, run or trace is "not evaluated", never a pass. C2's and C4's
 // peak-to-peak checks read oscillation_p2p_rad_s, not the residual p2p_rad_s.
 #include <gtest/gtest.h>

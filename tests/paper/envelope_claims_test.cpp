@@ -1,4 +1,4 @@
-// C3e and C4e (SPEC §7) on hand-made envelopes: pass, fail, ties within one grid step, a
+// C3e and C4e (docs/model.md §7) on hand-made envelopes: pass, fail, ties within one grid step, a
 // design point that is not suppressed, a missing controller or protocol -> not evaluated.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// String runs (SPEC §8) drawn with GL: every element of the pipe takes its own torque colour,
+// String runs (docs/model.md §8) drawn with GL: every element of the pipe takes its own torque colour,
 // and golden images of the string views (single with the depth-time plot, quad).
 #include <gtest/gtest.h>
 

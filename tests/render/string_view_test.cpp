@@ -1,4 +1,4 @@
-// String runs (SPEC §8) on screen, as data: the pipe's stations (angles and colours per
+// String runs (docs/model.md §8) on screen, as data: the pipe's stations (angles and colours per
 // element), the scene state, torque levels, validation, scales, the layout with the
 // depth-time plot and its reveal (no GL).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// A deterministic synthetic string run (SPEC §8) for renderer tests and goldens: a small
+// A deterministic synthetic string run (docs/model.md §8) for renderer tests and goldens: a small
 // explicit integration of the lumped chain (top drive, N pipe elements, bit with Karnopp
 // friction) under the synthetic speed controller. It starts from rest, so the top drive's
 // first torque runs down the pipe as a wave, reflects at the stuck bit and comes back; later
@@ -12,7 +12,7 @@
 
 namespace stickslip::test {
 
-/// The paper-equivalent string (1991.5 m of 5" pipe, BHA 312.1 kg m², SPEC §8) in N elements;
+/// The paper-equivalent string (1991.5 m of 5" pipe, BHA 312.1 kg m², docs/model.md §8) in N elements;
 /// the scenario's plant is its equivalent two-mass model, as the loader makes it.
 inline Scenario synthetic_string_scenario(double duration_s = 30.0, int elements = 20) {
     Scenario s = synthetic_scenario(duration_s);

@@ -1,4 +1,4 @@
-// Each control law on a hand-computed case (SPEC §3).
+// Each control law on a hand-computed case (docs/model.md §3).
 #include <gtest/gtest.h>
 
 #include "sim/controller.hpp"
@@ -78,7 +78,7 @@ TEST(Controller, CompositesAreSumsOfTheirParts) {
 }
 
 TEST(Controller, ReachingFormKeepsTheFeedforwardAndOnlyTheReachingPart) {
-    // SPEC §3: T_m = T_mf + J_r [w_ref' - lambda (2 w_r - w_b_hat - w_ref) - eps sat(s/Phi) - eta s] (+ u_pid).
+    // docs/model.md §3: T_m = T_mf + J_r [w_ref' - lambda (2 w_r - w_b_hat - w_ref) - eps sat(s/Phi) - eta s] (+ u_pid).
     const Scenario s = testing::closed_loop_scenario();
     const ControlInput in = example_input();
     // T_mf = 6 * (425 + 50) + 8000; reaching = 2122 * (0.1 - 0.5 * 0 + 0.85 + 2 * 0.85); u_pid = 3000.

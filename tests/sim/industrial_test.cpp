@@ -1,4 +1,4 @@
-// The industrial speed loops of SPEC §9: their textbook gains, the reflection coefficient
+// The industrial speed loops of docs/model.md §9: their textbook gains, the reflection coefficient
 // they are tuned by, anti-windup, and the property they exist for -- Z-Torque absorbs a
 // torsional wave that the stiff PI reflects.
 #include <gtest/gtest.h>

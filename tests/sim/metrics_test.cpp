@@ -1,4 +1,4 @@
-// SPEC §6 metric definitions on synthetic signals.
+// docs/model.md §6 metric definitions on synthetic signals.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// L metres of 5" drill pipe (SPEC §8), `n` elements, BHA inertia j_bha.
+/// L metres of 5" drill pipe (docs/model.md §8), `n` elements, BHA inertia j_bha.
 StringParams five_inch(double L, int n, double j_bha) {
     StringParams s;
     s.sections = {PipeSection{L, 0.127, 0.1086104}};
@@ -24,7 +24,7 @@ StringParams five_inch(double L, int n, double j_bha) {
 }
 
 TEST(Modes, FixedFreePipeMatchesTheWaveEquation) {
-    // f_n = (2n - 1) c / (4 L): 0.2649, 0.7946, 1.3243 Hz for 3000 m (SPEC §8).
+    // f_n = (2n - 1) c / (4 L): 0.2649, 0.7946, 1.3243 Hz for 3000 m (docs/model.md §8).
     const double L = 3000.0, c = wave_speed(PipeMaterial{});
     const double expected[] = {0.2649, 0.7946, 1.3243};
     for (int n = 1; n <= 3; ++n) EXPECT_NEAR((2 * n - 1) * c / (4 * L), expected[n - 1], 5e-5);
@@ -68,7 +68,7 @@ TEST(Modes, TwoMassPlantHasOneElasticMode) {
 }
 
 TEST(Modes, PaperEquivalentStringLowestModeIsTheTwoMassModes) {
-    // 1991.5 m of 5" pipe with a 312.1 kg m² BHA: k = 473 N m/rad, J_b = 374 kg m² (SPEC §8).
+    // 1991.5 m of 5" pipe with a 312.1 kg m² BHA: k = 473 N m/rad, J_b = 374 kg m² (docs/model.md §8).
     const PlantParams table1;
     const StringParams s = five_inch(1991.5, 20, 312.1);
     const PlantParams equivalent = equivalent_two_mass(s, table1);

@@ -39,7 +39,7 @@ TEST(Plant, KarnoppBranches) {
 }
 
 TEST(SteadyState, Eq21WithTable1GivesTheCorrected925RadPerSecond) {
-    // 9.2449 rad/s; SPEC rounds it to 9.25.
+    // 9.2449 rad/s; docs/model.md rounds it to 9.25.
     EXPECT_NEAR(steady_speed_for_torque(PlantParams{}, 12000.0), 9.245, 0.001);
 }
 

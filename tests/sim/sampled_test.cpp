@@ -73,7 +73,7 @@ TEST(Sampled, PiAtTheStepRateFollowsTheContinuousPi) {
 }
 
 TEST(Sampled, SlowerSamplingMovesAwayFromTheContinuousPi) {
-    // SPEC §10's figure: at 100 Hz the bit speed differs from the continuous PI's by up to
+    // docs/model.md §10's figure: at 100 Hz the bit speed differs from the continuous PI's by up to
     // 0.06 rad/s in the first 10 s, at the step rate by much less.
     const Scenario s = testing::closed_loop_scenario();
     const Trace c = simulate(s, continuous_pi(), {.output_rate_hz = 100.0}).trace;

@@ -1,6 +1,6 @@
 // Drilling schedules: interpolation, off bottom (no bit friction, energy balance), a
 // time-varying break-away threshold while stuck, and tagging bottom on the two-mass plant
-// (SPEC §11: above omega*, stick-slip is hard-excited).
+// (docs/model.md §11: above omega*, stick-slip is hard-excited).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,7 +104,7 @@ TEST(BreakawayFollowsWeight, HandMadeNumbers) {
 double steady_slip_speed(const PlantParams& p, double torque) { return steady_speed_for_torque(p, torque); }
 
 TEST(TagBottom, AboveOmegaStarTheTurningBitSettlesWithoutSticking) {
-    // SPEC §11: open loop at 12 kN m, off bottom until 10 s, W_ob built to 97.5 kN by 20 s.
+    // docs/model.md §11: open loop at 12 kN m, off bottom until 10 s, W_ob built to 97.5 kN by 20 s.
     Scenario s = testing::open_loop_scenario();
     s.W_ob_schedule = Schedule({{0, 0}, {10, 0}, {20, 97533}});
     s.duration_s = 120.0;

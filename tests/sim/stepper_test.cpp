@@ -166,7 +166,7 @@ TEST(Determinism, TraceHashIsPinned) {
 }
 
 TEST(Determinism, IndustrialTraceHashesArePinned) {
-    // The three industrial loops (SPEC §9) at their textbook gains on the paper-equivalent
+    // The three industrial loops (docs/model.md §9) at their textbook gains on the paper-equivalent
     // string, 10 s from rest: a golden of each law's trace, bit for bit.
     Scenario s = testing::with_string(testing::closed_loop_scenario(9.32, 500), testing::five_inch(1991.5, 20));
     s.duration_s = 10.0;

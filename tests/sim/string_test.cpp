@@ -1,4 +1,4 @@
-// The N-element string (SPEC §8): the two-mass limit, wave travel, energy, convergence.
+// The N-element string (docs/model.md §8): the two-mass limit, wave travel, energy, convergence.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -51,14 +51,14 @@ inline StringParams five_inch(double length_m, int elements, double J_bha = 312.
     return s;
 }
 
-/// s on the string plant, with its equivalent two-mass design model (SPEC §8).
+/// s on the string plant, with its equivalent two-mass design model (docs/model.md §8).
 inline Scenario with_string(Scenario s, const StringParams& string) {
     s.plant = equivalent_two_mass(string, s.plant);
     s.string = string;
     return s;
 }
 
-/// The kind with every gain the registry derives (SPEC §9) at its textbook value for the
+/// The kind with every gain the registry derives (docs/model.md §9) at its textbook value for the
 /// scenario's plant; the rest at their defaults.
 inline ControllerSpec textbook_controller(ControllerKind kind, const Scenario& s) {
     ControllerSpec c = default_spec(kind);

@@ -1,4 +1,4 @@
-// stiff-pi, soft-torque, z-torque: the industrial PI speed loops of SPEC §9, in the form of
+// stiff-pi, soft-torque, z-torque: the industrial PI speed loops of docs/model.md §9, in the form of
 // Aarsnes, di Meglio & Shor (2018, eqs 8-15):
 //   e = ω_ref − LP(ω_r, T_enc) − Z τ_bp,   T_m = K_p e + K_i ∫e dt,
 //   τ_bp = LP(τ_0, T_lp) − LP(LP(τ_0, T_lp), T_hp).
@@ -23,7 +23,7 @@ public:
     void memory_rates(const ControlInput& in, const ControllerMemory& m, int saturation,
                       ControllerMemory& rates) const override {
         rates = {};
-        // SPEC §9: the integrator is frozen while the torque limit clips T_m.
+        // docs/model.md §9: the integrator is frozen while the torque limit clips T_m.
         rates.slot[kPiIntegralSlot] = saturation != 0 ? 0.0 : error(in, m);
         if (g_.T_enc > 0.0) rates.slot[kEncoderSlot] = (in.omega_r - m.slot[kEncoderSlot]) / g_.T_enc;
         if (g_.Z == 0.0) return;

@@ -1,5 +1,5 @@
 #pragma once
-// The industrial top-drive speed loops of SPEC §9 (stiff PI, SoftTorque, Z-Torque): one PI
+// The industrial top-drive speed loops of docs/model.md §9 (stiff PI, SoftTorque, Z-Torque): one PI
 // block on the (optionally low-passed) top-drive speed, with optional impedance feedback of
 // the band-passed pipe torque at the top.
 #include <memory>
@@ -34,7 +34,7 @@ inline constexpr int kTorqueSlowSlot = 3;   ///< LP(LP(τ_0), T_hp), N m
 /// The law, for tests; the registry entries build it from a spec.
 std::shared_ptr<const ControlLaw> make_industrial_pi(const IndustrialGains& gains, const PlantParams& design);
 
-/// SPEC §9's torsional reflection coefficient at the top,
+/// docs/model.md §9's torsional reflection coefficient at the top,
 /// |(K_p + K_i/s + J_r s − ζ) / (K_p + K_i/s + J_r s + ζ)| with s = 2π i f.
 double reflection_coefficient(double K_p, double K_i, double J_r, double zeta, double f_Hz);
 

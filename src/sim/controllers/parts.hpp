@@ -1,5 +1,5 @@
 #pragma once
-// The additive parts the paper's controllers are built from (SPEC §3): torque feedforward,
+// The additive parts the paper's controllers are built from (docs/model.md §3): torque feedforward,
 // sliding mode, PID, constant torque -- and PartSum, a law that adds parts in a fixed order.
 // Also the gain schemas the paper's entries share.
 #include <algorithm>
@@ -80,7 +80,7 @@ private:
     PidGains g_;
 };
 
-// Integral sliding mode on the observer estimates (paper eqs 19-20, SPEC §3).
+// Integral sliding mode on the observer estimates (paper eqs 19-20, docs/model.md §3).
 class SlidingMode final : public ControlPart {
 public:
     SlidingMode(const PlantParams& p, const SmcGains& g, bool with_model_inverse)
@@ -164,7 +164,7 @@ std::unique_ptr<ControlPart> make_torque_feedforward(const PlantParams& plant);
 std::vector<GainSpec> smc_gain_specs();
 /// K_p, K_i, K_d, N (cover line 1).
 std::vector<GainSpec> pid_gain_specs();
-/// tf-smc's and tf-smc-pid's "form": "paper" (default) or "reaching" (SPEC §3).
+/// tf-smc's and tf-smc-pid's "form": "paper" (default) or "reaching" (docs/model.md §3).
 ChoiceSpec tf_form_choice();
 /// Memory layouts: the PID's two slots, the sliding surface's one.
 std::vector<MemorySlot> pid_memory();

@@ -1,4 +1,4 @@
-// pid: PID on the measured top-drive speed (SPEC §3).
+// pid: PID on the measured top-drive speed (docs/model.md §3).
 #include "sim/controllers/parts.hpp"
 
 namespace stickslip {

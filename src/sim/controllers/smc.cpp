@@ -12,7 +12,7 @@ ControllerEntry smc_controller() {
     e.measures = "top-drive speed and torque (observer: bit speed)";
     e.gains = smc_gain_specs();
     e.refused = {{"form", "form given for smc",
-                  "form only for tf-smc and tf-smc-pid (the torque feedforward's two forms, SPEC section 3)"}};
+                  "form only for tf-smc and tf-smc-pid (the torque feedforward's two forms, docs/model.md section 3)"}};
     e.memory = smc_memory();
     e.make_law = [](const ControllerSpec& spec, const Scenario& s) {
         return sum_of(SlidingMode(s.plant, smc_gains_of(spec), true));

@@ -14,7 +14,7 @@ ControllerEntry tf_smc_controller() {
     e.gains = smc_gain_specs();
     e.memory = smc_memory();
     e.make_law = [](const ControllerSpec& spec, const Scenario& s) {
-        // The reaching form keeps the feedforward T_mf instead of u_smc's model inverse (SPEC §3).
+        // The reaching form keeps the feedforward T_mf instead of u_smc's model inverse (docs/model.md §3).
         const bool model_inverse = spec.choice("form") == "paper";
         return sum_of(TorqueFeedforward(s.plant), SlidingMode(s.plant, smc_gains_of(spec), model_inverse));
     };
