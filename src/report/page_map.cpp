@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
+#include "io/modes_json.hpp"
 #include "report/pages_detail.hpp"
 #include "sim/metrics.hpp"
 #include "sim/modes.hpp"
@@ -141,9 +141,8 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     for (const double v : critical_speeds(spec, ax)) {
         const float x = g.area.x + static_cast<float>(grid_position(ax, v) + 0.5) * g.cw;
         c.line({x, g.area.y}, {x, g.area.bottom()}, critical_stroke(u));
-        const double rpm = ax.key == "drive.rpm" ? v : v * 60.0 / (2.0 * std::numbers::pi);
         char b[32];
-        std::snprintf(b, sizeof b, "%.0f rpm", rpm);
+        std::snprintf(b, sizeof b, "%.0f rpm", ax.key == "drive.rpm" ? v : rpm(v));
         const float w = c.text_width(b, crit) + 8 * u;
         c.fill_rounded_rect({x - w / 2, g.area.y + 4 * u, w, 20 * u}, 4 * u, Color::hex(0xFFFFFF, 225));
         c.text({x, g.area.y + 19 * u}, b, crit);
@@ -260,10 +259,9 @@ void draw_scale(Canvas& c, const Rect& r, bool critical) {
 
 std::vector<double> critical_speeds(const map::MapSpec& spec, const map::Axis& a) {
     if (!spec.base.string || (a.key != "drive.omega_ref" && a.key != "drive.rpm")) return {};
-    const double per_rad_s = a.key == "drive.rpm" ? 60.0 / (2.0 * std::numbers::pi) : 1.0;
     std::vector<double> out;
     for (const double w : natural_frequencies(build_chain(*spec.base.string, spec.base.plant), TopEnd::Clamped)) {
-        const double v = w * per_rad_s;
+        const double v = a.key == "drive.rpm" ? rpm(w) : w;
         if (v >= std::min(a.from, a.to) && v <= std::max(a.from, a.to)) out.push_back(v);
     }
     return out;
