@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Video speed, side by side in one run: the matplotlib anchor (../shared/bench/mpl_anim.py,
-# 3-panel 720p live plots + ffmpeg/libx264 medium) against `stickslip video` at its defaults
+# Video speed, side by side in one run: a matplotlib anchor (a script of yours given as
+# STICKSLIP_ANCHOR, called as `python3 SCRIPT FRAMES OUT.mp4`: the team's draws 3-panel 720p
+# live plots and encodes with ffmpeg/libx264 medium) against `stickslip video` at its defaults
 # (1280x720, 30 fps, crf 20, x264 medium), single and quad, on the same number of frames, and
 # the same with --preset veryfast for comparison. Prints frames/s (median of N runs) and the
 # ratio to the anchor; peak RSS at 1920x1080 (quad and single, the defaults).
@@ -9,7 +10,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$here/build}
 runs=${2:-3}
-anchor=$here/../shared/bench/mpl_anim.py
+anchor=${STICKSLIP_ANCHOR:-}
+[ -f "$anchor" ] || { echo "set STICKSLIP_ANCHOR to the matplotlib anchor script (python3 SCRIPT FRAMES OUT.mp4)" >&2; exit 2; }
 cli=$build/src/cli/stickslip
 frames=300
 # Debian's python3-matplotlib belongs to /usr/bin/python3 (not a pyenv python on PATH).
