@@ -10,7 +10,7 @@
 include(GNUInstallDirs)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # In the modules: the bodies of the drawing commands.
-set(draw_sources cmd_frame.cpp cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp map_picture.cpp
+set(draw_sources cmd_frame.cpp cmd_video.cpp cmd_report.cpp cmd_check.cpp cmd_lesson.cpp view_options.cpp map_picture.cpp
     gl_start.cpp render_module.cpp video_module.cpp)
 list(TRANSFORM draw_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE draw_paths)
 list(REMOVE_ITEM cli_sources ${draw_paths})
@@ -51,7 +51,7 @@ target_compile_definitions(stickslip PRIVATE STICKSLIP_DRAW_MODULE_DIR="${draw_m
 # FFmpeg's libraries alone are ~20 MB of a process's memory).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV_FOR_MODULES REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
-foreach(lib stickslip_check stickslip_report stickslip_video stickslip_render)
+foreach(lib stickslip_check stickslip_lesson stickslip_report stickslip_video stickslip_render)
   set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
 endforeach()
 function(stickslip_draw_module target file)
@@ -78,6 +78,6 @@ stickslip_draw_module(stickslip_render_module stickslip-render
   ARCHIVES stickslip_report stickslip_render
   SYSTEM ${CMAKE_DL_LIBS})
 stickslip_draw_module(stickslip_video_module stickslip-video
-  SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp view_options.cpp gl_start.cpp video_module.cpp
-  ARCHIVES stickslip_check stickslip_report stickslip_video stickslip_render
+  SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp cmd_lesson.cpp view_options.cpp gl_start.cpp video_module.cpp
+  ARCHIVES stickslip_check stickslip_lesson stickslip_report stickslip_video stickslip_render
   SYSTEM ${CMAKE_DL_LIBS} PkgConfig::LIBAV_FOR_MODULES)

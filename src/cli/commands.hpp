@@ -25,6 +25,7 @@ void add_frame_command(CLI::App& app, std::function<int()>& action);     // cmd_
 void add_report_command(CLI::App& app, std::function<int()>& action);    // cmd_report.cpp
 void add_map_command(CLI::App& app, std::function<int()>& action);       // cmd_map.cpp
 void add_check_command(CLI::App& app, std::function<int()>& action);     // draw_commands.cpp
+void add_lesson_command(CLI::App& app, std::function<int()>& action);    // draw_commands.cpp
 void add_gl_info_command(CLI::App& app, std::function<int()>& action);   // draw_commands.cpp
 #endif
 }  // namespace stickslip::cli

@@ -1,4 +1,4 @@
-// The command lines of the commands that draw (frame, video, report, check, gl-info). They are
+// The command lines of the commands that draw (frame, video, lesson, report, check, gl-info). They are
 // parsed here, so that --help and a bad flag need no renderer; the work runs in the
 // drawing modules (draw_module.hpp), opened only once the command line is good.
 #include <memory>
@@ -37,6 +37,26 @@ void add_video_command(CLI::App& app, std::function<int()>& action) {
     auto gl = std::make_shared<std::string>();
     add_gl_option(*cmd, *gl);
     cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return video_module().video(*a); }; });
+}
+
+void add_lesson_command(CLI::App& app, std::function<int()>& action) {
+    auto a = std::make_shared<LessonArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "lesson", "Render a training lesson (shots, captions, slow motion, callouts) as one MP4 with chapters and captions");
+    cmd->add_option("lesson", a->lesson, "Lesson file (JSON)")->required();
+    cmd->add_option("--out", a->out,
+                    "Output video (.mp4); its captions go beside it as .vtt and its poster frame as .png")
+        ->required();
+    cmd->add_option("--size", a->size, "Frame size WxH in pixels, even numbers (default 1280x720)");
+    cmd->add_option("--fps", a->fps, "Frames per second (default 25)");
+    cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
+    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
+    cmd->add_option("--threads", a->threads, "x264 threads, 1-64 (default 0: 2, on any machine)")->check(CLI::Range(0, 64));
+    cmd->footer("Exit codes: 0 written; 1 a runtime failure; 2 bad input (the lesson file and JSON path named, "
+                "nothing written); 130/143/129 interrupted (nothing written).");
+    auto gl = std::make_shared<std::string>();
+    add_gl_option(*cmd, *gl);
+    cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return video_module().lesson(*a); }; });
 }
 
 void add_report_command(CLI::App& app, std::function<int()>& action) {

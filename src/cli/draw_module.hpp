@@ -57,6 +57,16 @@ struct ReportArgs {
     int jobs = 0;  ///< videos rendered at once; 0: from the core count
 };
 
+struct LessonArgs {
+    std::string lesson;
+    std::string out;
+    std::string size = "1280x720";
+    int fps = 25;
+    int crf = 20;
+    std::string preset = "medium";
+    int threads = 0;
+};
+
 struct CheckArgs {
     std::string check_file;
     std::string baseline;
@@ -96,11 +106,12 @@ struct VideoModule {
     int (*video_of)(const PreparedView& view, const VideoArgs& args);
     /// `report` with more controllers on each closed-loop scenario (Python controllers).
     int (*report_with)(const ReportArgs& args, const std::vector<ControllerSpec>& more);
+    int (*lesson)(const LessonArgs&);
 };
 
 /// The modules and the executable must come from the same build (the entry points pass C++
 /// objects). Bump the number when a module struct or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 4";
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 5";
 
 /// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).
@@ -135,6 +146,7 @@ int video_of(const PreparedView& view, const VideoArgs& args);
 int run_report(const ReportArgs& args);
 int run_report_with(const ReportArgs& args, const std::vector<ControllerSpec>& more);
 int run_check(const CheckArgs& args);
+int run_lesson(const LessonArgs& args);
 void write_map_png(const std::filesystem::path& file, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs);
 
 }  // namespace stickslip::cli

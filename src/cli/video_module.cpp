@@ -1,8 +1,8 @@
-// The entry point of stickslip-video.so (draw_module.hpp): video, report and check.
+// The entry point of stickslip-video.so (draw_module.hpp): video, report, check and lesson.
 #include "cli/draw_module.hpp"
 
 extern "C" const stickslip::cli::VideoModule* stickslip_video_module() {
     using namespace stickslip::cli;
-    static const VideoModule module{kDrawModuleBuild, run_video, run_report, run_check, video_of, run_report_with};
+    static const VideoModule module{kDrawModuleBuild, run_video, run_report, run_check, video_of, run_report_with, run_lesson};
     return &module;
 }

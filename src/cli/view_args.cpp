@@ -7,7 +7,10 @@ namespace stickslip::cli {
 
 void add_view_options(CLI::App& cmd, ViewOptions& o) {
     cmd.add_option("scenario", o.scenario_file, "Scenario file (JSON)")->required();
-    auto* one = cmd.add_option("--controller", o.controller, "Show this controller alone (single layout)");
+    auto* one = cmd.add_option("--controller", o.controllers,
+                               "Show this controller; once: alone (single layout), twice: the two side by side, full "
+                               "height (compare layout), more: those in the quad layout")
+                    ->allow_extra_args(false);
     auto* quad = cmd.add_flag("--quad", o.quad, "Show the scenario's controllers side by side, in sync (quad layout: up to 8, in 2 x 2 or 4 x 2)");
     one->excludes(quad);
     quad->excludes(one);

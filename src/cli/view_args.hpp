@@ -2,6 +2,7 @@
 // The view flags of `video` and `frame` as parsed (no renderer needed): the executable
 // parses them, the drawing modules (draw_module.hpp) use them.
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -11,7 +12,9 @@ namespace stickslip::cli {
 
 struct ViewOptions {
     std::string scenario_file;
-    std::string controller;  ///< one run (single layout)
+    /// The runs shown: one (single layout), two (compare layout: side by side, full height) or
+    /// more (quad layout); empty: the scenario's.
+    std::vector<std::string> controllers;
     bool quad = false;       ///< all runs of the scenario (quad layout)
     std::string size = "1280x720";
 };

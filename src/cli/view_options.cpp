@@ -26,10 +26,9 @@ std::pair<int, int> parse_size(const std::string& text) {
 std::unique_ptr<PreparedView> prepare_view(const ViewOptions& o) {
     auto p = std::make_unique<PreparedView>();
     p->scenario = load_scenario(o.scenario_file);
-    std::vector<std::string> names;
-    if (!o.controller.empty()) names.push_back(o.controller);
-    const auto specs = select_controllers(p->scenario, names, o.scenario_file);
-    const bool quad = o.quad || (o.controller.empty() && specs.size() > 1);
+    const auto specs = select_controllers(p->scenario, o.controllers, o.scenario_file);
+    const bool compare = o.controllers.size() == 2;
+    const bool quad = o.quad || (!compare && specs.size() > 1);
     if (quad && specs.size() > render::kMaxQuadRuns)
         throw InputError(o.scenario_file + ": the quad view shows at most " + std::to_string(render::kMaxQuadRuns) +
                          " controllers, it has " + std::to_string(specs.size()) + "; pick one with --controller");
@@ -38,7 +37,7 @@ std::unique_ptr<PreparedView> prepare_view(const ViewOptions& o) {
     options.output_rate_hz = p->scenario.steps_per_second;
     p->runs = run_controllers(p->scenario, specs, options);
     p->view.scenario = &p->scenario;
-    p->view.layout = quad ? render::Layout::Quad : render::Layout::Single;
+    p->view.layout = compare ? render::Layout::Compare : quad ? render::Layout::Quad : render::Layout::Single;
     for (const auto& run : p->runs) p->view.runs.push_back(&run);
     return p;
 }

@@ -423,4 +423,54 @@ void Canvas::scene(const Rect& viewport, const SceneState& state, const SceneSty
     list_.commands.push_back(cmd);
 }
 
+void Canvas::append(const DrawList& other, float scale, Vec2 offset) {
+    flush_command();
+    const auto vertex_base = static_cast<std::uint32_t>(list_.vertices.size());
+    const auto index_base = static_cast<std::uint32_t>(list_.indices.size());
+    const auto place = [&](const Rect& r) { return Rect{r.x * scale + offset.x, r.y * scale + offset.y, r.w * scale, r.h * scale}; };
+    for (DrawVertex v : other.vertices) {
+        v.x = v.x * scale + offset.x;
+        v.y = v.y * scale + offset.y;
+        if (v.v < 0) v.v *= scale;  // a line's half-width, px (canvas.frag.glsl)
+        list_.vertices.push_back(v);
+    }
+    for (std::uint32_t i : other.indices) list_.indices.push_back(i + vertex_base);
+    const auto reveal_base = static_cast<int>(list_.reveals.size());
+    list_.reveals.insert(list_.reveals.end(), other.reveals.begin(), other.reveals.end());
+    const Rect* outer = clip_stack_.empty() ? nullptr : &clip_stack_.back();
+    for (DrawList::Command cmd : other.commands) {
+        switch (cmd.kind) {
+            case DrawList::Command::Kind::Triangles:
+                cmd.first_index += index_base;
+                if (cmd.reveal >= 0) cmd.reveal += reveal_base;
+                break;
+            case DrawList::Command::Kind::Clip:
+                if (cmd.clip_enabled) cmd.clip = place(cmd.clip);
+                if (outer) {
+                    const Rect c = cmd.clip_enabled ? cmd.clip : *outer;
+                    const float x0 = std::max(c.x, outer->x), y0 = std::max(c.y, outer->y);
+                    const float x1 = std::min(c.right(), outer->right()), y1 = std::min(c.bottom(), outer->bottom());
+                    cmd.clip = {x0, y0, std::max(0.0f, x1 - x0), std::max(0.0f, y1 - y0)};
+                    cmd.clip_enabled = true;
+                }
+                break;
+            case DrawList::Command::Kind::Scene: {
+                SceneItem item = other.scenes[static_cast<std::size_t>(cmd.scene)];
+                item.viewport = place(item.viewport);
+                list_.scenes.push_back(item);
+                cmd.scene = static_cast<int>(list_.scenes.size() - 1);
+                break;
+            }
+        }
+        list_.commands.push_back(cmd);
+    }
+    for (const DrawList::TextRun& t : other.texts)
+        if (record_text_) list_.texts.push_back({place(t.bounds), t.text});
+    command_start_ = static_cast<std::uint32_t>(list_.indices.size());
+    // The appended clips end with the recording: this canvas's own clip applies again.
+    if (outer || std::any_of(other.commands.begin(), other.commands.end(),
+                             [](const DrawList::Command& c) { return c.kind == DrawList::Command::Kind::Clip; }))
+        set_clip_command();
+}
+
 }  // namespace stickslip::render

@@ -140,6 +140,11 @@ public:
     void push_clip(const Rect& r);
     void pop_clip();
 
+    /// Records another canvas's recording (the same font atlas), every point p drawn at
+    /// p * scale + offset: a page shown small beside a card, or zoomed onto a region. Its
+    /// clips are kept inside this canvas's current clip.
+    void append(const DrawList& other, float scale, Vec2 offset);
+
     /// A 3-D rig scene filling `viewport` (drawn over what is below, under what follows).
     void scene(const Rect& viewport, const SceneState& state, const SceneStyle& style);
 

@@ -59,13 +59,13 @@ AxisSpec make_axis(NiceAxis range, double scale, const char* unit, const char* l
 }
 
 // A 2 x 2 tile: title, readouts and badge on one header row; the scene left of the plots.
-TileLayout quad_tile(const Rect& c, float u) {
+TileLayout quad_tile(const Rect& c, float u, float scene_width) {
     TileLayout t;
     t.card = c;
     t.title_at = {c.x + 12 * u, c.y + 23 * u};
     t.badge_anchor = round_rect({c.x, c.y + 7 * u, c.w - 10 * u, 22 * u});
     t.readouts = round_rect({c.x + 150 * u, c.y + 7 * u, c.w - 150 * u - 82 * u, 22 * u});
-    t.scene = round_rect({c.x + 4 * u, c.y + 34 * u, 124 * u, c.h - 38 * u});
+    t.scene = round_rect({c.x + 4 * u, c.y + 34 * u, scene_width, c.h - 38 * u});
     const float px = t.scene.right() + 2 * u;
     const float pw = c.right() - 8 * u - px;
     const float avail = c.h - 34 * u - 6 * u;
@@ -101,6 +101,9 @@ void validate_view(const View& view) {
     if (!view.scenario) throw InvalidView("view has no scenario");
     if (view.layout == Layout::Single && view.runs.size() != 1) {
         throw InvalidView("single layout needs exactly one run, got " + std::to_string(view.runs.size()));
+    }
+    if (view.layout == Layout::Compare && view.runs.size() != 2) {
+        throw InvalidView("compare layout needs exactly two runs, got " + std::to_string(view.runs.size()));
     }
     if (view.layout == Layout::Quad && (view.runs.empty() || view.runs.size() > kMaxQuadRuns)) {
         throw InvalidView("quad layout shows 1 to " + std::to_string(kMaxQuadRuns) + " runs, got " +
@@ -164,7 +167,7 @@ FrameScales frame_scales(const View& view) {
             string_hi = std::max(string_hi, tt);
         }
     }
-    if (view.layout == Layout::Quad) {
+    if (is_tiled(view.layout)) {
         // A step's spike at t = 0 must not flatten every other curve of the view.
         std::vector<const std::vector<double>*> torques;
         for (const RunResult* run : view.runs) torques.insert(torques.end(), {&run->trace.T_m, &run->trace.T_f});
@@ -247,12 +250,19 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bo
     const float top = L.legend.bottom() + std::round(6 * u);
     const float gap = std::round(10 * u);
     const int n = std::clamp(tiles, 1, kMaxQuadRuns);
+    if (layout == Layout::Compare) {
+        // Two tiles, full height: a taller rig and plots twice the quad's height.
+        const float tw = std::floor((width - 2 * m - gap) * 0.5f);
+        for (int i = 0; i < 2; ++i)
+            L.tiles.push_back(quad_tile(round_rect({m + float(i) * (tw + gap), top, tw, height - top - m}), u, 170 * u));
+        return L;
+    }
     if (n <= 4) {
         const float tw = std::floor((width - 2 * m - gap) * 0.5f);
         const float th = std::floor((height - top - m - gap) * 0.5f);
         for (int i = 0; i < n; ++i) {
             const float x = m + (i % 2) * (tw + gap), y = top + float(i / 2) * (th + gap);
-            L.tiles.push_back(quad_tile(round_rect({x, y, tw, th}), u));
+            L.tiles.push_back(quad_tile(round_rect({x, y, tw, th}), u, 124 * u));
         }
         return L;
     }
@@ -314,7 +324,7 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     if (any_string) plan.scene_style.torque_level_Nm = plan.scales.string_torque.step / 5.0;
 
     PlotStyle style;
-    const bool quad = view.layout == Layout::Quad;
+    const bool quad = is_tiled(view.layout);
     style.tick_font_size = std::round((quad ? 11.0f : 12.0f) * u * 2) / 2;
     style.label_font_size = style.tick_font_size;
     style.tick_length = std::round(4 * u);
@@ -514,7 +524,7 @@ void draw_depth_card(Canvas& c, const FramePlan& plan, const TileLayout& t, cons
 void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
     const FrameLayout& L = plan.layout;
     const float u = L.unit;
-    const bool quad = view.layout == Layout::Quad;
+    const bool quad = is_tiled(view.layout);
     c.fill_rect(c.bounds(), theme::page);
     draw_header(c, plan, quad);
 
@@ -669,7 +679,7 @@ DepthTimeMap depth_time_map(const Trace& t, const Plot& p, const std::vector<dou
 
 void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
     const float u = plan.layout.unit;
-    const bool quad = view.layout == Layout::Quad;
+    const bool quad = is_tiled(view.layout);
     const float main = (quad ? 1.5f : 2.0f) * u, thin = (quad ? 1.25f : 1.5f) * u;
     for (std::size_t i = 0; i < plan.layout.tiles.size(); ++i) {
         const Trace& t = trace_of(view, i);
@@ -746,7 +756,7 @@ void draw_heads(Canvas& c, const Plot& sp, const Plot& tp, const Trace& t, std::
 void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std::size_t sample) {
     const FrameLayout& L = plan.layout;
     const float u = L.unit;
-    const bool quad = view.layout == Layout::Quad;
+    const bool quad = is_tiled(view.layout);
     const Trace& first = trace_of(view, 0);
     const std::size_t k0 = std::min(sample, first.size() - 1);
     const double now = first.t_s[k0];

@@ -75,7 +75,7 @@ struct FrameRenderer::Impl {
     // frame from clean where either changed, and draws its own overlay: the same triangles in
     // the same order as a redraw from scratch, so the same pixels, at a fraction of the cost.
     GlTarget frame, clean;
-    GlBuffers static_buffers, series_buffers, dynamic_buffers;
+    GlBuffers static_buffers, series_buffers, dynamic_buffers, overlay_buffers;
     Canvas static_canvas, series_canvas, dynamic_canvas;
     std::optional<ViewKey> cached;
     std::optional<FramePlan> plan;
@@ -108,6 +108,7 @@ struct FrameRenderer::Impl {
         static_buffers = gl->create_buffers();
         series_buffers = gl->create_buffers();
         dynamic_buffers = gl->create_buffers();
+        overlay_buffers = gl->create_buffers();
         dynamic_canvas.set_record_text(false);
     }
     ~Impl() {
@@ -117,6 +118,7 @@ struct FrameRenderer::Impl {
         gl->destroy_buffers(static_buffers);
         gl->destroy_buffers(series_buffers);
         gl->destroy_buffers(dynamic_buffers);
+        gl->destroy_buffers(overlay_buffers);
         gl.reset();
     }
 
@@ -139,8 +141,9 @@ struct FrameRenderer::Impl {
         ++views_prepared;
     }
 
-    /// Draws frame `sample_index` of the view into `frame` (read it back next).
-    void draw_frame(const View& view, int sample_index);
+    /// Draws frame `sample_index` of the view into `frame` (read it back next), with
+    /// `overlay` over it when given.
+    void draw_frame(const View& view, int sample_index, const Canvas* overlay = nullptr);
 };
 
 FrameRenderer::FrameRenderer(int width, int height) : FrameRenderer(width, height, FontAtlas::shared()) {}
@@ -221,7 +224,18 @@ void FrameRenderer::render_rows_ahead(const View& view, int sample_index, std::o
     m.gl->finish_read(slot, sink);
 }
 
-void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
+void FrameRenderer::render(const View& view, int sample_index, const Canvas& overlay, Image& out) {
+    if (static_cast<int>(overlay.width()) != width_ || static_cast<int>(overlay.height()) != height_)
+        throw std::invalid_argument("overlay size differs from the renderer's");
+    if (&overlay.fonts() != &impl_->fonts) throw std::invalid_argument("overlay font atlas differs from the renderer's");
+    out.width = width_;
+    out.height = height_;
+    out.rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+    impl_->draw_frame(view, sample_index, &overlay);
+    impl_->gl->read(impl_->frame, out.rgb.data());
+}
+
+void FrameRenderer::Impl::draw_frame(const View& view, int sample_index, const Canvas* overlay) {
     context->make_current();
     prepare(view);
     std::size_t longest = 0;
@@ -267,6 +281,13 @@ void FrameRenderer::Impl::draw_frame(const View& view, int sample_index) {
     gl->draw_pieces(frame, series_buffers, pieces);
     gl->upload(dynamic, dynamic_buffers);
     gl->draw(frame, dynamic, dynamic_buffers, std::numeric_limits<float>::infinity());
+    if (overlay) {
+        // Restored from clean by the next frame, as the dynamic layer is.
+        const DrawList& over = overlay->list();
+        list_boxes(over, w, h, drawn_over);
+        gl->upload(over, overlay_buffers);
+        gl->draw(frame, over, overlay_buffers, std::numeric_limits<float>::infinity());
+    }
     frame_valid = true;
     last_key = key;
 }

@@ -25,14 +25,18 @@ struct InvalidView : std::invalid_argument {
 enum class Layout {
     Single,  ///< one run: rig scene on the left, speed and torque plots on the right
     Quad,    ///< runs of one scenario side by side, in sync, shared scales: 1-4 in 2x2, 5-8 in 4x2
+    Compare, ///< two runs of one scenario side by side, full height, in sync, shared scales
 };
+
+/// Whether a layout shows runs as tiles (quad and compare: one header, shared legend).
+constexpr bool is_tiled(Layout layout) { return layout != Layout::Single; }
 
 /// What a video shows. The pointers must outlive the render calls; the renderer caches the
 /// static parts (axes, labels, the plot lines' geometry) per view and rebuilds them when the
 /// view changes.
 struct View {
     const Scenario* scenario = nullptr;
-    std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns)
+    std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns); Compare: two
     Layout layout = Layout::Single;
 };
 
@@ -63,6 +67,9 @@ public:
     Image render(const View& view, int sample_index);
     /// The same into an existing image (no allocation once it has the right size).
     void render(const View& view, int sample_index, Image& out);
+    /// The same with `overlay` (a canvas of this renderer's size and font atlas) drawn over
+    /// the frame: a lesson's captions and callouts.
+    void render(const View& view, int sample_index, const Canvas& overlay, Image& out);
     /// The same into a caller's buffer of width * height * 3 bytes (RGB24, top row first).
     void render_rgb(const View& view, int sample_index, std::uint8_t* rgb);
     /// The same handed to `sink` band by band as RGBA (see PixelRows): a video converts each

@@ -420,4 +420,8 @@ Vec2 project_to_viewport(const std::array<float, 16>& camera, const Rect& viewpo
     return {viewport.x + (nx * 0.5f + 0.5f) * viewport.w, viewport.y + (0.5f - ny * 0.5f) * viewport.h};
 }
 
+std::array<float, 3> pipe_point(float along) {
+    return {kPipeRadius, kPipeBottom + std::clamp(along, 0.0f, 1.0f) * (kPipeTop - kPipeBottom), 0.0f};
+}
+
 }  // namespace stickslip::render

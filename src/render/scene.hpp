@@ -120,6 +120,10 @@ inline constexpr float bit[3] = {0.7f, 0.35f, 0.0f};
 inline constexpr float rock[3] = {2.0f, -0.7f, 0.0f};
 }  // namespace rig_points
 
+/// A point on the drawn pipe's surface facing the camera, `along` from 0 at the bit end to 1
+/// at the top drive (depth maps linearly onto the drawn pipe), scene units.
+std::array<float, 3> pipe_point(float along);
+
 /// Body angles the vertex shader turns each group by (the string interpolates linearly from
 /// the bit to the top drive), reduced to [0, 2 pi) in double precision before going to float.
 struct SceneAngles {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/json_reader.hpp"
 #include "io/modes_json.hpp"
+#include "map/map_files.hpp"
 #include "report/pages_detail.hpp"
 #include "sim/metrics.hpp"
 #include "sim/modes.hpp"
@@ -284,6 +286,18 @@ std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
     char pct[48];
     std::snprintf(pct, sizeof pct, "; %.0f %% of the map suppressed", 100.0 * e.suppressed_fraction);
     return s + pct;
+}
+
+PageHeader map_page_header(const map::MapSpec& spec) {
+    PageHeader header;
+    header.title = spec.title;
+    header.title_subscripts = true;
+    header.subtitle = "Each cell: one " + json::format_number(spec.base.duration_s) + " s run " +
+                      run_start_words(spec.base) + ", at fixed gains (" + spec.base.name + "); SSI over the last " +
+                      json::format_number(spec.base.metrics_window_s) + " s";
+    header.report_title = "stickslip map " + spec.name;
+    header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
+    return header;
 }
 
 void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,

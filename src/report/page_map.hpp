@@ -11,6 +11,9 @@
 
 namespace stickslip::report {
 
+/// The header of a map's page as `stickslip map` draws it.
+PageHeader map_page_header(const map::MapSpec& spec);
+
 /// Draws the whole page (frame, header and heatmaps) on a 16:9 canvas.
 void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
                    const PageHeader& header);

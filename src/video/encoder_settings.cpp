@@ -45,6 +45,17 @@ void Mp4Writer::validate(const Settings& s) {
     }
     if (s.threads < 0 || s.threads > 64)
         refuse("threads " + std::to_string(s.threads) + " is outside 0 (auto) .. 64");
+    // Chapters and cues: each a span of positive length, in time order, none overlapping the next.
+    for (const auto* list : {&s.chapters, &s.subtitles}) {
+        const char* what = list == &s.chapters ? "chapter" : "subtitle";
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const TimedText& t = (*list)[i];
+            if (!(t.start_s >= 0.0 && t.end_s > t.start_s))
+                refuse(std::string(what) + " " + std::to_string(i + 1) + " ('" + t.text + "') has no positive span");
+            if (i > 0 && t.start_s < (*list)[i - 1].end_s)
+                refuse(std::string(what) + " " + std::to_string(i + 1) + " ('" + t.text + "') starts before the one before it ends");
+        }
+    }
 }
 
 }  // namespace stickslip::video

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <string_view>
 #include <system_error>
 
@@ -32,6 +34,22 @@ fs::path temporary_name(const fs::path& path) {
     return path.parent_path() / name;
 }
 
+// The mov_text sample description (tx3g): centred at the bottom, white text, ffmpeg's
+// default, which every player that reads mov_text accepts.
+constexpr std::uint8_t kTextSampleEntry[] = {
+    0x00, 0x00, 0x00, 0x00,              // display flags
+    0x01, 0xFF,                          // horizontal: centre; vertical: bottom
+    0x00, 0x00, 0x00, 0x00,              // background colour, RGBA
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // text box: top, left, bottom, right
+    0x00, 0x00, 0x00, 0x00,              // style record: first and last character
+    0x00, 0x01, 0x00, 0x12,              // font 1, plain, 18 px
+    0xFF, 0xFF, 0xFF, 0xFF,              // text colour, RGBA
+    0x00, 0x00, 0x00, 0x12, 'f', 't', 'a', 'b', 0x00, 0x01,  // font table: one entry
+    0x00, 0x01, 0x05, 'S', 'e', 'r', 'i', 'f',
+};
+
+std::int64_t milliseconds(double seconds) { return static_cast<std::int64_t>(std::llround(seconds * 1000.0)); }
+
 }  // namespace
 
 struct Mp4Writer::Impl {
@@ -41,6 +59,8 @@ struct Mp4Writer::Impl {
     AVCodecContext* encoder = nullptr;
     AVFormatContext* format = nullptr;
     AVStream* stream = nullptr;
+    AVStream* text_stream = nullptr;  // subtitles, when there are any
+    std::size_t cues_written = 0;
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
     int frames = 0;
@@ -135,6 +155,9 @@ struct Mp4Writer::Impl {
         check(avcodec_parameters_from_context(stream->codecpar, encoder),
               "copying the encoder parameters");
 
+        if (!settings.subtitles.empty()) add_text_stream();
+        add_chapters();
+
         check(avio_open(&format->pb, temp_path.c_str(), AVIO_FLAG_WRITE),
               "creating " + temp_path.string());
         file_created = true;
@@ -148,6 +171,60 @@ struct Mp4Writer::Impl {
         check(err, "writing the MP4 header");
     }
 
+    void add_text_stream() {
+        text_stream = avformat_new_stream(format, nullptr);
+        if (text_stream == nullptr) check(AVERROR(ENOMEM), "creating the subtitle stream");
+        text_stream->time_base = AVRational{1, 1000};
+        AVCodecParameters* par = text_stream->codecpar;
+        par->codec_type = AVMEDIA_TYPE_SUBTITLE;
+        par->codec_id = AV_CODEC_ID_MOV_TEXT;
+        par->extradata = static_cast<std::uint8_t*>(av_mallocz(sizeof kTextSampleEntry + AV_INPUT_BUFFER_PADDING_SIZE));
+        if (par->extradata == nullptr) check(AVERROR(ENOMEM), "creating the subtitle stream");
+        std::memcpy(par->extradata, kTextSampleEntry, sizeof kTextSampleEntry);
+        par->extradata_size = sizeof kTextSampleEntry;
+        av_dict_set(&text_stream->metadata, "language", "eng", 0);
+        av_dict_set(&text_stream->metadata, "handler_name", "Captions", 0);
+    }
+
+    void add_chapters() {
+        if (settings.chapters.empty()) return;
+        const std::size_t n = settings.chapters.size();
+        format->chapters = static_cast<AVChapter**>(av_calloc(n, sizeof(AVChapter*)));
+        if (format->chapters == nullptr) check(AVERROR(ENOMEM), "adding the chapters");
+        for (std::size_t i = 0; i < n; ++i) {
+            auto* ch = static_cast<AVChapter*>(av_mallocz(sizeof(AVChapter)));
+            if (ch == nullptr) check(AVERROR(ENOMEM), "adding the chapters");
+            format->chapters[i] = ch;
+            format->nb_chapters = static_cast<unsigned>(i + 1);  // freed with the context from here on
+            ch->id = static_cast<std::int64_t>(i);
+            ch->time_base = AVRational{1, 1000};
+            ch->start = milliseconds(settings.chapters[i].start_s);
+            ch->end = milliseconds(settings.chapters[i].end_s);
+            av_dict_set(&ch->metadata, "title", settings.chapters[i].text.c_str(), 0);
+        }
+    }
+
+    // Writes the cues that start before `until_s` (the muxer interleaves them with the video).
+    void write_cues(double until_s) {
+        for (; text_stream && cues_written < settings.subtitles.size() &&
+               settings.subtitles[cues_written].start_s < until_s;
+             ++cues_written) {
+            const TimedText& cue = settings.subtitles[cues_written];
+            // A mov_text sample: the text's length (16 bits, big-endian), then the text.
+            const std::size_t length = std::min<std::size_t>(cue.text.size(), 0xFFFF);
+            check(av_new_packet(packet, static_cast<int>(length + 2)), "writing a subtitle");
+            packet->data[0] = static_cast<std::uint8_t>(length >> 8);
+            packet->data[1] = static_cast<std::uint8_t>(length & 0xFF);
+            std::memcpy(packet->data + 2, cue.text.data(), length);
+            packet->pts = packet->dts = milliseconds(cue.start_s);
+            packet->duration = milliseconds(cue.end_s) - milliseconds(cue.start_s);
+            packet->flags |= AV_PKT_FLAG_KEY;
+            av_packet_rescale_ts(packet, AVRational{1, 1000}, text_stream->time_base);
+            packet->stream_index = text_stream->index;
+            check(av_interleaved_write_frame(format, packet), "writing a subtitle");
+        }
+    }
+
     // The encoder frame's planes, ready to be overwritten (the encoder may still hold a
     // reference to the previous picture).
     Yuv420Planes writable_planes() {
@@ -157,6 +234,7 @@ struct Mp4Writer::Impl {
     }
 
     void send_picture() {
+        write_cues(double(frames + 1) / settings.fps);
         frame->pts = frames;
         encode(frame);
         ++frames;
@@ -227,6 +305,7 @@ void Mp4Writer::finish() {
     Impl& m = *impl_;
     if (m.finished) throw std::logic_error("Mp4Writer::finish called twice");
     m.encode(nullptr);
+    m.write_cues(std::numeric_limits<double>::infinity());
     m.check(av_write_trailer(m.format), "writing the MP4 index");
     m.check(avio_closep(&m.format->pb), "closing " + m.temp_path.string());
     std::error_code ec;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "video/yuv420.hpp"
@@ -38,6 +39,12 @@ struct EncoderSettingsError : InputError {
 /// to run (still a valid video). Different CPUs (SIMD paths) may give different bytes.
 class Mp4Writer {
 public:
+    /// A span of the video with a text: a chapter (its title) or a subtitle cue.
+    struct TimedText {
+        double start_s = 0.0;
+        double end_s = 0.0;
+        std::string text;  ///< UTF-8; a cue may have line breaks
+    };
     struct Settings {
         int width = 0;
         int height = 0;
@@ -45,6 +52,11 @@ public:
         int crf = 20;                  ///< x264 constant rate factor, 0..51 (lower = better)
         std::string preset = "medium"; ///< x264 preset name
         int threads = 0;               ///< x264 threads, 0 .. 64; 0 = kDefaultEncoderThreads
+        /// Chapter markers (the MP4 'chpl' list players and ffprobe read), in time order.
+        std::vector<TimedText> chapters;
+        /// A mov_text subtitle stream (off until the viewer switches it on), cues in time order
+        /// and not overlapping.
+        std::vector<TimedText> subtitles;
     };
 
     /// Throws EncoderSettingsError if `settings` cannot be encoded.

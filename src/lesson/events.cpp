@@ -1,0 +1,58 @@
+#include "lesson/events.hpp"
+
+#include <algorithm>
+
+#include "io/json_reader.hpp"
+
+namespace stickslip::lesson {
+
+std::vector<double> event_times(Event event, const Scenario& scenario, const Trace& trace) {
+    std::vector<double> out;
+    const std::size_t n = trace.size();
+    switch (event) {
+        case Event::Time: break;
+        case Event::Stick:
+        case Event::Slip: {
+            const bool to_stuck = event == Event::Stick;
+            for (std::size_t i = 1; i < std::min(n, trace.stuck.size()); ++i)
+                if (trace.stuck[i] != trace.stuck[i - 1] && bool(trace.stuck[i]) == to_stuck) out.push_back(trace.t_s[i]);
+            break;
+        }
+        case Event::ReachRef:
+            for (std::size_t i = 0; i < std::min(n, trace.omega_ref.size()); ++i)
+                if (trace.omega_ref[i] > 0.0 && trace.omega_b[i] >= trace.omega_ref[i]) {
+                    out.push_back(trace.t_s[i]);
+                    break;
+                }
+            break;
+        case Event::PeakBitSpeed:
+            if (n) out.push_back(trace.t_s[std::size_t(std::max_element(trace.omega_b.begin(), trace.omega_b.end()) - trace.omega_b.begin())]);
+            break;
+        case Event::TagBottom:
+            if (!scenario.W_ob_schedule.empty()) {
+                const double t = scenario.W_ob_schedule.first_rise_from_zero();
+                if (t >= 0.0) out.push_back(t);
+            }
+            break;
+    }
+    return out;
+}
+
+std::optional<double> resolve(const Anchor& a, const Scenario& scenario, const Trace& trace) {
+    if (a.event == Event::Time) return a.offset_s;
+    const std::vector<double> times = event_times(a.event, scenario, trace);
+    const std::size_t k = a.event == Event::Stick || a.event == Event::Slip ? std::size_t(a.n - 1) : 0;
+    if (k >= times.size()) return std::nullopt;
+    return times[k] + a.offset_s;
+}
+
+std::string describe(const Anchor& a) {
+    if (a.event == Event::Time) return json::format_number(a.offset_s) + " s";
+    std::string s = event_name(a.event);
+    if (a.event == Event::Stick || a.event == Event::Slip) s += " " + std::to_string(a.n);
+    if (a.offset_s != 0.0) s += (a.offset_s > 0 ? " + " : " - ") + json::format_number(std::abs(a.offset_s)) + " s";
+    if (!a.controller.empty()) s += " of " + a.controller;
+    return s;
+}
+
+}  // namespace stickslip::lesson

@@ -1,0 +1,258 @@
+#include "lesson/lesson_draw.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "render/scene.hpp"
+#include "render/theme.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+using namespace render;
+
+constexpr float kDesignHeight = 720;
+constexpr Color kCallout = Color::hex(0xF2A541);     // amber: apart from the bit's blue and the top drive's orange
+constexpr Color kCardBack = theme::header;
+constexpr Color kCaptionBack = Color::hex(0x16212D);
+
+constexpr Ink kInks[] = {
+    {"card title", theme::header_text, kCardBack},
+    {"card lines", Color::hex(0xD5DEE8), kCardBack},
+    {"card kicker", theme::accent, kCardBack},
+    {"caption", theme::header_text, kCaptionBack},
+    {"callout label", theme::header_text, kCaptionBack},
+    {"freeze mark", kCaptionBack, kCallout},
+};
+constexpr Color ink(std::size_t i) { return kInks[i].text; }
+
+float unit(const Canvas& c) { return c.height() / kDesignHeight; }
+
+TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
+    TextStyle t;
+    t.size = std::round(size);
+    t.color = color;
+    t.face = face;
+    return t;
+}
+
+/// Words of `text` in lines no wider than `width` (a word wider than the line stays whole).
+std::vector<std::string> wrap(const Canvas& c, std::string_view text, const TextStyle& s, float width) {
+    std::vector<std::string> lines;
+    std::string line;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const std::size_t j = std::min(text.find(' ', i), text.size());
+        const std::string word(text.substr(i, j - i));
+        const std::string tried = line.empty() ? word : line + " " + word;
+        if (!line.empty() && c.text_width(tried, s) > width) {
+            lines.push_back(line);
+            line = word;
+        } else {
+            line = tried;
+        }
+        i = j + 1;
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+double linear(std::uint8_t v) {
+    const double s = v / 255.0;
+    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+}
+double luminance(Color c) { return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b); }
+
+/// Eases 0..1 in and out (a camera move that starts and stops gently).
+double ease(double p) {
+    p = std::clamp(p, 0.0, 1.0);
+    return p * p * (3.0 - 2.0 * p);
+}
+
+/// Where a callout points, px.
+Vec2 part_point(const View& view, const FramePlan& plan, const PlannedCallout& k, std::size_t sample, double t) {
+    const TileLayout& tile = plan.layout.tiles[k.tile];
+    const Trace& trace = view.runs[k.tile]->trace;
+    const std::size_t i = std::min(sample, trace.size() - 1);
+    const auto on_rig = [&](std::array<float, 3> p) {
+        const auto camera = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
+        return project_to_viewport(camera, tile.scene, p[0], p[1], p[2]);
+    };
+    const auto on_plot = [&](const Plot& plot, double value) {
+        const Rect& a = plot.area();
+        return Vec2{plot.to_px_x(t), std::clamp(plot.to_px_y(value), a.y, a.bottom())};
+    };
+    switch (k.part) {
+        case Part::Bit: return on_rig({rig_points::bit[0], rig_points::bit[1], rig_points::bit[2]});
+        case Part::TopDrive: return on_rig({rig_points::top_drive[0], rig_points::top_drive[1], rig_points::top_drive[2]});
+        case Part::Pipe: {
+            float along = 0.5f;
+            if (k.element > 0 && plan.node_depth_m.size() > std::size_t(k.element)) {
+                const double length = plan.node_depth_m.back();
+                const double mid = 0.5 * (plan.node_depth_m[std::size_t(k.element - 1)] + plan.node_depth_m[std::size_t(k.element)]);
+                along = static_cast<float>(1.0 - mid / length);
+            }
+            return on_rig(pipe_point(along));
+        }
+        case Part::BitSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_b[i]);
+        case Part::TopDriveSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_r[i]);
+        case Part::TopDriveTorque: return on_plot(plan.torque_plots[k.tile], trace.T_m[i]);
+        case Part::BitTorque: return on_plot(plan.torque_plots[k.tile], trace.T_f[i]);
+    }
+    return {};
+}
+
+void arrow(Canvas& c, Vec2 from, Vec2 to, float u) {
+    const float dx = to.x - from.x, dy = to.y - from.y, len = std::hypot(dx, dy);
+    if (len < 1) return;
+    const Vec2 d{dx / len, dy / len}, n{-d.y, d.x};
+    const float head = 12 * u;
+    const Vec2 base = to - d * head;
+    c.line(from, base, {std::max(2.0f, 3 * u), kCallout});
+    const Vec2 tri[3] = {to, base + n * (head * 0.5f), base - n * (head * 0.5f)};
+    c.fill_convex(tri, kCallout);
+    c.stroke_circle(to, 5 * u, std::max(1.5f, 2 * u), kCallout);
+}
+
+}  // namespace
+
+std::span<const Ink> lesson_inks() { return kInks; }
+
+double contrast_ratio(Color a, Color b) {
+    const double la = luminance(a), lb = luminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList* picture) {
+    const float u = unit(c), W = c.width(), H = c.height();
+    c.fill_rect(c.bounds(), kCardBack);
+    c.fill_rect({0, H - std::round(6 * u), W, std::round(6 * u)}, theme::accent);
+    const float x = std::round(72 * u);
+    float text_w = W - 2 * x;
+    if (picture) {
+        // The page at the right, 52 % of the width, on a white mat.
+        const float pw = std::round(W * 0.52f), ph = std::round(pw * H / W);
+        const Rect mat{W - pw - std::round(48 * u), std::round((H - ph) * 0.5f), pw, ph};
+        c.fill_rounded_rect(mat.inset(-6 * u), 10 * u, theme::card);
+        c.push_clip(mat);
+        c.append(*picture, pw / W, {mat.x, mat.y});
+        c.pop_clip();
+        text_w = mat.x - x - std::round(40 * u);
+    }
+    const TextStyle kicker = style(22 * u, ink(2), FontFace::Bold);
+    const TextStyle title = style(46 * u, ink(0), FontFace::Bold);
+    const TextStyle line = style(27 * u, ink(1));
+    const auto title_lines = wrap(c, shot.title, title, text_w);
+    std::vector<std::string> body;
+    for (const std::string& l : shot.lines)
+        for (const std::string& w : wrap(c, l, line, text_w)) body.push_back(w);
+    const float title_lh = std::round(56 * u), body_lh = std::round(40 * u), gap = std::round(28 * u);
+    const float block = title_lh * float(title_lines.size()) + (body.empty() ? 0 : gap + body_lh * float(body.size()));
+    float y = std::round((H - block) * 0.5f + 30 * u);
+    c.text({x, y - title_lh - std::round(4 * u)}, lesson.title, kicker);
+    for (const std::string& l : title_lines) {
+        c.text({x, y}, l, title);
+        y += title_lh;
+    }
+    y += gap - title_lh + body_lh;
+    for (const std::string& l : body) {
+        c.text({x, y}, l, line);
+        y += body_lh;
+    }
+}
+
+void draw_caption(Canvas& c, std::string_view text, bool top) {
+    const float u = unit(c), W = c.width(), H = c.height();
+    const TextStyle s = [&] {
+        TextStyle t = style(27 * u, ink(3), FontFace::Bold);
+        t.halign = HAlign::Center;
+        return t;
+    }();
+    const float max_w = std::round(W * 0.78f);
+    auto lines = wrap(c, text, s, max_w - 48 * u);
+    if (lines.size() > 2) {  // the loader caps the length; keep the band two lines high
+        std::string rest;
+        for (std::size_t i = 1; i < lines.size(); ++i) rest += (i > 1 ? " " : "") + lines[i];
+        lines = {lines[0], rest};
+    }
+    float widest = 0;
+    for (const auto& l : lines) widest = std::max(widest, c.text_width(l, s));
+    const float lh = std::round(36 * u);
+    const float bw = std::round(std::min(max_w, widest + 48 * u)), bh = std::round(lh * float(lines.size()) + 24 * u);
+    const Rect band{std::round((W - bw) * 0.5f), top ? std::round(84 * u) : std::round(H - 40 * u - bh), bw, bh};
+    c.fill_rounded_rect(band, 10 * u, kCaptionBack.with_alpha(0.94f));
+    float y = band.y + std::round(12 * u) + c.font_metrics(s).ascent;
+    for (const auto& l : lines) {
+        c.text({band.center().x, std::round(y)}, l, s);
+        y += lh;
+    }
+}
+
+void draw_freeze_mark(Canvas& c) {
+    const float u = unit(c);
+    TextStyle s = style(20 * u, ink(5), FontFace::Bold);
+    const float w = std::round(c.text_width("PAUSED", s) + 28 * u), h = std::round(32 * u);
+    // In the header band, left of the video's clock.
+    const Rect r{std::round(c.width() - 200 * u - w), std::round(14 * u), w, h};
+    c.fill_rounded_rect(r, h / 2, kCallout);
+    s.halign = HAlign::Center;
+    s.valign = VAlign::Middle;
+    c.text(r.center(), "PAUSED", s);
+}
+
+void draw_callouts(Canvas& c, const View& view, const FramePlan& plan, const std::vector<PlannedCallout>& callouts,
+                   std::size_t sample, double t) {
+    const float u = unit(c);
+    const TextStyle s = style(22 * u, ink(4), FontFace::Bold);
+    for (const PlannedCallout& k : callouts) {
+        if (t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
+        const Vec2 at = part_point(view, plan, k, sample, t);
+        const float w = std::round(c.text_width(k.label, s) + 24 * u), h = std::round(36 * u);
+        // Rig parts: the label right of the rig. Plot lines: inside the plot, on the side of
+        // the head with more room (left once the run is past the middle; below a high value).
+        const bool rig = k.part == Part::Bit || k.part == Part::TopDrive || k.part == Part::Pipe;
+        const TileLayout& tile = plan.layout.tiles[k.tile];
+        Vec2 box;
+        Rect room = c.bounds().inset(8 * u);
+        if (rig) {
+            box = {tile.scene.right() + 10 * u, at.y - 70 * u};
+        } else {
+            const bool speed = k.part == Part::BitSpeed || k.part == Part::TopDriveSpeed;
+            room = (speed ? plan.speed_plots : plan.torque_plots)[k.tile].area();
+            const bool left = at.x > room.center().x, below = at.y < room.center().y;
+            box = {left ? at.x - w - 50 * u : at.x + 50 * u, below ? at.y + 40 * u : at.y - h - 40 * u};
+        }
+        box.x = std::clamp(box.x, room.x, std::max(room.x, room.right() - w));
+        box.y = std::clamp(box.y, std::max(room.y, 64 * u), std::max(room.y, room.bottom() - h));
+        const Rect r{std::round(box.x), std::round(box.y), w, h};
+        const Vec2 from{std::clamp(at.x, r.x, r.right()), at.y < r.y ? r.y : r.bottom()};
+        arrow(c, from, at, u);
+        c.fill_rounded_rect(r, 8 * u, kCaptionBack.with_alpha(0.95f));
+        c.stroke_rounded_rect(r, 8 * u, std::max(1.5f, 2 * u), kCallout);
+        TextStyle centred = s;
+        centred.halign = HAlign::Center;
+        centred.valign = VAlign::Middle;
+        c.text(r.center(), k.label, centred);
+    }
+}
+
+void draw_page(Canvas& c, const DrawList& page, const Shot& shot, double t) {
+    const float W = c.width(), H = c.height();
+    double scale = 1.0, cx = 0.5, cy = 0.5;
+    if (shot.zoom) {
+        const Zoom& z = *shot.zoom;
+        const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
+        scale = 1.0 + (z.scale - 1.0) * p;
+        cx = 0.5 + (z.center_x - 0.5) * p;
+        cy = 0.5 + (z.center_y - 0.5) * p;
+    }
+    // The region shown stays inside the page.
+    const double vw = 1.0 / scale;
+    const double left = std::clamp(cx - vw / 2, 0.0, 1.0 - vw), top = std::clamp(cy - vw / 2, 0.0, 1.0 - vw);
+    c.fill_rect(c.bounds(), theme::card);
+    c.append(page, float(scale), {float(-left * scale * W), float(-top * scale * H)});
+}
+
+}  // namespace stickslip::lesson

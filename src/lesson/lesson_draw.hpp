@@ -1,0 +1,51 @@
+#pragma once
+// What a lesson draws over or instead of the renderer's frames: title and text cards, the
+// lower-third caption, callouts on the rig and the plots, and a page zoomed onto a region.
+// Pure functions on a Canvas (no GL), laid out on a 1280 x 720 design scaled to any 16:9 size.
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "lesson/lesson_spec.hpp"
+#include "lesson/timeline.hpp"
+#include "render/canvas.hpp"
+#include "render/frame.hpp"
+
+namespace stickslip::lesson {
+
+/// Readable on a phone at 1280 x 720: no lesson text smaller than this (px at 720 lines), and
+/// each text colour at least kMinContrast (WCAG's ratio) against what it is drawn on.
+inline constexpr float kMinTextPx = 20.0f;
+inline constexpr double kMinContrast = 4.5;
+
+/// A text colour and its background, as the lesson draws them (for the contrast test).
+struct Ink {
+    const char* use;
+    render::Color text, background;
+};
+/// Every text colour of the lesson's own drawing on its background.
+std::span<const Ink> lesson_inks();
+/// WCAG 2 contrast ratio of two opaque sRGB colours, 1 to 21.
+double contrast_ratio(render::Color a, render::Color b);
+
+/// A title or text card: the lesson's title, the card's title and lines; `picture` (a page
+/// recorded on a canvas of this canvas's size) beside them when given.
+void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture);
+
+/// The lower-third caption (wrapped to two lines at most); `top`: under the header instead
+/// (a view whose lower third holds what the shot is about).
+void draw_caption(render::Canvas& c, std::string_view text, bool top = false);
+
+/// A freeze frame's "PAUSED" mark, in the header left of the clock.
+void draw_freeze_mark(render::Canvas& c);
+
+/// The callouts active at simulated time `t_s`, pointing at their parts in the view's frame
+/// at trace sample `sample` (`plan` is the view's frame plan at this canvas's size).
+void draw_callouts(render::Canvas& c, const render::View& view, const render::FramePlan& plan,
+                   const std::vector<PlannedCallout>& callouts, std::size_t sample, double t_s);
+
+/// `page` (recorded on a canvas of this canvas's size) filling the canvas, zoomed as the
+/// shot's zoom has it at `t_s` s from the shot's start.
+void draw_page(render::Canvas& c, const render::DrawList& page, const Shot& shot, double t_s);
+
+}  // namespace stickslip::lesson

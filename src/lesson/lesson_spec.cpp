@@ -1,0 +1,204 @@
+#include "lesson/lesson_spec.hpp"
+
+#include "io/json_reader.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+using json::Object;
+using json::Range;
+using json::Value;
+
+constexpr std::size_t kMaxShots = 200;
+constexpr std::size_t kMaxItems = 100;  // captions, spans, freezes or callouts of one shot
+constexpr std::size_t kMaxLines = 6;    // lines of a card
+constexpr std::size_t kMaxText = 160;   // characters of a caption, label or card line
+constexpr double kMaxShotS = 600.0;
+
+const std::vector<std::string> kKinds = {"card", "clip", "page"};
+
+/// One of `names`, or an error with a did-you-mean.
+std::size_t pick(const Value& v, const std::vector<std::string>& names, std::string_view what) {
+    const std::string s = v.string(64);
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == s) return i;
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    const auto near = json::nearest(s, names);
+    v.fail("unknown " + std::string(what) + " '" + s + "'" + (near ? "; did you mean '" + *near + "'?" : ""),
+           "one of " + list);
+}
+
+std::string controller_of(Object& o) {
+    const auto v = o.get("controller");
+    if (!v) return {};
+    return v->string(64);  // checked against the clip's runs when the lesson is planned
+}
+
+Anchor read_anchor(const Value& v) {
+    Anchor a;
+    a.path = v.path();
+    if (v.json().is_number()) {
+        a.offset_s = v.number(Range::non_negative("s"));
+        return a;
+    }
+    if (!v.json().is_object()) v.fail("expected a time in s or an event, e.g. {\"event\": \"slip\", \"n\": 1}");
+    Object o = v.object();
+    o.allow_only({"event", "n", "offset_s", "controller"});
+    a.event = static_cast<Event>(pick(o.require("event", "an event name"), event_names(), "event"));
+    if (a.event == Event::Time) o.fail("event", "'time' is not an event", "a time in s is written as a number");
+    const auto n = o.optional_integer("n", 1, 100000);
+    if (n && a.event != Event::Stick && a.event != Event::Slip)
+        o.fail("n", "only stick and slip events are counted", "leave n out");
+    a.n = static_cast<int>(n.value_or(1));
+    a.offset_s = o.number_or("offset_s", 0.0, Range::between(-600, 600, "s"));
+    a.controller = controller_of(o);
+    o.finish();
+    return a;
+}
+
+std::string text(Object& o, std::string_view key) {
+    std::string s = o.string(key, kMaxText);
+    if (s.empty()) o.fail(key, "is empty", "some text");
+    return s;
+}
+
+std::vector<Caption> read_captions(Object& o) {
+    std::vector<Caption> out;
+    for (const Value& v : o.optional_array("captions", kMaxItems).value_or(std::vector<Value>{})) {
+        Object c = v.object();
+        c.allow_only({"from", "to", "text"});
+        out.push_back({read_anchor(c.require("from", "a time")), read_anchor(c.require("to", "a time")), text(c, "text"),
+                       v.path()});
+        c.finish();
+    }
+    return out;
+}
+
+void read_card(Object& o, Shot& s, const fs::path& dir) {
+    o.allow_only({"kind", "chapter", "title", "lines", "picture_map", "duration_s", "captions"});
+    s.title = text(o, "title");
+    for (const Value& v : o.optional_array("lines", kMaxLines).value_or(std::vector<Value>{})) s.lines.push_back(v.string(kMaxText));
+    if (const auto p = o.optional_string("picture_map")) s.picture_map = dir / *p;
+    s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
+    if (s.chapter.empty()) s.chapter = s.title;
+}
+
+void read_clip(Object& o, Shot& s, const fs::path& dir) {
+    o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "speed", "slow", "freezes", "captions",
+                  "callouts"});
+    s.scenario = dir / o.string("scenario");
+    for (const Value& v : o.optional_array("controllers", 8).value_or(std::vector<Value>{})) {
+        s.controllers.push_back(v.string(64));
+    }
+    if (const auto v = o.get("from")) s.from = read_anchor(*v);
+    if (const auto v = o.get("to")) s.to = read_anchor(*v);
+    s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(100));
+    for (const Value& v : o.optional_array("slow", kMaxItems).value_or(std::vector<Value>{})) {
+        Object w = v.object();
+        w.allow_only({"from", "to", "speed"});
+        s.slow.push_back({read_anchor(w.require("from", "a time")), read_anchor(w.require("to", "a time")),
+                          w.number("speed", Range::positive("simulated s per video s").at_most(100)), v.path()});
+        w.finish();
+    }
+    for (const Value& v : o.optional_array("freezes", kMaxItems).value_or(std::vector<Value>{})) {
+        Object f = v.object();
+        f.allow_only({"at", "duration_s", "caption"});
+        Freeze z;
+        z.at = read_anchor(f.require("at", "a time"));
+        z.duration_s = f.number("duration_s", Range::positive("s").at_most(60));
+        if (f.has("caption")) z.caption = text(f, "caption");
+        z.path = v.path();
+        s.freezes.push_back(z);
+        f.finish();
+    }
+    for (const Value& v : o.optional_array("callouts", kMaxItems).value_or(std::vector<Value>{})) {
+        Object c = v.object();
+        c.allow_only({"from", "to", "part", "element", "controller", "label"});
+        Callout k;
+        k.from = read_anchor(c.require("from", "a time"));
+        k.to = read_anchor(c.require("to", "a time"));
+        k.part = static_cast<Part>(pick(c.require("part", "a part of the view"), part_names(), "part"));
+        k.element = static_cast<int>(c.optional_integer("element", 1, 100000).value_or(0));
+        if (k.element && k.part != Part::Pipe) c.fail("element", "only a pipe callout names an element", "part \"pipe\"");
+        k.controller = controller_of(c);
+        k.label = text(c, "label");
+        k.path = v.path();
+        s.callouts.push_back(k);
+        c.finish();
+    }
+}
+
+void read_page(Object& o, Shot& s, const fs::path& dir) {
+    o.allow_only({"kind", "chapter", "map", "duration_s", "zoom", "captions"});
+    s.map = dir / o.string("map");
+    s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
+    if (auto z = o.optional_object("zoom")) {
+        z->allow_only({"center", "scale", "from_s", "to_s"});
+        const auto c = z->array("center", 2);
+        if (c.size() != 2) z->fail("center", "needs two numbers", "[x, y] as fractions of the page, 0 to 1");
+        Zoom zoom;
+        zoom.center_x = c[0].number(Range::between(0, 1, ""));
+        zoom.center_y = c[1].number(Range::between(0, 1, ""));
+        zoom.scale = z->number("scale", Range::between(1, 8, "x"));
+        zoom.from_s = z->number_or("from_s", 0.0, Range::non_negative("s"));
+        zoom.to_s = z->number_or("to_s", s.duration_s, Range::non_negative("s"));
+        if (!(zoom.to_s > zoom.from_s) || zoom.to_s > s.duration_s)
+            z->fail("to_s", "must be after from_s and within the shot (" + json::format_number(s.duration_s) + " s)", "");
+        s.zoom = zoom;
+        z->finish();
+    }
+}
+
+Lesson read(const json::Document& doc, const fs::path& file) {
+    Lesson l;
+    l.file = file.string();
+    Object root = doc.root();
+    root.allow_only({"$schema", "title", "fade_s", "shots"});
+    root.get("$schema");
+    l.title = root.string("title", kMaxText);
+    l.fade_s = root.number_or("fade_s", 0.5, Range::between(0, 2, "s"));
+    const fs::path dir = file.parent_path();
+    const auto shots = root.array("shots", kMaxShots);
+    if (shots.empty()) root.fail("shots", "is empty", "at least one shot");
+    for (const Value& v : shots) {
+        Object o = v.object();
+        Shot s;
+        s.path = v.path();
+        s.kind = static_cast<Shot::Kind>(pick(o.require("kind", "card, clip or page"), kKinds, "shot kind"));
+        if (const auto c = o.optional_string("chapter", kMaxText)) s.chapter = *c;
+        switch (s.kind) {
+            case Shot::Kind::Card: read_card(o, s, dir); break;
+            case Shot::Kind::Clip: read_clip(o, s, dir); break;
+            case Shot::Kind::Page: read_page(o, s, dir); break;
+        }
+        s.captions = read_captions(o);
+        o.finish();
+        l.shots.push_back(std::move(s));
+    }
+    root.finish();
+    return l;
+}
+
+}  // namespace
+
+const std::vector<std::string>& event_names() {
+    static const std::vector<std::string> names = {"time", "stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom"};
+    return names;
+}
+
+const char* event_name(Event e) { return event_names()[static_cast<std::size_t>(e)].c_str(); }
+
+const std::vector<std::string>& part_names() {
+    static const std::vector<std::string> names = {"bit", "top_drive", "pipe", "omega_b", "omega_r", "T_m", "T_f"};
+    return names;
+}
+
+Lesson load_lesson(const fs::path& file) { return read(json::Document::load(file), file); }
+
+Lesson parse_lesson(const std::string& text, const fs::path& file) {
+    return read(json::Document::parse(text, file.string()), file);
+}
+
+}  // namespace stickslip::lesson

@@ -1,0 +1,119 @@
+#pragma once
+// A training lesson as data: a list of shots (cards, clips of scenario runs, report map pages)
+// with captions, slow motion, freezes and callouts, whose times may be events of the run
+// rather than clock times. load_lesson reads and checks a lesson file (docs: README "Lessons").
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stickslip::lesson {
+
+/// What a time in a clip can be anchored to (events of the run, docs/model.md §6).
+enum class Event {
+    Time,          ///< no event: `offset_s` is the simulated time itself
+    Stick,         ///< the n-th time the bit sticks
+    Slip,          ///< the n-th time a stuck bit breaks away
+    ReachRef,      ///< the first time the bit speed reaches ω_ref
+    PeakBitSpeed,  ///< the time of the highest bit speed
+    TagBottom,     ///< the weight-on-bit schedule's tag bottom
+};
+
+/// The file names of the events ("stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom").
+const std::vector<std::string>& event_names();
+const char* event_name(Event event);
+
+/// A time of a clip: an event of one of its runs plus an offset, or a plain time, s.
+struct Anchor {
+    Event event = Event::Time;
+    int n = 1;               ///< Stick, Slip: which one (1 = the first)
+    double offset_s = 0.0;   ///< s after the event (Time: the time itself)
+    std::string controller;  ///< the run whose event it is; empty: the clip's first run
+    std::string path;        ///< JSON path, for messages
+};
+
+/// A lower-third caption over [from, to].
+struct Caption {
+    Anchor from, to;  ///< clips: simulated time; cards and pages: s from the shot's start
+    std::string text;
+    std::string path;
+};
+
+/// A span played at another speed (slow motion).
+struct SlowSpan {
+    Anchor from, to;
+    double speed = 0.25;  ///< simulated s per video s
+    std::string path;
+};
+
+/// The frame at `at` held for `duration_s` of video, with a caption.
+struct Freeze {
+    Anchor at;
+    double duration_s = 2.0;
+    std::string caption;
+    std::string path;
+};
+
+/// The parts of a view a callout can point at.
+enum class Part { Bit, TopDrive, Pipe, BitSpeed, TopDriveSpeed, TopDriveTorque, BitTorque };
+const std::vector<std::string>& part_names();  ///< "bit", "top_drive", "pipe", "omega_b", "omega_r", "T_m", "T_f"
+
+/// An arrow and a label on a part, over [from, to]; it follows the part as it moves.
+struct Callout {
+    Anchor from, to;
+    Part part = Part::Bit;
+    int element = 0;         ///< Pipe on a string: element 1..N (0: the middle of the pipe)
+    std::string controller;  ///< the tile (compare, quad); empty: the first
+    std::string label;
+    std::string path;
+};
+
+/// A slow zoom onto a region of a page: from the whole page at from_s to `scale` x around
+/// `center` at to_s.
+struct Zoom {
+    double center_x = 0.5, center_y = 0.5;  ///< fractions of the page's width and height
+    double scale = 2.0;                     ///< magnification at the end, > 1
+    double from_s = 0.0, to_s = 0.0;        ///< s from the shot's start
+};
+
+struct Shot {
+    enum class Kind { Card, Clip, Page };
+    Kind kind = Kind::Card;
+    std::string path;     ///< "$.shots[2]"
+    std::string chapter;  ///< the chapter title (default: the card title, scenario or map title)
+    std::vector<Caption> captions;
+
+    // Card: a title, up to six lines, an optional map page beside them.
+    std::string title;
+    std::vector<std::string> lines;
+    std::filesystem::path picture_map;  ///< empty: none
+    double duration_s = 0.0;            ///< cards and pages
+
+    // Clip: a scenario's runs in the single, compare (two) or quad (more) view.
+    std::filesystem::path scenario;
+    std::vector<std::string> controllers;  ///< empty: the scenario's own set
+    std::optional<Anchor> from, to;        ///< the window; default the whole run
+    double speed = 1.0;                    ///< simulated s per video s
+    std::vector<SlowSpan> slow;
+    std::vector<Freeze> freezes;
+    std::vector<Callout> callouts;
+
+    // Page: a map page (`stickslip map`'s picture), with an optional zoom.
+    std::filesystem::path map;
+    std::optional<Zoom> zoom;
+};
+
+struct Lesson {
+    std::string file;
+    std::string title;
+    double fade_s = 0.5;  ///< the cross-fade between shots, s
+    std::vector<Shot> shots;
+};
+
+/// Reads and checks a lesson file (paths resolved against its folder). InputError naming the
+/// file and the JSON path, with a did-you-mean for unknown keys, kinds, events and parts.
+Lesson load_lesson(const std::filesystem::path& file);
+/// The same for text in memory, as if it were `file`.
+Lesson parse_lesson(const std::string& text, const std::filesystem::path& file);
+
+}  // namespace stickslip::lesson

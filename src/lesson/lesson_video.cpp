@@ -1,0 +1,160 @@
+#include "lesson/lesson_video.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <system_error>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/interrupt.hpp"
+#include "lesson/lesson_draw.hpp"
+#include "render/frame.hpp"
+#include "render/image.hpp"
+#include "video/yuv420.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+using render::Canvas;
+using render::Image;
+
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+/// Draws the plan's frames, keeping what consecutive frames share: the clip's frame plan
+/// (for callouts) and the last frame of the shot before (for the cross-fade).
+class Painter {
+public:
+    Painter(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources, render::FrameRenderer& renderer)
+        : lesson_(lesson), plan_(plan), sources_(sources), renderer_(renderer),
+          canvas_(float(renderer.width()), float(renderer.height())) {
+        canvas_.set_record_text(false);
+    }
+
+    const Image& frame(std::size_t k) {
+        const auto [s, j] = plan_.locate(k);
+        const std::size_t fade = static_cast<std::size_t>(plan_.fade_frames);
+        if (s > 0 && j < fade && previous_for_ != s) {
+            draw(s - 1, plan_.shots[s - 1].frames() - 1, previous_);
+            previous_for_ = s;
+        }
+        draw(s, j, current_);
+        if (s > 0 && j < fade) blend(previous_, current_, float(j + 1) / float(fade + 1));
+        if (j + 1 == plan_.shots[s].frames() && s + 1 < plan_.shots.size()) {
+            previous_ = current_;
+            previous_for_ = s + 1;
+        }
+        return current_;
+    }
+
+private:
+    void draw(std::size_t s, std::size_t j, Image& out) {
+        const Shot& shot = lesson_.shots[s];
+        const PlannedShot& p = plan_.shots[s];
+        const int caption = p.caption[j];
+        canvas_.clear();
+        switch (shot.kind) {
+            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s]); break;
+            case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
+            case Shot::Kind::Clip: {
+                const render::View& view = *sources_.views[s];
+                if (plan_shot_ != s) {
+                    frame_plan_ = render::plan_frame(canvas_, view);
+                    plan_shot_ = s;
+                }
+                const Trace& trace = view.runs.front()->trace;
+                const auto last = static_cast<long>(trace.size()) - 1;
+                const int sample = static_cast<int>(std::clamp(std::lround(p.times[j] * trace.rate_hz), 0L, last));
+                draw_callouts(canvas_, view, *frame_plan_, p.callouts, std::size_t(sample), p.times[j]);
+                if (p.frozen[j]) draw_freeze_mark(canvas_);
+                // A single string view's lower third is the depth-time plot: its captions go on top.
+                const bool top = view.layout == render::Layout::Single && !frame_plan_->depth_plots.empty();
+                if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)], top);
+                renderer_.render(view, sample, canvas_, out);
+                return;
+            }
+        }
+        if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
+        renderer_.render(canvas_, out);
+    }
+
+    /// b = a + (b - a) * t, rounded: the cross-fade from the shot before.
+    static void blend(const Image& a, Image& b, float t) {
+        const int w = static_cast<int>(std::lround(t * 256.0f));
+        for (std::size_t i = 0; i < b.rgb.size(); ++i) b.rgb[i] = std::uint8_t((a.rgb[i] * (256 - w) + b.rgb[i] * w + 128) >> 8);
+    }
+
+    const Lesson& lesson_;
+    const LessonPlan& plan_;
+    const ShotSources& sources_;
+    render::FrameRenderer& renderer_;
+    Canvas canvas_;
+    std::optional<render::FramePlan> frame_plan_;
+    std::size_t plan_shot_ = kNone;
+    Image current_, previous_;
+    std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
+};
+
+std::string vtt_time(double s) {
+    const auto ms = static_cast<long long>(std::llround(s * 1000.0));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld:%02lld.%03lld", ms / 3600000, ms / 60000 % 60, ms / 1000 % 60, ms % 1000);
+    return buf;
+}
+
+fs::path with_extension(fs::path p, const char* ext) { return p.replace_extension(ext); }
+
+}  // namespace
+
+std::string webvtt(const LessonPlan& plan) {
+    std::string out = "WEBVTT\n";
+    int n = 0;
+    for (const auto& cue : plan.cues)
+        out += "\n" + std::to_string(++n) + "\n" + vtt_time(cue.start_s) + " --> " + vtt_time(cue.end_s) + "\n" + cue.text + "\n";
+    return out;
+}
+
+std::size_t poster_frame(const LessonPlan& plan) { return plan.shots.front().frames() / 2; }
+
+Image lesson_frame(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,
+                   render::FrameRenderer& renderer, std::size_t frame) {
+    Painter painter(lesson, plan, sources, renderer);
+    return painter.frame(frame);
+}
+
+void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,
+                   video::Mp4Writer::Settings settings, const fs::path& out, const video::ProgressFn& progress,
+                   const std::atomic<bool>* cancel) {
+    settings.chapters = plan.chapters;
+    settings.subtitles = plan.cues;
+    video::Mp4Writer::validate(settings);
+    render::FrameRenderer renderer(settings.width, settings.height);
+    Painter painter(lesson, plan, sources, renderer);
+    const std::size_t poster = poster_frame(plan);
+    const int w = settings.width, h = settings.height;
+    // The captions and the poster go under temporary names first: the three files appear together.
+    const fs::path vtt = with_extension(out, ".vtt"), png = with_extension(out, ".png");
+    const fs::path png_partial = temporary_sibling(png);
+    struct Remove {
+        fs::path p;
+        ~Remove() {
+            std::error_code ignored;
+            fs::remove(p, ignored);
+        }
+    } remove_partial{png_partial};
+    const RemoveOnSignal remove_on_signal(png_partial.string());
+    video::encode_video(settings, out, static_cast<int>(plan.frame_count),
+                        [&](int k, video::Yuv420Frame& picture) {
+                            const Image& image = painter.frame(std::size_t(k));
+                            if (std::size_t(k) == poster) render::write_png(png_partial.string(), image);
+                            video::rgb_to_yuv420(image.rgb.data(), 3, std::ptrdiff_t{w} * 3, 0, h, picture.planes());
+                        },
+                        progress, cancel);
+    std::error_code ec;
+    fs::rename(png_partial, png, ec);
+    if (ec) throw RuntimeFailure("lesson poster " + png.string() + ": " + ec.message());
+    write_file_atomically(vtt, webvtt(plan));
+}
+
+}  // namespace stickslip::lesson

@@ -1,0 +1,41 @@
+#pragma once
+// Renders a planned lesson into one MP4 (H.264, chapters, a mov_text caption track), its
+// WebVTT captions and its poster frame.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lesson/lesson_spec.hpp"
+#include "lesson/timeline.hpp"
+#include "render/canvas.hpp"
+#include "render/frame_renderer.hpp"
+#include "video/mp4_writer.hpp"
+#include "video/pipeline.hpp"
+
+namespace stickslip::lesson {
+
+/// What the shots show, by shot index: a clip's view, a page's (or a card's picture's) page
+/// recorded on a canvas of the video's size with the shared font atlas. Unused entries empty.
+struct ShotSources {
+    std::vector<const render::View*> views;
+    std::vector<const render::DrawList*> pages;
+};
+
+/// The WebVTT text of the captions.
+std::string webvtt(const LessonPlan& plan);
+
+/// The poster: the first shot's middle frame (a title card, faded in).
+std::size_t poster_frame(const LessonPlan& plan);
+
+/// Renders every frame of the plan. `settings` gives size, fps and x264 settings (its chapters
+/// and subtitles are the plan's). Writes `out` (MP4), out with .vtt and with .png, each
+/// complete or not at all. Throws as video::encode_video does (Interrupted on `cancel`).
+void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,
+                   video::Mp4Writer::Settings settings, const std::filesystem::path& out,
+                   const video::ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr);
+
+/// Frame `frame` of the plan as RGB (tests, stills): the same pixels render_lesson encodes.
+render::Image lesson_frame(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,
+                           render::FrameRenderer& renderer, std::size_t frame);
+
+}  // namespace stickslip::lesson

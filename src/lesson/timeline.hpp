@@ -1,0 +1,51 @@
+#pragma once
+// A lesson planned frame by frame: which shot and which instant every video frame shows, the
+// caption over it, the callouts of each clip, and the chapters and subtitle cues, with every
+// anchor resolved against the clip's runs. Pure: no drawing.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "lesson/lesson_spec.hpp"
+#include "render/frame_renderer.hpp"
+#include "video/mp4_writer.hpp"
+
+namespace stickslip::lesson {
+
+/// A callout with its times resolved and its tile found.
+struct PlannedCallout {
+    double from_s = 0.0, to_s = 0.0;  ///< simulated time
+    Part part = Part::Bit;
+    int element = 0;
+    std::size_t tile = 0;             ///< index into the view's runs
+    std::string label;
+};
+
+struct PlannedShot {
+    std::size_t first_frame = 0;      ///< the shot's first frame in the video
+    std::vector<double> times;        ///< per frame: clips the simulated time, s; cards and pages s from the shot's start
+    std::vector<int> caption;         ///< per frame: index into LessonPlan::texts, or -1
+    std::vector<bool> frozen;         ///< per frame: a freeze frame
+    std::vector<PlannedCallout> callouts;
+    std::size_t frames() const { return times.size(); }
+};
+
+struct LessonPlan {
+    int fps = 25;
+    int fade_frames = 0;              ///< frames of cross-fade at the start of every shot but the first
+    std::vector<PlannedShot> shots;
+    std::vector<std::string> texts;   ///< the captions' texts
+    std::vector<video::Mp4Writer::TimedText> chapters, cues;
+    std::size_t frame_count = 0;
+    double duration_s() const { return double(frame_count) / fps; }
+    /// The shot of a video frame and the frame's index within it.
+    std::pair<std::size_t, std::size_t> locate(std::size_t frame) const;
+};
+
+/// Plans `lesson` at `fps`. views[i] is the view of shot i when it is a clip (else unused).
+/// InputError naming the file and the JSON path: an anchor that does not occur in the run, a
+/// window outside the run, overlapping slow-motion spans or captions, a caption longer than
+/// its shot, a callout on a part or a run the view does not show.
+LessonPlan plan_lesson(const Lesson& lesson, const std::vector<const render::View*>& views, int fps);
+
+}  // namespace stickslip::lesson
