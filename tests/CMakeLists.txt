@@ -91,6 +91,10 @@ if(STICKSLIP_RENDER)
   if(TARGET test_report)
     add_dependencies(test_report stickslip)  # runs the built binary
   endif()
+  stickslip_test_dir(lesson stickslip_lesson stickslip_report)
+  if(TARGET test_lesson)
+    add_dependencies(test_lesson stickslip)  # runs the built binary
+  endif()
   stickslip_test_dir(check stickslip_check)
   if(TARGET test_check)
     add_dependencies(test_check stickslip)  # runs the built binary

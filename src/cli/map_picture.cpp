@@ -12,7 +12,7 @@ void write_map_png(const std::filesystem::path& file, const map::MapSpec& spec, 
     constexpr int width = 1920, height = 1080;
     render::Canvas canvas(width, height);
     canvas.set_record_text(false);
-    report::draw_map_page(canvas, spec, runs, report::map_page_header(spec));
+    report::draw_map_page_of(canvas, spec, runs);
     render::Image image;
     render::FrameRenderer(width, height).render(canvas, image);
     render::write_png(file.string(), image);

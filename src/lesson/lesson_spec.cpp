@@ -46,8 +46,7 @@ Anchor read_anchor(const Value& v) {
     if (!v.json().is_object()) v.fail("expected a time in s or an event, e.g. {\"event\": \"slip\", \"n\": 1}");
     Object o = v.object();
     o.allow_only({"event", "n", "offset_s", "controller"});
-    a.event = static_cast<Event>(pick(o.require("event", "an event name"), event_names(), "event"));
-    if (a.event == Event::Time) o.fail("event", "'time' is not an event", "a time in s is written as a number");
+    a.event = static_cast<Event>(1 + pick(o.require("event", "an event name"), event_names(), "event"));
     const auto n = o.optional_integer("n", 1, 100000);
     if (n && a.event != Event::Stick && a.event != Event::Slip)
         o.fail("n", "only stick and slip events are counted", "leave n out");
@@ -184,11 +183,11 @@ Lesson read(const json::Document& doc, const fs::path& file) {
 }  // namespace
 
 const std::vector<std::string>& event_names() {
-    static const std::vector<std::string> names = {"time", "stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom"};
+    static const std::vector<std::string> names = {"stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom"};
     return names;
 }
 
-const char* event_name(Event e) { return event_names()[static_cast<std::size_t>(e)].c_str(); }
+const char* event_name(Event e) { return e == Event::Time ? "time" : event_names()[static_cast<std::size_t>(e) - 1].c_str(); }
 
 const std::vector<std::string>& part_names() {
     static const std::vector<std::string> names = {"bit", "top_drive", "pipe", "omega_b", "omega_r", "T_m", "T_f"};

@@ -19,7 +19,8 @@ enum class Event {
     TagBottom,     ///< the weight-on-bit schedule's tag bottom
 };
 
-/// The file names of the events ("stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom").
+/// The file names of the events, in Event order after Time ("stick", "slip", "reach_ref",
+/// "peak_bit_speed", "tag_bottom").
 const std::vector<std::string>& event_names();
 const char* event_name(Event event);
 

@@ -150,7 +150,7 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
         const Trace& trace = view.runs[p.tile]->trace;
         if (c.element > 0 && trace.string.elements == 0)
             json::fail_at(lesson.file, c.path + ".element",
-                          "the view shows the two-mass plant, whose pipe has no elements", "leave element out");
+                          "the view shows the two-mass plant, whose pipe has no elements", "no element for a two-mass pipe");
         if (c.element > trace.string.elements)
             json::fail_at(lesson.file, c.path + ".element",
                           "the string has " + std::to_string(trace.string.elements) + " elements",

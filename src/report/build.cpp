@@ -27,7 +27,11 @@
 #include "report/pages.hpp"
 #include "report/report.hpp"
 #include "report/runs.hpp"
+#include "report/page_map.hpp"
 #include "report/report_videos.hpp"
+#include "lesson/lesson_sources.hpp"
+#include "lesson/lesson_video.hpp"
+#include "lesson/timeline.hpp"
 #include "report/video_view.hpp"
 #include "video/pipeline.hpp"
 
@@ -108,6 +112,30 @@ void check_output_dir(const fs::path& dir_in) {
 }
 
 namespace {
+
+/// One lesson of the report at the report's video size, frame rate and encoder settings;
+/// returns its WebVTT.
+std::string render_report_lesson(lesson::Lesson l, const VideoSettings& video, const fs::path& out,
+                          const std::atomic<bool>* cancel) {
+    run::Options options;
+    options.cancel = cancel;
+    try {
+        lesson::LessonSources sources(l, options);
+        const lesson::LessonPlan plan = lesson::plan_lesson(l, sources.shots().views, video.fps);
+        sources.draw_pages(l, video.width, video.height, draw_map_page_of, options);
+        video::Mp4Writer::Settings settings;
+        settings.width = video.width;
+        settings.height = video.height;
+        settings.fps = video.fps;
+        settings.crf = video.crf;
+        settings.preset = video.preset;
+        settings.threads = video.threads;
+        lesson::render_lesson(l, plan, sources.shots(), settings, out, {}, cancel);
+        return lesson::webvtt(plan);
+    } catch (const run::Cancelled&) {
+        throw video::Interrupted("interrupted");
+    }
+}
 
 BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOptions& options) {
     const auto t0 = Clock::now();
@@ -243,9 +271,21 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     if (pages_error) std::rethrow_exception(pages_error);
     throw_if_cancelled(options.cancel);
     summary.pages = static_cast<int>(pages.size());
+    std::vector<std::string> lesson_captions;
+    if (videos && !spec.lessons.empty()) {
+        const auto lessons_start = Clock::now();
+        fs::create_directories(temp.path / "lessons", ec);
+        if (ec) throw RuntimeFailure("cannot create " + (temp.path / "lessons").string() + ": " + ec.message());
+        for (const lesson::Lesson& l : spec.lessons) {
+            say("lesson " + fs::path(l.file).stem().string());
+            lesson_captions.push_back(render_report_lesson(l, spec.video, temp.path / lesson_file(l), options.cancel));
+        }
+        summary.lessons = static_cast<int>(spec.lessons.size());
+        summary.lesson_seconds = seconds_since(lessons_start);
+    }
 
     write_file_atomically(temp.path / "index.html",
-                          index_html(ctx, pages, videos, spec.video.width, spec.video.height));
+                          index_html(ctx, pages, videos, spec.video.width, spec.video.height, lesson_captions));
     write_file_atomically(temp.path / kMarkerFile, "stickslip report: this folder is replaced by the next run\n");
 
     if (options.preview_dir) {

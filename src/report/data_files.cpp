@@ -1,3 +1,4 @@
+#include <cctype>
 #include "report/data_files.hpp"
 
 #include <algorithm>
@@ -94,6 +95,7 @@ std::string hex(render::Color c) {
 std::string csv_file(const Scenario& s) { return "data/" + s.name + ".csv"; }
 std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; }
 std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
+std::string lesson_file(const lesson::Lesson& l) { return "lessons/" + std::filesystem::path(l.file).stem().string() + ".mp4"; }
 
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
     const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json(nullptr) : ordered_json(v); };
@@ -161,7 +163,26 @@ ordered_json metrics_json(const ReportContext& ctx, const std::vector<PagePlan>&
     return j;
 }
 
-std::string index_html(const ReportContext& ctx, const std::vector<PagePlan>& pages, bool videos, int vw, int vh) {
+namespace {
+/// `text` as a data: URL (percent-encoded UTF-8).
+std::string data_url(std::string_view type, std::string_view text) {
+    static const char* hex = "0123456789ABCDEF";
+    std::string url = "data:" + std::string(type) + ";charset=utf-8,";
+    for (unsigned char ch : text) {
+        if (std::isalnum(ch) || ch == '-' || ch == '.' || ch == '_' || ch == '~') {
+            url += static_cast<char>(ch);
+        } else {
+            url += '%';
+            url += hex[ch >> 4];
+            url += hex[ch & 15];
+        }
+    }
+    return url;
+}
+}  // namespace
+
+std::string index_html(const ReportContext& ctx, const std::vector<PagePlan>& pages, bool videos, int vw, int vh,
+                       const std::vector<std::string>& lesson_captions) {
     const ReportSpec& spec = *ctx.spec;
     std::string h;
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -266,6 +287,24 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
         h += "</div>\n";
     }
 
+    if (videos && !spec.lessons.empty()) {
+        // Each lesson with its captions as a track the viewer can switch on (CC) and its chapters.
+        h += "<h2 id=\"lessons\">Lessons</h2>\n<div class=\"grid\">\n";
+        for (std::size_t i = 0; i < spec.lessons.size(); ++i) {
+            const lesson::Lesson& l = spec.lessons[i];
+            const std::string file = lesson_file(l);
+            const std::string track = i < lesson_captions.size() ? data_url("text/vtt", lesson_captions[i]) : "";
+            const std::string stem = file.substr(0, file.size() - 4);
+            h += "<figure>\n<video src=\"" + file + "\" poster=\"" + stem + ".png\" controls playsinline preload=\"metadata\" width=\"" +
+                 std::to_string(vw) + "\" height=\"" + std::to_string(vh) + "\">\n<track kind=\"captions\" srclang=\"en\" label=\"English\" src=\"" +
+                 track + "\" default>\n</video>\n";
+            h += "<figcaption><b>" + html_escape(l.title) + "</b>: " + std::to_string(l.shots.size()) +
+                 " shots, with chapters and captions. <a href=\"" + file + "\">" + file + "</a> &middot; <a href=\"" + stem +
+                 ".vtt\">captions (WebVTT)</a></figcaption>\n</figure>\n";
+        }
+        h += "</div>\n";
+    }
+
     h += "<h2 id=\"pages\">Report pages</h2>\n<div class=\"grid\">\n";
     for (std::size_t i = 0; i < pages.size(); ++i) {
         const PagePlan& p = pages[i];
@@ -312,22 +351,29 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
     var imgs = Array.prototype.slice.call(document.images);
     var vids = Array.prototype.slice.call(document.querySelectorAll('video'));
     var okImgs = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; });
+    var tracks = Array.prototype.slice.call(document.querySelectorAll('track'));
+    var okTracks = tracks.filter(function (t) { return t.readyState === 2 && t.track.cues && t.track.cues.length > 0; });
     var okVids = vids.filter(function (v) { return v.readyState >= 3 && !v.error; });
     var bad = imgs.filter(function (i) { return okImgs.indexOf(i) < 0; }).map(function (i) { return 'image ' + i.getAttribute('src'); })
       .concat(vids.filter(function (v) { return okVids.indexOf(v) < 0; }).map(function (v) {
-        return 'video ' + v.getAttribute('src') + ' readyState=' + v.readyState + (v.error ? ' error=' + v.error.code : ''); }));
+        return 'video ' + v.getAttribute('src') + ' readyState=' + v.readyState + (v.error ? ' error=' + v.error.code : ''); }))
+      .concat(tracks.filter(function (t) { return okTracks.indexOf(t) < 0; }).map(function (t) {
+        return 'track ' + t.getAttribute('src') + ' readyState=' + t.readyState; }));
     var pass = !timedOut && bad.length === 0 && errors.length === 0;
     var out = document.getElementById('selftest-result');
     out.hidden = false;
     out.textContent = 'SELFTEST ' + (pass ? 'PASS' : 'FAIL') + ' images=' + okImgs.length + '/' + imgs.length +
-      ' videos=' + okVids.length + '/' + vids.length + (timedOut ? ' timeout' : '') +
+      ' videos=' + okVids.length + '/' + vids.length + ' tracks=' + okTracks.length + '/' + tracks.length +
+      (timedOut ? ' timeout' : '') +
       (bad.length ? '\n' + bad.join('\n') : '') + (errors.length ? '\n' + errors.join('\n') : '');
   }
   function ready() {
     var imgs = Array.prototype.slice.call(document.images);
     var vids = Array.prototype.slice.call(document.querySelectorAll('video'));
+    var tracks = Array.prototype.slice.call(document.querySelectorAll('track'));
     return imgs.every(function (i) { return i.complete; }) &&
-           vids.every(function (v) { return v.readyState >= 3 || v.error; });
+           vids.every(function (v) { return v.readyState >= 3 || v.error; }) &&
+           tracks.every(function (t) { return t.readyState >= 2; });
   }
   window.addEventListener('load', function () {
     Array.prototype.forEach.call(document.querySelectorAll('video'), function (v) { v.preload = 'auto'; v.load(); });

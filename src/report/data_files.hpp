@@ -21,11 +21,15 @@ nlohmann::ordered_json metrics_json(const ReportContext& ctx, const std::vector<
 std::string csv_file(const Scenario& s);    ///< "data/<name>.csv"
 std::string video_file(const Scenario& s);  ///< "videos/<name>.mp4"
 std::string poster_file(const Scenario& s); ///< "videos/<name>.png", the still shown before playback
+/// A lesson's video, "lessons/<file stem>.mp4"; its captions and poster beside it (.vtt, .png).
+std::string lesson_file(const lesson::Lesson& l);
 
-/// A self-contained index.html (no network, relative links) showing the pages and videos.
-/// With "?selftest" in its URL, a script checks that every image and video loads and writes
-/// the outcome into <pre id="selftest-result">.
+/// A self-contained index.html (no network, relative links) showing the pages, videos and
+/// lessons; `lesson_captions` holds each lesson's WebVTT (inlined as its caption track: a
+/// browser refuses a track file beside a page opened from disk). With "?selftest" in its URL,
+/// a script checks that every image, video and caption track loads and writes the outcome
+/// into <pre id="selftest-result">.
 std::string index_html(const ReportContext& ctx, const std::vector<PagePlan>& pages, bool videos,
-                       int video_width, int video_height);
+                       int video_width, int video_height, const std::vector<std::string>& lesson_captions = {});
 
 }  // namespace stickslip::report

@@ -300,6 +300,10 @@ PageHeader map_page_header(const map::MapSpec& spec) {
     return header;
 }
 
+void draw_map_page_of(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs) {
+    draw_map_page(c, spec, runs, map_page_header(spec));
+}
+
 void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
                    const PageHeader& header) {
     const float u = unit_of(c);

@@ -18,6 +18,9 @@ PageHeader map_page_header(const map::MapSpec& spec);
 void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs,
                    const PageHeader& header);
 
+/// The page as `stickslip map` draws it: draw_map_page with map_page_header.
+void draw_map_page_of(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs);
+
 /// The critical rotary speeds within a speed axis of a string map, in the axis' unit: one
 /// turn per cycle of a natural frequency with the top drive clamped (as `modes` lists them).
 /// Empty for a two-mass plant (its one mode sits far below any drilling speed) or another key.

@@ -39,6 +39,8 @@ struct BuildSummary {
     int videos = 0;
     int video_frames = 0;
     int video_pipelines = 0;     ///< videos rendered at once
+    int lessons = 0;
+    double lesson_seconds = 0.0; ///< s, the lessons' runs, maps and frames
     double seconds = 0.0;        ///< s, the whole build
     double map_seconds = 0.0;    ///< s, the map runs
     double video_seconds = 0.0;  ///< s, from the first video frame to the last video's poster

@@ -254,11 +254,26 @@ void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
     }
 }
 
+void read_lessons(Object& root, const fs::path& base_dir, ReportSpec& spec) {
+    const auto list = root.optional_array("lessons", lim::max_lessons);
+    if (!list) return;
+    for (const Value& v : *list) {
+        const fs::path file = base_dir / v.string();
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) v.fail("no such lesson file " + file.string(), "a lesson file (JSON)");
+        lesson::Lesson l = lesson::load_lesson(file);
+        for (const lesson::Lesson& other : spec.lessons)
+            if (fs::path(other.file).stem() == file.stem())
+                v.fail("a second lesson named '" + file.stem().string() + "'", "lesson files with different names");
+        spec.lessons.push_back(std::move(l));
+    }
+}
+
 ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
     ReportSpec spec;
     spec.file = doc.file();
     Object root = doc.root();
-    root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video", "maps"});
+    root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video", "maps", "lessons"});
     if (root.has("title")) spec.title = one_line(root, "title", lim::max_title_length);
     if (root.has("subtitle")) spec.subtitle = one_line(root, "subtitle", lim::max_subtitle_length);
     read_scenarios(root, base_dir, spec);
@@ -267,6 +282,7 @@ ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
     read_observer(root, spec);
     read_video(root, spec);
     read_maps(root, base_dir, spec);
+    read_lessons(root, base_dir, spec);
     root.finish();
     return spec;
 }

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "lesson/lesson_spec.hpp"
+
 #include "render/video_timing.hpp"
 #include "map/map_spec.hpp"
 #include "sim/scenario.hpp"
@@ -63,11 +65,14 @@ struct ReportSpec {
     ControllerKind observer_controller = ControllerKind::TfSmcPid;
     VideoSettings video;
     std::vector<MapEntry> maps;               ///< in file order; names (file stems) are unique
+    /// Lessons rendered with the videos ("lessons": files), in file order; names (file stems) are unique.
+    std::vector<lesson::Lesson> lessons;
 };
 
 namespace report_limits {
 inline constexpr std::size_t max_scenarios = 16;
 inline constexpr std::size_t max_maps = 16;
+inline constexpr std::size_t max_lessons = 8;
 inline constexpr std::size_t max_title_length = 120;
 inline constexpr std::size_t max_subtitle_length = 200;
 inline constexpr int max_fps = 120;

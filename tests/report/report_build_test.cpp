@@ -85,6 +85,7 @@ TEST(ReportBuild, EveryFileIndexHtmlRefersToExists) {
     for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) refs.insert((*it)[1]);
     EXPECT_GE(refs.size(), 8u + 4u + 4u + 5u);  // pages, videos, posters, data
     for (const std::string& r : refs) {
+        if (r.rfind("data:text/vtt;", 0) == 0) continue;  // a lesson's captions, inlined
         EXPECT_EQ(r.find("://"), std::string::npos) << "no network: " << r;
         EXPECT_NE(r.front(), '/') << "relative links only: " << r;
         EXPECT_TRUE(fs::is_regular_file(out / r)) << r;

@@ -65,7 +65,7 @@ TEST(ReportHtml, WorksFromDisk) {
     if (!fs::exists(kChromium)) GTEST_SKIP() << "no " << kChromium;
     const fs::path out = report_dir();
     const std::string r = selftest("file://" + (out / "index.html").string(), "file");
-    EXPECT_EQ(r.rfind("SELFTEST PASS images=8/8 videos=4/4", 0), 0u) << r;
+    EXPECT_EQ(r.rfind("SELFTEST PASS images=8/8 videos=5/5 tracks=1/1", 0), 0u) << r;
     // A screenshot for people to look at.
     const fs::path dir = fs::path(STICKSLIP_BINARY_DIR) / "report-test" / "html";
     const fs::path shot = fs::path(STICKSLIP_BINARY_DIR) / "report-test" / "index-screenshot.png";
@@ -107,7 +107,7 @@ TEST(ReportHtml, WorksFromAStaticServer) {
     const std::string r = selftest(url, "http");
     ::kill(server, SIGTERM);
     test::wait_exit(server);
-    EXPECT_EQ(r.rfind("SELFTEST PASS images=8/8 videos=4/4", 0), 0u) << r;
+    EXPECT_EQ(r.rfind("SELFTEST PASS images=8/8 videos=5/5 tracks=1/1", 0), 0u) << r;
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ inline fs::path shared_small_report(std::string* build_stderr = nullptr, int* ex
     add(cli_binary());
     // The drawing modules beside it (a renderer change alone must rebuild the report too).
     for (const char* module : {"stickslip-render.so", "stickslip-video.so"}) add(cli_binary().parent_path() / module);
-    for (const auto& e : fs::directory_iterator(fixtures() / "small")) add(e.path());
+    for (const auto& e : fs::recursive_directory_iterator(fixtures() / "small")) add(e.path());
     const fs::path out = base / "small";
     if (read_text(base / "stamp") != stamp || !fs::exists(out / "index.html")) {
         fs::remove(base / "stamp");

@@ -1,0 +1,111 @@
+#include "lesson/lesson_sources.hpp"
+
+#include <filesystem>
+
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_json.hpp"
+#include "map/map_spec.hpp"
+#include "sim/controller_spec.hpp"
+#include "sim/sampled.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// An InputError from a file the lesson names, prefixed with where the lesson names it.
+[[noreturn]] void refuse_in(const Lesson& l, const std::string& path, const std::string& what) {
+    throw InputError(l.file + ": " + path + ": " + what);
+}
+
+/// The scenario's controllers, or those the shot names, in the shot's order.
+std::vector<ControllerSpec> chosen(const Lesson& l, const Shot& shot, const Scenario& scenario) {
+    if (shot.controllers.empty()) return scenario.controllers;
+    std::vector<ControllerSpec> out;
+    std::string names;
+    for (const ControllerSpec& c : scenario.controllers) names += (names.empty() ? "" : ", ") + std::string(controller_name(c.kind));
+    for (std::size_t i = 0; i < shot.controllers.size(); ++i) {
+        const std::string& name = shot.controllers[i];
+        bool found = false;
+        for (const ControllerSpec& c : scenario.controllers)
+            if (name == controller_name(c.kind)) {
+                out.push_back(c);
+                found = true;
+                break;
+            }
+        if (!found)
+            refuse_in(l, shot.path + ".controllers[" + std::to_string(i) + "]",
+                      shot.scenario.filename().string() + " has no controller '" + name + "' (it has: " + names + ")");
+    }
+    return out;
+}
+
+}  // namespace
+
+LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
+    shots_.views.assign(lesson.shots.size(), nullptr);
+    shots_.pages.assign(lesson.shots.size(), nullptr);
+    for (std::size_t i = 0; i < lesson.shots.size(); ++i) {
+        Shot& shot = lesson.shots[i];
+        if (shot.kind == Shot::Kind::Page && shot.chapter.empty()) shot.chapter = "Map: " + shot.map.stem().string();
+        if (shot.kind != Shot::Kind::Clip) continue;
+        auto key = std::make_pair(shot.scenario.lexically_normal().string(), shot.controllers);
+        auto& clip = clips_[key];
+        if (!clip) {
+            clip = std::make_unique<Clip>();
+            if (!fs::exists(shot.scenario)) refuse_in(lesson, shot.path + ".scenario", key.first + ": no such scenario file");
+            try {
+                clip->scenario = load_scenario(shot.scenario);
+            } catch (const InputError& e) {
+                refuse_in(lesson, shot.path + ".scenario", e.what());
+            }
+            const std::vector<ControllerSpec> specs = chosen(lesson, shot, clip->scenario);
+            if (specs.size() > std::size_t(render::kMaxQuadRuns))
+                refuse_in(lesson, shot.path + ".controllers",
+                          "a clip shows at most " + std::to_string(render::kMaxQuadRuns) + " controllers, the scenario has " +
+                              std::to_string(specs.size()) + ": name some");
+            // One trace sample per step: every frame time is on the sample grid.
+            SimulateOptions so;
+            so.output_rate_hz = clip->scenario.steps_per_second;
+            run::Options ro = options;
+            if (!runs_concurrently(specs)) ro.threads = 1;
+            clip->runs = run::map_jobs<RunResult>(specs.size(), [&](std::size_t k) { return simulate(clip->scenario, specs[k], so); }, ro);
+            clip->view.scenario = &clip->scenario;
+            clip->view.layout = specs.size() == 1   ? render::Layout::Single
+                                : specs.size() == 2 ? render::Layout::Compare
+                                                    : render::Layout::Quad;
+            for (const RunResult& r : clip->runs) clip->view.runs.push_back(&r);
+        }
+        shots_.views[i] = &clip->view;
+    }
+}
+
+void LessonSources::draw_pages(const Lesson& lesson, int width, int height, const MapPageFn& draw,
+                               const run::Options& options) {
+    for (std::size_t i = 0; i < lesson.shots.size(); ++i) {
+        const Shot& shot = lesson.shots[i];
+        const fs::path& file = shot.kind == Shot::Kind::Page ? shot.map : shot.picture_map;
+        if (shot.kind == Shot::Kind::Clip || file.empty()) continue;
+        const std::string path = shot.path + (shot.kind == Shot::Kind::Page ? ".map" : ".picture_map");
+        const std::string key = file.lexically_normal().string();
+        auto it = pages_.find(key);
+        if (it == pages_.end()) {
+            if (!fs::exists(file)) refuse_in(lesson, path, key + ": no such map file");
+            map::MapSpec spec;
+            try {
+                spec = map::load_map(file);
+            } catch (const InputError& e) {
+                refuse_in(lesson, path, e.what());
+            }
+            const auto runs = map::run_map(spec, 0, spec.run_count(), options);
+            render::Canvas canvas{float(width), float(height)};
+            canvas.set_record_text(false);
+            draw(canvas, spec, runs);
+            it = pages_.emplace(key, canvas.list()).first;
+        }
+        shots_.pages[i] = &it->second;
+    }
+}
+
+}  // namespace stickslip::lesson

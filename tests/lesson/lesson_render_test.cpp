@@ -1,0 +1,160 @@
+// Lesson frames (goldens of a card, a caption, a callout and the compare view) and the
+// `stickslip lesson` command: chapters, caption track, WebVTT, frame count, same bytes, bad input.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "../render/golden_util.hpp"
+#include "../report/report_test_util.hpp"
+#include "lesson/lesson_sources.hpp"
+#include "lesson/lesson_spec.hpp"
+#include "lesson/lesson_video.hpp"
+#include "lesson/timeline.hpp"
+#include "render/frame_renderer.hpp"
+#include "report/page_map.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kLesson = test::fixtures() / "small" / "lesson" / "lesson.json";
+
+struct Prepared {
+    Lesson lesson = load_lesson(kLesson);
+    LessonSources sources{lesson, {}};
+    LessonPlan plan = plan_lesson(lesson, sources.shots().views, 10);
+    Prepared(int w, int h) { sources.draw_pages(lesson, w, h, report::draw_map_page_of, {}); }
+};
+
+render::Image frame_at(const Prepared& p, render::FrameRenderer& r, std::size_t shot, std::size_t j) {
+    EXPECT_LT(j, p.plan.shots[shot].frames()) << "frame " << j << " is not in shot " << shot;
+    return lesson_frame(p.lesson, p.plan, p.sources.shots(), r, p.plan.shots[shot].first_frame + j);
+}
+
+TEST(LessonGolden, Frames) {
+    const Prepared p(640, 360);
+    render::FrameRenderer r(640, 360);
+    test::expect_golden("lesson_card", frame_at(p, r, 0, 10));      // the card with its caption
+    test::expect_golden("lesson_caption", frame_at(p, r, 1, 6));    // a clip under a caption, the bit called out
+    test::expect_golden("lesson_callout", frame_at(p, r, 2, 15));   // the compare view, a plot line called out
+    test::expect_golden("lesson_page", frame_at(p, r, 3, 19));      // the map page zoomed in
+}
+
+TEST(LessonGolden, CrossFadeBlendsTheShotBefore) {
+    const Prepared p(320, 180);
+    render::FrameRenderer r(320, 180);
+    ASSERT_GT(p.plan.fade_frames, 0);
+    const render::Image last = frame_at(p, r, 0, p.plan.shots[0].frames() - 1);
+    const render::Image after = frame_at(p, r, 1, std::size_t(p.plan.fade_frames));  // past the fade
+    const render::Image mid = frame_at(p, r, 1, 0);
+    // The first frame of a shot lies between the shot before's last frame and its own.
+    std::size_t between = 0, differ = 0;
+    for (std::size_t i = 0; i < mid.rgb.size(); ++i) {
+        const int lo = std::min(last.rgb[i], after.rgb[i]), hi = std::max(last.rgb[i], after.rgb[i]);
+        if (hi - lo > 40) {
+            ++differ;
+            if (mid.rgb[i] > lo + 5 && mid.rgb[i] < hi - 5) ++between;
+        }
+    }
+    ASSERT_GT(differ, 1000u);
+    EXPECT_GT(between, differ * 9 / 10);
+}
+
+struct Probe {
+    std::string json;
+    int exit_code;
+};
+
+Probe ffprobe(const fs::path& file, const std::string& what) {
+    const fs::path out = file.parent_path() / "probe.json";
+    const int rc = std::system(("ffprobe -v error " + what + " -of json '" + file.string() + "' > '" + out.string() + "'").c_str());
+    return {test::read_text(out), rc};
+}
+
+TEST(LessonCommand, ChaptersCaptionsAndPoster) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("lesson-cli");
+    const fs::path mp4 = dir / "t.mp4";
+    const auto r = test::run_cli({"lesson", kLesson.string(), "--out", mp4.string(), "--size", "320x180", "--fps", "10", "--preset", "ultrafast"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(dir / "t.vtt"));
+    ASSERT_TRUE(fs::exists(dir / "t.png"));
+    // The plan this run followed, to compare with what ffprobe sees.
+    const Prepared p(320, 180);
+    const Probe chapters = ffprobe(mp4, "-show_chapters");
+    ASSERT_EQ(chapters.exit_code, 0);
+    const std::regex title("\"title\": \"([^\"]*)\"");
+    std::vector<std::string> titles;
+    for (auto it = std::sregex_iterator(chapters.json.begin(), chapters.json.end(), title); it != std::sregex_iterator(); ++it)
+        titles.push_back((*it)[1]);
+    ASSERT_EQ(titles.size(), p.plan.chapters.size()) << chapters.json;
+    for (std::size_t i = 0; i < titles.size(); ++i) EXPECT_EQ(titles[i], p.plan.chapters[i].text);
+    EXPECT_EQ(titles[0], "A short lesson");
+    EXPECT_EQ(titles[1], "Open loop");
+    const std::regex start("\"start_time\": \"([0-9.]+)\"");
+    std::vector<double> starts;
+    for (auto it = std::sregex_iterator(chapters.json.begin(), chapters.json.end(), start); it != std::sregex_iterator(); ++it)
+        starts.push_back(std::stod((*it)[1]));
+    ASSERT_EQ(starts.size(), p.plan.chapters.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) EXPECT_NEAR(starts[i], p.plan.chapters[i].start_s, 1e-3);
+
+    const Probe streams = ffprobe(mp4, "-show_streams -count_frames");
+    EXPECT_NE(streams.json.find("\"codec_name\": \"mov_text\""), std::string::npos) << streams.json;
+    EXPECT_NE(streams.json.find("\"nb_read_frames\": \"" + std::to_string(p.plan.frame_count) + "\""), std::string::npos)
+        << "expected " << p.plan.frame_count << " frames: " << streams.json;
+
+    // The WebVTT parses: a header, then cues with increasing times inside the video.
+    const std::string vtt = test::read_text(dir / "t.vtt");
+    ASSERT_EQ(vtt.rfind("WEBVTT\n", 0), 0u);
+    const std::regex cue(R"((\d\d):(\d\d):(\d\d)\.(\d\d\d) --> (\d\d):(\d\d):(\d\d)\.(\d\d\d)\n(.+)\n)");
+    const auto secs = [](const std::smatch& m, int k) {
+        return std::stoi(m[k]) * 3600.0 + std::stoi(m[k + 1]) * 60.0 + std::stoi(m[k + 2]) + std::stoi(m[k + 3]) / 1000.0;
+    };
+    double last_end = 0;
+    std::size_t cues = 0;
+    for (auto it = std::sregex_iterator(vtt.begin(), vtt.end(), cue); it != std::sregex_iterator(); ++it, ++cues) {
+        const std::smatch& m = *it;
+        EXPECT_GE(secs(m, 1), last_end);
+        EXPECT_GT(secs(m, 5), secs(m, 1));
+        EXPECT_LE(secs(m, 5), p.plan.duration_s() + 1e-3);
+        last_end = secs(m, 5);
+    }
+    EXPECT_EQ(cues, p.plan.cues.size());
+    EXPECT_GE(cues, 4u);
+
+    // Same bytes on every run.
+    const fs::path again = dir / "again.mp4";
+    ASSERT_EQ(test::run_cli({"lesson", kLesson.string(), "--out", again.string(), "--size", "320x180", "--fps", "10", "--preset", "ultrafast"}).exit_code, 0);
+    EXPECT_EQ(test::read_text(mp4), test::read_text(again));
+    EXPECT_EQ(test::read_text(dir / "t.vtt"), test::read_text(dir / "again.vtt"));
+    EXPECT_EQ(test::read_text(dir / "t.png"), test::read_text(dir / "again.png"));
+}
+
+TEST(LessonCommand, BadInputExitsTwoAndWritesNothing) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("lesson-bad");
+    const fs::path lesson = dir / "bad.json";
+    const auto refused = [&](const std::string& text, const std::string& part) {
+        test::write_text(lesson, text);
+        const auto r = test::run_cli({"lesson", lesson.string(), "--out", (dir / "out.mp4").string()});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find("stickslip: error: " + lesson.string() + ": " + part), std::string::npos) << r.err;
+        std::size_t files = 0;
+        for (const auto& e : fs::directory_iterator(dir)) files += e.path() != lesson;
+        EXPECT_EQ(files, 0u) << "something was written for: " << text;
+    };
+    const std::string scenario = (test::fixtures() / "small" / "open-loop.json").string();
+    refused(R"({"title": "t", "shots": [{"kind": "cart"}]})", "$.shots[0].kind: unknown shot kind 'cart'; did you mean 'card'?");
+    refused(R"({"title": "t", "shots": [{"kind": "clip", "scenario": ")" + scenario + R"(", "to": 30}]})", "$.shots[0].to:");
+    refused(R"({"title": "t", "shots": [{"kind": "clip", "scenario": ")" + scenario + R"(", "controllers": ["pid"]}]})",
+            "$.shots[0].controllers[0]: open-loop.json has no controller 'pid'");
+    refused(R"({"title": "t", "shots": [{"kind": "clip", "scenario": "missing.json"}]})", "$.shots[0].scenario:");
+    refused(R"({"title": "t", "shots": [{"kind": "page", "map": "missing.json", "duration_s": 2}]})", "$.shots[0].map:");
+    const auto r = test::run_cli({"lesson", kLesson.string(), "--out", (dir / "out.webm").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("expected a file name ending in .mp4"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace stickslip::lesson

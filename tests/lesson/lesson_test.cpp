@@ -1,0 +1,246 @@
+// Lesson files, event anchors and the frame plan: no GL.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "io/input_error.hpp"
+#include "io/scenario_json.hpp"
+#include "lesson/events.hpp"
+#include "lesson/lesson_draw.hpp"
+#include "lesson/lesson_spec.hpp"
+#include "lesson/lesson_video.hpp"
+#include "lesson/timeline.hpp"
+#include "sim/controller_spec.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
+
+/// A scenario's runs at the step rate, as `lesson` makes them, and their view.
+struct Clip {
+    Scenario scenario;
+    std::vector<RunResult> runs;
+    render::View view;
+    explicit Clip(const std::string& file, std::vector<std::string> names = {}, double pid_kp_factor = 1.0) {
+        scenario = load_scenario(kScenarios / file);
+        SimulateOptions o;
+        o.output_rate_hz = scenario.steps_per_second;
+        for (ControllerSpec c : scenario.controllers) {
+            if (!names.empty() && std::find(names.begin(), names.end(), controller_name(c.kind)) == names.end()) continue;
+            if (c.has_gain("K_p")) c.set_gain("K_p", c.gain("K_p") * pid_kp_factor);
+            runs.push_back(simulate(scenario, c, o));
+        }
+        view.scenario = &scenario;
+        view.layout = runs.size() == 1 ? render::Layout::Single : render::Layout::Compare;
+        for (const RunResult& r : runs) view.runs.push_back(&r);
+    }
+};
+
+Lesson parse(const std::string& shots) {
+    return parse_lesson("{\"title\": \"t\", \"shots\": [" + shots + "]}", kScenarios / "lesson.json");
+}
+
+/// The message of the InputError that planning (or parsing) `shots` throws, or "".
+std::string refusal(const std::string& shots, const Clip* clip = nullptr) {
+    try {
+        const Lesson l = parse(shots);
+        std::vector<const render::View*> views(l.shots.size(), clip ? &clip->view : nullptr);
+        plan_lesson(l, views, 25);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(LessonEvents, SyntheticTraceGivesItsKnownTimes) {
+    Trace t;
+    t.rate_hz = 100;
+    for (int i = 0; i < 600; ++i) {
+        t.t_s.push_back(i / 100.0);
+        const bool stuck = i < 100 || (i >= 300 && i < 350);  // slips at 1.0 and 3.5 s, sticks at 3.0 s
+        t.stuck.push_back(stuck);
+        t.omega_ref.push_back(5.0);
+        t.omega_b.push_back(stuck ? 0.0 : (i == 200 ? 9.0 : 4.0 + (i > 400 ? 1.5 : 0.0)));
+    }
+    Scenario s;
+    EXPECT_EQ(event_times(Event::Slip, s, t), (std::vector<double>{1.0, 3.5}));
+    EXPECT_EQ(event_times(Event::Stick, s, t), (std::vector<double>{3.0}));
+    EXPECT_EQ(event_times(Event::PeakBitSpeed, s, t), (std::vector<double>{2.0}));
+    EXPECT_EQ(event_times(Event::ReachRef, s, t), (std::vector<double>{2.0}));  // 9 >= 5 first at sample 200
+    EXPECT_TRUE(event_times(Event::TagBottom, s, t).empty());
+    Anchor a;
+    a.event = Event::Slip;
+    a.n = 2;
+    a.offset_s = -0.25;
+    EXPECT_DOUBLE_EQ(*resolve(a, s, t), 3.25);
+    a.n = 3;
+    EXPECT_FALSE(resolve(a, s, t));
+}
+
+TEST(LessonEvents, OpenLoopAnchorsAreTheRunsStickTransitions) {
+    const Clip clip("open-loop.json");
+    const Trace& t = clip.runs[0].trace;
+    std::vector<double> slips;
+    for (std::size_t i = 1; i < t.size(); ++i)
+        if (t.stuck[i - 1] && !t.stuck[i]) slips.push_back(t.t_s[i]);
+    ASSERT_GE(slips.size(), 3u);
+    const Lesson l = parse(R"({"kind": "clip", "scenario": "open-loop.json",
+        "captions": [{"from": {"event": "slip", "n": 2}, "to": {"event": "slip", "n": 3, "offset_s": -0.5}, "text": "x"}]})");
+    const LessonPlan p = plan_lesson(l, {&clip.view}, 25);
+    ASSERT_EQ(p.cues.size(), 1u);
+    // The cue starts on the first frame at or after the second slip (frames every 1/25 s).
+    EXPECT_NEAR(p.cues[0].start_s, slips[1], 1.0 / 25 + 1e-9);
+    EXPECT_NEAR(p.cues[0].end_s, slips[2] - 0.5, 1.0 / 25 + 1e-9);
+    // A tag-bottom anchor on a drilling scenario: its schedule's first rise.
+    const Clip drilling("drilling-nominal.json", {"pid"});
+    Anchor tag;
+    tag.event = Event::TagBottom;
+    EXPECT_DOUBLE_EQ(*resolve(tag, drilling.scenario, drilling.runs[0].trace),
+                     drilling.scenario.W_ob_schedule.first_rise_from_zero());
+}
+
+TEST(LessonPlan, FramesFollowTheShotsSlowMotionAndFreezes) {
+    const Clip clip("open-loop.json");
+    const Lesson l = parse(R"({"kind": "card", "title": "a", "duration_s": 3},
+        {"kind": "clip", "scenario": "open-loop.json", "from": 0, "to": 10,
+         "slow": [{"from": 2, "to": 4, "speed": 0.5}],
+         "freezes": [{"at": 5, "duration_s": 2, "caption": "held"}]})");
+    const LessonPlan p = plan_lesson(l, {nullptr, &clip.view}, 25);
+    ASSERT_EQ(p.shots.size(), 2u);
+    EXPECT_EQ(p.shots[0].frames(), 75u);
+    // 2 s at 1x (50 frames), 2 s at 0.5x (100), 6 s at 1x (150) and the last frame, and 2 s held (50).
+    const PlannedShot& c = p.shots[1];
+    EXPECT_NEAR(double(c.frames()), 351.0, 1.0);
+    std::size_t frozen = 0;
+    for (std::size_t j = 0; j < c.frames(); ++j)
+        if (c.frozen[j]) {
+            ++frozen;
+            EXPECT_DOUBLE_EQ(c.times[j], 5.0);
+        }
+    EXPECT_EQ(frozen, 50u);
+    EXPECT_EQ(p.frame_count, p.shots[0].frames() + c.frames());
+    EXPECT_DOUBLE_EQ(p.duration_s(), double(p.frame_count) / 25);
+    // Chapters tile the video; the freeze caption is a cue of exactly the freeze.
+    ASSERT_EQ(p.chapters.size(), 2u);
+    EXPECT_EQ(p.chapters[0].start_s, 0.0);
+    EXPECT_EQ(p.chapters[0].end_s, p.chapters[1].start_s);
+    EXPECT_DOUBLE_EQ(p.chapters[1].end_s, p.duration_s());
+    ASSERT_EQ(p.cues.size(), 1u);
+    EXPECT_NEAR(p.cues[0].end_s - p.cues[0].start_s, 2.0, 1e-9);
+    EXPECT_EQ(p.locate(74), std::make_pair(std::size_t{0}, std::size_t{74}));
+    EXPECT_EQ(p.locate(75), std::make_pair(std::size_t{1}, std::size_t{0}));
+}
+
+TEST(LessonPlan, CuesAreOrderedAndInsideTheVideo) {
+    const Clip clip("open-loop.json");
+    const Lesson l = parse(R"({"kind": "card", "title": "a", "duration_s": 2, "captions": [{"from": 0, "to": 1, "text": "one"}, {"from": 1.2, "to": 2, "text": "two"}]},
+        {"kind": "clip", "scenario": "open-loop.json", "to": 20,
+         "captions": [{"from": 0, "to": {"event": "slip", "n": 1}, "text": "three"}, {"from": {"event": "stick", "n": 1}, "to": 20, "text": "four"}]})");
+    const LessonPlan p = plan_lesson(l, {nullptr, &clip.view}, 25);
+    ASSERT_EQ(p.cues.size(), 4u);
+    for (std::size_t i = 0; i < p.cues.size(); ++i) {
+        EXPECT_LT(p.cues[i].start_s, p.cues[i].end_s);
+        EXPECT_LE(p.cues[i].end_s, p.duration_s() + 1e-9);
+        if (i) {
+            EXPECT_LE(p.cues[i - 1].end_s, p.cues[i].start_s);
+        }
+    }
+    const std::string vtt = webvtt(p);
+    EXPECT_EQ(vtt.rfind("WEBVTT\n", 0), 0u);
+    EXPECT_NE(vtt.find("00:00:00.000 --> 00:00:01.040\none"), std::string::npos) << vtt;
+}
+
+TEST(LessonPlan, AGainChangeNeedsNoEditOfTheLesson) {
+    // The same lesson, anchored to events, on the run before and after a gain change: its
+    // caption and its freeze move with the physics.
+    const std::string shots = R"({"kind": "clip", "scenario": "low-speed.json", "controllers": ["pid"], "to": 40,
+        "captions": [{"from": {"event": "reach_ref"}, "to": {"event": "reach_ref", "offset_s": 3}, "text": "reached"}],
+        "freezes": [{"at": {"event": "peak_bit_speed"}, "duration_s": 1}]})";
+    const Clip before("low-speed.json", {"pid"}), after("low-speed.json", {"pid"}, 0.3);
+    const Lesson l = parse(shots);
+    double peaks[2];
+    int i = 0;
+    for (const Clip* c : {&before, &after}) {
+        const LessonPlan p = plan_lesson(l, {&c->view}, 25);
+        const PlannedShot& s = p.shots[0];
+        Anchor reach, peak;
+        reach.event = Event::ReachRef;
+        peak.event = Event::PeakBitSpeed;
+        // The caption's first frame shows the event; the frozen frames hold the peak.
+        std::size_t first = 0;
+        while (s.caption[first] < 0) ++first;
+        EXPECT_NEAR(s.times[first], *resolve(reach, c->scenario, c->runs[0].trace), 1.0 / 25 + 1e-9);
+        peaks[i] = *resolve(peak, c->scenario, c->runs[0].trace);
+        for (std::size_t j = 0; j < s.frames(); ++j)
+            if (s.frozen[j]) {
+                EXPECT_DOUBLE_EQ(s.times[j], peaks[i]);
+            }
+        ++i;
+    }
+    EXPECT_GT(std::abs(peaks[0] - peaks[1]), 0.1) << "the gain change should move the peak";
+}
+
+TEST(LessonFile, BadInputNamesTheFileAndThePath) {
+    const Clip open("open-loop.json"), string("string-open-loop.json");
+    const auto has = [](const std::string& msg, const std::string& part) {
+        EXPECT_NE(msg.find(part), std::string::npos) << "'" << part << "' not in: " << msg;
+    };
+    std::string m = refusal(R"({"kind": "clipp"})");
+    has(m, "lesson.json: $.shots[0].kind: unknown shot kind 'clipp'; did you mean 'clip'?");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 2, "captoins": []})");
+    has(m, "$.shots[0].captoins: unknown key 'captoins'; did you mean 'captions'?");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "to": 100})", &open);
+    has(m, "$.shots[0].to: the window ends at 100 s");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "slow": [{"from": 1, "to": 3, "speed": 0.5}, {"from": 2, "to": 4, "speed": 0.5}]})", &open);
+    has(m, "$.shots[0].slow[1]: the slow-motion span overlaps $.shots[0].slow[0]");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 3, "captions": [{"from": 0, "to": 10, "text": "x"}]})");
+    has(m, "$.shots[0].captions[0]: the caption 0 s to 10 s runs outside the shot (0 s to 3 s)");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "captions": [{"from": 0, "to": 5, "text": "x"}, {"from": 4, "to": 6, "text": "y"}]})", &open);
+    has(m, "$.shots[0].captions[1]: the caption overlaps $.shots[0].captions[0]");
+    m = refusal(R"({"kind": "clip", "scenario": "string-open-loop.json", "callouts": [{"from": 1, "to": 2, "part": "pipe", "element": 30, "label": "x"}]})", &string);
+    has(m, "$.shots[0].callouts[0].element: the string has 20 elements");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "callouts": [{"from": 1, "to": 2, "part": "pipe", "element": 3, "label": "x"}]})", &open);
+    has(m, "$.shots[0].callouts[0].element: the view shows the two-mass plant");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "callouts": [{"from": 1, "to": 2, "part": "bitt", "label": "x"}]})", &open);
+    has(m, "unknown part 'bitt'; did you mean 'bit'?");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "freezes": [{"at": {"event": "stick", "n": 50}, "duration_s": 1}]})", &open);
+    has(m, "$.shots[0].freezes[0].at: the anchor 'stick 50' does not occur in the open-loop run");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "freezes": [{"at": {"event": "reach_ref"}, "duration_s": 1}]})", &open);
+    has(m, "the anchor 'reach_ref' does not occur");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "freezes": [{"at": {"event": "stik"}, "duration_s": 1}]})", &open);
+    has(m, "unknown event 'stik'; did you mean 'stick'?");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "captions": [{"from": {"event": "slip", "controller": "pid"}, "to": 5, "text": "x"}]})", &open);
+    has(m, "$.shots[0].captions[0].from: the clip does not show controller 'pid'");
+    m = refusal(R"({"kind": "page", "map": "m.json", "duration_s": 3, "zoom": {"center": [0.5, 0.5], "scale": 2, "to_s": 5}})");
+    has(m, "$.shots[0].zoom.to_s");
+    EXPECT_EQ(refusal(R"({"kind": "clip", "scenario": "open-loop.json"})", &open), "");
+}
+
+TEST(LessonLook, TextIsReadableOnAPhone) {
+    for (const Ink& ink : lesson_inks())
+        EXPECT_GE(contrast_ratio(ink.text, ink.background), kMinContrast) << ink.use;
+    EXPECT_NEAR(contrast_ratio(render::Color::hex(0x000000), render::Color::hex(0xFFFFFF)), 21.0, 1e-9);
+    // Every text a lesson draws at 1280 x 720: a card, a caption, a freeze mark, callouts.
+    const Clip clip("low-speed.json", {"pid", "tf-smc-pid"});
+    render::Canvas c(1280, 720);
+    const Lesson l = parse(R"({"kind": "card", "title": "A title", "lines": ["one line", "another line"], "duration_s": 2})");
+    draw_card(c, l, l.shots[0], nullptr);
+    draw_caption(c, "A caption long enough to be wrapped onto a second line of the lower third, as captions often are");
+    draw_freeze_mark(c);
+    const render::FramePlan plan = render::plan_frame(c, clip.view);
+    const std::vector<PlannedCallout> callouts = {{0, 60, Part::Bit, 0, 0, "bit"}, {0, 60, Part::BitSpeed, 0, 1, "bit speed"}};
+    draw_callouts(c, clip.view, plan, callouts, 3000, 10.0);
+    ASSERT_GE(c.list().texts.size(), 8u);
+    for (const auto& t : c.list().texts) {
+        // The box from ascent to descent of a font at kMinTextPx is ~1.16 times that.
+        EXPECT_GE(t.bounds.h, kMinTextPx * 1.1f) << t.text;
+        EXPECT_TRUE(c.bounds().contains(t.bounds)) << t.text;
+    }
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
