@@ -71,18 +71,21 @@ double ease(double p) {
     return p * p * (3.0 - 2.0 * p);
 }
 
-/// Where a callout points, px.
-Vec2 part_point(const View& view, const FramePlan& plan, const PlannedCallout& k, std::size_t sample, double t) {
+/// Where a callout points, px: a rig part where the scene draws it (the rig turns about its
+/// axis, the parts stay put); a plot line at the callout's start (the point of the event it
+/// marks), which stays on the line as the plot runs on.
+Vec2 part_point(const View& view, const FramePlan& plan, const PlannedCallout& k) {
     const TileLayout& tile = plan.layout.tiles[k.tile];
     const Trace& trace = view.runs[k.tile]->trace;
-    const std::size_t i = std::min(sample, trace.size() - 1);
+    const auto last = static_cast<long>(trace.size()) - 1;
+    const auto start = static_cast<std::size_t>(std::clamp(std::lround(k.from_s * trace.rate_hz), 0L, last));
     const auto on_rig = [&](std::array<float, 3> p) {
         const auto camera = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
         return project_to_viewport(camera, tile.scene, p[0], p[1], p[2]);
     };
-    const auto on_plot = [&](const Plot& plot, double value) {
+    const auto on_plot = [&](const Plot& plot, const std::vector<double>& values) {
         const Rect& a = plot.area();
-        return Vec2{plot.to_px_x(t), std::clamp(plot.to_px_y(value), a.y, a.bottom())};
+        return Vec2{plot.to_px_x(trace.t_s[start]), std::clamp(plot.to_px_y(values[start]), a.y, a.bottom())};
     };
     switch (k.part) {
         case Part::Bit: return on_rig({rig_points::bit[0], rig_points::bit[1], rig_points::bit[2]});
@@ -96,10 +99,10 @@ Vec2 part_point(const View& view, const FramePlan& plan, const PlannedCallout& k
             }
             return on_rig(pipe_point(along));
         }
-        case Part::BitSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_b[i]);
-        case Part::TopDriveSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_r[i]);
-        case Part::TopDriveTorque: return on_plot(plan.torque_plots[k.tile], trace.T_m[i]);
-        case Part::BitTorque: return on_plot(plan.torque_plots[k.tile], trace.T_f[i]);
+        case Part::BitSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_b);
+        case Part::TopDriveSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_r);
+        case Part::TopDriveTorque: return on_plot(plan.torque_plots[k.tile], trace.T_m);
+        case Part::BitTorque: return on_plot(plan.torque_plots[k.tile], trace.T_f);
     }
     return {};
 }
@@ -203,12 +206,12 @@ void draw_freeze_mark(Canvas& c) {
 }
 
 void draw_callouts(Canvas& c, const View& view, const FramePlan& plan, const std::vector<PlannedCallout>& callouts,
-                   std::size_t sample, double t) {
+                   double t) {
     const float u = unit(c);
     const TextStyle s = style(22 * u, ink(4), FontFace::Bold);
     for (const PlannedCallout& k : callouts) {
         if (t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
-        const Vec2 at = part_point(view, plan, k, sample, t);
+        const Vec2 at = part_point(view, plan, k);
         const float w = std::round(c.text_width(k.label, s) + 24 * u), h = std::round(36 * u);
         // Rig parts: the label right of the rig. Plot lines: inside the plot, on the side of
         // the head with more room (left once the run is past the middle; below a high value).

@@ -40,9 +40,10 @@ void draw_caption(render::Canvas& c, std::string_view text, bool top = false);
 void draw_freeze_mark(render::Canvas& c);
 
 /// The callouts active at simulated time `t_s`, pointing at their parts in the view's frame
-/// at trace sample `sample` (`plan` is the view's frame plan at this canvas's size).
+/// (`plan` is the view's frame plan at this canvas's size): a rig part where it is drawn, a
+/// plot line at the callout's start.
 void draw_callouts(render::Canvas& c, const render::View& view, const render::FramePlan& plan,
-                   const std::vector<PlannedCallout>& callouts, std::size_t sample, double t_s);
+                   const std::vector<PlannedCallout>& callouts, double t_s);
 
 /// `page` (recorded on a canvas of this canvas's size) filling the canvas, zoomed as the
 /// shot's zoom has it at `t_s` s from the shot's start.

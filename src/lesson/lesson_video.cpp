@@ -66,7 +66,7 @@ private:
                 const Trace& trace = view.runs.front()->trace;
                 const auto last = static_cast<long>(trace.size()) - 1;
                 const int sample = static_cast<int>(std::clamp(std::lround(p.times[j] * trace.rate_hz), 0L, last));
-                draw_callouts(canvas_, view, *frame_plan_, p.callouts, std::size_t(sample), p.times[j]);
+                draw_callouts(canvas_, view, *frame_plan_, p.callouts, p.times[j]);
                 if (p.frozen[j]) draw_freeze_mark(canvas_);
                 // A single string view's lower third is the depth-time plot: its captions go on top.
                 const bool top = view.layout == render::Layout::Single && !frame_plan_->depth_plots.empty();
@@ -110,8 +110,18 @@ fs::path with_extension(fs::path p, const char* ext) { return p.replace_extensio
 std::string webvtt(const LessonPlan& plan) {
     std::string out = "WEBVTT\n";
     int n = 0;
-    for (const auto& cue : plan.cues)
-        out += "\n" + std::to_string(++n) + "\n" + vtt_time(cue.start_s) + " --> " + vtt_time(cue.end_s) + "\n" + cue.text + "\n";
+    for (const auto& cue : plan.cues) {
+        // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on the long sum.
+        out += '\n';
+        out += std::to_string(++n);
+        out += '\n';
+        out += vtt_time(cue.start_s);
+        out += " --> ";
+        out += vtt_time(cue.end_s);
+        out += '\n';
+        out += cue.text;
+        out += '\n';
+    }
     return out;
 }
 

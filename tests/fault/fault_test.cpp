@@ -22,6 +22,7 @@ constexpr auto kStopWithin = std::chrono::milliseconds(1000);
 
 const std::string kNominal = (kSource / "scenarios" / "nominal.json").string();
 const std::string kSmallReport = (kSource / "tests" / "report" / "fixtures" / "small" / "report.json").string();
+const std::string kLesson = (kSource / "reports" / "lessons" / "what-is-stick-slip.json").string();
 
 /// One command writing one output (relative to the working folder).
 struct Command {
@@ -148,6 +149,7 @@ std::vector<LongRun> long_runs(const fs::path& root) {
         {"frame", {"frame", kNominal, "--time", "30", "--size", "1920x1080", "--out", "f.png"}, after(300)},
         {"video", {"video", kNominal, "--size", "640x360", "--preset", "ultrafast", "--out", "v.mp4"}, partial},
         {"report", {"report", kSmallReport, "--out", "rep"}, partial},
+        {"lesson", {"lesson", kLesson, "--size", "640x360", "--preset", "ultrafast", "--out", "l.mp4"}, partial},
         {"tune", {"tune", kNominal, "--controller", "pid", "--budget", "5000", "--out", "g.json"}, after(300)},
     };
 }

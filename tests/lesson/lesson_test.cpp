@@ -233,7 +233,7 @@ TEST(LessonLook, TextIsReadableOnAPhone) {
     draw_freeze_mark(c);
     const render::FramePlan plan = render::plan_frame(c, clip.view);
     const std::vector<PlannedCallout> callouts = {{0, 60, Part::Bit, 0, 0, "bit"}, {0, 60, Part::BitSpeed, 0, 1, "bit speed"}};
-    draw_callouts(c, clip.view, plan, callouts, 3000, 10.0);
+    draw_callouts(c, clip.view, plan, callouts, 10.0);
     ASSERT_GE(c.list().texts.size(), 8u);
     for (const auto& t : c.list().texts) {
         // The box from ascent to descent of a font at kMinTextPx is ~1.16 times that.
