@@ -99,7 +99,7 @@ if(STICKSLIP_RENDER)
   if(TARGET test_check)
     add_dependencies(test_check stickslip)  # runs the built binary
   endif()
-  # Dogfood: the shipped scenarios against the committed baselines (README: regenerate with --update).
+  # Dogfood: the shipped scenarios against the committed baselines (docs/check.md: regenerate with --update).
   add_test(NAME CheckShippedScenarios
            COMMAND stickslip check ${PROJECT_SOURCE_DIR}/tests/check/paper.json
                    --baseline ${PROJECT_SOURCE_DIR}/tests/check/baseline
@@ -124,6 +124,12 @@ if(STICKSLIP_PYTHON)
            ${STICKSLIP_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(python_pytest python_pip_install python_notebook PROPERTIES
                        ENVIRONMENT "${python_env}" LABELS python TIMEOUT 900)
+endif()
+
+# Every relative link and anchor in README.md and docs/ resolves (Python 3, no modules).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py ${PROJECT_SOURCE_DIR})
 endif()
 
 # The fuzz targets' seeds and regression inputs, replayed through their invariant checks

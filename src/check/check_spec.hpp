@@ -3,7 +3,7 @@
 // files and, per scenario, the frames and report pages to hold as golden images and the
 // tolerances of the metrics to hold. Validated like scenarios and report files: the first
 // problem is an InputError (exit code 2) naming the file and JSON path; nothing is run or
-// written before the whole file was read. Format: README, "Use it in your CI".
+// written before the whole file was read. Format: docs/check.md.
 #include <filesystem>
 #include <map>
 #include <optional>

@@ -93,7 +93,7 @@ MetricComparison compare_metrics(const nlohmann::ordered_json& actual, const nlo
                 std::snprintf(buf, sizeof buf, "%+.3g %%", (n - o) / std::abs(o) * 100.0);
                 detail = buf;
             }
-            // The default tolerance is in the README; a set one is worth repeating.
+            // The default tolerance is in docs/check.md; a set one is worth repeating.
             const MetricTolerance d{};
             if (t.abs != d.abs || t.rel != d.rel) detail += (detail.empty() ? "" : ", ") + tolerance_text(t);
             result.changes.push_back({name, ot, nt, detail});

@@ -95,11 +95,23 @@ run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t
     return o;
 }
 
+/// Page text for a terminal: "ω_{ref}" (a subscript on the page) as "ω_ref".
+std::string terminal_text(std::string s) {
+    for (std::size_t at = s.find("_{"); at != std::string::npos; at = s.find("_{", at)) {
+        const std::size_t end = s.find('}', at);
+        if (end == std::string::npos) break;
+        s.erase(end, 1);
+        s.erase(at + 1, 1);
+    }
+    return s;
+}
+
 void print_envelopes(const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs) {
-    std::printf("%s (%zu cells x %zu controllers)\n", spec.title.c_str(), spec.cell_count(), spec.controllers.size());
+    std::printf("%s (%zu cells x %zu controllers)\n", terminal_text(spec.title).c_str(), spec.cell_count(),
+                spec.controllers.size());
     for (std::size_t c = 0; c < spec.controllers.size(); ++c)
         std::printf("  %-11s %s\n", controller_name(spec.controllers[c].kind),
-                    render_module().envelope_summary(spec, map::envelope(spec, runs, c)).c_str());
+                    terminal_text(render_module().envelope_summary(spec, map::envelope(spec, runs, c))).c_str());
 }
 
 /// map.png, map.json and map.csv in DIR (each written atomically).

@@ -1,5 +1,5 @@
 // stickslip: drill-string stick-slip simulator, renderer and controller comparison.
-// Exit codes (README "Commands"): 0 success, 1 runtime failure, 2 bad input (any
+// Exit codes (docs/commands.md): 0 success, 1 runtime failure, 2 bad input (any
 // stickslip::InputError, from whichever module), 128 + signal when interrupted by SIGINT
 // (130), SIGTERM (143) or SIGHUP (129). Commands throw; only this file maps to exit codes.
 #include <CLI/CLI.hpp>
@@ -39,7 +39,11 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        // CLI11's own refusals ("--controller excludes --quad") in the tool's words: one line,
+        // prefixed as every bad input is, and where to read more.
+        std::string command;
+        for (const CLI::App* sub : app.get_subcommands()) command = " " + sub->get_name();
+        std::fprintf(stderr, "stickslip: error: %s (see 'stickslip%s --help')\n", e.what(), command.c_str());
         return stickslip::cli::kExitBadInput;
     }
     try {

@@ -1,7 +1,7 @@
 #pragma once
 // SIGINT, SIGTERM and SIGHUP for every command: the program stops within a second, leaves
 // no temporary file behind and exits with 128 + the signal (SIGHUP 129, SIGINT 130,
-// SIGTERM 143; README "Commands").
+// SIGTERM 143; docs/commands.md).
 //
 // Two ways to stop:
 // - By default a signal ends the program at once: the handler removes the temporary files

@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files: JSON -> validated Scenario (format and ranges: README "Scenario files").
+// Scenario files: JSON -> validated Scenario (format and ranges: docs/scenario-files.md).
 #include <filesystem>
 #include <string_view>
 

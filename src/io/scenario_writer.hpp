@@ -8,7 +8,7 @@
 
 namespace stickslip {
 
-/// A scenario file's JSON (the README's scenario format), every key explicit. Gains named
+/// A scenario file's JSON (the format of docs/scenario-files.md), every key explicit. Gains named
 /// by a gain-set file stay a reference to it (relative to the scenario file, as written),
 /// and plugin paths stay as written; `self_contained` writes the gains out instead and plugin
 /// paths absolute, so that the JSON loads from anywhere (Python's Scenario.to_dict).

@@ -1,7 +1,7 @@
 #pragma once
 // A training lesson as data: a list of shots (cards, clips of scenario runs, report map pages)
 // with captions, slow motion, freezes and callouts, whose times may be events of the run
-// rather than clock times. load_lesson reads and checks a lesson file (docs: README "Lessons").
+// rather than clock times. load_lesson reads and checks a lesson file (format: docs/lessons.md).
 #include <filesystem>
 #include <optional>
 #include <string>

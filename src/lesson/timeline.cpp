@@ -13,6 +13,9 @@ namespace {
 
 using json::format_number;
 
+/// The longest shot, s of video (a card or page's duration_s has the same bound).
+constexpr double kMaxShotVideoS = 600.0;
+
 std::string seconds(double t) { return format_number(std::round(t * 1000.0) / 1000.0) + " s"; }
 
 /// What one clip's anchors resolve against: its runs, by controller name.
@@ -162,6 +165,10 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     std::size_t next_hold = 0;
     const double step_eps = 1e-9;
     const auto emit = [&](double t, bool frozen, int caption) {
+        if (out.times.size() >= std::size_t(kMaxShotVideoS * plan.fps))
+            json::fail_at(lesson.file, shot.path,
+                          "the clip would last more than " + format_number(kMaxShotVideoS) + " s of video at its speeds",
+                          "a shorter window, or a higher speed");
         out.times.push_back(t);
         out.frozen.push_back(frozen);
         out.caption.push_back(caption);

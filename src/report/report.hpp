@@ -1,5 +1,5 @@
 #pragma once
-// The controller comparison report (README "Controller comparison report"): a report file
+// The controller comparison report (docs/report.md): a report file
 // in, a folder out:
 //     DIR/index.html, DIR/pages/NN-<slug>.png, DIR/videos/<scenario>.mp4,
 //     DIR/data/metrics.json, DIR/data/<scenario>.csv

@@ -1,5 +1,5 @@
 #pragma once
-// Report files: JSON -> validated ReportSpec (format: README "Report files"). A report names
+// Report files: JSON -> validated ReportSpec (format: docs/report.md, "Report files"). A report names
 // the scenario files to run, the controllers to compare, the pages to draw and the video
 // settings.
 // Validated like scenarios: the first problem is an InputError (exit code 2) with the file and

@@ -3,7 +3,7 @@
 // program needs to know about it -- gains schema, memory layout, law, name, colour, tune ranges
 // and cover-page text. The loader, writer, tuner, maps and report read these entries; none of
 // them names a kind. To add a controller: write src/sim/controllers/<name>.cpp with a function
-// returning its entry, and list it in src/sim/controller_registry.cpp (README: adding a controller).
+// returning its entry, and list it in src/sim/controller_registry.cpp (docs/developer.md, "Adding a controller").
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -46,7 +46,7 @@ struct GainSpec {
     int cover_line = 0;          ///< cover page: gains with the same line print together
     /// Set (with no default_value): not written out, the gain is derived from the scenario.
     DerivedGain derive = {};
-    std::string derived_as = {};  ///< how, for messages and the README, e.g. "100 zeta"
+    std::string derived_as = {};  ///< how, for messages and the docs, e.g. "100 zeta"
 };
 
 /// A named choice among strings in the kind's block (e.g. tf-smc's "form").

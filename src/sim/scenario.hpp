@@ -52,7 +52,7 @@ struct Scenario {
     std::vector<ControllerSpec> controllers;  ///< in file order
     std::string gain_set;            ///< the gain-set file "controllers" named, as written; "" for inline gains
     std::optional<double> torque_limit_Nm;    ///< |T_m| clamp, N m
-    int steps_per_second = 300;      ///< integrator step is 1/steps_per_second s (see README: step choice)
+    int steps_per_second = 300;      ///< integrator step is 1/steps_per_second s (docs/integrator.md: the choice of step)
     double output_rate_hz = 100.0;   ///< trace sample rate; a whole divisor of steps_per_second
     double metrics_window_s = 20.0;  ///< metrics window at the end of the run, s
 };

@@ -1,5 +1,5 @@
 # Gain search: one gain set per controller for a set of closed-loop scenarios, by a
-# deterministic, equal-budget search on a drilling-performance objective (README "Controller gains and the paper's claims").
+# deterministic, equal-budget search on a drilling-performance objective (docs/results.md).
 file(GLOB tune_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_tune STATIC ${tune_sources})
 target_include_directories(stickslip_tune PUBLIC ${PROJECT_SOURCE_DIR}/src)

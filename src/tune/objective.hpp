@@ -1,7 +1,7 @@
 #pragma once
 // The gain-search objective: one number for "how well does this gain set drill" over a set
 // of closed-loop scenarios. The same objective scores every controller; it knows nothing
-// of the paper's claims. Weights and their reasons: README "Objective".
+// of the paper's claims. Weights and their reasons: docs/results.md, "Objective".
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark). Run them from the build tree; figures go in the README.
+# Benchmarks (Google Benchmark). Run them from the build tree; figures go in docs/ (report.md, developer.md).
 add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE stickslip_io benchmark::benchmark_main)
 target_compile_definitions(bench_simulate PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

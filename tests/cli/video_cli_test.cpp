@@ -83,7 +83,7 @@ TEST_F(VideoCli, StillIsDeterministic) {
     EXPECT_EQ(std::string((std::istreambuf_iterator<char>(a)), {}), std::string((std::istreambuf_iterator<char>(b)), {}));
 }
 
-// What README says of --threads: 0 is 2 on every machine; another thread count gives other
+// What docs/commands.md says of --threads: 0 is 2 on every machine; another thread count gives other
 // bytes (x264 slices each frame per thread) and nearly the same pictures.
 TEST_F(VideoCli, ThreadsChangeTheBytesNotThePictures) {
     const std::string common = "video " + scenario + " --quad --size 320x180 --preset ultrafast --threads ";

@@ -1,4 +1,4 @@
-// The README's exit-code table, command by command: 0 done, 1 runtime failure, 2 bad input
+// The exit-code table of docs/commands.md, command by command: 0 done, 1 runtime failure, 2 bad input
 // (from whichever module: loader, flag, encoder settings, frame size, simulation options),
 // 128 + signal interrupted (fault_test.cpp). Bad input is one mechanism: every module throws
 // stickslip::InputError (or a subclass) and only main() maps it to 2.

@@ -2,8 +2,8 @@
 // tune --out): a file-size limit hit mid-write, an unwritable or missing output folder,
 // SIGINT/SIGTERM/SIGHUP mid-run, SIGKILL mid-run followed by a second run, and an encoder
 // whose output fails at each stage. In every case: the documented exit code, one line
-// naming what failed, nothing under the final name and no temporary left (README
-// "Commands" and "Reliability").
+// naming what failed, nothing under the final name and no temporary left (docs/commands.md
+// and docs/developer.md, "Reliability").
 #include <gtest/gtest.h>
 
 #include <cstring>

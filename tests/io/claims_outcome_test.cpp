@@ -1,6 +1,6 @@
 // The paper's claims on the shipped scenarios with the shipped (joint) gains, under both
-// TF-SMC forms: the outcomes the README reports. A change in the physics, the controllers or
-// the gains that moves any check shows up here; update the README fragment with this test.
+// TF-SMC forms: the outcomes docs/results.md reports. A change in the physics, the controllers or
+// the gains that moves any check shows up here; update docs/results.md with this test.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -217,6 +217,8 @@ TEST(LessonFile, BadInputNamesTheFileAndThePath) {
     has(m, "$.shots[0].captions[0].from: the clip does not show controller 'pid'");
     m = refusal(R"({"kind": "page", "map": "m.json", "duration_s": 3, "zoom": {"center": [0.5, 0.5], "scale": 2, "to_s": 5}})");
     has(m, "$.shots[0].zoom.to_s");
+    m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "speed": 0.001})", &open);
+    has(m, "$.shots[0]: the clip would last more than 600 s of video");
     EXPECT_EQ(refusal(R"({"kind": "clip", "scenario": "open-loop.json"})", &open), "");
 }
 
