@@ -69,6 +69,11 @@ if(STICKSLIP_RENDER)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
   set_tests_properties(cli_lazy_loading PROPERTIES TIMEOUT 300)
 endif()
+# The man pages made from the --help texts (src/cli/make_man_pages.sh).
+if(STICKSLIP_MAN_DIR)
+  add_test(NAME man_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_pages_test.sh $<TARGET_FILE:stickslip>
+           ${STICKSLIP_MAN_DIR})
+endif()
 stickslip_test_dir(map stickslip_map)
 if(TARGET test_map)
   add_dependencies(test_map stickslip)  # the CLI tests run the built binary

@@ -5,14 +5,14 @@
 
 #include "io/json_reader.hpp"
 #include "io/results.hpp"
+#include "sim/metric_columns.hpp"
 
 namespace stickslip::check {
 
 const std::vector<std::string>& metric_names() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n;
-        const nlohmann::ordered_json all = metrics_to_json(Metrics{});
-        for (const auto& item : all.items()) n.push_back(item.key());
+        for (const MetricColumn& c : kMetricColumns) n.emplace_back(c.name);
         return n;
     }();
     return names;

@@ -22,6 +22,21 @@ target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threa
 target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run stickslip_map)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
 install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Man pages from the --help texts (`man stickslip`, `man stickslip-COMMAND` after `cmake
+# --install`): one source for both, so they cannot disagree. help2man is in .ci/deps.
+find_program(HELP2MAN_EXECUTABLE help2man)
+if(HELP2MAN_EXECUTABLE)
+  set(STICKSLIP_MAN_DIR ${PROJECT_BINARY_DIR}/man CACHE INTERNAL "")
+  add_custom_command(OUTPUT ${STICKSLIP_MAN_DIR}/stickslip.1
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_man_pages.sh $<TARGET_FILE:stickslip> ${STICKSLIP_MAN_DIR}
+    DEPENDS stickslip ${CMAKE_CURRENT_SOURCE_DIR}/make_man_pages.sh
+    COMMENT "Man pages from the --help texts" VERBATIM)
+  add_custom_target(stickslip_man ALL DEPENDS ${STICKSLIP_MAN_DIR}/stickslip.1)
+  install(DIRECTORY ${STICKSLIP_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+else()
+  message(STATUS "help2man not found: no man pages (Debian package help2man)")
+endif()
 if(NOT STICKSLIP_RENDER)
   return()
 endif()

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "sim/controller_registry.hpp"
+#include "sim/metric_columns.hpp"
 #include "sim/metrics.hpp"
 
 namespace stickslip {
@@ -21,6 +22,28 @@ std::string cell(double v, const char* format) {
     std::snprintf(b, sizeof b, format, v);
     return b;
 }
+
+/// The table's columns: a metric of kMetricColumns, its header, the unit row, width, format.
+struct Shown {
+    const char* metric;
+    const char* header;
+    const char* unit;
+    int width;
+    const char* format;
+    double scale = 1.0;  ///< shown value = value x scale
+};
+constexpr Shown kShown[] = {
+    {"ssi", "SSI", "-", 8, "%.4f"},
+    {"p2p_rad_s", "p2p", "rad/s", 9, "%.3f"},
+    {"overshoot_pct", "overshoot", "%", 10, "%.1f"},
+    {"settling_time_s", "settling", "s", 10, "%.2f"},
+    {"stick_fraction", "stick", "%", 7, "%.1f", 100.0},
+    {"stick_events", "sticks", "count", 6, "%.0f"},
+    {"torque_max_Nm", "T_m max", "N m", 10, "%.0f"},
+    {"torque_rms_Nm", "T_m rms", "N m", 10, "%.0f"},
+    {"itae", "ITAE", "rad s", 9, "%.1f"},
+    {"observer_rmse_rad_s", "obs RMSE", "rad/s", 9, "%.4f"},
+};
 }  // namespace
 
 std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>& runs) {
@@ -37,24 +60,23 @@ std::string metrics_table(const Scenario& scenario, const std::vector<RunResult>
     out += line;
     int width = 11;  // the controller column fits the longest name (a user's may be long)
     for (const RunResult& r : runs) width = std::max(width, static_cast<int>(std::strlen(controller_name(r.controller))));
-    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s  %s\n", width, "controller",
-                  "SSI", "p2p", "overshoot", "settling", "stick", "sticks", "T_m max", "T_m rms", "ITAE",
-                  "obs RMSE", "verdict");
-    out += line;
-    std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6s %10s %10s %9s %9s\n", width, "", "-", "rad/s", "%",
-                  "s", "%", "count", "N m", "N m", "rad s", "rad/s");
-    out += line;
+    const auto row = [&](const char* first, const auto& text, const char* last) {
+        std::snprintf(line, sizeof line, "%-*s", width, first);
+        out += line;
+        for (const Shown& c : kShown) {
+            std::snprintf(line, sizeof line, " %*s", c.width, text(c).c_str());
+            out += line;
+        }
+        out += last;
+    };
+    row("controller", [](const Shown& c) { return std::string(c.header); }, "  verdict\n");
+    row("", [](const Shown& c) { return std::string(c.unit); }, "\n");
     for (const RunResult& r : runs) {
         const Metrics& m = r.metrics;
-        std::snprintf(line, sizeof line, "%-*s %8s %9s %10s %10s %7s %6d %10s %10s %9s %9s  %s\n", width,
-                      controller_name(r.controller), cell(m.ssi, "%.4f").c_str(), cell(m.p2p_rad_s, "%.3f").c_str(),
-                      cell(m.overshoot_pct, "%.1f").c_str(),
-                      m.settling_time_s ? cell(*m.settling_time_s, "%.2f").c_str() : "never",
-                      cell(100.0 * m.stick_fraction, "%.1f").c_str(), m.stick_events,
-                      cell(m.torque_max_Nm, "%.0f").c_str(), cell(m.torque_rms_Nm, "%.0f").c_str(),
-                      cell(m.itae, "%.1f").c_str(), cell(m.observer_rmse_rad_s, "%.4f").c_str(),
-                      vibration_word(vibration_of(m)));
-        out += line;
+        row(controller_name(r.controller), [&](const Shown& c) {
+            const std::optional<double> v = find_metric(c.metric)->get(m);
+            return v ? cell(*v * c.scale, c.format) : std::string("never");  // a time never reached
+        }, (std::string("  ") + vibration_word(vibration_of(m)) + "\n").c_str());
     }
     return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/controller_registry.hpp"
+#include "sim/metric_columns.hpp"
 #include "sim/sampled.hpp"
 
 namespace stickslip {
@@ -17,22 +18,14 @@ ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v
 
 ordered_json metrics_to_json(const Metrics& m) {
     ordered_json j;
-    j["ssi"] = number_or_null(m.ssi);
-    j["p2p_rad_s"] = number_or_null(m.p2p_rad_s);
-    j["overshoot_pct"] = number_or_null(m.overshoot_pct);
-    j["settling_time_s"] = m.settling_time_s ? number_or_null(*m.settling_time_s) : ordered_json(nullptr);
-    j["stick_fraction"] = number_or_null(m.stick_fraction);
-    j["stick_events"] = m.stick_events;
-    j["torque_max_Nm"] = number_or_null(m.torque_max_Nm);
-    j["torque_rms_Nm"] = number_or_null(m.torque_rms_Nm);
-    j["itae"] = number_or_null(m.itae);
-    j["observer_rmse_rad_s"] = number_or_null(m.observer_rmse_rad_s);
-    j["suppressed"] = m.suppressed;
-    j["reference_rad_s"] = number_or_null(m.reference_rad_s);
-    j["oscillation_p2p_rad_s"] =
-        m.oscillation_p2p_rad_s ? number_or_null(*m.oscillation_p2p_rad_s) : ordered_json(nullptr);
-    j["utr"] = number_or_null(m.utr);
-    j["torque_limited_s"] = number_or_null(m.torque_limited_s);
+    for (const MetricColumn& c : kMetricColumns) {
+        const std::optional<double> v = c.get(m);
+        switch (c.kind) {
+            case MetricKind::Real: j[c.name] = v ? number_or_null(*v) : ordered_json(nullptr); break;
+            case MetricKind::Count: j[c.name] = static_cast<int>(v.value_or(0)); break;
+            case MetricKind::Flag: j[c.name] = v.value_or(0) != 0; break;
+        }
+    }
     return j;
 }
 

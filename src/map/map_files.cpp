@@ -1,5 +1,7 @@
 #include "map/map_files.hpp"
 
+#include "sim/metric_columns.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,33 +33,19 @@ std::optional<double> optional_of(const ordered_json& j) {
     return j.get<double>();
 }
 
-// The CSV's metric columns, declared once: name and how to read it off a run.
-struct Column {
-    const char* name;
-    std::string (*text)(const RunOutcome&);
-};
 std::string num(double v) { return std::isfinite(v) ? format_exact(v) : ""; }
 std::string opt(const std::optional<double>& v) { return v ? num(*v) : ""; }
-#define METRIC(field) [](const RunOutcome& r) { return r.metrics ? num(r.metrics->field) : std::string(); }
-const Column kColumns[] = {
-    {"ssi", METRIC(ssi)},
-    {"utr", METRIC(utr)},
-    {"suppressed", [](const RunOutcome& r) { return std::string(r.suppressed() ? "true" : "false"); }},
-    {"p2p_rad_s", METRIC(p2p_rad_s)},
-    {"oscillation_p2p_rad_s",
-     [](const RunOutcome& r) { return r.metrics ? opt(r.metrics->oscillation_p2p_rad_s) : std::string(); }},
-    {"overshoot_pct", METRIC(overshoot_pct)},
-    {"settling_time_s", [](const RunOutcome& r) { return r.metrics ? opt(r.metrics->settling_time_s) : std::string(); }},
-    {"stick_fraction", METRIC(stick_fraction)},
-    {"stick_events", [](const RunOutcome& r) { return r.metrics ? std::to_string(r.metrics->stick_events) : std::string(); }},
-    {"torque_max_Nm", METRIC(torque_max_Nm)},
-    {"torque_rms_Nm", METRIC(torque_rms_Nm)},
-    {"itae", METRIC(itae)},
-    {"observer_rmse_rad_s", METRIC(observer_rmse_rad_s)},
-    {"torque_limited_s", METRIC(torque_limited_s)},
-    {"diverged_at_s", [](const RunOutcome& r) { return opt(r.diverged_at_s); }},
-};
-#undef METRIC
+/// A metric's CSV text: empty when the run has none (it diverged) or the value does not exist.
+std::string metric_text(const RunOutcome& r, const MetricColumn& c) {
+    if (!r.metrics) return c.kind == MetricKind::Flag ? "false" : "";
+    const std::optional<double> v = c.get(*r.metrics);
+    switch (c.kind) {
+        case MetricKind::Real: return opt(v);
+        case MetricKind::Count: return std::to_string(static_cast<int>(v.value_or(0)));
+        case MetricKind::Flag: return v.value_or(0) != 0 ? "true" : "false";
+    }
+    return "";
+}
 
 ordered_json reach_json(const AxisReach& r) {
     ordered_json j;
@@ -96,21 +84,14 @@ RunOutcome outcome_from_json(const ordered_json& j) {
         return r;
     }
     Metrics m;
-    m.ssi = number_of(j.at("ssi"));
-    m.p2p_rad_s = number_of(j.at("p2p_rad_s"));
-    m.overshoot_pct = number_of(j.at("overshoot_pct"));
-    m.settling_time_s = optional_of(j.at("settling_time_s"));
-    m.stick_fraction = number_of(j.at("stick_fraction"));
-    m.stick_events = j.at("stick_events").get<int>();
-    m.torque_max_Nm = number_of(j.at("torque_max_Nm"));
-    m.torque_rms_Nm = number_of(j.at("torque_rms_Nm"));
-    m.itae = number_of(j.at("itae"));
-    m.observer_rmse_rad_s = number_of(j.at("observer_rmse_rad_s"));
-    m.suppressed = j.at("suppressed").get<bool>();
-    m.reference_rad_s = number_of(j.at("reference_rad_s"));
-    m.oscillation_p2p_rad_s = optional_of(j.at("oscillation_p2p_rad_s"));
-    m.utr = number_of(j.at("utr"));
-    m.torque_limited_s = number_of(j.at("torque_limited_s"));
+    for (const MetricColumn& c : kMetricColumns) {
+        const ordered_json& v = j.at(c.name);
+        switch (c.kind) {
+            case MetricKind::Real: c.set(m, optional_of(v)); break;
+            case MetricKind::Count: c.set(m, v.get<int>()); break;
+            case MetricKind::Flag: c.set(m, v.get<bool>() ? 1.0 : 0.0); break;
+        }
+    }
     r.metrics = m;
     return r;
 }
@@ -186,16 +167,17 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
 std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
     std::string out = "controller";
     for (const Axis& a : spec.axes) out += "," + a.key;
-    for (const Column& col : kColumns) out += std::string(",") + col.name;
-    out += "\n";
+    // The metrics (kMetricColumns), then when the run diverged.
+    for (const MetricColumn& m : kMetricColumns) out += std::string(",") + m.name;
+    out += ",diverged_at_s\n";
     const std::size_t n_c = spec.controllers.size();
     for (std::size_t c = 0; c < n_c; ++c)
         for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
             out += controller_name(spec.controllers[c].kind);
             for (const double v : spec.cell_values(cell)) out.append(",").append(format_exact(v));
             const RunOutcome& r = runs[cell * n_c + c];
-            for (const Column& col : kColumns) out.append(",").append(col.text(r));
-            out += "\n";
+            for (const MetricColumn& m : kMetricColumns) out.append(",").append(metric_text(r, m));
+            out.append(",").append(opt(r.diverged_at_s)).append("\n");
         }
     return out;
 }

@@ -187,42 +187,40 @@ std::string scenario_summary(const Scenario& s, bool with_window) {
     return out;
 }
 
-const std::vector<MetricColumn>& metric_columns() {
-    static const std::vector<MetricColumn> cols = {
-        {"SSI", "\xE2\x80\x93", 4, 1, true},
-        {"Peak-to-peak", "rad/s", 3, 1, true},
-        {"Overshoot", "%", 1, 1, true},
-        {"Settling time", "s", 2, 1, true},
-        {"Stick fraction", "\xE2\x80\x93", 3, 1, true},
-        {"Stick events", "\xE2\x80\x93", 0, 1, true},
-        {"Peak |T_m|", "kN m", 2, 1000, true},
-        {"RMS T_m", "kN m", 2, 1000, true},
-        {"ITAE", "rad s", 1, 1, true},
-        {"Observer RMSE", "rad/s", 3, 1, true},
+const std::vector<ShownMetric>& metric_columns() {
+    const auto m = [](const char* name) {
+        const MetricColumn* c = find_metric(name);
+        if (!c) throw std::logic_error(std::string("no metric ") + name);
+        return c;
+    };
+    static const std::vector<ShownMetric> cols = {
+        {m("ssi"), "SSI", "\xE2\x80\x93", 4, 1, true},
+        {m("p2p_rad_s"), "Peak-to-peak", "rad/s", 3, 1, true},
+        {m("overshoot_pct"), "Overshoot", "%", 1, 1, true},
+        {m("settling_time_s"), "Settling time", "s", 2, 1, true},
+        {m("stick_fraction"), "Stick fraction", "\xE2\x80\x93", 3, 1, true},
+        {m("stick_events"), "Stick events", "\xE2\x80\x93", 0, 1, true},
+        {m("torque_max_Nm"), "Peak |T_m|", "kN m", 2, 1000, true},
+        {m("torque_rms_Nm"), "RMS T_m", "kN m", 2, 1000, true},
+        {m("itae"), "ITAE", "rad s", 1, 1, true},
+        {m("observer_rmse_rad_s"), "Observer RMSE", "rad/s", 3, 1, true},
     };
     return cols;
 }
 
 double metric_value(const Metrics& m, std::size_t j) {
-    switch (j) {
-        case 0: return m.ssi;
-        case 1: return m.p2p_rad_s;
-        case 2: return m.overshoot_pct;
-        case 3: return m.settling_time_s ? *m.settling_time_s : std::numeric_limits<double>::infinity();
-        case 4: return m.stick_fraction;
-        case 5: return m.stick_events;
-        case 6: return m.torque_max_Nm;
-        case 7: return m.torque_rms_Nm;
-        case 8: return m.itae;
-        case 9: return m.observer_rmse_rad_s;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
+    const MetricColumn& c = *metric_columns()[j].metric;
+    const std::optional<double> v = c.get(m);
+    if (v) return *v;
+    // The only metric without a value is a time never reached: it ranks last.
+    return std::string_view(c.name) == "settling_time_s" ? std::numeric_limits<double>::infinity()
+                                                         : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string metric_text(const Metrics& m, std::size_t j) {
-    const MetricColumn& col = metric_columns()[j];
+    const ShownMetric& col = metric_columns()[j];
+    if (!col.metric->get(m)) return std::string_view(col.metric->name) == "settling_time_s" ? "never" : "\xE2\x80\x94";
     const double v = metric_value(m, j);
-    if (j == 3 && !m.settling_time_s) return "never";
     if (!std::isfinite(v)) return "\xE2\x80\x94";
     return fixed(v / col.scale, col.decimals);
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/metric_columns.hpp"
 #include "render/plot.hpp"
 #include "report/page_kit.hpp"
 #include "report/pages.hpp"
@@ -58,14 +59,16 @@ void draw_literal_or_symbols(Canvas& c, Vec2 at, const std::string& text, TextSt
 std::string scenario_summary(const Scenario& s, bool with_window = true);
 
 /// The common number formats of the metric columns.
-struct MetricColumn {
+/// A metric as the scenario pages' table shows it (the metric itself: kMetricColumns).
+struct ShownMetric {
+    const stickslip::MetricColumn* metric;
     std::string header, unit;
     int decimals;
     double scale;  ///< shown value = value / scale
     bool lower_is_better;
 };
-const std::vector<MetricColumn>& metric_columns();
-/// Value of column j for a run (NaN when absent; settling "never" is +inf).
+const std::vector<ShownMetric>& metric_columns();
+/// Value of column j for a run (NaN when absent; a time never reached, settling "never", is +inf).
 double metric_value(const Metrics& m, std::size_t column);
 /// Text of column j for a run.
 std::string metric_text(const Metrics& m, std::size_t column);

@@ -6,9 +6,11 @@
 add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp
             ${PROJECT_SOURCE_DIR}/src/map/map_run.cpp)  # map_run: find_axis, for the report loader
 target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io stickslip_run)
-# The report loader without the renderer and encoder: only their size and settings checks.
+# The report loader without the renderer and encoder: only their size and settings checks
+# (and the lesson loader, for a report's "lessons").
 add_library(stickslip_fuzz_report_spec STATIC
   ${PROJECT_SOURCE_DIR}/src/report/report_spec.cpp
+  ${PROJECT_SOURCE_DIR}/src/lesson/lesson_spec.cpp
   ${PROJECT_SOURCE_DIR}/src/render/frame_size.cpp
   ${PROJECT_SOURCE_DIR}/src/video/encoder_settings.cpp)
 target_link_libraries(stickslip_fuzz_report_spec PUBLIC stickslip_fuzz_map_spec stickslip_io)  # reports name maps

@@ -67,7 +67,7 @@ inline pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
 inline int wait_exit(pid_t pid) {
     int status = 0;
     ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);  // a death by signal, not a handled exit
 }
 
 /// A fresh folder per test under the build tree, with the fixture files copied in (so a test

@@ -72,7 +72,7 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const fs::path& out
 inline int wait_exit(pid_t pid) {
     int status = 0;
     ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);  // a death by signal, not a handled exit
 }
 
 /// Runs the CLI to the end.

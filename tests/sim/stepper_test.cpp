@@ -12,6 +12,7 @@
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/stepper.hpp"
+#include "sim/string_dynamics.hpp"
 #include "test_scenarios.hpp"
 
 namespace stickslip {
@@ -150,19 +151,22 @@ std::uint64_t trace_hash(const Trace& t) {
             for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
         }
     };
-    for (const auto* v : {&t.t_s, &t.omega_r, &t.omega_b, &t.twist, &t.phi_r, &t.phi_b, &t.T_m, &t.T_f,
-                          &t.omega_b_hat, &t.T_f_hat, &t.omega_ref})
-        mix(*v);
+    // Every column the result files have (kTraceColumns, T_t too), the stick flags and a
+    // string run's per-node samples.
+    for (const TraceColumn& c : kTraceColumns) mix(t.*c.values);
+    for (unsigned char stuck : t.stuck) h = (h ^ stuck) * 1099511628211ull;
+    for (const auto* v : {&t.string.node_speed, &t.string.element_twist, &t.string.element_torque}) mix(*v);
     return h;
 }
 
 TEST(Determinism, TraceHashIsPinned) {
     // Pinned bit for bit: a change here means the numbers changed. If that was intended,
-    // update the value (and say why in the commit).
+    // update the value (and say why in the commit). Re-pinned when the hash took in T_t, the
+    // stick flags and the string samples (the runs did not change).
     const RunResult open = simulate(testing::open_loop_scenario(), ControllerSpec{});
     const RunResult closed = simulate(testing::closed_loop_scenario(5.5), testing::example_controller(ControllerKind::TfSmcPid));
-    EXPECT_EQ(trace_hash(open.trace), 0x1b85e62662a63e9bull) << std::hex << trace_hash(open.trace);
-    EXPECT_EQ(trace_hash(closed.trace), 0x520bde1ec061afb2ull) << std::hex << trace_hash(closed.trace);
+    EXPECT_EQ(trace_hash(open.trace), 0xfbcea8d3ab7e1295ull) << std::hex << trace_hash(open.trace);
+    EXPECT_EQ(trace_hash(closed.trace), 0x027d90f5c0191b8aull) << std::hex << trace_hash(closed.trace);
 }
 
 TEST(Determinism, IndustrialTraceHashesArePinned) {
@@ -171,7 +175,7 @@ TEST(Determinism, IndustrialTraceHashesArePinned) {
     Scenario s = testing::with_string(testing::closed_loop_scenario(9.32, 500), testing::five_inch(1991.5, 20));
     s.duration_s = 10.0;
     const std::pair<const char*, std::uint64_t> pinned[] = {
-        {"stiff-pi", 0xbba12565af157038ull}, {"soft-torque", 0xe6e00c29d0f145e3ull}, {"z-torque", 0x23a2a4d5fa48d22full}};
+        {"stiff-pi", 0xc8cc54d8e87b0ad9ull}, {"soft-torque", 0xa0b31fcfbd49b129ull}, {"z-torque", 0x6c03f5b8ca33bfd8ull}};
     for (const auto& [name, hash] : pinned) {
         // Gains to 6 digits: f_c comes from an eigenvalue solve, whose last bit may differ by build.
         ControllerSpec spec = testing::textbook_controller(*controller_from_name(name), s);
@@ -182,6 +186,28 @@ TEST(Determinism, IndustrialTraceHashesArePinned) {
         }
         const RunResult r = simulate(s, spec);
         EXPECT_EQ(trace_hash(r.trace), hash) << name << " 0x" << std::hex << trace_hash(r.trace);
+    }
+}
+
+// Two string rigs stepped in turn on one thread stay bit-identical: no state is shared
+// between runs (the chain's scratch torques, the controller, the bit's schedules).
+TEST(Determinism, LockstepStringRunsAreBitIdentical) {
+    Scenario s = testing::with_string(testing::closed_loop_scenario(5.5, 500), testing::five_inch(1991.5, 20));
+    s.duration_s = 20.0;
+    for (auto kind : {ControllerKind::Pid, ControllerKind::TfSmcPid}) {
+        const ObserverDesign design = design_observer(s.plant, s.observer);
+        const Controller ca(testing::example_controller(kind), s), cb(testing::example_controller(kind), s);
+        const StringDynamics da(s, ca, design.gains), db(s, cb, design.gains);
+        StringStepper a(da), b(db);
+        StringDynamics::State xa = da.initial_state(s.initial), xb = db.initial_state(s.initial);
+        BitMode ma = a.initial_mode(0.0, xa), mb = b.initial_mode(0.0, xb);
+        for (long k = 0; k < long(s.duration_s * s.steps_per_second); ++k) {
+            const double t = double(k) / s.steps_per_second;
+            a.step(t, 1.0 / s.steps_per_second, xa, ma);
+            b.step(t, 1.0 / s.steps_per_second, xb, mb);
+            ASSERT_EQ(std::memcmp(xa.data(), xb.data(), xa.size() * sizeof(double)), 0) << "diverged at step " << k;
+            ASSERT_EQ(ma.stuck, mb.stuck);
+        }
     }
 }
 
