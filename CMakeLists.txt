@@ -37,6 +37,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(src/base)
 add_subdirectory(src/run)
 
 if(STICKSLIP_FUZZ)
@@ -69,7 +70,7 @@ endif()
 add_subdirectory(src/cli)
 if(STICKSLIP_PYTHON)
   # The libraries the extension holds are position-independent code (a shared object).
-  foreach(lib stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper stickslip_tune)
+  foreach(lib stickslip_base stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper stickslip_tune)
     set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
   endforeach()
   add_subdirectory(src/python)

@@ -14,7 +14,7 @@
 #include <system_error>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/temporary_folder.hpp"
 
 namespace stickslip::check {

@@ -11,7 +11,7 @@
 #include "check/baseline.hpp"
 #include "check/image_item.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/results.hpp"
 #include "render/frame.hpp"

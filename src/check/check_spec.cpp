@@ -4,7 +4,7 @@
 #include <regex>
 #include <system_error>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 
@@ -32,7 +32,7 @@ std::string pick(const Value& v, const std::vector<std::string>& allowed, std::s
     const std::string s = v.string(64);
     if (std::find(allowed.begin(), allowed.end(), s) != allowed.end()) return s;
     std::string msg = "unknown " + std::string(what) + " " + quoted(s);
-    if (const auto near = json::nearest(s, allowed)) msg += "; did you mean '" + *near + "'?";
+    if (const auto near = nearest_name(s, allowed)) msg += "; did you mean '" + *near + "'?";
     v.fail(msg, "one of: " + join(allowed));
 }
 
@@ -114,7 +114,7 @@ FrameItem read_frame(const Value& item, const ScenarioCheck& sc) {
         o.fail("the quad view shows at most " + std::to_string(render::kMaxQuadRuns) + " controllers; " + sc.file_text +
                    " has " + std::to_string(available.size()),
                "a \"controller\" for the single view");
-    f.name = "frame-t" + json::format_number(f.time_s) + "s-" + (f.controller ? controller_name(*f.controller) : "quad") +
+    f.name = "frame-t" + shortest_number(f.time_s) + "s-" + (f.controller ? controller_name(*f.controller) : "quad") +
              "-" + std::to_string(f.width) + "x" + std::to_string(f.height) + ".png";
     return f;
 }

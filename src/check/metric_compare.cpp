@@ -38,11 +38,11 @@ std::pair<std::string, std::string> distinct_texts(double old_value, double new_
         std::string a = with_digits(old_value, digits), b = with_digits(new_value, digits);
         if (a != b) return {a, b};
     }
-    return {json::format_number(old_value), json::format_number(new_value)};
+    return {shortest_number(old_value), shortest_number(new_value)};
 }
 
 std::string tolerance_text(const MetricTolerance& t) {
-    return "tolerance " + json::format_number(t.abs) + " + " + json::format_number(t.rel) + " x |old|";
+    return "tolerance " + shortest_number(t.abs) + " + " + shortest_number(t.rel) + " x |old|";
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/draw_module.hpp"
 #include "io/atomic_file.hpp"
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 #include "run/runner.hpp"
 
 namespace stickslip::cli {

@@ -5,7 +5,7 @@
 #include "cli/draw_module.hpp"
 #include "cli/view_options.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_timing.hpp"
 #include "render/image.hpp"

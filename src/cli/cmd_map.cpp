@@ -11,8 +11,8 @@
 #include "cli/draw_module.hpp"
 #include "cli/view_args.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 #include "io/results.hpp"
 #include "map/map_files.hpp"
 

@@ -11,7 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/flag_values.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
@@ -154,8 +154,8 @@ std::string tune_boxes() {
     for (ControllerKind k : tunable_controllers()) {
         std::string box;
         for (const GainSpec* g : tuned_gains(k))
-            box += (box.empty() ? "" : ", ") + g->name + " " + json::format_number(g->tune->low) + ".." +
-                   json::format_number(g->tune->high);
+            box += (box.empty() ? "" : ", ") + g->name + " " + shortest_number(g->tune->low) + ".." +
+                   shortest_number(g->tune->high);
         text += (text.empty() ? "" : "; ") + std::string(controller_name(k)) + ": " + box;
     }
     return text;

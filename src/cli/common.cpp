@@ -4,7 +4,7 @@
 
 
 #include "cli/flag_values.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "sim/sampled.hpp"
 #include "run/runner.hpp"
 

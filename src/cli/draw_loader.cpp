@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "cli/draw_module.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace stickslip::cli {
 namespace {

@@ -8,7 +8,7 @@
 namespace stickslip::cli {
 
 /// Throws InputError "FLAG: unknown WHAT 'VALUE'; did you mean 'X'? (known: A, B, C)"; the
-/// hint only when a known value is a few edits away (json::nearest).
+/// hint only when a known value is a few edits away (nearest_name, base/names.hpp).
 [[noreturn]] void refuse_flag_value(std::string_view flag, std::string_view what, const std::string& value,
                                     const std::vector<std::string>& known);
 

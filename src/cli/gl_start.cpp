@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cli/draw_module.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "render/gl_context.hpp"
 
 namespace stickslip::cli {

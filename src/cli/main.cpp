@@ -8,8 +8,8 @@
 #include <exception>
 
 #include "cli/commands.hpp"
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <regex>
 
 #include "cli/common.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 
 namespace stickslip::cli {

@@ -2,4 +2,4 @@
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_io STATIC ${io_sources})
 target_include_directories(stickslip_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(stickslip_io PUBLIC stickslip_sim stickslip_plugin nlohmann_json::nlohmann_json)
+target_link_libraries(stickslip_io PUBLIC stickslip_base stickslip_sim stickslip_plugin nlohmann_json::nlohmann_json)

@@ -9,8 +9,8 @@
 #include <cstring>
 #include <string>
 
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 
 namespace stickslip {
 namespace fs = std::filesystem;

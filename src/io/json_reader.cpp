@@ -41,22 +41,6 @@ std::string quote_key(std::string_view key) {
     return Json(std::string(key)).dump(-1, ' ', true, Json::error_handler_t::replace);
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                              std::tolower(static_cast<unsigned char>(b[j - 1]));
-            row[j] = std::min({row[j - 1] + 1, up + 1, diag + (same ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
 
 std::string join(const std::vector<std::string>& items) {
     std::string s;
@@ -219,15 +203,6 @@ private:
 
 // ---- Helpers ----------------------------------------------------------------------------
 
-std::string format_number(double v) {
-    // Plain digits in the range people write by hand ("100000", not "1e+05").
-    char buf[400];
-    const double a = std::abs(v);
-    const bool plain = a == 0.0 || (a >= 1e-5 && a < 1e16);
-    const auto r = plain ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
-                         : std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
 
 bool Range::contains(double v) const {
     if (!std::isfinite(v)) return false;
@@ -238,24 +213,13 @@ bool Range::contains(double v) const {
 
 std::string Range::describe() const {
     std::string s = "a number";
-    if (min) s += (min_exclusive ? " > " : " >= ") + format_number(*min);
+    if (min) s += (min_exclusive ? " > " : " >= ") + shortest_number(*min);
     if (min && max) s += " and";
-    if (max) s += (max_exclusive ? " < " : " <= ") + format_number(*max);
+    if (max) s += (max_exclusive ? " < " : " <= ") + shortest_number(*max);
     s += unit.empty() ? std::string(", dimensionless") : ", in " + std::string(unit);
     return s;
 }
 
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates) {
-    std::optional<std::string> best;
-    std::size_t best_d = std::numeric_limits<std::size_t>::max();
-    for (const auto& c : candidates) {
-        const std::size_t d = edit_distance(word, c);
-        if (d < best_d) best_d = d, best = c;
-    }
-    // A typo changes a few characters; beyond that the hint would only confuse.
-    if (!best || best_d > std::max<std::size_t>(2, word.size() / 3)) return std::nullopt;
-    return best;
-}
 
 void fail_at(std::string_view file, std::string_view path, std::string_view what, std::string_view expected) {
     std::string m = std::string(file) + ": " + std::string(path) + ": " + std::string(what);
@@ -279,7 +243,7 @@ std::string Value::describe() const {
             if (s.size() > 40) s = s.substr(0, 36) + "...\"";
             return "the string " + s;
         }
-        case Json::value_t::number_float: return "the number " + format_number(j.get<double>());
+        case Json::value_t::number_float: return "the number " + shortest_number(j.get<double>());
         case Json::value_t::number_integer:
         case Json::value_t::number_unsigned: return "the number " + j.dump();
         default: return "an unsupported value";
@@ -291,7 +255,7 @@ void Value::wrong_type(std::string_view expected) const { fail("got " + describe
 double Value::number(const Range& range) const {
     if (!json_->is_number()) wrong_type(range.describe());
     const double v = json_->get<double>();
-    if (!range.contains(v)) fail(format_number(v) + " is out of range", range.describe());
+    if (!range.contains(v)) fail(shortest_number(v) + " is out of range", range.describe());
     return v;
 }
 
@@ -309,8 +273,8 @@ std::int64_t Value::integer(std::int64_t min, std::int64_t max, std::string_view
     } else {
         // 1e3 or 5.0: fine if it is a whole number in range.
         const double d = json_->get<double>();
-        if (d != std::floor(d)) fail(format_number(d) + " is not a whole number", expected);
-        if (d < static_cast<double>(min) || d > static_cast<double>(max)) fail(format_number(d) + " is out of range", expected);
+        if (d != std::floor(d)) fail(shortest_number(d) + " is not a whole number", expected);
+        if (d < static_cast<double>(min) || d > static_cast<double>(max)) fail(shortest_number(d) + " is out of range", expected);
         v = static_cast<std::int64_t>(d);
     }
     if (v < min || v > max) fail(std::to_string(v) + " is out of range", expected);
@@ -448,7 +412,7 @@ void Object::check_no_unknown_keys() const {
         const std::string& key = item.key();
         if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
         std::string what = "unknown key " + quote_key(key);
-        if (const auto near = nearest(key, known_)) what += "; did you mean '" + *near + "'?";
+        if (const auto near = nearest_name(key, known_)) what += "; did you mean '" + *near + "'?";
         fail_at(file(), path_of(key), what,
                 known_.empty() ? std::string("no keys here") : "one of: " + join(known_));
     }

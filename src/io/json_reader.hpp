@@ -17,7 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
+#include "base/names.hpp"
 
 namespace stickslip::json {
 
@@ -47,12 +48,6 @@ struct Range {
     /// "a number > 0 and <= 3600, in s"
     std::string describe() const;
 };
-
-/// Shortest text that reads back as the same double ("0.1", "1e-09", "600").
-std::string format_number(double v);
-
-/// The candidate closest to word by edit distance, if it is close enough to be a likely typo.
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates);
 
 /// "FILE: PATH: what (expected ...)" as an InputError; expected may be empty.
 [[noreturn]] void fail_at(std::string_view file, std::string_view path, std::string_view what,

@@ -12,7 +12,6 @@ namespace {
 
 using json::Object;
 using json::Range;
-using json::format_number;
 namespace lim = string_limits;
 
 const std::vector<std::string> model_names = {"two-mass", "string"};
@@ -45,7 +44,7 @@ void read_damping_and_friction(Object& obj, PlantParams& p, Schedule& wob) {
     p.D_v = obj.number_or("D_v", p.D_v, Range::positive("rad/s"));
     if (p.mu_cb > p.mu_sb)
         obj.fail(obj.has("mu_cb") ? "mu_cb" : "mu_sb",
-                 "mu_cb = " + format_number(p.mu_cb) + " is greater than mu_sb = " + format_number(p.mu_sb),
+                 "mu_cb = " + shortest_number(p.mu_cb) + " is greater than mu_sb = " + shortest_number(p.mu_sb),
                  "0 <= mu_cb <= mu_sb: kinetic friction does not exceed static friction");
 }
 
@@ -70,7 +69,7 @@ PipeSection read_geometry(Object& o) {
     g.od_m = o.number("od_m", Range::positive("m").at_most(lim::max_diameter_m));
     g.id_m = o.number("id_m", Range::non_negative("m").at_most(lim::max_diameter_m));
     if (g.id_m >= g.od_m)
-        o.fail("id_m", "id_m = " + format_number(g.id_m) + " m is not less than od_m = " + format_number(g.od_m) + " m",
+        o.fail("id_m", "id_m = " + shortest_number(g.id_m) + " m is not less than od_m = " + shortest_number(g.od_m) + " m",
                "an inner diameter 0 <= id_m < od_m, m (0: solid)");
     return g;
 }
@@ -98,8 +97,8 @@ std::vector<PipeSection> read_sections(Object& obj) {
         total += sections.back().length_m;
     }
     if (total > lim::max_length_m)
-        v.fail("the sections add up to " + format_number(total) + " m",
-               "a string of at most " + format_number(lim::max_length_m) + " m");
+        v.fail("the sections add up to " + shortest_number(total) + " m",
+               "a string of at most " + shortest_number(lim::max_length_m) + " m");
     return sections;
 }
 
@@ -135,10 +134,10 @@ int read_elements(Object& obj, const std::vector<PipeSection>& sections, int fal
         const double count = std::max(1.0, std::round(total / *l));
         if (count > lim::max_elements)
             obj.fail("element_length_m",
-                     format_number(*l) + " m elements make " + format_number(count) + " elements of a " +
-                         format_number(total) + " m string",
+                     shortest_number(*l) + " m elements make " + shortest_number(count) + " elements of a " +
+                         shortest_number(total) + " m string",
                      "at most " + std::to_string(lim::max_elements) + " elements: element_length_m >= " +
-                         format_number(total / lim::max_elements) + " m");
+                         shortest_number(total / lim::max_elements) + " m");
         n = static_cast<int>(count);
         key = "element_length_m";
     } else {
@@ -195,7 +194,7 @@ void read_plant(Object& root, Scenario& s) {
         model = v->string(64);
         if (model != "two-mass" && model != "string") {
             std::string what = "unknown model '" + model + "'";
-            if (const auto near = json::nearest(model, model_names)) what += "; did you mean '" + *near + "'?";
+            if (const auto near = nearest_name(model, model_names)) what += "; did you mean '" + *near + "'?";
             v->fail(what, "\"two-mass\" (docs/model.md section 1, the default) or \"string\" (pipe sections, docs/model.md section 8)");
         }
     }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/plant_json.hpp"
 #include "io/schedule_json.hpp"
@@ -22,7 +22,6 @@ namespace {
 
 using json::Object;
 using json::Range;
-using json::format_number;
 namespace lim = scenario_limits;
 
 /// Computed values in messages: a few digits are enough.
@@ -69,13 +68,13 @@ void read_solver(Object& root, Scenario& s) {
                                  " to " + std::to_string(lim::max_steps_per_second) + ", e.g. 0.01, 0.002, 0.001";
     const double steps = 1.0 / *dt;
     if (!(steps >= lim::min_steps_per_second - 0.5 && steps <= lim::max_steps_per_second + 0.5))
-        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is " + approx(steps) + " steps per second",
+        obj->fail("dt_s", "dt_s = " + shortest_number(*dt) + " s is " + approx(steps) + " steps per second",
                   expected);
     const long long n = std::llround(steps);
     if (std::abs(static_cast<double>(n) * *dt - 1.0) > 1e-9 || n < lim::min_steps_per_second ||
         n > lim::max_steps_per_second)
-        obj->fail("dt_s", "dt_s = " + format_number(*dt) + " s is not 1/N for a whole number N",
-                  expected + "; nearest: 1/" + std::to_string(n) + " = " + format_number(1.0 / static_cast<double>(n)));
+        obj->fail("dt_s", "dt_s = " + shortest_number(*dt) + " s is not 1/N for a whole number N",
+                  expected + "; nearest: 1/" + std::to_string(n) + " = " + shortest_number(1.0 / static_cast<double>(n)));
     s.steps_per_second = static_cast<int>(n);
 }
 
@@ -102,9 +101,9 @@ void read_output(Object& root, Scenario& s) {
     const double per_sample = sps / *rate;
     const double n = std::round(per_sample);
     if (!(n >= 1.0 && n <= lim::max_steps) || std::abs(n * *rate - sps) > 1e-9 * sps)
-        obj->fail("rate_hz", format_number(*rate) + " Hz is not a whole divisor of " + format_number(sps) +
+        obj->fail("rate_hz", shortest_number(*rate) + " Hz is not a whole divisor of " + shortest_number(sps) +
                                  " steps per second",
-                  format_number(sps) + " / n Hz for a whole number n; whole-number rates: " +
+                  shortest_number(sps) + " / n Hz for a whole number n; whole-number rates: " +
                       whole_divisors(s.steps_per_second));
     s.output_rate_hz = *rate;
 }
@@ -117,9 +116,9 @@ void check_default_output(Object& root, const Scenario& s) {
     const double sps = s.steps_per_second, d = s.output_rate_hz, m = std::round(sps / d);
     if (m >= 1.0 && std::abs(m * d - sps) <= 1e-9 * sps) return;
     json::fail_at(root.file(), "$.solver.dt_s",
-                  "1/dt_s = " + format_number(sps) + " steps per second is not a whole multiple of the default "
-                  "output.rate_hz = " + format_number(d) + " Hz",
-                  "a dt_s with 1/dt_s a multiple of " + format_number(d) + ", or output.rate_hz, one of the "
+                  "1/dt_s = " + shortest_number(sps) + " steps per second is not a whole multiple of the default "
+                  "output.rate_hz = " + shortest_number(d) + " Hz",
+                  "a dt_s with 1/dt_s a multiple of " + shortest_number(d) + ", or output.rate_hz, one of the "
                   "whole-number rates " + whole_divisors(s.steps_per_second));
 }
 
@@ -128,13 +127,13 @@ void check_budget(Object& root, const Scenario& s) {
     const double samples = s.duration_s * s.output_rate_hz;
     if (samples > lim::max_trace_samples)
         root.fail(root.has("output") ? "output" : "duration_s",
-                  format_number(s.duration_s) + " s at " + format_number(s.output_rate_hz) + " Hz is " +
+                  shortest_number(s.duration_s) + " s at " + shortest_number(s.output_rate_hz) + " Hz is " +
                       approx(samples) + " trace samples",
                   "at most " + approx(lim::max_trace_samples) + " samples: shorten duration_s or lower output.rate_hz");
     const double steps = s.duration_s * s.steps_per_second;
     if (steps > lim::max_steps)
         root.fail(root.has("solver") ? "solver" : "duration_s",
-                  format_number(s.duration_s) + " s at " + std::to_string(s.steps_per_second) + " steps per second is " +
+                  shortest_number(s.duration_s) + " s at " + std::to_string(s.steps_per_second) + " steps per second is " +
                       approx(steps) + " steps",
                   "at most " + approx(lim::max_steps) + " steps: shorten duration_s or raise solver.dt_s");
 }
@@ -193,9 +192,9 @@ void read_drive(Object& root, Scenario& s) {
         }
         if (!(std::isfinite(w) && w > 0.0 && w <= lim::max_speed_rad_s))
             d.fail("target_torque_Nm",
-                   format_number(T) + " N m gives no steady speed in (0, " + format_number(lim::max_speed_rad_s) +
+                   shortest_number(T) + " N m gives no steady speed in (0, " + shortest_number(lim::max_speed_rad_s) +
                        "] rad/s" + why,
-                   "a torque that holds a steady slip speed up to " + format_number(lim::max_speed_rad_s) +
+                   "a torque that holds a steady slip speed up to " + shortest_number(lim::max_speed_rad_s) +
                        " rad/s; the static breakaway torque mu_sb W_ob R_b is " +
                        approx(breakaway_torque(s.plant)) + " N m");
         drive.omega_ref = w;
@@ -332,7 +331,7 @@ std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design,
                      expected + "; " + key + " runs a constant torque: give drive.torque_Nm in a scenario of its own");
         if (!kind) {
             std::string what = "unknown controller '" + key + "'";
-            if (const auto near = json::nearest(key, closed_loop_controller_names())) what += "; did you mean '" + *near + "'?";
+            if (const auto near = nearest_name(key, closed_loop_controller_names())) what += "; did you mean '" + *near + "'?";
             obj.fail(key, what, expected);
         }
         Object g = obj.object(key);

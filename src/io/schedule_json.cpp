@@ -21,9 +21,9 @@ ScheduledValue read_scheduled(json::Object& obj, std::string_view key, const jso
         const auto pair = item.array(2);
         if (pair.size() != 2) item.fail("a point needs a time and a value", "[t_s, value]");
         const double t = pair[0].number(json::Range::non_negative("s"));
-        if (i == 0 && t != 0.0) pair[0].fail("the schedule starts at t = " + json::format_number(t) + " s", "0: a schedule gives the value from the start");
+        if (i == 0 && t != 0.0) pair[0].fail("the schedule starts at t = " + shortest_number(t) + " s", "0: a schedule gives the value from the start");
         if (i > 0 && !(t > points.back().t_s))
-            pair[0].fail("t = " + json::format_number(t) + " s does not follow " + json::format_number(points.back().t_s) +
+            pair[0].fail("t = " + shortest_number(t) + " s does not follow " + shortest_number(points.back().t_s) +
                              " s", "strictly increasing times");
         points.push_back({t, pair[1].number(range) * factor});
     }

@@ -68,8 +68,8 @@ std::optional<StepProblem> controller_step_problem(const Scenario& s, const Cont
     p.expected = "dt_s <= " + one_over(r.least) + " s (" + approx(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
     if (r.suggested <= lim::max_steps_per_second)
         p.expected += ", e.g. dt_s = " + one_over(r.suggested) + " s (write " +
-                      json::format_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
-                      json::format_number(s.output_rate_hz) + " Hz a whole divisor";
+                      shortest_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
+                      shortest_number(s.output_rate_hz) + " Hz a whole divisor";
     p.expected += "; or a longer filter time constant in " + e.name + "'s gains";
     return p;
 }
@@ -101,8 +101,8 @@ void check_string_step(json::Object& root, const Scenario& s) {
     } else {
         expected = "dt_s <= " + one_over(least) + " s (" + approx(100.0 * kStepMargin, 3) +
                    " % of the RK4 limit), e.g. dt_s = " + one_over(suggested) + " s (write " +
-                   json::format_number(1.0 / static_cast<double>(suggested)) + "), which keeps output.rate_hz = " +
-                   json::format_number(s.output_rate_hz) + " Hz a whole divisor";
+                   shortest_number(1.0 / static_cast<double>(suggested)) + "), which keeps output.rate_hz = " +
+                   shortest_number(s.output_rate_hz) + " Hz a whole divisor";
         if (s.duration_s * static_cast<double>(suggested) > lim::max_steps)
             expected += ", with duration_s <= " + approx(lim::max_steps / static_cast<double>(suggested)) +
                         " s (the step budget)";

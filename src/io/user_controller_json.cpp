@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "plugin/plugin_source.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/sampled.hpp"

@@ -47,10 +47,10 @@ std::optional<double> resolve(const Anchor& a, const Scenario& scenario, const T
 }
 
 std::string describe(const Anchor& a) {
-    if (a.event == Event::Time) return json::format_number(a.offset_s) + " s";
+    if (a.event == Event::Time) return shortest_number(a.offset_s) + " s";
     std::string s = event_name(a.event);
     if (a.event == Event::Stick || a.event == Event::Slip) s += " " + std::to_string(a.n);
-    if (a.offset_s != 0.0) s += (a.offset_s > 0 ? " + " : " - ") + json::format_number(std::abs(a.offset_s)) + " s";
+    if (a.offset_s != 0.0) s += (a.offset_s > 0 ? " + " : " - ") + shortest_number(std::abs(a.offset_s)) + " s";
     if (!a.controller.empty()) s += " of " + a.controller;
     return s;
 }

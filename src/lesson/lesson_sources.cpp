@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "map/map_spec.hpp"

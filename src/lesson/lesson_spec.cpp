@@ -25,7 +25,7 @@ std::size_t pick(const Value& v, const std::vector<std::string>& names, std::str
         if (names[i] == s) return i;
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    const auto near = json::nearest(s, names);
+    const auto near = nearest_name(s, names);
     v.fail("unknown " + std::string(what) + " '" + s + "'" + (near ? "; did you mean '" + *near + "'?" : ""),
            "one of " + list);
 }
@@ -144,7 +144,7 @@ void read_page(Object& o, Shot& s, const fs::path& dir) {
         zoom.from_s = z->number_or("from_s", 0.0, Range::non_negative("s"));
         zoom.to_s = z->number_or("to_s", s.duration_s, Range::non_negative("s"));
         if (!(zoom.to_s > zoom.from_s) || zoom.to_s > s.duration_s)
-            z->fail("to_s", "must be after from_s and within the shot (" + json::format_number(s.duration_s) + " s)", "");
+            z->fail("to_s", "must be after from_s and within the shot (" + shortest_number(s.duration_s) + " s)", "");
         s.zoom = zoom;
         z->finish();
     }

@@ -6,8 +6,8 @@
 #include <system_error>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 #include "lesson/lesson_draw.hpp"
 #include "render/frame.hpp"
 #include "render/image.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "lesson/events.hpp"
 #include "sim/controller_spec.hpp"
@@ -11,12 +11,11 @@
 namespace stickslip::lesson {
 namespace {
 
-using json::format_number;
 
 /// The longest shot, s of video (a card or page's duration_s has the same bound).
 constexpr double kMaxShotVideoS = 600.0;
 
-std::string seconds(double t) { return format_number(std::round(t * 1000.0) / 1000.0) + " s"; }
+std::string seconds(double t) { return shortest_number(std::round(t * 1000.0) / 1000.0) + " s"; }
 
 /// What one clip's anchors resolve against: its runs, by controller name.
 struct ClipRuns {
@@ -167,7 +166,7 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     const auto emit = [&](double t, bool frozen, int caption) {
         if (out.times.size() >= std::size_t(kMaxShotVideoS * plan.fps))
             json::fail_at(lesson.file, shot.path,
-                          "the clip would last more than " + format_number(kMaxShotVideoS) + " s of video at its speeds",
+                          "the clip would last more than " + shortest_number(kMaxShotVideoS) + " s of video at its speeds",
                           "a shorter window, or a higher speed");
         out.times.push_back(t);
         out.frozen.push_back(frozen);

@@ -12,7 +12,7 @@
 #include <set>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 
 namespace stickslip::map {

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
@@ -99,7 +99,7 @@ Axis read_axis(const json::Value& v, const Scenario& base) {
             o.fail("key", "the base scenario has no " + a.key, "a key the base scenario sets, or gain_scale");
     } else {
         std::string what = "unknown axis key '" + a.key + "'";
-        if (const auto near = json::nearest(a.key, known)) what += "; did you mean '" + *near + "'?";
+        if (const auto near = nearest_name(a.key, known)) what += "; did you mean '" + *near + "'?";
         o.fail("key", what, "one of: " + join(known));
     }
     a.from = o.number("from", Range::any(a.unit));
@@ -110,13 +110,13 @@ Axis read_axis(const json::Value& v, const Scenario& base) {
         o.fail("spacing", "unknown spacing '" + spacing + "'", "\"linear\" or \"log\"");
     a.log = spacing == "log";
     if (!(a.from < a.to))
-        o.fail("to", "the range " + json::format_number(a.from) + " to " + json::format_number(a.to) +
+        o.fail("to", "the range " + shortest_number(a.from) + " to " + shortest_number(a.to) +
                          " is empty or reversed", "to greater than from");
     if (a.log && !(a.from > 0.0))
-        o.fail("from", "a log axis from " + json::format_number(a.from) + " passes through zero or below",
+        o.fail("from", "a log axis from " + shortest_number(a.from) + " passes through zero or below",
                "from > 0 for \"spacing\": \"log\"");
     if (a.key == kGainScale && !(a.from > 0.0))
-        o.fail("from", "gain scale " + json::format_number(a.from) + " is not positive", "a factor > 0");
+        o.fail("from", "gain scale " + shortest_number(a.from) + " is not positive", "a factor > 0");
     o.finish();
     for (int i = 0; i < a.count; ++i) a.values.push_back(grid_value(a.from, a.to, a.count, a.log, i));
     return a;
@@ -182,7 +182,7 @@ std::vector<Scenario> build_cells(const MapSpec& m, const std::string& scenario_
             } catch (const std::domain_error& e) {
                 root.fail("axes", e.what(), "a schedule that ends above 0, or another axis key");
             }
-            where += (where.empty() ? "" : ", ") + m.axes[a].key + " = " + json::format_number(values[a]);
+            where += (where.empty() ? "" : ", ") + m.axes[a].key + " = " + shortest_number(values[a]);
         }
         try {
             cells.push_back(parse_scenario(j.dump(), m.scenario_file.string()));
@@ -291,7 +291,7 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
             const auto it = std::find(available.begin(), available.end(), name);
             if (it == available.end()) {
                 std::string what = "controller '" + name + "' has no gains in " + gain_source;
-                if (const auto near = json::nearest(name, available)) what += "; did you mean '" + *near + "'?";
+                if (const auto near = nearest_name(name, available)) what += "; did you mean '" + *near + "'?";
                 v.fail(what, "one of: " + join(available));
             }
             const ControllerSpec& spec = gains[static_cast<std::size_t>(it - available.begin())];

@@ -11,7 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/draw_module.hpp"
 #include "cli/view_options.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "python_controller.hpp"
 #include "render/frame_size.hpp"
 #include "sim/controller_registry.hpp"

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "bindings.hpp"
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 #include "plugin/plugin_library.hpp"
 #include "python_controller.hpp"
 #include "sim/simulate.hpp"

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "bindings.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
 #include "sim/controller_registry.hpp"

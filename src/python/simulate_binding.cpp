@@ -8,8 +8,8 @@
 
 #include "bindings.hpp"
 #include "cli/common.hpp"
-#include "io/input_error.hpp"
-#include "io/interrupt.hpp"
+#include "base/input_error.hpp"
+#include "base/interrupt.hpp"
 #include "io/modes_json.hpp"
 #include "io/results.hpp"
 #include "map/map_files.hpp"

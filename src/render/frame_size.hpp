@@ -1,7 +1,7 @@
 #pragma once
 // The image sizes (and quad run counts) the renderer accepts; apart from the renderer so that
 // input checks (the report loader, its fuzz target) need no GL.
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace stickslip::render {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 #include "io/temporary_folder.hpp"
 #include "map/map_files.hpp"

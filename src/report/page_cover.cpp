@@ -13,7 +13,7 @@ namespace stickslip::report::detail {
 
 namespace {
 
-std::string num(double v) { return json::format_number(v); }
+std::string num(double v) { return shortest_number(v); }
 
 /// At most `digits` significant digits, no trailing zeros ("23.2", "425", "0.5").
 std::string short_num(double v, int digits = 4) {

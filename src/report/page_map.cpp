@@ -292,9 +292,9 @@ PageHeader map_page_header(const map::MapSpec& spec) {
     PageHeader header;
     header.title = spec.title;
     header.title_subscripts = true;
-    header.subtitle = "Each cell: one " + json::format_number(spec.base.duration_s) + " s run " +
+    header.subtitle = "Each cell: one " + shortest_number(spec.base.duration_s) + " s run " +
                       run_start_words(spec.base) + ", at fixed gains (" + spec.base.name + "); SSI over the last " +
-                      json::format_number(spec.base.metrics_window_s) + " s";
+                      shortest_number(spec.base.metrics_window_s) + " s";
     header.report_title = "stickslip map " + spec.name;
     header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
     return header;

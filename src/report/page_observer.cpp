@@ -94,8 +94,8 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     std::snprintf(buf, sizeof buf,
                   "Poles of A \xE2\x88\x92 K C placed on the damping-optimum polynomial with T_e = %s s, D_2 = %s, D_3 = %s, "
                   "D_4 = %s. Only \xCF\x89_r is measured; the observer starts at zero and runs in every run.",
-                  json::format_number(s.observer.T_e).c_str(), json::format_number(s.observer.D_2).c_str(),
-                  json::format_number(s.observer.D_3).c_str(), json::format_number(s.observer.D_4).c_str());
+                  shortest_number(s.observer.T_e).c_str(), shortest_number(s.observer.D_2).c_str(),
+                  shortest_number(s.observer.D_3).c_str(), shortest_number(s.observer.D_4).c_str());
     float y = draw_wrapped(c, {din.x, din.y + 10 * u}, buf, body, din.w, 26 * u);
     // Poles, conjugate pairs once, repeated ones with their multiplicity.
     std::vector<std::pair<std::complex<double>, int>> poles;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <system_error>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "map/map_run.hpp"
@@ -43,7 +43,7 @@ std::string pick(const Value& v, const std::vector<std::string>& allowed, std::s
     const std::string s = v.string(64);
     if (std::find(allowed.begin(), allowed.end(), s) != allowed.end()) return s;
     std::string msg = "unknown " + std::string(what) + " " + json::Json(s).dump(-1, ' ', true, json::Json::error_handler_t::replace);
-    if (const auto near = json::nearest(s, allowed)) msg += "; did you mean '" + *near + "'?";
+    if (const auto near = nearest_name(s, allowed)) msg += "; did you mean '" + *near + "'?";
     v.fail(msg, "one of: " + join(allowed));
 }
 
@@ -203,7 +203,7 @@ void read_video(Object& root, ReportSpec& spec) {
             char per[32];
             std::snprintf(per, sizeof per, "%.4g", per_frame);
             json::fail_at(spec.file.string(), where,
-                          "speed " + json::format_number(v.speed) + " x output rate " + json::format_number(s.output_rate_hz) +
+                          "speed " + shortest_number(v.speed) + " x output rate " + shortest_number(s.output_rate_hz) +
                               " Hz of " + spec.scenarios[i].file_text + " / fps " + std::to_string(v.fps) + " = " + per +
                               " trace samples per frame",
                           "a whole number >= 1 of samples per frame, e.g. speed = n x fps / rate_hz");
@@ -211,8 +211,8 @@ void read_video(Object& root, ReportSpec& spec) {
         const double frames = std::floor(s.duration_s * s.output_rate_hz / std::round(per_frame) + 1e-9) + 1;
         if (frames > lim::max_video_frames)
             json::fail_at(spec.file.string(), obj ? obj->path() : "$", spec.scenarios[i].file_text + " would need " +
-                          json::format_number(frames) + " video frames",
-                          "at most " + json::format_number(lim::max_video_frames) + " frames per video (raise speed)");
+                          shortest_number(frames) + " video frames",
+                          "at most " + shortest_number(lim::max_video_frames) + " frames per video (raise speed)");
     }
 }
 

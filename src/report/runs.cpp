@@ -5,7 +5,7 @@
 #include <atomic>
 #include <exception>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "sim/sampled.hpp"
 #include "run/runner.hpp"
 

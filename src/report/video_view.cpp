@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "render/frame.hpp"
 #include "render/image.hpp"
 #include "report/theme.hpp"

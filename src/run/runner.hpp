@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 
 namespace stickslip::run {
 

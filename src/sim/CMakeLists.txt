@@ -4,4 +4,4 @@
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*.cpp)
 add_library(stickslip_sim STATIC ${sim_sources})
 target_include_directories(stickslip_sim PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/include)
-target_link_libraries(stickslip_sim PUBLIC Eigen3::Eigen)
+target_link_libraries(stickslip_sim PUBLIC stickslip_base Eigen3::Eigen)

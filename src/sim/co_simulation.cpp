@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "sim/controller.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/measurement.hpp"

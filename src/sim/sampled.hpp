@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/input_error.hpp"  // header only: RuntimeFailure (exit code 1)
+#include "base/input_error.hpp"  // header only: RuntimeFailure (exit code 1)
 #include "sim/scenario.hpp"
 #include "stickslip/controller_plugin.h"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "io/input_error.hpp"  // header only: a bad output rate is bad input (exit code 2)
+#include "base/input_error.hpp"  // header only: a bad output rate is bad input (exit code 2)
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/measurement.hpp"

@@ -8,5 +8,5 @@ add_library(stickslip_video STATIC ${video_sources})
 target_include_directories(stickslip_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # libav stays out of the public headers, so it is a private dependency
 # (CMake still propagates the link for the static library).
-# stickslip_io: input errors (exit code 2), the "did you mean" hint, interrupts.
-target_link_libraries(stickslip_video PRIVATE PkgConfig::LIBAV PUBLIC stickslip_io Threads::Threads)
+# stickslip_base: input errors (exit code 2), the "did you mean" hint, interrupts.
+target_link_libraries(stickslip_video PRIVATE PkgConfig::LIBAV PUBLIC stickslip_base Threads::Threads)

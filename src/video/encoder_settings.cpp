@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/json_reader.hpp"
+#include "base/names.hpp"
 #include "video/mp4_writer.hpp"
 
 namespace stickslip::video {
@@ -39,7 +39,7 @@ void Mp4Writer::validate(const Settings& s) {
         refuse("crf " + std::to_string(s.crf) + " is outside 0 .. 51");
     if (std::find(kX264Presets.begin(), kX264Presets.end(), s.preset) == kX264Presets.end()) {
         const std::vector<std::string> presets(kX264Presets.begin(), kX264Presets.end());
-        const auto near = json::nearest(s.preset, presets);
+        const auto near = nearest_name(s.preset, presets);
         refuse("unknown x264 preset '" + s.preset + "'" + (near ? "; did you mean '" + *near + "'?" : std::string()) +
                " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow, placebo)");
     }

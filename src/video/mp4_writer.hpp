@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "video/yuv420.hpp"
 
 namespace stickslip::video {

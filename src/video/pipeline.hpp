@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 #include "video/mp4_writer.hpp"
 #include "video/yuv420.hpp"
 

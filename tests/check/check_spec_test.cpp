@@ -4,7 +4,7 @@
 
 #include "check/check_spec.hpp"
 #include "check_test_util.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace stickslip::check {
 namespace {

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "child.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/simulate.hpp"
 #ifdef STICKSLIP_HAVE_RENDER

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace stickslip::fuzz {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
 #include "sim/controller_registry.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 

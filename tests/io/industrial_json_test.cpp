@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/drill_string.hpp"

@@ -1,4 +1,4 @@
-// io/interrupt: which signal arrived, the exit code 128 + signal, files registered with
+// base/interrupt: which signal arrived, the exit code 128 + signal, files registered with
 // RemoveOnSignal removed by a signal that ends the program at once, and the polled mode.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 
 namespace stickslip {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/plant.hpp"
@@ -420,9 +420,9 @@ TEST(ScenarioLoaderFiles, ErrorInFileNamesTheFile) {
 
 TEST(JsonReader, NearestNeedsACloseMatch) {
     const std::vector<std::string> names = {"lambda", "epsilon", "eta", "boundary"};
-    EXPECT_EQ(json::nearest("lamda", names).value_or(""), "lambda");
-    EXPECT_EQ(json::nearest("ETA", names).value_or(""), "eta");
-    EXPECT_FALSE(json::nearest("temperature", names));
+    EXPECT_EQ(nearest_name("lamda", names).value_or(""), "lambda");
+    EXPECT_EQ(nearest_name("ETA", names).value_or(""), "eta");
+    EXPECT_FALSE(nearest_name("temperature", names));
 }
 
 TEST(JsonReader, ArraysIntegersAndPaths) {
@@ -451,11 +451,11 @@ TEST(JsonReader, ArraysIntegersAndPaths) {
 TEST(JsonReader, RangeDescriptions) {
     EXPECT_EQ(json::Range::positive("N m/rad").describe(), "a number > 0, in N m/rad");
     EXPECT_EQ(json::Range::between(0, 1, "").describe(), "a number >= 0 and <= 1, dimensionless");
-    EXPECT_EQ(json::format_number(0.1), "0.1");
-    EXPECT_EQ(json::format_number(600), "600");
-    EXPECT_EQ(json::format_number(1e5), "100000");
-    EXPECT_EQ(json::format_number(-2.5e-7), "-2.5e-07");
-    EXPECT_EQ(json::format_number(1.0 / 600), "0.0016666666666666668");
+    EXPECT_EQ(shortest_number(0.1), "0.1");
+    EXPECT_EQ(shortest_number(600), "600");
+    EXPECT_EQ(shortest_number(1e5), "100000");
+    EXPECT_EQ(shortest_number(-2.5e-7), "-2.5e-07");
+    EXPECT_EQ(shortest_number(1.0 / 600), "0.0016666666666666668");
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <regex>
 #include <string>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "lesson/events.hpp"
 #include "lesson/lesson_draw.hpp"

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 #include "map/map_files.hpp"
 #include "map_test_util.hpp"

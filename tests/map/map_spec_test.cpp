@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "map/map_spec.hpp"
 #include "map_test_util.hpp"
 

@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "../sim/discrete_pi.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "report/report.hpp"
 #include "report_test_util.hpp"
 

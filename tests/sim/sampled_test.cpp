@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "discrete_pi.hpp"
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "sim/co_simulation.hpp"
 #include "sim/simulate.hpp"
 #include "test_scenarios.hpp"

@@ -7,7 +7,7 @@
 #include <csignal>
 #include <thread>
 
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 #include "video/mp4_reader.hpp"
 #include "video_test_util.hpp"
 

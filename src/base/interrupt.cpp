@@ -1,4 +1,4 @@
-#include "io/interrupt.hpp"
+#include "base/interrupt.hpp"
 
 #include <array>
 #include <csignal>
