@@ -11,7 +11,6 @@
 namespace stickslip::lesson {
 namespace {
 
-
 /// The longest shot, s of video (a card or page's duration_s has the same bound).
 constexpr double kMaxShotVideoS = 600.0;
 
