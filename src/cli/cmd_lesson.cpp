@@ -14,16 +14,6 @@
 #include "report/page_map.hpp"
 
 namespace stickslip::cli {
-namespace {
-
-void print_progress(int done, int total, double elapsed) {
-    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
-    const double left = rate > 0.0 ? (total - done) / rate : 0.0;
-    std::fprintf(stderr, "\rlesson: frame %d/%d  %.0f frames/s  %.0f s left   ", done, total, rate, left);
-    if (done == total) std::fputc('\n', stderr);
-}
-
-}  // namespace
 
 int run_lesson(const LessonArgs& a) {
     const auto [width, height] = parse_size(a.size);
@@ -50,7 +40,7 @@ int run_lesson(const LessonArgs& a) {
     const lesson::LessonPlan plan = lesson::plan_lesson(lesson, sources.shots().views, a.fps);
     sources.draw_pages(lesson, width, height, report::draw_map_page_of, options);
     video::ProgressFn progress;
-    if (stderr_is_terminal()) progress = print_progress;
+    if (stderr_is_terminal()) progress = [](int done, int total, double s) { print_frame_progress("lesson", done, total, s); };
     lesson::render_lesson(lesson, plan, sources.shots(), settings, a.out, progress, &interrupt_flag());
     std::fprintf(stderr, "wrote %s (%zu frames, %dx%d, %.1f s, %zu chapters, %zu captions) with its .vtt and .png\n",
                  a.out.c_str(), plan.frame_count, width, height, plan.duration_s(), plan.chapters.size(), plan.cues.size());

@@ -17,15 +17,6 @@
 #include "video/yuv420.hpp"
 
 namespace stickslip::cli {
-namespace {
-
-void print_progress(int done, int total, double elapsed) {
-    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
-    const double left = rate > 0.0 ? (total - done) / rate : 0.0;
-    std::fprintf(stderr, "\rvideo: frame %d/%d  %.0f frames/s  %.0f s left   ", done, total, rate, left);
-    if (done == total) std::fputc('\n', stderr);
-}
-}  // namespace
 
 namespace {
 
@@ -75,7 +66,7 @@ int video_of(const PreparedView& view, const VideoArgs& a) {
         });
     };
     video::ProgressFn progress;
-    if (stderr_is_terminal()) progress = print_progress;
+    if (stderr_is_terminal()) progress = [](int done, int total, double s) { print_frame_progress("video", done, total, s); };
     video::encode_video(settings, a.out, frames, render_frame, progress, &interrupt_flag());
     std::fprintf(stderr, "wrote %s (%d frames, %dx%d, %.1f s)\n", a.out.c_str(), frames, width, height, frames / double(a.fps));
     return 0;

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdio>
+
 
 #include "cli/flag_values.hpp"
 #include "base/input_error.hpp"
@@ -43,5 +45,12 @@ std::string join_names(const std::vector<std::string>& names) {
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+void print_frame_progress(const char* command, int done, int total, double elapsed) {
+    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+    const double left = rate > 0.0 ? (total - done) / rate : 0.0;
+    std::fprintf(stderr, "\r%s: frame %d/%d  %.0f frames/s  %.0f s left   ", command, done, total, rate, left);
+    if (done == total) std::fputc('\n', stderr);
+}
 
 }  // namespace stickslip::cli

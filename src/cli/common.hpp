@@ -23,4 +23,8 @@ std::string join_names(const std::vector<std::string>& names);
 /// True when stderr is a terminal (progress lines are printed only then).
 bool stderr_is_terminal();
 
+/// The progress line of a command that renders frames ("video: frame 10/750  ..."), redrawn in
+/// place, ended with a newline at the last frame.
+void print_frame_progress(const char* command, int done, int total, double elapsed_s);
+
 }  // namespace stickslip::cli

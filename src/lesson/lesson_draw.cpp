@@ -38,27 +38,6 @@ TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
     return t;
 }
 
-/// Words of `text` in lines no wider than `width` (a word wider than the line stays whole).
-std::vector<std::string> wrap(const Canvas& c, std::string_view text, const TextStyle& s, float width) {
-    std::vector<std::string> lines;
-    std::string line;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const std::size_t j = std::min(text.find(' ', i), text.size());
-        const std::string word(text.substr(i, j - i));
-        const std::string tried = line.empty() ? word : line + " " + word;
-        if (!line.empty() && c.text_width(tried, s) > width) {
-            lines.push_back(line);
-            line = word;
-        } else {
-            line = tried;
-        }
-        i = j + 1;
-    }
-    if (!line.empty()) lines.push_back(line);
-    return lines;
-}
-
 double linear(std::uint8_t v) {
     const double s = v / 255.0;
     return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
@@ -147,10 +126,10 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
     const TextStyle kicker = style(22 * u, ink(2), FontFace::Bold);
     const TextStyle title = style(46 * u, ink(0), FontFace::Bold);
     const TextStyle line = style(27 * u, ink(1));
-    const auto title_lines = wrap(c, shot.title, title, text_w);
+    const auto title_lines = wrap_text(c, shot.title, title, text_w);
     std::vector<std::string> body;
     for (const std::string& l : shot.lines)
-        for (const std::string& w : wrap(c, l, line, text_w)) body.push_back(w);
+        for (const std::string& w : wrap_text(c, l, line, text_w)) body.push_back(w);
     const float title_lh = std::round(56 * u), body_lh = std::round(40 * u), gap = std::round(28 * u);
     const float block = title_lh * float(title_lines.size()) + (body.empty() ? 0 : gap + body_lh * float(body.size()));
     float y = std::round((H - block) * 0.5f + 30 * u);
@@ -174,7 +153,7 @@ void draw_caption(Canvas& c, std::string_view text, bool top) {
         return t;
     }();
     const float max_w = std::round(W * 0.78f);
-    auto lines = wrap(c, text, s, max_w - 48 * u);
+    auto lines = wrap_text(c, text, s, max_w - 48 * u);
     if (lines.size() > 2) {  // the loader caps the length; keep the band two lines high
         std::string rest;
         for (std::size_t i = 1; i < lines.size(); ++i) rest += (i > 1 ? " " : "") + lines[i];

@@ -473,4 +473,25 @@ void Canvas::append(const DrawList& other, float scale, Vec2 offset) {
         set_clip_command();
 }
 
+std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width) {
+    std::vector<std::string> lines;
+    std::string line;
+    std::size_t i = 0;
+    while (i <= text.size()) {
+        std::size_t j = text.find(' ', i);
+        if (j == std::string_view::npos) j = text.size();
+        const std::string word(text.substr(i, j - i));
+        const std::string candidate = line.empty() ? word : line + " " + word;
+        if (!line.empty() && c.text_width(candidate, style) > width) {
+            lines.push_back(line);
+            line = word;
+        } else {
+            line = candidate;
+        }
+        i = j + 1;
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
 }  // namespace stickslip::render

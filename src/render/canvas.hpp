@@ -177,4 +177,7 @@ private:
     float white_u_, white_v_;
 };
 
+/// Breaks text into lines no wider than `width` at spaces (a word wider than that stays whole).
+std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width);
+
 }  // namespace stickslip::render

@@ -123,14 +123,7 @@ std::string render_report_lesson(lesson::Lesson l, const VideoSettings& video, c
         lesson::LessonSources sources(l, options);
         const lesson::LessonPlan plan = lesson::plan_lesson(l, sources.shots().views, video.fps);
         sources.draw_pages(l, video.width, video.height, draw_map_page_of, options);
-        video::Mp4Writer::Settings settings;
-        settings.width = video.width;
-        settings.height = video.height;
-        settings.fps = video.fps;
-        settings.crf = video.crf;
-        settings.preset = video.preset;
-        settings.threads = video.threads;
-        lesson::render_lesson(l, plan, sources.shots(), settings, out, {}, cancel);
+        lesson::render_lesson(l, plan, sources.shots(), encoder_settings(video), out, {}, cancel);
         return lesson::webvtt(plan);
     } catch (const run::Cancelled&) {
         throw video::Interrupted("interrupted");

@@ -71,27 +71,6 @@ Rect draw_card(Canvas& c, const Rect& r0, std::string_view title, std::string_vi
     return round_rect({r.x + 24 * u, r.y + 58 * u, r.w - 48 * u, r.h - 58 * u - 18 * u});
 }
 
-std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width) {
-    std::vector<std::string> lines;
-    std::string line;
-    std::size_t i = 0;
-    while (i <= text.size()) {
-        std::size_t j = text.find(' ', i);
-        if (j == std::string_view::npos) j = text.size();
-        const std::string word(text.substr(i, j - i));
-        const std::string candidate = line.empty() ? word : line + " " + word;
-        if (!line.empty() && c.text_width(candidate, style) > width) {
-            lines.push_back(line);
-            line = word;
-        } else {
-            line = candidate;
-        }
-        i = j + 1;
-    }
-    if (!line.empty()) lines.push_back(line);
-    return lines;
-}
-
 float draw_wrapped(Canvas& c, Vec2 at, std::string_view text, const TextStyle& style, float width, float line_height) {
     float y = at.y;
     for (const std::string& line : wrap_text(c, text, style, width)) {

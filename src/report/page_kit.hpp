@@ -47,8 +47,7 @@ std::string run_start_words(const Scenario& s);
 TextStyle text_style(const Canvas& c, float size, Color color = theme::text,
                      render::FontFace face = render::FontFace::Regular);
 
-/// Breaks text into lines no wider than `width` (at spaces).
-std::vector<std::string> wrap_text(const Canvas& c, std::string_view text, const TextStyle& style, float width);
+using render::wrap_text;
 
 /// Draws wrapped text from its first baseline at `at`; returns the baseline after the last line.
 float draw_wrapped(Canvas& c, Vec2 at, std::string_view text, const TextStyle& style, float width,

@@ -178,14 +178,7 @@ void read_video(Object& root, ReportSpec& spec) {
         }
         try {
             render::check_frame_size(v.width, v.height);
-            video::Mp4Writer::Settings s;
-            s.width = v.width;
-            s.height = v.height;
-            s.fps = v.fps;
-            s.crf = v.crf;
-            s.preset = v.preset;
-            s.threads = v.threads;
-            video::Mp4Writer::validate(s);
+            video::Mp4Writer::validate(encoder_settings(v));
         } catch (const InputError& e) {  // frame size or encoder settings: add the file and path
             json::fail_at(spec.file.string(), obj->path(), std::string("video settings refused: ") + e.what());
         }
@@ -318,6 +311,17 @@ ReportSpec load_report(const fs::path& file) {
 ReportSpec parse_report(std::string_view text, std::string_view file_name, const fs::path& base_dir) {
     const json::Document doc = json::Document::parse(text, file_name);
     return read_report(doc, base_dir);
+}
+
+video::Mp4Writer::Settings encoder_settings(const VideoSettings& video) {
+    video::Mp4Writer::Settings s;
+    s.width = video.width;
+    s.height = video.height;
+    s.fps = video.fps;
+    s.crf = video.crf;
+    s.preset = video.preset;
+    s.threads = video.threads;
+    return s;
 }
 
 render::VideoTiming video_timing(const VideoSettings& video) { return {video.fps, video.speed}; }

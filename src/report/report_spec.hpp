@@ -13,6 +13,7 @@
 #include "lesson/lesson_spec.hpp"
 
 #include "render/video_timing.hpp"
+#include "video/mp4_writer.hpp"
 #include "map/map_spec.hpp"
 #include "sim/scenario.hpp"
 
@@ -85,6 +86,9 @@ ReportSpec load_report(const std::filesystem::path& file);
 
 /// The same for text in memory; scenario paths are resolved against `base_dir`.
 ReportSpec parse_report(std::string_view text, std::string_view file_name, const std::filesystem::path& base_dir);
+
+/// The encoder settings of the report's videos and lessons.
+video::Mp4Writer::Settings encoder_settings(const VideoSettings& video);
 
 /// The report videos' timing (render/video_timing.hpp: the same as `stickslip video`'s).
 render::VideoTiming video_timing(const VideoSettings& video);

@@ -127,12 +127,7 @@ int video_pipelines(int jobs, std::size_t videos) {
 
 int render_videos(const VideoJobs& jobs) {
     Shared s(jobs);
-    s.settings.width = jobs.video->width;
-    s.settings.height = jobs.video->height;
-    s.settings.fps = jobs.video->fps;
-    s.settings.crf = jobs.video->crf;
-    s.settings.preset = jobs.video->preset;
-    s.settings.threads = jobs.video->threads;
+    s.settings = encoder_settings(*jobs.video);
     for (const ScenarioRuns& r : *jobs.runs) s.total_frames += video_frames(*jobs.video, r);
     std::vector<std::thread> threads;
     for (int i = 0; i < std::max(1, jobs.pipelines); ++i) {
