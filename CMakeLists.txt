@@ -67,6 +67,7 @@ if(STICKSLIP_RENDER)
   add_subdirectory(src/check)
   add_subdirectory(src/lesson)
 endif()
+add_subdirectory(src/schema)
 add_subdirectory(src/cli)
 if(STICKSLIP_PYTHON)
   # The libraries the extension holds are position-independent code (a shared object).

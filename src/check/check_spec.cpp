@@ -59,7 +59,7 @@ void read_tolerances(Object obj, MetricTolerances& into) {
         if (!v) continue;
         MetricTolerance t;
         if (v->json().is_string()) {
-            pick(*v, {"ignore"}, "tolerance");
+            pick(*v, tolerance_words(), "tolerance");
             t.held = false;
         } else {
             Object o = v->object();
@@ -100,7 +100,7 @@ FrameItem read_frame(const Value& item, const ScenarioCheck& sc) {
             if (name == controller_name(c.kind)) f.controller = c.kind;  // a user's kind too
     }
     std::string view;
-    if (const auto v = o.get("view")) view = pick(*v, {"single", "quad"}, "view");
+    if (const auto v = o.get("view")) view = pick(*v, frame_views(), "view");
     if (f.controller && view == "quad")
         o.fail("view", "\"quad\" shows every controller, but \"controller\" picks one", "\"single\", or no \"controller\"");
     if (!f.controller && (view == "single" || (view.empty() && available.size() == 1))) {
@@ -121,7 +121,7 @@ FrameItem read_frame(const Value& item, const ScenarioCheck& sc) {
 
 PageItem read_page(const Value& item) {
     PageItem p;
-    const auto page_name = [&](const Value& v) { pick(v, {"scenario"}, "page"); };
+    const auto page_name = [&](const Value& v) { pick(v, check_pages(), "page"); };
     if (item.json().is_string()) {
         page_name(item);
     } else {
@@ -145,7 +145,7 @@ ScenarioCheck read_scenario(const Value& item, const fs::path& base_dir, const M
     ScenarioCheck sc;
     sc.json_path = o.path();
     const Value path = o.require("scenario", "a scenario file path, relative to the check file");
-    sc.file_text = path.string(4096);
+    sc.file_text = path.string(lim::max_path_length);
     if (sc.file_text.empty()) path.fail("the path is empty", "a scenario file path, relative to the check file");
     const fs::path p(sc.file_text);
     sc.file = p.is_absolute() ? p : (base_dir / p).lexically_normal();
@@ -184,6 +184,7 @@ CheckSpec read_check(const json::Document& doc, const fs::path& base_dir) {
     CheckSpec spec;
     spec.file = doc.file();
     Object root = doc.root();
+    root.optional_string("$schema", lim::max_path_length);  // for editors (docs/schemas.md); ignored
     root.allow_only({"scenarios", "metrics", "image_tolerance"});
     if (auto t = root.optional_object("image_tolerance")) {
         t->allow_only({"channel_threshold", "max_fraction_over"});

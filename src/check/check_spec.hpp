@@ -53,7 +53,23 @@ namespace check_limits {
 inline constexpr std::size_t max_scenarios = 64;
 inline constexpr std::size_t max_frames = 64;  ///< per scenario
 inline constexpr std::size_t max_pages = 4;    ///< per scenario
+inline constexpr std::size_t max_path_length = 4096;  ///< a scenario path, the editors' "$schema"
 }  // namespace check_limits
+
+/// The names a check file may give: a frame's "view", a page's "page", a metric's tolerance
+/// "ignore" (each list's default first).
+inline const std::vector<std::string>& frame_views() {
+    static const std::vector<std::string> names = {"single", "quad"};
+    return names;
+}
+inline const std::vector<std::string>& check_pages() {
+    static const std::vector<std::string> names = {"scenario"};
+    return names;
+}
+inline const std::vector<std::string>& tolerance_words() {
+    static const std::vector<std::string> names = {"ignore"};
+    return names;
+}
 
 /// Reads and validates a check file and every scenario file it names.
 CheckSpec load_check(const std::filesystem::path& file);

@@ -19,7 +19,7 @@ if(NOT STICKSLIP_RENDER)
 endif()
 add_executable(stickslip ${cli_sources})
 target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threads)
-target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run stickslip_map)
+target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run stickslip_map stickslip_schema)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
 install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -94,5 +94,6 @@ stickslip_draw_module(stickslip_render_module stickslip-render
   SYSTEM ${CMAKE_DL_LIBS})
 stickslip_draw_module(stickslip_video_module stickslip-video
   SOURCES cmd_video.cpp cmd_report.cpp cmd_check.cpp cmd_lesson.cpp view_options.cpp gl_start.cpp video_module.cpp
-  ARCHIVES stickslip_check stickslip_lesson stickslip_report stickslip_video stickslip_render
+  ARCHIVES stickslip_drawn_schemas stickslip_schema stickslip_check stickslip_lesson stickslip_report stickslip_video
+           stickslip_render
   SYSTEM ${CMAKE_DL_LIBS} PkgConfig::LIBAV_FOR_MODULES)

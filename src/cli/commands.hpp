@@ -33,4 +33,5 @@ void add_gl_info_command(CLI::App& app, std::function<int()>& action);   // draw
 namespace stickslip::cli {
 void add_tune_command(CLI::App& app, std::function<int()>& action);      // cmd_tune.cpp
 void add_modes_command(CLI::App& app, std::function<int()>& action);     // cmd_modes.cpp
+void add_schema_command(CLI::App& app, std::function<int()>& action);    // cmd_schema.cpp
 }  // namespace stickslip::cli

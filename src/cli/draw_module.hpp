@@ -107,11 +107,13 @@ struct VideoModule {
     /// `report` with more controllers on each closed-loop scenario (Python controllers).
     int (*report_with)(const ReportArgs& args, const std::vector<ControllerSpec>& more);
     int (*lesson)(const LessonArgs&);
+    /// `stickslip schema KIND` for report, check and lesson (schema/drawn_schemas.hpp).
+    std::string (*schema)(const std::string& kind);
 };
 
 /// The modules and the executable must come from the same build (the entry points pass C++
 /// objects). Bump the number when a module struct or an argument struct changes.
-inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 5";
+inline constexpr const char* kDrawModuleBuild = "stickslip " STICKSLIP_VERSION " draw modules 6";
 
 /// The modules' file names. Each is found beside the executable (build tree) or in
 /// STICKSLIP_DRAW_MODULE_DIR relative to it (installed: ../lib/stickslip, CMakeLists.txt).

@@ -1,5 +1,6 @@
 #include "io/plant_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -14,7 +15,6 @@ using json::Object;
 using json::Range;
 namespace lim = string_limits;
 
-const std::vector<std::string> model_names = {"two-mass", "string"};
 /// Keys only a string plant has; only the two-mass plant has J_b, c and k.
 const std::vector<std::string> string_only_keys = {"sections", "material", "bha", "elements", "element_length_m",
                                                    "c_string", "c_mud_per_m"};
@@ -27,13 +27,13 @@ void read_damping_and_friction(Object& obj, PlantParams& p, Schedule& wob) {
     p.c_r = obj.number_or("c_r", p.c_r, Range::non_negative("N m s/rad"));
     p.c_b = obj.number_or("c_b", p.c_b, Range::non_negative("N m s/rad"));
     if (obj.has("W_ob")) {
-        ScheduledValue w = read_scheduled(obj, "W_ob", Range::non_negative("N").at_most(1.0e7));
+        ScheduledValue w = read_scheduled(obj, "W_ob", Range::non_negative("N").at_most(plant_limits::max_W_ob_N));
         p.W_ob = w.final_value;
         wob = std::move(w.schedule);
     }
     if (obj.has("R_b") && obj.has("bit_diameter_m"))
         obj.fail("bit_diameter_m", "both R_b and bit_diameter_m given", "one of them: the bit's radius or its diameter");
-    if (const auto d = obj.optional_number("bit_diameter_m", Range::positive("m").at_most(2.0)))
+    if (const auto d = obj.optional_number("bit_diameter_m", Range::positive("m").at_most(plant_limits::max_bit_diameter_m)))
         p.R_b = *d / 2.0;
     else
         p.R_b = obj.number_or("R_b", p.R_b, Range::positive("m"));
@@ -78,8 +78,8 @@ void read_material(Object& obj, PipeMaterial& m) {
     auto mat = obj.optional_object("material");
     if (!mat) return;
     mat->allow_only({"G_Pa", "rho_kg_m3"});
-    m.G_Pa = mat->number_or("G_Pa", m.G_Pa, Range::positive("Pa").at_most(1e12));
-    m.rho_kg_m3 = mat->number_or("rho_kg_m3", m.rho_kg_m3, Range::non_negative("kg/m^3").at_most(1e5));
+    m.G_Pa = mat->number_or("G_Pa", m.G_Pa, Range::positive("Pa").at_most(lim::max_G_Pa));
+    m.rho_kg_m3 = mat->number_or("rho_kg_m3", m.rho_kg_m3, Range::non_negative("kg/m^3").at_most(lim::max_rho_kg_m3));
 }
 
 std::vector<PipeSection> read_sections(Object& obj) {
@@ -111,7 +111,7 @@ double read_bha(Object& obj, const PipeMaterial& m) {
         for (const char* key : {"length_m", "od_m", "id_m"})
             if (b.has(key)) b.fail(key, std::string("both J and ") + key + " given", "one of " + expected);
         b.allow_only({"J"});
-        return b.number("J", Range::non_negative("kg m^2").at_most(1e6));
+        return b.number("J", Range::non_negative("kg m^2").at_most(lim::max_bha_J));
     }
     b.allow_only({"J", "length_m", "od_m", "id_m"});
     if (b.keys().empty()) b.fail("an empty object", expected);
@@ -161,8 +161,8 @@ void read_string(Object& obj, Scenario& s) {
     read_material(obj, sp.material);
     sp.J_bha = read_bha(obj, sp.material);
     sp.elements = read_elements(obj, sp.sections, sp.elements);
-    sp.c_string = obj.number_or("c_string", sp.c_string, Range::non_negative("N m s/rad").at_most(1e6));
-    sp.c_mud_per_m = obj.number_or("c_mud_per_m", sp.c_mud_per_m, Range::non_negative("N m s/rad per m").at_most(1e4));
+    sp.c_string = obj.number_or("c_string", sp.c_string, Range::non_negative("N m s/rad").at_most(lim::max_c_string));
+    sp.c_mud_per_m = obj.number_or("c_mud_per_m", sp.c_mud_per_m, Range::non_negative("N m s/rad per m").at_most(lim::max_c_mud_per_m));
     PlantParams p;
     p.J_r = read_J_r(obj, p);
     read_damping_and_friction(obj, p, s.W_ob_schedule);
@@ -186,15 +186,20 @@ void read_string(Object& obj, Scenario& s) {
 
 }  // namespace
 
+const std::vector<std::string>& plant_model_names() {
+    static const std::vector<std::string> names = {"two-mass", "string"};
+    return names;
+}
+
 void read_plant(Object& root, Scenario& s) {
     auto obj = root.optional_object("plant");
     if (!obj) return;
     std::string model = "two-mass";
     if (auto v = obj->get("model")) {
         model = v->string(64);
-        if (model != "two-mass" && model != "string") {
+        if (std::find(plant_model_names().begin(), plant_model_names().end(), model) == plant_model_names().end()) {
             std::string what = "unknown model '" + model + "'";
-            if (const auto near = nearest_name(model, model_names)) what += "; did you mean '" + *near + "'?";
+            if (const auto near = nearest_name(model, plant_model_names())) what += "; did you mean '" + *near + "'?";
             v->fail(what, "\"two-mass\" (docs/model.md section 1, the default) or \"string\" (pipe sections, docs/model.md section 8)");
         }
     }

@@ -54,7 +54,7 @@ void read_initial(Object& root, InitialState& x) {
     const Range speed = Range::between(-lim::max_speed_rad_s, lim::max_speed_rad_s, "rad/s");
     x.omega_r = obj->number_or("omega_r", 0.0, speed);
     x.omega_b = obj->number_or("omega_b", 0.0, speed);
-    x.twist = obj->number_or("twist", 0.0, Range::between(-1000.0, 1000.0, "rad"));
+    x.twist = obj->number_or("twist", 0.0, Range::between(-lim::max_twist_rad, lim::max_twist_rad, "rad"));
 }
 
 /// solver.dt_s -> steps_per_second: 1/dt_s must be a whole number (integer time, DESIGN §4).
@@ -343,11 +343,12 @@ std::vector<ControllerSpec> read_gains(Object& obj, const DesignContext* design,
 std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const DesignContext* design,
                                           const Scenario* scenario, std::vector<PluginBlock>& plugins) {
     Object root = doc.root();
+    root.optional_string("$schema", lim::max_path_length);  // for editors (docs/schemas.md); ignored
     root.allow_only({"description", "tuned_on", "budget", "controllers"});
-    root.optional_string("description", 1000);
-    if (auto names = root.optional_array("tuned_on", 64))
+    root.optional_string("description", gain_set_limits::max_description_length);
+    if (auto names = root.optional_array("tuned_on", gain_set_limits::max_tuned_on))
         for (const auto& v : *names) v.string(lim::max_name_length);
-    root.optional_integer("budget", 1, 1'000'000'000);
+    root.optional_integer("budget", 1, gain_set_limits::max_budget);
     Object obj = root.require("controllers", gains_expected()).object();
     auto specs = read_gains(obj, design, scenario, plugins);
     root.finish();
@@ -366,7 +367,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s, std::vector<PluginB
         s.controllers = read_gains(obj, &design, &s, plugins);
         return;
     }
-    const std::string text = v.string();
+    const std::string text = v.string(lim::max_path_length);
     if (text.empty()) v.fail("the path is empty", expected);
     const std::filesystem::path file = std::filesystem::path(v.file()).parent_path() / text;
     std::error_code ec;
@@ -384,6 +385,7 @@ void read_closed_loop_controllers(Object& root, Scenario& s, std::vector<PluginB
 
 Scenario read_scenario(const json::Document& doc, const ScenarioOptions& options) {
     Object root = doc.root();
+    root.optional_string("$schema", lim::max_path_length);  // for editors (docs/schemas.md); ignored
     root.allow_only({"name", "title", "duration_s", "plant", "initial", "drive", "observer", "controllers",
                      "torque_limit_Nm", "solver", "output", "metrics"});
     Scenario s;

@@ -1,5 +1,7 @@
 #pragma once
 // Scenario files: JSON -> validated Scenario (format and ranges: docs/scenario-files.md).
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 
@@ -11,6 +13,7 @@ namespace stickslip {
 namespace scenario_limits {
 inline constexpr double max_duration_s = 3600.0;
 inline constexpr double max_speed_rad_s = 100.0;        ///< omega_ref and initial speeds
+inline constexpr double max_twist_rad = 1000.0;          ///< initial.twist, either way
 inline constexpr double max_torque_Nm = 1.0e6;          ///< drive torques
 inline constexpr int min_steps_per_second = 10;
 inline constexpr int max_steps_per_second = 1'000'000;
@@ -18,7 +21,15 @@ inline constexpr double max_trace_samples = 1.0e7;      ///< duration_s * rate_h
 inline constexpr double max_steps = 1.0e9;              ///< duration_s * steps per second (time; fits an int)
 inline constexpr std::size_t max_name_length = 64;
 inline constexpr std::size_t max_title_length = 200;
+inline constexpr std::size_t max_path_length = 4096;    ///< a gain-set path, and the editors' "$schema"
 }  // namespace scenario_limits
+
+/// Limits of a gain-set file's notes.
+namespace gain_set_limits {
+inline constexpr std::size_t max_description_length = 1000;
+inline constexpr std::size_t max_tuned_on = 64;         ///< scenario names
+inline constexpr std::int64_t max_budget = 1'000'000'000;
+}  // namespace gain_set_limits
 
 /// What a reader of scenario files needs of it.
 struct ScenarioOptions {

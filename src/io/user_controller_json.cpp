@@ -15,8 +15,8 @@ namespace {
 using json::Object;
 using json::Range;
 
-constexpr std::size_t kMaxGains = 64;
-constexpr double kMaxSampleRateHz = 1.0e6;
+constexpr std::size_t kMaxGains = user_controller_limits::max_gains;
+constexpr double kMaxSampleRateHz = user_controller_limits::max_sample_rate_hz;
 const char* kGainExpected = "a finite number, or {\"value\": number, \"scaled\": true|false, \"tune\": [low, high]}";
 
 void check_name(const Object& block, const std::string& name) {
@@ -58,7 +58,7 @@ ControllerSpec read_plugin_controller(Object& g, const std::string& name, const 
     check_name(g, name);
     g.allow_only({"plugin", "sample_rate_hz", "gains"});
     const json::Value where = g.require("plugin", "the path of the plugin (.so), relative to this file");
-    const std::string written = where.string(4096);
+    const std::string written = where.string(user_controller_limits::max_path_length);
     if (written.empty()) where.fail("the path is empty", "the path of the plugin (.so), relative to this file");
     const double rate = g.number("sample_rate_hz", Range::positive("Hz").at_most(kMaxSampleRateHz));
     if (scenario && !control_period_steps(scenario->steps_per_second, rate)) {

@@ -10,6 +10,13 @@
 
 namespace stickslip {
 
+/// Limits of a user controller's block.
+namespace user_controller_limits {
+inline constexpr std::size_t max_gains = 64;
+inline constexpr double max_sample_rate_hz = 1.0e6;
+inline constexpr std::size_t max_path_length = 4096;  ///< the plugin's path
+}  // namespace user_controller_limits
+
 /// True for a block that names a plugin (the loader then reads it here).
 bool is_plugin_block(const json::Object& block);
 

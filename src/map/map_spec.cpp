@@ -105,10 +105,11 @@ Axis read_axis(const json::Value& v, const Scenario& base) {
     a.from = o.number("from", Range::any(a.unit));
     a.to = o.number("to", Range::any(a.unit));
     a.count = static_cast<int>(o.integer("count", 2, map_limits::max_axis_count, "points"));
-    const std::string spacing = o.optional_string("spacing", 16).value_or("linear");
-    if (spacing != "linear" && spacing != "log")
+    const std::vector<std::string>& spacings = axis_spacings();
+    const std::string spacing = o.optional_string("spacing", 16).value_or(spacings.front());
+    if (std::find(spacings.begin(), spacings.end(), spacing) == spacings.end())
         o.fail("spacing", "unknown spacing '" + spacing + "'", "\"linear\" or \"log\"");
-    a.log = spacing == "log";
+    a.log = spacing == spacings[1];
     if (!(a.from < a.to))
         o.fail("to", "the range " + shortest_number(a.from) + " to " + shortest_number(a.to) +
                          " is empty or reversed", "to greater than from");
@@ -196,6 +197,11 @@ std::vector<Scenario> build_cells(const MapSpec& m, const std::string& scenario_
 
 }  // namespace
 
+const std::vector<std::string>& axis_spacings() {
+    static const std::vector<std::string> names = {"linear", "log"};
+    return names;
+}
+
 const std::vector<std::string>& axis_keys() {
     static const std::vector<std::string> keys = [] {
         std::vector<std::string> k;
@@ -249,12 +255,13 @@ namespace {
 
 MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, const std::string& map_text) {
     Object root = doc.root();
+    root.optional_string("$schema", map_limits::max_path_length);  // for editors (docs/schemas.md); ignored
     root.allow_only({"title", "scenario", "gains", "controllers", "axes", "marks"});
     MapSpec m;
     m.file = file;
     m.name = file.stem().string();
 
-    const std::string scenario_name = root.string("scenario", 4096);
+    const std::string scenario_name = root.string("scenario", map_limits::max_path_length);
     m.scenario_file = file.parent_path() / scenario_name;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(m.scenario_file, ec))
@@ -275,7 +282,7 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
     std::vector<std::filesystem::path> gain_files;
     if (!m.base.gain_set.empty()) gain_files.push_back(m.scenario_file.parent_path() / m.base.gain_set);
     if (auto g = root.get("gains")) {
-        const std::filesystem::path gain_file = file.parent_path() / g->string(4096);
+        const std::filesystem::path gain_file = file.parent_path() / g->string(map_limits::max_path_length);
         if (!std::filesystem::is_regular_file(gain_file, ec))
             g->fail("no gain-set file " + gain_file.string(), "a gain-set file path, relative to the map file");
         gains = load_gain_set(gain_file, &m.base);
@@ -284,7 +291,7 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
     }
     std::vector<std::string> available;
     for (const auto& c : gains) available.push_back(controller_name(c.kind));
-    if (auto names = root.optional_array("controllers", 16)) {
+    if (auto names = root.optional_array("controllers", map_limits::max_controllers)) {
         if (names->empty()) root.fail("controllers", "the list is empty", "1 or more controller names");
         for (const json::Value& v : *names) {
             const std::string name = v.string(64);
@@ -303,8 +310,8 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
         m.controllers = gains;
     }
 
-    const auto axes = root.array("axes", 3);
-    if (axes.empty() || axes.size() > 2)
+    const auto axes = root.array("axes", map_limits::max_axes + 1);
+    if (axes.empty() || axes.size() > map_limits::max_axes)
         root.fail("axes", std::to_string(axes.size()) + " axes", "one or two axis objects");
     for (const json::Value& v : axes) m.axes.push_back(read_axis(v, m.base));
     if (m.axes.size() == 2 && m.axes[0].key == m.axes[1].key)
@@ -319,13 +326,13 @@ MapSpec read_map(const json::Document& doc, const std::filesystem::path& file, c
         for (const json::Value& v : *marks) {
             Object o = v.object();
             Mark mark;
-            mark.label = o.string("label", 64);
+            mark.label = o.string("label", map_limits::max_label_length);
             for (const Axis& a : m.axes) mark.at.push_back(o.number(a.key, Range::any(a.unit)));
             o.finish();
             m.marks.push_back(std::move(mark));
         }
     }
-    m.title = root.optional_string("title", 120).value_or("Stick-slip map: " + m.base.title);
+    m.title = root.optional_string("title", map_limits::max_title_length).value_or("Stick-slip map: " + m.base.title);
     root.finish();
 
     const std::string scenario_text = read_bytes(m.scenario_file);

@@ -19,6 +19,11 @@ namespace map_limits {
 inline constexpr int max_axis_count = 1000;   ///< points on one axis
 inline constexpr long max_runs = 200'000;     ///< cells x controllers (every cell's scenario is built and checked at load)
 inline constexpr std::size_t max_marks = 32;
+inline constexpr std::size_t max_axes = 2;
+inline constexpr std::size_t max_controllers = 16;
+inline constexpr std::size_t max_title_length = 120;
+inline constexpr std::size_t max_label_length = 64;   ///< a mark's label
+inline constexpr std::size_t max_path_length = 4096;  ///< the scenario and gain-set paths, the editors' "$schema"
 }  // namespace map_limits
 
 struct Axis {
@@ -63,6 +68,9 @@ struct MapSpec {
 
 /// Keys a map axis may name (besides gain_scale), for messages and suggestions.
 const std::vector<std::string>& axis_keys();
+
+/// An axis's "spacing" values, the default first ("linear", "log").
+const std::vector<std::string>& axis_spacings();
 
 /// Reads and validates a map file; InputError naming the file and JSON path of the problem.
 MapSpec load_map(const std::filesystem::path& file);

@@ -266,6 +266,7 @@ ReportSpec read_report(const json::Document& doc, const fs::path& base_dir) {
     ReportSpec spec;
     spec.file = doc.file();
     Object root = doc.root();
+    root.optional_string("$schema");  // for editors (docs/schemas.md); ignored
     root.allow_only({"title", "subtitle", "scenarios", "controllers", "pages", "observer", "video", "maps", "lessons"});
     if (root.has("title")) spec.title = one_line(root, "title", lim::max_title_length);
     if (root.has("subtitle")) spec.subtitle = one_line(root, "subtitle", lim::max_subtitle_length);

@@ -10,20 +10,6 @@
 #include "video/mp4_writer.hpp"
 
 namespace stickslip::video {
-namespace {
-
-// x264's preset names (x264_preset_names); checked here so a typo is refused
-// before any file exists rather than deep inside avcodec_open2.
-constexpr std::array<std::string_view, 10> kX264Presets = {
-    "ultrafast", "superfast", "veryfast", "faster", "fast",
-    "medium",    "slow",      "slower",   "veryslow", "placebo"};
-
-constexpr int kMinSide = 16;
-constexpr int kMaxWidth = 7680;
-constexpr int kMaxHeight = 4320;
-
-}  // namespace
-
 void Mp4Writer::validate(const Settings& s) {
     auto refuse = [](const std::string& why) {
         throw EncoderSettingsError("video settings: " + why);
@@ -33,9 +19,9 @@ void Mp4Writer::validate(const Settings& s) {
         refuse("size " + size + " is outside 16x16 .. 7680x4320");
     // yuv420p halves chroma in both directions, so both sides must be even.
     if (s.width % 2 != 0 || s.height % 2 != 0) refuse("size " + size + " must have even sides");
-    if (s.fps < 1 || s.fps > 240)
+    if (s.fps < 1 || s.fps > kMaxFps)
         refuse("fps " + std::to_string(s.fps) + " is outside 1 .. 240");
-    if (s.crf < 0 || s.crf > 51)
+    if (s.crf < 0 || s.crf > kMaxCrf)
         refuse("crf " + std::to_string(s.crf) + " is outside 0 .. 51");
     if (std::find(kX264Presets.begin(), kX264Presets.end(), s.preset) == kX264Presets.end()) {
         const std::vector<std::string> presets(kX264Presets.begin(), kX264Presets.end());
@@ -43,7 +29,7 @@ void Mp4Writer::validate(const Settings& s) {
         refuse("unknown x264 preset '" + s.preset + "'" + (near ? "; did you mean '" + *near + "'?" : std::string()) +
                " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow, placebo)");
     }
-    if (s.threads < 0 || s.threads > 64)
+    if (s.threads < 0 || s.threads > kMaxThreads)
         refuse("threads " + std::to_string(s.threads) + " is outside 0 (auto) .. 64");
     // Chapters and cues: each a span of positive length, in time order, none overlapping the next.
     for (const auto* list : {&s.chapters, &s.subtitles}) {

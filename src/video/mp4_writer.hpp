@@ -4,8 +4,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <array>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "base/input_error.hpp"
@@ -16,6 +18,15 @@ namespace stickslip::video {
 /// Refused encoder settings (size, fps, crf, preset). Thrown before any file is created.
 /// x264 threads when Settings::threads is 0: fixed, so the bytes do not depend on the machine.
 inline constexpr int kDefaultEncoderThreads = 2;
+
+/// What Mp4Writer::validate accepts (encoder_settings.cpp), also for the report file's schema.
+/// x264's preset names (x264_preset_names): a typo is refused before any file exists rather
+/// than deep inside avcodec_open2.
+inline constexpr std::array<std::string_view, 10> kX264Presets = {
+    "ultrafast", "superfast", "veryfast", "faster", "fast",
+    "medium",    "slow",      "slower",   "veryslow", "placebo"};
+inline constexpr int kMinSide = 16, kMaxWidth = 7680, kMaxHeight = 4320;  ///< px
+inline constexpr int kMaxFps = 240, kMaxCrf = 51, kMaxThreads = 64;
 
 /// Bad input (exit code 2): the settings come from a flag or a report file.
 struct EncoderSettingsError : InputError {

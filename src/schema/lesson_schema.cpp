@@ -1,0 +1,164 @@
+// Lesson files (docs/lessons.md): the keys of lesson/lesson_spec.cpp, with its event and part
+// names. Its limits and shot kinds are private to that file; they are written here again, and
+// tests/schema (every lesson file, the agreement on the fuzz corpus) holds the two together.
+#include "lesson/lesson_spec.hpp"
+#include "schema/schemas.hpp"
+
+namespace stickslip::schema {
+namespace {
+
+using json::Range;
+
+// lesson_spec.cpp's kMaxShots, kMaxItems, kMaxLines, kMaxText, kMaxShotS, kKinds.
+constexpr std::size_t kMaxShots = 200, kMaxItems = 100, kMaxLines = 6, kMaxText = 160, kMaxPath = 4096;
+constexpr double kMaxShotS = 600.0, kMaxSpeed = 100.0, kMaxFreezeS = 60.0, kMaxOffsetS = 600.0;
+constexpr int kMaxCount = 100000;  // n of an event, element of a pipe
+const std::vector<std::string> kShotKinds = {"card", "clip", "page"};
+
+Json text(std::string_view what) { return string(what, kMaxText, 1); }
+
+/// A time: s, or an event of a run plus an offset (read_anchor).
+Json anchor(std::string_view what) {
+    Json event = ObjectSchema("An event of a run")
+                     .required("event", name_of("The event", lesson::event_names()))
+                     .key("n", with_default(integer("Which one (stick and slip only)", 1, kMaxCount), 1))
+                     .key("offset_s", with_default(number("After the event", Range::between(-kMaxOffsetS, kMaxOffsetS, "s")), 0))
+                     .key("controller", string("The run whose event it is (default: the first)", 64))
+                     .rule("if", {{"required", {"n"}}})
+                     .rule("then", {{"properties", {{"event", {{"enum", {"stick", "slip"}}}}}}})
+                     .build();
+    return {{"description", std::string(what) + ": a time in s or an event, e.g. {\"event\": \"slip\", \"n\": 1}"},
+            {"anyOf", Json::array({number("A time", Range::non_negative("s")), event})}};
+}
+
+Json captions() {
+    return array("Lower-third captions; they may not overlap or run past the shot",
+                 ObjectSchema("A caption over [from, to]")
+                     .required("from", anchor("Start"))
+                     .required("to", anchor("End"))
+                     .required("text", text("The caption"))
+                     .build(),
+                 kMaxItems);
+}
+
+void run_keys(ObjectSchema& o, std::string_view what) {
+    o.required("scenario", string(std::string(what) + ": a scenario file, relative to this file", kMaxPath));
+    o.key("controllers", array("Its controllers to show: one (single view), two (compare) or more (quad); default all",
+                               string("A controller of the scenario", 64), 8));
+}
+
+/// "map": a map file, or "report" with "page": a report file's page (read_page_ref).
+Json page_ref_rule() {
+    return Json::array({{{"required", {"map"}}, {"not", {{"anyOf", {{{"required", {"report"}}}, {{"required", {"page"}}}}}}}},
+                        {{"required", {"report", "page"}}, {"not", {{"required", {"map"}}}}}});
+}
+
+void page_ref_keys(ObjectSchema& o) {
+    o.key("map", string("A map file, relative to this file: its page", kMaxPath));
+    o.key("report", string("A report file, relative to this file, with \"page\"", kMaxPath));
+    o.key("page", string("One of the report's pages: cover, a scenario's name, summary, map-NAME, claims, observer", 64));
+}
+
+Json card() {
+    ObjectSchema picture("Beside the text: a page ({\"map\"} or {\"report\", \"page\"}) or a frame still "
+                         "({\"scenario\", \"controllers\", \"at\"})");
+    page_ref_keys(picture);
+    run_keys(picture, "A frame still");
+    picture.key("at", anchor("The still's time"));
+    Json still = {{"required", {"scenario", "at"}},
+                  {"not", {{"anyOf", {{{"required", {"map"}}}, {{"required", {"report"}}}, {{"required", {"page"}}}}}}}};
+    Json page = {{"not", {{"anyOf", {{{"required", {"scenario"}}}, {{"required", {"controllers"}}}, {{"required", {"at"}}}}}}},
+                 {"oneOf", page_ref_rule()}};
+    Json p = picture.build();
+    p.erase("required");
+    p["oneOf"] = Json::array({still, page});
+    return ObjectSchema("A card: a title and lines")
+        .required("kind", {{"const", "card"}})
+        .key("chapter", string("Chapter title (default: the title)", kMaxText))
+        .required("title", text("The title"))
+        .key("lines", array("Up to six lines", string("A line", kMaxText), kMaxLines))
+        .key("picture", p)
+        .required("duration_s", number("How long", Range::positive("s").at_most(kMaxShotS)))
+        .key("captions", captions())
+        .build();
+}
+
+Json clip() {
+    ObjectSchema o("A clip of a scenario's runs");
+    o.required("kind", {{"const", "clip"}});
+    o.key("chapter", string("Chapter title (default: the scenario's title)", kMaxText));
+    run_keys(o, "The clip's runs");
+    o.key("from", anchor("Start of the window shown (default 0)"));
+    o.key("to", anchor("End of the window shown (default: the run's end)"));
+    o.key("speed", with_default(number("Simulated seconds per video second", Range::positive("s/s").at_most(kMaxSpeed)), 1));
+    o.key("slow", array("Spans at their own speed; they may touch, not overlap",
+                        ObjectSchema("A span")
+                            .required("from", anchor("Start"))
+                            .required("to", anchor("End"))
+                            .required("speed", number("Its speed", Range::positive("s/s").at_most(kMaxSpeed)))
+                            .build(),
+                        kMaxItems));
+    o.key("freezes", array("Frames held, marked PAUSED",
+                           ObjectSchema("A freeze")
+                               .required("at", anchor("The frame"))
+                               .required("duration_s", number("Held for", Range::positive("s").at_most(kMaxFreezeS)))
+                               .key("caption", text("A caption"))
+                               .build(),
+                           kMaxItems));
+    o.key("captions", captions());
+    o.key("callouts", array("Arrows and labels on parts of the view",
+                            ObjectSchema("A callout over [from, to]")
+                                .required("from", anchor("Start"))
+                                .required("to", anchor("End"))
+                                .required("part", name_of("The part", lesson::part_names()))
+                                .key("element", integer("A string's pipe element (part pipe only)", 1, kMaxCount))
+                                .key("controller", string("The tile (default: the first)", 64))
+                                .required("label", text("The label"))
+                                .rule("if", {{"required", {"element"}}})
+                                .rule("then", {{"properties", {{"part", {{"const", "pipe"}}}}}})
+                                .build(),
+                            kMaxItems));
+    return o.build();
+}
+
+Json page() {
+    ObjectSchema o("A map's or a report's page, with an optional zoom");
+    o.required("kind", {{"const", "page"}});
+    o.key("chapter", string("Chapter title", kMaxText));
+    page_ref_keys(o);
+    o.required("duration_s", number("How long", Range::positive("s").at_most(kMaxShotS)));
+    o.key("zoom", ObjectSchema("A slow zoom from the whole page to `scale` around `center`")
+                      .required("center", {{"type", "array"},
+                                           {"description", "[x, y], fractions of the page"},
+                                           {"prefixItems", {number("x", Range::between(0, 1, "")), number("y", Range::between(0, 1, ""))}},
+                                           {"minItems", 2},
+                                           {"maxItems", 2}})
+                      .required("scale", number("Magnification at the end", Range::between(1, 8, "")))
+                      .key("from_s", with_default(number("Start, from the shot's start", Range::non_negative("s")), 0))
+                      .key("to_s", number("End, after from_s and within the shot (default: its end)", Range::non_negative("s")))
+                      .build());
+    o.key("captions", captions());
+    o.rule("oneOf", page_ref_rule());
+    return o.build();
+}
+
+}  // namespace
+
+Json lesson_schema() {
+    Json shot = {{"type", "object"},
+                 {"description", "A shot: a card, a clip or a page"},
+                 {"required", {"kind"}},
+                 {"properties", {{"kind", name_of("The kind of shot", kShotKinds)}}},
+                 {"allOf", Json::array()}};
+    const Json kinds[] = {card(), clip(), page()};
+    for (std::size_t i = 0; i < kShotKinds.size(); ++i)
+        shot["allOf"].push_back({{"if", {{"properties", {{"kind", {{"const", kShotKinds[i]}}}}}, {"required", {"kind"}}}},
+                                 {"then", kinds[i]}});
+    ObjectSchema root("A training lesson: shots (cards, clips, pages) with captions, slow motion, freezes, callouts");
+    root.required("title", string("Shown above every card's title", kMaxText));
+    root.key("fade_s", with_default(number("Cross-fade into every shot but the first", Range::between(0, 2, "s")), 0.5));
+    root.required("shots", array("The shots, in order", shot, kMaxShots, 1));
+    return document("stickslip lesson file", "docs/lessons.md", root);
+}
+
+}  // namespace stickslip::schema
