@@ -101,6 +101,20 @@ if(STICKSLIP_RENDER)
     add_dependencies(test_lesson stickslip)  # runs the built binary
   endif()
   stickslip_test_dir(check stickslip_check)
+  # The editors' JSON Schemas (docs/schemas.md): the committed ones are generated, `stickslip
+  # schema` prints them, the shipped files and fixtures validate, and on the fuzz corpus the
+  # schemas and the loaders agree but for the rules only a loader checks (Debian's python3-jsonschema).
+  stickslip_test_dir(schema stickslip_drawn_schemas)
+  if(TARGET test_schema)
+    add_dependencies(test_schema stickslip)  # runs the built binary
+  endif()
+  add_executable(schema_verdicts ${CMAKE_CURRENT_SOURCE_DIR}/schema/schema_verdicts.cpp)
+  target_link_libraries(schema_verdicts PRIVATE stickslip_report stickslip_map)
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME schema_validate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+             ${PROJECT_SOURCE_DIR} $<TARGET_FILE:schema_verdicts> ${PROJECT_BINARY_DIR}/test-schema)
+    set_tests_properties(schema_validate PROPERTIES TIMEOUT 120)
+  endif()
   if(TARGET test_check)
     add_dependencies(test_check stickslip)  # runs the built binary
   endif()
