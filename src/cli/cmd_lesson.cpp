@@ -11,7 +11,7 @@
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
-#include "report/page_map.hpp"
+#include "report/lesson_pages.hpp"
 
 namespace stickslip::cli {
 
@@ -38,7 +38,7 @@ int run_lesson(const LessonArgs& a) {
     // The runs first and the plan (every anchor checked) before the maps, the slow part.
     lesson::LessonSources sources(lesson, options);
     const lesson::LessonPlan plan = lesson::plan_lesson(lesson, sources.shots().views, a.fps);
-    sources.draw_pages(lesson, width, height, report::draw_map_page_of, options);
+    sources.draw_pages(lesson, width, height, report::LessonPages{}, options);
     video::ProgressFn progress;
     if (stderr_is_terminal()) progress = [](int done, int total, double s) { print_frame_progress("lesson", done, total, s); };
     lesson::render_lesson(lesson, plan, sources.shots(), settings, a.out, progress, &interrupt_flag());

@@ -107,20 +107,27 @@ double contrast_ratio(Color a, Color b) {
     return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
-void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList* picture) {
+Rect card_picture_area(const Canvas& c) {
+    const float u = unit(c), W = c.width(), H = c.height();
+    const float pw = std::round(W * 0.52f), ph = std::round(pw * H / W);
+    return {W - pw - std::round(48 * u), std::round((H - ph) * 0.5f), pw, ph};
+}
+
+void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList* picture, bool still) {
     const float u = unit(c), W = c.width(), H = c.height();
     c.fill_rect(c.bounds(), kCardBack);
     c.fill_rect({0, H - std::round(6 * u), W, std::round(6 * u)}, theme::accent);
     const float x = std::round(72 * u);
     float text_w = W - 2 * x;
-    if (picture) {
-        // The page at the right, 52 % of the width, on a white mat.
-        const float pw = std::round(W * 0.52f), ph = std::round(pw * H / W);
-        const Rect mat{W - pw - std::round(48 * u), std::round((H - ph) * 0.5f), pw, ph};
+    if (picture || still) {
+        // The page or still at the right on a white mat.
+        const Rect mat = card_picture_area(c);
         c.fill_rounded_rect(mat.inset(-6 * u), 10 * u, theme::card);
-        c.push_clip(mat);
-        c.append(*picture, pw / W, {mat.x, mat.y});
-        c.pop_clip();
+        if (picture) {
+            c.push_clip(mat);
+            c.append(*picture, mat.w / W, {mat.x, mat.y});
+            c.pop_clip();
+        }
         text_w = mat.x - x - std::round(40 * u);
     }
     const TextStyle kicker = style(22 * u, ink(2), FontFace::Bold);

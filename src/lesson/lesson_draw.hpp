@@ -28,9 +28,14 @@ std::span<const Ink> lesson_inks();
 /// WCAG 2 contrast ratio of two opaque sRGB colours, 1 to 21.
 double contrast_ratio(render::Color a, render::Color b);
 
-/// A title or text card: the lesson's title, the card's title and lines; `picture` (a page
-/// recorded on a canvas of this canvas's size) beside them when given.
-void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture);
+/// Where a card's picture goes, px: 52 % of the width, at the right, 16:9.
+render::Rect card_picture_area(const render::Canvas& c);
+
+/// A title or text card: the lesson's title, the card's title and lines; beside them `picture`
+/// (a page recorded on a canvas of this canvas's size) when given, or with `still` an empty
+/// mat at card_picture_area, which the frame still is pasted into after rendering.
+void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture,
+               bool still = false);
 
 /// The lower-third caption (wrapped to two lines at most); `top`: under the header instead
 /// (a view whose lower third holds what the shot is about).

@@ -5,7 +5,6 @@
 #include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
-#include "map/map_spec.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/sampled.hpp"
 
@@ -35,7 +34,7 @@ std::vector<ControllerSpec> chosen(const Lesson& l, const Shot& shot, const Scen
                 break;
             }
         if (!found)
-            refuse_in(l, shot.path + ".controllers[" + std::to_string(i) + "]",
+            refuse_in(l, shot.run_path + ".controllers[" + std::to_string(i) + "]",
                       shot.scenario.filename().string() + " has no controller '" + name + "' (it has: " + names + ")");
     }
     return out;
@@ -48,21 +47,22 @@ LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
     shots_.pages.assign(lesson.shots.size(), nullptr);
     for (std::size_t i = 0; i < lesson.shots.size(); ++i) {
         Shot& shot = lesson.shots[i];
-        if (shot.kind == Shot::Kind::Page && shot.chapter.empty()) shot.chapter = "Map: " + shot.map.stem().string();
-        if (shot.kind != Shot::Kind::Clip) continue;
+        if (shot.kind == Shot::Kind::Page && shot.chapter.empty())
+            shot.chapter = shot.page.map.empty() ? "Report: " + shot.page.page : "Map: " + shot.page.map.stem().string();
+        if (shot.scenario.empty()) continue;
         auto key = std::make_pair(shot.scenario.lexically_normal().string(), shot.controllers);
         auto& clip = clips_[key];
         if (!clip) {
             clip = std::make_unique<Clip>();
-            if (!fs::exists(shot.scenario)) refuse_in(lesson, shot.path + ".scenario", key.first + ": no such scenario file");
+            if (!fs::exists(shot.scenario)) refuse_in(lesson, shot.run_path + ".scenario", key.first + ": no such scenario file");
             try {
                 clip->scenario = load_scenario(shot.scenario);
             } catch (const InputError& e) {
-                refuse_in(lesson, shot.path + ".scenario", e.what());
+                refuse_in(lesson, shot.run_path + ".scenario", e.what());
             }
             const std::vector<ControllerSpec> specs = chosen(lesson, shot, clip->scenario);
             if (specs.size() > std::size_t(render::kMaxQuadRuns))
-                refuse_in(lesson, shot.path + ".controllers",
+                refuse_in(lesson, shot.run_path + ".controllers",
                           "a clip shows at most " + std::to_string(render::kMaxQuadRuns) + " controllers, the scenario has " +
                               std::to_string(specs.size()) + ": name some");
             // One trace sample per step: every frame time is on the sample grid.
@@ -81,31 +81,26 @@ LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
     }
 }
 
-void LessonSources::draw_pages(const Lesson& lesson, int width, int height, const MapPageFn& draw,
+void LessonSources::draw_pages(const Lesson& lesson, int width, int height, const PageFn& draw,
                                const run::Options& options) {
     for (std::size_t i = 0; i < lesson.shots.size(); ++i) {
         const Shot& shot = lesson.shots[i];
-        const fs::path& file = shot.kind == Shot::Kind::Page ? shot.map : shot.picture_map;
-        if (shot.kind == Shot::Kind::Clip || file.empty()) continue;
-        const std::string path = shot.path + (shot.kind == Shot::Kind::Page ? ".map" : ".picture_map");
-        const std::string key = file.lexically_normal().string();
+        const PageRef& ref = shot.kind == Shot::Kind::Page ? shot.page : shot.picture;
+        if (shot.kind == Shot::Kind::Clip || ref.empty()) continue;
+        const auto key = std::make_pair((ref.map.empty() ? ref.report : ref.map).lexically_normal().string(), ref.page);
         auto it = pages_.find(key);
         if (it == pages_.end()) {
-            if (!fs::exists(file)) refuse_in(lesson, path, key + ": no such map file");
-            map::MapSpec spec;
-            try {
-                spec = map::load_map(file);
-            } catch (const InputError& e) {
-                refuse_in(lesson, path, e.what());
-            }
-            const auto runs = map::run_map(spec, 0, spec.run_count(), options);
             render::Canvas canvas{float(width), float(height)};
             canvas.set_record_text(false);
-            draw(canvas, spec, runs);
+            draw(canvas, lesson, ref, options);
             it = pages_.emplace(key, canvas.list()).first;
         }
         shots_.pages[i] = &it->second;
     }
+}
+
+void refuse_page(const Lesson& lesson, const PageRef& ref, std::string_view key, const std::string& what) {
+    refuse_in(lesson, ref.path + "." + std::string(key), what);
 }
 
 }  // namespace stickslip::lesson

@@ -1,16 +1,16 @@
 #pragma once
-// What a lesson's shots show, made ready: each clip's scenario run with its controllers (one
-// trace sample per step, as `video` runs them) and each map page drawn once. Shared by
-// `stickslip lesson` and the report's lessons.
+// What a lesson's shots show, made ready: each clip's (and card still's) scenario run with
+// its controllers (one trace sample per step, as `video` runs them) and each page drawn once.
+// Shared by `stickslip lesson` and the report's lessons.
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
-#include "map/map_run.hpp"
 #include "render/canvas.hpp"
 #include "run/runner.hpp"
 #include "sim/scenario.hpp"
@@ -20,17 +20,19 @@ namespace stickslip::lesson {
 
 class LessonSources {
 public:
-    /// Runs every clip's scenario (each scenario and controller set once). InputError naming
-    /// the lesson file and the shot's JSON path for a missing or bad scenario, or a controller
-    /// it does not have. Fills in the chapter titles of map pages that have none.
+    /// Runs every clip's and card still's scenario (each scenario and controller set once).
+    /// InputError naming the lesson file and the shot's JSON path for a missing or bad
+    /// scenario, or a controller it does not have. Fills in the chapter titles of pages that
+    /// have none.
     LessonSources(Lesson& lesson, const run::Options& options);
 
-    /// Draws a map's page (the report's map page) on a canvas.
-    using MapPageFn = std::function<void(render::Canvas&, const map::MapSpec&, const std::vector<map::RunOutcome>&)>;
+    /// Draws a page the lesson names on a canvas. The report library gives it (the lesson
+    /// library sits below it); it refuses a bad file or page with refuse_page.
+    using PageFn = std::function<void(render::Canvas&, const Lesson&, const PageRef&, const run::Options&)>;
 
-    /// Draws every map page the lesson shows at this size with `draw` (each map run once, on
-    /// the shared runner). Call after plan_lesson, so that bad anchors fail before the maps run.
-    void draw_pages(const Lesson& lesson, int width, int height, const MapPageFn& draw, const run::Options& options);
+    /// Draws every page the lesson shows (page shots, card pictures) at this size with `draw`,
+    /// each once. Call after plan_lesson, so that bad anchors fail before the maps run.
+    void draw_pages(const Lesson& lesson, int width, int height, const PageFn& draw, const run::Options& options);
 
     const ShotSources& shots() const { return shots_; }
 
@@ -41,8 +43,12 @@ private:
         render::View view;
     };
     std::map<std::pair<std::string, std::vector<std::string>>, std::unique_ptr<Clip>> clips_;
-    std::map<std::string, render::DrawList> pages_;
+    std::map<std::pair<std::string, std::string>, render::DrawList> pages_;
     ShotSources shots_;
 };
+
+/// An InputError "LESSON: PATH.KEY: what" for a page the lesson names under `ref` (key: "map",
+/// "report" or "page").
+[[noreturn]] void refuse_page(const Lesson& lesson, const PageRef& ref, std::string_view key, const std::string& what);
 
 }  // namespace stickslip::lesson

@@ -75,11 +75,54 @@ std::vector<Caption> read_captions(Object& o) {
     return out;
 }
 
+/// A page named by `o`: "map": a map file, or "report": a report file with "page": one of its
+/// pages (the slug is checked when the report is read).
+PageRef read_page_ref(Object& o, const fs::path& dir) {
+    PageRef r;
+    r.path = o.path();
+    const bool map = o.has("map"), report = o.has("report");
+    const char* expected = "\"map\": a map file, or \"report\": a report file with \"page\": one of its pages";
+    if (map == report) o.fail(map ? "names both a map and a report" : "names no page", expected);
+    if (map) {
+        if (o.has("page")) o.fail("page", "names a report's page, and this is a map", "leave page out");
+        r.map = dir / o.string("map");
+    } else {
+        r.report = dir / o.string("report");
+        r.page = o.string("page", 64);
+    }
+    return r;
+}
+
+/// The scenario and controllers of a clip or a card's still.
+void read_run(Object& o, Shot& s, const fs::path& dir) {
+    s.run_path = o.path();
+    s.scenario = dir / o.string("scenario");
+    for (const Value& v : o.optional_array("controllers", 8).value_or(std::vector<Value>{})) s.controllers.push_back(v.string(64));
+}
+
 void read_card(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "title", "lines", "picture_map", "duration_s", "captions"});
+    o.allow_only({"kind", "chapter", "title", "lines", "picture", "duration_s", "captions"});
     s.title = text(o, "title");
     for (const Value& v : o.optional_array("lines", kMaxLines).value_or(std::vector<Value>{})) s.lines.push_back(v.string(kMaxText));
-    if (const auto p = o.optional_string("picture_map")) s.picture_map = dir / *p;
+    if (auto p = o.optional_object("picture")) {
+        // One list of keys for both kinds of picture, so that a typo gets the nearest of all.
+        p->allow_only({"map", "report", "page", "scenario", "controllers", "at"});
+        const bool still = p->has("scenario");
+        const std::vector<std::string> others = still ? std::vector<std::string>{"map", "report", "page"}
+                                                      : std::vector<std::string>{"controllers", "at"};
+        for (const std::string& key : others)
+            if (p->has(key))
+                p->fail(key, still ? "belongs to a page, and this picture is a frame still (it has a scenario)"
+                                   : "belongs to a frame still, and this picture has no scenario",
+                        still ? "leave it out" : "\"scenario\" with it, or leave it out");
+        if (still) {
+            read_run(*p, s, dir);
+            s.still_at = read_anchor(p->require("at", "a time in s or an event of the run"));
+        } else {
+            s.picture = read_page_ref(*p, dir);
+        }
+        p->finish();
+    }
     s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
     if (s.chapter.empty()) s.chapter = s.title;
 }
@@ -87,10 +130,7 @@ void read_card(Object& o, Shot& s, const fs::path& dir) {
 void read_clip(Object& o, Shot& s, const fs::path& dir) {
     o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "speed", "slow", "freezes", "captions",
                   "callouts"});
-    s.scenario = dir / o.string("scenario");
-    for (const Value& v : o.optional_array("controllers", 8).value_or(std::vector<Value>{})) {
-        s.controllers.push_back(v.string(64));
-    }
+    read_run(o, s, dir);
     if (const auto v = o.get("from")) s.from = read_anchor(*v);
     if (const auto v = o.get("to")) s.to = read_anchor(*v);
     s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(100));
@@ -130,8 +170,8 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
 }
 
 void read_page(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "map", "duration_s", "zoom", "captions"});
-    s.map = dir / o.string("map");
+    o.allow_only({"kind", "chapter", "map", "report", "page", "duration_s", "zoom", "captions"});
+    s.page = read_page_ref(o, dir);
     s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
     if (auto z = o.optional_object("zoom")) {
         z->allow_only({"center", "scale", "from_s", "to_s"});

@@ -1,5 +1,5 @@
 #pragma once
-// A training lesson as data: a list of shots (cards, clips of scenario runs, report map pages)
+// A training lesson as data: a list of shots (cards, clips of scenario runs, map and report pages)
 // with captions, slow motion, freezes and callouts, whose times may be events of the run
 // rather than clock times. load_lesson reads and checks a lesson file (format: docs/lessons.md).
 #include <filesystem>
@@ -77,6 +77,16 @@ struct Zoom {
     double from_s = 0.0, to_s = 0.0;        ///< s from the shot's start
 };
 
+/// A page shown as a still: a map file's page (`stickslip map`'s picture) or one page of a
+/// report file (`stickslip report`'s pages/NN-SLUG.png).
+struct PageRef {
+    std::filesystem::path map;     ///< a map file; or
+    std::filesystem::path report;  ///< a report file, with
+    std::string page;              ///< the slug of one of its pages: "cover", "summary", a scenario's name, "map-NAME"...
+    std::string path;              ///< JSON path of the object that names it
+    bool empty() const { return map.empty() && report.empty(); }
+};
+
 struct Shot {
     enum class Kind { Card, Clip, Page };
     Kind kind = Kind::Card;
@@ -84,23 +94,26 @@ struct Shot {
     std::string chapter;  ///< the chapter title (default: the card title, scenario or map title)
     std::vector<Caption> captions;
 
-    // Card: a title, up to six lines, an optional map page beside them.
+    // Card: a title, up to six lines, and beside them optionally a page or a frame still (a
+    // scenario's view at `still_at`, from `scenario` and `controllers` as a clip has them).
     std::string title;
     std::vector<std::string> lines;
-    std::filesystem::path picture_map;  ///< empty: none
-    double duration_s = 0.0;            ///< cards and pages
+    PageRef picture;                 ///< empty: none
+    std::optional<Anchor> still_at;  ///< a frame still beside the text
+    double duration_s = 0.0;         ///< cards and pages
 
-    // Clip: a scenario's runs in the single, compare (two) or quad (more) view.
-    std::filesystem::path scenario;
+    // Clip (and a card's still): a scenario's runs in the single, compare (two) or quad (more) view.
+    std::filesystem::path scenario;        ///< empty: the shot shows no run
     std::vector<std::string> controllers;  ///< empty: the scenario's own set
+    std::string run_path;                  ///< JSON path of the object naming the scenario
     std::optional<Anchor> from, to;        ///< the window; default the whole run
     double speed = 1.0;                    ///< simulated s per video s
     std::vector<SlowSpan> slow;
     std::vector<Freeze> freezes;
     std::vector<Callout> callouts;
 
-    // Page: a map page (`stickslip map`'s picture), with an optional zoom.
-    std::filesystem::path map;
+    // Page: a map or report page, with an optional zoom.
+    PageRef page;
     std::optional<Zoom> zoom;
 };
 

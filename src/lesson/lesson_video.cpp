@@ -55,7 +55,7 @@ private:
         const int caption = p.caption[j];
         canvas_.clear();
         switch (shot.kind) {
-            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s]); break;
+            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s], p.still_s >= 0); break;
             case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
             case Shot::Kind::Clip: {
                 const render::View& view = *sources_.views[s];
@@ -63,9 +63,7 @@ private:
                     frame_plan_ = render::plan_frame(canvas_, view);
                     plan_shot_ = s;
                 }
-                const Trace& trace = view.runs.front()->trace;
-                const auto last = static_cast<long>(trace.size()) - 1;
-                const int sample = static_cast<int>(std::clamp(std::lround(p.times[j] * trace.rate_hz), 0L, last));
+                const int sample = sample_at(view, p.times[j]);
                 draw_callouts(canvas_, view, *frame_plan_, p.callouts, p.times[j]);
                 if (p.frozen[j]) draw_freeze_mark(canvas_);
                 // A single string view's lower third is the depth-time plot: its captions go on top.
@@ -77,6 +75,29 @@ private:
         }
         if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
         renderer_.render(canvas_, out);
+        if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
+            const render::Rect area = card_picture_area(canvas_);
+            render::paste(still(s), out, int(area.x), int(area.y));
+        }
+    }
+
+    static int sample_at(const render::View& view, double t_s) {
+        const Trace& trace = view.runs.front()->trace;
+        const auto last = static_cast<long>(trace.size()) - 1;
+        return static_cast<int>(std::clamp(std::lround(t_s * trace.rate_hz), 0L, last));
+    }
+
+    /// Card s's frame still, at its picture's size: rendered whole, then shrunk.
+    const Image& still(std::size_t s) {
+        if (still_for_ != s) {
+            const render::View& view = *sources_.views[s];
+            const render::Rect area = card_picture_area(canvas_);
+            Image whole;
+            renderer_.render(view, sample_at(view, plan_.shots[s].still_s), whole);
+            still_ = render::shrink(whole, int(area.w), int(area.h));
+            still_for_ = s;
+        }
+        return still_;
     }
 
     /// b = a + (b - a) * t, rounded: the cross-fade from the shot before.
@@ -92,8 +113,9 @@ private:
     Canvas canvas_;
     std::optional<render::FramePlan> frame_plan_;
     std::size_t plan_shot_ = kNone;
-    Image current_, previous_;
+    Image current_, previous_, still_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
+    std::size_t still_for_ = kNone;     // the card whose frame still `still_` is
 };
 
 std::string vtt_time(double s) {

@@ -107,6 +107,15 @@ void plan_still(const Lesson& lesson, const Shot& shot, LessonPlan& plan, Planne
     }
 }
 
+/// A card still's time: its anchor, within the run.
+double still_time(const Lesson& lesson, const Anchor& at, const render::View& view) {
+    const double t = ClipRuns{lesson, view}.time(at);
+    const double end = view.runs.front()->trace.t_s.back();
+    if (t < -1e-9 || t > end + 1e-9)
+        json::fail_at(lesson.file, at.path, "the still at " + seconds(t) + " is outside the run (0 to " + seconds(end) + ")");
+    return std::clamp(t, 0.0, end);
+}
+
 void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view, LessonPlan& plan, PlannedShot& out) {
     const ClipRuns runs{lesson, view};
     const double end = view.runs.front()->trace.t_s.back();
@@ -201,11 +210,13 @@ LessonPlan plan_lesson(const Lesson& lesson, const std::vector<const render::Vie
         const Shot& shot = lesson.shots[i];
         PlannedShot out;
         out.first_frame = plan.frame_count;
+        if (!shot.scenario.empty() && (i >= views.size() || views[i] == nullptr))
+            throw std::logic_error("plan_lesson: no view for " + shot.run_path);
         if (shot.kind == Shot::Kind::Clip) {
-            if (i >= views.size() || views[i] == nullptr) throw std::logic_error("plan_lesson: no view for clip " + shot.path);
             plan_clip(lesson, shot, *views[i], plan, out);
         } else {
             plan_still(lesson, shot, plan, out);
+            if (shot.still_at) out.still_s = still_time(lesson, *shot.still_at, *views[i]);
         }
         std::string chapter = shot.chapter;
         if (chapter.empty() && shot.kind == Shot::Kind::Clip) chapter = views[i]->scenario->title;

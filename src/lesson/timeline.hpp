@@ -27,6 +27,7 @@ struct PlannedShot {
     std::vector<int> caption;         ///< per frame: index into LessonPlan::texts, or -1
     std::vector<bool> frozen;         ///< per frame: a freeze frame
     std::vector<PlannedCallout> callouts;
+    double still_s = -1.0;            ///< a card's frame still: its simulated time, s (-1: none)
     std::size_t frames() const { return times.size(); }
 };
 
@@ -42,10 +43,11 @@ struct LessonPlan {
     std::pair<std::size_t, std::size_t> locate(std::size_t frame) const;
 };
 
-/// Plans `lesson` at `fps`. views[i] is the view of shot i when it is a clip (else unused).
+/// Plans `lesson` at `fps`. views[i] is the view of shot i when it shows a run (a clip, a card's
+/// still; else unused).
 /// InputError naming the file and the JSON path: an anchor that does not occur in the run, a
 /// window outside the run, overlapping slow-motion spans or captions, a caption longer than
-/// its shot, a callout on a part or a run the view does not show.
+/// its shot, a callout on a part or a run the view does not show, a still outside its run.
 LessonPlan plan_lesson(const Lesson& lesson, const std::vector<const render::View*>& views, int fps);
 
 }  // namespace stickslip::lesson

@@ -1,5 +1,6 @@
 #include "render/image.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -96,6 +97,44 @@ Image downsample(const Image& image, int factor) {
         }
     }
     return out;
+}
+
+}  // namespace stickslip::render
+
+namespace stickslip::render {
+
+Image shrink(const Image& image, int width, int height) {
+    check_shape(image);
+    if (width < 1 || height < 1 || width > image.width || height > image.height)
+        throw std::invalid_argument("shrink: the new size must be positive and no larger than the image");
+    Image out(width, height);
+    // Source pixel bounds of output pixel i: [i W / w, (i + 1) W / w), at least one pixel.
+    const auto bounds = [](int i, int from, int to) {
+        const int a = static_cast<int>(std::int64_t{i} * from / to);
+        const int b = static_cast<int>((std::int64_t{i} + 1) * from / to);
+        return std::pair{a, std::max(b, a + 1)};
+    };
+    for (int y = 0; y < height; ++y) {
+        const auto [y0, y1] = bounds(y, image.height, height);
+        for (int x = 0; x < width; ++x) {
+            const auto [x0, x1] = bounds(x, image.width, width);
+            const int area = (y1 - y0) * (x1 - x0);
+            for (int c = 0; c < 3; ++c) {
+                int sum = 0;
+                for (int sy = y0; sy < y1; ++sy)
+                    for (int sx = x0; sx < x1; ++sx) sum += image.pixel(sx, sy)[c];
+                out.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + area / 2) / area);
+            }
+        }
+    }
+    return out;
+}
+
+void paste(const Image& from, Image& into, int x, int y) {
+    if (x < 0 || y < 0 || x + from.width > into.width || y + from.height > into.height)
+        throw std::invalid_argument("paste: the image does not fit at that place");
+    for (int r = 0; r < from.height; ++r)
+        std::copy_n(from.pixel(0, r), std::size_t(from.width) * 3, into.pixel(x, y + r));
 }
 
 }  // namespace stickslip::render

@@ -56,4 +56,11 @@ Image read_png(const std::string& path);
 /// Box-filter reduction by an integer factor (width and height must divide by it).
 Image downsample(const Image& image, int factor);
 
+/// Box-filter reduction to any smaller size (each output pixel the mean of the input pixels it
+/// covers): a frame shown as a picture.
+Image shrink(const Image& image, int width, int height);
+
+/// Copies `from` into `into` with its top-left corner at (x, y); it must fit.
+void paste(const Image& from, Image& into, int x, int y);
+
 }  // namespace stickslip::render

@@ -27,7 +27,7 @@
 #include "report/pages.hpp"
 #include "report/report.hpp"
 #include "report/runs.hpp"
-#include "report/page_map.hpp"
+#include "report/lesson_pages.hpp"
 #include "report/report_videos.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_video.hpp"
@@ -122,7 +122,7 @@ std::string render_report_lesson(lesson::Lesson l, const VideoSettings& video, c
     try {
         lesson::LessonSources sources(l, options);
         const lesson::LessonPlan plan = lesson::plan_lesson(l, sources.shots().views, video.fps);
-        sources.draw_pages(l, video.width, video.height, draw_map_page_of, options);
+        sources.draw_pages(l, video.width, video.height, LessonPages{}, options);
         lesson::render_lesson(l, plan, sources.shots(), encoder_settings(video), out, {}, cancel);
         return lesson::webvtt(plan);
     } catch (const run::Cancelled&) {

@@ -11,7 +11,7 @@
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
 #include "render/frame_renderer.hpp"
-#include "report/page_map.hpp"
+#include "report/lesson_pages.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -24,7 +24,7 @@ struct Prepared {
     Lesson lesson = load_lesson(kLesson);
     LessonSources sources{lesson, {}};
     LessonPlan plan = plan_lesson(lesson, sources.shots().views, 10);
-    Prepared(int w, int h) { sources.draw_pages(lesson, w, h, report::draw_map_page_of, {}); }
+    Prepared(int w, int h) { sources.draw_pages(lesson, w, h, report::LessonPages{}, {}); }
 };
 
 render::Image frame_at(const Prepared& p, render::FrameRenderer& r, std::size_t shot, std::size_t j) {
@@ -39,6 +39,29 @@ TEST(LessonGolden, Frames) {
     test::expect_golden("lesson_caption", frame_at(p, r, 1, 6));    // a clip under a caption, the bit called out
     test::expect_golden("lesson_callout", frame_at(p, r, 2, 15));   // the compare view, a plot line called out
     test::expect_golden("lesson_page", frame_at(p, r, 3, 19));      // the map page zoomed in
+    test::expect_golden("lesson_still", frame_at(p, r, 4, 10));     // a card with a frame still beside it
+    test::expect_golden("lesson_report_page", frame_at(p, r, 5, 10));  // a report's page
+}
+
+TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
+    const Prepared p(640, 360);
+    render::FrameRenderer r(640, 360);
+    const PlannedShot& still = p.plan.shots[4];
+    const render::View& view = *p.sources.shots().views[4];
+    // The PID run's first sample at or above the reference.
+    const RunResult& pid = *view.runs.front();
+    std::size_t k = 0;
+    while (pid.trace.omega_b[k] < view.scenario->drive.omega_ref) ++k;
+    EXPECT_NEAR(still.still_s, pid.trace.t_s[k], 1e-9);
+    // The card shows that frame, shrunk onto its mat.
+    const render::Image card = frame_at(p, r, 4, 10);
+    const render::Image frame = render::shrink(r.render(view, int(k)), 333, 187);
+    const int x0 = 640 - 333 - 24, y0 = (360 - 187 + 1) / 2;
+    double diff = 0;
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x)
+            for (int c = 0; c < 3; ++c) diff += std::abs(int(card.pixel(x0 + x, y0 + y)[c]) - int(frame.pixel(x, y)[c]));
+    EXPECT_LT(diff / (frame.width * frame.height * 3.0), 0.5);
 }
 
 TEST(LessonGolden, CrossFadeBlendsTheShotBefore) {
@@ -151,6 +174,14 @@ TEST(LessonCommand, BadInputExitsTwoAndWritesNothing) {
             "$.shots[0].controllers[0]: open-loop.json has no controller 'pid'");
     refused(R"({"title": "t", "shots": [{"kind": "clip", "scenario": "missing.json"}]})", "$.shots[0].scenario:");
     refused(R"({"title": "t", "shots": [{"kind": "page", "map": "missing.json", "duration_s": 2}]})", "$.shots[0].map:");
+    const std::string report = (test::fixtures() / "small" / "report.json").string();
+    refused(R"({"title": "t", "shots": [{"kind": "page", "report": ")" + report + R"(", "page": "sumary", "duration_s": 2}]})",
+            "$.shots[0].page: report.json has no page 'sumary'; did you mean 'summary'?");
+    refused(R"({"title": "t", "shots": [{"kind": "card", "title": "a", "duration_s": 2, "picture": {"report": "missing.json", "page": "cover"}}]})",
+            "$.shots[0].picture.report: ");
+    refused(R"({"title": "t", "shots": [{"kind": "card", "title": "a", "duration_s": 2, "picture": {"scenario": ")" + scenario +
+                R"(", "at": {"event": "reach_ref"}}}]})",
+            "$.shots[0].picture.at: the anchor 'reach_ref' does not occur in the open-loop run");
     const auto r = test::run_cli({"lesson", kLesson.string(), "--out", (dir / "out.webm").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("expected a file name ending in .mp4"), std::string::npos) << r.err;

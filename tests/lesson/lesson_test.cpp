@@ -219,6 +219,18 @@ TEST(LessonFile, BadInputNamesTheFileAndThePath) {
     has(m, "$.shots[0].zoom.to_s");
     m = refusal(R"({"kind": "clip", "scenario": "open-loop.json", "speed": 0.001})", &open);
     has(m, "$.shots[0]: the clip would last more than 600 s of video");
+    m = refusal(R"({"kind": "page", "map": "m.json", "report": "r.json", "duration_s": 3})");
+    has(m, "$.shots[0]: names both a map and a report");
+    m = refusal(R"({"kind": "page", "map": "m.json", "page": "cover", "duration_s": 3})");
+    has(m, "$.shots[0].page: names a report's page, and this is a map");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 2, "picture": {"scenario": "open-loop.json", "map": "m.json", "at": 1}})", &open);
+    has(m, "$.shots[0].picture.map: belongs to a page, and this picture is a frame still");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 2, "picture": {"map": "m.json", "at": 1}})");
+    has(m, "$.shots[0].picture.at: belongs to a frame still");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 2, "picture": {"scenaro": "open-loop.json"}})");
+    has(m, "$.shots[0].picture.scenaro: unknown key 'scenaro'; did you mean 'scenario'?");
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 2, "picture": {"scenario": "open-loop.json", "at": 100}})", &open);
+    has(m, "$.shots[0].picture.at: the still at 100 s is outside the run");
     EXPECT_EQ(refusal(R"({"kind": "clip", "scenario": "open-loop.json"})", &open), "");
 }
 
