@@ -10,13 +10,7 @@ using json::Object;
 using json::Range;
 using json::Value;
 
-constexpr std::size_t kMaxShots = 200;
-constexpr std::size_t kMaxItems = 100;  // captions, spans, freezes or callouts of one shot
-constexpr std::size_t kMaxLines = 6;    // lines of a card
-constexpr std::size_t kMaxText = 160;   // characters of a caption, label or card line
-constexpr double kMaxShotS = 600.0;
-
-const std::vector<std::string> kKinds = {"card", "clip", "page"};
+using namespace lesson_limits;
 
 /// One of `names`, or an error with a did-you-mean.
 std::size_t pick(const Value& v, const std::vector<std::string>& names, std::string_view what) {
@@ -51,21 +45,21 @@ Anchor read_anchor(const Value& v) {
     if (n && a.event != Event::Stick && a.event != Event::Slip)
         o.fail("n", "only stick and slip events are counted", "leave n out");
     a.n = static_cast<int>(n.value_or(1));
-    a.offset_s = o.number_or("offset_s", 0.0, Range::between(-600, 600, "s"));
+    a.offset_s = o.number_or("offset_s", 0.0, Range::between(-max_offset_s, max_offset_s, "s"));
     a.controller = controller_of(o);
     o.finish();
     return a;
 }
 
 std::string text(Object& o, std::string_view key) {
-    std::string s = o.string(key, kMaxText);
+    std::string s = o.string(key, max_text);
     if (s.empty()) o.fail(key, "is empty", "some text");
     return s;
 }
 
 std::vector<Caption> read_captions(Object& o) {
     std::vector<Caption> out;
-    for (const Value& v : o.optional_array("captions", kMaxItems).value_or(std::vector<Value>{})) {
+    for (const Value& v : o.optional_array("captions", max_items).value_or(std::vector<Value>{})) {
         Object c = v.object();
         c.allow_only({"from", "to", "text"});
         out.push_back({read_anchor(c.require("from", "a time")), read_anchor(c.require("to", "a time")), text(c, "text"),
@@ -103,7 +97,7 @@ void read_run(Object& o, Shot& s, const fs::path& dir) {
 void read_card(Object& o, Shot& s, const fs::path& dir) {
     o.allow_only({"kind", "chapter", "title", "lines", "picture", "duration_s", "captions"});
     s.title = text(o, "title");
-    for (const Value& v : o.optional_array("lines", kMaxLines).value_or(std::vector<Value>{})) s.lines.push_back(v.string(kMaxText));
+    for (const Value& v : o.optional_array("lines", max_lines).value_or(std::vector<Value>{})) s.lines.push_back(v.string(max_text));
     if (auto p = o.optional_object("picture")) {
         // One list of keys for both kinds of picture, so that a typo gets the nearest of all.
         p->allow_only({"map", "report", "page", "scenario", "controllers", "at"});
@@ -123,7 +117,7 @@ void read_card(Object& o, Shot& s, const fs::path& dir) {
         }
         p->finish();
     }
-    s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
+    s.duration_s = o.number("duration_s", Range::positive("s").at_most(max_shot_s));
     if (s.chapter.empty()) s.chapter = s.title;
 }
 
@@ -133,26 +127,26 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
     read_run(o, s, dir);
     if (const auto v = o.get("from")) s.from = read_anchor(*v);
     if (const auto v = o.get("to")) s.to = read_anchor(*v);
-    s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(100));
-    for (const Value& v : o.optional_array("slow", kMaxItems).value_or(std::vector<Value>{})) {
+    s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(max_speed));
+    for (const Value& v : o.optional_array("slow", max_items).value_or(std::vector<Value>{})) {
         Object w = v.object();
         w.allow_only({"from", "to", "speed"});
         s.slow.push_back({read_anchor(w.require("from", "a time")), read_anchor(w.require("to", "a time")),
-                          w.number("speed", Range::positive("simulated s per video s").at_most(100)), v.path()});
+                          w.number("speed", Range::positive("simulated s per video s").at_most(max_speed)), v.path()});
         w.finish();
     }
-    for (const Value& v : o.optional_array("freezes", kMaxItems).value_or(std::vector<Value>{})) {
+    for (const Value& v : o.optional_array("freezes", max_items).value_or(std::vector<Value>{})) {
         Object f = v.object();
         f.allow_only({"at", "duration_s", "caption"});
         Freeze z;
         z.at = read_anchor(f.require("at", "a time"));
-        z.duration_s = f.number("duration_s", Range::positive("s").at_most(60));
+        z.duration_s = f.number("duration_s", Range::positive("s").at_most(max_freeze_s));
         if (f.has("caption")) z.caption = text(f, "caption");
         z.path = v.path();
         s.freezes.push_back(z);
         f.finish();
     }
-    for (const Value& v : o.optional_array("callouts", kMaxItems).value_or(std::vector<Value>{})) {
+    for (const Value& v : o.optional_array("callouts", max_items).value_or(std::vector<Value>{})) {
         Object c = v.object();
         c.allow_only({"from", "to", "part", "element", "controller", "label"});
         Callout k;
@@ -172,7 +166,7 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
 void read_page(Object& o, Shot& s, const fs::path& dir) {
     o.allow_only({"kind", "chapter", "map", "report", "page", "duration_s", "zoom", "captions"});
     s.page = read_page_ref(o, dir);
-    s.duration_s = o.number("duration_s", Range::positive("s").at_most(kMaxShotS));
+    s.duration_s = o.number("duration_s", Range::positive("s").at_most(max_shot_s));
     if (auto z = o.optional_object("zoom")) {
         z->allow_only({"center", "scale", "from_s", "to_s"});
         const auto c = z->array("center", 2);
@@ -195,18 +189,18 @@ Lesson read(const json::Document& doc, const fs::path& file) {
     l.file = file.string();
     Object root = doc.root();
     root.allow_only({"$schema", "title", "fade_s", "shots"});
-    root.get("$schema");
-    l.title = root.string("title", kMaxText);
+    root.optional_string("$schema");  // for editors (docs/schemas.md)
+    l.title = root.string("title", max_text);
     l.fade_s = root.number_or("fade_s", 0.5, Range::between(0, 2, "s"));
     const fs::path dir = file.parent_path();
-    const auto shots = root.array("shots", kMaxShots);
+    const auto shots = root.array("shots", max_shots);
     if (shots.empty()) root.fail("shots", "is empty", "at least one shot");
     for (const Value& v : shots) {
         Object o = v.object();
         Shot s;
         s.path = v.path();
-        s.kind = static_cast<Shot::Kind>(pick(o.require("kind", "card, clip or page"), kKinds, "shot kind"));
-        if (const auto c = o.optional_string("chapter", kMaxText)) s.chapter = *c;
+        s.kind = static_cast<Shot::Kind>(pick(o.require("kind", "card, clip or page"), shot_kind_names(), "shot kind"));
+        if (const auto c = o.optional_string("chapter", max_text)) s.chapter = *c;
         switch (s.kind) {
             case Shot::Kind::Card: read_card(o, s, dir); break;
             case Shot::Kind::Clip: read_clip(o, s, dir); break;
@@ -221,6 +215,11 @@ Lesson read(const json::Document& doc, const fs::path& file) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& shot_kind_names() {
+    static const std::vector<std::string> names = {"card", "clip", "page"};
+    return names;
+}
 
 const std::vector<std::string>& event_names() {
     static const std::vector<std::string> names = {"stick", "slip", "reach_ref", "peak_bit_speed", "tag_bottom"};

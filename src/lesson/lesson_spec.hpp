@@ -2,12 +2,27 @@
 // A training lesson as data: a list of shots (cards, clips of scenario runs, map and report pages)
 // with captions, slow motion, freezes and callouts, whose times may be events of the run
 // rather than clock times. load_lesson reads and checks a lesson file (format: docs/lessons.md).
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace stickslip::lesson {
+
+namespace lesson_limits {
+inline constexpr std::size_t max_shots = 200;
+inline constexpr std::size_t max_items = 100;  ///< captions, spans, freezes or callouts of one shot
+inline constexpr std::size_t max_lines = 6;    ///< lines of a card
+inline constexpr std::size_t max_text = 160;   ///< bytes of a caption, label or card line
+inline constexpr double max_shot_s = 600.0;    ///< a card's or page's duration, s
+inline constexpr double max_speed = 100.0;     ///< simulated s per video s
+inline constexpr double max_freeze_s = 60.0;   ///< a freeze's hold, s of video
+inline constexpr double max_offset_s = 600.0;  ///< an anchor's offset from its event, s
+}  // namespace lesson_limits
+
+/// The shot kinds' names in Shot::Kind order: "card", "clip", "page".
+const std::vector<std::string>& shot_kind_names();
 
 /// What a time in a clip can be anchored to (events of the run, docs/model.md §6).
 enum class Event {

@@ -1,6 +1,5 @@
-// Lesson files (docs/lessons.md): the keys of lesson/lesson_spec.cpp, with its event and part
-// names. Its limits and shot kinds are private to that file; they are written here again, and
-// tests/schema (every lesson file, the agreement on the fuzz corpus) holds the two together.
+// Lesson files (docs/lessons.md): the keys of lesson/lesson_spec.cpp, with its limits, shot
+// kinds, event and part names.
 #include "lesson/lesson_spec.hpp"
 #include "schema/schemas.hpp"
 
@@ -9,20 +8,18 @@ namespace {
 
 using json::Range;
 
-// lesson_spec.cpp's kMaxShots, kMaxItems, kMaxLines, kMaxText, kMaxShotS, kKinds.
-constexpr std::size_t kMaxShots = 200, kMaxItems = 100, kMaxLines = 6, kMaxText = 160, kMaxPath = 4096;
-constexpr double kMaxShotS = 600.0, kMaxSpeed = 100.0, kMaxFreezeS = 60.0, kMaxOffsetS = 600.0;
+using namespace lesson::lesson_limits;
+constexpr std::size_t kMaxPath = 4096;
 constexpr int kMaxCount = 100000;  // n of an event, element of a pipe
-const std::vector<std::string> kShotKinds = {"card", "clip", "page"};
 
-Json text(std::string_view what) { return string(what, kMaxText, 1); }
+Json text(std::string_view what) { return string(what, max_text, 1); }
 
 /// A time: s, or an event of a run plus an offset (read_anchor).
 Json anchor(std::string_view what) {
     Json event = ObjectSchema("An event of a run")
                      .required("event", name_of("The event", lesson::event_names()))
                      .key("n", with_default(integer("Which one (stick and slip only)", 1, kMaxCount), 1))
-                     .key("offset_s", with_default(number("After the event", Range::between(-kMaxOffsetS, kMaxOffsetS, "s")), 0))
+                     .key("offset_s", with_default(number("After the event", Range::between(-max_offset_s, max_offset_s, "s")), 0))
                      .key("controller", string("The run whose event it is (default: the first)", 64))
                      .rule("if", {{"required", {"n"}}})
                      .rule("then", {{"properties", {{"event", {{"enum", {"stick", "slip"}}}}}}})
@@ -38,7 +35,7 @@ Json captions() {
                      .required("to", anchor("End"))
                      .required("text", text("The caption"))
                      .build(),
-                 kMaxItems);
+                 max_items);
 }
 
 void run_keys(ObjectSchema& o, std::string_view what) {
@@ -74,11 +71,11 @@ Json card() {
     p["oneOf"] = Json::array({still, page});
     return ObjectSchema("A card: a title and lines")
         .required("kind", {{"const", "card"}})
-        .key("chapter", string("Chapter title (default: the title)", kMaxText))
+        .key("chapter", string("Chapter title (default: the title)", max_text))
         .required("title", text("The title"))
-        .key("lines", array("Up to six lines", string("A line", kMaxText), kMaxLines))
+        .key("lines", array("Up to six lines", string("A line", max_text), max_lines))
         .key("picture", p)
-        .required("duration_s", number("How long", Range::positive("s").at_most(kMaxShotS)))
+        .required("duration_s", number("How long", Range::positive("s").at_most(max_shot_s)))
         .key("captions", captions())
         .build();
 }
@@ -86,25 +83,25 @@ Json card() {
 Json clip() {
     ObjectSchema o("A clip of a scenario's runs");
     o.required("kind", {{"const", "clip"}});
-    o.key("chapter", string("Chapter title (default: the scenario's title)", kMaxText));
+    o.key("chapter", string("Chapter title (default: the scenario's title)", max_text));
     run_keys(o, "The clip's runs");
     o.key("from", anchor("Start of the window shown (default 0)"));
     o.key("to", anchor("End of the window shown (default: the run's end)"));
-    o.key("speed", with_default(number("Simulated seconds per video second", Range::positive("s/s").at_most(kMaxSpeed)), 1));
+    o.key("speed", with_default(number("Simulated seconds per video second", Range::positive("s/s").at_most(max_speed)), 1));
     o.key("slow", array("Spans at their own speed; they may touch, not overlap",
                         ObjectSchema("A span")
                             .required("from", anchor("Start"))
                             .required("to", anchor("End"))
-                            .required("speed", number("Its speed", Range::positive("s/s").at_most(kMaxSpeed)))
+                            .required("speed", number("Its speed", Range::positive("s/s").at_most(max_speed)))
                             .build(),
-                        kMaxItems));
+                        max_items));
     o.key("freezes", array("Frames held, marked PAUSED",
                            ObjectSchema("A freeze")
                                .required("at", anchor("The frame"))
-                               .required("duration_s", number("Held for", Range::positive("s").at_most(kMaxFreezeS)))
+                               .required("duration_s", number("Held for", Range::positive("s").at_most(max_freeze_s)))
                                .key("caption", text("A caption"))
                                .build(),
-                           kMaxItems));
+                           max_items));
     o.key("captions", captions());
     o.key("callouts", array("Arrows and labels on parts of the view",
                             ObjectSchema("A callout over [from, to]")
@@ -117,16 +114,16 @@ Json clip() {
                                 .rule("if", {{"required", {"element"}}})
                                 .rule("then", {{"properties", {{"part", {{"const", "pipe"}}}}}})
                                 .build(),
-                            kMaxItems));
+                            max_items));
     return o.build();
 }
 
 Json page() {
     ObjectSchema o("A map's or a report's page, with an optional zoom");
     o.required("kind", {{"const", "page"}});
-    o.key("chapter", string("Chapter title", kMaxText));
+    o.key("chapter", string("Chapter title", max_text));
     page_ref_keys(o);
-    o.required("duration_s", number("How long", Range::positive("s").at_most(kMaxShotS)));
+    o.required("duration_s", number("How long", Range::positive("s").at_most(max_shot_s)));
     o.key("zoom", ObjectSchema("A slow zoom from the whole page to `scale` around `center`")
                       .required("center", {{"type", "array"},
                                            {"description", "[x, y], fractions of the page"},
@@ -148,16 +145,16 @@ Json lesson_schema() {
     Json shot = {{"type", "object"},
                  {"description", "A shot: a card, a clip or a page"},
                  {"required", {"kind"}},
-                 {"properties", {{"kind", name_of("The kind of shot", kShotKinds)}}},
+                 {"properties", {{"kind", name_of("The kind of shot", lesson::shot_kind_names())}}},
                  {"allOf", Json::array()}};
     const Json kinds[] = {card(), clip(), page()};
-    for (std::size_t i = 0; i < kShotKinds.size(); ++i)
-        shot["allOf"].push_back({{"if", {{"properties", {{"kind", {{"const", kShotKinds[i]}}}}}, {"required", {"kind"}}}},
+    for (std::size_t i = 0; i < lesson::shot_kind_names().size(); ++i)
+        shot["allOf"].push_back({{"if", {{"properties", {{"kind", {{"const", lesson::shot_kind_names()[i]}}}}}, {"required", {"kind"}}}},
                                  {"then", kinds[i]}});
     ObjectSchema root("A training lesson: shots (cards, clips, pages) with captions, slow motion, freezes, callouts");
-    root.required("title", string("Shown above every card's title", kMaxText));
+    root.required("title", string("Shown above every card's title", max_text));
     root.key("fade_s", with_default(number("Cross-fade into every shot but the first", Range::between(0, 2, "s")), 0.5));
-    root.required("shots", array("The shots, in order", shot, kMaxShots, 1));
+    root.required("shots", array("The shots, in order", shot, max_shots, 1));
     return document("stickslip lesson file", "docs/lessons.md", root);
 }
 
