@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks that every relative link and anchor in README.md and docs/*.md resolves.
+"""Checks that every relative link and anchor in README.md and docs/ (every .md file, subfolders too) resolves.
 
     python3 tests/docs/check_links.py ROOT
 
@@ -49,7 +49,7 @@ def links(page):
 
 def main(root):
     root = pathlib.Path(root)
-    pages = [root / "README.md"] + sorted((root / "docs").glob("*.md"))
+    pages = [root / "README.md"] + sorted((root / "docs").rglob("*.md"))
     broken = []
     checked = 0
     for page in pages:
