@@ -1,6 +1,6 @@
-// Building the report folder: simulate, then pages (on a worker thread with its own GL
-// context) while the videos render on their pipelines (report_videos.hpp); everything under
-// a temporary name that is renamed into place at the end.
+// Building the report folder: simulate, then pages (on a thread of their own, as jobs of the
+// shared runner with a GL context of their own) while the videos render on their pipelines
+// (report_videos.hpp); everything under a temporary name that is renamed into place at the end.
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,6 +33,7 @@
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
 #include "report/video_view.hpp"
+#include "run/runner.hpp"
 #include "video/pipeline.hpp"
 
 namespace stickslip::report {
@@ -201,6 +202,7 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
         page_canvases.back()->set_record_text(false);
         draw_page(*page_canvases.back(), ctx, pages, i);
     }
+    struct PagesStopped {};  // the videos failed: the pages stop and their error is the videos'
     std::atomic<bool> stop{false};
     std::atomic<int> pages_done{0};
     std::exception_ptr pages_error;
@@ -219,15 +221,26 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
                 write_file_atomically(temp.path / "data" / "maps" / (ms.name + ".json"), dump_json(map::map_json(ms, m.runs)));
                 write_file_atomically(temp.path / "data" / "maps" / (ms.name + ".csv"), map::map_csv(ms, m.runs));
             }
-            render::FrameRenderer renderer(options.page_width, options.page_height);
-            render::Image image;
-            for (std::size_t i = 0; i < pages.size(); ++i) {
-                if (stopped()) return;
-                renderer.render(*page_canvases[i], image);
-                render::write_png((temp.path / pages[i].file).string(), image);
-                page_canvases[i].reset();
-                ++pages_done;
-            }
+            // Jobs of the shared runner on one worker, whose state is the renderer: the videos
+            // keep the other cores busy.
+            struct PageWorker {
+                render::FrameRenderer renderer;
+                render::Image image;
+            };
+            run::Options page_options;
+            page_options.threads = 1;
+            page_options.cancel = options.cancel;
+            run::for_each_job_with_state(
+                pages.size(), [&] { return PageWorker{{options.page_width, options.page_height}, {}}; },
+                [&](PageWorker& w, std::size_t i) {
+                    if (stop.load()) throw PagesStopped{};
+                    w.renderer.render(*page_canvases[i], w.image);
+                    render::write_png((temp.path / pages[i].file).string(), w.image);
+                    page_canvases[i].reset();
+                    ++pages_done;
+                },
+                page_options);
+        } catch (const PagesStopped&) {
         } catch (...) {
             pages_error = std::current_exception();
         }

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <exception>
-#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "render/font.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/image.hpp"
+#include "run/runner.hpp"
 #include "report/data_files.hpp"
 #include "report/video_view.hpp"
 #include "video/pipeline.hpp"
@@ -33,40 +33,49 @@ std::string format_duration(double s) {
     return buf;
 }
 
-/// Thrown in a pipeline when another one failed: it stops there and its error is dropped.
+/// Thrown in a video when one of a lower index failed: that error is the one reported, so
+/// this one stops at its next frame and its error is dropped.
 struct Stopped {};
 
-/// What the pipelines share. Per frame each touches only atomics; the mutex guards the first
-/// error and the printing of a progress line.
+/// What the pipelines share. Per frame each touches only atomics; the mutex guards the
+/// printing of a progress line.
 struct Shared {
     explicit Shared(const VideoJobs& j) : jobs(j) {}
     const VideoJobs& jobs;
     video::Mp4Writer::Settings settings;
-    std::atomic<std::size_t> next{0};       // index of the next video to take
     std::atomic<int> frames_done{0};        // over all videos
     int total_frames = 0;
-    std::atomic<bool> failed{false};
-    std::exception_ptr error;
+    std::atomic<std::size_t> lowest_failed{SIZE_MAX};  // index of the lowest failed video
     std::mutex mutex;
     Clock::time_point start = Clock::now();
     std::atomic<Clock::rep> last_line{0};   // Clock ticks of the last progress line
-    std::atomic<int> videos_done{0};
 
-    void fail(std::exception_ptr e) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::move(e);
-        failed = true;
+    void fail(std::size_t v) {
+        std::size_t lowest = lowest_failed.load();
+        while (v < lowest && !lowest_failed.compare_exchange_weak(lowest, v)) {}
     }
 };
 
-/// One video, start to end, on the calling thread: a fresh atlas and renderer, so its frames
-/// are drawn as if it were the only video.
-void render_one(Shared& s, std::size_t v) {
+/// One pipeline, the state of a worker of the runner: the atlas and renderer of the video it
+/// draws. Each video starts both afresh: where a glyph lands depends on what the atlas drew
+/// before, so a video's bytes would otherwise depend on which pipeline took it.
+struct Pipeline {
+    std::optional<render::FontAtlas> fonts;
+    std::optional<render::FrameRenderer> renderer;
+
+    render::FrameRenderer& start_video(int width, int height) {
+        renderer.reset();  // before its atlas
+        fonts.emplace();
+        return renderer.emplace(width, height, *fonts);
+    }
+};
+
+/// One video, start to end, on the pipeline's thread, drawn as if it were the only video.
+void render_one(Shared& s, Pipeline& pipeline, std::size_t v) {
     const VideoJobs& jobs = s.jobs;
     const ScenarioRuns& r = (*jobs.runs)[v];
     const VideoView vv(*jobs.video, r);
-    render::FontAtlas fonts;
-    render::FrameRenderer renderer(s.settings.width, s.settings.height, fonts);
+    render::FrameRenderer& renderer = pipeline.start_video(s.settings.width, s.settings.height);
     char head[160];
     std::snprintf(head, sizeof head, "video %zu/%zu %s (%s view)", v + 1, jobs.runs->size(), r.scenario().name.c_str(),
                   r.scenario().drive.open_loop ? "single" : "quad");
@@ -82,7 +91,7 @@ void render_one(Shared& s, std::size_t v) {
             });
         },
         [&](int done, int count, double) {
-            if (s.failed.load()) throw Stopped{};
+            if (s.lowest_failed.load() < v) throw Stopped{};
             const int all_done = s.frames_done.fetch_add(done - counted) + (done - counted);
             counted = done;
             if (!jobs.say) return;
@@ -105,16 +114,6 @@ void render_one(Shared& s, std::size_t v) {
     render::Image poster(s.settings.width, s.settings.height);
     vv.render_sample(renderer, vv.poster_sample(), poster.rgb.data());
     render::write_png((jobs.dir / poster_file(r.scenario())).string(), poster);
-    ++s.videos_done;
-}
-
-void pipeline(Shared& s) {
-    try {
-        for (std::size_t v = s.next++; v < s.jobs.runs->size() && !s.failed.load(); v = s.next++) render_one(s, v);
-    } catch (const Stopped&) {
-    } catch (...) {
-        s.fail(std::current_exception());
-    }
 }
 
 }  // namespace
@@ -129,17 +128,23 @@ int render_videos(const VideoJobs& jobs) {
     Shared s(jobs);
     s.settings = encoder_settings(*jobs.video);
     for (const ScenarioRuns& r : *jobs.runs) s.total_frames += video_frames(*jobs.video, r);
-    std::vector<std::thread> threads;
-    for (int i = 0; i < std::max(1, jobs.pipelines); ++i) {
-        try {
-            threads.emplace_back([&s] { pipeline(s); });
-        } catch (...) {  // no thread to be had: the others stop too
-            s.fail(std::current_exception());
-            break;
-        }
-    }
-    for (std::thread& t : threads) t.join();
-    if (s.error) std::rethrow_exception(s.error);
+    run::Options options;
+    options.threads = std::max(1, jobs.pipelines);
+    options.cancel = jobs.cancel;
+    // A pipeline is a worker of the shared runner; a cancel there is an Interrupted too.
+    run::for_each_job_with_state(
+        jobs.runs->size(), [] { return Pipeline{}; },
+        [&](Pipeline& pipeline, std::size_t v) {
+            try {
+                render_one(s, pipeline, v);
+            } catch (const Stopped&) {
+                throw;
+            } catch (...) {
+                s.fail(v);  // the videos after this one stop at their next frame
+                throw;
+            }
+        },
+        options);
     return s.frames_done.load();
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The report's videos, rendered and encoded on several pipelines at once. Each pipeline is a
-// thread with its own renderer (GL context), buffers and encoder at the report's fixed x264
-// thread count, and each video gets a glyph atlas of its own: a video's bytes then depend
-// neither on how many pipelines run nor on which pipeline takes it.
+// worker of the shared runner (run/runner.hpp) with its own renderer (GL context), buffers and
+// encoder at the report's fixed x264 thread count, and each video gets a glyph atlas of its
+// own: a video's bytes then depend neither on how many pipelines run nor on which pipeline
+// takes it.
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -34,8 +35,9 @@ struct VideoJobs {
 };
 
 /// Renders every scenario's video and poster (videos/<name>.mp4, .png) into jobs.dir; returns
-/// the frames encoded. On a failure or Interrupted the other pipelines stop at their next frame
-/// and the first error is rethrown (partial videos are removed by the encoder).
+/// the frames encoded. On a failure or Interrupted no video starts any more, the videos after
+/// the failed one stop at their next frame, and the error of the lowest failing video is
+/// rethrown, whatever the timing (partial videos are removed by the encoder).
 int render_videos(const VideoJobs& jobs);
 
 }  // namespace stickslip::report

@@ -1,11 +1,15 @@
-// The shared runner: job order, thread-count independence, errors, cancel, progress.
+// The shared runner: job order, thread-count independence, errors, cancel, progress, state
+// per worker.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "run/runner.hpp"
 
@@ -87,6 +91,97 @@ TEST(Runner, ProgressCountsEveryJobOnce) {
              last = done;
          }});
     EXPECT_EQ(calls, 25u);
+}
+
+// A worker's state: which thread made it, and how many jobs it ran. Neither copyable nor
+// movable, as a GL context is.
+struct WorkerState {
+    explicit WorkerState(std::thread::id id) : made_on(id) {}
+    WorkerState(const WorkerState&) = delete;
+    WorkerState& operator=(const WorkerState&) = delete;
+    std::thread::id made_on;
+    int jobs = 0;
+};
+
+TEST(RunnerWithState, StateIsMadeOncePerWorkerOnItsOwnThread) {
+    for (int threads : {1, 2, 4}) {
+        std::atomic<int> made{0};
+        std::mutex mutex;
+        std::set<std::thread::id> workers;
+        std::vector<int> ran(60, 0);
+        for_each_job_with_state(
+            ran.size(),
+            [&] {
+                ++made;
+                return WorkerState(std::this_thread::get_id());
+            },
+            [&](WorkerState& state, std::size_t i) {
+                EXPECT_EQ(state.made_on, std::this_thread::get_id()) << "job " << i;
+                ++state.jobs;
+                ++ran[i];
+                std::lock_guard lock(mutex);
+                workers.insert(state.made_on);
+                std::this_thread::sleep_for(std::chrono::microseconds((i * 37) % 300));
+            },
+            {.threads = threads});
+        for (std::size_t i = 0; i < ran.size(); ++i) EXPECT_EQ(ran[i], 1) << "job " << i;
+        // Once per worker that ran jobs, not per job.
+        EXPECT_EQ(made.load(), static_cast<int>(workers.size())) << "threads " << threads;
+        EXPECT_LE(made.load(), threads);
+    }
+}
+
+TEST(RunnerWithState, AWorkerWithoutJobsMakesNoState) {
+    std::atomic<int> made{0};
+    for_each_job_with_state(
+        0, [&] { return ++made; }, [](int&, std::size_t) {}, {.threads = 4});
+    EXPECT_EQ(made.load(), 0);
+    for_each_job_with_state(
+        1, [&] { return ++made; }, [](int&, std::size_t) {}, {.threads = 4});
+    EXPECT_EQ(made.load(), 1);
+}
+
+TEST(RunnerWithState, RethrowsTheLowestFailingIndex) {
+    for (int threads : {1, 2, 4}) {
+        try {
+            for_each_job_with_state(
+                40, [] { return 0; },
+                [](int&, std::size_t i) {
+                    // The later failure comes first in time.
+                    if (i == 7) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                    if (i == 7 || i == 9) throw std::runtime_error("job " + std::to_string(i));
+                },
+                {.threads = threads});
+            FAIL() << "no exception";
+        } catch (const std::runtime_error& e) {
+            EXPECT_STREQ(e.what(), "job 7") << "threads " << threads;
+        }
+    }
+}
+
+TEST(RunnerWithState, AFailingStateFailsTheJobItWasMadeFor) {
+    try {
+        for_each_job_with_state(
+            10, []() -> int { throw std::runtime_error("no state"); }, [](int&, std::size_t) {}, {.threads = 1});
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "no state");
+    }
+}
+
+TEST(RunnerWithState, CancelAndProgressAreForEachJobs) {
+    std::atomic<bool> cancel{false};
+    std::size_t last = 0;
+    EXPECT_THROW(for_each_job_with_state(
+                     100000, [] { return 0; },
+                     [&](int&, std::size_t i) {
+                         if (i == 10) cancel = true;
+                         std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                     },
+                     {.threads = 2, .cancel = &cancel, .progress = [&](std::size_t done, std::size_t) { last = done; }}),
+                 Cancelled);
+    EXPECT_GE(last, 10u);
+    EXPECT_LT(last, 1000u);
 }
 
 }  // namespace
