@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <cstdio>
 #include <limits>
@@ -122,10 +123,15 @@ void validate_view(const View& view) {
         const std::string run_name = "run " + std::to_string(i);
         if (!view.scenario->string) throw InvalidView(run_name + " has string samples but the scenario has no string");
         const auto e = static_cast<std::size_t>(t.string.elements);
-        const std::size_t nodes = string_node_depths(*view.scenario).size();
-        if (nodes != e + 1) {
+        const std::vector<int> split = elements_per_section(*view.scenario->string);
+        const auto chain = static_cast<std::size_t>(std::accumulate(split.begin(), split.end(), 0));
+        if (chain != e) {
             throw InvalidView(run_name + " has " + std::to_string(e) + " string elements, the scenario's chain " +
-                              std::to_string(nodes - 1));
+                              std::to_string(chain));
+        }
+        if (t.string.node_depth_m.size() != e + 1) {
+            throw InvalidView(run_name + " has " + std::to_string(e) + " string elements and " +
+                              std::to_string(t.string.node_depth_m.size()) + " node depths");
         }
         if (t.string.element_twist.size() != n * e || t.string.element_torque.size() != n * e ||
             t.T_t.size() != n) {
@@ -135,11 +141,6 @@ void validate_view(const View& view) {
 }
 
 bool is_string_run(const Trace& trace) { return trace.string.elements > 0; }
-
-std::vector<double> string_node_depths(const Scenario& scenario) {
-    if (!scenario.string) return {};
-    return build_chain(*scenario.string, scenario.plant).depth_m;
-}
 
 FrameScales frame_scales(const View& view) {
     validate_view(view);
@@ -153,19 +154,9 @@ FrameScales frame_scales(const View& view) {
         extend(speed_lo, speed_hi, t.omega_ref);
         extend(torque_lo, torque_hi, t.T_m);
         extend(torque_lo, torque_hi, t.T_f);
-        const PlantParams& p = view.scenario->plant;
-        if (is_string_run(t)) {
-            // The colour map spans every element's torque, the top drive's included.
-            extend(string_lo, string_hi, t.string.element_torque);
-            extend(string_lo, string_hi, t.T_t);
-            continue;
-        }
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            const double tt = string_torque(p, t.omega_r[i], t.omega_b[i], t.twist[i]);
-            if (!std::isfinite(tt)) continue;
-            string_lo = std::min(string_lo, tt);
-            string_hi = std::max(string_hi, tt);
-        }
+        // The colour map spans the torque at the top drive and a string's every element.
+        extend(string_lo, string_hi, t.T_t);
+        extend(string_lo, string_hi, t.string.element_torque);
     }
     if (is_tiled(view.layout)) {
         // A step's spike at t = 0 must not flatten every other curve of the view.
@@ -281,8 +272,12 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     plan.scales = frame_scales(view);
     const Scenario& sc = *view.scenario;
     bool any_string = false;
-    for (const RunResult* run : view.runs) any_string = any_string || is_string_run(run->trace);
-    if (any_string) plan.node_depth_m = string_node_depths(sc);
+    for (const RunResult* run : view.runs) {
+        // The runs of a view share the scenario, so its chain: the first string run's depths.
+        if (any_string || !is_string_run(run->trace)) continue;
+        any_string = true;
+        plan.node_depth_m = run->trace.string.node_depth_m;
+    }
     const bool depth_panel = view.layout == Layout::Single && any_string;
     plan.layout =
         frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()), depth_panel);
@@ -789,7 +784,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const TileLayout& tile = L.tiles[i];
         const Trace& t = trace_of(view, i);
         const std::size_t k = std::min(sample, t.size() - 1);
-        const SceneState state = scene_state(t, k, view.scenario->plant, plan.node_depth_m);
+        const SceneState state = string_scene_state(t, k);
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
         plan.torque_plots[i].draw_excursions(c, plan.torque_excursions[i], t.t_s[k], plan.scales.torque_scale,

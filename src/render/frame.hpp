@@ -70,9 +70,6 @@ FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bo
 
 /// Whether a run has per-element samples (a string plant, docs/model.md §8).
 bool is_string_run(const Trace& trace);
-/// Depths of the string's nodes below the top drive, m (top drive .. bit), from the scenario's
-/// chain; empty without a string.
-std::vector<double> string_node_depths(const Scenario& scenario);
 
 /// The depth-time plot's cells (string runs): drawn whole with the static layer, and each
 /// frame covers the columns after "now", so a frame costs one rectangle, not the map.

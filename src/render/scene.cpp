@@ -129,7 +129,7 @@ struct MeshBuilder {
 
 }  // namespace
 
-SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant) {
+SceneState scene_state(const Trace& trace, std::size_t index) {
     SceneState s;
     if (trace.size() == 0) return s;
     const std::size_t i = std::min(index, trace.size() - 1);
@@ -139,29 +139,26 @@ SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&
     s.omega_r = at(trace.omega_r, i);
     s.omega_b = at(trace.omega_b, i);
     s.twist = at(trace.twist, i);
-    // A string run's torque at the top drive is a column of its own; the two-mass formula
-    // would be the equivalent model's, not the string's.
-    s.string_torque_Nm = trace.string.elements > 0 && i < trace.T_t.size()
-                             ? trace.T_t[i]
-                             : string_torque(plant, s.omega_r, s.omega_b, s.twist);
+    // Recorded by the plant itself: for a string run the formula would be the equivalent
+    // two-mass model's, not the string's.
+    s.string_torque_Nm = at(trace.T_t, i);
     s.top_torque_Nm = at(trace.T_m, i);
     s.bit_torque_Nm = at(trace.T_f, i);
     s.stuck = i < trace.stuck.size() && trace.stuck[i] != 0;
     return s;
 }
 
-SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant,
-                       const std::vector<double>& node_depth_m) {
-    SceneState s = scene_state(trace, index, plant);
+SceneState string_scene_state(const Trace& trace, std::size_t index) {
+    SceneState s = scene_state(trace, index);
     const StringTrace& st = trace.string;
     const auto n = static_cast<std::size_t>(std::max(st.elements, 0));
-    if (n == 0 || trace.size() == 0 || node_depth_m.size() != n + 1) return s;
+    if (n == 0 || trace.size() == 0 || st.node_depth_m.size() != n + 1) return s;
     const std::size_t i = std::min(index, trace.size() - 1);
     if (st.element_twist.size() < (i + 1) * n || st.element_torque.size() < (i + 1) * n) return s;
     s.string.elements = st.elements;
     s.string.element_twist = st.element_twist.data() + i * n;
     s.string.element_torque = st.element_torque.data() + i * n;
-    s.string.node_depth_m = node_depth_m.data();
+    s.string.node_depth_m = st.node_depth_m.data();
     return s;
 }
 

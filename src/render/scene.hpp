@@ -12,8 +12,8 @@
 
 namespace stickslip::render {
 
-/// One instant of a string run's elements (docs/model.md §8), pointing into its trace and the chain's
-/// depths; elements == 0 for the two-mass plant, whose string is drawn as one spring.
+/// One instant of a string run's elements (docs/model.md §8), pointing into its trace (samples and
+/// node depths); elements == 0 for the two-mass plant, whose string is drawn as one spring.
 struct StringSnapshot {
     int elements = 0;                        ///< N
     const double* element_twist = nullptr;   ///< theta_{i-1} - theta_i of elements 1..N, rad
@@ -29,21 +29,24 @@ struct SceneState {
     double omega_r = 0.0;            ///< top-drive speed, rad/s
     double omega_b = 0.0;            ///< bit speed, rad/s
     double twist = 0.0;              ///< phi_r - phi_b, rad
-    double string_torque_Nm = 0.0;   ///< T_t = c (w_r - w_b) + k twist, N m
+    double string_torque_Nm = 0.0;   ///< T_t, the string's torque at the top drive, N m
     double top_torque_Nm = 0.0;      ///< T_m, N m
     double bit_torque_Nm = 0.0;      ///< T_f, N m
     bool stuck = false;              ///< the bit sticks
     StringSnapshot string;           ///< string runs only
 };
 
-/// Sample `index` of the trace (clamped to the last sample). The string torque comes from the
-/// plant's stiffness and damping; for a string run it is the trace's T_t (the pipe is drawn in
-/// one colour without the node depths: pass them, below, to draw its elements).
-SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant);
-/// The same with the string's elements at that sample (node_depth_m: N + 1 depths, m, kept
-/// alive by the caller); a two-mass trace gets no string snapshot.
-SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams& plant,
-                       const std::vector<double>& node_depth_m);
+/// Sample `index` of the trace (clamped to the last sample), the string torque its T_t (every
+/// plant records it); the pipe is drawn in one colour.
+SceneState scene_state(const Trace& trace, std::size_t index);
+/// The same for callers that still pass the plant (the report's cover), which is not read:
+/// T_t is a trace column for every plant.
+inline SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&) {
+    return scene_state(trace, index);
+}
+/// The same with the string's elements at that sample and the trace's node depths (pointing
+/// into the trace); a two-mass trace gets no string snapshot.
+SceneState string_scene_state(const Trace& trace, std::size_t index);
 
 /// Colour range and backdrop of the rig scene.
 struct SceneStyle {

@@ -35,6 +35,7 @@ inline void record_nodes(const Dynamics&, const State&, StringTrace&) {}
 
 inline void record_nodes(const StringDynamics& d, const StringDynamics::State& x, StringTrace& s) {
     s.elements = d.elements();
+    if (s.node_depth_m.empty()) s.node_depth_m = d.chain().depth_m;
     for (int i = 0; i <= d.elements(); ++i) s.node_speed.push_back(x[d.omega(i)]);
     for (int i = 1; i <= d.elements(); ++i) {
         s.element_twist.push_back(x[d.twist(i)]);

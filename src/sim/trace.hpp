@@ -10,6 +10,9 @@ namespace stickslip {
 /// node i is at [s * (N+1) + i], of element i (1..N) at [s * N + i - 1].
 struct StringTrace {
     int elements = 0;                    ///< N
+    /// Depth of nodes 0 (top drive) .. N (bit) below the top drive, m: the simulated chain's,
+    /// once per run (not a sample), so a reader needs not rebuild the chain.
+    std::vector<double> node_depth_m;
     std::vector<double> node_speed;      ///< θ̇_i of nodes 0 (top drive) .. N (bit), rad/s
     std::vector<double> element_twist;   ///< θ_{i-1} − θ_i of elements 1..N, rad
     std::vector<double> element_torque;  ///< T_i of elements 1..N, N m

@@ -10,19 +10,20 @@
 namespace stickslip::render {
 namespace {
 
-TEST(SceneState, SamplesTheTraceAndComputesStringTorque) {
+TEST(SceneState, SamplesTheTraceAndTakesItsStringTorque) {
     const Scenario sc = test::synthetic_scenario(5.0);
     const RunResult run = test::synthetic_run(sc, ControllerKind::Pid);
     const Trace& t = run.trace;
     const std::size_t i = 250;
-    const SceneState s = scene_state(t, i, sc.plant);
+    const SceneState s = scene_state(t, i);
     EXPECT_DOUBLE_EQ(s.time_s, t.t_s[i]);
     EXPECT_DOUBLE_EQ(s.phi_b, t.phi_b[i]);
+    EXPECT_EQ(s.string_torque_Nm, t.T_t[i]);
     EXPECT_DOUBLE_EQ(s.string_torque_Nm, sc.plant.c * (t.omega_r[i] - t.omega_b[i]) + sc.plant.k * t.twist[i]);
     EXPECT_EQ(s.stuck, t.stuck[i] != 0);
     // Past the end: the last sample.
-    EXPECT_DOUBLE_EQ(scene_state(t, 1u << 30, sc.plant).time_s, t.t_s.back());
-    EXPECT_DOUBLE_EQ(scene_state(Trace{}, 0, sc.plant).time_s, 0.0);
+    EXPECT_DOUBLE_EQ(scene_state(t, 1u << 30).time_s, t.t_s.back());
+    EXPECT_DOUBLE_EQ(scene_state(Trace{}, 0).time_s, 0.0);
 }
 
 TEST(SceneAngles, ReducedInDoublePrecisionAndTwistJoinsTheMarks) {

@@ -66,24 +66,25 @@ TEST(StringSceneState, TakesTheSampleOfEveryElementAndTheTopTorque) {
     const Scenario sc = test::synthetic_string_scenario(3.0, 20);
     const RunResult run = test::synthetic_string_run(sc, ControllerKind::Pid);
     const Trace& t = run.trace;
-    const std::vector<double> depth = string_node_depths(sc);
+    const std::vector<double>& depth = t.string.node_depth_m;
     ASSERT_EQ(depth.size(), 21u);
     EXPECT_DOUBLE_EQ(depth.back(), 1991.5);
     const std::size_t k = 123;
-    const SceneState s = scene_state(t, k, sc.plant, depth);
+    const SceneState s = string_scene_state(t, k);
     EXPECT_EQ(s.string.elements, 20);
     EXPECT_EQ(s.string.element_torque, t.string.element_torque.data() + k * 20);
     EXPECT_EQ(s.string.element_twist, t.string.element_twist.data() + k * 20);
     EXPECT_EQ(s.string.node_depth_m, depth.data());
     EXPECT_DOUBLE_EQ(s.string_torque_Nm, t.T_t[k]);
-    EXPECT_DOUBLE_EQ(scene_state(t, k, sc.plant).string_torque_Nm, t.T_t[k]);  // without depths too
+    EXPECT_DOUBLE_EQ(scene_state(t, k).string_torque_Nm, t.T_t[k]);  // without the elements too
     EXPECT_NE(t.T_t[k], string_torque(sc.plant, t.omega_r[k], t.omega_b[k], t.twist[k]));
     // A two-mass trace gets no snapshot and the two-mass string torque.
     const Scenario two = test::synthetic_scenario(3.0);
     const RunResult tm = test::synthetic_run(two, ControllerKind::Pid);
-    const SceneState a = scene_state(tm.trace, k, two.plant, {});
+    const SceneState a = string_scene_state(tm.trace, k);
     EXPECT_EQ(a.string.elements, 0);
-    EXPECT_DOUBLE_EQ(a.string_torque_Nm, scene_state(tm.trace, k, two.plant).string_torque_Nm);
+    EXPECT_DOUBLE_EQ(a.string_torque_Nm, tm.trace.T_t[k]);
+    EXPECT_DOUBLE_EQ(a.string_torque_Nm, string_torque(two.plant, tm.trace.omega_r[k], tm.trace.omega_b[k], tm.trace.twist[k]));
 }
 
 TEST(TorqueLevels, FilledContoursOnlyWhenAsked) {
@@ -134,6 +135,9 @@ TEST(StringView, RejectsStringSamplesThatDoNotFitTheScenario) {
     RunResult no_top = f.run;
     no_top.trace.T_t.clear();
     EXPECT_THROW(validate_view({&f.sc, {&no_top}, Layout::Single}), InvalidView);
+    RunResult no_depths = f.run;
+    no_depths.trace.string.node_depth_m.pop_back();
+    EXPECT_THROW(validate_view({&f.sc, {&no_depths}, Layout::Single}), InvalidView);
 }
 
 TEST(StringView, ColourRangeCoversEveryElementAndLevelsDivideIt) {

@@ -64,6 +64,7 @@ inline RunResult synthetic_string_run(const Scenario& sc, ControllerKind kind) {
     Trace& tr = run.trace;
     tr.rate_hz = sc.output_rate_hz;
     tr.string.elements = N;
+    tr.string.node_depth_m = chain.depth_m;
     for (int n = 0; n < samples; ++n) {
         torques();
         friction();

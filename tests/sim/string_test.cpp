@@ -7,6 +7,7 @@
 
 #include "sim/controller.hpp"
 #include "sim/drill_string.hpp"
+#include "sim/simulate.hpp"
 #include "sim/stepper.hpp"
 #include "sim/string_dynamics.hpp"
 #include "test_scenarios.hpp"
@@ -124,6 +125,18 @@ void expect_power_balance(const Scenario& sc, const ControllerSpec& spec) {
     EXPECT_GT(in, 1e6);
     EXPECT_GT(entries, 0) << "the run should stick-slip, so the switching is audited too";
     EXPECT_NEAR((in - lost - dyn.stored_energy(x)) / in, 0.0, 1e-7) << "input " << in << " J, lost " << lost << " J";
+}
+
+// The trace carries the simulated chain's node depths, once per run, for the renderer; a
+// two-mass trace has none. (Not in the pinned trace hash: they are not samples.)
+TEST(StringPlant, TraceCarriesTheChainsNodeDepths) {
+    Scenario sc = with_string(testing::open_loop_scenario(), five_inch(1991.5, 20));
+    sc.duration_s = 0.5;
+    const RunResult r = simulate(sc, sc.controllers[0]);
+    EXPECT_EQ(r.trace.string.node_depth_m, build_chain(*sc.string, sc.plant).depth_m);
+    ASSERT_EQ(r.trace.string.node_depth_m.size(), 21u);
+    EXPECT_DOUBLE_EQ(r.trace.string.node_depth_m.back(), 1991.5);
+    EXPECT_TRUE(simulate(testing::open_loop_scenario(), ControllerSpec{}).trace.string.node_depth_m.empty());
 }
 
 TEST(StringPlant, OpenLoopStickSlipConservesEnergy) {
