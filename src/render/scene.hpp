@@ -39,11 +39,6 @@ struct SceneState {
 /// Sample `index` of the trace (clamped to the last sample), the string torque its T_t (every
 /// plant records it); the pipe is drawn in one colour.
 SceneState scene_state(const Trace& trace, std::size_t index);
-/// The same for callers that still pass the plant (the report's cover), which is not read:
-/// T_t is a trace column for every plant.
-inline SceneState scene_state(const Trace& trace, std::size_t index, const PlantParams&) {
-    return scene_state(trace, index);
-}
 /// The same with the string's elements at that sample and the trace's node depths (pointing
 /// into the trace); a two-mass trace gets no string snapshot.
 SceneState string_scene_state(const Trace& trace, std::size_t index);

@@ -99,7 +99,7 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     float label_w = 0;
     for (const Label& lb : labels) label_w = std::max({label_w, c.text_width(lb.text, part), c.text_width(lb.detail, detail)});
     const Rect scene{inner.x, inner.y, std::round(inner.w - label_w - 40 * u), inner.h - caption_h};
-    const render::SceneState state = render::scene_state(*still.trace, still.index, still.scenario->plant);
+    const render::SceneState state = render::scene_state(*still.trace, still.index);
     c.scene(scene, state, style);
 
     // Part labels with leader lines.
