@@ -1,4 +1,7 @@
 # One test executable per source folder; tests mirror src/.
+# No LTO for the tests: they link the libraries' plain code (the root CMakeLists.txt makes
+# fat LTO objects); the CLI and the Python module they run stay LTO-built.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE OFF)
 function(stickslip_test_dir dir)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT test_sources)
@@ -6,6 +9,8 @@ function(stickslip_test_dir dir)
   endif()
   add_executable(test_${dir} ${test_sources})
   target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest_main)
+  # GoogleTest's header once per test executable rather than once per test file.
+  target_precompile_headers(test_${dir} PRIVATE <gtest/gtest.h>)
   target_compile_definitions(test_${dir} PRIVATE
     STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STICKSLIP_BINARY_DIR="${PROJECT_BINARY_DIR}")

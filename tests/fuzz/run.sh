@@ -2,6 +2,7 @@
 # Runs each fuzz target for a bounded time on a copy of its seed corpus and prints one line
 # per target: executions, corpus growth, findings. A finding (a broken invariant, a crash,
 # a sanitizer report) fails the script and leaves the input as build-fuzz/findings/*.
+# Targets run side by side, one per core (STICKSLIP_FUZZ_JOBS to change that).
 # Usage: tests/fuzz/run.sh BUILD_DIR [SECONDS_PER_TARGET]   (targets built with STICKSLIP_FUZZ=ON)
 set -euo pipefail
 build=${1:?usage: run.sh BUILD_DIR [SECONDS]}
@@ -9,14 +10,15 @@ seconds=${2:-30}
 src=$(cd "$(dirname "$0")" && pwd)
 targets=(json scenario report map)
 mkdir -p "$build/findings"
-status=0
-for t in "${targets[@]}"; do
-  corpus="$build/corpus/$t"
+jobs=${STICKSLIP_FUZZ_JOBS:-$(nproc)}  # targets fuzzed at once, one core each
+
+# One target for `seconds`; its result line goes to $build/fuzz_$t.result.
+fuzz() {
+  local t=$1 corpus="$build/corpus/$1" log="$build/fuzz_$1.log" result
   rm -rf "$corpus"
   mkdir -p "$corpus"
   cp "$src/corpus/$t/"* "$corpus/"
   [ -d "$src/regressions/$t" ] && cp "$src/regressions/$t/"* "$corpus/" 2>/dev/null || true
-  log="$build/fuzz_$t.log"
   # -rss_limit_mb: the loaders refuse files over 1 MiB, so more memory is a finding too.
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
@@ -24,9 +26,20 @@ for t in "${targets[@]}"; do
     result="no finding"
   else
     result="FINDING (see $log and $build/findings/)"
-    status=1
   fi
+  local runs
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz_$t: $runs executions in ${seconds} s, corpus $(ls "$src/corpus/$t" | wc -l) -> $(ls "$corpus" | wc -l) inputs, $result"
+  echo "fuzz_$t: $runs executions in ${seconds} s, corpus $(ls "$src/corpus/$t" | wc -l) -> $(ls "$corpus" | wc -l) inputs, $result" \
+    > "$build/fuzz_$t.result"
+}
+
+for ((i = 0; i < ${#targets[@]}; i += jobs)); do
+  for t in "${targets[@]:i:jobs}"; do fuzz "$t" & done
+  wait
+done
+status=0
+for t in "${targets[@]}"; do
+  cat "$build/fuzz_$t.result"
+  grep -q "no finding" "$build/fuzz_$t.result" || status=1
 done
 exit $status
