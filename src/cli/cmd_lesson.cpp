@@ -7,6 +7,7 @@
 #include "io/atomic_file.hpp"
 #include "base/input_error.hpp"
 #include "base/interrupt.hpp"
+#include "lesson/lesson_draw.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
@@ -29,6 +30,7 @@ int run_lesson(const LessonArgs& a) {
     if (std::filesystem::path(a.out).extension() != ".mp4")
         throw InputError("--out " + a.out + ": expected a file name ending in .mp4 (the .vtt and .png go beside it)");
     lesson::Lesson lesson = lesson::load_lesson(a.lesson);
+    lesson::check_cards(lesson, width, height);
     remove_stale_partials(a.out);
 
     const PolledInterrupts polled;  // the runs poll the flag; the encoder removes its partial file

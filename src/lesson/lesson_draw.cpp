@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "io/json_reader.hpp"
 #include "render/scene.hpp"
 #include "render/theme.hpp"
 
@@ -113,12 +114,60 @@ Rect card_picture_area(const Canvas& c) {
     return {W - pw - std::round(48 * u), std::round((H - ph) * 0.5f), pw, ph};
 }
 
+namespace {
+
+/// A card's text wrapped to its column: beside a picture or across the card.
+struct CardText {
+    float x, width;
+    std::vector<std::string> title, body;
+    float title_lh, body_lh, gap;
+    TextStyle kicker_style, title_style, line_style;
+
+    float height() const { return title_lh * float(title.size()) + (body.empty() ? 0 : gap + body_lh * float(body.size())); }
+    /// The highest text block the card holds: the kicker above it, the accent bar below.
+    static float room(const Canvas& c) { return c.height() - std::round(120 * unit(c)); }
+};
+
+CardText card_text(const Canvas& c, const Shot& shot, bool picture) {
+    const float u = unit(c);
+    CardText t;
+    t.x = std::round(72 * u);
+    t.width = picture ? card_picture_area(c).x - t.x - std::round(40 * u) : c.width() - 2 * t.x;
+    t.kicker_style = style(22 * u, ink(2), FontFace::Bold);
+    t.title_style = style(46 * u, ink(0), FontFace::Bold);
+    t.line_style = style(27 * u, ink(1));
+    t.title = wrap_text(c, shot.title, t.title_style, t.width);
+    for (const std::string& l : shot.lines)
+        for (const std::string& w : wrap_text(c, l, t.line_style, t.width)) t.body.push_back(w);
+    t.title_lh = std::round(56 * u);
+    t.body_lh = std::round(40 * u);
+    t.gap = std::round(28 * u);
+    return t;
+}
+
+bool has_picture(const Shot& shot) { return !shot.picture.empty() || shot.still_at.has_value(); }
+
+}  // namespace
+
+void check_cards(const Lesson& lesson, int width, int height) {
+    Canvas c{float(width), float(height)};
+    for (const Shot& shot : lesson.shots) {
+        if (shot.kind != Shot::Kind::Card) continue;
+        const CardText t = card_text(c, shot, has_picture(shot));
+        if (t.height() <= CardText::room(c)) continue;
+        const int fit = static_cast<int>(std::floor((CardText::room(c) - t.title_lh * float(t.title.size()) - t.gap) / t.body_lh));
+        json::fail_at(lesson.file, shot.path,
+                      "the card's lines wrap to " + std::to_string(t.body.size()) + " lines at " + std::to_string(width) + "x" +
+                          std::to_string(height) + (has_picture(shot) ? " beside its picture" : "") + ", and " +
+                          std::to_string(std::max(fit, 0)) + " fit under its title",
+                      "shorter lines or title");
+    }
+}
+
 void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList* picture, bool still) {
     const float u = unit(c), W = c.width(), H = c.height();
     c.fill_rect(c.bounds(), kCardBack);
     c.fill_rect({0, H - std::round(6 * u), W, std::round(6 * u)}, theme::accent);
-    const float x = std::round(72 * u);
-    float text_w = W - 2 * x;
     if (picture || still) {
         // The page or still at the right on a white mat.
         const Rect mat = card_picture_area(c);
@@ -128,27 +177,18 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
             c.append(*picture, mat.w / W, {mat.x, mat.y});
             c.pop_clip();
         }
-        text_w = mat.x - x - std::round(40 * u);
     }
-    const TextStyle kicker = style(22 * u, ink(2), FontFace::Bold);
-    const TextStyle title = style(46 * u, ink(0), FontFace::Bold);
-    const TextStyle line = style(27 * u, ink(1));
-    const auto title_lines = wrap_text(c, shot.title, title, text_w);
-    std::vector<std::string> body;
-    for (const std::string& l : shot.lines)
-        for (const std::string& w : wrap_text(c, l, line, text_w)) body.push_back(w);
-    const float title_lh = std::round(56 * u), body_lh = std::round(40 * u), gap = std::round(28 * u);
-    const float block = title_lh * float(title_lines.size()) + (body.empty() ? 0 : gap + body_lh * float(body.size()));
-    float y = std::round((H - block) * 0.5f + 30 * u);
-    c.text({x, y - title_lh - std::round(4 * u)}, lesson.title, kicker);
-    for (const std::string& l : title_lines) {
-        c.text({x, y}, l, title);
-        y += title_lh;
+    const CardText t = card_text(c, shot, picture || still);
+    float y = std::round((H - t.height()) * 0.5f + 30 * u);
+    c.text({t.x, y - t.title_lh - std::round(4 * u)}, lesson.title, t.kicker_style);
+    for (const std::string& l : t.title) {
+        c.text({t.x, y}, l, t.title_style);
+        y += t.title_lh;
     }
-    y += gap - title_lh + body_lh;
-    for (const std::string& l : body) {
-        c.text({x, y}, l, line);
-        y += body_lh;
+    y += t.gap - t.title_lh + t.body_lh;
+    for (const std::string& l : t.body) {
+        c.text({t.x, y}, l, t.line_style);
+        y += t.body_lh;
     }
 }
 

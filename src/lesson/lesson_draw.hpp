@@ -31,6 +31,10 @@ double contrast_ratio(render::Color a, render::Color b);
 /// Where a card's picture goes, px: 52 % of the width, at the right, 16:9.
 render::Rect card_picture_area(const render::Canvas& c);
 
+/// Refuses (InputError naming the lesson and the shot) a card whose text, wrapped at this
+/// video size, is too high for the card. Needs no GL: call it before the runs.
+void check_cards(const Lesson& lesson, int width, int height);
+
 /// A title or text card: the lesson's title, the card's title and lines; beside them `picture`
 /// (a page recorded on a canvas of this canvas's size) when given, or with `still` an empty
 /// mat at card_picture_area, which the frame still is pasted into after rendering.

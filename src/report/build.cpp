@@ -29,6 +29,7 @@
 #include "report/runs.hpp"
 #include "report/lesson_pages.hpp"
 #include "report/report_videos.hpp"
+#include "lesson/lesson_draw.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
@@ -140,6 +141,8 @@ BuildSummary build(const ReportSpec& spec, const fs::path& dir_in, const BuildOp
     };
     BuildSummary summary;
     const bool videos = options.videos && spec.video.enabled;
+    if (videos)  // bad input, refused before anything runs
+        for (const lesson::Lesson& l : spec.lessons) lesson::check_cards(l, spec.video.width, spec.video.height);
     if (options.preview_dir) {
         check_creatable(*options.preview_dir, "--preview");
         const fs::path preview = normalised(*options.preview_dir);

@@ -234,6 +234,27 @@ TEST(LessonFile, BadInputNamesTheFileAndThePath) {
     EXPECT_EQ(refusal(R"({"kind": "clip", "scenario": "open-loop.json"})", &open), "");
 }
 
+TEST(LessonLook, CardTextThatDoesNotFitIsRefused) {
+    std::string words;
+    while (words.size() < 140) words += "the string winds up ";
+    const std::string line = "\"" + words + "\"";
+    std::string lines;
+    for (int i = 0; i < 6; ++i) lines += (i ? ", " : "") + line;
+    const Lesson crowded = parse(R"({"kind": "card", "title": "a", "duration_s": 2, "lines": [)" + lines +
+                                 R"(], "picture": {"map": "m.json"}})");
+    try {
+        check_cards(crowded, 1280, 720);
+        ADD_FAILURE() << "a card of six long lines beside a picture was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("lesson.json: $.shots[0]: the card's lines wrap to "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("beside its picture"), std::string::npos) << e.what();
+    }
+    // The shipped lessons fit at their size and at a phone-sized 640 x 360.
+    for (const char* file : {"what-is-stick-slip.json", "industrial-controllers.json"})
+        for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}})
+            EXPECT_NO_THROW(check_cards(load_lesson(fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons" / file), w, h)) << file;
+}
+
 TEST(LessonLook, TextIsReadableOnAPhone) {
     for (const Ink& ink : lesson_inks())
         EXPECT_GE(contrast_ratio(ink.text, ink.background), kMinContrast) << ink.use;
