@@ -15,4 +15,7 @@ std::optional<std::string> nearest_name(std::string_view word, const std::vector
 /// Shortest text that reads back as the same double ("0.1", "1e-09", "600").
 std::string shortest_number(double v);
 
+/// At most `digits` significant digits, no trailing zeros ("23.2", "425", "0.5").
+std::string significant(double v, int digits = 4);
+
 }  // namespace stickslip

@@ -11,7 +11,6 @@
 #include "io/modes_json.hpp"
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
-#include "sim/drill_string.hpp"
 #include "sim/modes.hpp"
 
 namespace stickslip::cli {
@@ -31,12 +30,7 @@ std::string printf_string(const char* format, auto... values) {
 
 std::string to_text(const Scenario& s, const ModesTable& t) {
     std::string out;
-    if (s.string)
-        out += printf_string("%s: drill string, %.6g m in %d elements (J_BHA %.6g kg m^2)\n", s.name.c_str(),
-                             string_length(*s.string), t.chain.elements(), s.string->J_bha);
-    else
-        out += printf_string("%s: two-mass plant (J_r %.6g kg m^2, k %.6g N m/rad, J_b %.6g kg m^2)\n", s.name.c_str(),
-                             s.plant.J_r, s.plant.k, s.plant.J_b);
+    out += s.name + ": " + s.model->summary(s) + "\n";
     out += "Torsional natural frequencies, linearised and undamped (damping, drag and bit friction left out);\n"
            "critical rotary speed = f x 60 rpm. Top drive free: the rigid-body rotation (0 Hz) is not listed.\n\n";
     out += printf_string("%4s  %-35s  %s\n", "", "top clamped", printf_string("top drive free (J_r %.6g kg m^2)", s.plant.J_r).c_str());
@@ -56,7 +50,7 @@ std::string to_text(const Scenario& s, const ModesTable& t) {
     out += printf_string("\nHighest mode %.6g rad/s, damping rate %.6g 1/s: RK4 stable up to dt %.4g s "
                          "(scenario: 1/%d s)\n",
                          t.step.omega_max_rad_s, t.step.damping_rate_1_s, t.step.max_stable_dt_s, s.steps_per_second);
-    if (s.string) {
+    if (s.model->distributed()) {
         const double two_mass = natural_frequencies(two_mass_chain(s.plant), TopEnd::Free).at(0);
         out += printf_string("Equivalent two-mass design model (k %.6g N m/rad, J_b %.6g kg m^2): one mode, %.4f Hz "
                              "(%.2f rpm) with the top drive free\n",

@@ -6,7 +6,7 @@ namespace stickslip {
 
 ModesTable modes_of(const Scenario& s, int count) {
     ModesTable t;
-    t.chain = s.string ? build_chain(*s.string, s.plant) : two_mass_chain(s.plant);
+    t.chain = s.model->chain(s);
     t.clamped_rad_s = natural_frequencies(t.chain, TopEnd::Clamped);
     t.free_rad_s = natural_frequencies(t.chain, TopEnd::Free);
     for (auto* v : {&t.clamped_rad_s, &t.free_rad_s})
@@ -17,12 +17,6 @@ ModesTable modes_of(const Scenario& s, int count) {
 
 double hz(double omega) { return omega / (2.0 * std::numbers::pi); }
 double rpm(double omega) { return hz(omega) * 60.0; }  // one turn per cycle: the critical rotary speed
-
-double string_length(const StringParams& sp) {
-    double L = 0.0;
-    for (const PipeSection& sec : sp.sections) L += sec.length_m;
-    return L;
-}
 
 namespace {
 nlohmann::ordered_json modes_json(const std::vector<double>& omega) {
@@ -37,9 +31,9 @@ nlohmann::ordered_json modes_json(const std::vector<double>& omega) {
 nlohmann::ordered_json modes_to_json(const Scenario& s, const ModesTable& t) {
     nlohmann::ordered_json j;
     j["scenario"] = s.name;
-    j["plant"] = s.string ? "string" : "two-mass";
-    if (s.string) {
-        j["length_m"] = string_length(*s.string);
+    j["plant"] = s.model->name();
+    if (s.model->distributed()) {
+        j["length_m"] = t.chain.depth_m.back();
         j["elements"] = t.chain.elements();
     }
     j["J_r_kg_m2"] = s.plant.J_r;

@@ -5,7 +5,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/drill_string.hpp"
 #include "sim/modes.hpp"
 #include "sim/scenario.hpp"
 
@@ -23,8 +22,6 @@ ModesTable modes_of(const Scenario& s, int count);
 /// Hz of an angular frequency, and the critical rotary speed (one turn per cycle) in rpm.
 double hz(double omega_rad_s);
 double rpm(double omega_rad_s);
-/// Total length of the string's sections, m.
-double string_length(const StringParams& string);
 
 /// {"scenario", "plant", ("length_m", "elements"), "J_r_kg_m2", "top_clamped", "top_free", "step"}.
 nlohmann::ordered_json modes_to_json(const Scenario& s, const ModesTable& t);

@@ -56,10 +56,10 @@ ordered_json sampled_law_to_json(const SampledSource& source) {
 ordered_json plant_summary_json(const Scenario& scenario) {
     const PlantParams& p = scenario.plant;
     ordered_json design = {{"J_r", p.J_r}, {"J_b", p.J_b}, {"k", p.k}, {"c", p.c}, {"c_r", p.c_r}, {"c_b", p.c_b}};
-    if (!scenario.string) return {{"model", "two-mass"}};
-    const TorsionalChain chain = build_chain(*scenario.string, p);
+    if (!scenario.model->distributed()) return {{"model", scenario.model->name()}};
+    const TorsionalChain chain = scenario.model->chain(scenario);
     ordered_json j;
-    j["model"] = "string";
+    j["model"] = scenario.model->name();
     j["elements"] = chain.elements();
     j["length_m"] = chain.depth_m.back();
     j["depth_m"] = chain.depth_m;

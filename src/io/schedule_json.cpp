@@ -38,4 +38,22 @@ json::Json schedule_to_json(const Schedule& schedule, double factor) {
     return list;
 }
 
+/// A number or a schedule [[t_s, value], ...] (read_scheduled) whose values are in `range`.
+schema::Json scheduled_schema(std::string_view what, const json::Range& range, const json::Range& single) {
+    using namespace schema;
+    using json::Range;
+    Json point = {{"type", "array"},
+                  {"description", "[t_s, value]: a time in s, >= 0, and the value then"},
+                  {"prefixItems", {number("Time, from the start of the run", Range::non_negative("s")),
+                                   number(what, range)}},
+                  {"minItems", 2},
+                  {"maxItems", 2}};
+    Json list = array("A schedule: [t_s, value] points, the first at t = 0, times strictly increasing, linear in "
+                      "between, the last value held",
+                      point, schedule_limits::max_points, 1);
+    list["prefixItems"] = Json::array({{{"prefixItems", Json::array({{{"const", 0}}})}}});
+    return {{"description", std::string(what) + ": a number or a schedule"},
+            {"anyOf", Json::array({number(what, single), list})}};
+}
+
 }  // namespace stickslip

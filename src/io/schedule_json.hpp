@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "io/json_reader.hpp"
+#include "io/schema_builder.hpp"
 #include "sim/schedule.hpp"
 
 namespace stickslip {
@@ -28,5 +29,8 @@ ScheduledValue read_scheduled(json::Object& obj, std::string_view key, const jso
 
 /// The schedule as the file writes it: [[t_s, value / factor], ...].
 json::Json schedule_to_json(const Schedule& schedule, double factor = 1.0);
+
+/// The JSON Schema of such a value: a number in `single`, or a schedule whose values are in `range`.
+schema::Json scheduled_schema(std::string_view what, const json::Range& range, const json::Range& single);
 
 }  // namespace stickslip

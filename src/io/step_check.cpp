@@ -7,7 +7,6 @@
 
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
-#include "sim/drill_string.hpp"
 #include "sim/modes.hpp"
 
 namespace stickslip {
@@ -82,8 +81,8 @@ void check_controller_step(json::Object& root, const Scenario& s) {
 }
 
 void check_string_step(json::Object& root, const Scenario& s) {
-    if (!s.string) return;
-    const TorsionalChain chain = build_chain(*s.string, s.plant);
+    if (!s.model->distributed()) return;  // the two-mass plant's step is the paper's
+    const TorsionalChain chain = s.model->chain(s);
     const StepLimit limit = rk4_step_limit(chain);
     const double allowed = kStepMargin * limit.max_stable_dt_s;
     if (1.0 / s.steps_per_second <= allowed) return;

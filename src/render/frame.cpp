@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "sim/controller_registry.hpp"
-#include "sim/drill_string.hpp"
 
 namespace stickslip::render {
 
@@ -121,10 +120,10 @@ void validate_view(const View& view) {
         }
         if (!is_string_run(t)) continue;
         const std::string run_name = "run " + std::to_string(i);
-        if (!view.scenario->string) throw InvalidView(run_name + " has string samples but the scenario has no string");
+        if (!view.scenario->model->distributed())
+            throw InvalidView(run_name + " has string samples but the scenario's plant is not a chain of elements");
         const auto e = static_cast<std::size_t>(t.string.elements);
-        const std::vector<int> split = elements_per_section(*view.scenario->string);
-        const auto chain = static_cast<std::size_t>(std::accumulate(split.begin(), split.end(), 0));
+        const auto chain = static_cast<std::size_t>(view.scenario->model->chain(*view.scenario).elements());
         if (chain != e) {
             throw InvalidView(run_name + " has " + std::to_string(e) + " string elements, the scenario's chain " +
                               std::to_string(chain));

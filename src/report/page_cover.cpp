@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 
 #include "io/json_reader.hpp"
 #include "render/scene.hpp"
@@ -15,12 +14,6 @@ namespace {
 
 std::string num(double v) { return shortest_number(v); }
 
-/// At most `digits` significant digits, no trailing zeros ("23.2", "425", "0.5").
-std::string short_num(double v, int digits = 4) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
 
 /// The run whose still the cover shows: the open loop at its highest string torque in the
 /// metrics window (mid stick-slip), else the first run at its end.
@@ -60,8 +53,7 @@ Still pick_still(const std::vector<ScenarioRuns>& all) {
 void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
     const Scenario& first = ctx.spec->scenarios.front().scenario;
-    const std::string model =
-        first.string ? "drill string of " + std::to_string(first.string->elements) + " elements" : "two-mass torsional pendulum";
+    const std::string model = first.model->description();
     const Rect inner = draw_card(c, card, "The rig model", model.c_str());
     const Still still = pick_still(*ctx.runs);
     if (!still.trace || still.trace->size() == 0) return;
@@ -141,100 +133,44 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     draw_wrapped(c, {inner.x, bar.bottom() + 58 * u}, buf, cap, inner.w, 22 * u);
 }
 
-/// One row of the parameters table: its value in a scenario, as printed.
-struct ParamRow {
-    const char* symbol;
-    const char* quantity;
-    const char* unit;
-    std::function<std::string(const Scenario&)> value;
-};
-
-/// Table 1 (docs/model.md §1), exactly as the paper's two-mass plant is given.
-std::vector<ParamRow> two_mass_rows() {
-    const auto field = [](double PlantParams::*f) { return [f](const Scenario& s) { return num(s.plant.*f); }; };
-    return {
-        {"J_r", "top-drive inertia", "kg m\xC2\xB2", field(&PlantParams::J_r)},
-        {"J_b", "bit (BHA) inertia", "kg m\xC2\xB2", field(&PlantParams::J_b)},
-        {"k", "string stiffness", "N m/rad", field(&PlantParams::k)},
-        {"c", "string damping", "N m s/rad", field(&PlantParams::c)},
-        {"c_r", "top-drive damping", "N m s/rad", field(&PlantParams::c_r)},
-        {"c_b", "bit damping", "N m s/rad", field(&PlantParams::c_b)},
-        {"W_{ob}", "weight on bit", "N", field(&PlantParams::W_ob)},
-        {"R_b", "bit radius", "m", field(&PlantParams::R_b)},
-        {"\xCE\xBC_{cb}", "Coulomb friction coefficient", "\xE2\x80\x93", field(&PlantParams::mu_cb)},
-        {"\xCE\xBC_{sb}", "static friction coefficient", "\xE2\x80\x93", field(&PlantParams::mu_sb)},
-        {"\xCE\xB3_b", "Stribeck decay", "\xE2\x80\x93", field(&PlantParams::gamma_b)},
-        {"v_f", "Stribeck velocity", "rad/s", field(&PlantParams::v_f)},
-        {"D_v", "Karnopp stick band", "rad/s", field(&PlantParams::D_v)},
-    };
-}
-
-/// The string of docs/model.md §8: geometry, waves, the two-mass design model, top drive and bit.
-std::vector<ParamRow> string_rows() {
-    const auto str = [](const Scenario& s) -> const StringParams& { return *s.string; };
-    const auto length = [str](const Scenario& s) {
-        double l = 0.0;
-        for (const PipeSection& sec : str(s).sections) l += sec.length_m;
-        return l;
-    };
-    const auto top = [str](const Scenario& s) -> const PipeSection& { return str(s).sections.front(); };
-    const auto design = [](double PlantParams::*f) { return [f](const Scenario& s) { return short_num(s.plant.*f, 4); }; };
-    const auto given = [](double PlantParams::*f) { return [f](const Scenario& s) { return num(s.plant.*f); }; };
-    return {
-        {"L", "string length", "m", [length](const Scenario& s) { return short_num(length(s), 5); }},
-        {"OD/ID", "pipe OD / ID (top)", "m",
-         [top](const Scenario& s) { return short_num(top(s).od_m, 4) + " / " + short_num(top(s).id_m, 4); }},
-        {"N", "elements (length each)", "m",
-         [str, length](const Scenario& s) { return std::to_string(str(s).elements) + " (" + short_num(length(s) / str(s).elements, 3) + ")"; }},
-        {"J_{BHA}", "BHA inertia", "kg m\xC2\xB2", [str](const Scenario& s) { return short_num(str(s).J_bha, 4); }},
-        {"c_s", "string damping (series)", "N m s/rad", [str](const Scenario& s) { return short_num(str(s).c_string, 4); }},
-        {"c", "torsional wave speed", "m/s", [str](const Scenario& s) { return short_num(wave_speed(str(s).material), 4); }},
-        {"\xCE\xB6", "pipe impedance (top)", "N m s/rad",
-         [str, top](const Scenario& s) { return short_num(impedance(top(s), str(s).material), 4); }},
-        {"k", "design model: stiffness", "N m/rad", design(&PlantParams::k)},
-        {"J_b", "design model: bit inertia", "kg m\xC2\xB2", design(&PlantParams::J_b)},
-        {"J_r", "top-drive inertia", "kg m\xC2\xB2", given(&PlantParams::J_r)},
-        {"c_r", "top-drive damping", "N m s/rad", given(&PlantParams::c_r)},
-        {"c_b", "bit damping", "N m s/rad", given(&PlantParams::c_b)},
-        {"W_{ob}", "weight on bit", "N", given(&PlantParams::W_ob)},
-        {"\xCE\xBC_{cb}/\xCE\xBC_{sb}", "friction: Coulomb / static", "\xE2\x80\x93",
-         [](const Scenario& s) { return short_num(s.plant.mu_cb, 3) + " / " + short_num(s.plant.mu_sb, 3); }},
-    };
-}
-
 void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const float u = unit_of(c);
     const auto& entries = ctx.spec->scenarios;
-    const bool string = entries.front().scenario.string.has_value();
-    const Rect inner = string ? draw_card(c, card, "The string", "docs/model.md section 8; SI units")
-                              : draw_card(c, card, "Table 1", "plant parameters (SI)");
+    const Scenario& first = entries.front().scenario;
+    const PlantTable table = first.model->parameters(first);
+    const Rect inner = draw_card(c, card, table.title.c_str(), table.note.c_str());
     std::vector<TableColumn> cols = {{"Symbol", "", HAlign::Left, 0},
                                      {"Quantity", "", HAlign::Left, 0},
                                      {"Value", "", HAlign::Right, 0},
                                      {"Unit", "", HAlign::Left, 0}};
     std::vector<std::vector<TableCell>> rows;
     std::vector<std::pair<std::string, std::string>> changed;  // scenario, "J_b = 405 kg m², ..."
-    for (const ParamRow& prm : string ? string_rows() : two_mass_rows()) {
+    std::vector<PlantTable> tables;  // of every scenario with the first one's plant (a mixed report: the first kind's table)
+    for (const auto& e : entries)
+        if (e.scenario.model->name() == first.model->name()) tables.push_back(e.scenario.model->parameters(e.scenario));
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const PlantParameter& prm = table.rows[r];
         std::vector<TableCell> row(4);
         row[0].text = prm.symbol;
         row[0].bold = true;
         row[1].text = prm.quantity;
-        row[2].text = prm.value(entries.front().scenario);
+        row[2].text = prm.value;
         row[3].text = prm.unit;
+        std::size_t k = 0;
         for (const auto& e : entries) {
-            if (e.scenario.string.has_value() != string) continue;  // a mixed report: the first kind's table
-            const std::string v = prm.value(e.scenario);
+            if (e.scenario.model->name() != first.model->name()) continue;
+            const std::string& v = tables[k++].rows.at(r).value;
             if (v == row[2].text) continue;
             auto it = std::find_if(changed.begin(), changed.end(), [&](const auto& c) { return c.first == e.scenario.name; });
             if (it == changed.end()) it = changed.insert(changed.end(), {e.scenario.name, ""});
-            it->second += (it->second.empty() ? "" : ", ") + std::string(prm.symbol) + " = " + v + " " + prm.unit;
+            it->second += (it->second.empty() ? "" : ", ") + prm.symbol + " = " + v + " " + prm.unit;
         }
         rows.push_back(row);
     }
     std::string differences;
     for (const auto& [name, what] : changed) differences += (differences.empty() ? "" : "; ") + name + ": " + what;
     TableStyle ts;
-    ts.row_height = string ? 31 : 36;
+    ts.row_height = table.rows.size() > 13 ? 31 : 36;  // the string's 14 rows fit the card
     ts.header_height = 40;
     const float h = draw_table(c, {inner.x, inner.y}, inner.w, cols, rows, ts);
     TextStyle note = text_style(c, type::small, theme::text_secondary);

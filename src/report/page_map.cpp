@@ -260,9 +260,9 @@ void draw_scale(Canvas& c, const Rect& r, bool critical) {
 }  // namespace
 
 std::vector<double> critical_speeds(const map::MapSpec& spec, const map::Axis& a) {
-    if (!spec.base.string || (a.key != "drive.omega_ref" && a.key != "drive.rpm")) return {};
+    if (!spec.base.model->distributed() || (a.key != "drive.omega_ref" && a.key != "drive.rpm")) return {};
     std::vector<double> out;
-    for (const double w : natural_frequencies(build_chain(*spec.base.string, spec.base.plant), TopEnd::Clamped)) {
+    for (const double w : natural_frequencies(spec.base.model->chain(spec.base), TopEnd::Clamped)) {
         const double v = a.key == "drive.rpm" ? rpm(w) : w;
         if (v >= std::min(a.from, a.to) && v <= std::max(a.from, a.to)) out.push_back(v);
     }

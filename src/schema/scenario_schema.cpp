@@ -1,5 +1,6 @@
 // Scenario files (docs/scenario-files.md) and gain-set files: the keys of scenario_json.cpp,
-// plant_json.cpp, schedule_json.cpp and user_controller_json.cpp, with their limits.
+// schedule_json.cpp and user_controller_json.cpp, with their limits; the plant's from the
+// plant table (io/plant_json.hpp).
 #include <numbers>
 
 #include "io/plant_json.hpp"
@@ -8,7 +9,6 @@
 #include "io/user_controller_json.hpp"
 #include "schema/schemas.hpp"
 #include "sim/controller_registry.hpp"
-#include "sim/drill_string.hpp"
 #include "sim/plant.hpp"
 
 namespace stickslip::schema {
@@ -17,116 +17,6 @@ namespace {
 using json::Range;
 namespace lim = scenario_limits;
 
-/// A number or a schedule [[t_s, value], ...] (read_scheduled) whose values are in `range`.
-Json scheduled(std::string_view what, const Range& range, const Range& single) {
-    Json point = {{"type", "array"},
-                  {"description", "[t_s, value]: a time in s, >= 0, and the value then"},
-                  {"prefixItems", {number("Time, from the start of the run", Range::non_negative("s")),
-                                   number(what, range)}},
-                  {"minItems", 2},
-                  {"maxItems", 2}};
-    Json list = array("A schedule: [t_s, value] points, the first at t = 0, times strictly increasing, linear in "
-                      "between, the last value held",
-                      point, schedule_limits::max_points, 1);
-    list["prefixItems"] = Json::array({{{"prefixItems", Json::array({{{"const", 0}}})}}});
-    return {{"description", std::string(what) + ": a number or a schedule"},
-            {"anyOf", Json::array({number(what, single), list})}};
-}
-
-/// Keys of both plant models: top drive, bit damping and bit friction (read_damping_and_friction).
-void both_models(ObjectSchema& o) {
-    const PlantParams p;
-    o.key("J_r", with_default(number("Top-drive inertia J_r", Range::positive("kg m^2")), p.J_r));
-    o.key("c_r", with_default(number("Top-drive viscous damping c_r", Range::non_negative("N m s/rad")), p.c_r));
-    o.key("c_b", with_default(number("Bit viscous damping c_b", Range::non_negative("N m s/rad")), p.c_b));
-    const Range wob = Range::non_negative("N").at_most(plant_limits::max_W_ob_N);
-    o.key("W_ob", with_default(scheduled("Weight on bit W_ob (0: off bottom)", wob, wob), p.W_ob));
-    o.key("R_b", with_default(number("Bit radius R_b", Range::positive("m")), p.R_b));
-    o.key("bit_diameter_m", number("Bit diameter, instead of R_b (R_b is half of it)",
-                                   Range::positive("m").at_most(plant_limits::max_bit_diameter_m)));
-    o.key("mu_cb", with_default(number("Coulomb (kinetic) friction coefficient mu_cb, <= mu_sb", Range::non_negative("")), p.mu_cb));
-    o.key("mu_sb", with_default(number("Static friction coefficient mu_sb", Range::non_negative("")), p.mu_sb));
-    o.key("gamma_b", with_default(number("Stribeck decay gamma_b", Range::non_negative("")), p.gamma_b));
-    o.key("v_f", with_default(number("Stribeck velocity v_f", Range::positive("rad/s")), p.v_f));
-    o.key("D_v", with_default(number("Karnopp stick band D_v", Range::positive("rad/s")), p.D_v));
-}
-
-/// R_b or bit_diameter_m, not both.
-const Json kOneBitSize = {{"not", {{"required", {"R_b", "bit_diameter_m"}}}}};
-
-Json model_key(const std::string& model) {
-    return {{"description", "The plant model: \"two-mass\" (docs/model.md section 1, the default) or \"string\" "
-                            "(pipe sections, docs/model.md section 8)"},
-            {"const", model}};
-}
-
-Json two_mass_plant() {
-    const PlantParams p;
-    ObjectSchema o("The two-mass plant (docs/model.md section 1), Table 1 of the paper by default");
-    o.key("model", model_key(plant_model_names().front()));
-    o.key("J_r", {});
-    o.key("J_b", with_default(number("Bit and BHA inertia J_b", Range::positive("kg m^2")), p.J_b));
-    o.key("c", with_default(number("String damping c", Range::non_negative("N m s/rad")), p.c));
-    o.key("k", with_default(number("String torsional stiffness k", Range::positive("N m/rad")), p.k));
-    both_models(o);
-    o.rule("not", kOneBitSize["not"]);
-    return o.build();
-}
-
-/// length_m, od_m, id_m of a pipe section or a rigid BHA (read_geometry).
-Json geometry(std::string_view what) {
-    namespace sl = string_limits;
-    return ObjectSchema(what)
-        .required("length_m", number("Length", Range::positive("m").at_most(sl::max_length_m)))
-        .required("od_m", number("Outer diameter", Range::positive("m").at_most(sl::max_diameter_m)))
-        .required("id_m", number("Inner diameter, < od_m (0: solid)", Range::non_negative("m").at_most(sl::max_diameter_m)))
-        .build();
-}
-
-Json string_plant() {
-    namespace sl = string_limits;
-    const StringParams sp;
-    const PipeMaterial m;
-    ObjectSchema o("A drill string of pipe sections (docs/model.md section 8)");
-    o.required("model", model_key(plant_model_names()[1]));
-    o.required("sections", array("Pipe sections, top to bottom, together at most " + shortest_number(sl::max_length_m) +
-                                     " m",
-                                 geometry("A pipe section"), sl::max_sections, 1));
-    o.key("material", ObjectSchema("The pipe's material (steel by default)")
-                          .key("G_Pa", with_default(number("Shear modulus", Range::positive("Pa").at_most(sl::max_G_Pa)), m.G_Pa))
-                          .key("rho_kg_m3", with_default(number("Density (0: massless pipe, only with elements 1)",
-                                                                Range::non_negative("kg/m^3").at_most(sl::max_rho_kg_m3)),
-                                                         m.rho_kg_m3))
-                          .build());
-    Json bha_J = ObjectSchema("The BHA as its inertia")
-                     .required("J", number("BHA inertia (0 only on pipe with mass)",
-                                           Range::non_negative("kg m^2").at_most(sl::max_bha_J)))
-                     .build();
-    o.required("bha", {{"description", "The BHA, lumped at the bit: {\"J\": kg m^2} or a rigid section of the "
-                                       "material {\"length_m\", \"od_m\", \"id_m\"}"},
-                       {"oneOf", Json::array({bha_J, geometry("The BHA as a rigid section of the material")})}});
-    o.key("elements", with_default(integer("Pipe elements, at least one per section", 1, sl::max_elements), sp.elements));
-    o.key("element_length_m", number("Target element length, instead of elements",
-                                     Range::positive("m").at_most(sl::max_length_m)));
-    o.key("c_string", with_default(number("Series damping of the whole string (the two-mass c)",
-                                          Range::non_negative("N m s/rad").at_most(sl::max_c_string)),
-                                   sp.c_string));
-    o.key("c_mud_per_m", with_default(number("Viscous drag of the mud on the pipe",
-                                             Range::non_negative("N m s/rad per m").at_most(sl::max_c_mud_per_m)),
-                                      sp.c_mud_per_m));
-    both_models(o);
-    o.rule("allOf", Json::array({kOneBitSize, {{"not", {{"required", {"elements", "element_length_m"}}}}}}));
-    return o.build();
-}
-
-Json plant() {
-    return {{"type", "object"},
-            {"description", "The drill string: the two-mass plant (the default) or \"model\": \"string\" with pipe "
-                            "sections; every key optional but a string's sections and bha"},
-            {"if", {{"properties", {{"model", {{"const", plant_model_names()[1]}}}}}, {"required", {"model"}}}},
-            {"then", string_plant()},
-            {"else", two_mass_plant()}};
-}
 
 Json initial() {
     const Range speed = Range::between(-lim::max_speed_rad_s, lim::max_speed_rad_s, "rad/s");
@@ -147,9 +37,9 @@ Json drive() {
     forms.push_back({{"required", {"torque_Nm"}}, {"not", {{"required", {"ramp_s"}}}}});
     return ObjectSchema("How the top drive is driven: exactly one of omega_ref, rpm, target_torque_Nm (a speed drive, "
                         "with controllers) or torque_Nm (open loop)")
-        .key("omega_ref", scheduled("Speed reference omega_ref, ending above 0", speed,
+        .key("omega_ref", scheduled_schema("Speed reference omega_ref, ending above 0", speed,
                                     Range::positive("rad/s").at_most(lim::max_speed_rad_s)))
-        .key("rpm", scheduled("Speed reference in rev/min, instead of omega_ref, ending above 0", rpm,
+        .key("rpm", scheduled_schema("Speed reference in rev/min, instead of omega_ref, ending above 0", rpm,
                               Range::positive("rpm").at_most(max_rpm)))
         .key("ramp_s", with_default(number("Linear ramp of the speed reference from 0, < duration_s; speed drives "
                                            "without a schedule only",
@@ -262,7 +152,7 @@ Json scenario_schema() {
     root.key("title", one_line("One line of text (default: the name)", lim::max_title_length));
     root.key("duration_s", with_default(number("Simulated time", Range::positive("s").at_most(lim::max_duration_s)),
                                         defaults.duration_s));
-    root.key("plant", plant());
+    root.key("plant", plant_schema());
     root.key("initial", initial());
     root.required("drive", drive());
     root.key("observer", observer());

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "schema/schema_builder.hpp"
+#include "io/schema_builder.hpp"
 
 namespace stickslip::schema {
 

@@ -1,89 +1,13 @@
 #include "sim/co_simulation.hpp"
 
-#include <cmath>
-
-#include "base/input_error.hpp"
-#include "sim/controller.hpp"
-#include "sim/controller_registry.hpp"
-#include "sim/measurement.hpp"
-#include "sim/model_access.hpp"
-#include "sim/simulate.hpp"
-#include "sim/stepper.hpp"
+#include "sim/co_simulation_engine.hpp"
+#include "sim/sampled.hpp"
 
 namespace stickslip {
 
-struct CoSimulation::Engine {
-    virtual ~Engine() = default;
-    virtual stickslip_measurement step(double torque) = 0;
-    virtual stickslip_measurement measurement() const = 0;
-    virtual PlantState state() const = 0;
-    double time() const { return static_cast<double>(k) / scenario.steps_per_second; }
-
-    // The controller's kind: a user entry no user can name (not a-z 0-9 -), for messages.
-    Engine(const Scenario& s, long steps)
-        : scenario(s), period_steps(steps), period(static_cast<double>(steps) / s.steps_per_second),
-          design(sampled_design(s, steps)), controller(user_controller("(co-simulation)", {})) {}
-    Scenario scenario;
-    long period_steps;
-    double period;
-    stickslip_design design;
-    Controller controller;  // holds whatever torque step() writes into its memory
-    long k = 0;             // steps done
-};
-
-namespace {
-
-template <class Model>
-struct EngineOf final : CoSimulation::Engine {
-    EngineOf(const Scenario& s, long steps)
-        : Engine(s, steps), observer(design_observer(s.plant, s.observer)),
-          dynamics(scenario, controller, observer.gains), stepper(dynamics),
-          x(initial_state_of(dynamics, scenario.initial)), mode(stepper.initial_mode(0.0, x)) {}
-
-    stickslip_measurement step(double torque) override {
-        if (!std::isfinite(torque))
-            throw InputError("the torque to hold must be finite, got " + std::to_string(torque) + " N m at t = " +
-                             std::to_string(time()) + " s");
-        x[memory_index(dynamics) + kHeldTorqueSlot] = torque;
-        const double dt = 1.0 / scenario.steps_per_second;
-        for (long i = 0; i < period_steps; ++i) {
-            stepper.step(time(), dt, x, mode);
-            ++k;
-            check_state(x, x[0], dynamics.bit_speed(x), dynamics.top_torque(time(), x), time(), controller.kind());
-        }
-        return measurement();
-    }
-    stickslip_measurement measurement() const override {
-        return measurement_of(dynamics, time(), x, period);
-    }
-    PlantState state() const override {
-        const Sample v = sample_of(dynamics, x);
-        PlantState p;
-        p.values = {{"omega_r", v.omega_r}, {"omega_b", v.omega_b}, {"twist", v.twist},
-                    {"phi_r", v.phi_r},     {"phi_b", v.phi_b},     {"T_t", v.T_t}};
-        p.stuck = mode.stuck;
-        StringTrace nodes;
-        record_nodes(dynamics, x, nodes);
-        p.node_speed = std::move(nodes.node_speed);
-        p.element_twist = std::move(nodes.element_twist);
-        return p;
-    }
-
-    ObserverDesign observer;
-    Model dynamics;
-    BasicHybridStepper<Model> stepper;
-    typename Model::State x;
-    BitMode mode;
-};
-
-}  // namespace
-
 CoSimulation::CoSimulation(const Scenario& s, double rate) {
     const long steps = checked_control_period_steps(s.steps_per_second, rate, "co-simulation");
-    if (s.string)
-        engine_ = std::make_unique<EngineOf<StringDynamics>>(s, steps);
-    else
-        engine_ = std::make_unique<EngineOf<Dynamics>>(s, steps);
+    engine_ = s.model->co_simulation(s, steps);
 }
 
 CoSimulation::~CoSimulation() = default;

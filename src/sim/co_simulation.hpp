@@ -12,6 +12,8 @@
 
 namespace stickslip {
 
+class CoSimulationEngine;
+
 /// The true states at the current time.
 struct PlantState {
     std::vector<std::pair<std::string, double>> values;  ///< omega_r, omega_b (rad/s), twist, phi_r, phi_b (rad), T_t (N m)
@@ -39,10 +41,8 @@ public:
     PlantState state() const;
     const stickslip_design& design() const;
 
-    struct Engine;  // one per plant model (co_simulation.cpp)
-
 private:
-    std::unique_ptr<Engine> engine_;
+    std::unique_ptr<CoSimulationEngine> engine_;  // the plant's (sim/co_simulation_engine.hpp)
 };
 
 }  // namespace stickslip

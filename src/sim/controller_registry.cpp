@@ -35,9 +35,11 @@ const std::vector<ControllerEntry>& controller_registry() {
 DesignContext design_context(const Scenario& s) {
     DesignContext c;
     c.J_r = s.plant.J_r;
-    if (!s.string || s.string->sections.empty()) return c;
-    c.zeta = impedance(s.string->sections.front(), s.string->material);
-    const auto modes = natural_frequencies(build_chain(*s.string, s.plant), TopEnd::Clamped);
+    if (!s.model->distributed()) return c;
+    const TorsionalChain chain = s.model->chain(s);
+    if (chain.impedance.empty()) return c;
+    c.zeta = chain.impedance.front();  // the top element's pipe
+    const auto modes = natural_frequencies(chain, TopEnd::Clamped);
     if (!modes.empty()) c.f_c_Hz = modes.front() / (2.0 * std::numbers::pi);
     return c;
 }

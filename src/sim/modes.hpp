@@ -5,7 +5,7 @@
 // largest eigenvalues (bisection, O(N)), so the loader can afford it for every map cell.
 #include <vector>
 
-#include "sim/drill_string.hpp"
+#include "sim/torsional_chain.hpp"
 #include "sim/plant.hpp"
 
 namespace stickslip {

@@ -1,13 +1,14 @@
 #pragma once
 // A validated scenario: everything one simulation needs, in SI units.
 // Built by the JSON loader (src/io) or in code; the simulator never reads JSON.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "controller_spec.hpp"
-#include "drill_string.hpp"
 #include "plant.hpp"
+#include "plant_model.hpp"
 #include "schedule.hpp"
 
 namespace stickslip {
@@ -40,10 +41,11 @@ struct Scenario {
     std::string name;                ///< short identifier, used in file names
     std::string title;               ///< human title for pages and videos
     double duration_s = 60.0;        ///< simulated time, s
-    /// The two-mass plant; for a string plant its equivalent two-mass design model (docs/model.md §8),
-    /// which the observer and the controllers are designed on.
+    /// The two-mass design model the observer and the controllers are designed on: the plant
+    /// itself for the two-mass model, the equivalent of a string (docs/model.md §8).
     PlantParams plant;
-    std::optional<StringParams> string;  ///< set: the plant simulated is this N-element string
+    /// The plant simulated (src/plants/): two-mass unless the file's "plant" names another.
+    std::shared_ptr<const PlantModel> model = two_mass_plant();
     /// W_ob(t), N: tag bottom, build weight (plant.W_ob is its final value); empty: plant.W_ob.
     Schedule W_ob_schedule;
     InitialState initial;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/scenario_json.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "sim/modes.hpp"
 
 namespace {

@@ -9,6 +9,7 @@
 #include "io/scenario_json.hpp"
 #include "sim/schedule.hpp"
 #include "sim/simulate.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace {
 using namespace stickslip;
@@ -39,8 +40,7 @@ void run_string(benchmark::State& state) {
     StringParams string;
     string.sections = {{1991.5, 0.127, 0.1086104}};
     string.elements = static_cast<int>(state.range(0));
-    s.plant = equivalent_two_mass(string, s.plant);
-    s.string = string;
+    use_string_plant(s, string);
     const std::size_t index = static_cast<std::size_t>(state.range(1));
     for (auto _ : state) benchmark::DoNotOptimize(simulate(s, s.controllers.at(index), {.keep_trace = false}));
     state.SetLabel(std::string(controller_name(s.controllers.at(index).kind)) + ", " +

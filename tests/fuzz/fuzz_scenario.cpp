@@ -14,9 +14,11 @@
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "sim/modes.hpp"
 #include "sim/simulate.hpp"
+#include "plants/string/string_json.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace {
 using namespace stickslip;
@@ -44,9 +46,9 @@ void check_limits(const Scenario& s) {
         require(s.drive.omega_ref > 0.0 && s.drive.omega_ref <= lim::max_speed_rad_s, "omega_ref", s);
         require(s.drive.ramp_s >= 0.0 && s.drive.ramp_s < s.duration_s, "ramp", s);
     }
-    if (s.string) {
+    if (const StringParams* sp = string_params(s)) {
         // A string the simulator can run: every node has inertia, and the step passed the check.
-        const TorsionalChain chain = build_chain(*s.string, s.plant);
+        const TorsionalChain chain = build_chain(*sp, s.plant);
         require(chain.elements() >= 1 && chain.elements() <= string_limits::max_elements, "element count", s);
         for (const double j : chain.inertia) require(j > 0.0 && std::isfinite(j), "node inertia", s);
         require(1.0 / s.steps_per_second <= kStepMargin * rk4_step_limit(chain).max_stable_dt_s, "step check", s);

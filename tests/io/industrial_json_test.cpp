@@ -11,7 +11,8 @@
 #include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip {
 namespace {
@@ -39,7 +40,7 @@ std::string refusal(const std::string& text) {
 
 TEST(IndustrialJson, TextbookGainsComeFromTheString) {
     const Scenario s = parse_scenario(scenario(R"({"stiff-pi": {}, "soft-torque": {}, "z-torque": {}})", true, kFineStep), "s.json");
-    const double zeta = impedance(s.string->sections[0], s.string->material);
+    const double zeta = impedance(string_params(s)->sections[0], string_params(s)->material);
     const double f_c = *design_context(s).f_c_Hz;
     ASSERT_EQ(s.controllers.size(), 3u);
     EXPECT_DOUBLE_EQ(s.controllers[0].gain("K_p"), 100.0 * zeta);
@@ -107,7 +108,7 @@ TEST(IndustrialJson, GainSetDerivesForTheScenarioThatNamesIt) {
     std::ofstream(dir / "textbook.json") << R"({"controllers": {"stiff-pi": {}}})";
     std::ofstream(dir / "s.json") << scenario(R"("textbook.json")", true);
     const Scenario s = load_scenario(dir / "s.json");
-    EXPECT_DOUBLE_EQ(s.controllers[0].gain("K_p"), 100.0 * impedance(s.string->sections[0], s.string->material));
+    EXPECT_DOUBLE_EQ(s.controllers[0].gain("K_p"), 100.0 * impedance(string_params(s)->sections[0], string_params(s)->material));
     try {
         load_gain_set(dir / "textbook.json");
         ADD_FAILURE() << "accepted";

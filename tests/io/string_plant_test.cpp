@@ -12,7 +12,8 @@
 #include "io/results.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip {
 namespace {
@@ -49,8 +50,8 @@ std::string refused(const std::string& text, std::initializer_list<std::string> 
 
 TEST(StringPlant, PaperEquivalentStringLoadsWithItsTwoMassDesignModel) {
     const Scenario s = parse_scenario(doc(paper_string()), kFile);
-    ASSERT_TRUE(s.string);
-    const StringParams& sp = *s.string;
+    ASSERT_NE(string_params(s), nullptr);
+    const StringParams& sp = *string_params(s);
     ASSERT_EQ(sp.sections.size(), 1u);
     EXPECT_EQ(sp.sections[0].length_m, 1991.5);
     EXPECT_EQ(sp.sections[0].id_m, 0.1086104);
@@ -76,8 +77,8 @@ TEST(StringPlant, TableOneKeysAndSectionsAndMaterialAreRead) {
              "element_length_m": 110, "c_string": 30, "c_mud_per_m": 0.01, "J_r": 2000, "c_r": 400, "c_b": 40,
              "W_ob": 120000, "R_b": 0.15, "mu_cb": 0.4, "mu_sb": 0.7, "gamma_b": 0.8, "v_f": 1.1, "D_v": 0.002)"),
         kFile);
-    ASSERT_TRUE(s.string);
-    const StringParams& sp = *s.string;
+    ASSERT_NE(string_params(s), nullptr);
+    const StringParams& sp = *string_params(s);
     EXPECT_EQ(sp.elements, 20);  // 2200 m / 110 m
     EXPECT_EQ(sp.material.G_Pa, 80e9);
     const double ip = std::numbers::pi / 32 * (std::pow(0.2, 4) - std::pow(0.07, 4));
@@ -142,7 +143,7 @@ TEST(StringPlant, ElementCountIsOneToFourHundredAndAtLeastOnePerSection) {
     refused(doc(paper_string(R"("element_length_m": 1)")), {"$.plant.element_length_m:", "1992 elements", "at most 400"});
     refused(doc(R"("sections": [)" + kPipe + "," + kPipe + "," + kPipe + R"(], "bha": {"J": 1}, "elements": 2)"),
             {"$.plant.elements:", "2 elements for 3 sections"});
-    EXPECT_EQ(parse_scenario(doc(paper_string(R"("element_length_m": 5000)")), kFile).string->elements, 1);
+    EXPECT_EQ(string_params(parse_scenario(doc(paper_string(R"("element_length_m": 5000)")), kFile))->elements, 1);
 }
 
 TEST(StringPlant, ModelNamesAndTwoMassKeysAreChecked) {
@@ -160,7 +161,7 @@ TEST(StringPlant, ModelNamesAndTwoMassKeysAreChecked) {
         R"({"name": "t", "drive": {"omega_ref": 9.32}, "controllers": {"pid": {"K_p": 1, "K_i": 2, "K_d": 0}},
             "plant": {"model": "two-mass", "k": 500}})",
         kFile);
-    EXPECT_FALSE(two.string);
+    EXPECT_EQ(string_params(two), nullptr);
     EXPECT_EQ(two.plant.k, 500.0);
 }
 
@@ -213,8 +214,8 @@ TEST(StringPlant, WriterGivesTheSameScenarioBack) {
     const Scenario first = parse_scenario(text, kFile);
     const std::string written = dump_json(scenario_to_json(first));
     const Scenario second = parse_scenario(written, kFile);
-    ASSERT_TRUE(second.string);
-    const StringParams &a = *first.string, &b = *second.string;
+    ASSERT_NE(string_params(second), nullptr);
+    const StringParams &a = *string_params(first), &b = *string_params(second);
     ASSERT_EQ(a.sections.size(), b.sections.size());
     for (std::size_t i = 0; i < a.sections.size(); ++i) {
         EXPECT_EQ(a.sections[i].length_m, b.sections[i].length_m);

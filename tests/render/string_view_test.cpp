@@ -7,6 +7,7 @@
 #include "render/frame.hpp"
 #include "clean_text.hpp"
 #include "synthetic_string.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip::render {
 namespace {
@@ -124,10 +125,12 @@ TEST(StringView, RejectsStringSamplesThatDoNotFitTheScenario) {
     StringFixture f;
     EXPECT_NO_THROW(validate_view(f.single()));
     Scenario no_string = f.sc;
-    no_string.string.reset();
+    no_string.model = two_mass_plant();
     EXPECT_THROW(validate_view({&no_string, {&f.run}, Layout::Single}), InvalidView);
     Scenario other = f.sc;
-    other.string->elements = 10;
+    StringParams fewer = *string_params(other);
+    fewer.elements = 10;
+    other.model = std::make_shared<StringPlant>(fewer);
     EXPECT_THROW(validate_view({&other, {&f.run}, Layout::Single}), InvalidView);
     RunResult ragged = f.run;
     ragged.trace.string.element_torque.pop_back();

@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "synthetic_trace.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip::test {
 
@@ -21,14 +22,13 @@ inline Scenario synthetic_string_scenario(double duration_s = 30.0, int elements
     StringParams sp;
     sp.sections = {PipeSection{1991.5}};
     sp.elements = elements;
-    s.string = sp;
-    s.plant = equivalent_two_mass(sp, s.plant);
+    use_string_plant(s, sp);
     return s;
 }
 
 inline RunResult synthetic_string_run(const Scenario& sc, ControllerKind kind) {
     const PlantParams& p = sc.plant;
-    const TorsionalChain chain = build_chain(*sc.string, p);
+    const TorsionalChain chain = sc.model->chain(sc);
     const int N = chain.elements();
     const auto n1 = static_cast<std::size_t>(N) + 1;
     const SyntheticGains g = synthetic_gains(kind);

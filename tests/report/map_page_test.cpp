@@ -37,7 +37,7 @@ TEST(MapPage, CriticalSpeedsOfAStringOnTheSpeedAxisOnly) {
 
 TEST(MapPage, NoCriticalSpeedsOnATwoMassMap) {
     const map::MapSpec m = map::load_map(kSource / "reports/maps/paper-envelope.json");
-    ASSERT_FALSE(m.base.string.has_value());
+    ASSERT_FALSE(m.base.model->distributed());
     for (const map::Axis& a : m.axes) EXPECT_TRUE(critical_speeds(m, a).empty()) << a.key;
 }
 

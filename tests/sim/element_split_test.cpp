@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 
 namespace stickslip {
 namespace {

@@ -10,6 +10,7 @@
 #include "sim/controllers/industrial.hpp"
 #include "sim/simulate.hpp"
 #include "test_scenarios.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip {
 namespace {
@@ -36,7 +37,7 @@ TEST(Industrial, TextbookGainsFollowFromThePipeAndTheTopDrive) {
     ASSERT_TRUE(d.zeta && d.f_c_Hz);
     EXPECT_NEAR(*d.zeta, 296.4, 0.5);
     const double c = std::sqrt(79.3e9 / 7850.0), L = 1991.5;
-    const double ratio = 7850.0 * polar_moment(s.string->sections[0]) * L / 312.1;
+    const double ratio = 7850.0 * polar_moment(string_params(s)->sections[0]) * L / 312.1;
     double lo = 0.0, hi = std::numbers::pi / 2;
     for (int i = 0; i < 100; ++i) ((lo + hi) / 2 * std::tan((lo + hi) / 2) < ratio ? lo : hi) = (lo + hi) / 2;
     EXPECT_NEAR(*d.f_c_Hz, lo * c / (2.0 * std::numbers::pi * L), 0.01 * *d.f_c_Hz);

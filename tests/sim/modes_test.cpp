@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "sim/modes.hpp"
 
 namespace stickslip {

@@ -12,7 +12,7 @@
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/stepper.hpp"
-#include "sim/string_dynamics.hpp"
+#include "plants/string/string_dynamics.hpp"
 #include "test_scenarios.hpp"
 
 namespace stickslip {

@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "sim/controller.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "sim/simulate.hpp"
 #include "sim/stepper.hpp"
-#include "sim/string_dynamics.hpp"
+#include "plants/string/string_dynamics.hpp"
 #include "test_scenarios.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip {
 namespace {
@@ -61,7 +62,7 @@ TEST(StringPlant, OneMasslessElementReproducesTheTwoMassTrace) {
     s.c_string = 23.2;
     for (const Scenario& base : {testing::open_loop_scenario(), testing::closed_loop_scenario(5.5)}) {
         Scenario string = base;
-        string.string = s;
+        string.model = std::make_shared<StringPlant>(s);  // the same design model: k = 473
         ASSERT_NEAR(equivalent_two_mass(s, base.plant).k, 473.0, 1e-9);
         for (const ControllerSpec& spec : base.controllers) {
             const RunResult a = simulate(base, spec), b = simulate(string, spec);
@@ -133,9 +134,9 @@ TEST(StringPlant, TraceCarriesTheChainsNodeDepths) {
     Scenario sc = with_string(testing::open_loop_scenario(), five_inch(1991.5, 20));
     sc.duration_s = 0.5;
     const RunResult r = simulate(sc, sc.controllers[0]);
-    EXPECT_EQ(r.trace.string.node_depth_m, build_chain(*sc.string, sc.plant).depth_m);
+    EXPECT_EQ(r.trace.string.node_depth_m, sc.model->chain(sc).depth_m);
     ASSERT_EQ(r.trace.string.node_depth_m.size(), 21u);
-    EXPECT_DOUBLE_EQ(r.trace.string.node_depth_m.back(), 1991.5);
+    EXPECT_EQ(r.trace.string.node_depth_m.back(), 1991.5);  // exactly the length
     EXPECT_TRUE(simulate(testing::open_loop_scenario(), ControllerSpec{}).trace.string.node_depth_m.empty());
 }
 

@@ -3,8 +3,9 @@
 #include <utility>
 
 #include "sim/controller_registry.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 #include "sim/scenario.hpp"
+#include "plants/string/string_plant.hpp"
 
 namespace stickslip::testing {
 
@@ -53,8 +54,7 @@ inline StringParams five_inch(double length_m, int elements, double J_bha = 312.
 
 /// s on the string plant, with its equivalent two-mass design model (docs/model.md §8).
 inline Scenario with_string(Scenario s, const StringParams& string) {
-    s.plant = equivalent_two_mass(string, s.plant);
-    s.string = string;
+    use_string_plant(s, string);
     return s;
 }
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim/dynamics.hpp"
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 
 namespace stickslip {
 

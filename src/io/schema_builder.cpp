@@ -1,4 +1,4 @@
-#include "schema/schema_builder.hpp"
+#include "io/schema_builder.hpp"
 
 #include "base/names.hpp"
 

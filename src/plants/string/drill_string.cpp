@@ -1,4 +1,4 @@
-#include "sim/drill_string.hpp"
+#include "plants/string/drill_string.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +57,10 @@ TorsionalChain build_chain(const StringParams& s, const PlantParams& p) {
     chain.inertia.front() = p.J_r;
     chain.drag.front() = p.c_r;
     std::size_t node = 0;
+    double section_end = 0.0;  // summed as the sections' lengths are, so the bit's depth is the string's length
     for (std::size_t sec = 0; sec < s.sections.size(); ++sec) {
         const PipeSection& ps = s.sections[sec];
+        section_end += ps.length_m;
         const double ip = polar_moment(ps), l = ps.length_m / counts[sec];
         const double half_inertia = 0.5 * s.material.rho_kg_m3 * ip * l, half_drag = 0.5 * s.c_mud_per_m * l;
         for (int e = 0; e < counts[sec]; ++e, ++node) {
@@ -69,7 +71,7 @@ TorsionalChain build_chain(const StringParams& s, const PlantParams& p) {
             chain.inertia[node + 1] += half_inertia;
             chain.drag[node] += half_drag;
             chain.drag[node + 1] += half_drag;
-            chain.depth_m[node + 1] = chain.depth_m[node] + l;
+            chain.depth_m[node + 1] = e + 1 == counts[sec] ? section_end : chain.depth_m[node] + l;
         }
     }
     chain.inertia.back() += s.J_bha;

@@ -1,10 +1,10 @@
-#include "sim/string_dynamics.hpp"
+#include "plants/string/string_dynamics.hpp"
 
 namespace stickslip {
 
 StringDynamics::StringDynamics(const Scenario& s, const Controller& controller, const std::array<double, 4>& gains)
     : plant_(s.plant),
-      chain_(build_chain(*s.string, s.plant)),
+      chain_(s.model->chain(s)),
       n_(chain_.elements()),
       controller_(controller),
       gains_(gains),

@@ -1,0 +1,96 @@
+#pragma once
+// The fixed-step run of one controller on one plant model (a stepper model, sim/stepper.hpp):
+// the same loop for every plant. A plant's run() (sim/plant_model.hpp) instantiates it with
+// its own model; what the loop reads of the model's state it finds by overload (the two-mass
+// plant's in sim/model_access.hpp, each other plant's in its own folder).
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "sim/controller.hpp"
+#include "sim/measurement.hpp"
+#include "sim/metrics.hpp"
+#include "sim/model_access.hpp"
+#include "sim/plant_model.hpp"
+#include "sim/simulate.hpp"
+#include "sim/stepper.hpp"
+
+namespace stickslip {
+namespace run_loop_detail {
+
+inline void reserve(Trace& trace, std::size_t n) {
+    for (const TraceColumn& c : kTraceColumns) (trace.*c.values).reserve(n);
+    trace.stuck.reserve(n);
+}
+
+template <class Model>
+void record(Trace& trace, double t, const Model& model, const typename Model::State& x, const Torques& q,
+            const Reference& ref, bool stuck) {
+    const Sample v = sample_of(model, x);
+    trace.t_s.push_back(t);
+    trace.omega_r.push_back(v.omega_r);
+    trace.omega_b.push_back(v.omega_b);
+    trace.twist.push_back(v.twist);
+    trace.phi_r.push_back(v.phi_r);
+    trace.phi_b.push_back(v.phi_b);
+    trace.T_m.push_back(q.top);
+    trace.T_f.push_back(q.friction);
+    trace.omega_b_hat.push_back(v.omega_b_hat);
+    trace.T_f_hat.push_back(v.T_f_hat);
+    trace.omega_ref.push_back(ref.value);
+    trace.T_t.push_back(v.T_t);
+    trace.stuck.push_back(stuck ? 1 : 0);
+    record_nodes(model, x, trace.string);
+}
+
+}  // namespace run_loop_detail
+
+/// Runs `dynamics` (built on setup.controller and the observer gains) from the scenario's
+/// initial state over setup.steps steps into result.trace and result.metrics.
+template <class Model>
+void run_loop(const RunSetup& setup, const Model& dynamics, RunResult& result) {
+    using namespace run_loop_detail;
+    const Scenario& scenario = setup.scenario;
+    const ControllerSpec& spec = setup.spec;
+    Controller& controller = setup.controller;
+    const long steps = setup.steps, steps_per_sample = setup.steps_per_sample;
+    const bool keep_trace = setup.keep_trace;
+    const int steps_per_second = scenario.steps_per_second;
+    const double dt = 1.0 / steps_per_second;
+    const BasicHybridStepper<Model> stepper(dynamics);
+
+    typename Model::State x = initial_state_of(dynamics, scenario.initial);
+    BitMode mode = stepper.initial_mode(0.0, x);
+    store_memory(controller.initial_memory(dynamics.control_input(0.0, x)), x, memory_index(dynamics),
+                 memory_slots(dynamics));
+
+    const std::size_t window = static_cast<std::size_t>(std::lround(scenario.metrics_window_s * steps_per_second)) + 1;
+    std::optional<double> reference;
+    if (!scenario.drive.open_loop) reference = scenario.drive.omega_ref;
+    MetricAccumulator metrics(dt, static_cast<std::size_t>(steps) + 1, reference, window, scenario.plant.D_v);
+    Trace& trace = result.trace;
+    if (keep_trace) reserve(trace, steps / steps_per_sample + 1);
+    const std::size_t hat_omega_b = estimate_index(dynamics) + 1;
+    // A sampled controller's torque is held from one sample instant to the next.
+    const long period_steps = controller.period_steps();
+    const double period_s = static_cast<double>(period_steps) / steps_per_second;
+
+    for (long k = 0;; ++k) {
+        const double t = static_cast<double>(k) / steps_per_second;  // integer time, no drift
+        if (period_steps > 0 && k % period_steps == 0)
+            x[memory_index(dynamics) + kHeldTorqueSlot] = controller.sample(measurement_of(dynamics, t, x, period_s));
+        const double unclamped = dynamics.unclamped_top_torque(t, x);
+        const double top = dynamics.clamp_torque(unclamped);
+        const double omega_b = dynamics.bit_speed(x);
+        check_state(x, x[0], omega_b, top, t, spec.kind);
+        metrics.add(omega_b, top, x[hat_omega_b], top != unclamped);
+        if (keep_trace && k % steps_per_sample == 0)
+            record(trace, t, dynamics, x, dynamics.torques(t, x, mode), dynamics.reference(t), mode.stuck);
+        if (k == steps) break;
+        stepper.step(t, dt, x, mode);
+    }
+    result.metrics = metrics.finish();
+}
+
+
+}  // namespace stickslip
