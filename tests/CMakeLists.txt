@@ -2,6 +2,9 @@
 # No LTO for the tests: they link the libraries' plain code (the root CMakeLists.txt makes
 # fat LTO objects); the CLI and the Python module they run stay LTO-built.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE OFF)
+# The test code itself at -O1 (it comes after -O3 and wins): it checks, the libraries it links
+# do the work. Measured: sim/modes_test.cpp 10.7 s -> 8.7 s, plugin/plugin_test.cpp 3.8 s both.
+add_compile_options($<$<CONFIG:Release>:-O1>)
 function(stickslip_test_dir dir)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT test_sources)

@@ -55,6 +55,12 @@ Json array(std::string_view what, Json items, std::size_t max_items, std::size_t
     return s;
 }
 
+Json unique_array(std::string_view what, Json items, std::size_t max_items, std::size_t min_items) {
+    Json s = array(what, std::move(items), max_items, min_items);
+    s["uniqueItems"] = true;
+    return s;
+}
+
 Json with_default(Json s, const Json& value) {
     s["default"] = value;
     std::string d = s.value("description", std::string());

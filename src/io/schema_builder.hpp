@@ -33,6 +33,8 @@ Json name_of(std::string_view what, const std::vector<std::string>& names);
 Json boolean(std::string_view what);
 /// An array of `items`, min_items to max_items long.
 Json array(std::string_view what, Json items, std::size_t max_items, std::size_t min_items = 0);
+/// The same, each item at most once (a loader's "each once").
+Json unique_array(std::string_view what, Json items, std::size_t max_items, std::size_t min_items = 0);
 /// s with "default": value (and the default said in its description).
 Json with_default(Json s, const Json& value);
 

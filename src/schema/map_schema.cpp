@@ -45,13 +45,9 @@ Json map_schema() {
     root.key("title", string("Title of the map (default: \"Stick-slip map: \" and the scenario's title)", ml::max_title_length));
     root.required("scenario", string("The base scenario file, relative to this file; speed-driven", ml::max_path_length));
     root.key("gains", string("A gain-set file, relative to this file (default: the scenario's gains)", ml::max_path_length));
-    root.key("controllers", {{"type", "array"},
-                             {"description", "The controllers to map, each once, each with gains in the scenario or "
-                                             "the gain set (default: all of them)"},
-                             {"items", controller_name_schema("A controller")},
-                             {"minItems", 1},
-                             {"maxItems", ml::max_controllers},
-                             {"uniqueItems", true}});
+    root.key("controllers", unique_array("The controllers to map, each once, each with gains in the scenario or the gain "
+                                         "set (default: all of them)",
+                                         controller_name_schema("A controller"), ml::max_controllers, 1));
     root.required("axes", array("One or two axes; two different keys, the first varying slowest", axis(), ml::max_axes, 1));
     root.key("marks", array("Points drawn on the map", mark(), ml::max_marks));
     return document("stickslip map file", "docs/maps.md", root);

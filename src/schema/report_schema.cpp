@@ -57,19 +57,12 @@ Json report_schema() {
     root.key("subtitle", one_line("Subtitle of the cover page", lim::max_subtitle_length));
     root.required("scenarios", array("Scenario files, relative to this file, with distinct names",
                                      string("A scenario file", kMaxPath, 1), lim::max_scenarios, 1));
-    root.key("controllers", {{"type", "array"},
-                             {"description", "The closed-loop controllers to compare, each once; every closed-loop "
-                                             "scenario gives their gains (default: pid, smc, tf-smc, tf-smc-pid)"},
-                             {"items", controller_name_schema("A controller: the registry's or one the scenarios define")},
-                             {"minItems", 1},
-                             {"maxItems", render::kMaxQuadRuns},
-                             {"uniqueItems", true}});
-    root.key("pages", {{"type", "array"},
-                       {"description", "The pages, in order, each once (default: all)"},
-                       {"items", name_of("A page", report::page_names())},
-                       {"minItems", 1},
-                       {"maxItems", pages},
-                       {"uniqueItems", true}});
+    root.key("controllers", unique_array("The closed-loop controllers to compare, each once; every closed-loop scenario "
+                                         "gives their gains (default: pid, smc, tf-smc, tf-smc-pid)",
+                                         controller_name_schema("A controller: the registry's or one the scenarios define"),
+                                         render::kMaxQuadRuns, 1));
+    root.key("pages", unique_array("The pages, in order, each once (default: all)", name_of("A page", report::page_names()),
+                                   pages, 1));
     root.key("observer", ObjectSchema("The observer page's run")
                              .key("scenario", string("A closed-loop scenario's name (default: the first)", 64))
                              .key("controller", string("One of the compared controllers (default: the last)", 64))

@@ -123,7 +123,10 @@ TEST(GlBackendCli, NamedBackEndMissingExitsOneAndWritesNothing) {
     o = run_env("STICKSLIP_GL=osmesa STICKSLIP_GL_HIDE=osmesa", "frame " + kScenario + " --time 5 --size 320x180 --out " + png);
     EXPECT_EQ(o.exit_code, 1) << o.out;
     EXPECT_NE(o.out.find("the GL back end osmesa could not start"), std::string::npos) << o.out;
-    EXPECT_NE(o.out.find("libOSMesa.so.8"), std::string::npos) << o.out;
+    // The library it misses, or, in a build without it (CI's sanitizer build), that it has none.
+    EXPECT_NE(o.out.find(built(GlBackend::OsMesa) ? "libOSMesa.so.8" : "this build has no OSMesa back end"),
+              std::string::npos)
+        << o.out;
     EXPECT_FALSE(fs::exists(png));
     // One line: the reason, no partial output, no crash.
     EXPECT_EQ(std::count(o.out.begin(), o.out.end(), '\n'), 1) << o.out;
