@@ -21,8 +21,8 @@ add_executable(stickslip ${cli_sources})
 target_link_libraries(stickslip PRIVATE stickslip_io CLI11::CLI11 Threads::Threads)
 target_link_libraries(stickslip PRIVATE stickslip_tune stickslip_run stickslip_map stickslip_schema)
 target_compile_definitions(stickslip PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
-# CLI11 is header-only and the heaviest header here; ten command files include it.
-target_precompile_headers(stickslip PRIVATE <CLI/CLI.hpp>)
+# CLI11 and nlohmann/json are header-only and the heaviest headers here: once for the executable.
+target_precompile_headers(stickslip PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Man pages from the --help texts (`man stickslip`, `man stickslip-COMMAND` after `cmake

@@ -32,6 +32,9 @@ pybind11_add_module(stickslip_python MODULE
 set_target_properties(stickslip_python PROPERTIES OUTPUT_NAME _stickslip LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(stickslip_python PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/include)
 target_compile_definitions(stickslip_python PRIVATE STICKSLIP_VERSION="${PROJECT_VERSION}")
+# pybind11 and nlohmann/json once for the module rather than once per file.
+target_precompile_headers(stickslip_python PRIVATE <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>
+                          <nlohmann/json.hpp>)
 set(python_shared stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper)
 target_link_libraries(stickslip_python PRIVATE stickslip_python_cli ${python_shared} stickslip_tune CLI11::CLI11
                       ${CMAKE_DL_LIBS})

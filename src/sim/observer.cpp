@@ -1,5 +1,7 @@
 #include "sim/observer.hpp"
 
+#include "sim/observer_design.hpp"
+
 #include <algorithm>
 
 namespace stickslip {

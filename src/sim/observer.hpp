@@ -1,20 +1,14 @@
 #pragma once
 // Proportional-integral observer of (w_r, w_b, twist, T_f) from the measured top-drive
 // speed (docs/model.md §2, paper eq 13). Friction is an extended state with dT_f/dt = K4 e.
+// Its design in matrix form is in sim/observer_design.hpp, apart: Eigen is costly to compile
+// and only the design needs it.
 #include <array>
-
-#include <Eigen/Dense>
 
 #include "sim/scenario.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip {
-
-/// Observer model A (4x4) of the extended state; C = [1 0 0 0], B = [1/J_r 0 0 0].
-Eigen::Matrix4d observer_model(const PlantParams& p);
-
-/// Coefficients c0..c3 of the monic characteristic polynomial s^4 + c3 s^3 + ... + c0 of m.
-std::array<double, 4> characteristic_polynomial(const Eigen::Matrix4d& m);
 
 /// Monic damping-optimum target polynomial, coefficients c0..c3.
 std::array<double, 4> damping_optimum_polynomial(const ObserverParams& o);

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <complex>
 
-#include "sim/observer.hpp"
+#include "sim/observer_design.hpp"
 
 namespace stickslip {
 namespace {
