@@ -225,9 +225,11 @@ TEST_F(ReportRefusal, UnwritableOutputFolders) {
 namespace stickslip::report {
 namespace {
 
-// A small map over the fixtures' nominal scenario, in a scratch folder; returns its path.
+// A small map over the fixtures' nominal scenario, in a scratch folder of the running test's own
+// (ctest runs tests side by side: a shared folder was removed under another test); returns its path.
 std::string write_map(const std::string& name, const std::string& axes) {
-    const test::fs::path file = test::scratch("spec-map-" + name) / (name + ".json");
+    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const test::fs::path file = test::scratch("spec-map-" + test_name + "-" + name) / (name + ".json");
     test::write_text(file, R"({"scenario": ")" + (fixtures() / "small" / "nominal.json").string() +
                                R"(", "controllers": ["pid"], "axes": [)" + axes + "]}");
     return file.string();
