@@ -1,6 +1,7 @@
 #include "io/plant_json.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -144,13 +144,13 @@ nlohmann::ordered_json write(const Scenario& s) {
     for (const PipeSection& sec : sp.sections)
         sections.push_back({{"length_m", sec.length_m}, {"od_m", sec.od_m}, {"id_m", sec.id_m}});
     nlohmann::ordered_json j = {{"model", kName},
-            {"sections", sections},
-            {"material", {{"G_Pa", sp.material.G_Pa}, {"rho_kg_m3", sp.material.rho_kg_m3}}},
-            {"bha", {{"J", sp.J_bha}}},
-            {"elements", sp.elements},
-            {"c_string", sp.c_string},
-            {"c_mud_per_m", sp.c_mud_per_m},
-            {"J_r", p.J_r}};
+                                {"sections", sections},
+                                {"material", {{"G_Pa", sp.material.G_Pa}, {"rho_kg_m3", sp.material.rho_kg_m3}}},
+                                {"bha", {{"J", sp.J_bha}}},
+                                {"elements", sp.elements},
+                                {"c_string", sp.c_string},
+                                {"c_mud_per_m", sp.c_mud_per_m},
+                                {"J_r", p.J_r}};
     write_damping_and_friction(s, j);
     return j;
 }
