@@ -90,6 +90,9 @@ function(stickslip_draw_module target file)
   add_dependencies(stickslip ${target})
   install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stickslip)
 endfunction()
+# The render module takes only the map page's members of the report archive: one object per
+# source file, so no unity build there (a batch would bring in the lessons and FFmpeg).
+set_property(TARGET stickslip_report PROPERTY UNITY_BUILD OFF)
 stickslip_draw_module(stickslip_render_module stickslip-render
   SOURCES cmd_frame.cpp view_options.cpp map_picture.cpp gl_start.cpp render_module.cpp
   ARCHIVES stickslip_report stickslip_render

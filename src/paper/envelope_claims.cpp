@@ -5,7 +5,7 @@
 namespace stickslip::paper {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoFigure = std::numeric_limits<double>::infinity();  // scores as the worst
 // Grid values come from a linspace: "one step apart" tolerates the last bits of rounding.
 constexpr double kStepTolerance = 1e-9;
 
@@ -41,7 +41,7 @@ ClaimResult reach_claim(const std::string& id, const EnvelopeInputs& in, Rule ru
     // As a "lower is better" number: missing reach is the worst.
     const auto score = [&](const ControllerEnvelope* e) {
         const auto v = figure(e);
-        if (!v) return kInf;
+        if (!v) return kNoFigure;
         return lower ? *v : -*v;
     };
     ClaimCheck k;
@@ -55,7 +55,7 @@ ClaimResult reach_claim(const std::string& id, const EnvelopeInputs& in, Rule ru
     for (std::size_t s = 0; s < subjects.size(); ++s)
         for (std::size_t o = subjects.size(); o < all.size(); ++o)
             // A subject without a reach beats nobody (inf <= inf - step would say it does).
-            k.passed = k.passed && score(env[s]) < kInf && score(env[s]) <= score(env[o]) - step * (1.0 - kStepTolerance);
+            k.passed = k.passed && score(env[s]) < kNoFigure && score(env[s]) <= score(env[o]) - step * (1.0 - kStepTolerance);
     c.checks.push_back(std::move(k));
     return finish(c);
 }

@@ -8,8 +8,6 @@
 namespace stickslip::paper {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 /// mean interval and max relative deviation of the intervals between event times.
 void intervals(const std::vector<double>& t, std::optional<double>& period, std::optional<double>& spread) {
     if (t.size() < 2) return;
@@ -33,8 +31,9 @@ LimitCycle analyse_limit_cycle(const Trace& trace, double window_s) {
     lc.window_s = trace.t_s[n - 1] - trace.t_s[first];
     const bool have_stuck = trace.stuck.size() >= n;
 
-    double b_sum = 0.0, r_sum = 0.0, r_low = kInf, r_high = -kInf;
-    lc.bit_peak = -kInf;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double b_sum = 0.0, r_sum = 0.0, r_low = inf, r_high = -inf;
+    lc.bit_peak = -inf;
     std::size_t stuck = 0;
     std::vector<double> entries;
     for (std::size_t i = first; i < n; ++i) {

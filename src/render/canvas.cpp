@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 namespace stickslip::render {
 
 namespace {
-constexpr float kPi = 3.14159265358979323846f;
 constexpr float kMiterLimit = 4.0f;  // longest miter, in half-widths
 
 Vec2 normalized(Vec2 v) {
@@ -139,9 +139,9 @@ void Canvas::rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& o
                              {r.x + radius, r.bottom() - radius},
                              {r.x + radius, r.y + radius}};
     for (int corner = 0; corner < 4; ++corner) {
-        const float a0 = -kPi * 0.5f + corner * kPi * 0.5f;
+        const float a0 = -std::numbers::pi_v<float> * 0.5f + corner * std::numbers::pi_v<float> * 0.5f;
         for (int s = 0; s <= steps; ++s) {
-            const float a = a0 + (kPi * 0.5f) * float(s) / float(steps);
+            const float a = a0 + (std::numbers::pi_v<float> * 0.5f) * float(s) / float(steps);
             out.push_back({centres[corner].x + radius * std::cos(a), centres[corner].y + radius * std::sin(a)});
         }
     }
@@ -173,9 +173,9 @@ void Canvas::stroke_rounded_rect(const Rect& r, float radius, float width, Color
 std::vector<Vec2>& Canvas::circle_path(Vec2 centre, float radius) {
     std::vector<Vec2>& path = path_;
     path.clear();
-    const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * radius / 2.5f)), 12, 128);
+    const int n = std::clamp(static_cast<int>(std::ceil(2 * std::numbers::pi_v<float> * radius / 2.5f)), 12, 128);
     for (int i = 0; i < n; ++i) {
-        const float a = 2 * kPi * float(i) / float(n);
+        const float a = 2 * std::numbers::pi_v<float> * float(i) / float(n);
         path.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
     }
     return path;

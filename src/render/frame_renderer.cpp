@@ -14,9 +14,9 @@
 
 namespace stickslip::render {
 
-namespace {
 // Identifies a view's contents cheaply; a changed trace (other data at the same address)
-// changes its size, data pointers or end values.
+// changes its size, data pointers or end values. Outside an anonymous namespace: Impl, a
+// type with linkage, holds one.
 struct ViewKey {
     const Scenario* scenario = nullptr;
     Layout layout = Layout::Single;
@@ -64,7 +64,6 @@ struct ViewKey {
         return p == pointers.size() && q == values.size();
     }
 };
-}  // namespace
 
 struct FrameRenderer::Impl {
     std::unique_ptr<GlContext> context;

@@ -12,8 +12,6 @@ namespace stickslip::report::detail {
 
 namespace {
 
-std::string num(double v) { return shortest_number(v); }
-
 
 /// The run whose still the cover shows: the open loop at its highest string torque in the
 /// metrics window (mid stick-slip), else the first run at its end.
@@ -219,7 +217,7 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     std::snprintf(buf, sizeof buf,
                   "PI observer from \xCF\x89_r and T_m, poles on the damping optimum: T_e = %s s, D_2 = D_3 = D_4 = %s; "
                   "K_1 = %s 1/s, K_2 = %s 1/s, K_3 = %s, K_4 = %s N m/rad.",
-                  num(so.observer.T_e).c_str(), num(so.observer.D_2).c_str(), sig(d.gains[0], 4).c_str(),
+                  shortest_number(so.observer.T_e).c_str(), shortest_number(so.observer.D_2).c_str(), sig(d.gains[0], 4).c_str(),
                   sig(d.gains[1], 4).c_str(), sig(d.gains[2], 4).c_str(), sig(d.gains[3], 4).c_str());
     draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
 }
@@ -232,7 +230,7 @@ std::string spaced(std::string key) {
 
 /// A gain as written in the file; a derived one (29637.02751328663) to 4 significant digits.
 std::string gain_text(double v) {
-    const std::string exact = num(v);
+    const std::string exact = shortest_number(v);
     return exact.size() > 7 ? sig(v, 4) : exact;
 }
 
@@ -263,7 +261,7 @@ std::string law_line(const ControllerSpec& spec) {
     if (!spec.sampled) return {};
     std::string origin;
     for (const auto& [key, value] : spec.sampled->provenance()) origin += (origin.empty() ? "" : kMiddleDot) + key + " " + value;
-    return origin + kMiddleDot + "sampled at " + num(spec.sampled->sample_rate_hz()) + " Hz";
+    return origin + kMiddleDot + "sampled at " + shortest_number(spec.sampled->sample_rate_hz()) + " Hz";
 }
 
 bool same_gains(const ControllerSpec& a, const ControllerSpec& b) { return a == b; }
@@ -325,7 +323,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     if (any_open) {
         for (const ScenarioRuns& r : *ctx.runs)
             if (r.scenario().drive.open_loop) {
-                entry(ControllerKind::OpenLoop, {"T_m = " + num(r.scenario().drive.torque_Nm) + " N m (" + r.scenario().name + ")"});
+                entry(ControllerKind::OpenLoop, {"T_m = " + shortest_number(r.scenario().drive.torque_Nm) + " N m (" + r.scenario().name + ")"});
                 break;
             }
     }

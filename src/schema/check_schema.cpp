@@ -8,7 +8,7 @@ namespace stickslip::schema {
 namespace {
 
 using json::Range;
-namespace lim = check::check_limits;
+namespace check_lim = check::check_limits;
 using check::FrameItem;
 using check::PageItem;
 using check::MetricTolerance;
@@ -51,7 +51,7 @@ Json frame() {
         .build();
 }
 
-Json page() {
+Json golden_page() {
     Json object = ObjectSchema("The scenario's report page at a size")
                       .required("page", name_of("The page", check_pages()))
                       .key("size", with_default(size("Page size, 16:9"), std::to_string(PageItem{}.width) + "x" + std::to_string(PageItem{}.height)))
@@ -62,9 +62,9 @@ Json page() {
 
 Json scenario_check() {
     return ObjectSchema("One scenario and what to hold of it")
-        .required("scenario", string("A scenario file, relative to this file", lim::max_path_length, 1))
-        .required("frames", array("Stills to hold as golden images, each once", frame(), lim::max_frames))
-        .key("pages", array("Report pages to hold as golden images, each once", page(), lim::max_pages))
+        .required("scenario", string("A scenario file, relative to this file", check_lim::max_path_length, 1))
+        .required("frames", array("Stills to hold as golden images, each once", frame(), check_lim::max_frames))
+        .key("pages", array("Report pages to hold as golden images, each once", golden_page(), check_lim::max_pages))
         .key("metrics", tolerances("Tolerances of this scenario's metrics, over the file's"))
         .build();
 }
@@ -74,7 +74,7 @@ Json scenario_check() {
 Json check_schema() {
     const render::CompareTolerance image;
     ObjectSchema root("A check: scenarios, their frames, report pages and metric tolerances, against baselines");
-    root.required("scenarios", array("The scenarios, with distinct names", scenario_check(), lim::max_scenarios, 1));
+    root.required("scenarios", array("The scenarios, with distinct names", scenario_check(), check_lim::max_scenarios, 1));
     root.key("metrics", tolerances("Tolerances of every scenario's metrics, by name"));
     root.key("image_tolerance",
              ObjectSchema("The golden-image rule: exact, or this")

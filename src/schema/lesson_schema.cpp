@@ -9,7 +9,6 @@ namespace {
 using json::Range;
 
 using namespace lesson::lesson_limits;
-constexpr std::size_t kMaxPath = 4096;
 constexpr int kMaxCount = 100000;  // n of an event, element of a pipe
 
 Json text(std::string_view what) { return string(what, max_text, 1); }

@@ -11,8 +11,7 @@ namespace stickslip::schema {
 namespace {
 
 using json::Range;
-namespace lim = report::report_limits;
-constexpr std::size_t kMaxPath = 4096;  // report_spec.cpp's item.string(4096)
+namespace report_lim = report::report_limits;
 
 Json side(std::string_view what, int max, int fallback) {
     Json s = integer(std::string(what) + ", even", std::max(render::kMinFrameSize, video::kMinSide), max, "px");
@@ -28,9 +27,9 @@ Json video() {
         .key("enabled", with_default(boolean("Make the videos"), v.enabled))
         .key("width", side("Width", std::min(render::kMaxFrameSize, video::kMaxWidth), v.width))
         .key("height", side("Height", std::min(render::kMaxFrameSize, video::kMaxHeight), v.height))
-        .key("fps", with_default(integer("Frames per second", 1, std::min(lim::max_fps, video::kMaxFps), "frames/s"), v.fps))
+        .key("fps", with_default(integer("Frames per second", 1, std::min(report_lim::max_fps, video::kMaxFps), "frames/s"), v.fps))
         .key("speed", with_default(number("Simulated seconds per video second",
-                                          Range::positive("simulated s per video s").at_most(lim::max_speed)),
+                                          Range::positive("simulated s per video s").at_most(report_lim::max_speed)),
                                    v.speed))
         .key("crf", with_default(integer("x264 constant rate factor, lower is better", 0, video::kMaxCrf), v.crf))
         .key("preset", with_default(name_of("x264 preset", presets), v.preset))
@@ -52,11 +51,11 @@ Json map_item() {
 Json report_schema() {
     const std::size_t pages = report::page_names().size();
     ObjectSchema root("A report: the scenarios to run, the controllers to compare, the pages, the videos");
-    root.key("title", with_default(one_line("Title of the cover page", lim::max_title_length),
+    root.key("title", with_default(one_line("Title of the cover page", report_lim::max_title_length),
                                    report::ReportSpec{}.title));
-    root.key("subtitle", one_line("Subtitle of the cover page", lim::max_subtitle_length));
+    root.key("subtitle", one_line("Subtitle of the cover page", report_lim::max_subtitle_length));
     root.required("scenarios", array("Scenario files, relative to this file, with distinct names",
-                                     string("A scenario file", kMaxPath, 1), lim::max_scenarios, 1));
+                                     string("A scenario file", kMaxPath, 1), report_lim::max_scenarios, 1));
     root.key("controllers", unique_array("The closed-loop controllers to compare, each once; every closed-loop scenario "
                                          "gives their gains (default: pid, smc, tf-smc, tf-smc-pid)",
                                          controller_name_schema("A controller: the registry's or one the scenarios define"),
@@ -68,9 +67,9 @@ Json report_schema() {
                              .key("controller", string("One of the compared controllers (default: the last)", 64))
                              .build());
     root.key("video", video());
-    root.key("maps", array("Stick-slip maps, one page each, with distinct names", map_item(), lim::max_maps));
+    root.key("maps", array("Stick-slip maps, one page each, with distinct names", map_item(), report_lim::max_maps));
     root.key("lessons", array("Lesson files, relative to this file, with distinct names",
-                              string("A lesson file", kMaxPath), lim::max_lessons));
+                              string("A lesson file", kMaxPath), report_lim::max_lessons));
     return document("stickslip report file", "docs/report.md#report-files", root);
 }
 

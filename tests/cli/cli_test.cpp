@@ -19,10 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScenarios = STICKSLIP_SOURCE_DIR "/scenarios/";
-
+using stickslip::testing::kScenarios;
 using stickslip::testing::Outcome;
-Outcome run(const std::string& args) { return stickslip::testing::run_cli(args); }
+using stickslip::testing::run_cli;
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -47,31 +46,31 @@ protected:
 };
 
 TEST_F(Cli, HelpAndVersion) {
-    EXPECT_EQ(run("--help").exit_code, 0);
-    const Outcome v = run("--version");
+    EXPECT_EQ(run_cli("--help").exit_code, 0);
+    const Outcome v = run_cli("--version");
     EXPECT_EQ(v.exit_code, 0);
     EXPECT_NE(v.out.find("stickslip"), std::string::npos);
-    const Outcome h = run("simulate --help");
+    const Outcome h = run_cli("simulate --help");
     EXPECT_EQ(h.exit_code, 0);
     EXPECT_NE(h.out.find("--csv"), std::string::npos);
 }
 
 TEST_F(Cli, NoSubcommandOrUnknownFlagIsBadInput) {
-    EXPECT_EQ(run("").exit_code, 2);
-    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --frobnicate").exit_code, 2);
-    EXPECT_EQ(run("simulate").exit_code, 2);
-    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --rate abc").exit_code, 2);
+    EXPECT_EQ(run_cli("").exit_code, 2);
+    EXPECT_EQ(run_cli("simulate " + kScenarios + "nominal.json --frobnicate").exit_code, 2);
+    EXPECT_EQ(run_cli("simulate").exit_code, 2);
+    EXPECT_EQ(run_cli("simulate " + kScenarios + "nominal.json --rate abc").exit_code, 2);
 }
 
 TEST_F(Cli, PrintsOneRowPerController) {
-    const Outcome o = run("simulate " + kScenarios + "nominal.json");
+    const Outcome o = run_cli("simulate " + kScenarios + "nominal.json");
     ASSERT_EQ(o.exit_code, 0) << o.out;
     for (const char* name : {"pid ", "smc ", "tf-smc ", "tf-smc-pid "}) EXPECT_NE(o.out.find(name), std::string::npos) << name;
     EXPECT_NE(o.out.find("rad/s"), std::string::npos);
 }
 
 TEST_F(Cli, JsonReadsBackExactlyAndMatchesTheLibrary) {
-    const Outcome o = run("simulate " + kScenarios + "low-speed.json --controller tf-smc --json " + file("r.json"));
+    const Outcome o = run_cli("simulate " + kScenarios + "low-speed.json --controller tf-smc --json " + file("r.json"));
     ASSERT_EQ(o.exit_code, 0) << o.out;
     const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
     EXPECT_EQ(j["scenario"], "low-speed");
@@ -98,7 +97,7 @@ TEST_F(Cli, JsonReadsBackExactlyAndMatchesTheLibrary) {
 }
 
 TEST_F(Cli, CsvIsLongFormat) {
-    ASSERT_EQ(run("simulate " + kScenarios + "nominal.json --rate 10 --csv " + file("t.csv")).exit_code, 0);
+    ASSERT_EQ(run_cli("simulate " + kScenarios + "nominal.json --rate 10 --csv " + file("t.csv")).exit_code, 0);
     std::istringstream csv(slurp(dir / "t.csv"));
     std::string header, line;
     std::getline(csv, header);
@@ -110,7 +109,7 @@ TEST_F(Cli, CsvIsLongFormat) {
 
 TEST_F(Cli, SameInputSameBytes) {
     for (const char* name : {"a", "b"})
-        ASSERT_EQ(run("simulate " + kScenarios + "high-wob.json --json " + file(std::string(name) + ".json") +
+        ASSERT_EQ(run_cli("simulate " + kScenarios + "high-wob.json --json " + file(std::string(name) + ".json") +
                       " --csv " + file(std::string(name) + ".csv")).exit_code, 0);
     EXPECT_EQ(slurp(dir / "a.json"), slurp(dir / "b.json"));
     EXPECT_EQ(slurp(dir / "a.csv"), slurp(dir / "b.csv"));
@@ -129,23 +128,23 @@ TEST_F(Cli, RefusedRunsWriteNothing) {
          "omega_ref"},
     };
     for (const Case& c : cases) {
-        const Outcome o = run(c.args + out);
+        const Outcome o = run_cli(c.args + out);
         EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.out;
         EXPECT_NE(o.out.find(c.expect), std::string::npos) << o.out;
         EXPECT_EQ(o.out.find("terminate called"), std::string::npos);
         EXPECT_FALSE(fs::exists(dir / "out.json"));
         EXPECT_FALSE(fs::exists(dir / "out.csv"));
     }
-    const Outcome unwritable = run("simulate " + kScenarios + "nominal.json --json /nonexistent-dir/x.json");
+    const Outcome unwritable = run_cli("simulate " + kScenarios + "nominal.json --json /nonexistent-dir/x.json");
     EXPECT_EQ(unwritable.exit_code, 2) << unwritable.out;
     EXPECT_NE(unwritable.out.find("/nonexistent-dir"), std::string::npos);
-    EXPECT_EQ(run("simulate " + kScenarios + "nominal.json --csv " + dir.string()).exit_code, 2);
+    EXPECT_EQ(run_cli("simulate " + kScenarios + "nominal.json --csv " + dir.string()).exit_code, 2);
 }
 
 TEST_F(Cli, DivergenceIsARuntimeFailureNamingTimeAndController) {
     const std::string path = write("wild.json", R"({"name": "wild", "drive": {"omega_ref": 9.32},
         "controllers": {"pid": {"K_p": 1e9, "K_i": 0, "K_d": 0}}})");
-    const Outcome o = run("simulate " + path + " --json " + file("out.json"));
+    const Outcome o = run_cli("simulate " + path + " --json " + file("out.json"));
     EXPECT_EQ(o.exit_code, 1) << o.out;
     EXPECT_NE(o.out.find("pid"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("t = "), std::string::npos) << o.out;
@@ -160,7 +159,7 @@ namespace {
 TEST_F(Cli, TuneWritesAGainSetFileScenariosCanName) {
     const fs::path gains = dir / "gains" / "tuned.json";
     fs::create_directories(gains.parent_path());
-    const Outcome tuned = run("tune " + kScenarios + "nominal.json --controller smc --controller tf-smc --budget 10 "
+    const Outcome tuned = run_cli("tune " + kScenarios + "nominal.json --controller smc --controller tf-smc --budget 10 "
                               "--threads 1 --out " + gains.string());
     ASSERT_EQ(tuned.exit_code, 0) << tuned.out;
     const auto j = nlohmann::json::parse(slurp(gains));
@@ -176,7 +175,7 @@ TEST_F(Cli, TuneWritesAGainSetFileScenariosCanName) {
     std::string text = slurp(kScenarios + "nominal.json");
     text.replace(text.find("\"gains/joint.json\""), 18, "\"gains/tuned.json\"");
     std::ofstream(dir / "s.json") << text;
-    const Outcome sim = run("simulate " + (dir / "s.json").string());
+    const Outcome sim = run_cli("simulate " + (dir / "s.json").string());
     EXPECT_EQ(sim.exit_code, 0) << sim.out;
     EXPECT_NE(sim.out.find("tf-smc"), std::string::npos) << sim.out;
     EXPECT_EQ(sim.out.find("pid "), std::string::npos) << sim.out;  // only the two tuned controllers

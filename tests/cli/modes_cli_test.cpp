@@ -14,10 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using stickslip::testing::kScenarios;
 using stickslip::testing::Outcome;
 using stickslip::testing::run_cli;
-
-const std::string kScenarios = STICKSLIP_SOURCE_DIR "/scenarios/";
 
 class ModesCli : public ::testing::Test {
 protected:

@@ -8,6 +8,7 @@
 namespace stickslip::testing {
 
 inline const std::string kCli = STICKSLIP_BINARY_DIR "/src/cli/stickslip";
+inline const std::string kScenarios = STICKSLIP_SOURCE_DIR "/scenarios/";  // the shipped scenarios
 
 struct Outcome {
     int exit_code;

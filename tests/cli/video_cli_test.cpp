@@ -21,7 +21,7 @@ namespace {
 
 
 using stickslip::testing::Outcome;
-Outcome run(const std::string& args) { return stickslip::testing::run_cli(args); }
+using stickslip::testing::run_cli;
 
 double psnr(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
     double sum = 0.0;
@@ -53,7 +53,7 @@ protected:
 };
 
 TEST_F(VideoCli, TwoSecondsDecodeBackAndMatchTheStills) {
-    const Outcome v = run("video " + scenario + " --quad --size 384x216 --out " + file("q.mp4"));
+    const Outcome v = run_cli("video " + scenario + " --quad --size 384x216 --out " + file("q.mp4"));
     ASSERT_EQ(v.exit_code, 0) << v.out;
     const stickslip::video::Mp4Reader reader(dir / "q.mp4");
     EXPECT_EQ(reader.width(), 384);
@@ -64,7 +64,7 @@ TEST_F(VideoCli, TwoSecondsDecodeBackAndMatchTheStills) {
     EXPECT_NEAR(reader.duration_seconds(), 2.0, 1.0 / 30.0);
     for (int frame : {0, 45}) {
         const double t = frame / 30.0;
-        const Outcome f = run("frame " + scenario + " --quad --size 384x216 --time " + std::to_string(t) +
+        const Outcome f = run_cli("frame " + scenario + " --quad --size 384x216 --time " + std::to_string(t) +
                               " --out " + file("f.png"));
         ASSERT_EQ(f.exit_code, 0) << f.out;
         const auto still = stickslip::render::read_png(file("f.png"));
@@ -77,8 +77,8 @@ TEST_F(VideoCli, TwoSecondsDecodeBackAndMatchTheStills) {
 }
 
 TEST_F(VideoCli, StillIsDeterministic) {
-    ASSERT_EQ(run("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("a.png")).exit_code, 0);
-    ASSERT_EQ(run("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("b.png")).exit_code, 0);
+    ASSERT_EQ(run_cli("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("a.png")).exit_code, 0);
+    ASSERT_EQ(run_cli("frame " + scenario + " --time 1.5 --controller tf-smc --size 320x180 --out " + file("b.png")).exit_code, 0);
     std::ifstream a(dir / "a.png", std::ios::binary), b(dir / "b.png", std::ios::binary);
     EXPECT_EQ(std::string((std::istreambuf_iterator<char>(a)), {}), std::string((std::istreambuf_iterator<char>(b)), {}));
 }
@@ -88,7 +88,7 @@ TEST_F(VideoCli, StillIsDeterministic) {
 TEST_F(VideoCli, ThreadsChangeTheBytesNotThePictures) {
     const std::string common = "video " + scenario + " --quad --size 320x180 --preset ultrafast --threads ";
     for (const char* t : {"0", "2", "3"})
-        ASSERT_EQ(run(common + t + " --out " + file(std::string("t") + t + ".mp4")).exit_code, 0) << t;
+        ASSERT_EQ(run_cli(common + t + " --out " + file(std::string("t") + t + ".mp4")).exit_code, 0) << t;
     const auto bytes = [&](const char* t) {
         std::ifstream in(dir / (std::string("t") + t + ".mp4"), std::ios::binary);
         return std::string((std::istreambuf_iterator<char>(in)), {});
@@ -119,7 +119,7 @@ TEST_F(VideoCli, BadFlagsAreRefusedAndWriteNothing) {
         {"frame " + scenario + " --out " + file("x.png"), "--time"},
     };
     for (const auto& [args, expect] : cases) {
-        const Outcome o = run(args);
+        const Outcome o = run_cli(args);
         EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.out;
         EXPECT_NE(o.out.find(expect), std::string::npos) << args << "\n" << o.out;
     }
@@ -141,7 +141,7 @@ TEST_F(VideoCli, SevenControllersFillSevenOfEightTiles) {
                       "tf-smc-pid": {"lambda": 0.825, "epsilon": 0.786, "eta": 0.35, "boundary": 1,
                                      "K_p": 70.7, "K_i": 1, "K_d": 3740, "N": 20},
                       "stiff-pi": {}, "soft-torque": {}, "z-torque": {}}})";
-    const Outcome f = run("frame " + file("seven.json") + " --time 0.5 --size 640x360 --out " + file("q.png"));
+    const Outcome f = run_cli("frame " + file("seven.json") + " --time 0.5 --size 640x360 --out " + file("q.png"));
     ASSERT_EQ(f.exit_code, 0) << f.out;
     const auto still = stickslip::render::read_png(file("q.png"));
     ASSERT_EQ(still.width, 640);

@@ -5,29 +5,21 @@
 
 #include <string>
 
-#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "io/scenario_writer.hpp"
 #include "sim/controller_registry.hpp"
+#include "scenario_refusal.hpp"
 
 namespace stickslip {
 namespace {
 
-const char* kFile = "c.json";
+using testing::scenario_refusal;
+
+const char* kControllerFile = "c.json";
 
 // A 1 ms step: short enough for every entry's own filters (z-torque's T_lp = 1 ms needs <= 1/449 s).
 std::string scenario_with(const std::string& controllers) {
     return R"({"name": "t", "drive": {"omega_ref": 9.32}, "solver": {"dt_s": 0.001}, "controllers": )" + controllers + "}";
-}
-
-std::string refusal(const std::string& text) {
-    try {
-        parse_scenario(text, kFile);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "accepted:\n" << text;
-    return {};
 }
 
 std::string registry_list() {
@@ -47,9 +39,9 @@ ControllerSpec unusual_spec(ControllerKind k) {
 
 TEST(ControllerSchema, EveryEntrysGainsRoundTripThroughTheWriter) {
     for (ControllerKind k : closed_loop_controllers()) {
-        Scenario s = parse_scenario(scenario_with(R"({"pid": {"K_p": 1, "K_i": 1, "K_d": 1}})"), kFile);
+        Scenario s = parse_scenario(scenario_with(R"({"pid": {"K_p": 1, "K_i": 1, "K_d": 1}})"), kControllerFile);
         s.controllers = {unusual_spec(k)};
-        const Scenario back = parse_scenario(scenario_to_json(s).dump(2), kFile);
+        const Scenario back = parse_scenario(scenario_to_json(s).dump(2), kControllerFile);
         ASSERT_EQ(back.controllers.size(), 1u) << controller_name(k);
         EXPECT_EQ(back.controllers[0], s.controllers[0]) << controller_name(k);
     }
@@ -61,7 +53,7 @@ TEST(ControllerSchema, OptionalGainsTakeTheirDefaults) {
         nlohmann::json block = nlohmann::json::object();
         for (const GainSpec& g : e.gains)
             if (!g.default_value) block[g.name] = 2.5;
-        const Scenario s = parse_scenario(scenario_with(nlohmann::json{{e.name, block}}.dump()), kFile);
+        const Scenario s = parse_scenario(scenario_with(nlohmann::json{{e.name, block}}.dump()), kControllerFile);
         ControllerSpec expected = default_spec(k);
         for (const GainSpec& g : e.gains)
             if (!g.default_value) expected.set_gain(g.name, 2.5);
@@ -75,9 +67,9 @@ TEST(ControllerSchema, EachRequiredGainIsRefusedWhenMissingOrOutOfRange) {
         for (const GainSpec& missing : e.gains) {
             nlohmann::json block = nlohmann::json::object();
             for (const GainSpec& g : e.gains) block[g.name] = 1.0;
-            const std::string path = std::string(kFile) + ": $.controllers." + e.name + "." + missing.name + ":";
+            const std::string path = std::string(kControllerFile) + ": $.controllers." + e.name + "." + missing.name + ":";
             block[missing.name] = -2.0;
-            std::string m = refusal(scenario_with(nlohmann::json{{e.name, block}}.dump()));
+            std::string m = scenario_refusal(scenario_with(nlohmann::json{{e.name, block}}.dump()), kControllerFile);
             EXPECT_NE(m.find(path), std::string::npos) << m;
             EXPECT_NE(m.find("-2 is out of range"), std::string::npos) << m;
             EXPECT_NE(m.find(missing.unit), std::string::npos) << m;
@@ -85,7 +77,7 @@ TEST(ControllerSchema, EachRequiredGainIsRefusedWhenMissingOrOutOfRange) {
             // Derived from the two-mass plant alone (stiff-pi's K_i = 5 J_r): not required.
             if (missing.derive && missing.derive(DesignContext{PlantParams{}.J_r, {}, {}})) continue;
             block.erase(missing.name);
-            m = refusal(scenario_with(nlohmann::json{{e.name, block}}.dump()));
+            m = scenario_refusal(scenario_with(nlohmann::json{{e.name, block}}.dump()), kControllerFile);
             EXPECT_NE(m.find(path), std::string::npos) << m;
             // A derived gain is refused on the two-mass plant for the design input it lacks.
             EXPECT_NE(m.find(missing.derive ? "is not written out" : "missing"), std::string::npos) << m;
@@ -96,12 +88,12 @@ TEST(ControllerSchema, EachRequiredGainIsRefusedWhenMissingOrOutOfRange) {
 TEST(ControllerSchema, TheLoadersListOfControllersIsTheRegistrys) {
     const std::string expected = "one or more of " + registry_list();
     for (const std::string& text : {scenario_with(R"({"pidd": {}})"), scenario_with("{}"), scenario_with("1")}) {
-        const std::string m = refusal(text);
+        const std::string m = scenario_refusal(text, kControllerFile);
         EXPECT_NE(m.find(expected), std::string::npos) << m;
         EXPECT_EQ(m.find("open-loop,"), std::string::npos) << m;
     }
     // Every closed-loop name is in the list and is accepted as a key.
-    const std::string m = refusal(scenario_with(R"({"pidd": {}})"));
+    const std::string m = scenario_refusal(scenario_with(R"({"pidd": {}})"), kControllerFile);
     for (const auto& name : closed_loop_controller_names()) EXPECT_NE(m.find(name), std::string::npos) << name;
     EXPECT_NE(m.find("did you mean 'pid'?"), std::string::npos) << m;
     // A gain set refuses with the same list.
@@ -117,7 +109,7 @@ TEST(ControllerSchema, UnknownKeysNameTheEntrysKeys) {
     // The allowed keys of a block are its choices and gains, in schema order.
     for (ControllerKind k : closed_loop_controllers()) {
         const ControllerEntry& e = controller_entry(k);
-        const std::string m = refusal(scenario_with(nlohmann::json{{e.name, {{"zzz", 1}}}}.dump()));
+        const std::string m = scenario_refusal(scenario_with(nlohmann::json{{e.name, {{"zzz", 1}}}}.dump()), kControllerFile);
         std::string keys;
         for (const ChoiceSpec& c : e.choices) keys += (keys.empty() ? "" : ", ") + c.name;
         if (e.design_inputs) keys += (keys.empty() ? "" : ", ") + std::string("zeta, f_c");

@@ -16,10 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
+struct GainSetDir {
     fs::path path = fs::path(STICKSLIP_BINARY_DIR) / ("gain_set_test_" + std::to_string(::getpid()));
-    TempDir() { fs::create_directories(path / "gains"); }
-    ~TempDir() { fs::remove_all(path); }
+    GainSetDir() { fs::create_directories(path / "gains"); }
+    ~GainSetDir() { fs::remove_all(path); }
     fs::path write(const std::string& name, const std::string& text) const {
         std::ofstream(path / name, std::ios::binary) << text;
         return path / name;
@@ -43,7 +43,7 @@ std::string scenario_naming(const std::string& controllers) {
 
 /// The message of the InputError `f` throws; fails the test if it throws nothing else.
 template <class F>
-std::string refusal(F f) {
+std::string refusal_of(F f) {
     try {
         f();
     } catch (const InputError& e) {
@@ -54,7 +54,7 @@ std::string refusal(F f) {
 }
 
 TEST(GainSet, LoadsInFileOrderWithForms) {
-    TempDir dir;
+    GainSetDir dir;
     const auto specs = load_gain_set(dir.write("gains/set.json", kGainSet));
     ASSERT_EQ(specs.size(), 3u);
     EXPECT_EQ(specs[0].kind, ControllerKind::Smc);
@@ -67,7 +67,7 @@ TEST(GainSet, LoadsInFileOrderWithForms) {
 }
 
 TEST(GainSet, AScenarioNamesItRelativeToItsOwnFile) {
-    TempDir dir;
+    GainSetDir dir;
     dir.write("gains/set.json", kGainSet);
     const Scenario s = load_scenario(dir.write("s.json", scenario_naming(R"("gains/set.json")")));
     EXPECT_EQ(s.gain_set, "gains/set.json");
@@ -101,33 +101,33 @@ TEST(GainSet, TheShippedScenariosShareTheJointSet) {
 }
 
 TEST(GainSet, ErrorsNameTheGainSetFileAndPath) {
-    TempDir dir;
+    GainSetDir dir;
     const fs::path bad = dir.write("gains/bad.json", R"({"controllers": {"smc": {"lamda": 0.5, "epsilon": 1, "eta": 2}}})");
-    std::string m = refusal([&] { load_gain_set(bad); });
+    std::string m = refusal_of([&] { load_gain_set(bad); });
     EXPECT_EQ(m.rfind(bad.string(), 0), 0u) << m;
     EXPECT_NE(m.find("$.controllers.smc.lamda"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean 'lambda'"), std::string::npos) << m;
 
     // Named from a scenario: the gain-set file and path first, then which scenario named it.
     const fs::path s = dir.write("s.json", scenario_naming(R"("gains/bad.json")"));
-    m = refusal([&] { load_scenario(s); });
+    m = refusal_of([&] { load_scenario(s); });
     EXPECT_EQ(m.rfind(bad.string(), 0), 0u) << m;
     EXPECT_NE(m.find(s.string() + ": $.controllers"), std::string::npos) << m;
 
     const fs::path missing = dir.write("m.json", scenario_naming(R"("gains/none.json")"));
-    m = refusal([&] { load_scenario(missing); });
+    m = refusal_of([&] { load_scenario(missing); });
     EXPECT_EQ(m.rfind(missing.string() + ": $.controllers", 0), 0u) << m;
     EXPECT_NE(m.find("no such file"), std::string::npos) << m;
 
-    m = refusal([&] { load_scenario(dir.write("e.json", scenario_naming(R"("")"))); });
+    m = refusal_of([&] { load_scenario(dir.write("e.json", scenario_naming(R"("")"))); });
     EXPECT_NE(m.find("$.controllers: the path is empty"), std::string::npos) << m;
-    m = refusal([&] { load_scenario(dir.write("n.json", scenario_naming("3"))); });
+    m = refusal_of([&] { load_scenario(dir.write("n.json", scenario_naming("3"))); });
     EXPECT_NE(m.find("$.controllers"), std::string::npos) << m;
 }
 
 TEST(GainSet, RefusesWhatIsNotAClosedLoopGainSet) {
     const auto refused = [](const std::string& text, const std::string& fragment) {
-        const std::string m = refusal([&] { parse_gain_set(text, "g.json"); });
+        const std::string m = refusal_of([&] { parse_gain_set(text, "g.json"); });
         EXPECT_EQ(m.rfind("g.json", 0), 0u) << m;
         EXPECT_NE(m.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << m;
     };
@@ -156,19 +156,19 @@ TEST(TfSmcForm, DefaultsToPaperAndAcceptsReaching) {
 }
 
 TEST(TfSmcForm, RefusesUnknownFormsAndFormsOnOtherControllers) {
-    std::string m = refusal([] {
+    std::string m = refusal_of([] {
         parse_gain_set(R"({"controllers": {"tf-smc": {"form": "reach", "lambda": 1, "epsilon": 1, "eta": 1}}})", "g.json");
     });
     EXPECT_NE(m.find("$.controllers.tf-smc.form: unknown form 'reach'"), std::string::npos) << m;
     EXPECT_NE(m.find("\"reaching\""), std::string::npos) << m;
-    m = refusal([] {
+    m = refusal_of([] {
         parse_gain_set(R"({"controllers": {"smc": {"form": "paper", "lambda": 1, "epsilon": 1, "eta": 1}}})", "g.json");
     });
     EXPECT_NE(m.find("$.controllers.smc.form"), std::string::npos) << m;
     EXPECT_NE(m.find("tf-smc and tf-smc-pid"), std::string::npos) << m;
-    m = refusal([] { parse_gain_set(R"({"controllers": {"pid": {"form": "paper", "K_p": 1, "K_i": 1, "K_d": 1}}})", "g.json"); });
+    m = refusal_of([] { parse_gain_set(R"({"controllers": {"pid": {"form": "paper", "K_p": 1, "K_i": 1, "K_d": 1}}})", "g.json"); });
     EXPECT_NE(m.find("$.controllers.pid.form"), std::string::npos) << m;
-    m = refusal([] {
+    m = refusal_of([] {
         parse_gain_set(R"({"controllers": {"tf-smc": {"form": 1, "lambda": 1, "epsilon": 1, "eta": 1}}})", "g.json");
     });
     EXPECT_NE(m.find("$.controllers.tf-smc.form"), std::string::npos) << m;

@@ -8,14 +8,16 @@
 #include <numbers>
 #include <string>
 
-#include "base/input_error.hpp"
 #include "io/scenario_json.hpp"
 #include "sim/controller_registry.hpp"
 #include "plants/string/drill_string.hpp"
 #include "plants/string/string_plant.hpp"
+#include "scenario_refusal.hpp"
 
 namespace stickslip {
 namespace {
+
+using testing::scenario_refusal;
 
 constexpr const char* kStringPlant =
     R"("plant": {"model": "string", "sections": [{"length_m": 1991.5, "od_m": 0.127, "id_m": 0.1086104}],
@@ -27,16 +29,6 @@ std::string scenario(const std::string& controllers, bool string_plant, const st
 }
 
 constexpr const char* kFineStep = R"("solver": {"dt_s": 0.001}, )";
-
-std::string refusal(const std::string& text) {
-    try {
-        parse_scenario(text, "s.json");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "accepted:\n" << text;
-    return {};
-}
 
 TEST(IndustrialJson, TextbookGainsComeFromTheString) {
     const Scenario s = parse_scenario(scenario(R"({"stiff-pi": {}, "soft-torque": {}, "z-torque": {}})", true, kFineStep), "s.json");
@@ -60,13 +52,13 @@ TEST(IndustrialJson, WrittenGainsAndDesignInputsWin) {
 }
 
 TEST(IndustrialJson, TwoMassPlantNeedsZetaAndFcWrittenOut) {
-    std::string m = refusal(scenario(R"({"soft-torque": {}})", false));
+    std::string m = scenario_refusal(scenario(R"({"soft-torque": {}})", false));
     EXPECT_NE(m.find("s.json: $.controllers.soft-torque.K_p: soft-torque's K_p is not written out, and its default "
                      "4 zeta needs zeta"),
               std::string::npos)
         << m;
     EXPECT_NE(m.find("only a string plant gives"), std::string::npos) << m;
-    m = refusal(scenario(R"({"soft-torque": {"zeta": 300}})", false));
+    m = scenario_refusal(scenario(R"({"soft-torque": {"zeta": 300}})", false));
     EXPECT_NE(m.find("$.controllers.soft-torque.K_i: soft-torque's K_i is not written out, and its default "
                      "(2 pi f_c)^2 J_r needs f_c"),
               std::string::npos)
@@ -78,7 +70,7 @@ TEST(IndustrialJson, TwoMassPlantNeedsZetaAndFcWrittenOut) {
 }
 
 TEST(IndustrialJson, FilterFasterThanTheStepIsRefusedWithOneThatWorks) {
-    const std::string m = refusal(scenario(R"({"z-torque": {}})", true));
+    const std::string m = scenario_refusal(scenario(R"({"z-torque": {}})", true));
     EXPECT_NE(m.find("s.json: $.solver.dt_s: the default dt_s = 1/300 s is too long for z-torque's fastest filter "
                      "(time constant 1 ms)"),
               std::string::npos)
@@ -88,18 +80,18 @@ TEST(IndustrialJson, FilterFasterThanTheStepIsRefusedWithOneThatWorks) {
     EXPECT_NO_THROW(parse_scenario(scenario(R"({"z-torque": {}})", true, R"("solver": {"dt_s": 0.002}, )"), "s.json"));
     // A slower low-pass needs no shorter step.
     EXPECT_NO_THROW(parse_scenario(scenario(R"({"z-torque": {"T_lp": 0.01}})", true), "s.json"));
-    const std::string enc = refusal(scenario(R"({"stiff-pi": {"T_enc": 0.0005}})", true));
+    const std::string enc = scenario_refusal(scenario(R"({"stiff-pi": {"T_enc": 0.0005}})", true));
     EXPECT_NE(enc.find("stiff-pi's fastest filter (time constant 0.5 ms)"), std::string::npos) << enc;
 }
 
 TEST(IndustrialJson, PipeTorqueSourceIsAChoice) {
     const Scenario s = parse_scenario(scenario(R"({"z-torque": {"pipe_torque": "estimated"}})", true, kFineStep), "s.json");
     EXPECT_EQ(s.controllers[0].choice("pipe_torque"), "estimated");
-    const std::string m = refusal(scenario(R"({"z-torque": {"pipe_torque": "guessed"}})", true, kFineStep));
+    const std::string m = scenario_refusal(scenario(R"({"z-torque": {"pipe_torque": "guessed"}})", true, kFineStep));
     EXPECT_NE(m.find("$.controllers.z-torque.pipe_torque: unknown pipe_torque 'guessed'"), std::string::npos) << m;
     EXPECT_NE(m.find("\"measured\""), std::string::npos) << m;
     // Only z-torque feeds back the pipe torque.
-    EXPECT_NE(refusal(scenario(R"({"stiff-pi": {"pipe_torque": "measured"}})", true)).find("unknown key"), std::string::npos);
+    EXPECT_NE(scenario_refusal(scenario(R"({"stiff-pi": {"pipe_torque": "measured"}})", true)).find("unknown key"), std::string::npos);
 }
 
 TEST(IndustrialJson, GainSetDerivesForTheScenarioThatNamesIt) {

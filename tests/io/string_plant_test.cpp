@@ -18,11 +18,11 @@
 namespace stickslip {
 namespace {
 
-constexpr const char* kFile = "string.json";
+constexpr const char* kStringFile = "string.json";
 const std::string kPipe = R"({"length_m": 1991.5, "od_m": 0.127, "id_m": 0.1086104})";
 
 /// A closed-loop scenario whose plant object holds `plant` (after "model": "string"), and `extra` top-level keys.
-std::string doc(const std::string& plant, const std::string& extra = "") {
+std::string string_doc(const std::string& plant, const std::string& extra = "") {
     std::string s = R"({"name": "s", "drive": {"omega_ref": 9.32}, "controllers": {"pid": {"K_p": 1, "K_i": 2, "K_d": 0}},
   "plant": {"model": "string")";
     if (!plant.empty()) s += ", " + plant;
@@ -35,12 +35,12 @@ std::string paper_string(const std::string& more = "") {
     return R"("sections": [)" + kPipe + R"(], "bha": {"J": 312.1})" + (more.empty() ? "" : ", " + more);
 }
 
-std::string refused(const std::string& text, std::initializer_list<std::string> fragments) {
+std::string string_refused(const std::string& text, std::initializer_list<std::string> fragments) {
     try {
-        parse_scenario(text, kFile);
+        parse_scenario(text, kStringFile);
     } catch (const InputError& e) {
         const std::string m = e.what();
-        EXPECT_EQ(m.rfind(kFile, 0), 0u) << m;
+        EXPECT_EQ(m.rfind(kStringFile, 0), 0u) << m;
         for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
         return m;
     }
@@ -49,7 +49,7 @@ std::string refused(const std::string& text, std::initializer_list<std::string> 
 }
 
 TEST(StringPlant, PaperEquivalentStringLoadsWithItsTwoMassDesignModel) {
-    const Scenario s = parse_scenario(doc(paper_string()), kFile);
+    const Scenario s = parse_scenario(string_doc(paper_string()), kStringFile);
     ASSERT_NE(string_params(s), nullptr);
     const StringParams& sp = *string_params(s);
     ASSERT_EQ(sp.sections.size(), 1u);
@@ -72,11 +72,11 @@ TEST(StringPlant, PaperEquivalentStringLoadsWithItsTwoMassDesignModel) {
 
 TEST(StringPlant, TableOneKeysAndSectionsAndMaterialAreRead) {
     const Scenario s = parse_scenario(
-        doc(R"("sections": [{"length_m": 2000, "od_m": 0.127, "id_m": 0.1086104}, {"length_m": 200, "od_m": 0.14, "id_m": 0.07}],
+        string_doc(R"("sections": [{"length_m": 2000, "od_m": 0.127, "id_m": 0.1086104}, {"length_m": 200, "od_m": 0.14, "id_m": 0.07}],
              "material": {"G_Pa": 80e9, "rho_kg_m3": 7800}, "bha": {"length_m": 100, "od_m": 0.2, "id_m": 0.07},
              "element_length_m": 110, "c_string": 30, "c_mud_per_m": 0.01, "J_r": 2000, "c_r": 400, "c_b": 40,
              "W_ob": 120000, "R_b": 0.15, "mu_cb": 0.4, "mu_sb": 0.7, "gamma_b": 0.8, "v_f": 1.1, "D_v": 0.002)"),
-        kFile);
+        kStringFile);
     ASSERT_NE(string_params(s), nullptr);
     const StringParams& sp = *string_params(s);
     EXPECT_EQ(sp.elements, 20);  // 2200 m / 110 m
@@ -98,69 +98,69 @@ TEST(StringPlant, TableOneKeysAndSectionsAndMaterialAreRead) {
 TEST(StringPlant, MasslessPipeIsOneElementOnly) {
     // The one-element string that reproduces the two-mass plant (issue 9's test) loads.
     const Scenario s = parse_scenario(
-        doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 374}, "material": {"rho_kg_m3": 0}, "elements": 1)"), kFile);
+        string_doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 374}, "material": {"rho_kg_m3": 0}, "elements": 1)"), kStringFile);
     EXPECT_EQ(s.plant.J_b, 374.0);
-    refused(doc(paper_string(R"("material": {"rho_kg_m3": 0})")), {"$.plant.material:", "no inertia", "elements: 1"});
-    refused(doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 0}, "material": {"rho_kg_m3": 0}, "elements": 1)"),
+    string_refused(string_doc(paper_string(R"("material": {"rho_kg_m3": 0})")), {"$.plant.material:", "no inertia", "elements: 1"});
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 0}, "material": {"rho_kg_m3": 0}, "elements": 1)"),
             {"$.plant.material:", "no inertia"});
 }
 
 TEST(StringPlant, BadGeometryIsRefusedWithItsPath) {
-    refused(doc(R"("bha": {"J": 312.1})"), {"$.plant.sections:", "required key 'sections'", "top to bottom"});
-    refused(doc(R"("sections": [], "bha": {"J": 312.1})"), {"$.plant.sections:", "no sections"});
-    refused(doc(R"("sections": {}, "bha": {"J": 312.1})"), {"$.plant.sections:", "an array"});
-    refused(doc(R"("sections": [{"length_m": 100, "od_m": 0.127, "id_m": 0.127}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("bha": {"J": 312.1})"), {"$.plant.sections:", "required key 'sections'", "top to bottom"});
+    string_refused(string_doc(R"("sections": [], "bha": {"J": 312.1})"), {"$.plant.sections:", "no sections"});
+    string_refused(string_doc(R"("sections": {}, "bha": {"J": 312.1})"), {"$.plant.sections:", "an array"});
+    string_refused(string_doc(R"("sections": [{"length_m": 100, "od_m": 0.127, "id_m": 0.127}], "bha": {"J": 1})"),
             {"$.plant.sections[0].id_m:", "not less than od_m = 0.127"});
-    refused(doc(R"("sections": [)" + kPipe + R"(, {"length_m": 0, "od_m": 0.127, "id_m": 0.1}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(, {"length_m": 0, "od_m": 0.127, "id_m": 0.1}], "bha": {"J": 1})"),
             {"$.plant.sections[1].length_m:", "> 0"});
-    refused(doc(R"("sections": [{"length_m": 100, "od_m": -0.127, "id_m": 0.1}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("sections": [{"length_m": 100, "od_m": -0.127, "id_m": 0.1}], "bha": {"J": 1})"),
             {"$.plant.sections[0].od_m:"});
-    refused(doc(R"("sections": [{"length_m": 100, "od_m": 0.127}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("sections": [{"length_m": 100, "od_m": 0.127}], "bha": {"J": 1})"),
             {"$.plant.sections[0].id_m:", "required"});
-    refused(doc(R"("sections": [{"length_m": 100, "od_m": 0.127, "idm": 0.1}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("sections": [{"length_m": 100, "od_m": 0.127, "idm": 0.1}], "bha": {"J": 1})"),
             {"$.plant.sections[0].idm:", "did you mean 'id_m'?"});
-    refused(doc(R"("sections": [{"length_m": 15000, "od_m": 0.127, "id_m": 0.1}, {"length_m": 15000, "od_m": 0.127, "id_m": 0.1}], "bha": {"J": 1})"),
+    string_refused(string_doc(R"("sections": [{"length_m": 15000, "od_m": 0.127, "id_m": 0.1}, {"length_m": 15000, "od_m": 0.127, "id_m": 0.1}], "bha": {"J": 1})"),
             {"$.plant.sections:", "30000 m", "at most 20000 m"});
-    refused(doc(R"("sections": [)" + kPipe + "]"), {"$.plant.bha:", "required key 'bha'"});
-    refused(doc(R"("sections": [)" + kPipe + R"(], "bha": {})"), {"$.plant.bha:", "an empty object"});
-    refused(doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 300, "length_m": 30})"),
+    string_refused(string_doc(R"("sections": [)" + kPipe + "]"), {"$.plant.bha:", "required key 'bha'"});
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(], "bha": {})"), {"$.plant.bha:", "an empty object"});
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": 300, "length_m": 30})"),
             {"$.plant.bha.length_m:", "both J and length_m"});
-    refused(doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": -1})"), {"$.plant.bha.J:", ">= 0"});
-    refused(doc(R"("sections": [)" + kPipe + R"(], "bha": {"length_m": 30, "od_m": 0.2, "id_m": 0.3})"),
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(], "bha": {"J": -1})"), {"$.plant.bha.J:", ">= 0"});
+    string_refused(string_doc(R"("sections": [)" + kPipe + R"(], "bha": {"length_m": 30, "od_m": 0.2, "id_m": 0.3})"),
             {"$.plant.bha.id_m:", "not less than od_m"});
-    refused(doc(paper_string(R"("material": {"G_Pa": 0})")), {"$.plant.material.G_Pa:", "> 0"});
-    refused(doc(paper_string(R"("material": {"G_pa": 1})")), {"$.plant.material.G_pa:", "did you mean 'G_Pa'?"});
-    refused(doc(paper_string(R"("c_string": -1)")), {"$.plant.c_string:", ">= 0"});
-    refused(doc(paper_string(R"("c_mud_per_m": -1)")), {"$.plant.c_mud_per_m:", ">= 0"});
+    string_refused(string_doc(paper_string(R"("material": {"G_Pa": 0})")), {"$.plant.material.G_Pa:", "> 0"});
+    string_refused(string_doc(paper_string(R"("material": {"G_pa": 1})")), {"$.plant.material.G_pa:", "did you mean 'G_Pa'?"});
+    string_refused(string_doc(paper_string(R"("c_string": -1)")), {"$.plant.c_string:", ">= 0"});
+    string_refused(string_doc(paper_string(R"("c_mud_per_m": -1)")), {"$.plant.c_mud_per_m:", ">= 0"});
 }
 
 TEST(StringPlant, ElementCountIsOneToFourHundredAndAtLeastOnePerSection) {
-    refused(doc(paper_string(R"("elements": 0)")), {"$.plant.elements:"});
-    refused(doc(paper_string(R"("elements": 401)")), {"$.plant.elements:", "400"});
-    refused(doc(paper_string(R"("elements": 2.5)")), {"$.plant.elements:"});
-    refused(doc(paper_string(R"("elements": 20, "element_length_m": 100)")),
+    string_refused(string_doc(paper_string(R"("elements": 0)")), {"$.plant.elements:"});
+    string_refused(string_doc(paper_string(R"("elements": 401)")), {"$.plant.elements:", "400"});
+    string_refused(string_doc(paper_string(R"("elements": 2.5)")), {"$.plant.elements:"});
+    string_refused(string_doc(paper_string(R"("elements": 20, "element_length_m": 100)")),
             {"$.plant.element_length_m:", "both elements and element_length_m"});
-    refused(doc(paper_string(R"("element_length_m": 1)")), {"$.plant.element_length_m:", "1992 elements", "at most 400"});
-    refused(doc(R"("sections": [)" + kPipe + "," + kPipe + "," + kPipe + R"(], "bha": {"J": 1}, "elements": 2)"),
+    string_refused(string_doc(paper_string(R"("element_length_m": 1)")), {"$.plant.element_length_m:", "1992 elements", "at most 400"});
+    string_refused(string_doc(R"("sections": [)" + kPipe + "," + kPipe + "," + kPipe + R"(], "bha": {"J": 1}, "elements": 2)"),
             {"$.plant.elements:", "2 elements for 3 sections"});
-    EXPECT_EQ(string_params(parse_scenario(doc(paper_string(R"("element_length_m": 5000)")), kFile))->elements, 1);
+    EXPECT_EQ(string_params(parse_scenario(string_doc(paper_string(R"("element_length_m": 5000)")), kStringFile))->elements, 1);
 }
 
 TEST(StringPlant, ModelNamesAndTwoMassKeysAreChecked) {
-    refused(doc(paper_string(R"("k": 473)")), {"$.plant.k:", "k given for a string plant", "follow from the geometry"});
-    refused(doc(paper_string(R"("J_b": 374)")), {"$.plant.J_b:", "follow from the geometry"});
-    refused(doc(paper_string(R"("c": 23.2)")), {"$.plant.c:", "c_string"});
-    refused(doc(paper_string(R"("c_strin": 1)")), {"$.plant.c_strin:", "did you mean 'c_string'?"});
-    std::string text = doc(paper_string());
-    refused(std::regex_replace(text, std::regex("\"string\""), "\"strng\""),
+    string_refused(string_doc(paper_string(R"("k": 473)")), {"$.plant.k:", "k given for a string plant", "follow from the geometry"});
+    string_refused(string_doc(paper_string(R"("J_b": 374)")), {"$.plant.J_b:", "follow from the geometry"});
+    string_refused(string_doc(paper_string(R"("c": 23.2)")), {"$.plant.c:", "c_string"});
+    string_refused(string_doc(paper_string(R"("c_strin": 1)")), {"$.plant.c_strin:", "did you mean 'c_string'?"});
+    std::string text = string_doc(paper_string());
+    string_refused(std::regex_replace(text, std::regex("\"string\""), "\"strng\""),
             {"$.plant.model:", "unknown model 'strng'", "did you mean 'string'?"});
-    refused(std::regex_replace(text, std::regex("\"model\": \"string\", "), ""),
+    string_refused(std::regex_replace(text, std::regex("\"model\": \"string\", "), ""),
             {"$.plant.sections:", "a key of the string plant", "\"model\": \"string\""});
     // "model": "two-mass" is the default and keeps today's keys.
     const Scenario two = parse_scenario(
         R"({"name": "t", "drive": {"omega_ref": 9.32}, "controllers": {"pid": {"K_p": 1, "K_i": 2, "K_d": 0}},
             "plant": {"model": "two-mass", "k": 500}})",
-        kFile);
+        kStringFile);
     EXPECT_EQ(string_params(two), nullptr);
     EXPECT_EQ(two.plant.k, 500.0);
 }
@@ -176,44 +176,44 @@ TEST(StringPlant, StepTooLongForTheHighestModeIsRefusedWithOneThatWorks) {
     // 3000 m in 400 elements: 847 rad/s waves, and d_i = 400 c_string makes a real
     // eigenvalue near -53000 1/s that RK4 at 1/300 s cannot take.
     const std::string plant = R"("sections": [{"length_m": 3000, "od_m": 0.127, "id_m": 0.1086104}], "bha": {"J": 312.1}, "elements": 400)";
-    const std::string m = refused(doc(plant, R"("duration_s": 10)"),
+    const std::string m = string_refused(string_doc(plant, R"("duration_s": 10)"),
                                   {"$.solver.dt_s:", "the default dt_s = 1/300 s is too long for this string's highest mode",
                                    "847.55 rad/s", "RK4 is stable up to", "output.rate_hz = 100 Hz"});
     const long long n = suggested_steps(m);
     ASSERT_GT(n, 300) << m;
     EXPECT_EQ(n % 100, 0) << "the output rate must stay a whole divisor";
     const auto with_step = [&](long long steps) {
-        return doc(plant, R"("duration_s": 10, "solver": {"dt_s": )" + format_exact(1.0 / static_cast<double>(steps)) + "}");
+        return string_doc(plant, R"("duration_s": 10, "solver": {"dt_s": )" + format_exact(1.0 / static_cast<double>(steps)) + "}");
     };
-    EXPECT_NO_THROW(parse_scenario(with_step(n), kFile));
+    EXPECT_NO_THROW(parse_scenario(with_step(n), kStringFile));
     // The longest step that works is named too, and one step per second fewer is refused.
     std::smatch least;
     ASSERT_TRUE(std::regex_search(m, least, std::regex("dt_s <= 1/([0-9]+) s"))) << m;
     const long long l = std::stoll(least[1]);
     EXPECT_LE(l, n);
-    refused(with_step(l - 1), {"$.solver.dt_s:", "dt_s = 1/" + std::to_string(l - 1) + " s is too long"});
+    string_refused(with_step(l - 1), {"$.solver.dt_s:", "dt_s = 1/" + std::to_string(l - 1) + " s is too long"});
 
     // A non-integer output rate: the suggestion keeps it a whole divisor.
-    const std::string m2 = refused(doc(plant, R"("duration_s": 10, "solver": {"dt_s": 0.0025}, "output": {"rate_hz": 12.5})"),
+    const std::string m2 = string_refused(string_doc(plant, R"("duration_s": 10, "solver": {"dt_s": 0.0025}, "output": {"rate_hz": 12.5})"),
                                    {"$.solver.dt_s:", "dt_s = 1/400 s is too long"});
     const long long n2 = suggested_steps(m2);
     ASSERT_GT(n2, 0) << m2;
     EXPECT_NO_THROW(parse_scenario(
-        doc(plant, R"("duration_s": 10, "output": {"rate_hz": 12.5}, "solver": {"dt_s": )" +
+        string_doc(plant, R"("duration_s": 10, "output": {"rate_hz": 12.5}, "solver": {"dt_s": )" +
                        format_exact(1.0 / static_cast<double>(n2)) + "}"),
-        kFile));
+        kStringFile));
     // The paper-equivalent string at 20 elements runs at the default step.
-    EXPECT_NO_THROW(parse_scenario(doc(paper_string()), kFile));
+    EXPECT_NO_THROW(parse_scenario(string_doc(paper_string()), kStringFile));
 }
 
 TEST(StringPlant, WriterGivesTheSameScenarioBack) {
     const std::string text =
-        doc(R"("sections": [{"length_m": 2000, "od_m": 0.127, "id_m": 0.1086104}, {"length_m": 200, "od_m": 0.14, "id_m": 0.07}],
+        string_doc(R"("sections": [{"length_m": 2000, "od_m": 0.127, "id_m": 0.1086104}, {"length_m": 200, "od_m": 0.14, "id_m": 0.07}],
              "material": {"G_Pa": 80e9, "rho_kg_m3": 7800}, "bha": {"length_m": 100, "od_m": 0.2, "id_m": 0.07},
              "element_length_m": 73.3, "c_string": 30, "c_mud_per_m": 0.01, "J_r": 2000, "W_ob": 120000)");
-    const Scenario first = parse_scenario(text, kFile);
+    const Scenario first = parse_scenario(text, kStringFile);
     const std::string written = dump_json(scenario_to_json(first));
-    const Scenario second = parse_scenario(written, kFile);
+    const Scenario second = parse_scenario(written, kStringFile);
     ASSERT_NE(string_params(second), nullptr);
     const StringParams &a = *string_params(first), &b = *string_params(second);
     ASSERT_EQ(a.sections.size(), b.sections.size());

@@ -28,11 +28,9 @@ EnvelopeInputs as_claimed() {
     return in;
 }
 
-std::string text(const ClaimResult& c) { return claims_dump({c}); }
-
 TEST(ClaimC3e, HoldsWhenBothTfVariantsReachLowerByAtLeastOneStep) {
     const ClaimResult c = evaluate_c3e(as_claimed());
-    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
+    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_dump({c});
     EXPECT_EQ(c.id, "C3e");
     EXPECT_EQ(c.protocol, "design-point");
     EXPECT_TRUE(c.scenario.empty());
@@ -62,7 +60,7 @@ TEST(ClaimC3e, ATieOrLessThanOneStepFails) {
     EnvelopeInputs in = as_claimed();
     in.controllers[K::TfSmc] = env(5.5, 200000.0);  // ties SMC
     ClaimResult c = evaluate_c3e(in);
-    EXPECT_EQ(c.verdict, Verdict::DoesNotHold) << text(c);
+    EXPECT_EQ(c.verdict, Verdict::DoesNotHold) << claims_dump({c});
     EXPECT_FALSE(c.checks[0].passed);
     in = as_claimed();
     in.omega_ref_step_rad_s = 2.0;  // a coarser grid: 4.5 vs 5.5 is less than one step
@@ -85,7 +83,7 @@ TEST(ClaimC3e, NoReachCountsAsTheHighest) {
 
 TEST(ClaimC4e, HoldsWhenPidStopsAtALowerWobByAtLeastOneStep) {
     const ClaimResult c = evaluate_c4e(as_claimed());
-    EXPECT_EQ(c.verdict, Verdict::Holds) << text(c);
+    EXPECT_EQ(c.verdict, Verdict::Holds) << claims_dump({c});
     ASSERT_EQ(c.checks.size(), 1u);
     EXPECT_EQ(c.checks[0].rule, Rule::ReachHigherWob);
     EXPECT_EQ(c.checks[0].others, std::vector<K>{K::Pid});
@@ -114,7 +112,7 @@ TEST(EnvelopeClaims, AMissingControllerOrGridStepIsNotEvaluated) {
     EnvelopeInputs in = as_claimed();
     in.controllers.erase(K::Smc);
     for (const ClaimResult& c : {evaluate_c3e(in), evaluate_c4e(in)}) {
-        EXPECT_EQ(c.verdict, Verdict::NotEvaluated) << text(c);
+        EXPECT_EQ(c.verdict, Verdict::NotEvaluated) << claims_dump({c});
         EXPECT_TRUE(c.checks.empty());
         ASSERT_EQ(c.gaps.size(), 1u);
         EXPECT_EQ(c.gaps[0].kind, GapKind::NoEnvelopeController);

@@ -11,11 +11,11 @@
 namespace stickslip::render {
 namespace {
 
-constexpr int kW = 320, kH = 360;
+constexpr int kStringW = 320, kStringH = 360;
 
 // The scene alone, a ten-element string whose lower half carries `lower` and upper half `upper`.
 Image pipe_image(double lower, double upper) {
-    static FrameRenderer renderer(kW, kH);
+    static FrameRenderer renderer(kStringW, kStringH);
     static const std::vector<double> depth = {0, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000};
     static const std::vector<double> twist(10, 0.0);
     static std::vector<double> torque(10);
@@ -26,17 +26,17 @@ Image pipe_image(double lower, double upper) {
     s.string = {10, twist.data(), torque.data(), depth.data()};
     SceneStyle style;
     style.torque_max_Nm = 10000;
-    Canvas c(kW, kH);
+    Canvas c(kStringW, kStringH);
     c.fill_rect(c.bounds(), Color::hex(0xFFFFFF));
-    c.scene({0, 0, kW, kH}, s, style);
+    c.scene({0, 0, kStringW, kStringH}, s, style);
     return renderer.render(c);
 }
 
 // Red minus green at the front of the pipe at height y (scene units): large for crimson.
 int redness(const Image& img, float y) {
-    const auto cam = rig_camera(float(kW) / float(kH));
+    const auto cam = rig_camera(float(kStringW) / float(kStringH));
     const float a = 62.0f * float(M_PI) / 180.0f;
-    const Vec2 p = project_to_viewport(cam, {0, 0, kW, kH}, 0.2f * std::cos(a), y, 0.2f * std::sin(a));
+    const Vec2 p = project_to_viewport(cam, {0, 0, kStringW, kStringH}, 0.2f * std::cos(a), y, 0.2f * std::sin(a));
     const std::uint8_t* px = img.pixel(int(p.x), int(p.y));
     return int(px[0]) - int(px[1]);
 }

@@ -11,10 +11,10 @@
 namespace stickslip::report {
 namespace {
 
-const std::filesystem::path kSource = STICKSLIP_SOURCE_DIR;
+const std::filesystem::path kSourceDir = STICKSLIP_SOURCE_DIR;
 
 TEST(MapPage, CriticalSpeedsOfAStringOnTheSpeedAxisOnly) {
-    const map::MapSpec m = map::load_map(kSource / "reports/maps/string-drilling-envelope.json");
+    const map::MapSpec m = map::load_map(kSourceDir / "reports/maps/string-drilling-envelope.json");
     const ModesTable modes = modes_of(m.base, 10);
     std::vector<double> expected;  // the clamped modes inside the axis' 2..16 rad/s
     for (const double w : modes.clamped_rad_s)
@@ -36,7 +36,7 @@ TEST(MapPage, CriticalSpeedsOfAStringOnTheSpeedAxisOnly) {
 }
 
 TEST(MapPage, NoCriticalSpeedsOnATwoMassMap) {
-    const map::MapSpec m = map::load_map(kSource / "reports/maps/paper-envelope.json");
+    const map::MapSpec m = map::load_map(kSourceDir / "reports/maps/paper-envelope.json");
     ASSERT_FALSE(m.base.model->distributed());
     for (const map::Axis& a : m.axes) EXPECT_TRUE(critical_speeds(m, a).empty()) << a.key;
 }

@@ -2,13 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "sim/metrics.hpp"
 
 namespace stickslip {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // 10 s at 100 Hz: value(t) for the bit, constant torque, observer offset.
 MetricSeries series(double (*bit)(double), double torque = 5.0, double observer_offset = 0.0) {
@@ -24,7 +23,7 @@ MetricSeries series(double (*bit)(double), double torque = 5.0, double observer_
 }
 
 TEST(Metrics, SeverityAndPeakToPeakOverTheWindow) {
-    const auto s = series([](double t) { return t < 5.0 ? 0.0 : 10.0 + std::sin(2.0 * kPi * t); });
+    const auto s = series([](double t) { return t < 5.0 ? 0.0 : 10.0 + std::sin(2.0 * std::numbers::pi * t); });
     const Metrics m = compute_metrics(s, 10.0, 401, 1e-3);  // window: last 4 s
     EXPECT_NEAR(m.p2p_rad_s, 2.0, 1e-6);
     EXPECT_NEAR(m.ssi, 2.0 / (2.0 * 10.0), 1e-4);
@@ -33,7 +32,7 @@ TEST(Metrics, SeverityAndPeakToPeakOverTheWindow) {
 }
 
 TEST(Metrics, SuppressedBelowFivePercentSeverity) {
-    const auto s = series([](double t) { return 10.0 + 0.4 * std::sin(2.0 * kPi * t); });
+    const auto s = series([](double t) { return 10.0 + 0.4 * std::sin(2.0 * std::numbers::pi * t); });
     EXPECT_TRUE(compute_metrics(s, 10.0, 401, 1e-3).suppressed);  // ssi = 0.8 / 20 = 0.04
 }
 
@@ -69,7 +68,7 @@ TEST(Metrics, TorqueItaeAndObserverError) {
 }
 
 TEST(Metrics, OpenLoopUsesTheWindowMeanAsReference) {
-    const auto s = series([](double t) { return 6.0 + std::sin(2.0 * kPi * t); });
+    const auto s = series([](double t) { return 6.0 + std::sin(2.0 * std::numbers::pi * t); });
     const Metrics m = compute_metrics(s, std::nullopt, 401, 1e-3);
     EXPECT_NEAR(m.reference_rad_s, 6.0, 0.01);
     EXPECT_NEAR(m.overshoot_pct, 100.0 / 6.0, 0.2);
@@ -104,7 +103,7 @@ MetricSeries long_series(double (*bit)(double)) {
 TEST(Metrics, OscillationPeakToPeakSpansTwentySecondsFromFirstReachingTheReference) {
     const auto s = long_series([](double t) {
         if (t < 2.0) return 5.0 * t;                                   // rises to 10 at t = 2
-        return 10.0 + (t < 8.0 ? 3.0 : 0.5) * std::sin(2.0 * kPi * t);  // swing shrinks at 8 s
+        return 10.0 + (t < 8.0 ? 3.0 : 0.5) * std::sin(2.0 * std::numbers::pi * t);  // swing shrinks at 8 s
     });
     const Metrics m = compute_metrics(s, 10.0, 501, 1e-3);
     ASSERT_TRUE(m.oscillation_p2p_rad_s.has_value());

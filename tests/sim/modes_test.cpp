@@ -8,20 +8,12 @@
 
 #include "plants/string/drill_string.hpp"
 #include "sim/modes.hpp"
+#include "test_scenarios.hpp"
 
 namespace stickslip {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-/// L metres of 5" drill pipe (docs/model.md §8), `n` elements, BHA inertia j_bha.
-StringParams five_inch(double L, int n, double j_bha) {
-    StringParams s;
-    s.sections = {PipeSection{L, 0.127, 0.1086104}};
-    s.elements = n;
-    s.J_bha = j_bha;
-    return s;
-}
+using testing::five_inch;
 
 TEST(Modes, FixedFreePipeMatchesTheWaveEquation) {
     // f_n = (2n - 1) c / (4 L): 0.2649, 0.7946, 1.3243 Hz for 3000 m (docs/model.md §8).
@@ -36,7 +28,7 @@ TEST(Modes, FixedFreePipeMatchesTheWaveEquation) {
         const auto omega = natural_frequencies(build_chain(five_inch(L, k.elements, 0.0), PlantParams{}), TopEnd::Clamped);
         ASSERT_EQ(omega.size(), static_cast<std::size_t>(k.elements));
         for (int n = 1; n <= 3; ++n) {
-            const double exact = (2 * n - 1) * c / (4 * L), f = omega[static_cast<std::size_t>(n - 1)] / (2 * kPi);
+            const double exact = (2 * n - 1) * c / (4 * L), f = omega[static_cast<std::size_t>(n - 1)] / (2 * std::numbers::pi);
             EXPECT_LT(std::abs(f / exact - 1.0), k.tolerance[n - 1]) << "mode " << n << ": " << f << " Hz";
             EXPECT_LT(f, exact);  // a lumped mass chain is softer than the pipe
         }
@@ -51,7 +43,7 @@ TEST(Modes, FixedFreeChainMatchesItsClosedForm) {
     const double k = chain.stiffness[0], m = chain.inertia[1];
     const auto omega = natural_frequencies(chain, TopEnd::Clamped);
     for (int n = 1; n <= N; ++n)
-        EXPECT_NEAR(omega[static_cast<std::size_t>(n - 1)] / (2 * std::sqrt(k / m) * std::sin((2 * n - 1) * kPi / (4 * N))),
+        EXPECT_NEAR(omega[static_cast<std::size_t>(n - 1)] / (2 * std::sqrt(k / m) * std::sin((2 * n - 1) * std::numbers::pi / (4 * N))),
                     1.0, 1e-12)
             << "mode " << n;
 }

@@ -34,7 +34,7 @@ double stored_energy(const PlantParams& p, const State& x) {
            0.5 * p.k * x[kTwist] * x[kTwist];
 }
 
-void expect_power_balance(const Scenario& s, const ControllerSpec& spec) {
+void expect_two_mass_power_balance(const Scenario& s, const ControllerSpec& spec) {
     Rig rig(s, spec);
     State x{};
     BitMode mode = rig.stepper.initial_mode(0.0, x);
@@ -47,11 +47,11 @@ void expect_power_balance(const Scenario& s, const ControllerSpec& spec) {
 }
 
 TEST(PowerBalance, OpenLoopStickSlipConservesEnergy) {
-    expect_power_balance(testing::open_loop_scenario(), ControllerSpec{});
+    expect_two_mass_power_balance(testing::open_loop_scenario(), ControllerSpec{});
 }
 
 TEST(PowerBalance, ClosedLoopConservesEnergy) {
-    expect_power_balance(testing::closed_loop_scenario(), testing::example_controller(ControllerKind::TfSmcPid));
+    expect_two_mass_power_balance(testing::closed_loop_scenario(), testing::example_controller(ControllerKind::TfSmcPid));
 }
 
 TEST(StickCondition, StuckBitHasZeroSpeedAndFrictionBelowBreakaway) {

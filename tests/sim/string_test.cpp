@@ -111,7 +111,7 @@ TEST(StringPlant, TorqueWaveArrivesAfterLengthOverWaveSpeed) {
     EXPECT_LT(std::abs(st.element_torque[early * n + (n - 1)]), 0.05 * step_torque);
 }
 
-void expect_power_balance(const Scenario& sc, const ControllerSpec& spec) {
+void expect_string_power_balance(const Scenario& sc, const ControllerSpec& spec) {
     const ObserverDesign design = design_observer(sc.plant, sc.observer);
     const Controller controller(spec, sc);
     const StringDynamics dyn(sc, controller, design.gains);
@@ -144,12 +144,12 @@ TEST(StringPlant, OpenLoopStickSlipConservesEnergy) {
     StringParams s = five_inch(1991.5, 20);
     s.c_mud_per_m = 0.05;
     Scenario sc = with_string(testing::open_loop_scenario(), s);
-    expect_power_balance(sc, sc.controllers[0]);
+    expect_string_power_balance(sc, sc.controllers[0]);
 }
 
 TEST(StringPlant, ClosedLoopConservesEnergy) {
     const Scenario sc = with_string(testing::closed_loop_scenario(5.5), five_inch(1991.5, 20));
-    expect_power_balance(sc, testing::example_controller(ControllerKind::Pid));
+    expect_string_power_balance(sc, testing::example_controller(ControllerKind::Pid));
 }
 
 /// Bit speed at the end of a smooth (slipping) open-loop run of the paper-equivalent string.

@@ -12,16 +12,16 @@ namespace {
 
 using json::Object;
 using json::Range;
-namespace lim = string_limits;
+namespace string_lim = string_limits;
 
-const char* const kName = "string";
+const char* const kString = "string";
 
 /// length_m, od_m, id_m of a pipe section or of the BHA, with 0 <= ID < OD.
 PipeSection read_geometry(Object& o) {
     PipeSection g;
-    g.length_m = o.number("length_m", Range::positive("m").at_most(lim::max_length_m));
-    g.od_m = o.number("od_m", Range::positive("m").at_most(lim::max_diameter_m));
-    g.id_m = o.number("id_m", Range::non_negative("m").at_most(lim::max_diameter_m));
+    g.length_m = o.number("length_m", Range::positive("m").at_most(string_lim::max_length_m));
+    g.od_m = o.number("od_m", Range::positive("m").at_most(string_lim::max_diameter_m));
+    g.id_m = o.number("id_m", Range::non_negative("m").at_most(string_lim::max_diameter_m));
     if (g.id_m >= g.od_m)
         o.fail("id_m", "id_m = " + shortest_number(g.id_m) + " m is not less than od_m = " + shortest_number(g.od_m) + " m",
                "an inner diameter 0 <= id_m < od_m, m (0: solid)");
@@ -32,15 +32,15 @@ void read_material(Object& obj, PipeMaterial& m) {
     auto mat = obj.optional_object("material");
     if (!mat) return;
     mat->allow_only({"G_Pa", "rho_kg_m3"});
-    m.G_Pa = mat->number_or("G_Pa", m.G_Pa, Range::positive("Pa").at_most(lim::max_G_Pa));
-    m.rho_kg_m3 = mat->number_or("rho_kg_m3", m.rho_kg_m3, Range::non_negative("kg/m^3").at_most(lim::max_rho_kg_m3));
+    m.G_Pa = mat->number_or("G_Pa", m.G_Pa, Range::positive("Pa").at_most(string_lim::max_G_Pa));
+    m.rho_kg_m3 = mat->number_or("rho_kg_m3", m.rho_kg_m3, Range::non_negative("kg/m^3").at_most(string_lim::max_rho_kg_m3));
 }
 
 std::vector<PipeSection> read_sections(Object& obj) {
-    const std::string expected = "an array of 1 to " + std::to_string(lim::max_sections) +
+    const std::string expected = "an array of 1 to " + std::to_string(string_lim::max_sections) +
                                  " pipe sections {\"length_m\", \"od_m\", \"id_m\"}, top to bottom";
     const json::Value v = obj.require("sections", expected);
-    const auto items = v.array(lim::max_sections);
+    const auto items = v.array(string_lim::max_sections);
     if (items.empty()) v.fail("no sections", expected);
     std::vector<PipeSection> sections;
     double total = 0.0;
@@ -50,9 +50,9 @@ std::vector<PipeSection> read_sections(Object& obj) {
         sections.push_back(read_geometry(o));
         total += sections.back().length_m;
     }
-    if (total > lim::max_length_m)
+    if (total > string_lim::max_length_m)
         v.fail("the sections add up to " + shortest_number(total) + " m",
-               "a string of at most " + shortest_number(lim::max_length_m) + " m");
+               "a string of at most " + shortest_number(string_lim::max_length_m) + " m");
     return sections;
 }
 
@@ -65,7 +65,7 @@ double read_bha(Object& obj, const PipeMaterial& m) {
         for (const char* key : {"length_m", "od_m", "id_m"})
             if (b.has(key)) b.fail(key, std::string("both J and ") + key + " given", "one of " + expected);
         b.allow_only({"J"});
-        return b.number("J", Range::non_negative("kg m^2").at_most(lim::max_bha_J));
+        return b.number("J", Range::non_negative("kg m^2").at_most(string_lim::max_bha_J));
     }
     b.allow_only({"J", "length_m", "od_m", "id_m"});
     if (b.keys().empty()) b.fail("an empty object", expected);
@@ -77,45 +77,45 @@ double read_bha(Object& obj, const PipeMaterial& m) {
 int read_elements(Object& obj, const std::vector<PipeSection>& sections, int fallback) {
     const int sections_n = static_cast<int>(sections.size());
     const std::string expected = "elements: a whole number from " + std::to_string(sections_n) + " (one per section) to " +
-                                 std::to_string(lim::max_elements) + ", or element_length_m";
+                                 std::to_string(string_lim::max_elements) + ", or element_length_m";
     if (obj.has("elements") && obj.has("element_length_m"))
         obj.fail("element_length_m", "both elements and element_length_m given", "one of them: " + expected);
     int n = fallback;
     std::string key = "elements";
-    if (const auto l = obj.optional_number("element_length_m", Range::positive("m").at_most(lim::max_length_m))) {
+    if (const auto l = obj.optional_number("element_length_m", Range::positive("m").at_most(string_lim::max_length_m))) {
         double total = 0.0;
         for (const PipeSection& s : sections) total += s.length_m;
         const double count = std::max(1.0, std::round(total / *l));
-        if (count > lim::max_elements)
+        if (count > string_lim::max_elements)
             obj.fail("element_length_m",
                      shortest_number(*l) + " m elements make " + shortest_number(count) + " elements of a " +
                          shortest_number(total) + " m string",
-                     "at most " + std::to_string(lim::max_elements) + " elements: element_length_m >= " +
-                         shortest_number(total / lim::max_elements) + " m");
+                     "at most " + std::to_string(string_lim::max_elements) + " elements: element_length_m >= " +
+                         shortest_number(total / string_lim::max_elements) + " m");
         n = static_cast<int>(count);
         key = "element_length_m";
     } else {
-        n = static_cast<int>(obj.optional_integer("elements", 1, lim::max_elements).value_or(fallback));
+        n = static_cast<int>(obj.optional_integer("elements", 1, string_lim::max_elements).value_or(fallback));
     }
     if (n < sections_n)
         obj.fail(key, std::to_string(n) + " elements for " + std::to_string(sections_n) + " sections", expected);
     return n;
 }
 
-void read(Object& obj, Scenario& s) {
+void read_string(Object& obj, Scenario& s) {
     for (const char* key : {"J_b", "c", "k"})
         if (obj.has(key))
             obj.fail(key, std::string(key) + " given for a string plant",
                      "no J_b, c or k with \"model\": \"string\": they follow from the geometry (k = 1 / sum of "
                      "l / (G I_p), c = c_string, J_b = J_BHA + J_pipe / 3)");
-    allow_only_keys_of(obj, kName);
+    allow_only_keys_of(obj, kString);
     StringParams sp;
     sp.sections = read_sections(obj);
     read_material(obj, sp.material);
     sp.J_bha = read_bha(obj, sp.material);
     sp.elements = read_elements(obj, sp.sections, sp.elements);
-    sp.c_string = obj.number_or("c_string", sp.c_string, Range::non_negative("N m s/rad").at_most(lim::max_c_string));
-    sp.c_mud_per_m = obj.number_or("c_mud_per_m", sp.c_mud_per_m, Range::non_negative("N m s/rad per m").at_most(lim::max_c_mud_per_m));
+    sp.c_string = obj.number_or("c_string", sp.c_string, Range::non_negative("N m s/rad").at_most(string_lim::max_c_string));
+    sp.c_mud_per_m = obj.number_or("c_mud_per_m", sp.c_mud_per_m, Range::non_negative("N m s/rad per m").at_most(string_lim::max_c_mud_per_m));
     PlantParams p;
     p.J_r = read_J_r(obj, p);
     read_damping_and_friction(obj, p, s.W_ob_schedule);
@@ -137,13 +137,13 @@ void read(Object& obj, Scenario& s) {
     use_string_plant(s, sp);
 }
 
-nlohmann::ordered_json write(const Scenario& s) {
+nlohmann::ordered_json write_string(const Scenario& s) {
     const StringParams& sp = *string_params(s);
     const PlantParams& p = s.plant;
     nlohmann::ordered_json sections = nlohmann::ordered_json::array();
     for (const PipeSection& sec : sp.sections)
         sections.push_back({{"length_m", sec.length_m}, {"od_m", sec.od_m}, {"id_m", sec.id_m}});
-    nlohmann::ordered_json j = {{"model", kName},
+    nlohmann::ordered_json j = {{"model", kString},
                                 {"sections", sections},
                                 {"material", {{"G_Pa", sp.material.G_Pa}, {"rho_kg_m3", sp.material.rho_kg_m3}}},
                                 {"bha", {{"J", sp.J_bha}}},
@@ -166,13 +166,13 @@ schema::Json geometry_schema(std::string_view what) {
         .build();
 }
 
-schema::Json schema_of() {
+schema::Json string_schema() {
     using namespace schema;
     namespace sl = string_limits;
     const StringParams sp;
     const PipeMaterial m;
     ObjectSchema o("A drill string of pipe sections (docs/model.md section 8)");
-    o.required("model", model_key_schema(kName));
+    o.required("model", model_key_schema(kString));
     o.required("sections", array("Pipe sections, top to bottom, together at most " + shortest_number(sl::max_length_m) +
                                      " m",
                                  geometry_schema("A pipe section"), sl::max_sections, 1));
@@ -206,13 +206,13 @@ schema::Json schema_of() {
 }  // namespace
 
 PlantFormat string_format() {
-    return {kName,
+    return {kString,
             "pipe sections, docs/model.md section 8",
             {"model", "sections", "material", "bha", "elements", "element_length_m", "c_string", "c_mud_per_m", "J_r",
              "c_r", "c_b", "W_ob", "R_b", "bit_diameter_m", "mu_cb", "mu_sb", "gamma_b", "v_f", "D_v"},
-            read,
-            write,
-            schema_of};
+            read_string,
+            write_string,
+            string_schema};
 }
 
 }  // namespace stickslip

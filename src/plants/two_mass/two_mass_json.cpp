@@ -8,10 +8,10 @@ namespace {
 using json::Object;
 using json::Range;
 
-const char* const kName = "two-mass";
+const char* const kTwoMass = "two-mass";
 
-void read(Object& obj, Scenario& s) {
-    allow_only_keys_of(obj, kName);
+void read_two_mass(Object& obj, Scenario& s) {
+    allow_only_keys_of(obj, kTwoMass);
     PlantParams& p = s.plant;
     p.J_r = read_J_r(obj, p);
     p.J_b = obj.number_or("J_b", p.J_b, Range::positive("kg m^2"));
@@ -21,19 +21,19 @@ void read(Object& obj, Scenario& s) {
     s.model = two_mass_plant();
 }
 
-nlohmann::ordered_json write(const Scenario& s) {
+nlohmann::ordered_json write_two_mass(const Scenario& s) {
     const PlantParams& p = s.plant;
     nlohmann::ordered_json j = {{"J_r", p.J_r}, {"J_b", p.J_b}, {"c", p.c}, {"k", p.k}};
     write_damping_and_friction(s, j);
     return j;
 }
 
-schema::Json schema_of() {
+schema::Json two_mass_schema() {
     using schema::number;
     using schema::with_default;
     const PlantParams p;
     schema::ObjectSchema o("The two-mass plant (docs/model.md section 1), Table 1 of the paper by default");
-    o.key("model", model_key_schema(kName));
+    o.key("model", model_key_schema(kTwoMass));
     o.key("J_r", {});
     o.key("J_b", with_default(number("Bit and BHA inertia J_b", Range::positive("kg m^2")), p.J_b));
     o.key("c", with_default(number("String damping c", Range::non_negative("N m s/rad")), p.c));
@@ -46,13 +46,13 @@ schema::Json schema_of() {
 }  // namespace
 
 PlantFormat two_mass_format() {
-    return {kName,
+    return {kTwoMass,
             "docs/model.md section 1, the default",
             {"model", "J_r", "J_b", "c", "k", "c_r", "c_b", "W_ob", "R_b", "bit_diameter_m", "mu_cb", "mu_sb", "gamma_b",
              "v_f", "D_v"},
-            read,
-            write,
-            schema_of};
+            read_two_mass,
+            write_two_mass,
+            two_mass_schema};
 }
 
 }  // namespace stickslip
