@@ -56,7 +56,7 @@ void add_simulate_command(CLI::App& app, std::function<int()>& action) {
                     "Run only this controller (repeatable): " + join_names(controller_names()));
     cmd->add_option("--json", args->json, "Write metrics, observer design and traces to FILE (JSON)");
     cmd->add_option("--csv", args->csv, "Write the traces to FILE (CSV, long format: one row per controller and sample)");
-    cmd->add_option("--rate", args->rate_hz, "Trace sample rate, Hz (default: the scenario's output.rate_hz)");
+    cmd->add_option("--rate", args->rate_hz, "Trace sample rate, Hz, dividing the step rate (default: the scenario's output.rate_hz)");
     cmd->add_flag("--nodes", args->nodes,
                   "String plants: add every node's speed and every element's twist and torque to --json and --csv "
                   "(N+1 + 2N more columns)");

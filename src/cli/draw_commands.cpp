@@ -2,19 +2,22 @@
 // parsed here, so that --help and a bad flag need no renderer; the work runs in the
 // drawing modules (draw_module.hpp), opened only once the command line is good.
 #include <memory>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/draw_module.hpp"
+#include "cli/view_args.hpp"
+#include "video/mp4_writer.hpp"  // the encoder's limits, for the help texts (header-only)
 
 namespace stickslip::cli {
 
 void add_frame_command(CLI::App& app, std::function<int()>& action) {
     auto a = std::make_shared<FrameArgs>();
     CLI::App* cmd = app.add_subcommand("frame", "Render one still (PNG): the frame the video shows at time T");
-    add_view_options(*cmd, a->view);
+    add_view_options(*cmd, a->view, SizeFor::Image);
     cmd->add_option("--time", a->time_s, "Simulated time of the still, s")->required();
     cmd->add_option("--out", a->out, "Output image file (.png)")->required();
-    cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches (default 30)");
+    cmd->add_option("--fps", a->fps, "Frame rate of the video this still matches, 1 to " + std::to_string(video::kMaxFps) + " (default 30)");
     cmd->add_option("--speed", a->speed, "Speed of the video this still matches (default 1)");
     auto gl = std::make_shared<std::string>();
     add_gl_option(*cmd, *gl);
@@ -24,11 +27,11 @@ void add_frame_command(CLI::App& app, std::function<int()>& action) {
 void add_video_command(CLI::App& app, std::function<int()>& action) {
     auto a = std::make_shared<VideoArgs>();
     CLI::App* cmd = app.add_subcommand("video", "Render a scenario's runs as an H.264 MP4 video (rig, live plots)");
-    add_view_options(*cmd, a->view);
+    add_view_options(*cmd, a->view, SizeFor::Video);
     cmd->add_option("--out", a->out, "Output video file (.mp4)")->required();
-    cmd->add_option("--fps", a->fps, "Frames per second (default 30)");
+    cmd->add_option("--fps", a->fps, "Frames per second, 1 to " + std::to_string(video::kMaxFps) + " (default 30)");
     cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
-    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
+    cmd->add_option("--preset", a->preset, preset_help());
     cmd->add_option("--speed", a->speed, "Simulated seconds per video second (default 1: real time)");
     cmd->add_option("--threads", a->threads,
                     "x264 threads, 1-64 (default 0: 2, on any machine). The frames are the same for every value; "
@@ -47,10 +50,10 @@ void add_lesson_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_option("--out", a->out,
                     "Output video (.mp4); its captions go beside it as .vtt and its poster frame as .png")
         ->required();
-    cmd->add_option("--size", a->size, "Frame size WxH in pixels, even numbers (default 1280x720)");
-    cmd->add_option("--fps", a->fps, "Frames per second (default 25)");
+    cmd->add_option("--size", a->size, size_help(SizeFor::Video));
+    cmd->add_option("--fps", a->fps, "Frames per second, 1 to " + std::to_string(video::kMaxFps) + " (default 25)");
     cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
-    cmd->add_option("--preset", a->preset, "x264 preset: ultrafast ... veryslow (default medium)");
+    cmd->add_option("--preset", a->preset, preset_help());
     cmd->add_option("--threads", a->threads, "x264 threads, 1-64 (default 0: 2, on any machine)")->check(CLI::Range(0, 64));
     cmd->footer("Exit codes: 0 written; 1 a runtime failure; 2 bad input (the lesson file and JSON path named, "
                 "nothing written); 130/143/129 interrupted (nothing written).");

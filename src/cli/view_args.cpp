@@ -1,11 +1,34 @@
 #include "cli/view_args.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
+
+// Constants only (header-only): the executable checks no size itself, but says the limits.
+#include "render/frame_size.hpp"
+#include "video/mp4_writer.hpp"
 
 namespace stickslip::cli {
 
-void add_view_options(CLI::App& cmd, ViewOptions& o) {
+std::string size_help(SizeFor what) {
+    using namespace render;
+    const std::string min = std::to_string(std::max(kMinFrameSize, video::kMinSide));
+    const std::string limits =
+        what == SizeFor::Image
+            ? min + " to " + std::to_string(kMaxFrameSize) + " each way"
+            : min + " to " + std::to_string(std::min(kMaxFrameSize, video::kMaxWidth)) + " wide and " + min + " to " +
+                  std::to_string(std::min(kMaxFrameSize, video::kMaxHeight)) + " high";
+    return std::string(what == SizeFor::Image ? "Image" : "Frame") + " size WxH in pixels, even numbers, " + limits +
+           " (default 1280x720)";
+}
+
+std::string preset_help() {
+    std::string names;
+    for (const std::string_view p : video::kX264Presets) names += (names.empty() ? "" : ", ") + std::string(p);
+    return "x264 preset: " + names + " (default medium)";
+}
+
+void add_view_options(CLI::App& cmd, ViewOptions& o, SizeFor size_for) {
     cmd.add_option("scenario", o.scenario_file, "Scenario file (JSON)")->required();
     auto* one = cmd.add_option("--controller", o.controllers,
                                "Show this controller; once: alone (single layout), twice: the two side by side, full "
@@ -14,7 +37,7 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
     auto* quad = cmd.add_flag("--quad", o.quad, "Show the scenario's controllers side by side, in sync (quad layout: up to 8, in 2 x 2 or 4 x 2)");
     one->excludes(quad);
     quad->excludes(one);
-    cmd.add_option("--size", o.size, "Image size WxH in pixels, even numbers (default 1280x720)");
+    cmd.add_option("--size", o.size, size_help(size_for));
 }
 
 void add_gl_option(CLI::App& cmd, std::string& gl) {

@@ -19,8 +19,16 @@ struct ViewOptions {
     std::string size = "1280x720";
 };
 
+/// What a --size is for: a still image (the renderer's limits) or a video frame (the
+/// encoder's limits too).
+enum class SizeFor { Image, Video };
+/// --size's help text, with the limits the size is checked against.
+std::string size_help(SizeFor what);
+/// --preset's help text: x264's preset names, each of which the encoder accepts.
+std::string preset_help();
+
 /// Adds the scenario argument, --controller, --quad and --size to a subcommand.
-void add_view_options(CLI::App& cmd, ViewOptions& options);
+void add_view_options(CLI::App& cmd, ViewOptions& options, SizeFor size_for);
 
 /// Adds --gl auto|egl|osmesa (the GL back end) to a subcommand that draws.
 void add_gl_option(CLI::App& cmd, std::string& gl);
