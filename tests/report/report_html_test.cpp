@@ -2,14 +2,13 @@
 // errors, every image loads, every video reaches a playable state (readyState >= 3; Debian's
 // chromium plays H.264). The page's ?selftest script writes the outcome into the DOM, read
 // back with --dump-dom. A screenshot goes to <build>/report-test/index-screenshot.png.
+#include <poll.h>
 #include <signal.h>
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <regex>
-#include <thread>
 
 #include "report_test_util.hpp"
 
@@ -83,30 +82,43 @@ TEST(ReportHtml, WorksFromAStaticServer) {
     if (!fs::exists(kChromium)) GTEST_SKIP() << "no " << kChromium;
     if (std::system("command -v python3 >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3 for a static server";
     const fs::path out = report_dir();
-    // A static server on a free port in the report's parent: the report is a sub-folder URL.
-    const int port = 20000 + static_cast<int>(::getpid() % 20000);
+    // A static server in the report's parent, on a port the system picks (port 0: no clash
+    // with another server): the report is a sub-folder URL. It prints its port once bound.
+    int from_server[2];
+    ASSERT_EQ(::pipe(from_server), 0);
     const pid_t server = ::fork();
     if (server == 0) {
         ::setpgid(0, 0);
-        const std::string p = std::to_string(port), d = out.parent_path().string();
+        const std::string d = out.parent_path().string();
         const int null = ::open("/dev/null", O_WRONLY);
-        ::dup2(null, 1);
+        ::dup2(from_server[1], 1);
         ::dup2(null, 2);
-        ::execlp("python3", "python3", "-m", "http.server", p.c_str(), "--bind", "127.0.0.1", "--directory", d.c_str(),
+        ::execlp("python3", "python3", "-u", "-m", "http.server", "0", "--bind", "127.0.0.1", "--directory", d.c_str(),
                  static_cast<char*>(nullptr));
         ::_exit(127);
     }
-    const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/" + out.filename().string() + "/index.html";
-    bool up = false;
-    for (int i = 0; i < 100 && !up; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        const std::string probe = "bash -c 'exec 3<>/dev/tcp/127.0.0.1/" + std::to_string(port) + "' 2>/dev/null";
-        up = std::system(probe.c_str()) == 0;
+    ::close(from_server[1]);
+    std::string said;
+    std::smatch port;
+    const std::regex serving(R"(Serving HTTP on \S+ port (\d+))");
+    pollfd fd{from_server[0], POLLIN, 0};
+    char buffer[256];
+    while (!std::regex_search(said, port, serving) && ::poll(&fd, 1, 30000) > 0) {
+        const ssize_t n = ::read(from_server[0], buffer, sizeof buffer);
+        if (n <= 0) break;
+        said.append(buffer, static_cast<std::size_t>(n));
     }
-    ASSERT_TRUE(up) << "static server did not start on port " << port;
+    if (!std::regex_search(said, port, serving)) {
+        ::kill(server, SIGTERM);
+        test::wait_exit(server);
+        ::close(from_server[0]);
+        FAIL() << "the static server did not say its port within 30 s: '" << said << "'";
+    }
+    const std::string url = "http://127.0.0.1:" + port[1].str() + "/" + out.filename().string() + "/index.html";
     const std::string r = selftest(url, "http");
     ::kill(server, SIGTERM);
     test::wait_exit(server);
+    ::close(from_server[0]);
     EXPECT_EQ(r.rfind("SELFTEST PASS images=8/8 videos=5/5 tracks=1/1", 0), 0u) << r;
 }
 
