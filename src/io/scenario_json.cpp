@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <numbers>
 #include <string>
@@ -23,13 +22,6 @@ namespace {
 using json::Object;
 using json::Range;
 namespace lim = scenario_limits;
-
-/// Computed values in messages: a few digits are enough.
-std::string approx(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
 
 void read_name(Object& root, Scenario& s) {
     const std::string expected = "a string of 1 to " + std::to_string(lim::max_name_length) +
@@ -68,7 +60,7 @@ void read_solver(Object& root, Scenario& s) {
                                  " to " + std::to_string(lim::max_steps_per_second) + ", e.g. 0.01, 0.002, 0.001";
     const double steps = 1.0 / *dt;
     if (!(steps >= lim::min_steps_per_second - 0.5 && steps <= lim::max_steps_per_second + 0.5))
-        obj->fail("dt_s", "dt_s = " + shortest_number(*dt) + " s is " + approx(steps) + " steps per second",
+        obj->fail("dt_s", "dt_s = " + shortest_number(*dt) + " s is " + significant(steps, 6) + " steps per second",
                   expected);
     const long long n = std::llround(steps);
     if (std::abs(static_cast<double>(n) * *dt - 1.0) > 1e-9 || n < lim::min_steps_per_second ||
@@ -128,14 +120,14 @@ void check_budget(Object& root, const Scenario& s) {
     if (samples > lim::max_trace_samples)
         root.fail(root.has("output") ? "output" : "duration_s",
                   shortest_number(s.duration_s) + " s at " + shortest_number(s.output_rate_hz) + " Hz is " +
-                      approx(samples) + " trace samples",
-                  "at most " + approx(lim::max_trace_samples) + " samples: shorten duration_s or lower output.rate_hz");
+                      significant(samples, 6) + " trace samples",
+                  "at most " + significant(lim::max_trace_samples, 6) + " samples: shorten duration_s or lower output.rate_hz");
     const double steps = s.duration_s * s.steps_per_second;
     if (steps > lim::max_steps)
         root.fail(root.has("solver") ? "solver" : "duration_s",
                   shortest_number(s.duration_s) + " s at " + std::to_string(s.steps_per_second) + " steps per second is " +
-                      approx(steps) + " steps",
-                  "at most " + approx(lim::max_steps) + " steps: shorten duration_s or raise solver.dt_s");
+                      significant(steps, 6) + " steps",
+                  "at most " + significant(lim::max_steps, 6) + " steps: shorten duration_s or raise solver.dt_s");
 }
 
 void read_metrics(Object& root, Scenario& s) {
@@ -196,7 +188,7 @@ void read_drive(Object& root, Scenario& s) {
                        "] rad/s" + why,
                    "a torque that holds a steady slip speed up to " + shortest_number(lim::max_speed_rad_s) +
                        " rad/s; the static breakaway torque mu_sb W_ob R_b is " +
-                       approx(breakaway_torque(s.plant)) + " N m");
+                       significant(breakaway_torque(s.plant), 6) + " N m");
         drive.omega_ref = w;
         drive.target_torque_Nm = T;
     }

@@ -1,7 +1,6 @@
 #include "io/step_check.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -13,12 +12,6 @@ namespace stickslip {
 namespace {
 
 namespace lim = scenario_limits;
-
-std::string approx(double v, int digits = 5) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
 
 std::string one_over(long long n) { return "1/" + std::to_string(n); }
 
@@ -62,9 +55,9 @@ std::optional<StepProblem> controller_step_problem(const Scenario& s, const Cont
     const StepSuggestion r = suggest(allowed, s);
     StepProblem p;
     p.what = std::string(step_written ? "dt_s = " : "the default dt_s = ") + one_over(s.steps_per_second) +
-             " s is too long for " + e.name + "'s fastest filter (time constant " + approx(1000.0 / pole, 4) +
-             " ms): RK4 is stable on it up to dt_s = " + approx(kRk4RealLimit / pole) + " s";
-    p.expected = "dt_s <= " + one_over(r.least) + " s (" + approx(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
+             " s is too long for " + e.name + "'s fastest filter (time constant " + significant(1000.0 / pole, 4) +
+             " ms): RK4 is stable on it up to dt_s = " + significant(kRk4RealLimit / pole, 5) + " s";
+    p.expected = "dt_s <= " + one_over(r.least) + " s (" + significant(100.0 * kStepMargin, 3) + " % of the RK4 limit)";
     if (r.suggested <= lim::max_steps_per_second)
         p.expected += ", e.g. dt_s = " + one_over(r.suggested) + " s (write " +
                       shortest_number(1.0 / static_cast<double>(r.suggested)) + "), which keeps output.rate_hz = " +
@@ -88,22 +81,22 @@ void check_string_step(json::Object& root, const Scenario& s) {
     if (1.0 / s.steps_per_second <= allowed) return;
     const auto [least, suggested] = suggest(allowed, s);
 
-    const std::string what = step_given(root, s) + " is too long for this string's highest mode (" + approx(limit.omega_max_rad_s) +
-                             " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add real "
-                             "eigenvalues down to -" + approx(limit.damping_rate_1_s) +
-                             " 1/s): RK4 is stable up to dt_s = " + approx(limit.max_stable_dt_s) + " s";
+    const std::string what = step_given(root, s) + " is too long for this string's highest mode (" +
+                             significant(limit.omega_max_rad_s, 5) + " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add real "
+                             "eigenvalues down to -" + significant(limit.damping_rate_1_s, 5) +
+                             " 1/s): RK4 is stable up to dt_s = " + significant(limit.max_stable_dt_s, 5) + " s";
     std::string expected;
     if (suggested > lim::max_steps_per_second) {
-        expected = "a step of at most " + approx(allowed) + " s, below the shortest allowed (1/" +
+        expected = "a step of at most " + significant(allowed, 5) + " s, below the shortest allowed (1/" +
                    std::to_string(lim::max_steps_per_second) + " s): use fewer elements (plant.elements) or a smaller "
                    "plant.c_string";
     } else {
-        expected = "dt_s <= " + one_over(least) + " s (" + approx(100.0 * kStepMargin, 3) +
+        expected = "dt_s <= " + one_over(least) + " s (" + significant(100.0 * kStepMargin, 3) +
                    " % of the RK4 limit), e.g. dt_s = " + one_over(suggested) + " s (write " +
                    shortest_number(1.0 / static_cast<double>(suggested)) + "), which keeps output.rate_hz = " +
                    shortest_number(s.output_rate_hz) + " Hz a whole divisor";
         if (s.duration_s * static_cast<double>(suggested) > lim::max_steps)
-            expected += ", with duration_s <= " + approx(lim::max_steps / static_cast<double>(suggested)) +
+            expected += ", with duration_s <= " + significant(lim::max_steps / static_cast<double>(suggested), 5) +
                         " s (the step budget)";
         expected += "; or fewer elements (plant.elements)";
     }
