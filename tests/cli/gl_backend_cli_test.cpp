@@ -103,8 +103,12 @@ TEST(GlBackendCli, NothingStartsExitsOneWithEveryReason) {
     const Outcome o = run_env("STICKSLIP_GL_HIDE=egl,osmesa", "gl-info");
     EXPECT_EQ(o.exit_code, 1) << o.out;
     EXPECT_NE(o.out.find("stickslip: failed: no GL back end could start"), std::string::npos) << o.out;
-    if (built(GlBackend::Egl)) EXPECT_NE(o.out.find("libEGL.so.1 cannot be opened (hidden by STICKSLIP_GL_HIDE"), std::string::npos) << o.out;
-    if (built(GlBackend::OsMesa)) EXPECT_NE(o.out.find("OSMesa: libOSMesa.so.8 cannot be opened"), std::string::npos) << o.out;
+    if (built(GlBackend::Egl)) {
+        EXPECT_NE(o.out.find("libEGL.so.1 cannot be opened (hidden by STICKSLIP_GL_HIDE"), std::string::npos) << o.out;
+    }
+    if (built(GlBackend::OsMesa)) {
+        EXPECT_NE(o.out.find("OSMesa: libOSMesa.so.8 cannot be opened"), std::string::npos) << o.out;
+    }
     EXPECT_FALSE(crashed(o)) << o.out;
 }
 
