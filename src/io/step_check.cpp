@@ -82,8 +82,9 @@ void check_string_step(json::Object& root, const Scenario& s) {
     const auto [least, suggested] = suggest(allowed, s);
 
     const std::string what = step_given(root, s) + " is too long for this string's highest mode (" +
-                             significant(limit.omega_max_rad_s, 5) + " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add real "
-                             "eigenvalues down to -" + significant(limit.damping_rate_1_s, 5) +
+                             significant(limit.omega_max_rad_s, 5) +
+                             " rad/s undamped, about 2c/l; the element damping d_i = N c_string and the drags add "
+                             "real eigenvalues down to -" + significant(limit.damping_rate_1_s, 5) +
                              " 1/s): RK4 is stable up to dt_s = " + significant(limit.max_stable_dt_s, 5) + " s";
     std::string expected;
     if (suggested > lim::max_steps_per_second) {
