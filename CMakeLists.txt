@@ -43,6 +43,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# nlohmann/json takes about 1.7 s to parse: once per library that reads JSON, not once per file.
+function(stickslip_precompile_json target)
+  target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp>)
+endfunction()
+
 add_subdirectory(src/base)
 add_subdirectory(src/run)
 

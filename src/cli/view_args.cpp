@@ -12,12 +12,14 @@ namespace stickslip::cli {
 
 std::string size_help(SizeFor what) {
     using namespace render;
-    const std::string min = std::to_string(std::max(kMinFrameSize, video::kMinSide));
-    const std::string limits =
-        what == SizeFor::Image
-            ? min + " to " + std::to_string(kMaxFrameSize) + " each way"
-            : min + " to " + std::to_string(std::min(kMaxFrameSize, video::kMaxWidth)) + " wide and " + min + " to " +
-                  std::to_string(std::min(kMaxFrameSize, video::kMaxHeight)) + " high";
+    std::string limits;
+    if (what == SizeFor::Image) {
+        limits = std::to_string(kMinFrameSize) + " to " + std::to_string(kMaxFrameSize) + " each way";
+    } else {  // both the renderer's and the encoder's limits
+        const std::string min = std::to_string(std::max(kMinFrameSize, video::kMinSide));
+        limits = min + " to " + std::to_string(std::min(kMaxFrameSize, video::kMaxWidth)) + " wide and " + min + " to " +
+                 std::to_string(std::min(kMaxFrameSize, video::kMaxHeight)) + " high";
+    }
     return std::string(what == SizeFor::Image ? "Image" : "Frame") + " size WxH in pixels, even numbers, " + limits +
            " (default 1280x720)";
 }

@@ -4,5 +4,4 @@ file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${PROJE
 add_library(stickslip_io STATIC ${io_sources})
 target_include_directories(stickslip_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(stickslip_io PUBLIC stickslip_base stickslip_sim stickslip_plugin nlohmann_json::nlohmann_json)
-# nlohmann/json once per library rather than once per file (about 1.7 s each).
-target_precompile_headers(stickslip_io PRIVATE <nlohmann/json.hpp>)
+stickslip_precompile_json(stickslip_io)

@@ -4,5 +4,4 @@ file(GLOB lesson_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_lesson STATIC ${lesson_sources})
 target_include_directories(stickslip_lesson PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(stickslip_lesson PUBLIC stickslip_render stickslip_video stickslip_io stickslip_sim stickslip_map stickslip_run)
-# nlohmann/json once per library rather than once per file (about 1.7 s each).
-target_precompile_headers(stickslip_lesson PRIVATE <nlohmann/json.hpp>)
+stickslip_precompile_json(stickslip_lesson)

@@ -79,9 +79,9 @@ PageRef read_page_ref(Object& o, const fs::path& dir) {
     if (map == report) o.fail(map ? "names both a map and a report" : "names no page", expected);
     if (map) {
         if (o.has("page")) o.fail("page", "names a report's page, and this is a map", "leave page out");
-        r.map = dir / o.string("map");
+        r.map = dir / o.string("map", max_path_length);
     } else {
-        r.report = dir / o.string("report");
+        r.report = dir / o.string("report", max_path_length);
         r.page = o.string("page", 64);
     }
     return r;
@@ -90,7 +90,7 @@ PageRef read_page_ref(Object& o, const fs::path& dir) {
 /// The scenario and controllers of a clip or a card's still.
 void read_run(Object& o, Shot& s, const fs::path& dir) {
     s.run_path = o.path();
-    s.scenario = dir / o.string("scenario");
+    s.scenario = dir / o.string("scenario", max_path_length);
     for (const Value& v : o.optional_array("controllers", 8).value_or(std::vector<Value>{})) s.controllers.push_back(v.string(64));
 }
 

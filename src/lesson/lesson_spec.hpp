@@ -15,6 +15,7 @@ inline constexpr std::size_t max_shots = 200;
 inline constexpr std::size_t max_items = 100;  ///< captions, spans, freezes or callouts of one shot
 inline constexpr std::size_t max_lines = 6;    ///< lines of a card
 inline constexpr std::size_t max_text = 160;   ///< bytes of a caption, label or card line
+inline constexpr std::size_t max_path_length = 4096;  ///< a scenario, map or report path
 inline constexpr double max_shot_s = 600.0;    ///< a card's or page's duration, s
 inline constexpr double max_speed = 100.0;     ///< simulated s per video s
 inline constexpr double max_freeze_s = 60.0;   ///< a freeze's hold, s of video

@@ -7,5 +7,4 @@ target_link_libraries(stickslip_report PUBLIC stickslip_render stickslip_video s
 # Where `stickslip report` finds the paper's report when no file is given.
 target_compile_definitions(stickslip_report PRIVATE
   STICKSLIP_DEFAULT_REPORT="${PROJECT_SOURCE_DIR}/reports/paper.json")
-# nlohmann/json once per library rather than once per file (about 1.7 s each).
-target_precompile_headers(stickslip_report PRIVATE <nlohmann/json.hpp>)
+stickslip_precompile_json(stickslip_report)

@@ -54,7 +54,7 @@ void read_scenarios(Object& root, const fs::path& base_dir, ReportSpec& spec) {
                   "1 to " + std::to_string(lim::max_scenarios) + " scenario file paths, relative to the report file");
     for (const Value& item : items) {
         ScenarioEntry e;
-        e.file_text = item.string(4096);
+        e.file_text = item.string(lim::max_path_length);
         if (e.file_text.empty()) item.fail("the path is empty", "a scenario file path, relative to the report file");
         const fs::path p(e.file_text);
         e.file = p.is_absolute() ? p : (base_dir / p).lexically_normal();
@@ -217,11 +217,11 @@ void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
         MapEntry e;
         if (item.json().is_object()) {
             Object o = item.object();
-            e.file_text = o.string("map", 4096);
+            e.file_text = o.string("map", lim::max_path_length);
             if (auto p = o.get("protocol")) e.protocol = pick(*p, gain_protocols(), "gain protocol");
             o.finish();
         } else {
-            e.file_text = item.string(4096);
+            e.file_text = item.string(lim::max_path_length);
         }
         const fs::path p(e.file_text);
         const fs::path file = p.is_absolute() ? p : (base_dir / p).lexically_normal();

@@ -74,6 +74,7 @@ namespace report_limits {
 inline constexpr std::size_t max_scenarios = 16;
 inline constexpr std::size_t max_maps = 16;
 inline constexpr std::size_t max_lessons = 8;
+inline constexpr std::size_t max_path_length = 4096;  ///< a scenario, map or lesson path
 inline constexpr std::size_t max_title_length = 120;
 inline constexpr std::size_t max_subtitle_length = 200;
 inline constexpr int max_fps = 120;

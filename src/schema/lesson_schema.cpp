@@ -38,7 +38,7 @@ Json captions() {
 }
 
 void run_keys(ObjectSchema& o, std::string_view what) {
-    o.required("scenario", string(std::string(what) + ": a scenario file, relative to this file", kMaxPath));
+    o.required("scenario", string(std::string(what) + ": a scenario file, relative to this file", max_path_length));
     o.key("controllers", array("Its controllers to show: one (single view), two (compare) or more (quad); default all",
                                string("A controller of the scenario", 64), 8));
 }
@@ -50,8 +50,8 @@ Json page_ref_rule() {
 }
 
 void page_ref_keys(ObjectSchema& o) {
-    o.key("map", string("A map file, relative to this file: its page", kMaxPath));
-    o.key("report", string("A report file, relative to this file, with \"page\"", kMaxPath));
+    o.key("map", string("A map file, relative to this file: its page", max_path_length));
+    o.key("report", string("A report file, relative to this file, with \"page\"", max_path_length));
     o.key("page", string("One of the report's pages: cover, a scenario's name, summary, map-NAME, claims, observer", 64));
 }
 

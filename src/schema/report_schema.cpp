@@ -39,11 +39,11 @@ Json video() {
 
 Json map_item() {
     Json object = ObjectSchema("An envelope map standing for a gain protocol (claims C3e, C4e)")
-                      .required("map", string("A map file, relative to this file", kMaxPath))
+                      .required("map", string("A map file, relative to this file", report_lim::max_path_length))
                       .key("protocol", name_of("The gain protocol the map's gains are", report::gain_protocols()))
                       .build();
     return {{"description", "A map file, relative to this file, or {\"map\", \"protocol\"}"},
-            {"anyOf", Json::array({string("A map file, relative to this file", kMaxPath), object})}};
+            {"anyOf", Json::array({string("A map file, relative to this file", report_lim::max_path_length), object})}};
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ Json report_schema() {
                                    report::ReportSpec{}.title));
     root.key("subtitle", one_line("Subtitle of the cover page", report_lim::max_subtitle_length));
     root.required("scenarios", array("Scenario files, relative to this file, with distinct names",
-                                     string("A scenario file", kMaxPath, 1), report_lim::max_scenarios, 1));
+                                     string("A scenario file", report_lim::max_path_length, 1), report_lim::max_scenarios, 1));
     root.key("controllers", unique_array("The closed-loop controllers to compare, each once; every closed-loop scenario "
                                          "gives their gains (default: pid, smc, tf-smc, tf-smc-pid)",
                                          controller_name_schema("A controller: the registry's or one the scenarios define"),
@@ -69,7 +69,7 @@ Json report_schema() {
     root.key("video", video());
     root.key("maps", array("Stick-slip maps, one page each, with distinct names", map_item(), report_lim::max_maps));
     root.key("lessons", array("Lesson files, relative to this file, with distinct names",
-                              string("A lesson file", kMaxPath), report_lim::max_lessons));
+                              string("A lesson file", report_lim::max_path_length), report_lim::max_lessons));
     return document("stickslip report file", "docs/report.md#report-files", root);
 }
 

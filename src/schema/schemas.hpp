@@ -3,7 +3,6 @@
 // from the loaders' limits and tables and the controller registry: one function per format.
 // What a schema cannot say (a step that must divide a second, a file that must exist, ...)
 // only the loader checks; docs/schemas.md lists it.
-#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,9 +28,6 @@ const std::vector<std::string>& schema_kinds();
 bool drawn_kind(const std::string& kind);
 /// The schema of a kind built here; nullopt for a drawn kind or an unknown one.
 std::optional<Json> local_schema(const std::string& kind);
-
-/// The longest file path a loader reads (report_spec.cpp's item.string(4096)).
-inline constexpr std::size_t kMaxPath = 4096;
 
 /// A user controller's name (user_controller_name_problem): 1 to 64 of a-z 0-9 -, not starting with -.
 inline constexpr const char* kUserControllerNamePattern = "^[a-z0-9][a-z0-9-]{0,63}$";
