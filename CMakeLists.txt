@@ -74,6 +74,7 @@ if(STICKSLIP_FUZZ)
 endif()
 
 add_subdirectory(src/sim)
+add_subdirectory(src/sim/batch)
 add_subdirectory(src/plugin)
 add_subdirectory(src/paper)
 add_subdirectory(src/io)
@@ -92,7 +93,7 @@ add_subdirectory(src/explore)
 add_subdirectory(src/cli)
 if(STICKSLIP_PYTHON)
   # The libraries the extension holds are position-independent code (a shared object).
-  foreach(lib stickslip_base stickslip_sim stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper stickslip_tune
+  foreach(lib stickslip_base stickslip_sim stickslip_batch stickslip_plugin stickslip_io stickslip_run stickslip_map stickslip_paper stickslip_tune
               stickslip_explore)
     set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
   endforeach()

@@ -118,6 +118,7 @@ if(STICKSLIP_MAN_DIR)
            ${STICKSLIP_MAN_DIR})
 endif()
 stickslip_test_dir(map stickslip_map)
+stickslip_test_dir(batch stickslip_map)  # the SIMD lanes against simulate on the shipped maps
 if(TARGET test_map)
   add_dependencies(test_map stickslip)  # the CLI tests run the built binary
   if(STICKSLIP_RENDER)

@@ -3,7 +3,7 @@
 file(GLOB map_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stickslip_map STATIC ${map_sources})
 target_include_directories(stickslip_map PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(stickslip_map PUBLIC stickslip_sim stickslip_io stickslip_run)
+target_link_libraries(stickslip_map PUBLIC stickslip_sim stickslip_batch stickslip_io stickslip_run)
 # Random123 (Debian: librandom123-dev), header only: the counter-based generator of an
 # uncertain plant's draws (map_draws.cpp).
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)

@@ -31,3 +31,8 @@ add_dependencies(bench_sampled stickslip_test_plugins)
 # Scenario loading with the string plant's step check (the cost a map pays per cell).
 add_executable(bench_load bench_load.cpp)
 target_link_libraries(bench_load PRIVATE stickslip_io benchmark::benchmark_main)
+
+# Runs batched across SIMD lanes beside the same runs through simulate (issue 31).
+add_executable(bench_map_lanes bench_map_lanes.cpp)
+target_link_libraries(bench_map_lanes PRIVATE stickslip_map benchmark::benchmark_main)
+target_compile_definitions(bench_map_lanes PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
