@@ -11,10 +11,10 @@ MetricAccumulator::MetricAccumulator(double dt_s, std::size_t samples, std::opti
       stick_band_(stick_band),
       window_first_(samples - std::min(samples, std::max<std::size_t>(window_samples, 1))),
       reference_(reference) {
-    tracking_.span = static_cast<std::size_t>(std::llround(kOscillationSpan_s / dt_s));
+    s_.tracking.span = static_cast<std::size_t>(std::llround(kOscillationSpan_s / dt_s));
     if (reference) {
-        tracking_.ref = *reference;
-        tracking_.band = kSettlingBand * std::abs(*reference);
+        s_.tracking.ref = *reference;
+        s_.tracking.band = kSettlingBand * std::abs(*reference);
     } else {
         open_loop_speeds_.reserve(samples);
     }
@@ -32,41 +32,41 @@ void MetricAccumulator::Tracking::add(std::size_t i, double w, double dt) {
 }
 
 void MetricAccumulator::add(double w, double top_torque, double omega_b_hat, bool limited) {
-    limited_ += limited;
-    const std::size_t i = count_++;
+    s_.limited += limited;
+    const std::size_t i = s_.count++;
     if (i >= window_first_) {
-        window_low_ = std::min(window_low_, w);
-        window_high_ = std::max(window_high_, w);
-        window_sum_ += w;
-        if (std::abs(w) < stick_band_) ++window_stuck_;
+        s_.window_low = std::min(s_.window_low, w);
+        s_.window_high = std::max(s_.window_high, w);
+        s_.window_sum += w;
+        if (std::abs(w) < stick_band_) ++s_.window_stuck;
     }
-    peak_ = std::max(peak_, w);
+    s_.peak = std::max(s_.peak, w);
     const bool is_stuck = std::abs(w) < stick_band_;
-    if (i == 0) was_stuck_ = is_stuck;
-    if (is_stuck && !was_stuck_) ++stick_events_;
-    was_stuck_ = is_stuck;
-    torque_sq_ += top_torque * top_torque;
-    torque_peak_ = std::max(torque_peak_, std::abs(top_torque));
+    if (i == 0) s_.was_stuck = is_stuck;
+    if (is_stuck && !s_.was_stuck) ++s_.stick_events;
+    s_.was_stuck = is_stuck;
+    s_.torque_sq += top_torque * top_torque;
+    s_.torque_peak = std::max(s_.torque_peak, std::abs(top_torque));
     const double e = omega_b_hat - w;
-    error_sq_ += e * e;
-    if (reference_) tracking_.add(i, w, dt_);
+    s_.error_sq += e * e;
+    if (reference_) s_.tracking.add(i, w, dt_);
     else open_loop_speeds_.push_back(w);
 }
 
 Metrics MetricAccumulator::finish() const {
     Metrics m;
-    const std::size_t n = count_;
+    const std::size_t n = s_.count;
     if (n == 0) return m;
     const double count = static_cast<double>(n - std::min(window_first_, n));
-    const double mean = window_sum_ / count;
-    m.p2p_rad_s = window_high_ - window_low_;
+    const double mean = s_.window_sum / count;
+    m.p2p_rad_s = s_.window_high - s_.window_low;
     // A bit that never turns has no meaningful severity: NaN (written as null), not suppressed.
     m.ssi = mean > 0.0 ? m.p2p_rad_s / (2.0 * mean) : std::numeric_limits<double>::quiet_NaN();
     m.suppressed = m.ssi < kSuppressedSsi;
-    m.stick_fraction = window_stuck_ / count;
-    m.stick_events = stick_events_;
+    m.stick_fraction = s_.window_stuck / count;
+    m.stick_events = s_.stick_events;
 
-    Tracking tracking = tracking_;
+    Tracking tracking = s_.tracking;
     if (!reference_) {  // open loop: the reference is the window's mean, known only now
         tracking.ref = mean;
         tracking.band = kSettlingBand * std::abs(mean);
@@ -74,16 +74,16 @@ Metrics MetricAccumulator::finish() const {
     }
     const double ref = tracking.ref;
     m.reference_rad_s = ref;
-    m.utr = ref > 0.0 ? (ref - window_low_) / ref : std::numeric_limits<double>::quiet_NaN();
-    m.overshoot_pct = ref > 0.0 ? std::max(0.0, (peak_ - ref) / ref * 100.0) : 0.0;
+    m.utr = ref > 0.0 ? (ref - s_.window_low) / ref : std::numeric_limits<double>::quiet_NaN();
+    m.overshoot_pct = ref > 0.0 ? std::max(0.0, (s_.peak - ref) / ref * 100.0) : 0.0;
     if (!tracking.last_outside) m.settling_time_s = 0.0;
     else if (*tracking.last_outside + 1 < n) m.settling_time_s = (*tracking.last_outside + 1) * dt_;
     if (tracking.reached) m.oscillation_p2p_rad_s = tracking.high - tracking.low;
     m.itae = tracking.itae;
-    m.torque_max_Nm = torque_peak_;
-    m.torque_rms_Nm = std::sqrt(torque_sq_ / n);
-    m.torque_limited_s = static_cast<double>(limited_) * dt_;
-    m.observer_rmse_rad_s = std::sqrt(error_sq_ / n);
+    m.torque_max_Nm = s_.torque_peak;
+    m.torque_rms_Nm = std::sqrt(s_.torque_sq / n);
+    m.torque_limited_s = static_cast<double>(s_.limited) * dt_;
+    m.observer_rmse_rad_s = std::sqrt(s_.error_sq / n);
     return m;
 }
 

@@ -52,7 +52,6 @@ public:
     void add(double omega_b, double top_torque, double omega_b_hat, bool limited = false);
     Metrics finish() const;
 
-private:
     // The reference-dependent metrics: settling, ITAE, overshoot peak, oscillation p2p.
     struct Tracking {
         double ref = 0.0, band = 0.0;
@@ -63,19 +62,31 @@ private:
         double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
         void add(std::size_t i, double w, double dt);
     };
+    /// What add() keeps. Public for runs batched across SIMD lanes (sim/batch), which keep the
+    /// same sums per lane with the same operations and hand them back with resume().
+    struct Sums {
+        std::size_t count = 0;  // samples added
+        Tracking tracking;
+        double window_low = std::numeric_limits<double>::infinity(), window_high = -window_low, window_sum = 0.0;
+        std::size_t window_stuck = 0;
+        double peak = -std::numeric_limits<double>::infinity();
+        bool was_stuck = false;
+        int stick_events = 0;
+        double torque_sq = 0.0, torque_peak = 0.0, error_sq = 0.0;
+        std::size_t limited = 0;
+    };
+    const Sums& sums() const { return s_; }
+    /// The first sample of the window W.
+    std::size_t window_first() const { return window_first_; }
+    /// Takes sums kept elsewhere for this run's samples (a run with a reference only).
+    void resume(const Sums& sums) { s_ = sums; }
 
+private:
     double dt_, stick_band_;
-    std::size_t window_first_, count_ = 0;
+    std::size_t window_first_;
     std::optional<double> reference_;
-    Tracking tracking_;
     std::vector<double> open_loop_speeds_;  // only without a reference
-    double window_low_ = std::numeric_limits<double>::infinity(), window_high_ = -window_low_, window_sum_ = 0.0;
-    std::size_t window_stuck_ = 0;
-    double peak_ = -std::numeric_limits<double>::infinity();
-    bool was_stuck_ = false;
-    int stick_events_ = 0;
-    double torque_sq_ = 0.0, torque_peak_ = 0.0, error_sq_ = 0.0;
-    std::size_t limited_ = 0;
+    Sums s_;
 };
 
 /// Signals sampled every dt_s from t = 0 (sample i at t = i dt).

@@ -30,6 +30,17 @@ enum Constant : int {
     kConstantCount
 };
 
+/// MetricAccumulator::Sums of each lane as doubles (counts and sample indices are whole
+/// numbers, exact in a double; -1 for an index that is none yet), and what they are of.
+enum Sum : int {
+    // read only: the first sample of the window, the tracking's reference, band and span
+    kWindowFirst, kTrackRef, kTrackBand, kTrackSpan,
+    kWindowLow, kWindowHigh, kWindowSum, kWindowStuck, kPeak, kWasStuck, kStickEvents,
+    kTorqueSq, kTorquePeak, kErrorSq, kLimited,
+    kLastOutside, kReached, kStartsBelow, kItae, kTrackLow, kTrackHigh,
+    kSumCount
+};
+
 /// Which parts the law adds, in PartSum's order (sim/controllers/parts.hpp).
 struct LaneLaw {
     bool feedforward = false;    ///< TorqueFeedforward
@@ -60,6 +71,8 @@ public:
     alignas(64) double state[kStateSize][kMaxLanes];
     /// The bit's mode (BitMode) per lane: stuck and armed 1 or 0, direction +1 or -1.
     alignas(64) double stuck[kMaxLanes], direction[kMaxLanes], armed[kMaxLanes];
+    /// The lanes' metric sums: the initial ones before the run, the last ones after it.
+    alignas(64) double sums[kSumCount][kMaxLanes];
     /// 1 while the lane's run goes on, 0 once it diverged (and for padding lanes).
     alignas(64) double live[kMaxLanes];
 
@@ -73,14 +86,12 @@ public:
     /// The scalar check_state of lane `lane` (its state in `state`) at t with this torque;
     /// when it throws, the lane's outcome is the divergence and it is no longer live.
     void check(std::size_t lane, double t, double top);
-    /// One sample of every live lane's metrics (arrays of one element per lane).
-    void add_metrics(const double* omega_b, const double* top, const double* omega_b_hat, const double* limited);
     /// The scalar HybridStepper's step of lane `lane` from t by h: its state and mode in the
     /// arrays, updated there.
     void scalar_step(std::size_t lane, double t, double h);
 
-    /// Each reported lane's outcome (after the kernel ran).
-    std::vector<LaneOutcome> outcomes() const;
+    /// Each reported lane's outcome (after the kernel ran, its sums in `sums`).
+    std::vector<LaneOutcome> outcomes();
 
 private:
     std::size_t runs_;

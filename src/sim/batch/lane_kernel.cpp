@@ -32,14 +32,14 @@ using M = hn::Mask<D>;
 class Lanes {
 public:
     explicit Lanes(const LaneHost& host) : host_(host) {}
-    V at(Constant c) const { return hn::Load(D(), host_.constants[c]); }
+    HWY_INLINE V at(Constant c) const { return hn::Load(D(), host_.constants[c]); }
     const LaneLaw& law() const { return host_.law; }
 
     /// The values of one instant: read from `times` when the batch is timed, else the constants.
     struct Instant {
         V ref, ref_rate, coulomb, drop, breakaway;
     };
-    Instant instant(double t, TimeValues& times) const {
+    HWY_INLINE Instant instant(double t, TimeValues& times) const {
         const D d;
         if (!host_.timed) return {at(kRef), at(kRefRate), at(kCoulomb), at(kDrop), at(kBreakaway)};
         host_.time_values(t, times);
@@ -54,10 +54,10 @@ private:
 using Vs = V[kStateSize];
 
 /// std::clamp(v, lo, hi): lo when v < lo, else hi when hi < v, else v (NaN stays NaN).
-V clamp(V v, V lo, V hi) { return hn::IfThenElse(v < lo, lo, hn::IfThenElse(hi < v, hi, v)); }
+HWY_INLINE V clamp(V v, V lo, V hi) { return hn::IfThenElse(v < lo, lo, hn::IfThenElse(hi < v, hi, v)); }
 
 /// portable_exp_nonpositive, lane by lane.
-V exp_nonpositive(V x) {
+HWY_INLINE V exp_nonpositive(V x) {
     using namespace portable_exp_detail;
     const D d;
     const hn::RebindToSigned<D> di;
@@ -78,7 +78,7 @@ V exp_nonpositive(V x) {
 }
 
 /// The law's unclamped torque (PartSum of its parts from 0.0) for the control input of x.
-V law_torque(const Lanes& l, const Vs& x, const Lanes::Instant& in) {
+HWY_INLINE V law_torque(const Lanes& l, const Vs& x, const Lanes::Instant& in) {
     const D d;
     const LaneLaw& law = l.law();
     const V w_r = x[kOmegaR], hat_b = x[kHatOmegaB];
@@ -103,11 +103,13 @@ V law_torque(const Lanes& l, const Vs& x, const Lanes::Instant& in) {
     return sum;
 }
 
-/// Dynamics::rates: chain_rates with the Karnopp friction of each lane's mode.
-void rates(const Lanes& l, const Lanes::Instant& in, const Vs& x, M stuck, V direction, Vs& dx) {
+/// Dynamics::rates: chain_rates with the Karnopp friction of each lane's mode. `torque`: the
+/// law's torque at (t, x) when known already.
+HWY_INLINE void rates(const Lanes& l, const Lanes::Instant& in, const Vs& x, M stuck, V direction, Vs& dx,
+                      const V* torque = nullptr) {
     const D d;
     const V zero = hn::Zero(d);
-    const V unclamped = law_torque(l, x, in);
+    const V unclamped = torque ? *torque : law_torque(l, x, in);
     const V limit = l.at(kLimit), low = hn::Neg(limit);
     const V top = clamp(unclamped, low, limit);
     const M clips_up = unclamped > limit;
@@ -151,13 +153,13 @@ void rates(const Lanes& l, const Lanes::Instant& in, const Vs& x, M stuck, V dir
     dx[kWorkLost] = ((c_r * w_r * w_r + c_b * w_b * w_b) + c * relative * relative) + friction * w_b;
 }
 
-/// stepper_detail::rk4 in a fixed mode from t by h.
-void rk4(const Lanes& l, TimeValues& times, double t, double h, const Vs& x, M stuck, V direction, Vs& out,
-         Lanes::Instant& end_instant) {
+/// stepper_detail::rk4 in a fixed mode from t by h; `torque` is the law's at (t, x).
+HWY_INLINE void rk4(const Lanes& l, TimeValues& times, double t, double h, const Vs& x, M stuck, V direction, Vs& out,
+                    Lanes::Instant& end_instant, V torque) {
     const D d;
     Vs k1, k2, k3, k4, y;
     const V half_h = hn::Set(d, 0.5 * h), full_h = hn::Set(d, h), sixth_h = hn::Set(d, h / 6.0), two = hn::Set(d, 2.0);
-    rates(l, l.instant(t, times), x, stuck, direction, k1);
+    rates(l, l.instant(t, times), x, stuck, direction, k1, &torque);
     for (int i = 0; i < kStateSize; ++i) y[i] = x[i] + half_h * k1[i];
     const Lanes::Instant mid = l.instant(t + 0.5 * h, times);
     rates(l, mid, y, stuck, direction, k2);
@@ -186,6 +188,54 @@ void for_each_lane(M m, F f) {
         if (bits[lane] != 0.0) f(lane);
 }
 
+/// MetricAccumulator::add on every lane: its sums (LaneHost::sums), the same operations.
+/// std::min(a, b) is (b < a) ? b : a and std::max(a, b) is (a < b) ? b : a, NaN included.
+class LaneMetrics {
+public:
+    explicit LaneMetrics(const LaneHost& host) {
+        for (int k = 0; k < kSumCount; ++k) v_[k] = hn::Load(D(), host.sums[k]);
+    }
+    void store(LaneHost& host) const {
+        for (int k = 0; k < kSumCount; ++k) hn::Store(v_[k], D(), host.sums[k]);
+    }
+    /// Sample i (= step k) of the lanes: bit speed w, applied torque, observer's bit speed.
+    HWY_INLINE void add(long i, double dt, V w, V top, V hat, M limited, V stick_band) {
+        const D d;
+        const V zero = hn::Zero(d), one = hn::Set(d, 1.0), index = hn::Set(d, static_cast<double>(i));
+        V* s = v_;
+        s[kLimited] = s[kLimited] + hn::IfThenElseZero(limited, one);
+        const M in_window = index >= s[kWindowFirst];
+        s[kWindowLow] = hn::IfThenElse(hn::And(in_window, w < s[kWindowLow]), w, s[kWindowLow]);
+        s[kWindowHigh] = hn::IfThenElse(hn::And(in_window, s[kWindowHigh] < w), w, s[kWindowHigh]);
+        s[kWindowSum] = hn::IfThenElse(in_window, s[kWindowSum] + w, s[kWindowSum]);
+        const M is_stuck = hn::Abs(w) < stick_band;
+        s[kWindowStuck] = s[kWindowStuck] + hn::IfThenElseZero(hn::And(in_window, is_stuck), one);
+        s[kPeak] = hn::IfThenElse(s[kPeak] < w, w, s[kPeak]);
+        if (i == 0) s[kWasStuck] = hn::IfThenElseZero(is_stuck, one);
+        s[kStickEvents] = s[kStickEvents] + hn::IfThenElseZero(hn::AndNot(s[kWasStuck] != zero, is_stuck), one);
+        s[kWasStuck] = hn::IfThenElseZero(is_stuck, one);
+        s[kTorqueSq] = s[kTorqueSq] + top * top;
+        const V abs_top = hn::Abs(top);
+        s[kTorquePeak] = hn::IfThenElse(s[kTorquePeak] < abs_top, abs_top, s[kTorquePeak]);
+        const V e = hat - w;
+        s[kErrorSq] = s[kErrorSq] + e * e;
+        // Tracking::add
+        const V ref = s[kTrackRef];
+        s[kLastOutside] = hn::IfThenElse(hn::Abs(w - ref) > s[kTrackBand], index, s[kLastOutside]);
+        if (i > 0) s[kItae] = s[kItae] + hn::Set(d, static_cast<double>(i) * dt) * hn::Abs(ref - w) * hn::Set(d, dt);
+        if (i == 0) s[kStartsBelow] = hn::IfThenElseZero(w < ref, one);
+        const M reached = s[kReached] >= zero;
+        const M reaches = hn::AndNot(reached, hn::Or(s[kStartsBelow] == zero, w >= ref));
+        s[kReached] = hn::IfThenElse(reaches, index, s[kReached]);
+        const M in_span = hn::And(s[kReached] >= zero, index <= s[kReached] + s[kTrackSpan]);
+        s[kTrackLow] = hn::IfThenElse(hn::And(in_span, w < s[kTrackLow]), w, s[kTrackLow]);
+        s[kTrackHigh] = hn::IfThenElse(hn::And(in_span, s[kTrackHigh] < w), w, s[kTrackHigh]);
+    }
+
+private:
+    V v_[kSumCount];
+};
+
 void RunLanes(LaneHost& host) {
     const D d;
     static_assert(hn::MaxLanes(D()) <= kMaxLanes);
@@ -200,7 +250,9 @@ void RunLanes(LaneHost& host) {
     const double dt = 1.0 / steps_per_second;
     const V runaway_speed = hn::Set(d, kRunawaySpeed), runaway_torque = hn::Set(d, kRunawayTorque);
     TimeValues times;
-    alignas(64) double omega_b[kMaxLanes], top[kMaxLanes], omega_b_hat[kMaxLanes], limited[kMaxLanes];
+    alignas(64) double top[kMaxLanes];
+    LaneMetrics metrics(host);
+    const V stick_band = l.at(kStickBand);
 
     for (long k = 0;; ++k) {
         const double t = static_cast<double>(k) / steps_per_second;  // run_loop's integer time
@@ -219,16 +271,12 @@ void RunLanes(LaneHost& host) {
             live = hn::Load(d, host.live) != zero;
             if (hn::AllFalse(d, live)) break;
         }
-        hn::Store(x[kOmegaB], d, omega_b);
-        hn::Store(top_v, d, top);
-        hn::Store(x[kHatOmegaB], d, omega_b_hat);
-        hn::Store(hn::IfThenElseZero(top_v != unclamped, one), d, limited);
-        host.add_metrics(omega_b, top, omega_b_hat, limited);
+        metrics.add(k, dt, x[kOmegaB], top_v, x[kHatOmegaB], top_v != unclamped, stick_band);
         if (k == host.steps) break;
 
         // BasicHybridStepper::step: a step in the lane's mode, kept where no switch happens in it.
         Lanes::Instant at_end;
-        rk4(l, times, t, dt, x, stuck, direction, end, at_end);
+        rk4(l, times, t, dt, x, stuck, direction, end, at_end, unclamped);  // the same torque at (t, x)
         const V resisted = (l.at(kPlantC) * (end[kOmegaR] - end[kOmegaB]) + l.at(kPlantK) * end[kTwist]) -
                            l.at(kPlantCb) * end[kOmegaB];
         const V speed = direction * end[kOmegaB];
@@ -251,6 +299,7 @@ void RunLanes(LaneHost& host) {
             direction = hn::Load(d, host.direction);
         }
     }
+    metrics.store(host);
 }
 
 std::size_t LaneCount() { return hn::Lanes(D()); }

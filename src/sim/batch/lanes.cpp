@@ -126,6 +126,17 @@ LaneHost::LaneHost(std::span<const LaneRun> runs, std::size_t width) : runs_(run
         direction[lane] = mode.direction;
         armed[lane] = mode.armed ? 1.0 : 0.0;
         live[lane] = lane < runs_ && lane < width ? 1.0 : 0.0;
+
+        const MetricAccumulator::Sums& m = l.metrics.sums();
+        const auto index = [](const std::optional<std::size_t>& i) { return i ? static_cast<double>(*i) : -1.0; };
+        const double initial[kSumCount] = {
+            static_cast<double>(l.metrics.window_first()), m.tracking.ref, m.tracking.band,
+            static_cast<double>(m.tracking.span), m.window_low, m.window_high, m.window_sum,
+            static_cast<double>(m.window_stuck), m.peak, m.was_stuck ? 1.0 : 0.0, static_cast<double>(m.stick_events),
+            m.torque_sq, m.torque_peak, m.error_sq, static_cast<double>(m.limited), index(m.tracking.last_outside),
+            index(m.tracking.reached), m.tracking.starts_below ? 1.0 : 0.0, m.tracking.itae, m.tracking.low,
+            m.tracking.high};
+        for (int k = 0; k < kSumCount; ++k) sums[k][lane] = initial[k];
     }
 }
 
@@ -168,11 +179,6 @@ void LaneHost::check(std::size_t lane, double t, double top) {
     }
 }
 
-void LaneHost::add_metrics(const double* omega_b, const double* top, const double* omega_b_hat, const double* limited) {
-    for (std::size_t lane = 0; lane < runs_; ++lane)
-        if (live[lane] != 0.0) lanes_[lane]->metrics.add(omega_b[lane], top[lane], omega_b_hat[lane], limited[lane] != 0.0);
-}
-
 void LaneHost::scalar_step(std::size_t lane, double t, double h) {
     State x = lane_state(state, lane);
     BitMode mode{stuck[lane] != 0.0, direction[lane], armed[lane] != 0.0};
@@ -183,11 +189,33 @@ void LaneHost::scalar_step(std::size_t lane, double t, double h) {
     armed[lane] = mode.armed ? 1.0 : 0.0;
 }
 
-std::vector<LaneOutcome> LaneHost::outcomes() const {
+std::vector<LaneOutcome> LaneHost::outcomes() {
     std::vector<LaneOutcome> out;
     for (std::size_t lane = 0; lane < runs_; ++lane) {
-        const LaneScalar& l = *lanes_[lane];
-        out.push_back(l.diverged ? *l.diverged : LaneOutcome{l.metrics.finish(), std::nullopt, {}});
+        LaneScalar& l = *lanes_[lane];
+        if (l.diverged) {
+            out.push_back(*l.diverged);
+            continue;
+        }
+        MetricAccumulator::Sums m = l.metrics.sums();
+        const auto at = [&](Sum k) { return sums[k][lane]; };
+        const auto index = [&](Sum k) {
+            return at(k) < 0.0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(at(k)));
+        };
+        m.count = static_cast<std::size_t>(steps) + 1;
+        m.window_low = at(kWindowLow), m.window_high = at(kWindowHigh), m.window_sum = at(kWindowSum);
+        m.window_stuck = static_cast<std::size_t>(at(kWindowStuck));
+        m.peak = at(kPeak);
+        m.was_stuck = at(kWasStuck) != 0.0;
+        m.stick_events = static_cast<int>(at(kStickEvents));
+        m.torque_sq = at(kTorqueSq), m.torque_peak = at(kTorquePeak), m.error_sq = at(kErrorSq);
+        m.limited = static_cast<std::size_t>(at(kLimited));
+        m.tracking.last_outside = index(kLastOutside);
+        m.tracking.reached = index(kReached);
+        m.tracking.starts_below = at(kStartsBelow) != 0.0;
+        m.tracking.itae = at(kItae), m.tracking.low = at(kTrackLow), m.tracking.high = at(kTrackHigh);
+        l.metrics.resume(m);
+        out.push_back(LaneOutcome{l.metrics.finish(), std::nullopt, {}});
     }
     return out;
 }
