@@ -4,6 +4,7 @@
 
 #include "base/names.hpp"
 #include "io/scenario_json.hpp"
+#include "map/map_lanes.hpp"
 #include "sim/metrics.hpp"
 #include "sim/sampled.hpp"
 
@@ -34,11 +35,12 @@ RunOutcome run_scenario(const Scenario& scenario, const ControllerSpec& controll
 EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const ControllerSpec& controller) {
     EnsembleCounts counts;
     counts.samples = spec.uncertainty->samples;
+    SampleRuns runs(spec, cell, controller, run_scenario);  // in SIMD lanes where they can be (map_lanes.hpp)
     for (int s = 0; s < counts.samples; ++s) {
         if (interrupt_flag()) throw run::Cancelled();  // a long ensemble stops within a sample
         RunOutcome r;
         try {
-            r = run_scenario(sample_scenario(spec, cell, static_cast<std::size_t>(s)), controller);
+            r = runs.outcome(static_cast<std::size_t>(s));
         } catch (const std::exception& e) {  // a sample the loader refuses (keys that clash), a draw that missed
             if (dynamic_cast<const ControllerFailure*>(&e) && static_cast<const ControllerFailure&>(e).interrupted) throw;
             r.failed_at_s = 0.0;
@@ -79,7 +81,7 @@ RunOutcome run_job(const MapSpec& spec, std::size_t job) {
 std::vector<RunOutcome> run_map(const MapSpec& spec, std::size_t first, std::size_t end, const run::Options& options) {
     run::Options o = options;
     if (!runs_concurrently(spec.controllers)) o.threads = 1;
-    return run::map_jobs<RunOutcome>(end - first, [&](std::size_t i) { return run_job(spec, first + i); }, o);
+    return run_jobs_in_lanes(spec, first, end, o);  // run_job's bytes, built-in laws in SIMD lanes
 }
 
 std::vector<std::string> failed_run_lines(const MapSpec& spec, const std::vector<RunOutcome>& runs, std::size_t first) {

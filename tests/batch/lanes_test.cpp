@@ -3,11 +3,14 @@
 // same bytes from every SIMD target the CPU runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "map/map_lanes.hpp"
+#include "map/map_run.hpp"
 #include "map/map_spec.hpp"
 #include "sim/batch/lanes.hpp"
 #include "sim/metric_columns.hpp"
@@ -157,6 +160,70 @@ TEST(Lanes, PaddingAndADivergingLane) {
     ASSERT_EQ(out.size(), 3u);
     EXPECT_TRUE(out[0].metrics && out[2].metrics);
     EXPECT_TRUE(out[1].diverged_at_s) << "the run with gains x 1e4 did not diverge";
+}
+
+// The map's hook (run_map: blocks of cells, each law's runs in lanes) gives run_job's outcome
+// for every job, on 1 and 2 threads, for a range that does not start on a block.
+TEST(Lanes, RunMapGivesTheOutcomesOfRunJob) {
+    const map::MapSpec spec = map::load_map(STICKSLIP_SOURCE_DIR "/reports/maps/low-speed-gain-scale.json");
+    const std::size_t first = 5, end = 101;
+    for (const int threads : {1, 2}) {
+        run::Options o;
+        o.threads = threads;
+        std::size_t progress = 0;
+        o.progress = [&](std::size_t done, std::size_t total) {
+            EXPECT_EQ(total, end - first);
+            progress = std::max(progress, done);
+        };
+        const std::vector<map::RunOutcome> runs = map::run_map(spec, first, end, o);
+        ASSERT_EQ(runs.size(), end - first);
+        EXPECT_EQ(progress, end - first);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const map::RunOutcome one = map::run_job(spec, first + i);
+            std::optional<RunResult> scalar;
+            if (one.metrics) {
+                scalar.emplace();
+                scalar->metrics = *one.metrics;
+            }
+            const std::string d = difference({runs[i].metrics, runs[i].diverged_at_s, runs[i].error},
+                                             scalar ? &*scalar : nullptr, one.error, one.diverged_at_s);
+            EXPECT_TRUE(d.empty()) << "job " << first + i << " on " << threads << " threads: " << d;
+        }
+    }
+}
+
+// The samples of an ensemble in lanes (SampleRuns, as run_samples asks for them) against
+// simulate of each sample's scenario: 21 samples (2 blocks of 8 and 5 on AVX-512), 3 cells, 2 laws.
+TEST(Lanes, EnsembleSamplesGiveTheBytesOfSimulate) {
+    const std::string text = R"({"scenario": "short.json", "controllers": ["pid", "tf-smc"],
+        "axes": [{"key": "drive.omega_ref", "from": 4, "to": 9, "count": 3}],
+        "uncertainty": {"samples": 21, "seed": 7, "parameters": {
+            "plant.J_b": {"dist": "uniform", "low": 337, "high": 411},
+            "plant.mu_sb": {"dist": "normal", "mean": 0.8, "sd": 0.08, "low": 0.6, "high": 1.0},
+            "plant.W_ob": {"dist": "lognormal", "median": 97533, "sigma_log": 0.1}}}})";
+    const map::MapSpec spec = map::parse_map(text, STICKSLIP_SOURCE_DIR "/tests/map/fixtures/test-uncertainty.json");
+    std::size_t in_lanes = 0, stick_slip = 0;
+    for (std::size_t cell = 0; cell < spec.cell_count(); ++cell)
+        for (const ControllerSpec& c : spec.controllers) {
+            const auto by_simulate = [](const Scenario&, const ControllerSpec&) -> map::RunOutcome {
+                ADD_FAILURE() << "a sample of a built-in law ran outside the lanes";
+                return {};
+            };
+            map::SampleRuns runs(spec, cell, c, by_simulate);
+            for (int s = 0; s < spec.uncertainty->samples; ++s) {
+                const map::RunOutcome lane = runs.outcome(static_cast<std::size_t>(s));
+                const Scenario scenario = map::sample_scenario(spec, cell, static_cast<std::size_t>(s));
+                ASSERT_TRUE(batch::batchable(scenario, c));
+                const RunResult scalar = simulate(scenario, c, {.output_rate_hz = {}, .keep_trace = false});
+                const std::string d =
+                    difference({lane.metrics, lane.diverged_at_s, lane.error}, &scalar, "", std::nullopt);
+                EXPECT_TRUE(d.empty()) << "cell " << cell << " " << controller_name(c.kind) << " sample " << s << ": " << d;
+                ++in_lanes;
+                stick_slip += lane.metrics && lane.metrics->stick_fraction > 0.0;
+            }
+        }
+    EXPECT_EQ(in_lanes, 3u * 2u * 21u);
+    std::printf("%zu samples in lanes, %zu of them sticking\n", in_lanes, stick_slip);
 }
 
 }  // namespace

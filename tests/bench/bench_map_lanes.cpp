@@ -4,7 +4,8 @@
 //
 //     bench_map_lanes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
-// The counter "run" is CPU time per run. The runs are every 19th job of the map (250 of its
+// The counter "run" is CPU time per run; map_runs_lanes/TARGET for each SIMD target the CPU
+// runs (the best first). The runs are every 19th job of the map (250 of its
 // 4756, every controller, cells across both axes), so one iteration is about a second scalar.
 #include <benchmark/benchmark.h>
 
@@ -46,20 +47,29 @@ void map_runs_scalar(benchmark::State& state) {
     const Runs& r = envelope_runs();
     for (auto _ : state)
         for (const batch::LaneRun& run : r.runs)
-            benchmark::DoNotOptimize(simulate(*run.scenario, *run.controller, {.keep_trace = false}));
+            benchmark::DoNotOptimize(simulate(*run.scenario, *run.controller, {.output_rate_hz = {}, .keep_trace = false}));
     per_run(state, r.runs.size());
     state.SetLabel("simulate, one run at a time");
 }
 
-void map_runs_lanes(benchmark::State& state) {
+/// In lanes on one SIMD target (the best, AVX3 here, first; then each other the CPU runs).
+void map_runs_lanes(benchmark::State& state, std::int64_t target) {
     const Runs& r = envelope_runs();
+    batch::use_lane_target(target);
     for (auto _ : state)
         for (const auto& b : r.batches) benchmark::DoNotOptimize(batch::simulate_lanes(b));
     per_run(state, r.runs.size());
     state.SetLabel(std::string(batch::lane_target()) + ", " + std::to_string(batch::lane_count()) + " lanes");
+    batch::use_lane_target(0);
 }
 
-}  // namespace
+const bool registered = [] {
+    benchmark::RegisterBenchmark("map_runs_scalar", map_runs_scalar)->Unit(benchmark::kMillisecond);
+    for (const std::int64_t target : batch::lane_targets())
+        benchmark::RegisterBenchmark(("map_runs_lanes/" + std::string(batch::lane_target_name(target))).c_str(),
+                                     map_runs_lanes, target)
+            ->Unit(benchmark::kMillisecond);
+    return true;
+}();
 
-BENCHMARK(map_runs_scalar)->Unit(benchmark::kMillisecond);
-BENCHMARK(map_runs_lanes)->Unit(benchmark::kMillisecond);
+}  // namespace

@@ -153,13 +153,14 @@ HWY_INLINE void rates(const Lanes& l, const Lanes::Instant& in, const Vs& x, M s
     dx[kWorkLost] = ((c_r * w_r * w_r + c_b * w_b * w_b) + c * relative * relative) + friction * w_b;
 }
 
-/// stepper_detail::rk4 in a fixed mode from t by h; `torque` is the law's at (t, x).
+/// stepper_detail::rk4 in a fixed mode from t by h; `start` is the instant t and `torque` the
+/// law's torque at (t, x), known already.
 HWY_INLINE void rk4(const Lanes& l, TimeValues& times, double t, double h, const Vs& x, M stuck, V direction, Vs& out,
-                    Lanes::Instant& end_instant, V torque) {
+                    const Lanes::Instant& start, V torque, Lanes::Instant& end_instant) {
     const D d;
     Vs k1, k2, k3, k4, y;
     const V half_h = hn::Set(d, 0.5 * h), full_h = hn::Set(d, h), sixth_h = hn::Set(d, h / 6.0), two = hn::Set(d, 2.0);
-    rates(l, l.instant(t, times), x, stuck, direction, k1, &torque);
+    rates(l, start, x, stuck, direction, k1, &torque);
     for (int i = 0; i < kStateSize; ++i) y[i] = x[i] + half_h * k1[i];
     const Lanes::Instant mid = l.instant(t + 0.5 * h, times);
     rates(l, mid, y, stuck, direction, k2);
@@ -256,7 +257,8 @@ void RunLanes(LaneHost& host) {
 
     for (long k = 0;; ++k) {
         const double t = static_cast<double>(k) / steps_per_second;  // run_loop's integer time
-        const V unclamped = law_torque(l, x, l.instant(t, times));
+        const Lanes::Instant now = l.instant(t, times);
+        const V unclamped = law_torque(l, x, now);
         const V limit = l.at(kLimit);
         const V top_v = clamp(unclamped, hn::Neg(limit), limit);
         // check_state's conditions; the scalar check of a lane that meets one gives its message.
@@ -276,7 +278,7 @@ void RunLanes(LaneHost& host) {
 
         // BasicHybridStepper::step: a step in the lane's mode, kept where no switch happens in it.
         Lanes::Instant at_end;
-        rk4(l, times, t, dt, x, stuck, direction, end, at_end, unclamped);  // the same torque at (t, x)
+        rk4(l, times, t, dt, x, stuck, direction, end, now, unclamped, at_end);
         const V resisted = (l.at(kPlantC) * (end[kOmegaR] - end[kOmegaB]) + l.at(kPlantK) * end[kTwist]) -
                            l.at(kPlantCb) * end[kOmegaB];
         const V speed = direction * end[kOmegaB];
