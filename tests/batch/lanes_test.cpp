@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ struct MapRun {
     ControllerSpec controller;
 };
 
+std::string number(std::optional<double> v) {
+    if (!v) return "null";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", *v);
+    return text;
+}
+
 /// "" when the two outcomes are the same bytes, else what differs.
 std::string difference(const LaneOutcome& lane, const RunResult* scalar, const std::string& scalar_error,
                        std::optional<double> scalar_diverged) {
@@ -42,8 +50,7 @@ std::string difference(const LaneOutcome& lane, const RunResult* scalar, const s
         const std::optional<double> x = c.get(a), y = c.get(b);
         if (x.has_value() != y.has_value() ||
             (x && std::bit_cast<std::uint64_t>(*x) != std::bit_cast<std::uint64_t>(*y)))
-            return std::string(c.name) + " " + (x ? std::to_string(*x) : "null") + " against " +
-                   (y ? std::to_string(*y) : "null");
+            return std::string(c.name) + " " + number(x) + " in lanes against " + number(y);
     }
     return {};
 }
