@@ -106,6 +106,7 @@ std::vector<std::string> compare(const std::vector<MapRun>& runs) {
 // The shipped maps on the two-mass plant with the Karnopp bit. CI runs every 23rd run of
 // each (a stride prime to the 4 controllers and the axes' 29 and 41 points, so every
 // controller and both axes' ranges are met); STICKSLIP_LANES_FULL=1 runs every run.
+// (Measured: every run of these six maps, 14 664, on AVX3 and on AVX2.)
 const char* const kMaps[] = {"paper-envelope",      "paper-envelope-design-point", "paper-envelope-drilling",
                              "nominal-gain-scale",  "low-speed-gain-scale",        "high-wob-gain-scale"};
 
@@ -114,6 +115,10 @@ class ShippedMap : public ::testing::TestWithParam<const char*> {};
 TEST_P(ShippedMap, LanesGiveTheBytesOfSimulate) {
     const map::MapSpec spec = map::load_map(std::string(STICKSLIP_SOURCE_DIR "/reports/maps/") + GetParam() + ".json");
     const bool full = std::getenv("STICKSLIP_LANES_FULL") != nullptr;
+    // STICKSLIP_LANES_TARGET=AVX2 (a name lane_target gives): that target instead of the best.
+    if (const char* name = std::getenv("STICKSLIP_LANES_TARGET"))
+        for (const std::int64_t target : batch::lane_targets())
+            if (std::string(batch::lane_target_name(target)) == name) batch::use_lane_target(target);
     const std::vector<MapRun> runs = map_runs(spec, full ? 1 : spec.run_count() > 200 ? 23 : 3);
     ASSERT_FALSE(runs.empty()) << "no batchable run in the map";
     const std::vector<std::string> failures = compare(runs);
@@ -122,6 +127,7 @@ TEST_P(ShippedMap, LanesGiveTheBytesOfSimulate) {
     EXPECT_TRUE(failures.empty()) << failures.size() << " of " << runs.size() << " runs differ (" << batch::lane_target()
                                   << ", " << batch::lane_count() << " lanes):" << listed;
     std::printf("%s: %zu runs in lanes on %s, all the bytes of simulate\n", GetParam(), runs.size(), batch::lane_target());
+    batch::use_lane_target(0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap, ::testing::ValuesIn(kMaps), [](const auto& info) {

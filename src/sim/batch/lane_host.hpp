@@ -1,8 +1,9 @@
 #pragma once
 // Between the lane kernel (lane_kernel.cpp, one copy per SIMD target) and the scalar side
 // (lanes.cpp): the lanes' constants and state as arrays of one element per lane, and the
-// per-lane scalar work the kernel asks for (the initial state, the divergence check's
-// message, the metrics, a step in which the bit switches between stick and slip).
+// per-lane scalar work: the initial state and the finished metrics (here), and what the kernel
+// asks for (the values of a schedule at an instant, the divergence check's message, a step in
+// which the bit switches between stick and slip).
 #include <cstddef>
 #include <memory>
 #include <span>

@@ -2,13 +2,14 @@
 // Runs batched across SIMD lanes (issue 31): runs that share the plant type, the control law
 // and the step count (the cells of a map, the samples of an ensemble) integrated together,
 // one run per lane, with Highway's run-time dispatch: 8 lanes with AVX-512, 4 with AVX2, 2
-// with SSE4 or without SIMD, from one binary.
+// with SSE4, 1 without SIMD, from one binary.
 //
 // Every lane's metrics are bit-identical to `simulate` of the same scenario (metrics only, no
 // trace): the kernel (lane_kernel.cpp) does the operations of Dynamics::rates, of the RK4 of
 // sim/stepper.hpp and of portable_exp in the same order, stick and slip are masks, and a step
 // in which a lane's bit switches between them is that lane's scalar HybridStepper step. The
-// metrics are each lane's own MetricAccumulator. What is not batched (plugins, Python laws,
+// kernel keeps each lane's MetricAccumulator sums with add()'s operations; the lane's own
+// accumulator finishes them. What is not batched (plugins, Python laws,
 // the string and the coupled plants, the other controllers) runs through `simulate` as before.
 #include <cstddef>
 #include <cstdint>
