@@ -33,9 +33,9 @@ RunOutcome run_scenario(const Scenario& scenario, const ControllerSpec& controll
 
 /// The samples of one cell and controller, tallied; one sample's failure fails it alone.
 EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const ControllerSpec& controller) {
+    SampleRuns runs(spec, cell, controller, run_scenario);  // in SIMD lanes where they can be (map_lanes.hpp)
     EnsembleCounts counts;
     counts.samples = spec.uncertainty->samples;
-    SampleRuns runs(spec, cell, controller, run_scenario);  // in SIMD lanes where they can be (map_lanes.hpp)
     for (int s = 0; s < counts.samples; ++s) {
         if (interrupt_flag()) throw run::Cancelled();  // a long ensemble stops within a sample
         RunOutcome r;
