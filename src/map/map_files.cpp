@@ -58,38 +58,62 @@ std::string csv_field(const std::string& text) {
 }
 
 /// The columns an uncertain plant adds to each run (docs/maps.md), in map.json and map.csv
-/// alike: the samples' counts, P(stick-slip) among those with a verdict and its 95 % Wilson
-/// interval (null without a verdict), and the first failed sample's message.
+/// alike: the samples' counts per verdict, the share among those with a verdict and its 95 %
+/// Wilson interval (null without a verdict), the first failed sample's message, and whether
+/// the cell is in the robust envelope. Bit bounce only on a map whose bit cuts rock.
 struct EnsembleColumn {
     const char* name;
     ordered_json (*value)(const EnsembleCounts&);
+    bool coupled = false;
 };
 
-ordered_json share_of_stick_slip(const EnsembleCounts& c) {
-    return c.verdicts() ? ordered_json(static_cast<double>(c.stick_slip) / c.verdicts()) : ordered_json(nullptr);
+template <int EnsembleCounts::*Count>
+ordered_json count_of(const EnsembleCounts& c) {
+    return c.*Count;
+}
+template <int EnsembleCounts::*Count>
+ordered_json share_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(static_cast<double>(c.*Count) / c.verdicts()) : ordered_json(nullptr);
+}
+template <int EnsembleCounts::*Count>
+ordered_json low_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(wilson_interval(c.*Count, c.verdicts()).low) : ordered_json(nullptr);
+}
+template <int EnsembleCounts::*Count>
+ordered_json high_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(wilson_interval(c.*Count, c.verdicts()).high) : ordered_json(nullptr);
 }
 
+constexpr auto kStickSlip = &EnsembleCounts::stick_slip, kTorsional = &EnsembleCounts::torsional,
+               kBitBounce = &EnsembleCounts::bit_bounce;
+
 const EnsembleColumn kEnsembleColumns[] = {
-    {"samples", [](const EnsembleCounts& c) { return ordered_json(c.samples); }},
-    {"stick_slip", [](const EnsembleCounts& c) { return ordered_json(c.stick_slip); }},
-    {"p_stick_slip", share_of_stick_slip},
-    {"p_low", [](const EnsembleCounts& c) {
-         return c.verdicts() ? ordered_json(wilson_interval(c.stick_slip, c.verdicts()).low) : ordered_json(nullptr);
-     }},
-    {"p_high", [](const EnsembleCounts& c) {
-         return c.verdicts() ? ordered_json(wilson_interval(c.stick_slip, c.verdicts()).high) : ordered_json(nullptr);
-     }},
-    {"samples_diverged", [](const EnsembleCounts& c) { return ordered_json(c.diverged); }},
-    {"samples_failed", [](const EnsembleCounts& c) { return ordered_json(c.failed); }},
+    {"samples", count_of<&EnsembleCounts::samples>},
+    {"stick_slip", count_of<kStickSlip>},
+    {"p_stick_slip", share_of<kStickSlip>},
+    {"p_low", low_of<kStickSlip>},
+    {"p_high", high_of<kStickSlip>},
+    {"samples_diverged", count_of<&EnsembleCounts::diverged>},
+    {"samples_failed", count_of<&EnsembleCounts::failed>},
     {"sample_error", [](const EnsembleCounts& c) {
          return c.first_failure.empty() ? ordered_json(nullptr) : ordered_json(c.first_failure);
      }},
+    {"torsional_oscillation", count_of<kTorsional>},
+    {"p_torsional_oscillation", share_of<kTorsional>},
+    {"p_torsional_oscillation_low", low_of<kTorsional>},
+    {"p_torsional_oscillation_high", high_of<kTorsional>},
+    {"bit_bounce", count_of<kBitBounce>, true},
+    {"p_bit_bounce", share_of<kBitBounce>, true},
+    {"p_bit_bounce_low", low_of<kBitBounce>, true},
+    {"p_bit_bounce_high", high_of<kBitBounce>, true},
+    {"robust", [](const EnsembleCounts& c) { return ordered_json(robust(c)); }},
 };
 
 /// A JSON value as a CSV field: "" for null, integers as such, reals exactly.
 std::string ensemble_text(const ordered_json& v) {
     if (v.is_null()) return "";
     if (v.is_string()) return csv_field(v.get<std::string>());
+    if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
     if (v.is_number_integer()) return std::to_string(v.get<long long>());
     return format_exact(v.get<double>());
 }
@@ -123,7 +147,8 @@ ordered_json outcome_to_json(const RunOutcome& r) {
     if (r.failed_at_s) j["failed_at_s"] = number_or_null(*r.failed_at_s);
     if (!r.error.empty()) j["error"] = r.error;
     if (r.ensemble)
-        for (const EnsembleColumn& c : kEnsembleColumns) j[c.name] = c.value(*r.ensemble);
+        for (const EnsembleColumn& c : kEnsembleColumns)
+            if (r.ensemble->coupled || !c.coupled) j[c.name] = c.value(*r.ensemble);
     return j;
 }
 
@@ -138,6 +163,9 @@ RunOutcome outcome_from_json(const ordered_json& j) {
         e.stick_slip = j.at("stick_slip").get<int>();
         e.diverged = j.at("samples_diverged").get<int>();
         e.failed = j.at("samples_failed").get<int>();
+        e.torsional = j.at("torsional_oscillation").get<int>();
+        e.coupled = j.contains("bit_bounce");
+        if (e.coupled) e.bit_bounce = j.at("bit_bounce").get<int>();
         if (!j.at("sample_error").is_null()) e.first_failure = j.at("sample_error").get<std::string>();
         r.ensemble = e;
     }
@@ -207,6 +235,10 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
             ej["reach_high_W_ob"] = e.reach[wob_axis].high ? ordered_json(*e.reach[wob_axis].high) : ordered_json(nullptr);
         ej["suppressed_fraction"] = e.suppressed_fraction;
         ej["failed_runs"] = e.failed_runs;
+        if (e.robust_cells) {  // P(stick-slip) <= 5 % with the interval's upper end below 10 %
+            ej["robust_cells"] = *e.robust_cells;
+            ej["robust_fraction"] = spec.cell_count() ? static_cast<double>(*e.robust_cells) / spec.cell_count() : 0.0;
+        }
         ordered_json design, reach;
         for (std::size_t a = 0; a < spec.axes.size(); ++a) {
             design[spec.axes[a].key] = spec.axes[a].values[static_cast<std::size_t>(e.design[a])];
@@ -247,7 +279,8 @@ std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
         if (coupled || !m.coupled) out += std::string(",") + m.name;
     out += ",diverged_at_s,failed_at_s,error";
     if (spec.uncertainty)
-        for (const EnsembleColumn& c : kEnsembleColumns) out += std::string(",") + c.name;
+        for (const EnsembleColumn& c : kEnsembleColumns)
+            if (coupled || !c.coupled) out += std::string(",") + c.name;
     out += "\n";
     const std::size_t n_c = spec.controllers.size();
     for (std::size_t c = 0; c < n_c; ++c)
@@ -261,7 +294,7 @@ std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
             out.append(",").append(csv_field(r.error));
             if (spec.uncertainty)
                 for (const EnsembleColumn& e : kEnsembleColumns)
-                    out.append(",").append(r.ensemble ? ensemble_text(e.value(*r.ensemble)) : "");
+                    if (coupled || !e.coupled) out.append(",").append(r.ensemble ? ensemble_text(e.value(*r.ensemble)) : "");
             out.append("\n");
         }
     return out;

@@ -1,6 +1,7 @@
 #include "map/map_run.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "base/names.hpp"
 #include "io/scenario_json.hpp"
@@ -36,6 +37,7 @@ EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const Controll
     SampleRuns runs(spec, cell, controller, run_scenario);  // in SIMD lanes where they can be (map_lanes.hpp)
     EnsembleCounts counts;
     counts.samples = spec.uncertainty->samples;
+    counts.coupled = spec.base.bit_rock.has_value();
     for (int s = 0; s < counts.samples; ++s) {
         if (interrupt_flag()) throw run::Cancelled();  // a long ensemble stops within a sample
         RunOutcome r;
@@ -46,7 +48,12 @@ EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const Controll
             r.failed_at_s = 0.0;
             r.error = e.what();
         }
-        if (r.metrics) counts.stick_slip += vibration_of(*r.metrics) == Vibration::StickSlip;
+        if (r.metrics) {
+            const Vibration v = vibration_of(*r.metrics);
+            counts.stick_slip += v == Vibration::StickSlip;
+            counts.torsional += v == Vibration::TorsionalOscillation;
+            counts.bit_bounce += counts.coupled && axial_vibration_of(*r.metrics) == AxialVibration::BitBounce;
+        }
         counts.diverged += r.diverged_at_s.has_value();
         if (r.failed()) {
             if (counts.failed++ == 0) counts.first_failure = "sample " + std::to_string(s) + ": " + r.error;
@@ -56,6 +63,14 @@ EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const Controll
 }
 
 }  // namespace
+
+double EnsembleCounts::p_stick_slip() const {
+    return verdicts() ? static_cast<double>(stick_slip) / verdicts() : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool robust(const EnsembleCounts& c) {
+    return c.verdicts() > 0 && c.p_stick_slip() <= kRobustShare && wilson_interval(c.stick_slip, c.verdicts()).high < kRobustUpper;
+}
 
 Scenario sample_scenario(const MapSpec& spec, std::size_t cell, std::size_t sample) {
     std::vector<std::pair<std::string, double>> keys;
@@ -160,6 +175,13 @@ Envelope envelope(const MapSpec& spec, const std::vector<RunOutcome>& runs, std:
         e.failed_runs += runs[cell * n_c + c].failed();
     }
     e.suppressed_fraction = spec.cell_count() ? static_cast<double>(suppressed) / spec.cell_count() : 0.0;
+    if (spec.uncertainty) {
+        e.robust_cells = 0;
+        for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
+            const RunOutcome& r = runs[cell * n_c + c];
+            *e.robust_cells += r.ensemble && robust(*r.ensemble);
+        }
+    }
     return e;
 }
 

@@ -20,12 +20,22 @@ namespace stickslip::map {
 struct EnsembleCounts {
     int samples = 0;     ///< drawn
     int stick_slip = 0;  ///< whose verdict (vibration_of, sim/metrics.hpp) is stick-slip
+    int torsional = 0;   ///< whose verdict is torsional oscillation
+    int bit_bounce = 0;  ///< a bit that cuts rock: whose axial verdict (axial_vibration_of) is bit bounce
+    bool coupled = false;  ///< the map's bit cuts rock: bit_bounce is counted
     int diverged = 0;
     int failed = 0;
     std::string first_failure;  ///< "sample I: MESSAGE" of the first failed sample, or ""
 
     int verdicts() const { return samples - diverged - failed; }
+    /// stick_slip / verdicts, NaN without a verdict.
+    double p_stick_slip() const;
 };
+
+/// The robust envelope's rule (docs/maps.md): P(stick-slip) at most 5 % and the upper end of
+/// its 95 % Wilson interval below 10 % (so at least 35 samples with a verdict).
+inline constexpr double kRobustShare = 0.05, kRobustUpper = 0.10;
+bool robust(const EnsembleCounts& c);
 
 struct RunOutcome {
     std::optional<Metrics> metrics;       ///< nullopt when the run diverged or failed
@@ -74,6 +84,7 @@ struct Envelope {
     std::vector<AxisReach> reach;   ///< per axis, along the line through the design cell
     double suppressed_fraction = 0.0;  ///< share of the grid's cells, -
     std::size_t failed_runs = 0;       ///< cells whose run failed (not suppressed, not in the reach)
+    std::optional<std::size_t> robust_cells;  ///< under an uncertain plant: cells in the robust envelope
 };
 
 /// The envelope of controller `c` (index into spec.controllers); `runs` holds every job.

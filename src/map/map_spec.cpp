@@ -223,6 +223,11 @@ std::vector<Scenario> build_cells(const MapSpec& m, const std::string& scenario_
 
 }  // namespace
 
+std::string key_label(const std::string& key) {
+    const KeyInfo* k = find_key(key);
+    return k ? k->label : key;
+}
+
 const std::vector<std::string>& axis_spacings() {
     static const std::vector<std::string> names = {"linear", "log"};
     return names;

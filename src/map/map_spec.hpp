@@ -74,6 +74,9 @@ struct MapSpec {
 /// Keys a map axis may name (besides gain_scale), for messages and suggestions.
 const std::vector<std::string>& axis_keys();
 
+/// A key's display label ("μ_{sb}" for plant.mu_sb, with _{} subscripts), or the key itself.
+std::string key_label(const std::string& key);
+
 /// An axis's "spacing" values, the default first ("linear", "log").
 const std::vector<std::string>& axis_spacings();
 

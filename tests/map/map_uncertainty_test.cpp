@@ -126,8 +126,81 @@ TEST_F(MapEnsemble, SameBytesForOneAndTwoThreadsAndForShardsMerged) {
             EXPECT_GE(r.at("p_high").get<double>(), r.at("p_stick_slip").get<double>());
         }
     const std::string csv = map_csv(spec, one);
-    EXPECT_NE(csv.find(",error,samples,stick_slip,p_stick_slip,p_low,p_high,samples_diverged,samples_failed,sample_error\n"),
+    EXPECT_NE(csv.find(",error,samples,stick_slip,p_stick_slip,p_low,p_high,samples_diverged,samples_failed,sample_error,"
+                       "torsional_oscillation,p_torsional_oscillation,p_torsional_oscillation_low,"
+                       "p_torsional_oscillation_high,robust\n"),
               std::string::npos);
+    EXPECT_EQ(csv.find("bit_bounce"), std::string::npos);  // the bit cuts no rock here
+}
+
+// ---- the verdicts counted, the robust envelope ----
+
+// Each count is the samples' own verdicts: every sample simulated again on its own.
+TEST_F(MapEnsemble, CountsAreTheSamplesOwnVerdicts) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    int torsional_seen = 0;
+    for (std::size_t job = 0; job < spec.run_count(); ++job) {
+        const std::size_t cell = job / spec.controllers.size();
+        const EnsembleCounts e = *run_job(spec, job).ensemble;
+        const ControllerSpec& controller = spec.controllers[job % spec.controllers.size()];
+        int stick_slip = 0, torsional = 0;
+        for (int s = 0; s < e.samples; ++s) {
+            const Metrics m = simulate(sample_scenario(spec, cell, s), controller, {.output_rate_hz = {}, .keep_trace = false}).metrics;
+            stick_slip += vibration_of(m) == Vibration::StickSlip;
+            torsional += vibration_of(m) == Vibration::TorsionalOscillation;
+        }
+        EXPECT_EQ(e.stick_slip, stick_slip) << job;
+        EXPECT_EQ(e.torsional, torsional) << job;
+        torsional_seen += torsional;
+        const nlohmann::ordered_json j = outcome_to_json(run_job(spec, job));
+        EXPECT_EQ(j.at("torsional_oscillation"), torsional);
+        EXPECT_DOUBLE_EQ(j.at("p_torsional_oscillation").get<double>(), torsional / 5.0);
+        EXPECT_DOUBLE_EQ(j.at("p_torsional_oscillation_high").get<double>(), wilson_interval(torsional, 5).high);
+        EXPECT_EQ(outcome_from_json(j).ensemble->torsional, torsional);  // a shard reads it back
+    }
+    std::printf("samples in torsional oscillation over the 6 runs: %d\n", torsional_seen);
+}
+
+TEST(MapRobust, AtMostFivePercentWithTheUpperEndBelowTen) {
+    const auto counts = [](int stick_slip, int samples, int failed = 0) {
+        EnsembleCounts c;
+        c.samples = samples;
+        c.stick_slip = stick_slip;
+        c.failed = failed;
+        return c;
+    };
+    EXPECT_TRUE(robust(counts(0, 35)));    // upper end 3.84 / 38.84 = 0.099
+    EXPECT_FALSE(robust(counts(0, 34)));   // 0.1015: not enough samples to tell
+    EXPECT_FALSE(robust(counts(0, 21)));   // the 21 of the example: never robust
+    EXPECT_TRUE(robust(counts(1, 100)));   // 1 %, upper end 0.0545
+    EXPECT_FALSE(robust(counts(5, 100)));  // 5 %, upper end 0.109
+    EXPECT_TRUE(robust(counts(5, 200)));   // 2.5 %, upper end 0.057
+    EXPECT_FALSE(robust(counts(0, 40, 40)));         // no verdict
+    EXPECT_FALSE(robust(counts(0, 40, 6)));          // 34 verdicts
+    EXPECT_NEAR(wilson_interval(0, 35).high, 3.8415 / (35 + 3.8415), 1e-4);
+}
+
+TEST_F(MapEnsemble, TheEnvelopeCountsTheRobustCells) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    std::vector<RunOutcome> runs(spec.run_count());
+    for (std::size_t job = 0; job < runs.size(); ++job) {  // made up: only cell 1 of pid robust
+        EnsembleCounts c;
+        c.samples = 40;
+        c.stick_slip = job == 2 ? 0 : 20;
+        runs[job].ensemble = c;
+        runs[job].diverged_at_s = 0.0;
+    }
+    const Envelope pid = envelope(spec, runs, 0), tf_smc = envelope(spec, runs, 1);
+    ASSERT_TRUE(pid.robust_cells);
+    EXPECT_EQ(*pid.robust_cells, 1u);
+    EXPECT_EQ(*tf_smc.robust_cells, 0u);
+    const nlohmann::ordered_json j = map_json(spec, runs);
+    EXPECT_EQ(j.at("envelope").at("pid").at("robust_cells"), 1);
+    EXPECT_DOUBLE_EQ(j.at("envelope").at("pid").at("robust_fraction").get<double>(), 1.0 / 3);
+    EXPECT_EQ(j.at("cells").at(1).at("results").at("pid").at("robust"), true);
+    EXPECT_EQ(j.at("cells").at(1).at("results").at("tf-smc").at("robust"), false);
 }
 
 TEST_F(MapEnsemble, TheCommandWritesTheSameBytesForAnyJobsAndShards) {
