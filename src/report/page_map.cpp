@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "io/json_reader.hpp"
 #include "io/modes_json.hpp"
@@ -46,6 +47,55 @@ Color severity_color(double ssi) {
 
 Color cell_color(const map::RunOutcome& r) {
     return r.metrics ? severity_color(r.metrics->ssi) : r.failed() ? kFailed : kDiverged;
+}
+
+// ---- under an uncertain plant: P(stick-slip) per cell (docs/maps.md) ----
+
+/// The shares the contours follow, and their colours (one table: the map and its legend).
+struct ContourLevel {
+    double share;
+    const char* label;
+    Color color;
+};
+constexpr ContourLevel kContours[] = {
+    {0.05, "P = 5 %", Color::hex(0x0369A1)},
+    {0.50, "P = 50 %", Color::hex(0x111827)},
+    {0.95, "P = 95 %", Color::hex(0xFFFFFF)},
+};
+constexpr Color kRobust = Color::hex(0x047857);
+constexpr Color kNominal = Color::hex(0xC026D3);  // magenta: unlike every contour and the envelope
+
+/// P = 0 pale green, through yellow and orange, to dark red at P = 1.
+Color probability_color(double p) {
+    static const Color stops[] = {Color::hex(0xEAF6EF), Color::hex(0xFDE68A), Color::hex(0xF59E42),
+                                  Color::hex(0xD7301F), Color::hex(0x6E0B0B)};
+    const double t = std::clamp(p, 0.0, 1.0) * 4.0;
+    const int i = std::min(3, static_cast<int>(t));
+    return mix(stops[i], stops[i + 1], t - i);
+}
+
+/// A run's P(stick-slip) among its samples; NaN without a verdict (or without samples).
+double share_of(const map::RunOutcome& r) {
+    return r.ensemble ? r.ensemble->p_stick_slip() : std::numeric_limits<double>::quiet_NaN();
+}
+
+render::Stroke contour_stroke(const ContourLevel& l, float u) { return {std::max(2.0f, 2.5f * u), l.color}; }
+render::Stroke robust_stroke(float u) { return {std::max(3.0f, 3.5f * u), kRobust}; }
+render::Stroke nominal_stroke(float u) { return {std::max(2.0f, 2.5f * u), kNominal, 6 * u, 4 * u}; }
+
+/// The contour's segments in pixels: `centre(fx, fy)` places a fractional cell position; one
+/// axis: a cross line over the strip at each crossing.
+template <class Centre>
+void draw_contour(Canvas& c, const std::vector<double>& share, int nx, int ny, double level, const render::Stroke& stroke,
+                  const Centre& centre, float strip_top, float strip_bottom) {
+    for (const ContourSegment& s : contour_segments(share, nx, ny, level)) {
+        if (ny == 1) {
+            const float x = centre(s.x0, 0.0).x;
+            c.line({x, strip_top}, {x, strip_bottom}, stroke);
+        } else {
+            c.line(centre(s.x0, s.y0), centre(s.x1, s.y1), stroke);
+        }
+    }
 }
 
 /// A failed cell's mark: a light dot, where a diverged cell has a cross.
@@ -130,9 +180,15 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
         const std::size_t cell = two ? static_cast<std::size_t>(ix) * g.ny + iy : static_cast<std::size_t>(ix);
         return runs[cell * n_c + ctrl];
     };
+    const bool ensemble = spec.uncertainty.has_value();  // then each cell is P(stick-slip) over its samples
     for (int ix = 0; ix < g.nx; ++ix)
         for (int iy = 0; iy < g.ny; ++iy) {
             const Rect r = g.cell(ix, iy);
+            if (ensemble) {
+                const double p = share_of(run_at(ix, iy));
+                c.fill_rect(r, p == p ? probability_color(p) : kDiverged);  // no sample with a verdict
+                continue;
+            }
             c.fill_rect(r, cell_color(run_at(ix, iy)));
             if (run_at(ix, iy).failed()) {
                 draw_failed_mark(c, r, u);
@@ -142,15 +198,32 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
                 c.line({r.right() - 2, r.y + 2}, {r.x + 2, r.bottom() - 2}, s);
             }
         }
-    // The suppression boundary: every edge between a suppressed and a stick-slip cell.
-    const render::Stroke edge{std::max(2.0f, std::round(2.5f * u)), kBoundary};
-    for (int ix = 0; ix < g.nx; ++ix)
-        for (int iy = 0; iy < g.ny; ++iy) {
-            const bool s = run_at(ix, iy).suppressed();
-            const Rect r = g.cell(ix, iy);
-            if (ix + 1 < g.nx && run_at(ix + 1, iy).suppressed() != s) c.line({r.right(), r.y}, {r.right(), r.bottom()}, edge);
-            if (iy + 1 < g.ny && run_at(ix, iy + 1).suppressed() != s) c.line({r.x, r.y}, {r.right(), r.y}, edge);
-        }
+    // Every edge between two cells on either side of a rule: the suppression boundary (solid;
+    // dashed, as the nominal plant's, over a probability map) and the robust envelope.
+    const auto draw_edges = [&](const auto& inside, const render::Stroke& edge) {
+        for (int ix = 0; ix < g.nx; ++ix)
+            for (int iy = 0; iy < g.ny; ++iy) {
+                const bool s = inside(run_at(ix, iy));
+                const Rect r = g.cell(ix, iy);
+                if (ix + 1 < g.nx && inside(run_at(ix + 1, iy)) != s) c.line({r.right(), r.y}, {r.right(), r.bottom()}, edge);
+                if (iy + 1 < g.ny && inside(run_at(ix, iy + 1)) != s) c.line({r.x, r.y}, {r.right(), r.y}, edge);
+            }
+    };
+    const auto suppressed = [](const map::RunOutcome& r) { return r.suppressed(); };
+    if (ensemble) {
+        draw_edges([](const map::RunOutcome& r) { return r.ensemble && map::robust(*r.ensemble); }, robust_stroke(u));
+        const auto centre = [&](double fx, double fy) {
+            return Vec2{g.area.x + static_cast<float>(fx + 0.5) * g.cw, g.area.bottom() - static_cast<float>(fy + 0.5) * g.ch};
+        };
+        std::vector<double> share;  // cell order: the first axis slowest
+        for (int ix = 0; ix < g.nx; ++ix)
+            for (int iy = 0; iy < g.ny; ++iy) share.push_back(share_of(run_at(ix, iy)));
+        for (const ContourLevel& l : kContours)
+            draw_contour(c, share, g.nx, g.ny, l.share, contour_stroke(l, u), centre, g.area.y, g.area.bottom());
+        draw_edges(suppressed, nominal_stroke(u));
+    } else {
+        draw_edges(suppressed, {std::max(2.0f, std::round(2.5f * u)), kBoundary});
+    }
     // Theory beside simulation (docs/model.md §12): every edge between a cell where steady
     // drilling is stable (no root of χ in the right half-plane) and one where it is not.
     if (!theory.empty()) {
@@ -303,7 +376,92 @@ void draw_scale(Canvas& c, const Rect& r, bool critical, bool theory, bool faile
     }
 }
 
+/// The legend of a probability map: the P scale with its contours, then the lines drawn over it.
+void draw_probability_scale(Canvas& c, const Rect& r, int samples, bool critical, bool theory) {
+    const float u = unit_of(c);
+    TextStyle ts = text_style(c, type::small, theme::text_secondary);
+    TextStyle bold = text_style(c, type::small, theme::text, render::FontFace::Bold);
+    float x = r.x;
+    x += c.text({x, r.y + 22 * u}, "P(stick-slip), % of " + std::to_string(samples) + " sampled plants:", bold) + 16 * u;
+    const float bar_w = 300 * u, bar_h = 16 * u, top = r.y + 8 * u;
+    const int steps = 100;
+    for (int i = 0; i < steps; ++i) {
+        const float x0 = std::round(x + bar_w * i / steps), x1 = std::round(x + bar_w * (i + 1) / steps);
+        c.fill_rect({x0, top, x1 - x0, bar_h}, probability_color((i + 0.5) / steps));
+    }
+    ts.halign = HAlign::Center;
+    for (const double v : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const float px = x + bar_w * static_cast<float>(v);
+        c.line({px, top + bar_h}, {px, top + bar_h + 4 * u}, {std::max(1.0f, u), theme::muted});
+        c.text({px, top + bar_h + 20 * u}, shortest_number(100 * v), ts);
+    }
+    for (const ContourLevel& l : kContours) {  // each contour's colour across the bar, at its share
+        const float px = x + bar_w * static_cast<float>(l.share);
+        c.line({px, top - 4 * u}, {px, top + bar_h + 4 * u}, contour_stroke(l, u));
+    }
+    ts.halign = HAlign::Left;
+    x += bar_w + 28 * u;
+    const auto item = [&](const render::Stroke& s, const std::string& label) {
+        c.line({x, top + bar_h / 2}, {x + 22 * u, top + bar_h / 2}, s);
+        x += 30 * u + c.text({x + 30 * u, top + 13 * u}, label, ts) + 18 * u;
+    };
+    for (const ContourLevel& l : kContours) {  // on a swatch of its own share: the white 95 % line shows
+        c.fill_rect({x, top, 22 * u, bar_h}, probability_color(l.share));
+        item(contour_stroke(l, u), l.label);
+    }
+    item(robust_stroke(u), "robust: P \xE2\x89\xA4 5 %, upper end < 10 %");
+    item(nominal_stroke(u), "nominal plant's boundary");
+    c.fill_rect({x, top, 16 * u, bar_h}, kDiverged);
+    x += 24 * u + c.text({x + 24 * u, top + 13 * u}, "no verdict", ts) + 18 * u;
+    if (critical) item(critical_stroke(u), "critical rotary speed");
+    if (theory) item(theory_stroke(u), "steady drilling stable | unstable");
+}
+
 }  // namespace
+
+std::vector<ContourSegment> contour_segments(const std::vector<double>& share, int nx, int ny, double level) {
+    std::vector<ContourSegment> out;
+    const auto at = [&](int ix, int iy) { return share[static_cast<std::size_t>(ix) * ny + iy]; };
+    const auto cut = [&](double a, double b) { return (level - a) / (b - a); };  // a, b on either side
+    const auto known = [](double v) { return v == v; };
+    if (ny == 1) {
+        for (int ix = 0; ix + 1 < nx; ++ix) {
+            const double a = at(ix, 0), b = at(ix + 1, 0);
+            if (!known(a) || !known(b) || (a > level) == (b > level)) continue;
+            const double x = ix + cut(a, b);
+            out.push_back({x, 0.0, x, 0.0});
+        }
+        return out;
+    }
+    for (int ix = 0; ix + 1 < nx; ++ix)
+        for (int iy = 0; iy + 1 < ny; ++iy) {
+            // Corners counter-clockwise from the lower left; edge k runs from corner k to k + 1.
+            const double v[4] = {at(ix, iy), at(ix + 1, iy), at(ix + 1, iy + 1), at(ix, iy + 1)};
+            constexpr double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
+            if (!known(v[0]) || !known(v[1]) || !known(v[2]) || !known(v[3])) continue;
+            std::vector<std::pair<double, double>> p;  // where the level crosses each edge, in edge order
+            for (int k = 0; k < 4; ++k) {
+                const int n = (k + 1) % 4;
+                if ((v[k] > level) == (v[n] > level)) continue;
+                const double t = cut(v[k], v[n]);
+                p.emplace_back(ix + px[k] + t * (px[n] - px[k]), iy + py[k] + t * (py[n] - py[k]));
+            }
+            const auto segment = [&](std::size_t i, std::size_t j) {
+                out.push_back({p[i].first, p[i].second, p[j].first, p[j].second});
+            };
+            if (p.size() == 2) segment(0, 1);
+            if (p.size() == 4) {  // a saddle: the corners on the side of the square's mean stay joined
+                if (((v[0] + v[1] + v[2] + v[3]) / 4 > level) == (v[0] > level)) {
+                    segment(0, 1);  // corners 1 and 3 cut off
+                    segment(2, 3);
+                } else {
+                    segment(3, 0);  // corners 0 and 2 cut off
+                    segment(1, 2);
+                }
+            }
+        }
+    return out;
+}
 
 std::vector<double> critical_speeds(const map::MapSpec& spec, const map::Axis& a) {
     if (!spec.base.model->distributed() || (a.key != "drive.omega_ref" && a.key != "drive.rpm")) return {};
@@ -337,6 +495,14 @@ std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
     std::snprintf(pct, sizeof pct, "; %.0f %% of the map suppressed", 100.0 * e.suppressed_fraction);
     s += pct;
     if (e.failed_runs > 0) s += "; " + std::to_string(e.failed_runs) + (e.failed_runs == 1 ? " run" : " runs") + " failed";
+    if (e.robust_cells) {
+        char robust[96];
+        // 0 of N samples has its upper end 3.84 / (N + 3.84): under 10 % from N = 35 on
+        if (*e.robust_cells == 0 && spec.uncertainty->samples < 35)
+            std::snprintf(robust, sizeof robust, "; no robust envelope with %d samples (35 needed)", spec.uncertainty->samples);
+        else std::snprintf(robust, sizeof robust, "; robust envelope %.0f %%", 100.0 * *e.robust_cells / spec.cell_count());
+        s += robust;
+    }
     return s;
 }
 
@@ -347,6 +513,14 @@ PageHeader map_page_header(const map::MapSpec& spec) {
     header.subtitle = "Each cell: one " + shortest_number(spec.base.duration_s) + " s run " +
                       run_start_words(spec.base) + ", at fixed gains (" + spec.base.name + "); SSI over the last " +
                       shortest_number(spec.base.metrics_window_s) + " s";
+    if (spec.uncertainty) {
+        const map::Uncertainty& un = *spec.uncertainty;
+        std::string keys;
+        for (const map::UncertainParameter& p : un.parameters) keys += (keys.empty() ? "" : ", ") + map::key_label(p.key);
+        header.subtitle = "Each cell: P(stick-slip) over " + std::to_string(un.samples) + " plants drawn per cell (" + keys +
+                          "), " + shortest_number(spec.base.duration_s) + " s runs " + run_start_words(spec.base) +
+                          "; controllers and observer designed on the nominal plant (" + spec.base.name + ")";
+    }
     header.report_title = "stickslip map " + spec.name;
     header.footer = spec.file.filename().string() + " \xC2\xB7 spec " + map::hash_text(spec.hash);
     return header;
@@ -390,7 +564,8 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
     bool critical = false, failed = false;
     for (const map::Axis& a : spec.axes) critical = critical || !critical_speeds(spec, a).empty();
     for (const map::RunOutcome& r : runs) failed = failed || r.failed();
-    draw_scale(c, scale_row, critical, !theory.empty(), failed);
+    if (spec.uncertainty) draw_probability_scale(c, scale_row, spec.uncertainty->samples, critical, !theory.empty());
+    else draw_scale(c, scale_row, critical, !theory.empty(), failed);
 }
 
 }  // namespace stickslip::report

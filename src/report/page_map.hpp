@@ -21,6 +21,18 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
 /// The page as `stickslip map` draws it: draw_map_page with map_page_header.
 void draw_map_page_of(Canvas& c, const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs);
 
+/// A piece of the line where a cell share crosses `level`, in fractional cell indices (cell
+/// (ix, iy)'s centre is (ix, iy)).
+struct ContourSegment {
+    double x0, y0, x1, y1;
+};
+
+/// The contour of `share` (one value per cell, the first axis slowest; NaN: no verdict, no
+/// line through it) at `level`, by marching squares over the cell centres: linear between
+/// neighbours, a saddle split by the square's mean. One axis (ny = 1): a point (x0) at each
+/// crossing.
+std::vector<ContourSegment> contour_segments(const std::vector<double>& share, int nx, int ny, double level);
+
 /// The critical rotary speeds within a speed axis of a string map, in the axis' unit: one
 /// turn per cycle of a natural frequency with the top drive clamped (as `modes` lists them).
 /// Empty for a two-mass plant (its one mode sits far below any drilling speed) or another key.
