@@ -47,6 +47,45 @@ def test_map_from_a_dict(source_dir):
                       base_dir=source_dir / "tests" / "map" / "fixtures")
 
 
+ENSEMBLE = {"scenario": "short.json", "controllers": ["pid", "tf-smc"],
+            "axes": [{"key": "drive.omega_ref", "from": 4, "to": 9, "count": 3}],
+            "uncertainty": {"samples": 4, "seed": 5,
+                            "parameters": {"plant.J_b": {"dist": "uniform", "low": 337, "high": 411}}}}
+ENSEMBLE_COLUMNS = ["samples", "stick_slip", "p_stick_slip", "p_low", "p_high", "torsional_oscillation",
+                    "p_torsional_oscillation", "robust"]
+
+
+def test_map_under_an_uncertain_plant_has_the_sample_columns(cli, source_dir, tmp_path):
+    fixtures = source_dir / "tests" / "map" / "fixtures"
+    (tmp_path / "e.json").write_text(json.dumps({**ENSEMBLE, "scenario": str(fixtures / "short.json")}))
+    subprocess.run([str(cli), "map", str(tmp_path / "e.json"), "--out", str(tmp_path / "m")], check=True,
+                   capture_output=True)
+    written = json.loads((tmp_path / "m" / "map.json").read_text())
+    df = stickslip.map(ENSEMBLE, base_dir=fixtures)
+    assert len(df) == 6
+    for _, row in df.iterrows():
+        cell = next(c for c in written["cells"] if c["drive.omega_ref"] == row["drive.omega_ref"])
+        expected = cell["results"][row["controller"]]
+        for name in ENSEMBLE_COLUMNS:
+            assert row[name] == expected[name], (name, row["controller"], row["drive.omega_ref"])
+    assert (df["samples"] == 4).all()
+    assert (df["p_low"] <= df["p_stick_slip"]).all() and (df["p_stick_slip"] <= df["p_high"]).all()
+
+
+def test_map_columns_without_pandas_are_numpy_arrays(source_dir, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas raises ImportError
+    out = stickslip.map(ENSEMBLE, base_dir=source_dir / "tests" / "map" / "fixtures")
+    cells = out["cells"]
+    assert cells["samples"].dtype == np.int64 and list(cells["samples"]) == [4] * 6
+    assert cells["stick_slip"].dtype == np.int64
+    assert cells["robust"].dtype == bool and not cells["robust"].any()  # 4 samples never make it robust
+    assert cells["sample_error"].dtype.kind == "U"  # text, not a number
+    assert np.array_equal(cells["p_stick_slip"], cells["stick_slip"] / cells["samples"])
+    assert (cells["p_low"] <= cells["p_stick_slip"]).all() and (cells["p_high"] >= cells["p_stick_slip"]).all()
+
+
 def test_frame_is_the_cli_frame(cli, source_dir, tmp_path, nominal):
     png = tmp_path / "f.png"
     subprocess.run([str(cli), "frame", str(source_dir / "scenarios" / "nominal.json"), "--time", "12.5", "--size",

@@ -174,13 +174,21 @@ def _csv_columns(text):
     columns = {}
     for i, name in enumerate(header):
         values = [row[i] for row in rows]
-        if name in ("controller", "error"):
+        if name in _TEXT_COLUMNS:
             columns[name] = _np.array(values)
-        elif name == "suppressed":
+        elif name in _FLAG_COLUMNS:
             columns[name] = _np.array([v == "true" for v in values])
+        elif name in _COUNT_COLUMNS and all(values):
+            columns[name] = _np.array([int(v) for v in values], dtype=_np.int64)
         else:
             columns[name] = _np.array([float(v) if v not in ("", "null") else _np.nan for v in values])
     return columns
+
+
+# map.csv's columns that are not reals: text, true/false, and an uncertain plant's sample counts.
+_TEXT_COLUMNS = ("controller", "error", "sample_error")
+_FLAG_COLUMNS = ("suppressed", "robust")
+_COUNT_COLUMNS = ("samples", "stick_slip", "torsional_oscillation", "bit_bounce", "samples_diverged", "samples_failed")
 
 
 def _jobs(jobs, threads):
@@ -204,7 +212,10 @@ def map(spec, controllers=None, *, base_dir=None, jobs=0, threads=None):  # noqa
         jobs: worker threads, 0 for every core (results do not depend on it); ``threads``
             is its former name.
 
-    Returns a pandas DataFrame with the columns of map.csv, one row per controller and cell;
+    Returns a pandas DataFrame with the columns of map.csv, one row per controller and cell
+    (under an uncertain plant, docs/maps.md, also each run's sample counts: ``samples``,
+    ``stick_slip``, ``p_stick_slip`` with its 95 % interval ``p_low``, ``p_high``, the same
+    for torsional oscillation, ``robust``, ...);
     ``df.attrs["envelope"]`` holds each controller's envelope figures, ``df.attrs["map"]``
     the rest of map.json. Without pandas: ``{"cells": {column: numpy array},
     "envelope": {...}}``.
