@@ -1,7 +1,8 @@
-// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script] [--strict]
+// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script] [--strict] [--progress]
 //               [--check-convergence]
 // stickslip map merge DIR [--strict] [--check-convergence]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +37,7 @@ struct MapArgs {
     bool slurm_script = false;
     bool strict = false;  // --strict: exit 1 when a run failed (the files are written all the same)
     bool check_convergence = false;  // the design cell of each controller again at half the step
+    bool progress = false;  // --progress: the progress line also where stderr is not a terminal
     std::string gl;  // --gl: map.png's GL back end
     int shards = 16;
     int throttle = 0;                     // 0: no limit
@@ -81,24 +83,48 @@ void check_out_dir(const std::string& out) {
         throw InputError("--out " + out + ": exists and is not a folder");
 }
 
-run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t total) {
+/// "2 min 05 s", "41 s": a time left as a person reads it.
+std::string duration_words(double s) {
+    char b[32];
+    if (s >= 3600) std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600), std::floor(std::fmod(s, 3600) / 60));
+    else if (s >= 60) std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60), std::floor(std::fmod(s, 60)));
+    else std::snprintf(b, sizeof b, "%.0f s", s);
+    return b;
+}
+
+/// The progress line on stderr: runs done (an uncertain plant's samples count as runs), runs
+/// per second and the time left. Where stderr is a terminal it redraws one line 5 times a
+/// second and clears it at the end; with --progress elsewhere (a Slurm task's log) it writes
+/// a line every 10 s and one at the end; else nothing, so no file gets it unasked.
+run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t jobs) {
     run::Options o;
     o.threads = a.threads;
     o.cancel = &interrupt_flag();
-    if (stderr_is_terminal()) {
-        const auto start = Clock::now();
-        auto last = std::make_shared<Clock::time_point>(start - std::chrono::seconds(1));
-        o.progress = [name = spec.name, start, last, total](std::size_t done, std::size_t) {
-            const auto now = Clock::now();
-            if (done != total && now - *last < std::chrono::milliseconds(200)) return;
-            *last = now;
-            const double elapsed = std::chrono::duration<double>(now - start).count();
-            std::fprintf(stderr, "\r\033[Kmap %s: %zu/%zu runs (%.0f %%), %.0f s left", name.c_str(), done, total,
-                         100.0 * done / total, done ? elapsed * (total - done) / done : 0.0);
-            if (done == total) std::fputs("\r\033[K", stderr);
-            std::fflush(stderr);
-        };
-    }
+    const bool terminal = stderr_is_terminal();
+    if (!terminal && !a.progress) return o;
+    const std::size_t per_job = 1 + (spec.uncertainty ? static_cast<std::size_t>(spec.uncertainty->samples) : 0);
+    const auto start = Clock::now();
+    auto last = std::make_shared<Clock::time_point>(start);
+    const auto every = terminal ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+    o.progress = [name = spec.name, start, last, jobs, per_job, terminal, every](std::size_t done, std::size_t) {
+        const auto now = Clock::now();
+        if (done != jobs && now - *last < every) return;
+        *last = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const std::size_t runs = done * per_job, total = jobs * per_job;
+        const double rate = elapsed > 0 ? runs / elapsed : 0.0;
+        if (terminal && done == jobs) {
+            std::fputs("\r\033[K", stderr);
+        } else if (done == jobs) {
+            std::fprintf(stderr, "map %s: %zu runs in %s (%.0f runs/s)\n", name.c_str(), total, duration_words(elapsed).c_str(),
+                         rate);
+        } else {
+            std::fprintf(stderr, "%smap %s: %zu/%zu runs (%.0f %%), %.0f runs/s, %s left%s", terminal ? "\r\033[K" : "",
+                         name.c_str(), runs, total, 100.0 * done / jobs, rate,
+                         duration_words(rate > 0 ? (total - runs) / rate : 0.0).c_str(), terminal ? "" : "\n");
+        }
+        std::fflush(stderr);
+    };
     return o;
 }
 
@@ -317,6 +343,9 @@ void add_map_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_flag("--check-convergence", a->check_convergence,
                   "Run each controller's design cell again at half the step and say whether the metrics agree "
                   "(docs/model.md §8)");
+    cmd->add_flag("--progress", a->progress,
+                  "The progress line (runs done, runs per second, time left) also where stderr is not a terminal: a line "
+                  "every 10 s and one at the end (a terminal always gets it, redrawn in place)");
     cmd->add_flag("--strict", a->strict,
                   "Exit 1 when a run failed (after writing every file; without it: 0, the failed runs named on stderr)");
     add_gl_option(*cmd, a->gl);

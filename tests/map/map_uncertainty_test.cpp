@@ -223,6 +223,23 @@ TEST_F(MapEnsemble, TheCommandWritesTheSameBytesForAnyJobsAndShards) {
     }
 }
 
+// The progress line counts runs, the samples among them: 3 cells x 2 controllers x (1 + 5).
+// Not in a file unasked: only where stderr is a terminal, or with --progress.
+TEST_F(MapEnsemble, ProgressCountsTheSamplesAsRunsOnlyWhenAsked) {
+#ifndef STICKSLIP_HAVE_RENDER
+    GTEST_SKIP() << "stickslip map needs the rendering build (STICKSLIP_RENDER)";
+#endif
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const test::Outcome asked = test::run("map " + path("ensemble.json") + " --out " + path("a") + " --shard 0/1 --progress");
+    ASSERT_EQ(asked.exit_code, 0) << asked.out;
+    EXPECT_NE(asked.out.find("map ensemble: 36 runs in "), std::string::npos) << asked.out;
+    EXPECT_NE(asked.out.find(" runs/s)\n"), std::string::npos) << asked.out;
+    EXPECT_EQ(asked.out.find('\r'), std::string::npos) << "no terminal codes in a file";
+    const test::Outcome quiet = test::run("map " + path("ensemble.json") + " --out " + path("b") + " --shard 0/1");
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
+    EXPECT_EQ(quiet.out.find("runs/s"), std::string::npos) << quiet.out;
+}
+
 TEST_F(MapEnsemble, AMergeRefusesAMissingShard) {
     test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
     const MapSpec spec = load_map(dir / "ensemble.json");
