@@ -133,6 +133,31 @@ std::string read_text(const fs::path& file) {
     }
 }
 
+/// Under an uncertain plant every (cell, sample) is in the merge exactly once: each run of a
+/// shard holds the counts of exactly the map's samples, each sample with one verdict or none.
+void check_samples(const MapSpec& spec, std::size_t job, const RunOutcome& r, const fs::path& shard) {
+    if (!spec.uncertainty && !r.ensemble) return;
+    const std::vector<double> at = spec.cell_values(job / spec.controllers.size());
+    std::string run = controller_name(spec.controllers[job % spec.controllers.size()].kind);
+    for (std::size_t a = 0; a < spec.axes.size(); ++a)
+        run += std::string(a ? ", " : " at ") + spec.axes[a].key + " = " + format_exact(at[a]);
+    const auto refuse = [&](const std::string& what) {
+        throw RuntimeFailure(shard.string() + ": run " + std::to_string(job) + " (" + run + ") " + what +
+                             "; re-run this shard");
+    };
+    if (!spec.uncertainty) refuse("has samples, but the map has no uncertain plant");
+    const int n = spec.uncertainty->samples;
+    if (!r.ensemble) refuse("has no samples, the map " + std::to_string(n));
+    const EnsembleCounts& e = *r.ensemble;
+    if (e.samples != n) refuse("holds " + std::to_string(e.samples) + " samples, the map " + std::to_string(n) + " per run");
+    const int verdicts = e.stick_slip + e.torsional;
+    if (e.stick_slip < 0 || e.torsional < 0 || e.bit_bounce < 0 || e.diverged < 0 || e.failed < 0 ||
+        verdicts > e.verdicts() || e.bit_bounce > e.verdicts())
+        refuse("counts its " + std::to_string(n) + " samples more than once (stick_slip " + std::to_string(e.stick_slip) +
+               ", torsional_oscillation " + std::to_string(e.torsional) + ", samples_diverged " +
+               std::to_string(e.diverged) + ", samples_failed " + std::to_string(e.failed) + ")");
+}
+
 }  // namespace
 
 std::string hash_text(std::uint64_t hash) {
@@ -341,6 +366,7 @@ MergedMap merge_shards(const fs::path& dir) {
     if (files.empty()) throw RuntimeFailure(folder.string() + ": no shard files");
 
     std::map<std::size_t, ordered_json> shards;
+    std::map<std::size_t, fs::path> files_of_shard;
     std::string map_file, hash;
     std::size_t count = 0;
     for (const fs::path& f : files) {
@@ -371,8 +397,10 @@ MergedMap merge_shards(const fs::path& dir) {
         if (n != count)
             throw RuntimeFailure(f.string() + ": cut into " + std::to_string(n) + " shards, the others into " +
                                  std::to_string(count) + "; remove the stale shards");
-        if (!shards.emplace(index, std::move(j)).second)
-            throw RuntimeFailure(f.string() + ": shard " + std::to_string(index) + " given twice");
+        if (const auto [at, fresh] = shards.emplace(index, std::move(j)); !fresh)
+            throw RuntimeFailure(f.string() + ": shard " + std::to_string(index) + " given twice (also in " +
+                                 files_of_shard.at(index).string() + "); remove one");
+        files_of_shard.emplace(index, f);
     }
     std::string missing;
     for (std::size_t i = 0; i < count; ++i)
@@ -399,6 +427,8 @@ MergedMap merge_shards(const fs::path& dir) {
         if (!right_runs)
             throw RuntimeFailure(shard_file(dir, expect).string() + ": holds the wrong runs for shard " +
                                  std::to_string(index) + "/" + std::to_string(count));
+        for (std::size_t job = expect.first; job < expect.end; ++job)
+            check_samples(merged.spec, job, merged.runs[job], shard_file(dir, expect));
     }
     return merged;
 }

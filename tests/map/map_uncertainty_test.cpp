@@ -15,6 +15,7 @@ namespace {
 
 using test::fixtures;
 using test::MapDir;
+namespace fs = std::filesystem;
 
 /// A map file over short.json (the nominal plant, 30 s runs) with an "uncertainty" block.
 std::string map_text(const std::string& axes, const std::string& uncertainty,
@@ -251,6 +252,49 @@ TEST_F(MapEnsemble, AMergeRefusesAMissingShard) {
     } catch (const RuntimeFailure& e) {
         EXPECT_NE(std::string(e.what()).find("missing shard indices 1 of 2"), std::string::npos) << e.what();
     }
+}
+
+// Every (cell, sample) exactly once: a shard twice, or a run holding other samples, is named.
+TEST_F(MapEnsemble, AMergeNamesADuplicatedShardAndARunWithOtherSamples) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ShardRange r = shard_range(spec.run_count(), i, 2);
+        write_shard(dir / "out", spec, r, run_map(spec, r.first, r.end, ensemble_threads(1)));
+    }
+    const fs::path one = shard_file(dir / "out", shard_range(spec.run_count(), 1, 2));
+    const std::string good = test::slurp(one);
+    const auto refusal = [&] {
+        try {
+            merge_shards(dir / "out");
+        } catch (const RuntimeFailure& e) {
+            return std::string(e.what());
+        }
+        return std::string("merged");
+    };
+    ASSERT_EQ(refusal(), "merged");
+    fs::copy_file(one, dir / "out" / "shards" / "shard-0001-of-0002.copy.json");
+    EXPECT_NE(refusal().find("shard-0001-of-0002.json: shard 1 given twice (also in " + (dir / "out" / "shards").string() +
+                             "/shard-0001-of-0002.copy.json); remove one"),
+              std::string::npos) << refusal();
+    fs::remove(dir / "out" / "shards" / "shard-0001-of-0002.copy.json");
+
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(good);
+    j["runs"][0]["samples"] = 4;  // run 3: cell 1, tf-smc
+    test::write_text(one, j.dump());
+    std::string e = refusal();
+    EXPECT_NE(e.find(one.string() + ": run 3 (tf-smc at drive.omega_ref = 6.5) holds 4 samples, the map 5 per run"),
+              std::string::npos) << e;
+    j = nlohmann::ordered_json::parse(good);
+    j["runs"][1]["stick_slip"] = 5;  // run 4: with the others, more verdicts than samples
+    j["runs"][1]["torsional_oscillation"] = 1;
+    test::write_text(one, j.dump());
+    e = refusal();
+    EXPECT_NE(e.find(": run 4 (pid at drive.omega_ref = 9) counts its 5 samples more than once"), std::string::npos) << e;
+    j = nlohmann::ordered_json::parse(good);
+    for (const char* k : {"samples", "stick_slip", "p_stick_slip"}) j["runs"][2].erase(k);
+    test::write_text(one, j.dump());
+    EXPECT_NE(refusal().find(": run 5 (tf-smc at drive.omega_ref = 9) has no samples, the map 5"), std::string::npos) << refusal();
 }
 
 TEST_F(MapEnsemble, WithoutUncertaintyTheFilesHaveNoEnsembleColumns) {
