@@ -2,7 +2,8 @@
 # A real Slurm, not a mock (issue 8 §5): starts a single-node cluster under a temporary
 # folder (its own munge key and socket, ports on localhost), runs a small map as an array
 # job from the script `stickslip map --slurm-script` prints, merges the shards and compares
-# map.json, map.csv and map.png with a single-process run, byte for byte. The daemons are
+# map.json, map.csv and map.png with a single-process run, byte for byte; then the same for a
+# small ensemble (an uncertain plant), and a shard given twice is named. The daemons are
 # stopped by their pids however the test ends.
 #
 # Usage: slurm_cluster_test.sh STICKSLIP_BINARY FIXTURE_DIR
@@ -201,4 +202,26 @@ timeout --foreground 120 sbatch --wait --quiet --array=1 job.sh || { echo "sbatc
 echo "re-ran shard 1 alone (sbatch --array=1) in $((SECONDS - start)) s"
 "$exe" map merge cluster > /dev/null
 same_as_single "after re-running shard 1"
-echo "PASS: Slurm array job, merge, and a re-run shard give the single-process bytes"
+echo "Slurm array job, merge, and a re-run shard give the single-process bytes"
+
+# An ensemble (an uncertain plant, 3 cells x 4 samples: 15 runs of 30 s) as an array job:
+# the same bytes, and a shard given twice is named.
+cp "$fixtures/small-ensemble.json" .
+"$exe" map small-ensemble.json --out ens-single --jobs 2 > /dev/null
+"$exe" map small-ensemble.json --out ens-cluster --slurm-script --shards 2 > ens.sh
+start=$SECONDS
+timeout --foreground 120 sbatch --wait --quiet ens.sh || { echo "sbatch --wait ens.sh failed (exit $?)"; exit 1; }
+"$exe" map merge ens-cluster > /dev/null
+for f in map.json map.csv map.png; do
+    cmp "ens-single/$f" "ens-cluster/$f" || { echo "ensemble $f: merged shards differ from the single-process run"; exit 1; }
+done
+grep -q '"p_stick_slip"' ens-cluster/map.json || { echo "the ensemble's map.json has no p_stick_slip"; exit 1; }
+echo "ensemble array job (2 shards) merged to the single-process bytes after $((SECONDS - start)) s"
+cp ens-cluster/shards/shard-0000-of-0002.json ens-cluster/shards/shard-0000-of-0002.copy.json
+set +e
+refusal=$("$exe" map merge ens-cluster 2>&1)
+status=$?
+set -e
+[ "$status" -eq 1 ] || { echo "merge with shard 0 twice exited $status, not 1: $refusal"; exit 1; }
+case "$refusal" in *"shard 0 given twice"*) ;; *) echo "merge did not name shard 0 twice: $refusal"; exit 1 ;; esac
+echo "PASS: Slurm array jobs of a map and of an ensemble, merge, and a re-run shard give the single-process bytes"
