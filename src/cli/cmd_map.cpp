@@ -1,4 +1,4 @@
-// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script] [--strict] [--progress]
+// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script [--dry-run]] [--strict] [--progress]
 //               [--check-convergence]
 // stickslip map merge DIR [--strict] [--check-convergence]
 #include <chrono>
@@ -37,6 +37,7 @@ struct MapArgs {
     bool slurm_script = false;
     bool strict = false;  // --strict: exit 1 when a run failed (the files are written all the same)
     bool check_convergence = false;  // the design cell of each controller again at half the step
+    bool dry_run = false;   // --slurm-script --dry-run: the shard plan, no script
     bool progress = false;  // --progress: the progress line also where stderr is not a terminal
     std::string gl;  // --gl: map.png's GL back end
     int shards = 16;
@@ -247,6 +248,15 @@ std::string shell_quote(const std::string& word) {
     return q + "'";
 }
 
+/// "48 runs", or under an uncertain plant "4756 runs and their 998760 samples (1003516 runs)".
+std::string runs_words(const map::MapSpec& spec) {
+    const std::size_t jobs = spec.run_count();
+    if (!spec.uncertainty) return std::to_string(jobs) + " runs";
+    const std::size_t samples = jobs * static_cast<std::size_t>(spec.uncertainty->samples);
+    return std::to_string(jobs) + " runs and their " + std::to_string(samples) + " samples (" + std::to_string(jobs + samples) +
+           " runs)";
+}
+
 void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
     const int shards = a.shards;
     if (shards < 1 || shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
@@ -260,7 +270,7 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
     if (ec) throw RuntimeFailure("cannot create " + out + ": " + ec.message());
     const std::string exe = fs::canonical("/proc/self/exe").string();
     std::printf("#!/bin/bash\n"
-                "# Slurm array job for the stick-slip map %s: %zu runs in %d shards.\n"
+                "# Slurm array job for the stick-slip map %s: %s in %d shards.\n"
                 "# Submit:  sbatch THIS_FILE\n"
                 "# Then:    %s map merge %s   (after every task ended; or submit it with\n"
                 "#          sbatch --dependency=afterok:JOBID --wrap '%s map merge %s')\n"
@@ -274,10 +284,31 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
                 // The shard count is written in, not read from SLURM_ARRAY_TASK_COUNT: a re-run of some
                 // tasks (--array=3,7) is a smaller array but must cut the map the same way.
                 "exec %s map %s --out %s --shard \"${SLURM_ARRAY_TASK_ID}/%d\" --jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n",
-                spec.name.c_str(), spec.run_count(), shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
+                spec.name.c_str(), runs_words(spec).c_str(), shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
                 spec.name.c_str(), shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
                 out.c_str(), shell_quote(out).c_str(), shell_quote(exe).c_str(), shell_quote(map_file).c_str(),
                 shell_quote(out).c_str(), shards);
+}
+
+/// --slurm-script --dry-run: the shard plan the script would run, nothing made or written.
+/// Under an uncertain plant a job's runs are its nominal run and its samples.
+void print_shard_plan(const MapArgs& a, const map::MapSpec& spec) {
+    if (a.shards < 1 || a.shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
+    const std::size_t jobs = spec.run_count(), n_c = spec.controllers.size();
+    const std::size_t per_job = 1 + (spec.uncertainty ? static_cast<std::size_t>(spec.uncertainty->samples) : 0);
+    std::printf("map %s: %zu jobs (%zu cells x %zu controllers), %zu runs each (the nominal run%s): %zu runs in %d shards\n",
+                spec.name.c_str(), jobs, spec.cell_count(), n_c, per_job, per_job > 1 ? " and its samples" : "",
+                jobs * per_job, a.shards);
+    std::printf("%-7s %-15s %-15s %s\n", "shard", "jobs", "cells", "runs");
+    for (int i = 0; i < a.shards; ++i) {
+        const map::ShardRange r = map::shard_range(jobs, static_cast<std::size_t>(i), static_cast<std::size_t>(a.shards));
+        char job_range[40] = "-", cell_range[40] = "-";
+        if (r.end > r.first) {
+            std::snprintf(job_range, sizeof job_range, "%zu-%zu", r.first, r.end - 1);
+            std::snprintf(cell_range, sizeof cell_range, "%zu-%zu", r.first / n_c, (r.end - 1) / n_c);
+        }
+        std::printf("%-7d %-15s %-15s %zu\n", i, job_range, cell_range, (r.end - r.first) * per_job);
+    }
 }
 
 int run_map_command(const MapArgs& a) {
@@ -294,6 +325,11 @@ int run_map_command(const MapArgs& a) {
                          "not with --shard or --slurm-script");
     if (!a.slurm_script && (a.shards_flag->count() > 0 || a.throttle_flag->count() > 0))
         throw InputError("--shards and --throttle go with --slurm-script (the array script); a single shard is --shard I/N");
+    if (a.dry_run && !a.slurm_script) throw InputError("--dry-run goes with --slurm-script (it prints the script's shard plan)");
+    if (a.slurm_script && a.dry_run) {
+        print_shard_plan(a, spec);
+        return 0;
+    }
     if (a.slurm_script) {
         print_slurm_script(a, spec);
         return 0;
@@ -348,6 +384,9 @@ void add_map_command(CLI::App& app, std::function<int()>& action) {
                   "every 10 s and one at the end (a terminal always gets it, redrawn in place)");
     cmd->add_flag("--strict", a->strict,
                   "Exit 1 when a run failed (after writing every file; without it: 0, the failed runs named on stderr)");
+    cmd->add_flag("--dry-run", a->dry_run,
+                  "With --slurm-script: print the shard plan (each shard's jobs, cells and runs) instead of the script; "
+                  "nothing is made");
     add_gl_option(*cmd, a->gl);
     a->shards_flag = cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
     a->throttle_flag = cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");

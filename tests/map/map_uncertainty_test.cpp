@@ -241,6 +241,30 @@ TEST_F(MapEnsemble, ProgressCountsTheSamplesAsRunsOnlyWhenAsked) {
     EXPECT_EQ(quiet.out.find("runs/s"), std::string::npos) << quiet.out;
 }
 
+// --slurm-script --dry-run: each shard's jobs, cells and runs (6 jobs of 1 + 5 runs), nothing made.
+TEST_F(MapEnsemble, TheShardPlanCountsTheSamples) {
+#ifndef STICKSLIP_HAVE_RENDER
+    GTEST_SKIP() << "stickslip map needs the rendering build (STICKSLIP_RENDER)";
+#endif
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const test::Outcome plan =
+        test::run("map " + path("ensemble.json") + " --out " + path("plan") + " --slurm-script --shards 4 --dry-run");
+    ASSERT_EQ(plan.exit_code, 0) << plan.out;
+    EXPECT_NE(plan.out.find("map ensemble: 6 jobs (3 cells x 2 controllers), 6 runs each (the nominal run and its samples): "
+                            "36 runs in 4 shards\n"),
+              std::string::npos) << plan.out;
+    for (const char* line : {"\n0       0-0             0-0             6\n", "\n1       1-2             0-1             12\n",
+                             "\n2       3-3             1-1             6\n", "\n3       4-5             2-2             12"})
+        EXPECT_NE(plan.out.find(line), std::string::npos) << line << " in\n" << plan.out;
+    EXPECT_FALSE(fs::exists(dir / "plan"));
+    const test::Outcome script = test::run("map " + path("ensemble.json") + " --out " + path("plan") + " --slurm-script --shards 4");
+    EXPECT_NE(script.out.find("# Slurm array job for the stick-slip map ensemble: 6 runs and their 30 samples (36 runs) in 4 shards."),
+              std::string::npos) << script.out;
+    const test::Outcome alone = test::run("map " + path("ensemble.json") + " --out " + path("x") + " --dry-run");
+    EXPECT_EQ(alone.exit_code, 2) << alone.out;
+    EXPECT_NE(alone.out.find("--dry-run goes with --slurm-script"), std::string::npos) << alone.out;
+}
+
 TEST_F(MapEnsemble, AMergeRefusesAMissingShard) {
     test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
     const MapSpec spec = load_map(dir / "ensemble.json");
