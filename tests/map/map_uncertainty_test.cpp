@@ -163,6 +163,28 @@ TEST_F(MapEnsemble, CountsAreTheSamplesOwnVerdicts) {
     std::printf("samples in torsional oscillation over the 6 runs: %d\n", torsional_seen);
 }
 
+// A bit that cuts rock: the samples' bit bounce counted too, by the axial verdict.
+TEST_F(MapEnsemble, ACoupledMapCountsBitBounce) {
+    test::write_text(dir / "coupled.json", R"({"scenario": ")" STICKSLIP_SOURCE_DIR R"(/scenarios/coupled-bounce.json",
+        "controllers": ["fixed-speed"], "axes": [{"key": "drive.rpm", "from": 40, "to": 120, "count": 3}],
+        "uncertainty": {"samples": 3, "seed": 1, "parameters": {"plant.J_b": {"dist": "uniform", "low": 300, "high": 420}}}})");
+    const MapSpec spec = load_map(dir / "coupled.json");
+    const std::vector<RunOutcome> runs = run_map(spec, 0, spec.run_count(), ensemble_threads(2));
+    int bounced = 0;
+    for (std::size_t cell = 0; cell < 3; ++cell) {
+        int expected = 0;
+        for (int s = 0; s < 3; ++s)
+            expected += axial_vibration_of(simulate(sample_scenario(spec, cell, s), spec.controllers[0],
+                                                    {.output_rate_hz = {}, .keep_trace = false}).metrics) ==
+                        AxialVibration::BitBounce;
+        EXPECT_EQ(runs[cell].ensemble->bit_bounce, expected) << cell;
+        EXPECT_EQ(outcome_to_json(runs[cell]).at("bit_bounce"), expected) << cell;
+        bounced += expected;
+    }
+    EXPECT_GT(bounced, 0) << "the test needs a cell that bounces";
+    EXPECT_NE(map_csv(spec, runs).find(",bit_bounce,p_bit_bounce,p_bit_bounce_low,p_bit_bounce_high,robust\n"), std::string::npos);
+}
+
 TEST(MapRobust, AtMostFivePercentWithTheUpperEndBelowTen) {
     const auto counts = [](int stick_slip, int samples, int failed = 0) {
         EnsembleCounts c;
