@@ -271,6 +271,13 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
         }
         ej["design_cell"] = design;
         ej["reach"] = reach;
+        if (e.robust_cells) {  // the reach figures read on the robust envelope instead (docs/maps.md)
+            if (omega_axis >= 0) ej["robust_reach_low_omega_ref"] = reach_json(e.robust_reach[omega_axis])["low"];
+            if (wob_axis >= 0) ej["robust_reach_high_W_ob"] = reach_json(e.robust_reach[wob_axis])["high"];
+            ordered_json robust_reach;
+            for (std::size_t a = 0; a < spec.axes.size(); ++a) robust_reach[spec.axes[a].key] = reach_json(e.robust_reach[a]);
+            ej["robust_reach"] = robust_reach;
+        }
         env[controller_name(spec.controllers[c].kind)] = ej;
     }
     j["envelope"] = env;

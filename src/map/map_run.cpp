@@ -145,10 +145,10 @@ int find_axis(const MapSpec& spec, const std::string& key) {
 
 Envelope envelope(const MapSpec& spec, const std::vector<RunOutcome>& runs, std::size_t c) {
     const std::size_t n_c = spec.controllers.size();
-    const auto suppressed_at = [&](const std::vector<int>& idx) {
+    const auto run_at = [&](const std::vector<int>& idx) -> const RunOutcome& {
         std::size_t cell = static_cast<std::size_t>(idx[0]);
         if (spec.axes.size() == 2) cell = cell * spec.axes[1].values.size() + static_cast<std::size_t>(idx[1]);
-        return runs[cell * n_c + c].suppressed();
+        return runs[cell * n_c + c];
     };
     Envelope e;
     for (const Axis& a : spec.axes) {
@@ -157,18 +157,25 @@ Envelope envelope(const MapSpec& spec, const std::vector<RunOutcome>& runs, std:
             if (std::abs(a.values[i] - a.base) < std::abs(a.values[best] - a.base)) best = i;
         e.design.push_back(best);
     }
-    for (std::size_t a = 0; a < spec.axes.size(); ++a) {
-        AxisReach r;
-        std::vector<int> idx = e.design;
-        if (suppressed_at(idx)) {
-            int lo = e.design[a], hi = e.design[a];
-            for (idx[a] = lo - 1; idx[a] >= 0 && suppressed_at(idx); --idx[a]) lo = idx[a];
-            for (idx[a] = hi + 1; idx[a] < spec.axes[a].count && suppressed_at(idx); ++idx[a]) hi = idx[a];
-            r.low = spec.axes[a].values[static_cast<std::size_t>(lo)];
-            r.high = spec.axes[a].values[static_cast<std::size_t>(hi)];
+    // Along each axis through the design cell, how far a rule holds: suppression, or the robust envelope.
+    const auto reach_of = [&](const auto& inside) {
+        std::vector<AxisReach> reach;
+        for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+            AxisReach r;
+            std::vector<int> idx = e.design;
+            if (inside(run_at(idx))) {
+                int lo = e.design[a], hi = e.design[a];
+                for (idx[a] = lo - 1; idx[a] >= 0 && inside(run_at(idx)); --idx[a]) lo = idx[a];
+                for (idx[a] = hi + 1; idx[a] < spec.axes[a].count && inside(run_at(idx)); ++idx[a]) hi = idx[a];
+                r.low = spec.axes[a].values[static_cast<std::size_t>(lo)];
+                r.high = spec.axes[a].values[static_cast<std::size_t>(hi)];
+            }
+            reach.push_back(r);
         }
-        e.reach.push_back(r);
-    }
+        return reach;
+    };
+    e.reach = reach_of([](const RunOutcome& r) { return r.suppressed(); });
+    if (spec.uncertainty) e.robust_reach = reach_of([](const RunOutcome& r) { return r.ensemble && robust(*r.ensemble); });
     std::size_t suppressed = 0;
     for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
         suppressed += runs[cell * n_c + c].suppressed();

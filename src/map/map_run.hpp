@@ -85,6 +85,7 @@ struct Envelope {
     double suppressed_fraction = 0.0;  ///< share of the grid's cells, -
     std::size_t failed_runs = 0;       ///< cells whose run failed (not suppressed, not in the reach)
     std::optional<std::size_t> robust_cells;  ///< under an uncertain plant: cells in the robust envelope
+    std::vector<AxisReach> robust_reach;      ///< under an uncertain plant: `reach` of the robust envelope
 };
 
 /// The envelope of controller `c` (index into spec.controllers); `runs` holds every job.

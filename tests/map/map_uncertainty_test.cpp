@@ -223,6 +223,13 @@ TEST_F(MapEnsemble, TheEnvelopeCountsTheRobustCells) {
     EXPECT_EQ(j.at("envelope").at("pid").at("robust_cells"), 1);
     EXPECT_DOUBLE_EQ(j.at("envelope").at("pid").at("robust_fraction").get<double>(), 1.0 / 3);
     EXPECT_EQ(j.at("cells").at(1).at("results").at("pid").at("robust"), true);
+    // The design cell (omega_ref 9.32: cell 2) is not robust: no robust reach; then cells 1 and 2 are.
+    EXPECT_TRUE(j.at("envelope").at("pid").at("robust_reach_low_omega_ref").is_null());
+    runs[4].ensemble->stick_slip = 0;
+    const nlohmann::ordered_json k = map_json(spec, runs);
+    EXPECT_EQ(k.at("envelope").at("pid").at("robust_reach_low_omega_ref"), 6.5);
+    EXPECT_EQ(k.at("envelope").at("pid").at("robust_reach").at("drive.omega_ref").at("high"), 9.0);
+    EXPECT_TRUE(k.at("envelope").at("tf-smc").at("robust_reach_low_omega_ref").is_null());
     EXPECT_EQ(j.at("cells").at(1).at("results").at("tf-smc").at("robust"), false);
 }
 
