@@ -287,6 +287,9 @@ std::string map_caption(const MapEntry& m) {
                        " controllers, one " + render::format_number(s.base.duration_s, 0) + " s run " +
                        run_start_words(s.base) + " each, at the gains of " + s.base.name;
     if (!m.protocol.empty()) what += " (" + m.protocol + " protocol)";
+    if (s.uncertainty)  // the probability page (docs/maps.md): say whose design meets the sampled plants
+        what += "; P(stick-slip) over " + std::to_string(s.uncertainty->samples) +
+                " sampled plants, designed on the nominal one";
     return what;
 }
 }  // namespace
