@@ -499,7 +499,7 @@ std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
         char robust[96];
         // 0 of N samples has its upper end 3.84 / (N + 3.84): under 10 % from N = 35 on
         if (*e.robust_cells == 0 && spec.uncertainty->samples < 35)
-            std::snprintf(robust, sizeof robust, "; no robust envelope with %d samples (35 needed)", spec.uncertainty->samples);
+            std::snprintf(robust, sizeof robust, "; no robust envelope: %d samples, 35 needed", spec.uncertainty->samples);
         else std::snprintf(robust, sizeof robust, "; robust envelope %.0f %%", 100.0 * *e.robust_cells / spec.cell_count());
         s += robust;
     }
@@ -544,7 +544,8 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
     const int rows = static_cast<int>((n + cols - 1) / cols);
     const float gap = 20 * u;
     const float pw = (panels.w - gap * (cols - 1)) / cols, ph = (panels.h - gap * (rows - 1)) / rows;
-    const bool narrow = cols > 2 || (!two && cols > 1);  // the envelope figures go under the title, wrapped
+    // The envelope figures go under the title, wrapped (an uncertain plant's are longer).
+    const bool narrow = cols > 2 || (!two && cols > 1) || (spec.uncertainty && cols > 1);
     const std::vector<int> theory = map::steady_drilling_roots(spec);
     for (std::size_t i = 0; i < n; ++i) {
         const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
