@@ -1,7 +1,8 @@
-// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script] [--strict]
+// stickslip map MAP.json --out DIR [--jobs N] [--shard I/N | --shard slurm] [--slurm-script [--dry-run]] [--strict] [--progress]
 //               [--check-convergence]
 // stickslip map merge DIR [--strict] [--check-convergence]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +37,8 @@ struct MapArgs {
     bool slurm_script = false;
     bool strict = false;  // --strict: exit 1 when a run failed (the files are written all the same)
     bool check_convergence = false;  // the design cell of each controller again at half the step
+    bool dry_run = false;   // --slurm-script --dry-run: the shard plan, no script
+    bool progress = false;  // --progress: the progress line also where stderr is not a terminal
     std::string gl;  // --gl: map.png's GL back end
     int shards = 16;
     int throttle = 0;                     // 0: no limit
@@ -81,24 +84,48 @@ void check_out_dir(const std::string& out) {
         throw InputError("--out " + out + ": exists and is not a folder");
 }
 
-run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t total) {
+/// "2 min 05 s", "41 s": a time left as a person reads it.
+std::string duration_words(double s) {
+    char b[32];
+    if (s >= 3600) std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600), std::floor(std::fmod(s, 3600) / 60));
+    else if (s >= 60) std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60), std::floor(std::fmod(s, 60)));
+    else std::snprintf(b, sizeof b, "%.0f s", s);
+    return b;
+}
+
+/// The progress line on stderr: runs done (an uncertain plant's samples count as runs), runs
+/// per second and the time left. Where stderr is a terminal it redraws one line 5 times a
+/// second and clears it at the end; with --progress elsewhere (a Slurm task's log) it writes
+/// a line every 10 s and one at the end; else nothing, so no file gets it unasked.
+run::Options run_options(const MapArgs& a, const map::MapSpec& spec, std::size_t jobs) {
     run::Options o;
     o.threads = a.threads;
     o.cancel = &interrupt_flag();
-    if (stderr_is_terminal()) {
-        const auto start = Clock::now();
-        auto last = std::make_shared<Clock::time_point>(start - std::chrono::seconds(1));
-        o.progress = [name = spec.name, start, last, total](std::size_t done, std::size_t) {
-            const auto now = Clock::now();
-            if (done != total && now - *last < std::chrono::milliseconds(200)) return;
-            *last = now;
-            const double elapsed = std::chrono::duration<double>(now - start).count();
-            std::fprintf(stderr, "\r\033[Kmap %s: %zu/%zu runs (%.0f %%), %.0f s left", name.c_str(), done, total,
-                         100.0 * done / total, done ? elapsed * (total - done) / done : 0.0);
-            if (done == total) std::fputs("\r\033[K", stderr);
-            std::fflush(stderr);
-        };
-    }
+    const bool terminal = stderr_is_terminal();
+    if (!terminal && !a.progress) return o;
+    const std::size_t per_job = 1 + (spec.uncertainty ? static_cast<std::size_t>(spec.uncertainty->samples) : 0);
+    const auto start = Clock::now();
+    auto last = std::make_shared<Clock::time_point>(start);
+    const auto every = terminal ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+    o.progress = [name = spec.name, start, last, jobs, per_job, terminal, every](std::size_t done, std::size_t) {
+        const auto now = Clock::now();
+        if (done != jobs && now - *last < every) return;
+        *last = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const std::size_t runs = done * per_job, total = jobs * per_job;
+        const double rate = elapsed > 0 ? runs / elapsed : 0.0;
+        if (terminal && done == jobs) {
+            std::fputs("\r\033[K", stderr);
+        } else if (done == jobs) {
+            std::fprintf(stderr, "map %s: %zu runs in %s (%.0f runs/s)\n", name.c_str(), total, duration_words(elapsed).c_str(),
+                         rate);
+        } else {
+            std::fprintf(stderr, "%smap %s: %zu/%zu runs (%.0f %%), %.0f runs/s, %s left%s", terminal ? "\r\033[K" : "",
+                         name.c_str(), runs, total, 100.0 * done / jobs, rate,
+                         duration_words(rate > 0 ? (total - runs) / rate : 0.0).c_str(), terminal ? "" : "\n");
+        }
+        std::fflush(stderr);
+    };
     return o;
 }
 
@@ -221,6 +248,15 @@ std::string shell_quote(const std::string& word) {
     return q + "'";
 }
 
+/// "48 runs", or under an uncertain plant "4756 runs and their 998760 samples (1003516 runs)".
+std::string runs_words(const map::MapSpec& spec) {
+    const std::size_t jobs = spec.run_count();
+    if (!spec.uncertainty) return std::to_string(jobs) + " runs";
+    const std::size_t samples = jobs * static_cast<std::size_t>(spec.uncertainty->samples);
+    return std::to_string(jobs) + " runs and their " + std::to_string(samples) + " samples (" + std::to_string(jobs + samples) +
+           " runs)";
+}
+
 void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
     const int shards = a.shards;
     if (shards < 1 || shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
@@ -234,7 +270,7 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
     if (ec) throw RuntimeFailure("cannot create " + out + ": " + ec.message());
     const std::string exe = fs::canonical("/proc/self/exe").string();
     std::printf("#!/bin/bash\n"
-                "# Slurm array job for the stick-slip map %s: %zu runs in %d shards.\n"
+                "# Slurm array job for the stick-slip map %s: %s in %d shards.\n"
                 "# Submit:  sbatch THIS_FILE\n"
                 "# Then:    %s map merge %s   (after every task ended; or submit it with\n"
                 "#          sbatch --dependency=afterok:JOBID --wrap '%s map merge %s')\n"
@@ -248,10 +284,31 @@ void print_slurm_script(const MapArgs& a, const map::MapSpec& spec) {
                 // The shard count is written in, not read from SLURM_ARRAY_TASK_COUNT: a re-run of some
                 // tasks (--array=3,7) is a smaller array but must cut the map the same way.
                 "exec %s map %s --out %s --shard \"${SLURM_ARRAY_TASK_ID}/%d\" --jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n",
-                spec.name.c_str(), spec.run_count(), shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
+                spec.name.c_str(), runs_words(spec).c_str(), shards, exe.c_str(), out.c_str(), exe.c_str(), out.c_str(),
                 spec.name.c_str(), shards - 1, a.throttle > 0 ? ("%" + std::to_string(a.throttle)).c_str() : "",
                 out.c_str(), shell_quote(out).c_str(), shell_quote(exe).c_str(), shell_quote(map_file).c_str(),
                 shell_quote(out).c_str(), shards);
+}
+
+/// --slurm-script --dry-run: the shard plan the script would run, nothing made or written.
+/// Under an uncertain plant a job's runs are its nominal run and its samples.
+void print_shard_plan(const MapArgs& a, const map::MapSpec& spec) {
+    if (a.shards < 1 || a.shards > kMaxShards) throw InputError("--shards: expected 1 to " + std::to_string(kMaxShards));
+    const std::size_t jobs = spec.run_count(), n_c = spec.controllers.size();
+    const std::size_t per_job = 1 + (spec.uncertainty ? static_cast<std::size_t>(spec.uncertainty->samples) : 0);
+    std::printf("map %s: %zu jobs (%zu cells x %zu controllers), %zu runs each (the nominal run%s): %zu runs in %d shards\n",
+                spec.name.c_str(), jobs, spec.cell_count(), n_c, per_job, per_job > 1 ? " and its samples" : "",
+                jobs * per_job, a.shards);
+    std::printf("%-7s %-15s %-15s %s\n", "shard", "jobs", "cells", "runs");
+    for (int i = 0; i < a.shards; ++i) {
+        const map::ShardRange r = map::shard_range(jobs, static_cast<std::size_t>(i), static_cast<std::size_t>(a.shards));
+        char job_range[40] = "-", cell_range[40] = "-";
+        if (r.end > r.first) {
+            std::snprintf(job_range, sizeof job_range, "%zu-%zu", r.first, r.end - 1);
+            std::snprintf(cell_range, sizeof cell_range, "%zu-%zu", r.first / n_c, (r.end - 1) / n_c);
+        }
+        std::printf("%-7d %-15s %-15s %zu\n", i, job_range, cell_range, (r.end - r.first) * per_job);
+    }
 }
 
 int run_map_command(const MapArgs& a) {
@@ -268,6 +325,11 @@ int run_map_command(const MapArgs& a) {
                          "not with --shard or --slurm-script");
     if (!a.slurm_script && (a.shards_flag->count() > 0 || a.throttle_flag->count() > 0))
         throw InputError("--shards and --throttle go with --slurm-script (the array script); a single shard is --shard I/N");
+    if (a.dry_run && !a.slurm_script) throw InputError("--dry-run goes with --slurm-script (it prints the script's shard plan)");
+    if (a.slurm_script && a.dry_run) {
+        print_shard_plan(a, spec);
+        return 0;
+    }
     if (a.slurm_script) {
         print_slurm_script(a, spec);
         return 0;
@@ -317,8 +379,14 @@ void add_map_command(CLI::App& app, std::function<int()>& action) {
     cmd->add_flag("--check-convergence", a->check_convergence,
                   "Run each controller's design cell again at half the step and say whether the metrics agree "
                   "(docs/model.md §8)");
+    cmd->add_flag("--progress", a->progress,
+                  "The progress line (runs done, runs per second, time left) also where stderr is not a terminal: a line "
+                  "every 10 s and one at the end (a terminal always gets it, redrawn in place)");
     cmd->add_flag("--strict", a->strict,
                   "Exit 1 when a run failed (after writing every file; without it: 0, the failed runs named on stderr)");
+    cmd->add_flag("--dry-run", a->dry_run,
+                  "With --slurm-script: print the shard plan (each shard's jobs, cells and runs) instead of the script; "
+                  "nothing is made");
     add_gl_option(*cmd, a->gl);
     a->shards_flag = cmd->add_option("--shards", a->shards, "With --slurm-script: the array size (default 16)");
     a->throttle_flag = cmd->add_option("--throttle", a->throttle, "With --slurm-script: at most this many tasks at once (sbatch %)");

@@ -58,38 +58,62 @@ std::string csv_field(const std::string& text) {
 }
 
 /// The columns an uncertain plant adds to each run (docs/maps.md), in map.json and map.csv
-/// alike: the samples' counts, P(stick-slip) among those with a verdict and its 95 % Wilson
-/// interval (null without a verdict), and the first failed sample's message.
+/// alike: the samples' counts per verdict, the share among those with a verdict and its 95 %
+/// Wilson interval (null without a verdict), the first failed sample's message, and whether
+/// the cell is in the robust envelope. Bit bounce only on a map whose bit cuts rock.
 struct EnsembleColumn {
     const char* name;
     ordered_json (*value)(const EnsembleCounts&);
+    bool coupled = false;
 };
 
-ordered_json share_of_stick_slip(const EnsembleCounts& c) {
-    return c.verdicts() ? ordered_json(static_cast<double>(c.stick_slip) / c.verdicts()) : ordered_json(nullptr);
+template <int EnsembleCounts::*Count>
+ordered_json count_of(const EnsembleCounts& c) {
+    return c.*Count;
+}
+template <int EnsembleCounts::*Count>
+ordered_json share_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(static_cast<double>(c.*Count) / c.verdicts()) : ordered_json(nullptr);
+}
+template <int EnsembleCounts::*Count>
+ordered_json low_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(wilson_interval(c.*Count, c.verdicts()).low) : ordered_json(nullptr);
+}
+template <int EnsembleCounts::*Count>
+ordered_json high_of(const EnsembleCounts& c) {
+    return c.verdicts() ? ordered_json(wilson_interval(c.*Count, c.verdicts()).high) : ordered_json(nullptr);
 }
 
+constexpr auto kStickSlip = &EnsembleCounts::stick_slip, kTorsional = &EnsembleCounts::torsional,
+               kBitBounce = &EnsembleCounts::bit_bounce;
+
 const EnsembleColumn kEnsembleColumns[] = {
-    {"samples", [](const EnsembleCounts& c) { return ordered_json(c.samples); }},
-    {"stick_slip", [](const EnsembleCounts& c) { return ordered_json(c.stick_slip); }},
-    {"p_stick_slip", share_of_stick_slip},
-    {"p_low", [](const EnsembleCounts& c) {
-         return c.verdicts() ? ordered_json(wilson_interval(c.stick_slip, c.verdicts()).low) : ordered_json(nullptr);
-     }},
-    {"p_high", [](const EnsembleCounts& c) {
-         return c.verdicts() ? ordered_json(wilson_interval(c.stick_slip, c.verdicts()).high) : ordered_json(nullptr);
-     }},
-    {"samples_diverged", [](const EnsembleCounts& c) { return ordered_json(c.diverged); }},
-    {"samples_failed", [](const EnsembleCounts& c) { return ordered_json(c.failed); }},
+    {"samples", count_of<&EnsembleCounts::samples>},
+    {"stick_slip", count_of<kStickSlip>},
+    {"p_stick_slip", share_of<kStickSlip>},
+    {"p_low", low_of<kStickSlip>},
+    {"p_high", high_of<kStickSlip>},
+    {"samples_diverged", count_of<&EnsembleCounts::diverged>},
+    {"samples_failed", count_of<&EnsembleCounts::failed>},
     {"sample_error", [](const EnsembleCounts& c) {
          return c.first_failure.empty() ? ordered_json(nullptr) : ordered_json(c.first_failure);
      }},
+    {"torsional_oscillation", count_of<kTorsional>},
+    {"p_torsional_oscillation", share_of<kTorsional>},
+    {"p_torsional_oscillation_low", low_of<kTorsional>},
+    {"p_torsional_oscillation_high", high_of<kTorsional>},
+    {"bit_bounce", count_of<kBitBounce>, true},
+    {"p_bit_bounce", share_of<kBitBounce>, true},
+    {"p_bit_bounce_low", low_of<kBitBounce>, true},
+    {"p_bit_bounce_high", high_of<kBitBounce>, true},
+    {"robust", [](const EnsembleCounts& c) { return ordered_json(robust(c)); }},
 };
 
 /// A JSON value as a CSV field: "" for null, integers as such, reals exactly.
 std::string ensemble_text(const ordered_json& v) {
     if (v.is_null()) return "";
     if (v.is_string()) return csv_field(v.get<std::string>());
+    if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
     if (v.is_number_integer()) return std::to_string(v.get<long long>());
     return format_exact(v.get<double>());
 }
@@ -109,6 +133,31 @@ std::string read_text(const fs::path& file) {
     }
 }
 
+/// Under an uncertain plant every (cell, sample) is in the merge exactly once: each run of a
+/// shard holds the counts of exactly the map's samples, each sample with one verdict or none.
+void check_samples(const MapSpec& spec, std::size_t job, const RunOutcome& r, const fs::path& shard) {
+    if (!spec.uncertainty && !r.ensemble) return;
+    const std::vector<double> at = spec.cell_values(job / spec.controllers.size());
+    std::string run = controller_name(spec.controllers[job % spec.controllers.size()].kind);
+    for (std::size_t a = 0; a < spec.axes.size(); ++a)
+        run += std::string(a ? ", " : " at ") + spec.axes[a].key + " = " + format_exact(at[a]);
+    const auto refuse = [&](const std::string& what) {
+        throw RuntimeFailure(shard.string() + ": run " + std::to_string(job) + " (" + run + ") " + what +
+                             "; re-run this shard");
+    };
+    if (!spec.uncertainty) refuse("has samples, but the map has no uncertain plant");
+    const int n = spec.uncertainty->samples;
+    if (!r.ensemble) refuse("has no samples, the map " + std::to_string(n));
+    const EnsembleCounts& e = *r.ensemble;
+    if (e.samples != n) refuse("holds " + std::to_string(e.samples) + " samples, the map " + std::to_string(n) + " per run");
+    const int verdicts = e.stick_slip + e.torsional;
+    if (e.stick_slip < 0 || e.torsional < 0 || e.bit_bounce < 0 || e.diverged < 0 || e.failed < 0 ||
+        verdicts > e.verdicts() || e.bit_bounce > e.verdicts())
+        refuse("counts its " + std::to_string(n) + " samples more than once (stick_slip " + std::to_string(e.stick_slip) +
+               ", torsional_oscillation " + std::to_string(e.torsional) + ", samples_diverged " +
+               std::to_string(e.diverged) + ", samples_failed " + std::to_string(e.failed) + ")");
+}
+
 }  // namespace
 
 std::string hash_text(std::uint64_t hash) {
@@ -123,7 +172,8 @@ ordered_json outcome_to_json(const RunOutcome& r) {
     if (r.failed_at_s) j["failed_at_s"] = number_or_null(*r.failed_at_s);
     if (!r.error.empty()) j["error"] = r.error;
     if (r.ensemble)
-        for (const EnsembleColumn& c : kEnsembleColumns) j[c.name] = c.value(*r.ensemble);
+        for (const EnsembleColumn& c : kEnsembleColumns)
+            if (r.ensemble->coupled || !c.coupled) j[c.name] = c.value(*r.ensemble);
     return j;
 }
 
@@ -138,6 +188,9 @@ RunOutcome outcome_from_json(const ordered_json& j) {
         e.stick_slip = j.at("stick_slip").get<int>();
         e.diverged = j.at("samples_diverged").get<int>();
         e.failed = j.at("samples_failed").get<int>();
+        e.torsional = j.at("torsional_oscillation").get<int>();
+        e.coupled = j.contains("bit_bounce");
+        if (e.coupled) e.bit_bounce = j.at("bit_bounce").get<int>();
         if (!j.at("sample_error").is_null()) e.first_failure = j.at("sample_error").get<std::string>();
         r.ensemble = e;
     }
@@ -207,6 +260,10 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
             ej["reach_high_W_ob"] = e.reach[wob_axis].high ? ordered_json(*e.reach[wob_axis].high) : ordered_json(nullptr);
         ej["suppressed_fraction"] = e.suppressed_fraction;
         ej["failed_runs"] = e.failed_runs;
+        if (e.robust_cells) {  // P(stick-slip) <= 5 % with the interval's upper end below 10 %
+            ej["robust_cells"] = *e.robust_cells;
+            ej["robust_fraction"] = spec.cell_count() ? static_cast<double>(*e.robust_cells) / spec.cell_count() : 0.0;
+        }
         ordered_json design, reach;
         for (std::size_t a = 0; a < spec.axes.size(); ++a) {
             design[spec.axes[a].key] = spec.axes[a].values[static_cast<std::size_t>(e.design[a])];
@@ -214,6 +271,13 @@ ordered_json map_json(const MapSpec& spec, const std::vector<RunOutcome>& runs) 
         }
         ej["design_cell"] = design;
         ej["reach"] = reach;
+        if (e.robust_cells) {  // the reach figures read on the robust envelope instead (docs/maps.md)
+            if (omega_axis >= 0) ej["robust_reach_low_omega_ref"] = reach_json(e.robust_reach[omega_axis])["low"];
+            if (wob_axis >= 0) ej["robust_reach_high_W_ob"] = reach_json(e.robust_reach[wob_axis])["high"];
+            ordered_json robust_reach;
+            for (std::size_t a = 0; a < spec.axes.size(); ++a) robust_reach[spec.axes[a].key] = reach_json(e.robust_reach[a]);
+            ej["robust_reach"] = robust_reach;
+        }
         env[controller_name(spec.controllers[c].kind)] = ej;
     }
     j["envelope"] = env;
@@ -247,7 +311,8 @@ std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
         if (coupled || !m.coupled) out += std::string(",") + m.name;
     out += ",diverged_at_s,failed_at_s,error";
     if (spec.uncertainty)
-        for (const EnsembleColumn& c : kEnsembleColumns) out += std::string(",") + c.name;
+        for (const EnsembleColumn& c : kEnsembleColumns)
+            if (coupled || !c.coupled) out += std::string(",") + c.name;
     out += "\n";
     const std::size_t n_c = spec.controllers.size();
     for (std::size_t c = 0; c < n_c; ++c)
@@ -261,7 +326,7 @@ std::string map_csv(const MapSpec& spec, const std::vector<RunOutcome>& runs) {
             out.append(",").append(csv_field(r.error));
             if (spec.uncertainty)
                 for (const EnsembleColumn& e : kEnsembleColumns)
-                    out.append(",").append(r.ensemble ? ensemble_text(e.value(*r.ensemble)) : "");
+                    if (coupled || !e.coupled) out.append(",").append(r.ensemble ? ensemble_text(e.value(*r.ensemble)) : "");
             out.append("\n");
         }
     return out;
@@ -308,6 +373,7 @@ MergedMap merge_shards(const fs::path& dir) {
     if (files.empty()) throw RuntimeFailure(folder.string() + ": no shard files");
 
     std::map<std::size_t, ordered_json> shards;
+    std::map<std::size_t, fs::path> files_of_shard;
     std::string map_file, hash;
     std::size_t count = 0;
     for (const fs::path& f : files) {
@@ -338,8 +404,10 @@ MergedMap merge_shards(const fs::path& dir) {
         if (n != count)
             throw RuntimeFailure(f.string() + ": cut into " + std::to_string(n) + " shards, the others into " +
                                  std::to_string(count) + "; remove the stale shards");
-        if (!shards.emplace(index, std::move(j)).second)
-            throw RuntimeFailure(f.string() + ": shard " + std::to_string(index) + " given twice");
+        if (const auto [at, fresh] = shards.emplace(index, std::move(j)); !fresh)
+            throw RuntimeFailure(f.string() + ": shard " + std::to_string(index) + " given twice (also in " +
+                                 files_of_shard.at(index).string() + "); remove one");
+        files_of_shard.emplace(index, f);
     }
     std::string missing;
     for (std::size_t i = 0; i < count; ++i)
@@ -366,6 +434,8 @@ MergedMap merge_shards(const fs::path& dir) {
         if (!right_runs)
             throw RuntimeFailure(shard_file(dir, expect).string() + ": holds the wrong runs for shard " +
                                  std::to_string(index) + "/" + std::to_string(count));
+        for (std::size_t job = expect.first; job < expect.end; ++job)
+            check_samples(merged.spec, job, merged.runs[job], shard_file(dir, expect));
     }
     return merged;
 }

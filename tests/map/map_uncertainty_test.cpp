@@ -15,6 +15,7 @@ namespace {
 
 using test::fixtures;
 using test::MapDir;
+namespace fs = std::filesystem;
 
 /// A map file over short.json (the nominal plant, 30 s runs) with an "uncertainty" block.
 std::string map_text(const std::string& axes, const std::string& uncertainty,
@@ -126,8 +127,110 @@ TEST_F(MapEnsemble, SameBytesForOneAndTwoThreadsAndForShardsMerged) {
             EXPECT_GE(r.at("p_high").get<double>(), r.at("p_stick_slip").get<double>());
         }
     const std::string csv = map_csv(spec, one);
-    EXPECT_NE(csv.find(",error,samples,stick_slip,p_stick_slip,p_low,p_high,samples_diverged,samples_failed,sample_error\n"),
+    EXPECT_NE(csv.find(",error,samples,stick_slip,p_stick_slip,p_low,p_high,samples_diverged,samples_failed,sample_error,"
+                       "torsional_oscillation,p_torsional_oscillation,p_torsional_oscillation_low,"
+                       "p_torsional_oscillation_high,robust\n"),
               std::string::npos);
+    EXPECT_EQ(csv.find("bit_bounce"), std::string::npos);  // the bit cuts no rock here
+}
+
+// ---- the verdicts counted, the robust envelope ----
+
+// Each count is the samples' own verdicts: every sample simulated again on its own.
+TEST_F(MapEnsemble, CountsAreTheSamplesOwnVerdicts) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    int torsional_seen = 0;
+    for (std::size_t job = 0; job < spec.run_count(); ++job) {
+        const std::size_t cell = job / spec.controllers.size();
+        const EnsembleCounts e = *run_job(spec, job).ensemble;
+        const ControllerSpec& controller = spec.controllers[job % spec.controllers.size()];
+        int stick_slip = 0, torsional = 0;
+        for (int s = 0; s < e.samples; ++s) {
+            const Metrics m = simulate(sample_scenario(spec, cell, s), controller, {.output_rate_hz = {}, .keep_trace = false}).metrics;
+            stick_slip += vibration_of(m) == Vibration::StickSlip;
+            torsional += vibration_of(m) == Vibration::TorsionalOscillation;
+        }
+        EXPECT_EQ(e.stick_slip, stick_slip) << job;
+        EXPECT_EQ(e.torsional, torsional) << job;
+        torsional_seen += torsional;
+        const nlohmann::ordered_json j = outcome_to_json(run_job(spec, job));
+        EXPECT_EQ(j.at("torsional_oscillation"), torsional);
+        EXPECT_DOUBLE_EQ(j.at("p_torsional_oscillation").get<double>(), torsional / 5.0);
+        EXPECT_DOUBLE_EQ(j.at("p_torsional_oscillation_high").get<double>(), wilson_interval(torsional, 5).high);
+        EXPECT_EQ(outcome_from_json(j).ensemble->torsional, torsional);  // a shard reads it back
+    }
+    std::printf("samples in torsional oscillation over the 6 runs: %d\n", torsional_seen);
+}
+
+// A bit that cuts rock: the samples' bit bounce counted too, by the axial verdict.
+TEST_F(MapEnsemble, ACoupledMapCountsBitBounce) {
+    test::write_text(dir / "coupled.json", R"({"scenario": ")" STICKSLIP_SOURCE_DIR R"(/scenarios/coupled-bounce.json",
+        "controllers": ["fixed-speed"], "axes": [{"key": "drive.rpm", "from": 40, "to": 120, "count": 3}],
+        "uncertainty": {"samples": 3, "seed": 1, "parameters": {"plant.J_b": {"dist": "uniform", "low": 300, "high": 420}}}})");
+    const MapSpec spec = load_map(dir / "coupled.json");
+    const std::vector<RunOutcome> runs = run_map(spec, 0, spec.run_count(), ensemble_threads(2));
+    int bounced = 0;
+    for (std::size_t cell = 0; cell < 3; ++cell) {
+        int expected = 0;
+        for (int s = 0; s < 3; ++s)
+            expected += axial_vibration_of(simulate(sample_scenario(spec, cell, s), spec.controllers[0],
+                                                    {.output_rate_hz = {}, .keep_trace = false}).metrics) ==
+                        AxialVibration::BitBounce;
+        EXPECT_EQ(runs[cell].ensemble->bit_bounce, expected) << cell;
+        EXPECT_EQ(outcome_to_json(runs[cell]).at("bit_bounce"), expected) << cell;
+        bounced += expected;
+    }
+    EXPECT_GT(bounced, 0) << "the test needs a cell that bounces";
+    EXPECT_NE(map_csv(spec, runs).find(",bit_bounce,p_bit_bounce,p_bit_bounce_low,p_bit_bounce_high,robust\n"), std::string::npos);
+}
+
+TEST(MapRobust, AtMostFivePercentWithTheUpperEndBelowTen) {
+    const auto counts = [](int stick_slip, int samples, int failed = 0) {
+        EnsembleCounts c;
+        c.samples = samples;
+        c.stick_slip = stick_slip;
+        c.failed = failed;
+        return c;
+    };
+    EXPECT_TRUE(robust(counts(0, 35)));    // upper end 3.84 / 38.84 = 0.099
+    EXPECT_FALSE(robust(counts(0, 34)));   // 0.1015: not enough samples to tell
+    EXPECT_FALSE(robust(counts(0, 21)));   // the 21 of the issue's example: never robust
+    EXPECT_TRUE(robust(counts(1, 100)));   // 1 %, upper end 0.0545
+    EXPECT_FALSE(robust(counts(5, 100)));  // 5 %, upper end 0.109
+    EXPECT_TRUE(robust(counts(5, 200)));   // 2.5 %, upper end 0.057
+    EXPECT_FALSE(robust(counts(0, 40, 40)));         // no verdict
+    EXPECT_FALSE(robust(counts(0, 40, 6)));          // 34 verdicts
+    EXPECT_NEAR(wilson_interval(0, 35).high, 3.8415 / (35 + 3.8415), 1e-4);
+}
+
+TEST_F(MapEnsemble, TheEnvelopeCountsTheRobustCells) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    std::vector<RunOutcome> runs(spec.run_count());
+    for (std::size_t job = 0; job < runs.size(); ++job) {  // made up: only cell 1 of pid robust
+        EnsembleCounts c;
+        c.samples = 40;
+        c.stick_slip = job == 2 ? 0 : 20;
+        runs[job].ensemble = c;
+        runs[job].diverged_at_s = 0.0;
+    }
+    const Envelope pid = envelope(spec, runs, 0), tf_smc = envelope(spec, runs, 1);
+    ASSERT_TRUE(pid.robust_cells);
+    EXPECT_EQ(*pid.robust_cells, 1u);
+    EXPECT_EQ(*tf_smc.robust_cells, 0u);
+    const nlohmann::ordered_json j = map_json(spec, runs);
+    EXPECT_EQ(j.at("envelope").at("pid").at("robust_cells"), 1);
+    EXPECT_DOUBLE_EQ(j.at("envelope").at("pid").at("robust_fraction").get<double>(), 1.0 / 3);
+    EXPECT_EQ(j.at("cells").at(1).at("results").at("pid").at("robust"), true);
+    // The design cell (omega_ref 9.32: cell 2) is not robust: no robust reach; then cells 1 and 2 are.
+    EXPECT_TRUE(j.at("envelope").at("pid").at("robust_reach_low_omega_ref").is_null());
+    runs[4].ensemble->stick_slip = 0;
+    const nlohmann::ordered_json k = map_json(spec, runs);
+    EXPECT_EQ(k.at("envelope").at("pid").at("robust_reach_low_omega_ref"), 6.5);
+    EXPECT_EQ(k.at("envelope").at("pid").at("robust_reach").at("drive.omega_ref").at("high"), 9.0);
+    EXPECT_TRUE(k.at("envelope").at("tf-smc").at("robust_reach_low_omega_ref").is_null());
+    EXPECT_EQ(j.at("cells").at(1).at("results").at("tf-smc").at("robust"), false);
 }
 
 TEST_F(MapEnsemble, TheCommandWritesTheSameBytesForAnyJobsAndShards) {
@@ -150,6 +253,47 @@ TEST_F(MapEnsemble, TheCommandWritesTheSameBytesForAnyJobsAndShards) {
     }
 }
 
+// The progress line counts runs, the samples among them: 3 cells x 2 controllers x (1 + 5).
+// Not in a file unasked: only where stderr is a terminal, or with --progress.
+TEST_F(MapEnsemble, ProgressCountsTheSamplesAsRunsOnlyWhenAsked) {
+#ifndef STICKSLIP_HAVE_RENDER
+    GTEST_SKIP() << "stickslip map needs the rendering build (STICKSLIP_RENDER)";
+#endif
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const test::Outcome asked = test::run("map " + path("ensemble.json") + " --out " + path("a") + " --shard 0/1 --progress");
+    ASSERT_EQ(asked.exit_code, 0) << asked.out;
+    EXPECT_NE(asked.out.find("map ensemble: 36 runs in "), std::string::npos) << asked.out;
+    EXPECT_NE(asked.out.find(" runs/s)\n"), std::string::npos) << asked.out;
+    EXPECT_EQ(asked.out.find('\r'), std::string::npos) << "no terminal codes in a file";
+    const test::Outcome quiet = test::run("map " + path("ensemble.json") + " --out " + path("b") + " --shard 0/1");
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
+    EXPECT_EQ(quiet.out.find("runs/s"), std::string::npos) << quiet.out;
+}
+
+// --slurm-script --dry-run: each shard's jobs, cells and runs (6 jobs of 1 + 5 runs), nothing made.
+TEST_F(MapEnsemble, TheShardPlanCountsTheSamples) {
+#ifndef STICKSLIP_HAVE_RENDER
+    GTEST_SKIP() << "stickslip map needs the rendering build (STICKSLIP_RENDER)";
+#endif
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const test::Outcome plan =
+        test::run("map " + path("ensemble.json") + " --out " + path("plan") + " --slurm-script --shards 4 --dry-run");
+    ASSERT_EQ(plan.exit_code, 0) << plan.out;
+    EXPECT_NE(plan.out.find("map ensemble: 6 jobs (3 cells x 2 controllers), 6 runs each (the nominal run and its samples): "
+                            "36 runs in 4 shards\n"),
+              std::string::npos) << plan.out;
+    for (const char* line : {"\n0       0-0             0-0             6\n", "\n1       1-2             0-1             12\n",
+                             "\n2       3-3             1-1             6\n", "\n3       4-5             2-2             12"})
+        EXPECT_NE(plan.out.find(line), std::string::npos) << line << " in\n" << plan.out;
+    EXPECT_FALSE(fs::exists(dir / "plan"));
+    const test::Outcome script = test::run("map " + path("ensemble.json") + " --out " + path("plan") + " --slurm-script --shards 4");
+    EXPECT_NE(script.out.find("# Slurm array job for the stick-slip map ensemble: 6 runs and their 30 samples (36 runs) in 4 shards."),
+              std::string::npos) << script.out;
+    const test::Outcome alone = test::run("map " + path("ensemble.json") + " --out " + path("x") + " --dry-run");
+    EXPECT_EQ(alone.exit_code, 2) << alone.out;
+    EXPECT_NE(alone.out.find("--dry-run goes with --slurm-script"), std::string::npos) << alone.out;
+}
+
 TEST_F(MapEnsemble, AMergeRefusesAMissingShard) {
     test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
     const MapSpec spec = load_map(dir / "ensemble.json");
@@ -161,6 +305,49 @@ TEST_F(MapEnsemble, AMergeRefusesAMissingShard) {
     } catch (const RuntimeFailure& e) {
         EXPECT_NE(std::string(e.what()).find("missing shard indices 1 of 2"), std::string::npos) << e.what();
     }
+}
+
+// Every (cell, sample) exactly once: a shard twice, or a run holding other samples, is named.
+TEST_F(MapEnsemble, AMergeNamesADuplicatedShardAndARunWithOtherSamples) {
+    test::write_text(dir / "ensemble.json", map_text(kSmallAxes, kSmallEnsemble));
+    const MapSpec spec = load_map(dir / "ensemble.json");
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ShardRange r = shard_range(spec.run_count(), i, 2);
+        write_shard(dir / "out", spec, r, run_map(spec, r.first, r.end, ensemble_threads(1)));
+    }
+    const fs::path one = shard_file(dir / "out", shard_range(spec.run_count(), 1, 2));
+    const std::string good = test::slurp(one);
+    const auto refusal = [&] {
+        try {
+            merge_shards(dir / "out");
+        } catch (const RuntimeFailure& e) {
+            return std::string(e.what());
+        }
+        return std::string("merged");
+    };
+    ASSERT_EQ(refusal(), "merged");
+    fs::copy_file(one, dir / "out" / "shards" / "shard-0001-of-0002.copy.json");
+    EXPECT_NE(refusal().find("shard-0001-of-0002.json: shard 1 given twice (also in " + (dir / "out" / "shards").string() +
+                             "/shard-0001-of-0002.copy.json); remove one"),
+              std::string::npos) << refusal();
+    fs::remove(dir / "out" / "shards" / "shard-0001-of-0002.copy.json");
+
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(good);
+    j["runs"][0]["samples"] = 4;  // run 3: cell 1, tf-smc
+    test::write_text(one, j.dump());
+    std::string e = refusal();
+    EXPECT_NE(e.find(one.string() + ": run 3 (tf-smc at drive.omega_ref = 6.5) holds 4 samples, the map 5 per run"),
+              std::string::npos) << e;
+    j = nlohmann::ordered_json::parse(good);
+    j["runs"][1]["stick_slip"] = 5;  // run 4: with the others, more verdicts than samples
+    j["runs"][1]["torsional_oscillation"] = 1;
+    test::write_text(one, j.dump());
+    e = refusal();
+    EXPECT_NE(e.find(": run 4 (pid at drive.omega_ref = 9) counts its 5 samples more than once"), std::string::npos) << e;
+    j = nlohmann::ordered_json::parse(good);
+    for (const char* k : {"samples", "stick_slip", "p_stick_slip"}) j["runs"][2].erase(k);
+    test::write_text(one, j.dump());
+    EXPECT_NE(refusal().find(": run 5 (tf-smc at drive.omega_ref = 9) has no samples, the map 5"), std::string::npos) << refusal();
 }
 
 TEST_F(MapEnsemble, WithoutUncertaintyTheFilesHaveNoEnsembleColumns) {
