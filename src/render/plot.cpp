@@ -140,10 +140,23 @@ float Plot::to_px_y(double y) const {
     return area_.bottom() - static_cast<float>(t * area_.h);
 }
 
+NiceAxis secondary_ticks(const NiceAxis& primary, double factor) {
+    const double lo = primary.min * factor, hi = primary.max * factor;
+    const int intervals = std::max(1, static_cast<int>(primary.ticks.size()) - 1);
+    NiceAxis a = nice_axis(lo, hi, intervals);
+    // nice_axis rounds outwards; a second scale must stay within the plot.
+    const double slack = 1e-9 * std::max(1.0, std::abs(hi - lo));
+    std::erase_if(a.ticks, [&](double t) { return t < lo - slack || t > hi + slack; });
+    a.min = lo;
+    a.max = hi;
+    return a;
+}
+
 float secondary_margin(const Canvas& canvas, float font_size, int digits) {
     TextStyle t;
     t.size = font_size;
-    return std::ceil(canvas.text_width(std::string(static_cast<std::size_t>(digits), '0'), t) + 8);
+    // The labels, their own tick marks (about half the font size) and a gap.
+    return std::ceil(canvas.text_width(std::string(static_cast<std::size_t>(digits), '0'), t) + 8 + 0.5f * font_size);
 }
 
 void Plot::draw_axes(Canvas& canvas) const {
@@ -185,9 +198,13 @@ void Plot::draw_axes(Canvas& canvas) const {
         // The same ticks in the second unit on the right (rpm beside rad/s).
         TextStyle right = tick;
         right.halign = HAlign::Left;
-        for (double t : y_.range.ticks)
-            canvas.text({area_.right() + 4, crisp(to_px_y(t))}, format_number(t / y_.scale * y_.secondary_factor, 0),
-                        right);
+        // Its own round ticks (0, 20, 40 rpm), not the left's converted (48, 95, 143).
+        const NiceAxis second = secondary_ticks(y_.range, y_.secondary_factor / y_.scale);
+        for (double t : second.ticks) {
+            const float py = crisp(to_px_y(t / (y_.secondary_factor / y_.scale)));
+            canvas.line({area_.right(), py}, {area_.right() + style_.tick_length, py}, {lw, style_.axis});
+            canvas.text({area_.right() + style_.tick_length + 3, py}, format_number(t, second.decimals), right);
+        }
         // The unit above the plot's right end, clear of the labels' column (as the left's is).
         right.valign = VAlign::Baseline;
         right.halign = HAlign::Right;

@@ -32,11 +32,17 @@ struct AxisSpec {
     bool tick_labels = true;
     bool categorical = false;   ///< groups of bars: no numeric ticks or vertical grid
     bool reversed = false;      ///< y only: the maximum at the bottom (depth down)
-    /// y only, > 0: the ticks also labelled on the right in another unit, value x factor
-    /// (rad/s beside rpm: 60 / 2π), whole numbers; leave room with PlotStyle::margin_right.
+    /// y only, > 0: a second scale on the right in another unit, value x factor (rpm beside
+    /// rad/s: 60 / 2π), with round ticks of its own (secondary_ticks); leave room with
+    /// PlotStyle::margin_right.
     double secondary_factor = 0.0;
     std::string secondary_unit;
 };
+
+/// A secondary axis's own round ticks: `primary` (value units) times `factor`, ticked at about
+/// as many round steps of the second unit (rpm at 0, 20, 40 ... beside rad/s), only those
+/// inside the primary range. Values in the second unit.
+NiceAxis secondary_ticks(const NiceAxis& primary, double factor);
 
 /// Room on the right for secondary tick labels of up to `digits` digits at the style's size, px.
 float secondary_margin(const Canvas& canvas, float font_size, int digits = 3);

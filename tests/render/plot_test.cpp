@@ -54,6 +54,30 @@ TEST(FormatNumber, TrueMinusAndNoNegativeZero) {
     EXPECT_EQ(format_number(12.0, 0), "12");
 }
 
+// Issue 30: rpm beside rad/s had the left's ticks converted (0, 48, 95, 143, 191, 239); a
+// second scale gets round ticks in its own unit, inside the plot's range.
+TEST(SecondaryTicks, RoundInTheirOwnUnit) {
+    const double rpm = 60.0 / (2.0 * std::acos(-1.0));
+    const NiceAxis rad_s = nice_axis(0.0, 24.3, 5);  // 0 .. 25 rad/s in steps of 5
+    const NiceAxis r = secondary_ticks(rad_s, rpm);
+    ASSERT_GE(r.ticks.size(), 3u);
+    const double step = r.ticks[1] - r.ticks[0];
+    EXPECT_TRUE(step == 20 || step == 25 || step == 50 || step == 100) << step;
+    for (double t : r.ticks) {
+        EXPECT_NEAR(std::fmod(t, step), 0.0, 1e-9) << t;  // round: whole steps
+        EXPECT_GE(t, 0.0);
+        EXPECT_LE(t, 25.0 * rpm + 1e-9);  // 238.7 rpm: no tick beyond the plot
+    }
+    EXPECT_DOUBLE_EQ(r.ticks.front(), 0.0);
+    EXPECT_EQ(r.decimals, 0);
+    // A range that does not start at a round value: ticks stay inside it.
+    const NiceAxis kn = nice_axis(-3.0, 12.0, 5);
+    for (double t : secondary_ticks(kn, 3.3).ticks) {
+        EXPECT_GE(t, kn.min * 3.3 - 1e-9);
+        EXPECT_LE(t, kn.max * 3.3 + 1e-9);
+    }
+}
+
 TEST(Simplify, KeepsEndsAndCornersAndBoundsSegments) {
     std::vector<Vec2> pts;
     std::vector<float> keys;
