@@ -8,7 +8,7 @@ window.Plots = (function () {
   const PLOTS = [
     { id: 'bit', title: 'Bit speed ω_b', unit: 'rad/s', column: 'omega_b', reference: true },
     { id: 'top', title: 'Top-drive speed ω_r', unit: 'rad/s', column: 'omega_r', reference: true },
-    { id: 'torque', title: 'Top-drive torque T_m (solid), bit torque T_f (dashed)', unit: 'kN m', column: 'T_m', second: 'T_f', scale: 1e-3 },
+    { id: 'torque', title: 'Top-drive torque T_m (solid), bit friction torque T_f (dashed)', unit: 'kN m', column: 'T_m', second: 'T_f', scale: 1e-3 },
     { id: 'wob', title: 'Weight on bit W_b', unit: 'kN', column: 'W_b', scale: 1e-3, drilling: true },
     { id: 'rop', title: 'Rate of penetration', unit: 'm/h', column: 'V_b', scale: 3600, drilling: true },
   ];
