@@ -75,6 +75,9 @@ struct MemorySlot {
 struct ControllerEntry {
     std::string name;          ///< scenario files and command line, e.g. "tf-smc-pid"
     std::string display_name;  ///< pages and videos, e.g. "TF-SMC-PID"
+    /// The name an abbreviation stands for, given once where the cover introduces it, e.g.
+    /// "sliding-mode control"; empty when display_name is already words ("Open loop").
+    std::string full_name;
     std::uint32_t color_rgb = 0;  ///< line, bar and title colour, 0xRRGGBB
     std::string blurb;         ///< one line on what it does (cover page, index.html)
     std::string measures;      ///< what it feeds back, e.g. "top-drive speed" (cover page)

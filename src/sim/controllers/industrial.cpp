@@ -140,6 +140,7 @@ ControllerEntry stiff_pi_controller() {
     ControllerEntry e = industrial_entry();
     e.name = "stiff-pi";
     e.display_name = "Stiff PI";
+    e.full_name = "stiff proportional-integral speed loop";
     e.color_rgb = 0x8FA3BF;
     e.blurb = "The rigs' usual stiff PI speed loop: holds the top still, so torsional waves reflect (r = 0.98).";
     e.measures = "top-drive speed";

@@ -7,6 +7,7 @@ ControllerEntry pid_controller() {
     ControllerEntry e;
     e.name = "pid";
     e.display_name = "PID";
+    e.full_name = "proportional-integral-derivative control";
     e.color_rgb = 0x8E5BB5;
     e.blurb = "PID on the measured top-drive speed only; the bit is not observed.";
     e.measures = "top-drive speed";

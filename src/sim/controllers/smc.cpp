@@ -7,6 +7,7 @@ ControllerEntry smc_controller() {
     ControllerEntry e;
     e.name = "smc";
     e.display_name = "SMC";
+    e.full_name = "sliding-mode control";
     e.color_rgb = 0x1F9E89;
     e.blurb = "Integral sliding mode on top-drive speed and the observed bit speed.";
     e.measures = "top-drive speed and torque (observer: bit speed)";

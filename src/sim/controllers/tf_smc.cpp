@@ -7,6 +7,7 @@ ControllerEntry tf_smc_controller() {
     ControllerEntry e;
     e.name = "tf-smc";
     e.display_name = "TF-SMC";
+    e.full_name = "torque-feedforward sliding-mode control";
     e.color_rgb = 0xD39200;
     e.blurb = "SMC plus torque feedforward of the observed bit friction (eq 18).";
     e.measures = "top-drive speed and torque (observer: bit speed, friction)";

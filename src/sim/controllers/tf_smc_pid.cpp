@@ -7,6 +7,7 @@ ControllerEntry tf_smc_pid_controller() {
     ControllerEntry e;
     e.name = "tf-smc-pid";
     e.display_name = "TF-SMC-PID";
+    e.full_name = "torque-feedforward sliding-mode control plus PID";
     e.color_rgb = 0xD1344B;
     e.blurb = "TF-SMC with a PID loop in parallel: the paper's proposal (fig 2).";
     e.measures = "top-drive speed and torque (observer: bit speed, friction)";
