@@ -195,7 +195,8 @@ bool is_string_run(const Trace& trace) { return trace.string.elements > 0; }
 FrameScales frame_scales(const View& view) {
     validate_view(view);
     FrameScales s;
-    double speed_lo = 0, speed_hi = 0, torque_lo = 0, torque_hi = 0, string_lo = 0, string_hi = 0;
+    double speed_lo = 0, speed_hi = 0, torque_lo = 0, torque_hi = 0;
+    double string_lo = std::min(0.0, view.string_torque_min_Nm), string_hi = std::max(0.0, view.string_torque_max_Nm);
     for (const RunResult* run : view.runs) {
         const Trace& t = run->trace;
         s.end_time_s = std::max(s.end_time_s, t.t_s.back());

@@ -27,6 +27,7 @@ struct ViewKey {
         ViewKey k;
         k.scenario = v.scenario;
         k.layout = v.layout;
+        k.values = {v.string_torque_min_Nm, v.string_torque_max_Nm};
         for (const RunResult* r : v.runs) {
             k.pointers.push_back(r);
             if (!r) continue;
@@ -45,7 +46,8 @@ struct ViewKey {
     /// Same as of(v) == *this, without building a key (no allocation per frame).
     bool matches(const View& v) const {
         if (v.scenario != scenario || v.layout != layout) return false;
-        std::size_t p = 0, q = 0;
+        if (values.size() < 2 || values[0] != v.string_torque_min_Nm || values[1] != v.string_torque_max_Nm) return false;
+        std::size_t p = 0, q = 2;
         for (const RunResult* r : v.runs) {
             if (p >= pointers.size() || pointers[p++] != r) return false;
             if (!r) continue;

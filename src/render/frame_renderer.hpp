@@ -38,6 +38,9 @@ struct View {
     const Scenario* scenario = nullptr;
     std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns); Compare: two
     Layout layout = Layout::Single;
+    /// The string torque's colour scale spans at least this, N m (a report's one scale for
+    /// its cover and every video); 0, 0: the view's own runs alone.
+    double string_torque_min_Nm = 0.0, string_torque_max_Nm = 0.0;
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each

@@ -18,12 +18,11 @@ namespace rules = paper::rules;
 
 const char* name(ControllerKind k) { return render::controller_display_name(k); }
 
-/// Four significant digits, trailing zeros dropped; "0" for rounding noise such as 8e-14.
+/// The pages' three significant figures, trailing zeros dropped (thresholds read "0.05", not
+/// "0.0500"); "0" for rounding noise such as 8e-14.
 std::string num(double v) {
     if (std::abs(v) < 1e-9) return "0";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g", v);
-    return b;
+    return sig_trimmed(v);
 }
 
 /// "A", "A and B", "A, B and C".

@@ -55,18 +55,8 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const Rect inner = draw_card(c, card, "The rig model", model.c_str());
     const Still still = pick_still(*ctx.runs);
     if (!still.trace || still.trace->size() == 0) return;
-    // String torque colour range over every run, as in the videos.
-    double lo = 0, hi = 0;
-    for (const ScenarioRuns& r : *ctx.runs)
-        for (const RunResult& run : r.runs)
-            for (std::size_t i = 0; i < run.trace.size(); ++i) {
-                const double tt = run.trace.T_t[i];
-                if (std::isfinite(tt)) {
-                    lo = std::min(lo, tt);
-                    hi = std::max(hi, tt);
-                }
-            }
-    const NiceAxis range = render::nice_axis(lo, hi, 3);
+    // The report's one string-torque colour scale, the videos' too.
+    const NiceAxis range = string_torque_scale(*ctx.runs);
     render::SceneStyle style;
     style.torque_min_Nm = range.min;
     style.torque_max_Nm = range.max;
@@ -226,8 +216,8 @@ void draw_parameters(Canvas& c, const ReportContext& ctx, const Rect& card) {
     std::snprintf(buf, sizeof buf,
                   "PI observer from \xCF\x89_r and T_m, poles on the damping optimum: T_e = %s s, D_2 = D_3 = D_4 = %s; "
                   "K_1 = %s 1/s, K_2 = %s 1/s, K_3 = %s, K_4 = %s N m/rad.",
-                  shortest_number(so.observer.T_e).c_str(), shortest_number(so.observer.D_2).c_str(), sig(d.gains[0], 4).c_str(),
-                  sig(d.gains[1], 4).c_str(), sig(d.gains[2], 4).c_str(), sig(d.gains[3], 4).c_str());
+                  shortest_number(so.observer.T_e).c_str(), shortest_number(so.observer.D_2).c_str(), sig(d.gains[0]).c_str(),
+                  sig(d.gains[1]).c_str(), sig(d.gains[2]).c_str(), sig(d.gains[3]).c_str());
     draw_wrapped(c, {inner.x, y}, buf, note, inner.w, 22 * u);
 }
 
@@ -237,11 +227,9 @@ std::string spaced(std::string key) {
     return key;
 }
 
-/// A gain as written in the file; a derived one (29637.02751328663) to 4 significant digits.
-std::string gain_text(double v) {
-    const std::string exact = shortest_number(v);
-    return exact.size() > 7 ? sig(v, 4) : exact;
-}
+/// A gain to three significant figures at most (29637.02751328663 -> 2.96e4; a given 1 stays
+/// 1, not 1.00); data/metrics.json has them in full.
+std::string gain_text(double v) { return sig_trimmed(v); }
 
 /// The cover lines of a spec's gains, as its registry entry lays them out: on each line its
 /// choices ("paper form"), then its gains ("λ = 0.5 1/s"), joined by middle dots.
@@ -298,7 +286,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     if (closed && one_set && !closed->scenario().gain_set.empty()) note += " (" + closed->scenario().gain_set + ")";
     if (one_set) note += "; one set serves every scenario";
     const Rect inner = draw_card(c, card, "Controllers", note);
-    // The entries at scale f; with `draw` false only measured. Past eight controllers the type
+    // The entries at scale f; with `draw` false only measured. When they do not fit the type
     // shrinks (in steps, to 75 %) until every entry fits the card.
     const auto layout = [&](float f, bool draw) {
         TextStyle name = text_style(c, (compact ? type::body : type::body + 2) * f, theme::text, render::FontFace::Bold);
@@ -316,14 +304,21 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
             if (draw) return draw_wrapped(c, at, t, st, inner.w - 28 * u, line);
             return at.y + float(wrap_text(c, t, st, inner.w - 28 * u).size()) * line;
         };
+        std::vector<ControllerKind> named;  // an abbreviation is spelled out once
         const auto entry = [&](ControllerKind kind, const std::vector<std::string>& lines, const std::string& origin = {}) {
+            // An abbreviation's words once, beside it: "SMC  sliding-mode control".
+            const bool first = std::find(named.begin(), named.end(), kind) == named.end();
+            named.push_back(kind);
+            const std::string full = first ? controller_entry(kind).full_name : std::string();
             if (draw) {
                 c.fill_rounded_rect({inner.x, std::round(y - 16 * u * f), 14 * u * f, 14 * u * f}, 3 * u, controller_color(kind));
                 c.text({text_x, y}, display_name(kind), name);
+                if (!compact && !full.empty())
+                    c.text({text_x + c.text_width(display_name(kind), name) + 12 * u, y}, full, measures);
             }
             if (compact) {
-                // What it measures: beside the name if it fits, else on a line of its own.
-                const std::string what = "measures " + controller_entry(kind).measures;
+                // Its words and what it measures: beside the name if they fit, else on a line of their own.
+                const std::string what = (full.empty() ? "" : full + kMiddleDot) + "measures " + controller_entry(kind).measures;
                 const float beside = text_x + c.text_width(display_name(kind), name) + 12 * u;
                 if (beside + c.text_width(what, measures) <= inner.right()) {
                     if (draw) c.text({beside, y}, what, measures);
@@ -359,7 +354,7 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
         return y;
     };
     float f = 1.0f;
-    if (closed && closed->specs.size() > 8)
+    if (closed)
         while (f > 0.76f && layout(f, false) > inner.bottom()) f -= 0.05f;
     layout(f, true);
 }

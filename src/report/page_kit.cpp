@@ -1,7 +1,10 @@
 #include "report/page_kit.hpp"
 
+#include "report/runs.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 namespace stickslip::report {
@@ -113,7 +116,7 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
         for (const auto& row : rows) {
             if (j >= row.size()) continue;
             const TableCell& cell = row[j];
-            TextStyle ms = cell.best || cell.bold ? bold : body;
+            TextStyle ms = cell.best || cell.bold || cell.shown ? bold : body;
             ms.subscripts = !cell.literal;
             float cw = c.text_width(cell.text, ms);
             if (cell.has_chip) cw += chip + 10 * u;
@@ -159,9 +162,11 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
         for (std::size_t j = 0; j < n && j < rows[i].size(); ++j) {
             const TableCell& cell = rows[i][j];
             const TableColumn& col = columns[j];
-            if (cell.best) c.fill_rounded_rect({x0[j] + 4 * u, y + 4 * u, x0[j + 1] - x0[j] - 8 * u, rh - 8 * u}, 6 * u, theme::best_fill);
-            TextStyle ts = cell.best || cell.bold ? bold : body;
-            if (cell.best) ts.color = theme::best_text;
+            const Rect mark{x0[j] + 4 * u, y + 4 * u, x0[j + 1] - x0[j] - 8 * u, rh - 8 * u};
+            if (cell.best) c.fill_rounded_rect(mark, 6 * u, highlight::best_fill);
+            if (cell.shown) c.stroke_rect(round_rect(mark), std::max(1.0f, std::round(2 * u)), highlight::shown_outline);
+            TextStyle ts = cell.best || cell.bold || cell.shown ? bold : body;
+            if (cell.best) ts.color = highlight::best_text;
             if (cell.has_color) ts.color = cell.color;
             ts.valign = VAlign::Middle;
             ts.halign = col.align;
@@ -198,20 +203,55 @@ std::vector<std::string> without_common_prefix(std::vector<std::string> names) {
 }
 
 std::string sig(double value, int digits) {
-    if (!std::isfinite(value)) return "\xE2\x80\x94";
+    if (!std::isfinite(value)) return "\xE2\x80\x94";  // em dash
     const double a = std::abs(value);
     if (a == 0) return "0";
-    if (a < 1e-9) {
+    digits = std::max(digits, 1);
+    if (a < 1e-3 || a >= 1e4) {
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%.*e", std::max(0, digits - 1), a);
-        std::string s = buf;
-        const auto e = s.find("e-");
-        if (e != std::string::npos) s.replace(e + 1, 1, "\xE2\x88\x92");
+        std::snprintf(buf, sizeof buf, "%.*e", digits - 1, a);
+        std::string s = buf;  // "6.71e+07"
+        const auto e = s.find('e');
+        std::string exponent = std::to_string(std::atoi(s.c_str() + e + 1));
+        if (exponent[0] == '-') exponent.replace(0, 1, "\xE2\x88\x92");
+        s = s.substr(0, e) + "e" + exponent;
         return value < 0 ? "\xE2\x88\x92" + s : s;
     }
-    const int magnitude = static_cast<int>(std::floor(std::log10(a)));
-    const int decimals = std::clamp(digits - 1 - magnitude, 0, 12);
-    return render::format_number(value, decimals);
+    return render::format_number(value, sig_decimals(a, digits));
+}
+
+std::string sig_trimmed(double value, int digits) {
+    std::string s = sig(value, digits);
+    const auto e = s.find('e');
+    std::string mantissa = s.substr(0, e), exponent = e == std::string::npos ? "" : s.substr(e);
+    if (mantissa.find('.') != std::string::npos) {
+        while (mantissa.back() == '0') mantissa.pop_back();
+        if (mantissa.back() == '.') mantissa.pop_back();
+    }
+    return mantissa + exponent;
+}
+
+int sig_decimals(double largest, int digits) {
+    const double a = std::abs(largest);
+    if (!std::isfinite(a) || a == 0) return 0;
+    // The rounded value decides: 9.996 to three figures is 10.0, not 9.996.
+    int magnitude = static_cast<int>(std::floor(std::log10(a)));
+    if (std::round(a * std::pow(10.0, digits - 1 - magnitude)) >= std::pow(10.0, digits)) ++magnitude;
+    return std::clamp(digits - 1 - magnitude, 0, 6);
+}
+
+NiceAxis string_torque_scale(const std::vector<ScenarioRuns>& runs) {
+    double lo = 0, hi = 0;
+    const auto extend = [&](const std::vector<double>& v) {
+        for (double x : v)
+            if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+    };
+    for (const ScenarioRuns& r : runs)
+        for (const RunResult& run : r.runs) {
+            extend(run.trace.T_t);
+            extend(run.trace.string.element_torque);
+        }
+    return render::nice_axis(lo, hi, 3);
 }
 
 std::string run_start_words(const Scenario& s) {

@@ -13,7 +13,10 @@
 
 namespace stickslip::report {
 
+struct ScenarioRuns;
+
 using render::Canvas;
+using render::NiceAxis;
 using render::HAlign;
 using render::Rect;
 using render::TextStyle;
@@ -67,7 +70,8 @@ struct TableColumn {
 
 struct TableCell {
     std::string text;
-    bool best = false;         ///< tinted and bold: the best value of its column
+    bool best = false;         ///< bold on blue: the best value of its column (theme.hpp's highlight)
+    bool shown = false;        ///< outlined: the run the page's plots show
     bool has_chip = false;     ///< a colour chip before the text (controller rows)
     Color chip{};
     bool has_color = false;
@@ -91,8 +95,21 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
 /// "12 300" style grouping is avoided (ambiguous); numbers use a fixed count of decimals and a
 /// true minus sign.
 std::string fixed(double value, int decimals);
-/// About `digits` significant digits without exponent for |value| >= 0.001, else scientific.
+/// The pages' one number format: `digits` significant figures (three, unless a number needs
+/// more) and a true minus sign. From 0.001 up to 10 000 plain, never rounding the whole part
+/// (9.32, 0.545, 2245); beyond in e-notation, so a gain shows its size rather than eight
+/// digits (K_4 = −6.71e7, 8.66e−5).
 std::string sig(double value, int digits = 3);
+/// sig without trailing zeros, for tick labels of grid values (0.25, 0.5, 1, 2 rather than 1.00).
+std::string sig_trimmed(double value, int digits = 3);
+/// The decimals that give `largest` (a table column's largest magnitude) `digits` significant
+/// figures, at most 6; the column's other values share them, so they line up.
+int sig_decimals(double largest, int digits = 3);
+
+/// The report's one colour scale of the string torque T_t, N m: round limits over every run of
+/// every scenario (a string's every element), so a colour means the same torque on the cover
+/// and in every video.
+NiceAxis string_torque_scale(const std::vector<ScenarioRuns>& runs);
 
 /// Names without the dash-ended prefix they all share ("string-nominal", "string-high-wob"
 /// -> "nominal", "high-wob"), for labels that must be short; unchanged when there is none.

@@ -57,15 +57,13 @@ void draw_failed_mark(Canvas& c, const Rect& r, float u) {
 double display_scale(const map::Axis& a) { return a.unit == "N" && a.to >= 1e4 ? 1000.0 : 1.0; }
 std::string display_unit(const map::Axis& a) { return display_scale(a) == 1000.0 ? "kN" : a.unit; }
 
-std::string axis_value(const map::Axis& a, double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g", v / display_scale(a));
-    return b;
-}
+/// A tick label: three figures at most (a log axis's grid values), trailing zeros dropped.
+std::string axis_value(const map::Axis& a, double v) { return sig_trimmed(v / display_scale(a)); }
 
+/// A measured value on an axis (an envelope's reach), to three significant figures: "×0.545".
 std::string with_unit(const map::Axis& a, double v) {
-    const std::string u = display_unit(a);
-    return a.key == map::kGainScale ? "\xC3\x97" + axis_value(a, v) : axis_value(a, v) + (u.empty() ? "" : " " + u);
+    const std::string u = display_unit(a), value = sig(v / display_scale(a));
+    return a.key == map::kGainScale ? "\xC3\x97" + value : value + (u.empty() ? "" : " " + u);
 }
 
 /// "W_ob (kN)"; a speed in rad/s gives its rpm too, as drillers read speeds.

@@ -17,9 +17,9 @@ namespace {
 std::string pole_text(std::complex<double> p) {
     char buf[64];
     if (std::abs(p.imag()) < 1e-9 * std::max(1.0, std::abs(p.real())))
-        std::snprintf(buf, sizeof buf, "%s", fixed(p.real(), 2).c_str());
+        std::snprintf(buf, sizeof buf, "%s", sig(p.real()).c_str());
     else
-        std::snprintf(buf, sizeof buf, "%s \xC2\xB1 %sj", fixed(p.real(), 2).c_str(), fixed(std::abs(p.imag()), 2).c_str());
+        std::snprintf(buf, sizeof buf, "%s \xC2\xB1 %sj", sig(p.real()).c_str(), sig(std::abs(p.imag())).c_str());
     return buf;
 }
 
@@ -76,7 +76,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     tp.draw_series(c, t.t_s, t.T_f, {2.5f * u, render::palette::bit});
 
     char note[96];
-    std::snprintf(note, sizeof note, "estimate \xE2\x88\x92 true; RMS %s rad/s over the run", fixed(run->metrics.observer_rmse_rad_s, 3).c_str());
+    std::snprintf(note, sizeof note, "estimate \xE2\x88\x92 true; RMS %s rad/s over the run", sig(run->metrics.observer_rmse_rad_s).c_str());
     const Plot ep = plot_card(c, error_card, "Bit-speed estimation error", note, time, error_axis, {}, margin);
     ep.draw_axes(c);
     const std::vector<double> zx = {0.0, s.duration_s}, zy = {0.0, 0.0};
@@ -122,13 +122,13 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     const char* acts[4] = {"top-drive speed estimate", "bit speed estimate", "twist estimate \xCE\x94\xCF\x86",
                            "friction torque estimate T_f"};
     const char* names[4] = {"K_1", "K_2", "K_3", "K_4"};
-    const char* units[4] = {"1/s", "1/s", "\xE2\x80\x93", "N m/rad"};
+    const char* units[4] = {"1/s", "1/s", "\xE2\x80\x93", "N m/rad"};  // a Unit column's dash, as Table 1's
     std::vector<std::vector<TableCell>> rows;
     for (int i = 0; i < 4; ++i) {
         std::vector<TableCell> row(4);
         row[0].text = names[i];
         row[0].bold = true;
-        row[1].text = sig(run->observer.gains[static_cast<std::size_t>(i)], 5);
+        row[1].text = sig(run->observer.gains[static_cast<std::size_t>(i)]);
         row[2].text = units[i];
         row[3].text = acts[i];
         rows.push_back(row);
@@ -147,11 +147,17 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     if (any_open) kinds.push_back(ControllerKind::OpenLoop);
     for (ControllerKind k : ctx.spec->controllers) kinds.push_back(k);
     const bool across = ctx.spec->controllers.size() <= 4;
+    // One count of decimals for the whole table: three figures of its largest RMSE.
+    double largest = 0.0;
+    for (const ScenarioRuns& r : *ctx.runs)
+        for (const RunResult& x : r.runs)
+            if (std::isfinite(x.metrics.observer_rmse_rad_s)) largest = std::max(largest, x.metrics.observer_rmse_rad_s);
+    const int decimals = sig_decimals(largest);
     const auto cell = [&](const ScenarioRuns& r, ControllerKind k) {
         TableCell t;
         const RunResult* x = r.find(k);
-        t.text = x ? fixed(x->metrics.observer_rmse_rad_s, 3) : "";
-        t.best = x && x == run;  // the run plotted on the left
+        t.text = x ? fixed(x->metrics.observer_rmse_rad_s, decimals) : "";
+        t.shown = x && x == run;  // the run plotted on the left
         return t;
     };
     const auto head_cell = [](const std::string& text, bool literal) {
@@ -188,7 +194,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     rs.font = type::table - (across ? 1 : 2);
     const float th = draw_table(c, {tin.x, tin.y}, tin.w, rc, rr, rs);
     TextStyle note2 = text_style(c, type::small, theme::muted);
-    draw_wrapped(c, {tin.x, tin.y + th + 30 * u}, "Highlighted: the run plotted on the left. The open loop's observer sees the same plant without feedback.",
+    draw_wrapped(c, {tin.x, tin.y + th + 30 * u}, "Outlined: the run plotted on the left. The open loop's observer sees the same plant without feedback.",
                  note2, tin.w, 22 * u);
 }
 

@@ -30,14 +30,15 @@ std::vector<LegendEntry> controller_legend(const Canvas& c, const ScenarioRuns& 
 
 /// Best-per-column marks: the lowest displayed value, when it beats at least one other. A run
 /// whose bit never turns (SSI undefined) has no speed to be good at and takes no marks.
-std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows, const std::vector<ShownMetric>& cols) {
+std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows, const std::vector<ShownMetric>& cols,
+                                          const std::vector<int>& decimals) {
     std::vector<std::vector<bool>> best(rows.size(), std::vector<bool>(cols.size(), false));
     if (rows.size() < 2) return best;
     for (std::size_t j = 0; j < cols.size(); ++j) {
         std::vector<double> shown;
         for (const Metrics* m : rows) {
             const double v = std::isfinite(m->ssi) ? metric_value(*m, cols[j]) : std::numeric_limits<double>::quiet_NaN();
-            const double p = std::pow(10.0, cols[j].decimals);
+            const double p = std::pow(10.0, decimals[j]);
             shown.push_back(std::isfinite(v) ? std::round(v / cols[j].scale * p) / p
                                              : (std::isinf(v) ? std::numeric_limits<double>::infinity()
                                                               : std::numeric_limits<double>::quiet_NaN()));
@@ -55,7 +56,38 @@ std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& row
     return best;
 }
 
+/// The table's peaks on the torque plot: a dot in the run's colour, or at the edge a triangle
+/// with the value when the axis leaves the peak out.
+void draw_torque_peaks(Canvas& c, const Plot& tq, const ScenarioRuns& r, double duration_s) {
+    const float u = unit_of(c);
+    std::vector<render::Excursion> outside;
+    const NiceAxis& y = tq.y_axis().range;
+    for (const TorquePeak& p : torque_peaks(r)) {
+        if (p.torque_Nm > y.max || p.torque_Nm < y.min) {
+            const RunResult& run = *r.find(p.controller);
+            render::find_excursions(run.trace.t_s, run.trace.T_m, y.min, y.max, outside);
+            continue;
+        }
+        tq.draw_marker(c, p.t_s, p.torque_Nm, theme::card, 6.5f * u);
+        tq.draw_marker(c, p.t_s, p.torque_Nm, controller_color(p.controller), 4.5f * u);
+    }
+    if (!outside.empty()) tq.draw_excursions(c, outside, duration_s, 1000.0, "kN m", std::round((type::small - 1) * u));
+}
+
 }  // namespace
+
+std::vector<TorquePeak> torque_peaks(const ScenarioRuns& r) {
+    std::vector<TorquePeak> peaks;
+    for (const RunResult& run : r.runs) {
+        const std::vector<double>& tm = run.trace.T_m;
+        if (tm.empty()) continue;
+        std::size_t at = 0;
+        for (std::size_t i = 1; i < tm.size(); ++i)
+            if (std::abs(tm[i]) > std::abs(tm[at])) at = i;
+        if (std::isfinite(tm[at])) peaks.push_back({run.controller, run.trace.t_s[at], tm[at]});
+    }
+    return peaks;
+}
 
 /// The metrics table of runs (docs/model.md §6), one row per run; returns its height.
 float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height,
@@ -71,7 +103,9 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
     if (axial) columns.push_back({"Axial", "off bottom, stuck > 1 %", HAlign::Left, 0});
     std::vector<const Metrics*> ms;
     for (const RunResult* r : runs) ms.push_back(&r->metrics);
-    const auto best = best_marks(ms, cols);
+    std::vector<int> decimals;
+    for (const ShownMetric& col : cols) decimals.push_back(column_decimals(ms, col));
+    const auto best = best_marks(ms, cols, decimals);
     std::vector<std::vector<TableCell>> rows;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         std::vector<TableCell> row;
@@ -83,7 +117,7 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
         row.push_back(name);
         for (std::size_t j = 0; j < cols.size(); ++j) {
             TableCell cell;
-            cell.text = metric_text(runs[i]->metrics, cols[j]);
+            cell.text = metric_text(runs[i]->metrics, cols[j], decimals[j]);
             cell.best = best[i][j];
             row.push_back(cell);
         }
@@ -174,32 +208,28 @@ void draw_scenario(Canvas& c, const ReportContext&, const ScenarioRuns& r, const
         top.draw_series(c, run.trace.t_s, rock ? run.trace.W_b : run.trace.omega_r,
                         {(rock ? 1.5f : 2.0f) * u, controller_color(run.controller)});
 
-    const Plot tq = plot_card(c, torque_card, "Top-drive torque T_m", "the control input", time, torque_axis, {},
-                                   right_margin);
+    const Plot tq = plot_card(c, torque_card, "Top-drive torque T_m", "\xE2\x97\x8F each run's peak |T_m|, the table's",
+                              time, torque_axis, {}, right_margin);
     draw_window_band(c, tq, end, s.metrics_window_s, false);
     draw_tag_bottom(c, tq, s, false);
     tq.draw_axes(c);
     for (const RunResult& run : r.runs) tq.draw_series(c, run.trace.t_s, run.trace.T_m, {2 * u, controller_color(run.controller)});
-    if (torque_range.clipped) {
-        std::vector<render::Excursion> peaks;
-        for (const RunResult& run : r.runs)
-            render::find_excursions(run.trace.t_s, run.trace.T_m, tq.y_axis().range.min, tq.y_axis().range.max, peaks);
-        tq.draw_excursions(c, peaks, s.duration_s, 1000.0, "kN m", std::round((type::small - 1) * u));
-    }
+    draw_torque_peaks(c, tq, r, s.duration_s);
 
     char note[400];
     if (rock) {
         // Which bit: its parameters, and what presses it down.
         const DetournayBit& b = s.bit_rock->bit;
         std::snprintf(note, sizeof note,
-                      "docs/model.md sections 6 and 12; over the last %g s; best value per column marked; Detournay bit: "
+                      "docs/model.md sections 6 and 12; over the last %g s; best value per column bold on blue; Detournay bit: "
                       "n = %d, a = %g m, \xCE\xB5 = %g MPa, \xCE\xB6 = %g, \xCF\x83 = %g MPa, wear flats %g mm, "
                       "\xCE\xBC = %g, \xCE\xB3 = %g",
                       s.metrics_window_s, b.blades, b.radius_m, b.epsilon_Pa / 1e6, b.zeta, b.sigma_Pa / 1e6,
                       b.wearflat_m * 1000.0, b.mu, b.gamma);
     } else {
         std::snprintf(note, sizeof note,
-                      "docs/model.md section 6; speed metrics over the last %g s; settling: 5 %% band; best value per column marked",
+                      "docs/model.md section 6; speed metrics over the last %g s; settling: 5 %% band; torques over the whole "
+                      "run, t = 0 included; best value per column bold on blue",
                       s.metrics_window_s);
     }
     const Rect inner = draw_card(c, table_card, "Metrics", note);
@@ -299,27 +329,22 @@ void draw_open_loop(Canvas& c, const ReportContext&, const ScenarioRuns& r, cons
     char buf[96];
     std::vector<Row> rows;
     const auto add = [&](std::string label, std::string value) { rows.push_back({std::move(label), std::move(value)}); };
+    // Every figure to three significant figures (page_kit's sig).
     if (lc.period_s) {
-        std::snprintf(buf, sizeof buf, "%.2f s (%.3f Hz)", *lc.period_s, 1.0 / *lc.period_s);
-        add("Stick-slip period", buf);
+        add("Stick-slip period", sig(*lc.period_s) + " s (" + sig(1.0 / *lc.period_s) + " Hz)");
     } else {
         add("Stick-slip period", "\xE2\x80\x94 (fewer than 2 stick entries)");
     }
-    std::snprintf(buf, sizeof buf, "%.2f rad/s = %.2f \xC3\x97 its mean %.2f rad/s", lc.bit_peak,
-                  lc.bit_mean > 0 ? lc.bit_peak / lc.bit_mean : 0.0, lc.bit_mean);
-    add("Peak bit speed", buf);
-    std::snprintf(buf, sizeof buf, "%.1f %% of the time, %d stick entries", lc.stick_share * 100.0, lc.stick_entries);
-    add("Bit stuck", buf);
-    std::snprintf(buf, sizeof buf, "%.2f rad/s mean, swings \xC2\xB1%.1f %%", lc.top_mean, lc.top_swing * 100.0);
-    add("Top-drive speed", buf);
+    add("Peak bit speed", sig(lc.bit_peak) + " rad/s = " + sig(lc.bit_mean > 0 ? lc.bit_peak / lc.bit_mean : 0.0) +
+                              " \xC3\x97 its mean " + sig(lc.bit_mean) + " rad/s");
+    add("Bit stuck", sig(lc.stick_share * 100.0) + " % of the time, " + std::to_string(lc.stick_entries) + " stick entries");
+    add("Top-drive speed", sig(lc.top_mean) + " rad/s mean, swings \xC2\xB1" + sig(lc.top_swing * 100.0) + " %");
     std::snprintf(buf, sizeof buf, "%s (SSI = %s)", vibration_of(run.metrics) == Vibration::StickSlip ? "present" :
-                  vibration_name(vibration_of(run.metrics)), fixed(run.metrics.ssi, 3).c_str());
+                  vibration_name(vibration_of(run.metrics)), sig(run.metrics.ssi).c_str());
     add("Stick-slip", buf);
-    std::snprintf(buf, sizeof buf, "%s kN m peak, %s kN m RMS", fixed(run.metrics.torque_max_Nm / 1000, 2).c_str(),
-                  fixed(run.metrics.torque_rms_Nm / 1000, 2).c_str());
-    add("Top-drive torque", buf);
-    std::snprintf(buf, sizeof buf, "%s rad/s", fixed(run.metrics.observer_rmse_rad_s, 3).c_str());
-    add("Observer RMSE", buf);
+    add("Top-drive torque", sig(run.metrics.torque_max_Nm / 1000) + " kN m peak, " + sig(run.metrics.torque_rms_Nm / 1000) +
+                                " kN m RMS");
+    add("Observer RMSE", sig(run.metrics.observer_rmse_rad_s) + " rad/s");
     const float rh = std::floor(fin.h / static_cast<float>(rows.size()));
     TextStyle label = text_style(c, type::body, theme::text_secondary);
     TextStyle value = text_style(c, type::body, theme::text, render::FontFace::Bold);

@@ -112,7 +112,7 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, std::vector<cons
             const double v = r ? chart.value(r->metrics) : std::numeric_limits<double>::quiet_NaN();
             if (std::isfinite(v) && chart.cap > 0 && v > y.range.max) {
                 // Cut at the axis: its value over it.
-                c.text({x0 + bar * (float(s) + 0.5f), p.area().y - 2 * u}, fixed(v / chart.scale, v >= 10 ? 0 : 1), mark);
+                c.text({x0 + bar * (float(s) + 0.5f), p.area().y - 2 * u}, sig(v / chart.scale), mark);
                 continue;
             }
             if (std::isfinite(v)) continue;
@@ -158,18 +158,18 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
     }
     const auto& controllers = ctx.spec->controllers;
     const Chart paper[] = {
-        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "\xE2\x80\x93", 1, ssi_of, kSuppressedSsi,
+        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "", 1, ssi_of, kSuppressedSsi,
          "suppressed below " + compact(kSuppressedSsi)},
         {"Settling time", "5 % band, to the end", "s", 1, settling_of, 0, ""},
         {"Bit-speed overshoot", "over \xCF\x89_{ref}", "%", 1, overshoot_of, 0, ""},
         {"Bit-speed peak-to-peak", "over the metrics window", "rad/s", 1, p2p_of, 0, ""},
-        {"Peak top-drive torque", "max |T_m| over the run", "kN m", 1000, torque_of, 0, ""},
+        {"Peak top-drive torque", "max |T_m| over the run, t = 0 included", "kN m", 1000, torque_of, 0, ""},
     };
     // Scenarios whose bit cuts rock: the drillers' figures of those scenarios (the friction
     // law's have none), and the RMS torque (an ideal speed source's start-up peak is meganewton
     // metres: a peak chart would flatten every other bar).
     const Chart rock[] = {
-        {"Stick-slip severity SSI", "over the window; cut at 2", "\xE2\x80\x93", 1, ssi_of, kSuppressedSsi,
+        {"Stick-slip severity SSI", "dimensionless, over the window; cut at 2", "", 1, ssi_of, kSuppressedSsi,
          "suppressed below " + compact(kSuppressedSsi), false, 2.0},
         {"Rate of penetration", "over the window", "m/h", 1, rop_of, 0, "", true},
         {"Mechanical specific energy", "Teale, over the window", "MPa", 1, mse_of, 0, "", true},
@@ -215,8 +215,8 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
             char buf[200];
             std::snprintf(buf, sizeof buf,
                           "For reference, the open loop (%s): SSI %s, peak-to-peak %s rad/s, peak torque %s kN m.",
-                          open->scenario().name.c_str(), fixed(m.ssi, 3).c_str(), fixed(m.p2p_rad_s, 2).c_str(),
-                          fixed(m.torque_max_Nm / 1000, 2).c_str());
+                          open->scenario().name.c_str(), sig(m.ssi).c_str(), sig(m.p2p_rad_s).c_str(),
+                          sig(m.torque_max_Nm / 1000).c_str());
             y = draw_wrapped(c, {in.x, y + 6 * u}, buf, note, in.w, 23 * u);
         }
         draw_wrapped(c, {in.x, y + 6 * u}, "Exact values: the tables on the scenario pages and data/metrics.json.", note, in.w, 23 * u);

@@ -210,16 +210,16 @@ static const MetricColumn* metric_named(const char* name) {
 
 const std::vector<ShownMetric>& metric_columns() {
     static const std::vector<ShownMetric> cols = {
-        {metric_named("ssi"), "SSI", "\xE2\x80\x93", 4, 1, true},
-        {metric_named("p2p_rad_s"), "Peak-to-peak", "rad/s", 3, 1, true},
-        {metric_named("overshoot_pct"), "Overshoot", "%", 1, 1, true},
-        {metric_named("settling_time_s"), "Settling time", "s", 2, 1, true},
-        {metric_named("stick_fraction"), "Stick fraction", "\xE2\x80\x93", 3, 1, true},
-        {metric_named("stick_events"), "Stick events", "\xE2\x80\x93", 0, 1, true},
-        {metric_named("torque_max_Nm"), "Peak |T_m|", "kN m", 2, 1000, true},
-        {metric_named("torque_rms_Nm"), "RMS T_m", "kN m", 2, 1000, true},
-        {metric_named("itae"), "ITAE", "rad s", 1, 1, true},
-        {metric_named("observer_rmse_rad_s"), "Observer RMSE", "rad/s", 3, 1, true},
+        {metric_named("ssi"), "SSI", "", 1, true},
+        {metric_named("p2p_rad_s"), "Peak-to-peak", "rad/s", 1, true},
+        {metric_named("overshoot_pct"), "Overshoot", "%", 1, true},
+        {metric_named("settling_time_s"), "Settling time", "s", 1, true},
+        {metric_named("stick_fraction"), "Stick fraction", "", 1, true},
+        {metric_named("stick_events"), "Stick events", "", 1, true},
+        {metric_named("torque_max_Nm"), "Peak |T_m|", "kN m", 1000, true},
+        {metric_named("torque_rms_Nm"), "RMS T_m", "kN m", 1000, true},
+        {metric_named("itae"), "ITAE", "rad s", 1, true},
+        {metric_named("observer_rmse_rad_s"), "Observer RMSE", "rad/s", 1, true},
     };
     return cols;
 }
@@ -228,16 +228,16 @@ const std::vector<ShownMetric>& metric_columns_for(const Scenario& s) {
     if (!s.bit_rock) return metric_columns();
     // The torsional figures that still tell (SSI, stick, torque), then the drillers'.
     static const std::vector<ShownMetric> cols = {
-        {metric_named("ssi"), "SSI", "\xE2\x80\x93", 4, 1, true},
-        {metric_named("stick_fraction"), "Stick fraction", "\xE2\x80\x93", 3, 1, true},
-        {metric_named("torque_max_Nm"), "Peak |T_m|", "kN m", 2, 1000, true},
-        {metric_named("torque_rms_Nm"), "RMS T_m", "kN m", 2, 1000, true},
-        {metric_named("rop_m_per_h"), "ROP", "m/h", 1, 1, false},
-        {metric_named("mse_MPa"), "MSE", "MPa", 1, 1, true},
-        {metric_named("W_b_mean_N"), "WOB mean", "kN", 1, 1000, true, false},
-        {metric_named("W_b_std_N"), "WOB sd", "kN", 1, 1000, true},
-        {metric_named("off_bottom_share"), "Off bottom", "%", 1, 0.01, true},
-        {metric_named("axial_stuck_share"), "Axially stuck", "%", 1, 0.01, true},
+        {metric_named("ssi"), "SSI", "", 1, true},
+        {metric_named("stick_fraction"), "Stick fraction", "", 1, true},
+        {metric_named("torque_max_Nm"), "Peak |T_m|", "kN m", 1000, true},
+        {metric_named("torque_rms_Nm"), "RMS T_m", "kN m", 1000, true},
+        {metric_named("rop_m_per_h"), "ROP", "m/h", 1, false},
+        {metric_named("mse_MPa"), "MSE", "MPa", 1, true},
+        {metric_named("W_b_mean_N"), "WOB mean", "kN", 1000, true, false},
+        {metric_named("W_b_std_N"), "WOB sd", "kN", 1000, true},
+        {metric_named("off_bottom_share"), "Off bottom", "%", 0.01, true},
+        {metric_named("axial_stuck_share"), "Axially stuck", "%", 0.01, true},
     };
     return cols;
 }
@@ -251,11 +251,21 @@ double metric_value(const Metrics& m, const ShownMetric& col) {
                                                          : std::numeric_limits<double>::quiet_NaN();
 }
 
-std::string metric_text(const Metrics& m, const ShownMetric& col) {
+int column_decimals(const std::vector<const Metrics*>& rows, const ShownMetric& col) {
+    if (col.metric->kind != MetricKind::Real) return 0;
+    double largest = 0.0;
+    for (const Metrics* m : rows) {
+        const double v = metric_value(*m, col) / col.scale;
+        if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
+    }
+    return sig_decimals(largest);
+}
+
+std::string metric_text(const Metrics& m, const ShownMetric& col, int decimals) {
     if (!col.metric->get(m)) return std::string_view(col.metric->name) == "settling_time_s" ? "never" : "\xE2\x80\x94";
     const double v = metric_value(m, col);
     if (!std::isfinite(v)) return "\xE2\x80\x94";
-    return fixed(v / col.scale, col.decimals);
+    return fixed(v / col.scale, decimals);
 }
 
 }  // namespace detail

@@ -51,6 +51,15 @@ struct ShownMetric;
 float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<const RunResult*>& runs, float row_height,
                          const std::vector<ShownMetric>& columns);
 
+/// A run's peak |T_m| where the scenario page's torque plot marks it: the table's peak, at
+/// the trace sample where it is (a step's spike at t = 0 sits on the y axis, where a line is
+/// hidden, so the plot marks it).
+struct TorquePeak {
+    ControllerKind controller;
+    double t_s = 0.0, torque_Nm = 0.0;  ///< signed: where T_m is
+};
+std::vector<TorquePeak> torque_peaks(const ScenarioRuns& runs);
+
 /// Controller display name ("TF-SMC-PID").
 const char* display_name(ControllerKind kind);
 using render::symbol_subscripts;  // render/font.hpp
@@ -66,12 +75,10 @@ std::string scenario_summary(const Scenario& s, bool with_window = true, bool bi
 /// scenario's bit law.
 bool mixed_bit_laws(const ReportContext& ctx);
 
-/// The common number formats of the metric columns.
 /// A metric as the scenario pages' table shows it (the metric itself: kMetricColumns).
 struct ShownMetric {
     const stickslip::MetricColumn* metric;
-    std::string header, unit;
-    int decimals;
+    std::string header, unit;  ///< unit "" for a ratio or count (no "–": a journal's tables leave it out)
     double scale;  ///< shown value = value / scale
     bool lower_is_better;
     bool ranked = true;  ///< the best value marked (not for a quantity with no better side, the mean WOB)
@@ -82,8 +89,11 @@ const std::vector<ShownMetric>& metric_columns();
 const std::vector<ShownMetric>& metric_columns_for(const Scenario& s);
 /// Value of a column for a run (NaN when absent; a time never reached, settling "never", is +inf).
 double metric_value(const Metrics& m, const ShownMetric& column);
-/// Text of a column for a run.
-std::string metric_text(const Metrics& m, const ShownMetric& column);
+/// The decimals a column shows for these rows: three significant figures of its largest value
+/// (page_kit's sig_decimals), whole numbers for a count.
+int column_decimals(const std::vector<const Metrics*>& rows, const ShownMetric& column);
+/// Text of a column for a run, with the column's decimals.
+std::string metric_text(const Metrics& m, const ShownMetric& column, int decimals);
 
 inline constexpr const char* kMiddleDot = " \xC2\xB7 ";
 

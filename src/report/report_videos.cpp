@@ -1,5 +1,7 @@
 #include "report/report_videos.hpp"
 
+#include "report/page_kit.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -74,7 +76,7 @@ struct Pipeline {
 void render_one(Shared& s, Pipeline& pipeline, std::size_t v) {
     const VideoJobs& jobs = s.jobs;
     const ScenarioRuns& r = (*jobs.runs)[v];
-    const VideoView vv(*jobs.video, r);
+    const VideoView vv(*jobs.video, r, string_torque_scale(*jobs.runs));  // the cover's colours
     render::FrameRenderer& renderer = pipeline.start_video(s.settings.width, s.settings.height);
     char head[160];
     std::snprintf(head, sizeof head, "video %zu/%zu %s (%s view)", v + 1, jobs.runs->size(), r.scenario().name.c_str(),

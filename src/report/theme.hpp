@@ -22,6 +22,15 @@ inline Color controller_color(ControllerKind kind) { return Color::hex(controlle
 /// One line on what the controller does (cover page, index.html), from its registry entry.
 inline const char* controller_blurb(ControllerKind kind) { return controller_entry(kind).blurb.c_str(); }
 
+/// Table highlights, one meaning each on every page: green text is a pass (suppressed,
+/// reproduced), red a fail, amber between; the best value of a column is bold on blue; the
+/// run a page's plots show is outlined.
+namespace highlight {
+inline constexpr Color best_fill = Color::hex(0xDCE8FB);
+inline constexpr Color best_text = Color::hex(0x1E3A8A);
+inline constexpr Color shown_outline = Color::hex(0x1F2937);
+}  // namespace highlight
+
 /// Type sizes at the 1920 x 1080 design size, px.
 namespace type {
 inline constexpr float page_title = 38;

@@ -6,14 +6,17 @@
 #include "base/input_error.hpp"
 #include "render/frame.hpp"
 #include "render/image.hpp"
+#include "report/page_kit.hpp"
 #include "report/theme.hpp"
 
 namespace stickslip::report {
 
 namespace fs = std::filesystem;
 
-VideoView::VideoView(const VideoSettings& video, const ScenarioRuns& r) {
+VideoView::VideoView(const VideoSettings& video, const ScenarioRuns& r, const render::NiceAxis& string_scale) {
     view_.scenario = &r.scenario();
+    view_.string_torque_min_Nm = string_scale.min;
+    view_.string_torque_max_Nm = string_scale.max;
     view_.layout = r.scenario().drive.open_loop || r.runs.size() == 1 ? render::Layout::Single : render::Layout::Quad;
     for (const RunResult& run : r.runs) {
         if (view_.runs.size() == render::kMaxQuadRuns || (view_.layout == render::Layout::Single && !view_.runs.empty()))
@@ -54,7 +57,7 @@ void write_previews(const ReportContext& ctx, const std::vector<PagePlan>& pages
     constexpr int kW = 960, kH = 540;
     if (pick) {
         VideoSettings vs = ctx.spec->video;
-        const VideoView vv(vs, *pick);
+        const VideoView vv(vs, *pick, string_torque_scale(*ctx.runs));
         render::FrameRenderer renderer(kW, kH);
         render::Image image(kW, kH);
         vv.render_sample(renderer, vv.poster_sample(), image.rgb.data());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/frame_renderer.hpp"
+#include "render/plot.hpp"
 #include "report/pages.hpp"
 #include "report/report_spec.hpp"
 #include "report/runs.hpp"
@@ -16,7 +17,9 @@ namespace stickslip::report {
 
 class VideoView {
 public:
-    VideoView(const VideoSettings& video, const ScenarioRuns& runs);
+    /// `string_scale`: the report's one colour scale of the string torque (string_torque_scale);
+    /// left out, the view's runs set it.
+    VideoView(const VideoSettings& video, const ScenarioRuns& runs, const render::NiceAxis& string_scale = {0, 0});
 
     const render::View& view() const { return view_; }
     int frame_count() const { return frames_; }

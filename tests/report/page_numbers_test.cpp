@@ -1,0 +1,119 @@
+// Issue 30, the pages: one number format, the table's peaks on the plot, one colour scale of
+// the string torque for the cover and every video.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/frame.hpp"
+#include "report/pages_detail.hpp"
+#include "report/report_spec.hpp"
+#include "report/runs.hpp"
+#include "report/video_view.hpp"
+#include "report_test_util.hpp"
+
+namespace stickslip::report {
+namespace {
+
+const std::string kMinus = "\xE2\x88\x92";
+
+TEST(PageNumbers, ThreeSignificantFiguresAndGainsInENotation) {
+    EXPECT_EQ(sig(0.5453), "0.545");
+    EXPECT_EQ(sig(-67114419.0), kMinus + "6.71e7");  // the observer's K_4
+    EXPECT_EQ(sig(26562.0), "2.66e4");
+    EXPECT_EQ(sig(39.593), "39.6");
+    EXPECT_EQ(sig(-2244.7), kMinus + "2245");  // the whole part is never rounded away
+    EXPECT_EQ(sig(9.32), "9.32");
+    EXPECT_EQ(sig(9.996), "10.0");             // the rounded value sets the decimals
+    EXPECT_EQ(sig(0.0019123), "0.00191");
+    EXPECT_EQ(sig(8.66e-5), "8.66e" + kMinus + "5");
+    EXPECT_EQ(sig(0.0), "0");
+    EXPECT_EQ(sig(std::nan("")), "\xE2\x80\x94");
+    EXPECT_EQ(sig_trimmed(0.25), "0.25");
+    EXPECT_EQ(sig_trimmed(4.0), "4");
+    EXPECT_EQ(sig_trimmed(2.0e5), "2e5");
+    EXPECT_EQ(sig_decimals(29.99), 1);  // a table column whose largest value is 29.99 kN m: 30.0
+    EXPECT_EQ(sig_decimals(0.045), 4);
+    EXPECT_EQ(sig_decimals(466.2), 0);
+    EXPECT_EQ(sig_decimals(0.0), 0);
+}
+
+struct Fixture {
+    ReportSpec spec;
+    std::vector<ScenarioRuns> runs;
+};
+
+const Fixture& fixture() {
+    static const Fixture* f = [] {
+        auto* x = new Fixture;
+        x->spec = load_report(test::fixtures() / "golden" / "report.json");
+        x->runs = simulate_report(x->spec);
+        return x;
+    }();
+    return *f;
+}
+
+const ScenarioRuns& scenario(const std::string& name) {
+    for (const ScenarioRuns& r : fixture().runs)
+        if (r.scenario().name == name) return r;
+    throw std::runtime_error("no scenario " + name);
+}
+
+// Each table column has three figures in its largest value, and its other values its decimals.
+TEST(PageNumbers, TableColumnsShowThreeFiguresOfTheirLargestValue) {
+    const ScenarioRuns& r = scenario("nominal");
+    std::vector<const Metrics*> rows;
+    for (const RunResult& run : r.runs) rows.push_back(&run.metrics);
+    for (const detail::ShownMetric& col : detail::metric_columns()) {
+        const int d = detail::column_decimals(rows, col);
+        if (col.metric->kind != MetricKind::Real) {
+            EXPECT_EQ(d, 0) << col.header;
+            continue;
+        }
+        double largest = 0;
+        for (const Metrics* m : rows) largest = std::max(largest, std::abs(detail::metric_value(*m, col) / col.scale));
+        if (!(largest > 0) || !std::isfinite(largest)) continue;
+        std::string digits;
+        for (char ch : fixed(largest, d))
+            if (ch >= '0' && ch <= '9') digits += ch;
+        digits.erase(0, digits.find_first_not_of('0'));
+        EXPECT_GE(digits.size(), 3u) << col.header << " " << fixed(largest, d);
+        if (largest < 100) EXPECT_EQ(digits.size(), 3u) << col.header << " " << fixed(largest, d);
+    }
+}
+
+// The table's peak |T_m| is over the whole run, t = 0 included; the plot marks each run's peak
+// at the trace sample where it is. TF-SMC-PID's comes from the step at t = 0 (it was drawn on
+// the y axis, unseen, while the visible curve peaked near 23 kN m).
+TEST(PageNumbers, TorquePlotMarksTheTablesPeaks) {
+    const ScenarioRuns& r = scenario("nominal");
+    const std::vector<detail::TorquePeak> peaks = detail::torque_peaks(r);
+    ASSERT_EQ(peaks.size(), r.runs.size());
+    bool spike_at_start = false;
+    for (std::size_t i = 0; i < peaks.size(); ++i) {
+        const RunResult& run = r.runs[i];
+        EXPECT_EQ(peaks[i].controller, run.controller);
+        // The mark's value is the table's (what the cell shows, and within 0.5 %).
+        EXPECT_NEAR(std::abs(peaks[i].torque_Nm), run.metrics.torque_max_Nm, 0.005 * run.metrics.torque_max_Nm)
+            << detail::display_name(run.controller);
+        if (run.controller == ControllerKind::TfSmcPid) spike_at_start = peaks[i].t_s < 0.05;
+    }
+    EXPECT_TRUE(spike_at_start) << "the fixture's TF-SMC-PID peak is no longer the t = 0 step: revisit the test";
+}
+
+// One string-torque colour scale: the cover's (every run of the report) is every video's.
+TEST(PageNumbers, VideosUseTheCoversStringTorqueScale) {
+    const NiceAxis cover = string_torque_scale(fixture().runs);
+    int own_scale_differs = 0;
+    for (const ScenarioRuns& r : fixture().runs) {
+        const VideoView v(fixture().spec.video, r, cover);
+        const render::FrameScales s = render::frame_scales(v.view());
+        EXPECT_DOUBLE_EQ(s.string_torque.min, cover.min) << r.scenario().name;
+        EXPECT_DOUBLE_EQ(s.string_torque.max, cover.max) << r.scenario().name;
+        // Left to itself a closed-loop view scales to its own runs (0-15 kN m against the cover's 0-30).
+        own_scale_differs += render::frame_scales(VideoView(fixture().spec.video, r).view()).string_torque.max != cover.max;
+    }
+    EXPECT_GE(own_scale_differs, 1) << "the fixture no longer tells the scales apart";
+}
+
+}  // namespace
+}  // namespace stickslip::report
