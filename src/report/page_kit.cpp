@@ -220,6 +220,18 @@ std::string sig(double value, int digits) {
     return render::format_number(value, sig_decimals(a, digits));
 }
 
+double sig_round(double value, int digits) {
+    const double a = std::abs(value);
+    if (!std::isfinite(a) || a == 0) return value;
+    digits = std::max(digits, 1);
+    if (a < 1e-3 || a >= 1e4) {
+        const double p = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(a))));
+        return std::round(value * p) / p;
+    }
+    const double p = std::pow(10.0, sig_decimals(a, digits));
+    return std::round(value * p) / p;
+}
+
 std::string sig_trimmed(double value, int digits) {
     std::string s = sig(value, digits);
     const auto e = s.find('e');
@@ -231,8 +243,8 @@ std::string sig_trimmed(double value, int digits) {
     return mantissa + exponent;
 }
 
-int sig_decimals(double largest, int digits) {
-    const double a = std::abs(largest);
+int sig_decimals(double value, int digits) {
+    const double a = std::abs(value);
     if (!std::isfinite(a) || a == 0) return 0;
     // The rounded value decides: 9.996 to three figures is 10.0, not 9.996.
     int magnitude = static_cast<int>(std::floor(std::log10(a)));

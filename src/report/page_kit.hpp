@@ -100,11 +100,12 @@ std::string fixed(double value, int decimals);
 /// (9.32, 0.545, 2245); beyond in e-notation, so a gain shows its size rather than eight
 /// digits (K_4 = −6.71e7, 8.66e−5).
 std::string sig(double value, int digits = 3);
+/// The value sig shows, as a number (for comparing what the reader compares).
+double sig_round(double value, int digits = 3);
 /// sig without trailing zeros, for tick labels of grid values (0.25, 0.5, 1, 2 rather than 1.00).
 std::string sig_trimmed(double value, int digits = 3);
-/// The decimals that give `largest` (a table column's largest magnitude) `digits` significant
-/// figures, at most 6; the column's other values share them, so they line up.
-int sig_decimals(double largest, int digits = 3);
+/// The decimals that give `value` `digits` significant figures in plain form, at most 6.
+int sig_decimals(double value, int digits = 3);
 
 /// The report's one colour scale of the string torque T_t, N m: round limits over every run of
 /// every scenario (a string's every element), so a colour means the same torque on the cover

@@ -147,16 +147,10 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     if (any_open) kinds.push_back(ControllerKind::OpenLoop);
     for (ControllerKind k : ctx.spec->controllers) kinds.push_back(k);
     const bool across = ctx.spec->controllers.size() <= 4;
-    // One count of decimals for the whole table: three figures of its largest RMSE.
-    double largest = 0.0;
-    for (const ScenarioRuns& r : *ctx.runs)
-        for (const RunResult& x : r.runs)
-            if (std::isfinite(x.metrics.observer_rmse_rad_s)) largest = std::max(largest, x.metrics.observer_rmse_rad_s);
-    const int decimals = sig_decimals(largest);
     const auto cell = [&](const ScenarioRuns& r, ControllerKind k) {
         TableCell t;
         const RunResult* x = r.find(k);
-        t.text = x ? fixed(x->metrics.observer_rmse_rad_s, decimals) : "";
+        t.text = x ? sig(x->metrics.observer_rmse_rad_s) : "";
         t.shown = x && x == run;  // the run plotted on the left
         return t;
     };

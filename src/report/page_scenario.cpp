@@ -30,16 +30,14 @@ std::vector<LegendEntry> controller_legend(const Canvas& c, const ScenarioRuns& 
 
 /// Best-per-column marks: the lowest displayed value, when it beats at least one other. A run
 /// whose bit never turns (SSI undefined) has no speed to be good at and takes no marks.
-std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows, const std::vector<ShownMetric>& cols,
-                                          const std::vector<int>& decimals) {
+std::vector<std::vector<bool>> best_marks(const std::vector<const Metrics*>& rows, const std::vector<ShownMetric>& cols) {
     std::vector<std::vector<bool>> best(rows.size(), std::vector<bool>(cols.size(), false));
     if (rows.size() < 2) return best;
     for (std::size_t j = 0; j < cols.size(); ++j) {
         std::vector<double> shown;
         for (const Metrics* m : rows) {
             const double v = std::isfinite(m->ssi) ? metric_value(*m, cols[j]) : std::numeric_limits<double>::quiet_NaN();
-            const double p = std::pow(10.0, decimals[j]);
-            shown.push_back(std::isfinite(v) ? std::round(v / cols[j].scale * p) / p
+            shown.push_back(std::isfinite(v) ? shown_value(v / cols[j].scale, *cols[j].metric)
                                              : (std::isinf(v) ? std::numeric_limits<double>::infinity()
                                                               : std::numeric_limits<double>::quiet_NaN()));
         }
@@ -103,9 +101,7 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
     if (axial) columns.push_back({"Axial", "off bottom, stuck > 1 %", HAlign::Left, 0});
     std::vector<const Metrics*> ms;
     for (const RunResult* r : runs) ms.push_back(&r->metrics);
-    std::vector<int> decimals;
-    for (const ShownMetric& col : cols) decimals.push_back(column_decimals(ms, col));
-    const auto best = best_marks(ms, cols, decimals);
+    const auto best = best_marks(ms, cols);
     std::vector<std::vector<TableCell>> rows;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         std::vector<TableCell> row;
@@ -117,7 +113,7 @@ float draw_metrics_table(Canvas& c, Vec2 at, float width, const std::vector<cons
         row.push_back(name);
         for (std::size_t j = 0; j < cols.size(); ++j) {
             TableCell cell;
-            cell.text = metric_text(runs[i]->metrics, cols[j], decimals[j]);
+            cell.text = metric_text(runs[i]->metrics, cols[j]);
             cell.best = best[i][j];
             row.push_back(cell);
         }

@@ -251,21 +251,17 @@ double metric_value(const Metrics& m, const ShownMetric& col) {
                                                          : std::numeric_limits<double>::quiet_NaN();
 }
 
-int column_decimals(const std::vector<const Metrics*>& rows, const ShownMetric& col) {
-    if (col.metric->kind != MetricKind::Real) return 0;
-    double largest = 0.0;
-    for (const Metrics* m : rows) {
-        const double v = metric_value(*m, col) / col.scale;
-        if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
-    }
-    return sig_decimals(largest);
+double shown_value(double v, const MetricColumn& metric) {
+    return metric.kind == MetricKind::Real ? sig_round(v) : std::round(v);
 }
 
-std::string metric_text(const Metrics& m, const ShownMetric& col, int decimals) {
+std::string metric_text(const Metrics& m, const ShownMetric& col) {
     if (!col.metric->get(m)) return std::string_view(col.metric->name) == "settling_time_s" ? "never" : "\xE2\x80\x94";
     const double v = metric_value(m, col);
     if (!std::isfinite(v)) return "\xE2\x80\x94";
-    return fixed(v / col.scale, decimals);
+    // Each value its three figures: a column spans decades (SSI 0.000196 beside 1.05), and
+    // one count of decimals would show the small ones as 0.00.
+    return col.metric->kind == MetricKind::Real ? sig(v / col.scale) : fixed(v / col.scale, 0);
 }
 
 }  // namespace detail

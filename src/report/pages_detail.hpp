@@ -89,11 +89,10 @@ const std::vector<ShownMetric>& metric_columns();
 const std::vector<ShownMetric>& metric_columns_for(const Scenario& s);
 /// Value of a column for a run (NaN when absent; a time never reached, settling "never", is +inf).
 double metric_value(const Metrics& m, const ShownMetric& column);
-/// The decimals a column shows for these rows: three significant figures of its largest value
-/// (page_kit's sig_decimals), whole numbers for a count.
-int column_decimals(const std::vector<const Metrics*>& rows, const ShownMetric& column);
-/// Text of a column for a run, with the column's decimals.
-std::string metric_text(const Metrics& m, const ShownMetric& column, int decimals);
+/// Text of a column for a run: three significant figures (page_kit's sig), a count whole.
+std::string metric_text(const Metrics& m, const ShownMetric& column);
+/// The value as the text shows it (rounded the same way), for ranking the best of a column.
+double shown_value(double value, const stickslip::MetricColumn& metric);
 
 inline constexpr const char* kMiddleDot = " \xC2\xB7 ";
 

@@ -31,7 +31,7 @@ TEST(PageNumbers, ThreeSignificantFiguresAndGainsInENotation) {
     EXPECT_EQ(sig_trimmed(0.25), "0.25");
     EXPECT_EQ(sig_trimmed(4.0), "4");
     EXPECT_EQ(sig_trimmed(2.0e5), "2e5");
-    EXPECT_EQ(sig_decimals(29.99), 1);  // a table column whose largest value is 29.99 kN m: 30.0
+    EXPECT_EQ(sig_decimals(29.99), 1);  // 29.99 kN m to three figures: 30.0
     EXPECT_EQ(sig_decimals(0.045), 4);
     EXPECT_EQ(sig_decimals(466.2), 0);
     EXPECT_EQ(sig_decimals(0.0), 0);
@@ -58,27 +58,24 @@ const ScenarioRuns& scenario(const std::string& name) {
     throw std::runtime_error("no scenario " + name);
 }
 
-// Each table column has three figures in its largest value, and its other values its decimals.
-TEST(PageNumbers, TableColumnsShowThreeFiguresOfTheirLargestValue) {
-    const ScenarioRuns& r = scenario("nominal");
-    std::vector<const Metrics*> rows;
-    for (const RunResult& run : r.runs) rows.push_back(&run.metrics);
-    for (const detail::ShownMetric& col : detail::metric_columns()) {
-        const int d = detail::column_decimals(rows, col);
-        if (col.metric->kind != MetricKind::Real) {
-            EXPECT_EQ(d, 0) << col.header;
-            continue;
-        }
-        double largest = 0;
-        for (const Metrics* m : rows) largest = std::max(largest, std::abs(detail::metric_value(*m, col) / col.scale));
-        if (!(largest > 0) || !std::isfinite(largest)) continue;
-        std::string digits;
-        for (char ch : fixed(largest, d))
-            if (ch >= '0' && ch <= '9') digits += ch;
-        digits.erase(0, digits.find_first_not_of('0'));
-        EXPECT_GE(digits.size(), 3u) << col.header << " " << fixed(largest, d);
-        if (largest < 100) EXPECT_EQ(digits.size(), 3u) << col.header << " " << fixed(largest, d);
-    }
+// Each table cell has three figures: a column spans decades (on the string pages SSI 1.05
+// beside 0.000196), and one count of decimals per column showed the small ones as "0.00".
+TEST(PageNumbers, TableCellsShowThreeFigures) {
+    for (const ScenarioRuns& r : fixture().runs)
+        for (const RunResult& run : r.runs)
+            for (const detail::ShownMetric& col : detail::metric_columns()) {
+                const std::string text = detail::metric_text(run.metrics, col);
+                const double v = detail::metric_value(run.metrics, col) / col.scale;
+                if (col.metric->kind != MetricKind::Real || !std::isfinite(v) || v == 0) continue;
+                std::string digits;
+                for (char ch : text.substr(0, text.find('e')))
+                    if (ch >= '0' && ch <= '9') digits += ch;
+                digits.erase(0, digits.find_first_not_of('0'));
+                EXPECT_GE(digits.size(), 3u) << col.header << " " << text;
+                if (std::abs(v) < 100) EXPECT_EQ(digits.size(), 3u) << col.header << " " << text;
+            }
+    EXPECT_EQ(sig_round(0.00019649), 0.000196);
+    EXPECT_EQ(sig_round(29.99), 30.0);
 }
 
 // The table's peak |T_m| is over the whole run, t = 0 included; the plot marks each run's peak
