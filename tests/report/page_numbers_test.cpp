@@ -14,18 +14,18 @@
 namespace stickslip::report {
 namespace {
 
-const std::string kMinus = "\xE2\x88\x92";
+const std::string kNumbersMinus = "\xE2\x88\x92";
 
 TEST(PageNumbers, ThreeSignificantFiguresAndGainsInENotation) {
     EXPECT_EQ(sig(0.5453), "0.545");
-    EXPECT_EQ(sig(-67114419.0), kMinus + "6.71e7");  // the observer's K_4
+    EXPECT_EQ(sig(-67114419.0), kNumbersMinus + "6.71e7");  // the observer's K_4
     EXPECT_EQ(sig(26562.0), "2.66e4");
     EXPECT_EQ(sig(39.593), "39.6");
-    EXPECT_EQ(sig(-2244.7), kMinus + "2245");  // the whole part is never rounded away
+    EXPECT_EQ(sig(-2244.7), kNumbersMinus + "2245");  // the whole part is never rounded away
     EXPECT_EQ(sig(9.32), "9.32");
     EXPECT_EQ(sig(9.996), "10.0");             // the rounded value sets the decimals
     EXPECT_EQ(sig(0.0019123), "0.00191");
-    EXPECT_EQ(sig(8.66e-5), "8.66e" + kMinus + "5");
+    EXPECT_EQ(sig(8.66e-5), "8.66e" + kNumbersMinus + "5");
     EXPECT_EQ(sig(0.0), "0");
     EXPECT_EQ(sig(std::nan("")), "\xE2\x80\x94");
     EXPECT_EQ(sig_trimmed(0.25), "0.25");
@@ -37,14 +37,14 @@ TEST(PageNumbers, ThreeSignificantFiguresAndGainsInENotation) {
     EXPECT_EQ(sig_decimals(0.0), 0);
 }
 
-struct Fixture {
+struct NumbersFixture {
     ReportSpec spec;
     std::vector<ScenarioRuns> runs;
 };
 
-const Fixture& fixture() {
-    static const Fixture* f = [] {
-        auto* x = new Fixture;
+const NumbersFixture& numbers_fixture() {
+    static const NumbersFixture* f = [] {
+        auto* x = new NumbersFixture;
         x->spec = load_report(test::fixtures() / "golden" / "report.json");
         x->runs = simulate_report(x->spec);
         return x;
@@ -52,8 +52,8 @@ const Fixture& fixture() {
     return *f;
 }
 
-const ScenarioRuns& scenario(const std::string& name) {
-    for (const ScenarioRuns& r : fixture().runs)
+const ScenarioRuns& numbers_scenario(const std::string& name) {
+    for (const ScenarioRuns& r : numbers_fixture().runs)
         if (r.scenario().name == name) return r;
     throw std::runtime_error("no scenario " + name);
 }
@@ -61,7 +61,7 @@ const ScenarioRuns& scenario(const std::string& name) {
 // Each table cell has three figures: a column spans decades (on the string pages SSI 1.05
 // beside 0.000196), and one count of decimals per column showed the small ones as "0.00".
 TEST(PageNumbers, TableCellsShowThreeFigures) {
-    for (const ScenarioRuns& r : fixture().runs)
+    for (const ScenarioRuns& r : numbers_fixture().runs)
         for (const RunResult& run : r.runs)
             for (const detail::ShownMetric& col : detail::metric_columns()) {
                 const std::string text = detail::metric_text(run.metrics, col);
@@ -82,7 +82,7 @@ TEST(PageNumbers, TableCellsShowThreeFigures) {
 // at the trace sample where it is. TF-SMC-PID's comes from the step at t = 0 (it was drawn on
 // the y axis, unseen, while the visible curve peaked near 23 kN m).
 TEST(PageNumbers, TorquePlotMarksTheTablesPeaks) {
-    const ScenarioRuns& r = scenario("nominal");
+    const ScenarioRuns& r = numbers_scenario("nominal");
     const std::vector<detail::TorquePeak> peaks = detail::torque_peaks(r);
     ASSERT_EQ(peaks.size(), r.runs.size());
     bool spike_at_start = false;
@@ -99,15 +99,15 @@ TEST(PageNumbers, TorquePlotMarksTheTablesPeaks) {
 
 // One string-torque colour scale: the cover's (every run of the report) is every video's.
 TEST(PageNumbers, VideosUseTheCoversStringTorqueScale) {
-    const NiceAxis cover = string_torque_scale(fixture().runs);
+    const NiceAxis cover = string_torque_scale(numbers_fixture().runs);
     int own_scale_differs = 0;
-    for (const ScenarioRuns& r : fixture().runs) {
-        const VideoView v(fixture().spec.video, r, cover);
+    for (const ScenarioRuns& r : numbers_fixture().runs) {
+        const VideoView v(numbers_fixture().spec.video, r, cover);
         const render::FrameScales s = render::frame_scales(v.view());
         EXPECT_DOUBLE_EQ(s.string_torque.min, cover.min) << r.scenario().name;
         EXPECT_DOUBLE_EQ(s.string_torque.max, cover.max) << r.scenario().name;
         // Left to itself a closed-loop view scales to its own runs (0-15 kN m against the cover's 0-30).
-        own_scale_differs += render::frame_scales(VideoView(fixture().spec.video, r).view()).string_torque.max != cover.max;
+        own_scale_differs += render::frame_scales(VideoView(numbers_fixture().spec.video, r).view()).string_torque.max != cover.max;
     }
     EXPECT_GE(own_scale_differs, 1) << "the fixture no longer tells the scales apart";
 }
