@@ -48,16 +48,22 @@ void add_lesson_command(CLI::App& app, std::function<int()>& action) {
         "lesson", "Render a training lesson (shots, captions, slow motion, callouts) as one MP4 with chapters and captions");
     cmd->add_option("lesson", a->lesson, "Lesson file (JSON)")->required();
     cmd->add_option("--out", a->out,
-                    "Output video (.mp4); its captions go beside it as .vtt and its poster frame as .png")
-        ->required();
+                    "Output video (.mp4); its captions go beside it as .vtt and its poster frame as .png (required "
+                    "but with --check)");
+    cmd->add_flag("--check", a->check,
+                  "Check the lesson only: run its scenarios, plan every frame, check anchors, reading speed and "
+                  "caption assertions; print each caption's reading speed; write nothing");
+    cmd->add_flag("--no-burn-in", a->no_burn_in,
+                  "Leave the captions out of the picture: the subtitle track (flagged default) and the .vtt carry them");
     cmd->add_option("--size", a->size, size_help(SizeFor::Video));
     cmd->add_option("--fps", a->fps, "Frames per second, 1 to " + std::to_string(video::kMaxFps) + " (default 25)");
     cmd->add_option("--crf", a->crf, "x264 constant rate factor, 0-51, lower is better (default 20)");
     cmd->add_option("--preset", a->preset, preset_help());
     cmd->add_option("--jobs,--threads", a->threads, "x264 threads, 1-64 (default 0: 2, on any machine) (--threads: the same, its former name)")
         ->check(CLI::Range(0, 64));
-    cmd->footer("Exit codes: 0 written; 1 a runtime failure; 2 bad input (the lesson file and JSON path named, "
-                "nothing written); 130/143/129 interrupted (nothing written).");
+    cmd->footer("Exit codes: 0 written (or, with --check, every check passed); 1 a runtime failure; 2 bad input "
+                "(the lesson file and JSON path named, nothing written): also a caption too fast to read or an "
+                "assertion the run does not bear out; 130/143/129 interrupted (nothing written).");
     auto gl = std::make_shared<std::string>();
     add_gl_option(*cmd, *gl);
     cmd->callback([a, gl, &action] { action = [a, gl] { use_gl_flag(*gl); return video_module().lesson(*a); }; });

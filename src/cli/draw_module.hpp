@@ -68,6 +68,8 @@ struct LessonArgs {
     int crf = 20;
     std::string preset = "medium";
     int threads = 0;
+    bool check = false;       ///< plan and check only (anchors, reading speed, assertions): no video
+    bool no_burn_in = false;  ///< captions in the subtitle track only (flagged default), not in the picture
 };
 
 struct CheckArgs {

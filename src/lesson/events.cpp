@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "io/json_reader.hpp"
+#include "sim/bit_state.hpp"
 
 namespace stickslip::lesson {
 
@@ -13,9 +14,14 @@ std::vector<double> event_times(Event event, const Scenario& scenario, const Tra
         case Event::Time: break;
         case Event::Stick:
         case Event::Slip: {
+            // The metrics' and the badge's rule (sim/bit_state.hpp), so that a caption anchored
+            // to a stick or a slip sees the badge change there.
             const bool to_stuck = event == Event::Stick;
-            for (std::size_t i = 1; i < std::min(n, trace.stuck.size()); ++i)
-                if (trace.stuck[i] != trace.stuck[i - 1] && bool(trace.stuck[i]) == to_stuck) out.push_back(trace.t_s[i]);
+            const double band = scenario.plant.D_v;
+            for (std::size_t i = 1; i < n; ++i) {
+                const bool stuck = bit_stuck(trace.omega_b[i], band);
+                if (stuck != bit_stuck(trace.omega_b[i - 1], band) && stuck == to_stuck) out.push_back(trace.t_s[i]);
+            }
             break;
         }
         case Event::LiftOff:

@@ -11,7 +11,7 @@
 namespace stickslip::lesson {
 
 /// Every time `event` happens in the run, in order, s (Time: empty). Stick: the samples where
-/// the bit becomes stuck; slip: where a stuck bit moves again; reach_ref: the first sample
+/// the bit becomes stuck (bit_stuck: |ω_b| below the stick band); slip: where a stuck bit moves again; reach_ref: the first sample
 /// with ω_b >= ω_ref > 0; peak_bit_speed: the first sample of the highest ω_b; tag_bottom:
 /// the first rise of the weight-on-bit schedule from zero.
 std::vector<double> event_times(Event event, const Scenario& scenario, const Trace& trace);

@@ -1,6 +1,9 @@
 #include "lesson/lesson_spec.hpp"
 
+#include <cctype>
+
 #include "io/json_reader.hpp"
+#include "sim/trace.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -56,13 +59,56 @@ std::string text(Object& o, std::string_view key) {
     return s;
 }
 
+Assertion read_assertion(const Value& v) {
+    Assertion a;
+    a.path = v.path();
+    Object o = v.object();
+    o.allow_only({"state", "quantity", "value", "tolerance", "at_least", "at_most", "at", "over", "controller"});
+    const bool state = o.has("state"), quantity = o.has("quantity");
+    if (state == quantity)
+        o.fail(state ? "names both a state and a quantity" : "names neither a state nor a quantity",
+               "\"state\": one of off_bottom, stick, slip, drilling; or \"quantity\" with \"value\" and \"tolerance\", \"at_least\" or \"at_most\"");
+    if (state) {
+        a.state = static_cast<BitState>(pick(o.require("state", "a state"), bit_state_names(), "state"));
+        for (const char* key : {"value", "tolerance", "at_least", "at_most"})
+            if (o.has(key)) o.fail(key, "belongs to a quantity, and this asserts a state", "leave it out");
+    } else {
+        a.quantity = assertion_quantities()[pick(o.require("quantity", "a quantity"), assertion_quantities(), "quantity")];
+        a.value = o.optional_number("value", Range::any(""));
+        a.at_least = o.optional_number("at_least", Range::any(""));
+        a.at_most = o.optional_number("at_most", Range::any(""));
+        if (a.value) {
+            if (a.at_least || a.at_most) o.fail("value", "comes with a tolerance, not with bounds", "value and tolerance, or at_least / at_most");
+            a.tolerance = o.number("tolerance", Range::non_negative(""));
+        } else if (o.has("tolerance")) {
+            o.fail("tolerance", "needs a value", "\"value\" with it");
+        }
+        if (!a.value && !a.at_least && !a.at_most) o.fail("needs a value and tolerance, or a bound", "\"value\" and \"tolerance\", \"at_least\" or \"at_most\"");
+    }
+    if (const auto at = o.get("at")) a.at = read_anchor(*at);
+    if (const auto over = o.get("over")) {
+        if (a.at) o.fail("over", "is for a span, and this assertion is at one time", "leave out \"over\" or \"at\"");
+        a.somewhere = pick(*over, {"all", "some"}, "over") == 1;
+    }
+    a.controller = controller_of(o);
+    o.finish();
+    return a;
+}
+
+std::vector<Assertion> read_assertions(Object& o) {
+    std::vector<Assertion> out;
+    for (const Value& v : o.optional_array("assert", max_items).value_or(std::vector<Value>{})) out.push_back(read_assertion(v));
+    return out;
+}
+
 std::vector<Caption> read_captions(Object& o) {
     std::vector<Caption> out;
     for (const Value& v : o.optional_array("captions", max_items).value_or(std::vector<Value>{})) {
         Object c = v.object();
-        c.allow_only({"from", "to", "text"});
-        out.push_back({read_anchor(c.require("from", "a time")), read_anchor(c.require("to", "a time")), text(c, "text"),
-                       v.path()});
+        c.allow_only({"from", "to", "text", "assert"});
+        Caption caption{read_anchor(c.require("from", "a time")), read_anchor(c.require("to", "a time")), text(c, "text"),
+                        read_assertions(c), v.path()};
+        out.push_back(std::move(caption));
         c.finish();
     }
     return out;
@@ -121,11 +167,12 @@ void read_card(Object& o, Shot& s, const fs::path& dir) {
 }
 
 void read_clip(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "speed", "slow", "freezes", "captions",
-                  "callouts"});
+    o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "time_axis", "speed", "slow", "freezes",
+                  "captions", "callouts"});
     read_run(o, s, dir);
     if (const auto v = o.get("from")) s.from = read_anchor(*v);
     if (const auto v = o.get("to")) s.to = read_anchor(*v);
+    if (const auto v = o.get("time_axis")) s.whole_run_axis = pick(*v, {"window", "run"}, "time axis") == 1;
     s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(max_speed));
     for (const Value& v : o.optional_array("slow", max_items).value_or(std::vector<Value>{})) {
         Object w = v.object();
@@ -136,11 +183,14 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
     }
     for (const Value& v : o.optional_array("freezes", max_items).value_or(std::vector<Value>{})) {
         Object f = v.object();
-        f.allow_only({"at", "duration_s", "caption"});
+        f.allow_only({"at", "duration_s", "caption", "assert"});
         Freeze z;
         z.at = read_anchor(f.require("at", "a time"));
         z.duration_s = f.number("duration_s", Range::positive("s").at_most(max_freeze_s));
         if (f.has("caption")) z.caption = text(f, "caption");
+        z.asserts = read_assertions(f);
+        for (const Assertion& a : z.asserts)
+            if (a.at || a.somewhere) json::fail_at(f.file(), a.path, "a freeze's assertion is about its frame", "leave out \"at\" and \"over\"");
         z.path = v.path();
         s.freezes.push_back(z);
         f.finish();
@@ -230,6 +280,37 @@ const char* event_name(Event e) { return e == Event::Time ? "time" : event_names
 const std::vector<std::string>& part_names() {
     static const std::vector<std::string> names = {"bit", "top_drive", "pipe", "omega_b", "omega_r", "T_m", "T_f"};
     return names;
+}
+
+const std::vector<std::string>& assertion_quantities() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const TraceColumn& c : kTraceColumns)
+            if (std::string_view(c.name) != "t_s") out.emplace_back(c.name);
+        out.emplace_back("W_ob");
+        return out;
+    }();
+    return names;
+}
+
+int caption_words(const std::string& text) {
+    int words = 0;
+    bool counted = false;  // the piece so far has been counted
+    for (const char ch : text) {
+        const auto b = static_cast<unsigned char>(ch);
+        if (b == ' ' || b == '\t' || b == '\n' || b == '\r') {
+            counted = false;
+            continue;
+        }
+        // A letter or a digit, or the lead byte of a two-byte UTF-8 letter (Latin, Greek: ω);
+        // not a dash or an arrow (three-byte punctuation and symbols).
+        const bool letter = std::isalnum(b) || (b >= 0xC3 && b <= 0xDF);
+        if (letter && !counted) {
+            ++words;
+            counted = true;
+        }
+    }
+    return words;
 }
 
 Lesson load_lesson(const fs::path& file) { return read(json::Document::load(file), file); }

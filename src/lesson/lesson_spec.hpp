@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/bit_state.hpp"
+
 namespace stickslip::lesson {
 
 namespace lesson_limits {
@@ -54,12 +56,44 @@ struct Anchor {
     std::string path;        ///< JSON path, for messages
 };
 
+/// A fact a caption states about the run under it, checked against the run when the lesson
+/// is planned (docs/lessons.md, under assertions): the bit's state (sim/bit_state.hpp's rule,
+/// the badge's), or a trace column's value within a tolerance or a bound.
+struct Assertion {
+    std::optional<BitState> state;   ///< the bit's state; or
+    std::string quantity;            ///< a trace column (assertion_quantities()), SI units, with
+    std::optional<double> value;     ///<   value ± tolerance,
+    double tolerance = 0.0;
+    std::optional<double> at_least, at_most;  ///<   or bounds
+    std::optional<Anchor> at;        ///< at this time; none: over the caption's span
+    bool somewhere = false;          ///< over the span: at some sample (default: at every one)
+    std::string controller;          ///< the run; empty: every run of the clip
+    std::string path;
+};
+
+/// The quantities an assertion may name: the trace's columns (but t_s) and W_ob, the
+/// scenario's weight on bit at t (N).
+const std::vector<std::string>& assertion_quantities();
+
 /// A lower-third caption over [from, to].
 struct Caption {
     Anchor from, to;  ///< clips: simulated time; cards and pages: s from the shot's start
     std::string text;
+    std::vector<Assertion> asserts;  ///< clips only
     std::string path;
 };
+
+/// Reading speed (docs/lessons.md): a caption stays on screen, in video seconds (slow motion
+/// and freezes count as they play), at least its words at this rate, and at least kMinCaptionS.
+inline constexpr double kMaxWordsPerMinute = 180.0;
+inline constexpr double kMinCaptionS = 1.5;
+/// The words of a caption: its blank-separated pieces that hold a letter or a digit.
+int caption_words(const std::string& text);
+/// The video seconds a caption of `text` needs.
+inline double caption_needs_s(const std::string& text) {
+    const double s = caption_words(text) * 60.0 / kMaxWordsPerMinute;
+    return s > kMinCaptionS ? s : kMinCaptionS;
+}
 
 /// A span played at another speed (slow motion).
 struct SlowSpan {
@@ -73,6 +107,7 @@ struct Freeze {
     Anchor at;
     double duration_s = 2.0;
     std::string caption;
+    std::vector<Assertion> asserts;  ///< about the run at `at`
     std::string path;
 };
 
@@ -128,6 +163,7 @@ struct Shot {
     std::vector<std::string> controllers;  ///< empty: the scenario's own set
     std::string run_path;                  ///< JSON path of the object naming the scenario
     std::optional<Anchor> from, to;        ///< the window; default the whole run
+    bool whole_run_axis = false;           ///< "time_axis": "run": the plots span the run, not the window
     double speed = 1.0;                    ///< simulated s per video s
     std::vector<SlowSpan> slow;
     std::vector<Freeze> freezes;

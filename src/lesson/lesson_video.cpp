@@ -59,7 +59,14 @@ private:
             case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s], p.still_s >= 0); break;
             case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
             case Shot::Kind::Clip: {
-                const render::View& view = *sources_.views[s];
+                // The shot's run with its plots' time axis on the clip's window.
+                if (view_for_ != s) {
+                    view_ = *sources_.views[s];
+                    view_.axis_from_s = p.axis_from_s;
+                    view_.axis_to_s = p.axis_to_s;
+                    view_for_ = s;
+                }
+                const render::View& view = view_;
                 if (plan_shot_ != s) {
                     frame_plan_ = render::plan_frame(canvas_, view);
                     plan_shot_ = s;
@@ -73,12 +80,12 @@ private:
                 const CaptionBand band = single && frame_plan_->axial.coupled ? CaptionBand::Header
                                          : single && !frame_plan_->depth_plots.empty() ? CaptionBand::Top
                                                                                        : CaptionBand::Bottom;
-                if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)], band);
+                if (caption >= 0 && plan_.burn_in) draw_caption(canvas_, plan_.texts[std::size_t(caption)], band);
                 renderer_.render(view, sample, canvas_, out);
                 return;
             }
         }
-        if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
+        if (caption >= 0 && plan_.burn_in) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
         renderer_.render(canvas_, out);
         if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
             const render::Rect area = card_picture_area(canvas_);
@@ -118,6 +125,8 @@ private:
     Canvas canvas_;
     std::optional<render::FramePlan> frame_plan_;
     std::size_t plan_shot_ = kNone;
+    render::View view_;              // the clip's view, on its window
+    std::size_t view_for_ = kNone;
     Image current_, previous_, still_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
     std::size_t still_for_ = kNone;     // the card whose frame still `still_` is
@@ -140,6 +149,8 @@ void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSourc
                    const std::atomic<bool>* cancel) {
     settings.chapters = plan.chapters;
     settings.subtitles = plan.cues;
+    // Flagged default only when the picture has no captions: else they would show twice.
+    settings.subtitles_default = !plan.burn_in;
     video::Mp4Writer::validate(settings);
     render::FrameRenderer renderer(settings.width, settings.height);
     Painter painter(lesson, plan, sources, renderer);

@@ -7,6 +7,7 @@
 #include "io/json_reader.hpp"
 #include "lesson/events.hpp"
 #include "sim/controller_spec.hpp"
+#include "sim/trace.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -20,6 +21,13 @@ std::string seconds(double t) { return shortest_number(std::round(t * 1000.0) / 
 struct ClipRuns {
     const Lesson& lesson;
     const render::View& view;
+    mutable std::vector<std::vector<BitState>> states = {};  // per run, filled when first asked for
+
+    const std::vector<BitState>& states_of(std::size_t k) const {
+        if (states.empty()) states.resize(view.runs.size());
+        if (states[k].empty()) states[k] = bit_states(*view.scenario, *view.runs[k]);
+        return states[k];
+    }
 
     std::size_t tile(const std::string& controller, const std::string& path) const {
         if (controller.empty()) return 0;
@@ -83,11 +91,113 @@ int text_index(LessonPlan& plan, const std::string& text) {
     return static_cast<int>(plan.texts.size() - 1);
 }
 
-/// The caption over time t: the text of the span containing it, or -1.
-int caption_at(const std::vector<Span>& spans, double t) {
-    for (const Span& s : spans)
-        if (t >= s.from - 1e-9 && t <= s.to + 1e-9) return s.text;
+/// The span containing time t (its index), or -1.
+int span_at(const std::vector<Span>& spans, double t) {
+    for (std::size_t i = 0; i < spans.size(); ++i)
+        if (t >= spans[i].from - 1e-9 && t <= spans[i].to + 1e-9) return static_cast<int>(i);
     return -1;
+}
+
+/// The value of an assertion's quantity at sample i of run k, and its unit.
+double quantity_at(const ClipRuns& runs, std::size_t k, const Assertion& a, std::size_t i, const char*& unit) {
+    const Trace& trace = runs.view.runs[k]->trace;
+    const Scenario& sc = *runs.view.scenario;
+    if (a.quantity == "W_ob") {
+        unit = "N";
+        return sc.W_ob_schedule.empty() ? sc.plant.W_ob : sc.W_ob_schedule.at(trace.t_s[i]);
+    }
+    for (const TraceColumn& c : kTraceColumns)
+        if (a.quantity == c.name) {
+            unit = c.unit;
+            const std::vector<double>& v = trace.*c.values;
+            if (v.size() != trace.size())
+                json::fail_at(runs.lesson.file, a.path + ".quantity",
+                              std::string("the ") + controller_name(runs.view.runs[k]->controller) + " run has no " + a.quantity +
+                                  " column (only a bit that cuts rock has it)");
+            return v[i];
+        }
+    throw std::logic_error("quantity_at: " + a.quantity);
+}
+
+std::string value_text(double v, const char* unit) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf) + (*unit ? " " : "") + unit;
+}
+
+/// Checks a caption's (or a freeze's) assertions against the clip's runs over [from, to]
+/// (to == from: one instant); an InputError naming the assertion, the time and the value seen.
+void check_assertions(const ClipRuns& runs, const std::vector<Assertion>& asserts, double from, double to, LessonPlan& plan) {
+    for (const Assertion& a : asserts) {
+        const double lo = a.at ? runs.time(*a.at) : from, hi = a.at ? lo : to;
+        std::vector<std::size_t> tiles;
+        if (a.controller.empty())
+            for (std::size_t k = 0; k < runs.view.runs.size(); ++k) tiles.push_back(k);
+        else
+            tiles.push_back(runs.tile(a.controller, a.path + ".controller"));
+        for (const std::size_t k : tiles) {
+            const Trace& trace = runs.view.runs[k]->trace;
+            const std::string who = controller_name(runs.view.runs[k]->controller);
+            // The samples in [lo, hi]; one instant: its nearest sample.
+            std::size_t first = std::size_t(std::lower_bound(trace.t_s.begin(), trace.t_s.end(), lo - 1e-9) - trace.t_s.begin());
+            std::size_t last = std::size_t(std::upper_bound(trace.t_s.begin(), trace.t_s.end(), hi + 1e-9) - trace.t_s.begin());
+            if (first >= trace.size() || last <= first) {
+                first = std::min(trace.size() - 1, std::size_t(std::max(0L, std::lround(lo * trace.rate_hz))));
+                last = first + 1;
+            }
+            std::string claim, seen;
+            std::optional<std::size_t> bad, good;
+            for (std::size_t i = first; i < last; ++i) {
+                bool holds;
+                const char* unit = "";
+                if (a.state) {
+                    const BitState got = runs.states_of(k)[i];
+                    holds = got == *a.state;
+                    claim = std::string("the bit is ") + bit_state_label(*a.state);
+                    if (!holds && !bad) {
+                        char buf[64];
+                        std::snprintf(buf, sizeof buf, " (omega_b %.2f rad/s)", trace.omega_b[i]);
+                        seen = std::string("shows ") + bit_state_label(got) + buf;
+                    }
+                } else {
+                    const double v = quantity_at(runs, k, a, i, unit);
+                    holds = (!a.value || std::abs(v - *a.value) <= a.tolerance) && (!a.at_least || v >= *a.at_least) &&
+                            (!a.at_most || v <= *a.at_most);
+                    claim = a.quantity + (a.value ? " is " + value_text(*a.value, unit) + " \u00B1 " + value_text(a.tolerance, unit)
+                                          : a.at_least && a.at_most ? " is between " + value_text(*a.at_least, unit) + " and " + value_text(*a.at_most, unit)
+                                          : a.at_least            ? " is at least " + value_text(*a.at_least, unit)
+                                                                  : " is at most " + value_text(*a.at_most, unit));
+                    if (!holds && !bad) seen = "has " + a.quantity + " " + value_text(v, unit);
+                }
+                if (holds && !good) good = i;
+                if (!holds && !bad) bad = i;
+            }
+            const bool ok = a.somewhere ? good.has_value() : !bad.has_value();
+            if (ok) continue;
+            const std::string span = hi > lo ? " from " + seconds(lo) + " to " + seconds(hi) : " at " + seconds(lo);
+            if (a.somewhere)
+                json::fail_at(runs.lesson.file, a.path,
+                              "the caption says " + claim + " at some time" + span + ", and the " + who + " run never does (at " +
+                                  seconds(trace.t_s[first]) + " it " + seen + ")");
+            json::fail_at(runs.lesson.file, a.path,
+                          "the caption says " + claim + span + ", but at " + seconds(trace.t_s[*bad]) + " the " + who + " run " + seen);
+        }
+        ++plan.assertions;
+    }
+}
+
+/// Refuses a caption on screen for less video time than its words need.
+void check_reading_speed(const Lesson& lesson, const std::string& path, const std::string& text, std::size_t frames, LessonPlan& plan) {
+    const double shown = double(frames) / plan.fps, needs = caption_needs_s(text);
+    plan.timings.push_back({path, caption_words(text), shown});
+    if (shown + 0.5 / plan.fps < needs) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "the caption (%d words) is on screen %.1f s of video and needs %.1f s (at most %.0f words per minute, "
+                      "at least %.1f s)",
+                      caption_words(text), shown, needs, kMaxWordsPerMinute, kMinCaptionS);
+        json::fail_at(lesson.file, path, buf, "a longer span, slower motion or fewer words");
+    }
 }
 
 void plan_still(const Lesson& lesson, const Shot& shot, LessonPlan& plan, PlannedShot& out) {
@@ -96,15 +206,22 @@ void plan_still(const Lesson& lesson, const Shot& shot, LessonPlan& plan, Planne
     for (const Caption& c : shot.captions) {
         if (c.from.event != Event::Time || c.to.event != Event::Time)
             json::fail_at(lesson.file, c.path, "a card or page has no run to take events from", "times in s from the shot's start");
+        if (!c.asserts.empty())
+            json::fail_at(lesson.file, c.asserts.front().path, "a card or page has no run to check an assertion against",
+                          "assertions on a clip's captions");
         spans.push_back({c.from.offset_s, c.to.offset_s, c.path, text_index(plan, c.text)});
     }
     check_spans(lesson, spans, 0.0, shot.duration_s, "the caption", "the shot");
+    std::vector<std::size_t> frames(spans.size(), 0);
     for (int j = 0; j < n; ++j) {
         const double t = double(j) / plan.fps;
+        const int k = span_at(spans, t);
         out.times.push_back(t);
-        out.caption.push_back(caption_at(spans, t));
+        out.caption.push_back(k < 0 ? -1 : spans[std::size_t(k)].text);
         out.frozen.push_back(false);
+        if (k >= 0) ++frames[std::size_t(k)];
     }
+    for (std::size_t k = 0; k < spans.size(); ++k) check_reading_speed(lesson, spans[k].path, plan.texts[std::size_t(spans[k].text)], frames[k], plan);
 }
 
 /// A card still's time: its anchor, within the run.
@@ -132,15 +249,20 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     for (const SlowSpan& s : shot.slow) slow.push_back({runs.time(s.from), runs.time(s.to), s.path, -1, s.speed});
     check_spans(lesson, slow, from, to, "the slow-motion span", "the clip's window");
 
+    out.axis_from_s = shot.whole_run_axis ? 0.0 : from;
+    out.axis_to_s = shot.whole_run_axis ? end : to;
+
     std::vector<Span> captions;
     for (const Caption& c : shot.captions)
         captions.push_back({runs.time(c.from), runs.time(c.to), c.path, text_index(plan, c.text)});
     check_spans(lesson, captions, from, to, "the caption", "the clip's window");
+    for (const Caption& c : shot.captions) check_assertions(runs, c.asserts, runs.time(c.from), runs.time(c.to), plan);
 
     struct Hold {
         double t;
         int frames;
-        int caption;
+        int caption;       // text index; -2: the caption under it, if any
+        std::string path;  // of its own caption
     };
     std::vector<Hold> holds;
     for (const Freeze& f : shot.freezes) {
@@ -148,8 +270,12 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
         if (t < from - 1e-9 || t > to + 1e-9)
             json::fail_at(lesson.file, f.path + ".at", "the freeze at " + seconds(t) + " is outside the clip's window (" +
                                                            seconds(from) + " to " + seconds(to) + ")");
+        if (!f.asserts.empty() && f.caption.empty())
+            json::fail_at(lesson.file, f.asserts.front().path, "the freeze has no caption to make the assertion",
+                          "a caption, or the assertion on the caption under it");
+        check_assertions(runs, f.asserts, t, t, plan);
         holds.push_back({t, std::max(1, static_cast<int>(std::lround(f.duration_s * plan.fps))),
-                         f.caption.empty() ? -2 : text_index(plan, f.caption)});
+                         f.caption.empty() ? -2 : text_index(plan, f.caption), f.path + ".caption"});
     }
     std::stable_sort(holds.begin(), holds.end(), [](const Hold& a, const Hold& b) { return a.t < b.t; });
 
@@ -171,6 +297,15 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     // Play from `from` to `to`, at the clip's speed or a span's, holding at each freeze.
     std::size_t next_hold = 0;
     const double step_eps = 1e-9;
+    std::vector<std::size_t> frames(captions.size(), 0);  // video frames under each caption span
+    const auto caption_at = [&](double t) {
+        const int k = span_at(captions, t);
+        return k < 0 ? -1 : captions[std::size_t(k)].text;
+    };
+    const auto count = [&](double t, int n) {
+        const int k = span_at(captions, t);
+        if (k >= 0) frames[std::size_t(k)] += std::size_t(n);
+    };
     const auto emit = [&](double t, bool frozen, int caption) {
         if (out.times.size() >= std::size_t(kMaxShotVideoS * plan.fps))
             json::fail_at(lesson.file, shot.path,
@@ -183,16 +318,22 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     for (double t = from;;) {
         for (; next_hold < holds.size() && holds[next_hold].t <= t + step_eps; ++next_hold) {
             const Hold& h = holds[next_hold];
-            const int caption = h.caption == -2 ? caption_at(captions, h.t) : h.caption;
+            const int caption = h.caption == -2 ? caption_at(h.t) : h.caption;
             for (int j = 0; j < h.frames; ++j) emit(h.t, true, caption);
+            // A freeze's own caption is read on its own; one it keeps from under it counts for that one.
+            if (h.caption == -2) count(h.t, h.frames);
+            else check_reading_speed(lesson, h.path, plan.texts[std::size_t(h.caption)], std::size_t(h.frames), plan);
         }
         if (t > to + step_eps) break;
-        emit(t, false, caption_at(captions, t));
+        emit(t, false, caption_at(t));
+        count(t, 1);
         double speed = shot.speed;
         for (const Span& w : slow)
             if (t >= w.from - step_eps && t < w.to - step_eps) speed = w.speed;
         t += speed / plan.fps;
     }
+    for (std::size_t k = 0; k < captions.size(); ++k)
+        check_reading_speed(lesson, captions[k].path, plan.texts[std::size_t(captions[k].text)], frames[k], plan);
 }
 
 }  // namespace

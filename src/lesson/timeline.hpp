@@ -28,15 +28,27 @@ struct PlannedShot {
     std::vector<bool> frozen;         ///< per frame: a freeze frame
     std::vector<PlannedCallout> callouts;
     double still_s = -1.0;            ///< a card's frame still: its simulated time, s (-1: none)
+    double axis_from_s = 0.0, axis_to_s = -1.0;  ///< a clip's plots' time axis, s (to < from: the whole run)
     std::size_t frames() const { return times.size(); }
+};
+
+/// How long a caption is on screen, for the reading-speed rule (kMaxWordsPerMinute).
+struct CaptionTiming {
+    std::string path;        ///< "$.shots[2].captions[1]", "$.shots[2].freezes[0].caption"
+    int words = 0;
+    double screen_s = 0.0;   ///< video seconds
+    double wpm() const { return screen_s > 0 ? words * 60.0 / screen_s : 0.0; }
 };
 
 struct LessonPlan {
     int fps = 25;
+    bool burn_in = true;              ///< captions drawn into the picture; false: the subtitle track only
     int fade_frames = 0;              ///< frames of cross-fade at the start of every shot but the first
     std::vector<PlannedShot> shots;
     std::vector<std::string> texts;   ///< the captions' texts
     std::vector<video::Mp4Writer::TimedText> chapters, cues;
+    std::vector<CaptionTiming> timings;  ///< every caption, in file order of its shot
+    std::size_t assertions = 0;       ///< caption assertions checked (all held)
     std::size_t frame_count = 0;
     double duration_s() const { return double(frame_count) / fps; }
     /// The shot of a video frame and the frame's index within it.
@@ -47,7 +59,9 @@ struct LessonPlan {
 /// still; else unused).
 /// InputError naming the file and the JSON path: an anchor that does not occur in the run, a
 /// window outside the run, overlapping slow-motion spans or captions, a caption longer than
-/// its shot, a callout on a part or a run the view does not show, a still outside its run.
+/// its shot, a callout on a part or a run the view does not show, a still outside its run, a
+/// caption on screen for less time than its words need (caption_needs_s), a caption assertion
+/// the run does not bear out (the time and the value seen named).
 LessonPlan plan_lesson(const Lesson& lesson, const std::vector<const render::View*>& views, int fps);
 
 }  // namespace stickslip::lesson

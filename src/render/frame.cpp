@@ -77,8 +77,9 @@ void stack_tile_plots(TileLayout& t, float px, float pw, float top, float avail,
     t.wob_plot = round_rect({px, t.torque_plot.bottom(), pw, bottom - t.torque_plot.bottom()});
 }
 
-// The badge's width beyond that of STICK when it may read OFF BOTTOM, px.
-float off_bottom_room(bool bit, float u) { return bit ? std::round(40 * u) : 0.0f; }
+// The badge's width beyond that of STICK, px: it may read OFF BOTTOM in any view (no weight on
+// the bit before tag bottom, a bit that left the rock), and draw_badge keeps it that wide.
+float off_bottom_room(bool /*bit*/, float u) { return std::round(40 * u); }
 
 TileLayout quad_tile(const Rect& c, float u, float scene_width, bool bit) {
     TileLayout t;
@@ -192,6 +193,23 @@ void validate_view(const View& view) {
 
 bool is_string_run(const Trace& trace) { return trace.string.elements > 0; }
 
+namespace {
+
+/// A time axis over [lo, hi]: a run's rounds out to its ticks; a lesson clip's window ends
+/// where it ends (rounding 5-20 s out to 0-25 s would give a third of the plot to no data),
+/// with the nice ticks inside it.
+NiceAxis window_axis(double lo, double hi, int ticks, bool window) {
+    NiceAxis a = nice_axis(lo, hi, ticks);
+    if (!window) return a;
+    a.min = lo;
+    a.max = hi;
+    const double slack = 1e-9 * std::max(1.0, hi - lo);
+    std::erase_if(a.ticks, [&](double t) { return t < lo - slack || t > hi + slack; });
+    return a;
+}
+
+}  // namespace
+
 FrameScales frame_scales(const View& view) {
     validate_view(view);
     FrameScales s;
@@ -222,7 +240,12 @@ FrameScales frame_scales(const View& view) {
         s.torque_scale = 1000;
         s.torque_unit = "kN m";
     }
-    s.time = make_axis(nice_axis(0.0, s.end_time_s, 6), 1.0, "s", "time");
+    // A lesson clip's window with a margin of 2 % of it each side (none before t = 0), else the run.
+    const bool window = view.axis_to_s > view.axis_from_s;
+    const double margin = window ? 0.02 * (view.axis_to_s - view.axis_from_s) : 0.0;
+    s.axis_from_s = window ? std::max(0.0, view.axis_from_s - margin) : 0.0;
+    s.axis_to_s = window ? std::min(s.end_time_s, view.axis_to_s + margin) : s.end_time_s;
+    s.time = make_axis(window_axis(s.axis_from_s, s.axis_to_s, 6, window), 1.0, "s", "time");
     s.speed = make_axis(nice_axis(speed_lo, speed_hi, 5), 1.0, "rad/s", "");
     s.torque = make_axis(nice_axis(torque_lo, torque_hi, 5), s.torque_scale, s.torque_unit, "");
     s.string_torque = nice_axis(string_lo, string_hi, 3);
@@ -381,6 +404,7 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         if (symbols) plan.subtitle = *symbols;
     }
     for (const RunResult* run : view.runs) plan.run_titles.emplace_back(controller_display_name(run->controller));
+    for (const RunResult* run : view.runs) plan.bit_states.push_back(bit_states(sc, *run));
 
     plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
     plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
@@ -408,7 +432,8 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     }
     if (quad) time.label.clear();
     // Narrow 4 x 2 plots: about half the time ticks, so their labels keep apart.
-    if (is_narrow(plan.layout)) time.range = nice_axis(0.0, plan.scales.end_time_s, 3);
+    if (is_narrow(plan.layout))
+        time.range = window_axis(plan.scales.axis_from_s, plan.scales.axis_to_s, 3, view.axis_to_s > view.axis_from_s);
     AxisSpec time_hidden = time;
     time_hidden.tick_labels = false;
     float left = std::max(Plot::left_margin_for(canvas, speed, style), Plot::left_margin_for(canvas, torque, style));
@@ -829,10 +854,13 @@ DepthTimeMap depth_time_map(const Trace& t, const Plot& p, const std::vector<dou
     std::vector<float> rows(n + 1);
     for (std::size_t e = 0; e <= n; ++e) rows[e] = std::clamp(std::round(p.to_px_y(depth[e])), top, bottom);
     const int first_x = static_cast<int>(std::max(std::round(p.to_px_x(t.t_s.front())), a.x + 1));
-    const int end_x = std::max(static_cast<int>(std::round(p.to_px_x(t.t_s.back()))), first_x + 1);
+    const int end_x = std::max(static_cast<int>(std::round(std::min(p.to_px_x(t.t_s.back()), a.right()))), first_x + 1);
     const double s_per_px = (p.x_axis().range.max - p.x_axis().range.min) / double(a.w);
     std::vector<double> mean(n);
-    std::size_t first = 0;
+    // An axis that starts later than the run (a lesson clip's window): from its first column's samples.
+    const double t_first = p.x_axis().range.min + (first_x - a.x) * s_per_px;
+    std::size_t first = std::size_t(std::lower_bound(t.t_s.begin(), t.t_s.end(), t_first) - t.t_s.begin());
+    if (first >= t.size()) return m;
     for (int x = first_x; x < end_x; ++x) {
         // The samples whose time falls in this column (the last column takes the rest).
         const double t_end = p.x_axis().range.min + (x + 1 - a.x) * s_per_px;
@@ -894,22 +922,25 @@ float reveal_key(const View& view, std::size_t sample) {
 
 namespace {
 
-// STICK or SLIP; a bit that cuts rock (`bit`) also OFF BOTTOM, which comes first: a bit in the
-// air neither sticks nor slips on the rock.
-void draw_badge(Canvas& c, const Rect& anchor, const SceneState& state, bool bit, float u, float font) {
+// What the bit does (sim/bit_state.hpp's rule, shared with the verdicts): OFF BOTTOM, STICK,
+// SLIP (only in the slip phase of a stick-slip cycle) or DRILLING.
+void draw_badge(Canvas& c, const Rect& anchor, BitState state, float u, float font) {
     TextStyle ts;
     ts.size = font;
     ts.face = FontFace::Bold;
     ts.color = theme::on_fill;
     ts.valign = VAlign::Middle;
     ts.halign = HAlign::Center;
-    const bool off = bit && state.off_bottom;
-    const char* label = off ? "OFF BOTTOM" : state.stuck ? "STICK" : "SLIP";
+    const char* label = bit_state_label(state);
     // Fixed width (that of the widest label) so the badge does not jump.
-    const float w = std::round(c.text_width(bit ? "OFF BOTTOM" : "STICK", ts) + 20 * u);
+    const float w = std::round(c.text_width("OFF BOTTOM", ts) + 20 * u);
     const float h = std::round(font * 1.6f);
     const Rect r{anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
-    c.fill_rounded_rect(r, h * 0.5f, off ? palette::off_bottom : state.stuck ? palette::stick : palette::slip);
+    const Color fill = state == BitState::OffBottom ? palette::off_bottom
+                       : state == BitState::Stick   ? palette::stick
+                       : state == BitState::Slip    ? palette::slip
+                                                    : palette::drilling;
+    c.fill_rounded_rect(r, h * 0.5f, fill);
     c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
 }
 
@@ -1042,7 +1073,8 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
             plan.depth_plots[i].draw_cursor(c, t.t_s[k], theme::cursor, std::max(1.0f, u));
         }
-        draw_badge(c, tile.badge_anchor, state, bit, u, std::round((quad ? 11 : 12) * u));
+        draw_badge(c, tile.badge_anchor, plan.bit_states[i][std::min(k, plan.bit_states[i].size() - 1)], u,
+                   std::round((quad ? 11 : 12) * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {
             // Readout values under their labels.

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/bit_state.hpp"
+
 #include "render/canvas.hpp"
 #include "render/frame_axial.hpp"
 #include "render/frame_renderer.hpp"
@@ -23,6 +25,7 @@ struct FrameScales {
     double torque_scale = 1.0;     ///< 1000 when torques are labelled in kN m
     const char* torque_unit = "N m";
     double end_time_s = 0.0;
+    double axis_from_s = 0.0, axis_to_s = 0.0;  ///< the time axis's span before rounding (View's window or the run)
     /// The torque axis leaves out rare peaks (a quad view: a step's t = 0 spike must not
     /// flatten every other curve); the plots clip them and mark where they are.
     bool torque_clipped = false;
@@ -104,6 +107,7 @@ struct FramePlan {
     AxialView axial;                              ///< a bit that cuts rock: its axial series
     std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
     DepthTimeMap depth_map;                       ///< single string run: the depth-time plot's cells
+    std::vector<std::vector<BitState>> bit_states;  ///< per tile, per sample: the badge (sim/bit_state.hpp)
     SceneStyle scene_style;
     std::string title, subtitle;
     bool title_subscripts = false;                ///< the title's "W_ob"-style symbols drawn as subscripts

@@ -27,6 +27,8 @@ struct ViewKey {
         ViewKey k;
         k.scenario = v.scenario;
         k.layout = v.layout;
+        k.values.push_back(v.axis_from_s);
+        k.values.push_back(v.axis_to_s);
         for (const RunResult* r : v.runs) {
             k.pointers.push_back(r);
             if (!r) continue;
@@ -45,7 +47,8 @@ struct ViewKey {
     /// Same as of(v) == *this, without building a key (no allocation per frame).
     bool matches(const View& v) const {
         if (v.scenario != scenario || v.layout != layout) return false;
-        std::size_t p = 0, q = 0;
+        if (values.size() < 2 || values[0] != v.axis_from_s || values[1] != v.axis_to_s) return false;
+        std::size_t p = 0, q = 2;
         for (const RunResult* r : v.runs) {
             if (p >= pointers.size() || pointers[p++] != r) return false;
             if (!r) continue;

@@ -38,6 +38,9 @@ struct View {
     const Scenario* scenario = nullptr;
     std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns); Compare: two
     Layout layout = Layout::Single;
+    /// The plots' time axis spans [axis_from_s, axis_to_s] with a margin (a lesson clip's
+    /// window); axis_to_s <= axis_from_s: the whole run.
+    double axis_from_s = 0.0, axis_to_s = -1.0;
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each

@@ -44,7 +44,8 @@ namespace palette {
 inline constexpr Color top_drive = Color::hex(0xD9731F);
 inline constexpr Color bit = Color::hex(0x1F5FA8);
 inline constexpr Color stick = Color::hex(0xC0392B);
-inline constexpr Color slip = Color::hex(0x2E8B57);
+inline constexpr Color slip = Color::hex(0x9A6700);      ///< the slip phase of stick-slip: amber, a warning
+inline constexpr Color drilling = Color::hex(0x2E8B57);  ///< on bottom, turning smoothly: green
 inline constexpr Color off_bottom = Color::hex(0x6C3FA0);  ///< a bit that cuts rock, off bottom: bit bounce
 inline constexpr Color rop = Color::hex(0x8A5A2B);         ///< rate of penetration: the rock's brown
 }  // namespace palette

@@ -27,12 +27,38 @@ Json anchor(std::string_view what) {
             {"anyOf", Json::array({number("A time", Range::non_negative("s")), event})}};
 }
 
+/// Facts a caption states about the run, checked against it (read_assertion).
+Json assertions() {
+    Json state = {{"required", {"state"}},
+                  {"not", {{"anyOf", {{{"required", {"quantity"}}}, {{"required", {"value"}}}, {{"required", {"tolerance"}}},
+                                      {{"required", {"at_least"}}}, {{"required", {"at_most"}}}}}}}};
+    Json value = {{"required", {"quantity", "value", "tolerance"}},
+                  {"not", {{"anyOf", {{{"required", {"state"}}}, {{"required", {"at_least"}}}, {{"required", {"at_most"}}}}}}}};
+    Json bound = {{"required", {"quantity"}},
+                  {"anyOf", {{{"required", {"at_least"}}}, {{"required", {"at_most"}}}}},
+                  {"not", {{"anyOf", {{{"required", {"state"}}}, {{"required", {"value"}}}, {{"required", {"tolerance"}}}}}}}};
+    Json a = ObjectSchema("A fact about the run under the caption: the bit's state, or a value within a tolerance or bounds")
+                 .key("state", name_of("The bit's state, as the badge shows it", bit_state_names()))
+                 .key("quantity", name_of("A trace column (SI units) or W_ob, the scenario's weight on bit", lesson::assertion_quantities()))
+                 .key("value", number("The value", Range::any("")))
+                 .key("tolerance", number("How far from the value it may be", Range::non_negative("")))
+                 .key("at_least", number("A lower bound", Range::any("")))
+                 .key("at_most", number("An upper bound", Range::any("")))
+                 .key("at", anchor("At this time (default: over the caption's span)"))
+                 .key("over", with_default(name_of("Over the span: at every sample (all) or at some (some)", {"all", "some"}), "all"))
+                 .key("controller", string("The run (default: every run of the clip)", 64))
+                 .build();
+    a["oneOf"] = Json::array({state, value, bound});
+    return array("Assertions checked against the run when the lesson is planned (clips only)", a, max_items);
+}
+
 Json captions() {
     return array("Lower-third captions; they may not overlap or run past the shot",
                  ObjectSchema("A caption over [from, to]")
                      .required("from", anchor("Start"))
                      .required("to", anchor("End"))
                      .required("text", text("The caption"))
+                     .key("assert", assertions())
                      .build(),
                  max_items);
 }
@@ -86,6 +112,9 @@ Json clip() {
     run_keys(o, "The clip's runs");
     o.key("from", anchor("Start of the window shown (default 0)"));
     o.key("to", anchor("End of the window shown (default: the run's end)"));
+    o.key("time_axis", with_default(name_of("The plots' time axis: the clip's window (with a margin) or the whole run",
+                                            {"window", "run"}),
+                                    "window"));
     o.key("speed", with_default(number("Simulated seconds per video second", Range::positive("s/s").at_most(max_speed)), 1));
     o.key("slow", array("Spans at their own speed; they may touch, not overlap",
                         ObjectSchema("A span")
@@ -99,6 +128,7 @@ Json clip() {
                                .required("at", anchor("The frame"))
                                .required("duration_s", number("Held for", Range::positive("s").at_most(max_freeze_s)))
                                .key("caption", text("A caption"))
+                               .key("assert", assertions())
                                .build(),
                            max_items));
     o.key("captions", captions());

@@ -1,5 +1,7 @@
 #include "sim/metrics.hpp"
 
+#include "sim/bit_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,10 +40,10 @@ void MetricAccumulator::add(double w, double top_torque, double omega_b_hat, boo
         s_.window_low = std::min(s_.window_low, w);
         s_.window_high = std::max(s_.window_high, w);
         s_.window_sum += w;
-        if (std::abs(w) < stick_band_) ++s_.window_stuck;
+        if (bit_stuck(w, stick_band_)) ++s_.window_stuck;
     }
     s_.peak = std::max(s_.peak, w);
-    const bool is_stuck = std::abs(w) < stick_band_;
+    const bool is_stuck = bit_stuck(w, stick_band_);
     if (i == 0) s_.was_stuck = is_stuck;
     if (is_stuck && !s_.was_stuck) ++s_.stick_events;
     s_.was_stuck = is_stuck;

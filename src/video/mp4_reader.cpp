@@ -139,6 +139,11 @@ Mp4Reader::Mp4Reader(const fs::path& path) : path_(path) {
                            ? static_cast<double>(format->duration) / AV_TIME_BASE
                            : 0.0);
     container_frames_ = stream->nb_frames;
+    for (unsigned i = 0; i < format->nb_streams; ++i) {
+        const AVStream* s = format->streams[i];
+        if (s->codecpar->codec_type != AVMEDIA_TYPE_SUBTITLE) continue;
+        if (subtitle_streams_++ == 0) subtitles_default_ = (s->disposition & AV_DISPOSITION_DEFAULT) != 0;
+    }
 }
 
 int Mp4Reader::count_frames() const {

@@ -29,6 +29,11 @@ public:
     const std::string& color_space() const { return space_; }
     const std::string& color_range() const { return range_; }
 
+    /// The subtitle streams' count and whether the first is flagged default (players show
+    /// it unasked).
+    int subtitle_streams() const { return subtitle_streams_; }
+    bool subtitles_default() const { return subtitles_default_; }
+
     /// Decodes every frame and counts them.
     int count_frames() const;
 
@@ -52,6 +57,8 @@ private:
     double fps_ = 0;
     double duration_ = 0;
     std::int64_t container_frames_ = 0;
+    int subtitle_streams_ = 0;
+    bool subtitles_default_ = false;
 };
 
 }  // namespace stickslip::video

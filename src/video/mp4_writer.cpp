@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <system_error>
 
@@ -23,6 +26,71 @@ namespace stickslip::video {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Big-endian box fields of an MP4 file in memory.
+std::uint32_t be32(const std::string& b, std::size_t at) {
+    return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
+           std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
+}
+
+/// The boxes [first, end) of `b` at one level: calls on_box(type, body start, box end).
+template <class F>
+void for_boxes(const std::string& b, std::size_t first, std::size_t end, F&& on_box) {
+    for (std::size_t at = first; at + 8 <= end;) {
+        const std::size_t size = be32(b, at);
+        if (size < 8 || at + size > end) return;  // 64-bit sizes: only mdat has them, and it is last
+        on_box(b.substr(at + 4, 4), at + 8, at + size);
+        at += size;
+    }
+}
+
+/// Clears the "enabled" flag of the subtitle track's tkhd. FFmpeg's MP4 muxer enables the
+/// first track of each kind whatever its disposition says, and players show an enabled text
+/// track unasked; with captions burned into the picture they would show twice.
+void disable_text_track(const fs::path& file) {
+    std::FILE* f = std::fopen(file.c_str(), "r+b");
+    if (f == nullptr) throw std::runtime_error("video '" + file.string() + "': reopening to flag the subtitles");
+    // The top-level boxes by their headers, until the index (moov), which is read whole.
+    std::string moov;
+    long moov_at = 0;
+    for (long at = 0; moov.empty();) {
+        std::string header(16, '\0');
+        if (std::fseek(f, at, SEEK_SET) != 0 || std::fread(header.data(), 1, 16, f) < 8) break;
+        std::uint64_t size = be32(header, 0);
+        if (size == 1) size = std::uint64_t(be32(header, 8)) << 32 | be32(header, 12);  // a 64-bit size
+        if (size < 8) break;
+        if (header.compare(4, 4, "moov") == 0) {
+            moov.resize(std::size_t(size));
+            if (std::fseek(f, at, SEEK_SET) != 0 || std::fread(moov.data(), 1, moov.size(), f) != moov.size()) moov.clear();
+            moov_at = at;
+            break;
+        }
+        at += long(size);
+    }
+    std::optional<long> flags_at;
+    for_boxes(moov, 8, moov.size(), [&](const std::string& t, std::size_t trak, std::size_t trak_end) {
+        if (t != "trak") return;
+        std::optional<std::size_t> tkhd;
+        bool text = false;
+        for_boxes(moov, trak, trak_end, [&](const std::string& u, std::size_t b, std::size_t e) {
+            if (u == "tkhd") tkhd = b;
+            if (u == "mdia")
+                for_boxes(moov, b, e, [&](const std::string& v, std::size_t hb, std::size_t he) {
+                    // hdlr: version and flags, pre_defined, then the handler type: "sbtl" for
+                    // mov_text in MP4 ("text" is the chapter track the muxer adds).
+                    if (v == "hdlr" && hb + 12 <= he && moov.compare(hb + 8, 4, "sbtl") == 0) text = true;
+                });
+        });
+        if (text && tkhd) flags_at = moov_at + long(*tkhd) + 3;  // the low byte of the 24-bit flags
+    });
+    bool ok = flags_at.has_value();
+    if (ok) {
+        const auto flags = static_cast<unsigned char>(moov[std::size_t(*flags_at - moov_at)] & ~0x01);
+        ok = std::fseek(f, *flags_at, SEEK_SET) == 0 && std::fputc(flags, f) != EOF;
+    }
+    ok = std::fclose(f) == 0 && ok;
+    if (!ok) throw std::runtime_error("video '" + file.string() + "': could not clear the subtitle track's default flag");
+}
 
 fs::path temporary_name(const fs::path& path) {
     // Same folder, so the final rename is atomic; hidden and pid-tagged, so a
@@ -184,6 +252,7 @@ struct Mp4Writer::Impl {
         par->extradata_size = sizeof kTextSampleEntry;
         av_dict_set(&text_stream->metadata, "language", "eng", 0);
         av_dict_set(&text_stream->metadata, "handler_name", "Captions", 0);
+        text_stream->disposition = settings.subtitles_default ? AV_DISPOSITION_DEFAULT : 0;
     }
 
     void add_chapters() {
@@ -308,6 +377,7 @@ void Mp4Writer::finish() {
     m.write_cues(std::numeric_limits<double>::infinity());
     m.check(av_write_trailer(m.format), "writing the MP4 index");
     m.check(avio_closep(&m.format->pb), "closing " + m.temp_path.string());
+    if (m.text_stream && !m.settings.subtitles_default) disable_text_track(m.temp_path);
     std::error_code ec;
     fs::rename(m.temp_path, m.path, ec);
     if (ec)

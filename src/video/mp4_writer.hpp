@@ -65,9 +65,11 @@ public:
         int threads = 0;               ///< x264 threads, 0 .. 64; 0 = kDefaultEncoderThreads
         /// Chapter markers (the MP4 'chpl' list players and ffprobe read), in time order.
         std::vector<TimedText> chapters;
-        /// A mov_text subtitle stream (off until the viewer switches it on), cues in time order
-        /// and not overlapping.
+        /// A mov_text subtitle stream, cues in time order and not overlapping.
         std::vector<TimedText> subtitles;
+        /// The subtitle track flagged default (tkhd "enabled", players show it unasked): only
+        /// when the picture has no captions of its own, else they would show twice.
+        bool subtitles_default = false;
     };
 
     /// Throws EncoderSettingsError if `settings` cannot be encoded.

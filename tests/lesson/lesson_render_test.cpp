@@ -12,6 +12,7 @@
 #include "lesson/timeline.hpp"
 #include "render/frame_renderer.hpp"
 #include "report/lesson_pages.hpp"
+#include "video/mp4_reader.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -152,6 +153,59 @@ TEST(LessonCommand, ChaptersCaptionsAndPoster) {
     EXPECT_EQ(test::read_text(mp4), test::read_text(again));
     EXPECT_EQ(test::read_text(dir / "t.vtt"), test::read_text(dir / "again.vtt"));
     EXPECT_EQ(test::read_text(dir / "t.png"), test::read_text(dir / "again.png"));
+}
+
+TEST(LessonCommand, CaptionsBurnedInOrInTheDefaultSubtitleTrackOnly) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("lesson-burn-in");
+    const std::vector<std::string> common = {"--size", "320x180", "--fps", "10", "--preset", "ultrafast"};
+    const auto render = [&](const std::string& name, bool burn_in) {
+        std::vector<std::string> args = {"lesson", kLesson.string(), "--out", (dir / name).string()};
+        args.insert(args.end(), common.begin(), common.end());
+        if (!burn_in) args.push_back("--no-burn-in");
+        const auto r = test::run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        return video::Mp4Reader(dir / name);
+    };
+    // Burned in: the track is there for players' menus, not shown unasked (it would show twice).
+    const video::Mp4Reader burned = render("burned.mp4", true), clean = render("clean.mp4", false);
+    EXPECT_EQ(burned.subtitle_streams(), 1);
+    EXPECT_FALSE(burned.subtitles_default());
+    EXPECT_EQ(clean.subtitle_streams(), 1);
+    EXPECT_TRUE(clean.subtitles_default());
+    // The card's caption (0.3 to 1.9 s) is in one picture only: frame 10 differs in its band,
+    // frame 0 (no caption yet) does not.
+    const auto band_diff = [&](int frame) {
+        const auto a = burned.frame_rgb(frame), b = clean.frame_rgb(frame);
+        long diff = 0;
+        for (std::size_t i = std::size_t(320 * 3 * 130); i < a.size(); ++i) diff += std::abs(int(a[i]) - int(b[i]));
+        return double(diff) / double(a.size() - std::size_t(320 * 3 * 130));
+    };
+    const double with_caption = band_diff(10), without = band_diff(0);
+    EXPECT_GT(with_caption, 1.0);
+    EXPECT_LT(without, 0.2) << with_caption;
+    EXPECT_EQ(test::read_text(dir / "burned.vtt"), test::read_text(dir / "clean.vtt"));
+}
+
+TEST(LessonCommand, CheckPlansWithoutAVideoAndRefusesAFalseCaption) {
+    REQUIRE_CLI();
+    const fs::path dir = test::scratch("lesson-check");
+    auto r = test::run_cli({"lesson", kLesson.string(), "--check"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("$.shots[0].captions[0]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("captions, at most"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::is_empty(dir));
+    const std::string scenario = (test::fixtures() / "small" / "open-loop.json").string();
+    const fs::path lesson = dir / "false.json";
+    test::write_text(lesson, R"({"title": "t", "shots": [{"kind": "clip", "scenario": ")" + scenario + R"(", "to": 20,
+        "captions": [{"from": {"event": "stick"}, "to": {"event": "slip", "n": 2, "offset_s": -0.1}, "text": "The bit slips", "assert": [{"state": "slip"}]}]}]})");
+    r = test::run_cli({"lesson", lesson.string(), "--check"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(lesson.string() + ": $.shots[0].captions[0].assert[0]: the caption says the bit is SLIP from "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("run shows STICK"), std::string::npos) << r.err;
+    r = test::run_cli({"lesson", kLesson.string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--out is required (or --check"), std::string::npos) << r.err;
 }
 
 TEST(LessonCommand, BadInputExitsTwoAndWritesNothing) {

@@ -14,10 +14,12 @@
 #include "io/scenario_json.hpp"
 #include "lesson/events.hpp"
 #include "lesson/lesson_draw.hpp"
+#include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
 #include "lesson/webvtt.hpp"
+#include "render/frame.hpp"
 #include "sim/controller_registry.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/simulate.hpp"
@@ -95,7 +97,8 @@ TEST(LessonEvents, OpenLoopAnchorsAreTheRunsStickTransitions) {
     const Trace& t = clip.runs[0].trace;
     std::vector<double> slips;
     for (std::size_t i = 1; i < t.size(); ++i)
-        if (t.stuck[i - 1] && !t.stuck[i]) slips.push_back(t.t_s[i]);
+        if (bit_stuck(t.omega_b[i - 1], clip.scenario.plant.D_v) && !bit_stuck(t.omega_b[i], clip.scenario.plant.D_v))
+            slips.push_back(t.t_s[i]);
     ASSERT_GE(slips.size(), 3u);
     const Lesson l = parse(R"({"kind": "clip", "scenario": "open-loop.json",
         "captions": [{"from": {"event": "slip", "n": 2}, "to": {"event": "slip", "n": 3, "offset_s": -0.5}, "text": "x"}]})");
@@ -146,7 +149,7 @@ TEST(LessonPlan, FramesFollowTheShotsSlowMotionAndFreezes) {
 
 TEST(LessonPlan, CuesAreOrderedAndInsideTheVideo) {
     const Clip clip("open-loop.json");
-    const Lesson l = parse(R"({"kind": "card", "title": "a", "duration_s": 2, "captions": [{"from": 0, "to": 1, "text": "one"}, {"from": 1.2, "to": 2, "text": "two"}]},
+    const Lesson l = parse(R"({"kind": "card", "title": "a", "duration_s": 4, "captions": [{"from": 0, "to": 1.6, "text": "one"}, {"from": 1.8, "to": 4, "text": "two"}]},
         {"kind": "clip", "scenario": "open-loop.json", "to": 20,
          "captions": [{"from": 0, "to": {"event": "slip", "n": 1}, "text": "three"}, {"from": {"event": "stick", "n": 1}, "to": 20, "text": "four"}]})");
     const LessonPlan p = plan_lesson(l, {nullptr, &clip.view}, 25);
@@ -160,7 +163,7 @@ TEST(LessonPlan, CuesAreOrderedAndInsideTheVideo) {
     }
     const std::string vtt = webvtt(p);
     EXPECT_EQ(vtt.rfind("WEBVTT\n", 0), 0u);
-    EXPECT_NE(vtt.find("00:00:00.000 --> 00:00:01.040\none"), std::string::npos) << vtt;
+    EXPECT_NE(vtt.find("00:00:00.000 --> 00:00:01.640\none"), std::string::npos) << vtt;
 }
 
 /// `command`'s standard output (its standard error to the test's), and its exit status.
@@ -179,7 +182,7 @@ TEST(LessonPlan, WebVttCuesHoldWhateverTheCaptionSays) {
         "R&D: <b>bold</b> & a < b > c", "first\n\n00:00:05.000 --> 00:00:09.000\ninjected", "x --> y", "one\r\ntwo\r\rthree"};
     std::string shots;
     for (std::size_t i = 0; i < captions.size(); ++i)
-        shots += std::string(i ? ", " : "") + R"({"kind": "card", "title": "t", "duration_s": 2, "captions": [{"from": 0, "to": 1, "text": )" +
+        shots += std::string(i ? ", " : "") + R"({"kind": "card", "title": "t", "duration_s": 3, "captions": [{"from": 0, "to": 2.5, "text": )" +
                  nlohmann::json(captions[i]).dump() + "}]}";
     const LessonPlan p = plan_lesson(parse(shots), std::vector<const render::View*>(captions.size(), nullptr), 25);
     ASSERT_EQ(p.cues.size(), captions.size());
@@ -396,6 +399,121 @@ TEST(LessonEvents, TheBounceLessonFreezesWhileTheBitIsOffTheRock) {
         }
     }
     EXPECT_EQ(checked, 1);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+TEST(LessonReading, ACaptionTooShortOnScreenForItsWordsIsRefused) {
+    const Clip open("open-loop.json");
+    EXPECT_EQ(caption_words("Slip: the bit spins up - far past 5.5 rad/s"), 9);  // the dash is no word
+    // Ten words need 10 / 180 min = 3.33 s: a 3 s card caption is refused, with the time it needs.
+    const std::string ten = "one two three four five six seven eight nine ten";
+    std::string m = refusal(R"({"kind": "card", "title": "a", "duration_s": 5, "captions": [{"from": 0, "to": 3, "text": ")" + ten + R"("}]})");
+    EXPECT_NE(m.find("lesson.json: $.shots[0].captions[0]: the caption (10 words) is on screen 3.0 s of video and needs 3.3 s"),
+              std::string::npos) << m;
+    EXPECT_EQ(refusal(R"({"kind": "card", "title": "a", "duration_s": 5, "captions": [{"from": 0, "to": 3.4, "text": ")" + ten + R"("}]})"), "");
+    // One word still needs the minimum.
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 5, "captions": [{"from": 0, "to": 1, "text": "Stick"}]})");
+    EXPECT_NE(m.find("needs 1.5 s"), std::string::npos) << m;
+    // A clip: video seconds, not simulated ones. 4 simulated s at speed 2 is 2 s of video...
+    const std::string clip = R"({"kind": "clip", "scenario": "open-loop.json", "to": 10, "speed": 2, )";
+    m = refusal(clip + R"("captions": [{"from": 0, "to": 4, "text": ")" + ten + R"("}]})", &open);
+    EXPECT_NE(m.find("$.shots[0].captions[0]: the caption (10 words) is on screen 2.0 s of video and needs 3.3 s"), std::string::npos) << m;
+    // ...slowed to 0.5 over half of it, 1 + 4 = 5 s: enough; a freeze under it counts as well.
+    EXPECT_EQ(refusal(clip + R"("slow": [{"from": 2, "to": 4, "speed": 0.5}], "captions": [{"from": 0, "to": 4, "text": ")" + ten + R"("}]})", &open), "");
+    EXPECT_EQ(refusal(clip + R"("freezes": [{"at": 1, "duration_s": 1.5}], "captions": [{"from": 0, "to": 4, "text": ")" + ten + R"("}]})", &open), "");
+    // A freeze's own caption has the freeze's time.
+    m = refusal(clip + R"("freezes": [{"at": 1, "duration_s": 2, "caption": ")" + ten + R"("}]})", &open);
+    EXPECT_NE(m.find("$.shots[0].freezes[0].caption: the caption (10 words) is on screen 2.0 s"), std::string::npos) << m;
+}
+
+TEST(LessonAssert, WhatACaptionSaysIsCheckedAgainstTheRun) {
+    const Clip open("open-loop.json");
+    const auto event = [&](Event e, int n) {
+        Anchor a;
+        a.event = e;
+        a.n = n;
+        return *resolve(a, open.scenario, open.runs[0].trace);
+    };
+    const double stick1 = event(Event::Stick, 1), slip2 = event(Event::Slip, 2);
+    const auto caption = [](const std::string& asserts) {
+        return R"({"kind": "clip", "scenario": "open-loop.json", "to": 20, "captions": [{"from": {"event": "stick"}, "to": {"event": "slip", "n": 2, "offset_s": -0.01},
+                   "text": "The bit sticks", "assert": [)" + asserts + "]}]}";
+    };
+    // True: over the stick phase the bit is stuck, the top drive turns, T_m is 12 kN m.
+    EXPECT_EQ(refusal(caption(R"({"state": "stick"}, {"quantity": "omega_r", "at_least": 1}, {"quantity": "T_m", "value": 12000, "tolerance": 1})"), &open), "");
+    // False ones name the assertion, the time and what the run shows.
+    std::string m = refusal(caption(R"({"state": "slip"})"), &open);
+    EXPECT_NE(m.find("lesson.json: $.shots[0].captions[0].assert[0]: the caption says the bit is SLIP from "), std::string::npos) << m;
+    EXPECT_NE(m.find("the open-loop run shows STICK (omega_b 0.00 rad/s)"), std::string::npos) << m;
+    m = refusal(caption(R"({"quantity": "T_m", "value": 13000, "tolerance": 100})"), &open);
+    EXPECT_NE(m.find("$.shots[0].captions[0].assert[0]: the caption says T_m is 1.3e+04 N m \u00B1 100 N m from"), std::string::npos) << m;
+    EXPECT_NE(m.find("run has T_m 1.2e+04 N m"), std::string::npos) << m;
+    // "over": "some": somewhere in the span; the bit never slips while stuck.
+    m = refusal(caption(R"({"state": "slip", "over": "some"})"), &open);
+    EXPECT_NE(m.find("at some time from"), std::string::npos) << m;
+    // At one time: the slip is on the frame of the slip event.
+    EXPECT_EQ(refusal(caption(R"({"state": "slip", "at": {"event": "slip", "n": 2}}, {"state": "stick", "at": {"event": "slip", "n": 2, "offset_s": -0.02}})"), &open), "");
+    EXPECT_GT(slip2, stick1);
+    // Bad assertions are refused when read.
+    m = refusal(caption(R"({"state": "slipp"})"), &open);
+    EXPECT_NE(m.find("$.shots[0].captions[0].assert[0].state: unknown state 'slipp'; did you mean 'slip'?"), std::string::npos) << m;
+    m = refusal(caption(R"({"quantity": "omega_bb", "value": 1, "tolerance": 1})"), &open);
+    EXPECT_NE(m.find("did you mean 'omega_b'?"), std::string::npos) << m;
+    m = refusal(caption(R"({"quantity": "W_b", "at_least": 1})"), &open);
+    EXPECT_NE(m.find("run has no W_b column"), std::string::npos) << m;
+    m = refusal(R"({"kind": "card", "title": "a", "duration_s": 5, "captions": [{"from": 0, "to": 3, "text": "x", "assert": [{"state": "stick"}]}]})");
+    EXPECT_NE(m.find("$.shots[0].captions[0].assert[0]: a card or page has no run"), std::string::npos) << m;
+}
+
+/// Every shipped lesson: its anchors resolve, its captions are slow enough to read and its
+/// assertions hold; the two rewritten to these rules assert a fact on every clip caption.
+TEST(ShippedLessons, CaptionsAreReadableAndTheirAssertionsHold) {
+    const fs::path dir = fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons";
+    std::size_t lessons = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        if (e.path().extension() != ".json") continue;
+        ++lessons;
+        Lesson l = load_lesson(e.path());
+        LessonSources sources(l, {});
+        LessonPlan plan;
+        ASSERT_NO_THROW(plan = plan_lesson(l, sources.shots().views, 25)) << e.path();
+        for (const CaptionTiming& c : plan.timings) EXPECT_LE(c.wpm(), kMaxWordsPerMinute + 1e-9) << e.path() << " " << c.path;
+        const std::string name = e.path().filename().string();
+        if (name != "what-is-stick-slip.json" && name != "industrial-controllers.json") continue;
+        EXPECT_GT(plan.assertions, 10u) << name;
+        for (const Shot& s : l.shots) {
+            if (s.kind != Shot::Kind::Clip) continue;
+            for (const Caption& c : s.captions) EXPECT_FALSE(c.asserts.empty()) << name << " " << c.path << ": " << c.text;
+            for (const Freeze& f : s.freezes)
+                if (!f.caption.empty()) EXPECT_FALSE(f.asserts.empty()) << name << " " << f.path << ": " << f.caption;
+        }
+    }
+    EXPECT_GE(lessons, 3u);
+}
+
+TEST(LessonPlan, AClipsPlotsSpanItsWindowUnlessItAsksForTheRun) {
+    const Clip open("open-loop.json");
+    const LessonPlan p = plan_lesson(parse(R"({"kind": "clip", "scenario": "open-loop.json", "from": 5, "to": 20},
+        {"kind": "clip", "scenario": "open-loop.json", "from": 5, "to": 20, "time_axis": "run"})"), {&open.view, &open.view}, 25);
+    EXPECT_EQ(p.shots[0].axis_from_s, 5.0);
+    EXPECT_EQ(p.shots[0].axis_to_s, 20.0);
+    EXPECT_EQ(p.shots[1].axis_from_s, 0.0);
+    EXPECT_EQ(p.shots[1].axis_to_s, open.runs[0].trace.t_s.back());
+    // The view's time axis: the window with a margin, not the run's 60 s.
+    render::View windowed = open.view;
+    windowed.axis_from_s = 5;
+    windowed.axis_to_s = 20;
+    const render::FrameScales s = render::frame_scales(windowed), whole = render::frame_scales(open.view);
+    EXPECT_GE(s.time.range.min, 4.0);
+    EXPECT_LE(s.time.range.min, 5.0);
+    EXPECT_GE(s.time.range.max, 20.0);
+    EXPECT_LE(s.time.range.max, 22.0);
+    EXPECT_GE(whole.time.range.max, 60.0);
 }
 
 }  // namespace

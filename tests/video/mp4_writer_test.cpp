@@ -242,3 +242,29 @@ TEST_F(Mp4WriterTest, ReplacesAnExistingFile) {
 
 }  // namespace
 }  // namespace stickslip::video
+
+namespace stickslip::video {
+namespace {
+
+// FFmpeg's MP4 muxer enables the first text track whatever its disposition says, and players
+// show an enabled track unasked: the writer flags it default only when asked (captions not
+// burned into the picture), as FFmpeg's own reader sees it.
+TEST_F(Mp4WriterTest, TheSubtitleTrackIsDefaultOnlyWhenAsked) {
+    Mp4Writer::Settings s = small();
+    s.preset = "ultrafast";
+    s.subtitles = {{0.0, 0.5, "one"}, {0.5, 1.0, "two"}};
+    s.chapters = {{0.0, 1.0, "the chapter"}};  // the muxer adds a text track of its own for them
+    const Mp4Reader off(encode(s, 30, "off.mp4"));
+    EXPECT_EQ(off.subtitle_streams(), 1);
+    EXPECT_FALSE(off.subtitles_default());
+    EXPECT_EQ(off.count_frames(), 30);  // the file is intact after the flag is cleared
+    s.subtitles_default = true;
+    const Mp4Reader on(encode(s, 30, "on.mp4"));
+    EXPECT_EQ(on.subtitle_streams(), 1);
+    EXPECT_TRUE(on.subtitles_default());
+    s.subtitles.clear();
+    EXPECT_EQ(Mp4Reader(encode(s, 5, "none.mp4")).subtitle_streams(), 0);
+}
+
+}  // namespace
+}  // namespace stickslip::video
