@@ -112,7 +112,10 @@ TEST(CoupledView, BadgeSaysOffBottomAndTheLabelsTheGap) {
     draw_dynamic_layer(d, view, plan, on);
     EXPECT_FALSE(draws_text(d, "OFF BOTTOM"));
     EXPECT_FALSE(draws_text(d, "gap "));
-    EXPECT_TRUE(draws_text(d, "STICK") || draws_text(d, "SLIP"));
+    // On the rock: the shared rule's state (sim/bit_state.hpp), here drilling or in a cycle.
+    const BitState state = plan.bit_states[0][on];
+    EXPECT_NE(state, BitState::OffBottom);
+    EXPECT_TRUE(draws_text(d, bit_state_label(state))) << bit_state_label(state);
 }
 
 TEST(CoupledView, SaysTorqueOnBitAndTheAxialLoad) {
