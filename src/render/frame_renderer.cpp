@@ -27,7 +27,7 @@ struct ViewKey {
         ViewKey k;
         k.scenario = v.scenario;
         k.layout = v.layout;
-        k.values = {v.string_torque_min_Nm, v.string_torque_max_Nm};
+        k.values = {v.string_torque_min_Nm, v.string_torque_max_Nm, v.axis_from_s, v.axis_to_s};
         for (const RunResult* r : v.runs) {
             k.pointers.push_back(r);
             if (!r) continue;
@@ -46,8 +46,10 @@ struct ViewKey {
     /// Same as of(v) == *this, without building a key (no allocation per frame).
     bool matches(const View& v) const {
         if (v.scenario != scenario || v.layout != layout) return false;
-        if (values.size() < 2 || values[0] != v.string_torque_min_Nm || values[1] != v.string_torque_max_Nm) return false;
-        std::size_t p = 0, q = 2;
+        if (values.size() < 4 || values[0] != v.string_torque_min_Nm || values[1] != v.string_torque_max_Nm ||
+            values[2] != v.axis_from_s || values[3] != v.axis_to_s)
+            return false;
+        std::size_t p = 0, q = 4;
         for (const RunResult* r : v.runs) {
             if (p >= pointers.size() || pointers[p++] != r) return false;
             if (!r) continue;

@@ -41,6 +41,9 @@ struct View {
     /// The string torque's colour scale spans at least this, N m (a report's one scale for
     /// its cover and every video); 0, 0: the view's own runs alone.
     double string_torque_min_Nm = 0.0, string_torque_max_Nm = 0.0;
+    /// The plots' time axis spans [axis_from_s, axis_to_s] with a margin (a lesson clip's
+    /// window); axis_to_s <= axis_from_s: the whole run.
+    double axis_from_s = 0.0, axis_to_s = -1.0;
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each
