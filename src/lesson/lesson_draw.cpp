@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <limits>
+
 #include "io/json_reader.hpp"
 #include "render/scene.hpp"
 #include "render/theme.hpp"
@@ -39,52 +41,10 @@ TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
     return t;
 }
 
-double linear(std::uint8_t v) {
-    const double s = v / 255.0;
-    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-}
-double luminance(Color c) { return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b); }
-
 /// Eases 0..1 in and out (a camera move that starts and stops gently).
 double ease(double p) {
     p = std::clamp(p, 0.0, 1.0);
     return p * p * (3.0 - 2.0 * p);
-}
-
-/// Where a callout points, px: a rig part where the scene draws it (the rig turns about its
-/// axis, the parts stay put); a plot line at the callout's start (the point of the event it
-/// marks), which stays on the line as the plot runs on.
-Vec2 part_point(const View& view, const FramePlan& plan, const PlannedCallout& k) {
-    const TileLayout& tile = plan.layout.tiles[k.tile];
-    const Trace& trace = view.runs[k.tile]->trace;
-    const auto last = static_cast<long>(trace.size()) - 1;
-    const auto start = static_cast<std::size_t>(std::clamp(std::lround(k.from_s * trace.rate_hz), 0L, last));
-    const auto on_rig = [&](std::array<float, 3> p) {
-        const auto camera = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
-        return project_to_viewport(camera, tile.scene, p[0], p[1], p[2]);
-    };
-    const auto on_plot = [&](const Plot& plot, const std::vector<double>& values) {
-        const Rect& a = plot.area();
-        return Vec2{plot.to_px_x(trace.t_s[start]), std::clamp(plot.to_px_y(values[start]), a.y, a.bottom())};
-    };
-    switch (k.part) {
-        case Part::Bit: return on_rig({rig_points::bit[0], rig_points::bit[1], rig_points::bit[2]});
-        case Part::TopDrive: return on_rig({rig_points::top_drive[0], rig_points::top_drive[1], rig_points::top_drive[2]});
-        case Part::Pipe: {
-            float along = 0.5f;
-            if (k.element > 0 && plan.node_depth_m.size() > std::size_t(k.element)) {
-                const double length = plan.node_depth_m.back();
-                const double mid = 0.5 * (plan.node_depth_m[std::size_t(k.element - 1)] + plan.node_depth_m[std::size_t(k.element)]);
-                along = static_cast<float>(1.0 - mid / length);
-            }
-            return on_rig(pipe_point(along));
-        }
-        case Part::BitSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_b);
-        case Part::TopDriveSpeed: return on_plot(plan.speed_plots[k.tile], trace.omega_r);
-        case Part::TopDriveTorque: return on_plot(plan.torque_plots[k.tile], trace.T_m);
-        case Part::BitTorque: return on_plot(plan.torque_plots[k.tile], trace.T_f);
-    }
-    return {};
 }
 
 void arrow(Canvas& c, Vec2 from, Vec2 to, float u) {
@@ -103,14 +63,14 @@ void arrow(Canvas& c, Vec2 from, Vec2 to, float u) {
 
 std::span<const Ink> lesson_inks() { return kInks; }
 
-double contrast_ratio(Color a, Color b) {
-    const double la = luminance(a), lb = luminance(b);
-    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+Rect caption_band(const Canvas& c) {
+    const float band = std::round(kCaptionBand * unit(c));
+    return {0, c.height() - band, c.width(), band};
 }
 
 Rect card_picture_area(const Canvas& c) {
-    const float u = unit(c), W = c.width(), H = c.height();
-    const float pw = std::round(W * 0.52f), ph = std::round(pw * H / W);
+    const float u = unit(c), W = c.width(), H = caption_band(c).y;
+    const float pw = std::round(W * 0.52f), ph = std::round(pw * c.height() / W);
     return {W - pw - std::round(48 * u), std::round((H - ph) * 0.5f), pw, ph};
 }
 
@@ -125,7 +85,7 @@ struct CardText {
 
     float height() const { return title_lh * float(title.size()) + (body.empty() ? 0 : gap + body_lh * float(body.size())); }
     /// The highest text block the card holds: the kicker above it, the accent bar below.
-    static float room(const Canvas& c) { return c.height() - std::round(120 * unit(c)); }
+    static float room(const Canvas& c) { return caption_band(c).y - std::round(120 * unit(c)); }
 };
 
 CardText card_text(const Canvas& c, const Shot& shot, bool picture) {
@@ -179,7 +139,7 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
         }
     }
     const CardText t = card_text(c, shot, picture || still);
-    float y = std::round((H - t.height()) * 0.5f + 30 * u);
+    float y = std::round((caption_band(c).y - t.height()) * 0.5f + 30 * u);
     c.text({t.x, y - t.title_lh - std::round(4 * u)}, lesson.title, t.kicker_style);
     for (const std::string& l : t.title) {
         c.text({t.x, y}, l, t.title_style);
@@ -192,35 +152,31 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
     }
 }
 
-void draw_caption(Canvas& c, std::string_view text, CaptionBand where) {
-    const float u = unit(c), W = c.width(), H = c.height();
-    const bool top = where == CaptionBand::Top, header = where == CaptionBand::Header;
-    const TextStyle s = [&] {
-        // In the header: two lines in its 60 design px, clear of the clock and the PAUSED mark.
-        TextStyle t = style((header ? 22 : 27) * u, ink(3), FontFace::Bold);
-        t.halign = HAlign::Center;
-        return t;
-    }();
-    const float max_w = header ? std::round(W - 2 * 330 * u) : std::round(W * 0.78f);
-    auto lines = wrap_text(c, text, s, max_w - 48 * u);
-    if (lines.size() > 2) {  // the loader caps the length; keep the band two lines high
-        std::string rest;
-        for (std::size_t i = 1; i < lines.size(); ++i) rest += (i > 1 ? " " : "") + lines[i];
-        lines = {lines[0], rest};
-    }
+CaptionLayout caption_layout(const Canvas& c, std::string_view text) {
+    const float u = unit(c), W = c.width();
+    const Rect band = caption_band(c);
+    CaptionLayout k;
+    k.style = style(24 * u, ink(3), FontFace::Bold);
+    k.style.halign = HAlign::Center;
+    k.line_height = std::round(30 * u);
+    k.pad = std::round(8 * u);
+    const float max_w = std::round(W - 2 * 16 * u), side = std::round(20 * u);
+    k.lines = wrap_text(c, text, k.style, max_w - 2 * side);
     float widest = 0;
-    for (const auto& l : lines) widest = std::max(widest, c.text_width(l, s));
-    const float lh = std::round((header ? 26 : 36) * u), pad = std::round((header ? 4 : 12) * u);
-    const float bw = std::round(std::min(max_w, widest + 48 * u)), bh = std::round(lh * float(lines.size()) + (header ? 2 * pad : 24 * u));
-    const float y0 = header ? std::round((60 * u - bh) * 0.5f) : top ? std::round(84 * u) : std::round(H - 40 * u - bh);
-    const Rect band{std::round((W - bw) * 0.5f), y0, bw, bh};
-    // In the header it stands in for the title and subtitle, which would show around it.
-    if (header) c.fill_rect({0, 0, std::round(W - 330 * u), std::round(60 * u)}, theme::header);
-    c.fill_rounded_rect(band, 10 * u, kCaptionBack.with_alpha(0.94f));
-    float y = band.y + pad + c.font_metrics(s).ascent;
-    for (const auto& l : lines) {
-        c.text({band.center().x, std::round(y)}, l, s);
-        y += lh;
+    for (const auto& l : k.lines) widest = std::max(widest, c.text_width(l, k.style));
+    const float bw = std::round(std::min(max_w, widest + 2 * side));
+    const float bh = std::round(k.line_height * float(k.lines.size()) + 2 * k.pad);
+    // Two lines fill the band less its margins; one sits at the band's middle.
+    k.box = {std::round((W - bw) * 0.5f), std::round(band.y + (band.h - bh) * 0.5f), bw, bh};
+    return k;
+}
+
+void draw_caption(Canvas& c, const CaptionLayout& k) {
+    c.fill_rounded_rect(k.box, 10 * unit(c), kCaptionBack);
+    float y = k.box.y + k.pad + (k.line_height - c.font_metrics(k.style).line_height) * 0.5f + c.font_metrics(k.style).ascent;
+    for (const auto& l : k.lines) {
+        c.text({k.box.center().x, std::round(y)}, l, k.style);
+        y += k.line_height;
     }
 }
 
@@ -236,39 +192,185 @@ void draw_freeze_mark(Canvas& c) {
     c.text(r.center(), "PAUSED", s);
 }
 
-void draw_callouts(Canvas& c, const View& view, const FramePlan& plan, const std::vector<PlannedCallout>& callouts,
-                   double t) {
-    const float u = unit(c);
-    const TextStyle s = style(22 * u, ink(4), FontFace::Bold);
-    for (const PlannedCallout& k : callouts) {
-        if (t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
-        const Vec2 at = part_point(view, plan, k);
-        const float w = std::round(c.text_width(k.label, s) + 24 * u), h = std::round(36 * u);
-        // Rig parts: the label right of the rig. Plot lines: inside the plot, on the side of
-        // the head with more room (left once the run is past the middle; below a high value).
-        const bool rig = k.part == Part::Bit || k.part == Part::TopDrive || k.part == Part::Pipe;
-        const TileLayout& tile = plan.layout.tiles[k.tile];
-        Vec2 box;
-        Rect room = c.bounds().inset(8 * u);
-        if (rig) {
-            box = {tile.scene.right() + 10 * u, at.y - 70 * u};
-        } else {
-            const bool speed = k.part == Part::BitSpeed || k.part == Part::TopDriveSpeed;
-            room = (speed ? plan.speed_plots : plan.torque_plots)[k.tile].area();
-            const bool left = at.x > room.center().x, below = at.y < room.center().y;
-            box = {left ? at.x - w - 50 * u : at.x + 50 * u, below ? at.y + 40 * u : at.y - h - 40 * u};
+namespace {
+
+const std::vector<double>& trace_values(const Trace& t, Part p) {
+    switch (p) {
+        case Part::BitSpeed: return t.omega_b;
+        case Part::TopDriveSpeed: return t.omega_r;
+        case Part::TopDriveTorque: return t.T_m;
+        default: return t.T_b.empty() ? t.T_f : t.T_b;  // the torque on the bit, as the plot draws it
+    }
+}
+
+TextStyle callout_style(const Canvas& c) { return style(18 * unit(c), ink(4), FontFace::Bold); }
+
+Rect grown(const Rect& r, float d) { return {r.x - d, r.y - d, r.w + 2 * d, r.h + 2 * d}; }
+
+float distance(const Rect& r, Vec2 p) {
+    const float dx = std::max({r.x - p.x, 0.0f, p.x - r.right()}), dy = std::max({r.y - p.y, 0.0f, p.y - r.bottom()});
+    return std::hypot(dx, dy);
+}
+
+std::size_t sample_of(const Trace& t, double time) {
+    const auto last = static_cast<long>(t.size()) - 1;
+    return static_cast<std::size_t>(std::clamp(std::lround(time * t.rate_hz), 0L, last));
+}
+
+}  // namespace
+
+const Plot* callout_plot(const FramePlan& plan, const PlannedCallout& k) {
+    if (!is_trace(k.part)) return nullptr;
+    const bool speed = k.part == Part::BitSpeed || k.part == Part::TopDriveSpeed;
+    return &(speed ? plan.speed_plots : plan.torque_plots)[k.tile];
+}
+
+Vec2 callout_tip(const View& view, const FramePlan& plan, const PlannedCallout& k, double t_s) {
+    const TileLayout& tile = plan.layout.tiles[k.tile];
+    const Trace& trace = view.runs[k.tile]->trace;
+    if (const Plot* plot = callout_plot(plan, k)) {
+        const std::size_t i = sample_of(trace, k.at_s >= 0 ? k.at_s : t_s);
+        return {plot->to_px_x(trace.t_s[i]), plot->to_px_y(trace_values(trace, k.part)[i])};
+    }
+    // A rig part where the scene draws it (the rig turns about its axis, the parts stay put).
+    const auto on_rig = [&](std::array<float, 3> p) {
+        const auto camera = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
+        return project_to_viewport(camera, tile.scene, p[0], p[1], p[2]);
+    };
+    switch (k.part) {
+        case Part::TopDrive: return on_rig({rig_points::top_drive[0], rig_points::top_drive[1], rig_points::top_drive[2]});
+        case Part::Pipe: {
+            float along = 0.5f;
+            if (k.element > 0 && plan.node_depth_m.size() > std::size_t(k.element)) {
+                const double length = plan.node_depth_m.back();
+                const double mid = 0.5 * (plan.node_depth_m[std::size_t(k.element - 1)] + plan.node_depth_m[std::size_t(k.element)]);
+                along = static_cast<float>(1.0 - mid / length);
+            }
+            return on_rig(pipe_point(along));
         }
-        box.x = std::clamp(box.x, room.x, std::max(room.x, room.right() - w));
-        box.y = std::clamp(box.y, std::max(room.y, 64 * u), std::max(room.y, room.bottom() - h));
-        const Rect r{std::round(box.x), std::round(box.y), w, h};
-        const Vec2 from{std::clamp(at.x, r.x, r.right()), at.y < r.y ? r.y : r.bottom()};
-        arrow(c, from, at, u);
-        c.fill_rounded_rect(r, 8 * u, kCaptionBack.with_alpha(0.95f));
+        default: return on_rig({rig_points::bit[0], rig_points::bit[1], rig_points::bit[2]});
+    }
+}
+
+ShotLayout clip_layout(const Canvas& c, const Lesson& lesson, const View& view, const FramePlan& plan,
+                       const std::vector<PlannedCallout>& callouts) {
+    const float u = unit(c);
+    ShotLayout out;
+    out.protect = protected_boxes(c, view, plan);
+    const TextStyle s = callout_style(c);
+    const float h = std::round(28 * u), step = std::max(2.0f, std::round(4 * u)), clear = std::round(3 * u);
+    // Between the header and the caption band, which is the caption's.
+    const Rect room = {std::round(8 * u), plan.layout.progress.bottom(), c.width() - 2 * std::round(8 * u),
+                       caption_band(c).y - plan.layout.progress.bottom()};
+    for (std::size_t i = 0; i < callouts.size(); ++i) {
+        const PlannedCallout& k = callouts[i];
+        const float w = std::round(c.text_width(k.label, s) + 20 * u);
+        // Near where the arrow ends in the middle of its time: the label stays put, the tip moves.
+        const Vec2 aim = callout_tip(view, plan, k, 0.5 * (k.from_s + k.to_s));
+        std::vector<Rect> others;
+        for (std::size_t j = 0; j < i; ++j)
+            if (callouts[j].from_s <= k.to_s && k.from_s <= callouts[j].to_s) others.push_back(out.callout_boxes[j]);
+        float best = std::numeric_limits<float>::infinity();
+        Rect chosen{};
+        for (float y = room.y; y + h <= room.bottom(); y += step)
+            for (float x = room.x; x + w <= room.right(); x += step) {
+                const Rect r{x, y, w, h};
+                const float d = distance(r, aim);
+                if (d >= best) continue;
+                const Rect margin = grown(r, clear);
+                if (first_overlap(margin, out.protect)) continue;
+                if (std::any_of(others.begin(), others.end(), [&](const Rect& o) { return margin.intersects(o); })) continue;
+                best = d;
+                chosen = r;
+            }
+        if (!std::isfinite(best))
+            json::fail_at(lesson.file, k.path + ".label",
+                          "no room in the view for the label '" + k.label + "' (" + std::to_string(int(w)) + " px at " +
+                              std::to_string(int(c.width())) + "x" + std::to_string(int(c.height())) +
+                              ") that covers neither data, axes, legend, badge, colour bar, readouts, the rig nor another callout",
+                          "a shorter label, or fewer callouts at once");
+        out.callout_boxes.push_back(chosen);
+    }
+    return out;
+}
+
+ShotLayout card_layout(const Canvas& c, const Lesson& lesson, const Shot& shot) {
+    ShotLayout out;
+    Canvas scratch(c.width(), c.height(), c.fonts());
+    const bool picture = has_picture(shot);
+    draw_card(scratch, lesson, shot, nullptr, picture);
+    for (const auto& t : scratch.list().texts) out.protect.push_back({t.bounds, "card text '" + t.text + "'"});
+    if (picture) out.protect.push_back({card_picture_area(c), "card picture"});
+    return out;
+}
+
+ShotLayout page_layout(const Canvas& c) {
+    ShotLayout out;
+    out.protect.push_back({{0, 0, c.width(), caption_band(c).y}, "page"});
+    return out;
+}
+
+Overlay overlay_at(const Canvas& c, const LessonPlan& plan, std::size_t s, std::size_t j, const ShotLayout& layout,
+                   const View* view, const FramePlan* frame_plan) {
+    Overlay o;
+    const PlannedShot& p = plan.shots[s];
+    if (p.caption[j] >= 0) o.caption = caption_layout(c, plan.texts[std::size_t(p.caption[j])]);
+    if (!view || !frame_plan) return o;
+    const double t = p.times[j];
+    for (std::size_t i = 0; i < p.callouts.size(); ++i) {
+        const PlannedCallout& k = p.callouts[i];
+        if (t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
+        o.callouts.push_back({i, layout.callout_boxes[i], callout_tip(*view, *frame_plan, k, t)});
+    }
+    return o;
+}
+
+void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources, int width, int height) {
+    const Canvas c{float(width), float(height)};
+    for (std::size_t s = 0; s < lesson.shots.size(); ++s) {
+        const Shot& shot = lesson.shots[s];
+        const PlannedShot& p = plan.shots[s];
+        // A caption wider than two lines of the band would spill out of it.
+        for (std::size_t j = 0; j < p.frames(); ++j) {
+            if (p.caption[j] < 0) continue;
+            const std::string& text = plan.texts[std::size_t(p.caption[j])];
+            if (caption_layout(c, text).lines.size() > 2)
+                json::fail_at(lesson.file, shot.path,
+                              "the caption '" + text + "' wraps to more than the band's two lines at " + std::to_string(width) +
+                                  "x" + std::to_string(height),
+                              "a shorter caption");
+        }
+        if (shot.kind != Shot::Kind::Clip || p.callouts.empty()) continue;
+        const View& view = *sources.views[s];
+        const FramePlan frame_plan = plan_frame(c, view);
+        clip_layout(c, lesson, view, frame_plan, p.callouts);
+        for (std::size_t j = 0; j < p.frames(); ++j)
+            for (const PlannedCallout& k : p.callouts) {
+                const double t = p.times[j];
+                const Plot* plot = callout_plot(frame_plan, k);
+                if (!plot || t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
+                if (!plot->area().contains(callout_tip(view, frame_plan, k, t)))
+                    json::fail_at(lesson.file, k.path,
+                                  "at " + shortest_number(std::round(t * 1000) / 1000) +
+                                      " s the point it names lies outside its plot (a value beyond the axis)",
+                                  "another time, or a shorter span");
+            }
+    }
+}
+
+void draw_callouts(Canvas& c, const PlannedShot& shot, const Overlay& overlay) {
+    const float u = unit(c);
+    TextStyle s = callout_style(c);
+    s.halign = HAlign::Center;
+    s.valign = VAlign::Middle;
+    for (const Overlay::Arrow& a : overlay.callouts) {
+        const Rect& r = a.box;
+        // From the box's edge nearest the tip.
+        const Vec2 from{std::clamp(a.tip.x, r.x, r.right()), std::clamp(a.tip.y, r.y, r.bottom())};
+        arrow(c, from, a.tip, u);
+        c.fill_rounded_rect(r, 8 * u, kCaptionBack);
         c.stroke_rounded_rect(r, 8 * u, std::max(1.5f, 2 * u), kCallout);
-        TextStyle centred = s;
-        centred.halign = HAlign::Center;
-        centred.valign = VAlign::Middle;
-        c.text(r.center(), k.label, centred);
+        c.text(r.center(), shot.callouts[a.callout].label, s);
     }
 }
 
@@ -286,7 +388,12 @@ void draw_page(Canvas& c, const DrawList& page, const Shot& shot, double t) {
     const double vw = 1.0 / scale;
     const double left = std::clamp(cx - vw / 2, 0.0, 1.0 - vw), top = std::clamp(cy - vw / 2, 0.0, 1.0 - vw);
     c.fill_rect(c.bounds(), theme::card);
-    c.append(page, float(scale), {float(-left * scale * W), float(-top * scale * H)});
+    // The page, shrunk to the height above the caption band, centred.
+    const double fit = caption_band(c).y / H;
+    const Rect area{float(std::round(W * (1 - fit) * 0.5)), 0, float(std::round(W * fit)), caption_band(c).y};
+    c.push_clip(area);
+    c.append(page, float(scale * fit), {float(area.x - left * scale * fit * W), float(-top * scale * fit * H)});
+    c.pop_clip();
 }
 
 }  // namespace stickslip::lesson

@@ -2,21 +2,20 @@
 // What a lesson draws over or instead of the renderer's frames: title and text cards, the
 // lower-third caption, callouts on the rig and the plots, and a page zoomed onto a region.
 // Pure functions on a Canvas (no GL), laid out on a 1280 x 720 design scaled to any 16:9 size.
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "lesson/lesson_spec.hpp"
 #include "lesson/timeline.hpp"
+#include "lesson/lesson_video.hpp"
 #include "render/canvas.hpp"
 #include "render/frame.hpp"
+#include "render/frame_boxes.hpp"
+#include "render/legibility.hpp"
 
 namespace stickslip::lesson {
-
-/// Readable on a phone at 1280 x 720: no lesson text smaller than this (px at 720 lines), and
-/// each text colour at least kMinContrast (WCAG's ratio) against what it is drawn on.
-inline constexpr float kMinTextPx = 20.0f;
-inline constexpr double kMinContrast = 4.5;
 
 /// A text colour and its background, as the lesson draws them (for the contrast test).
 struct Ink {
@@ -25,8 +24,15 @@ struct Ink {
 };
 /// Every text colour of the lesson's own drawing on its background.
 std::span<const Ink> lesson_inks();
-/// WCAG 2 contrast ratio of two opaque sRGB colours, 1 to 21.
-double contrast_ratio(render::Color a, render::Color b);
+using render::contrast_ratio;
+using render::kMinContrast;
+
+/// Design px (of 720) at the bottom of every shot kept for its caption: two lines. Views leave
+/// it empty (View::caption_band), cards and pages end above it.
+inline constexpr float kCaptionBand = 84.0f;
+
+/// The caption band of a canvas, px.
+render::Rect caption_band(const render::Canvas& c);
 
 /// Where a card's picture goes, px: 52 % of the width, at the right, 16:9.
 render::Rect card_picture_area(const render::Canvas& c);
@@ -35,29 +41,74 @@ render::Rect card_picture_area(const render::Canvas& c);
 /// video size, is too high for the card. Needs no GL: call it before the runs.
 void check_cards(const Lesson& lesson, int width, int height);
 
+/// What a caption looks like in the band: its lines (at most two fit) and its box.
+struct CaptionLayout {
+    render::Rect box;
+    std::vector<std::string> lines;
+    render::TextStyle style;
+    float line_height = 0, pad = 0;
+};
+CaptionLayout caption_layout(const render::Canvas& c, std::string_view text);
+
+/// Where a lesson's texts go in one shot, fixed for the shot: the boxes they must not cover
+/// (a view's data areas, axes, legends, badge, colour bar, readouts, rig; a card's text and
+/// picture; a page) and each callout's label box, placed by the tool clear of them all.
+struct ShotLayout {
+    std::vector<render::Box> protect;
+    std::vector<render::Rect> callout_boxes;  ///< per PlannedCallout of the shot
+};
+
+/// What the lesson draws over frame j of a shot: the caption and the callouts shown, each
+/// with its label box and the point its arrow ends on.
+struct Overlay {
+    std::optional<CaptionLayout> caption;
+    struct Arrow {
+        std::size_t callout;  ///< index into the shot's PlannedCallouts
+        render::Rect box;
+        render::Vec2 tip;
+    };
+    std::vector<Arrow> callouts;
+};
+
+/// A clip's layout; InputError (the lesson file and the callout's path) for a callout whose
+/// label finds no place that covers nothing.
+ShotLayout clip_layout(const render::Canvas& c, const Lesson& lesson, const render::View& view,
+                       const render::FramePlan& plan, const std::vector<PlannedCallout>& callouts);
+/// A card's or a page's layout (no callouts).
+ShotLayout card_layout(const render::Canvas& c, const Lesson& lesson, const Shot& shot);
+ShotLayout page_layout(const render::Canvas& c);
+
+/// The overlay of frame j of shot s (`view`, `plan`: the shot's view and frame plan, clips only).
+Overlay overlay_at(const render::Canvas& c, const LessonPlan& plan, std::size_t s, std::size_t j,
+                   const ShotLayout& layout, const render::View* view, const render::FramePlan* frame_plan);
+
+/// Where a callout's arrow ends at simulated time `t_s`: a rig part where the scene draws it, a
+/// trace's point at its `at` time or, without one, at t_s.
+render::Vec2 callout_tip(const render::View& view, const render::FramePlan& plan, const PlannedCallout& k, double t_s);
+/// The data area a trace callout points into (nullptr: a rig part).
+const render::Plot* callout_plot(const render::FramePlan& plan, const PlannedCallout& k);
+
+/// Refuses (InputError naming the lesson and the shot or callout) a lesson whose text cannot be
+/// placed without covering what its shots show: a caption over two lines in the band, a callout
+/// with no room for its label or whose arrow would end outside its plot's data area. No GL.
+void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources, int width, int height);
+
 /// A title or text card: the lesson's title, the card's title and lines; beside them `picture`
 /// (a page recorded on a canvas of this canvas's size) when given, or with `still` an empty
 /// mat at card_picture_area, which the frame still is pasted into after rendering.
 void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture,
                bool still = false);
 
-/// Where a caption goes: the lower third; under the header (a view whose lower third holds what
-/// the shot is about: a string's depth-time plot); or in the header band itself, over the
-/// title, in a smaller face (a view with plots top and bottom: a bit that cuts rock's).
-enum class CaptionBand { Bottom, Top, Header };
-/// The caption (wrapped to two lines at most) in its band.
-void draw_caption(render::Canvas& c, std::string_view text, CaptionBand band = CaptionBand::Bottom);
+/// The caption laid out by caption_layout.
+void draw_caption(render::Canvas& c, const CaptionLayout& caption);
 
 /// A freeze frame's "PAUSED" mark, in the header left of the clock.
 void draw_freeze_mark(render::Canvas& c);
 
-/// The callouts active at simulated time `t_s`, pointing at their parts in the view's frame
-/// (`plan` is the view's frame plan at this canvas's size): a rig part where it is drawn, a
-/// plot line at the callout's start.
-void draw_callouts(render::Canvas& c, const render::View& view, const render::FramePlan& plan,
-                   const std::vector<PlannedCallout>& callouts, double t_s);
+/// The overlay's callouts: an arrow from each label box to its tip.
+void draw_callouts(render::Canvas& c, const PlannedShot& shot, const Overlay& overlay);
 
-/// `page` (recorded on a canvas of this canvas's size) filling the canvas, zoomed as the
+/// `page` (recorded on a canvas of this canvas's size) filling the canvas above the caption band, zoomed as the
 /// shot's zoom has it at `t_s` s from the shot's start.
 void draw_page(render::Canvas& c, const render::DrawList& page, const Shot& shot, double t_s);
 

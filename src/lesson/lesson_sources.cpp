@@ -6,6 +6,7 @@
 #include "base/input_file.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
+#include "lesson/lesson_draw.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/sampled.hpp"
 
@@ -74,6 +75,7 @@ LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
             if (!runs_concurrently(specs)) ro.threads = 1;
             clip->runs = run::map_jobs<RunResult>(specs.size(), [&](std::size_t k) { return simulate(clip->scenario, specs[k], so); }, ro);
             clip->view.scenario = &clip->scenario;
+            clip->view.caption_band = kCaptionBand;  // the caption goes under the view, not over it
             clip->view.layout = specs.size() == 1   ? render::Layout::Single
                                 : specs.size() == 2 ? render::Layout::Compare
                                                     : render::Layout::Quad;

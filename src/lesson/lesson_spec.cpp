@@ -120,6 +120,41 @@ void read_card(Object& o, Shot& s, const fs::path& dir) {
     if (s.chapter.empty()) s.chapter = s.title;
 }
 
+/// A callout: "part" a rig part (or, the older form, a trace pointed at where it was at
+/// "from"), or "trace" with an optional "at".
+Callout read_callout(const Value& v) {
+    Object c = v.object();
+    c.allow_only({"from", "to", "part", "trace", "at", "element", "controller", "label"});
+    Callout k;
+    k.from = read_anchor(c.require("from", "a time"));
+    k.to = read_anchor(c.require("to", "a time"));
+    const bool part = c.has("part"), trace = c.has("trace");
+    if (part == trace)
+        c.fail(part ? "names both a part and a trace" : "names nothing to point at",
+               "\"part\": bit, top_drive or pipe; or \"trace\": omega_b, omega_r, T_m or T_f");
+    if (part) {
+        k.part = static_cast<Part>(pick(c.require("part", "a part of the rig"), part_names(), "part"));
+        if (is_trace(k.part)) {
+            // The older form: a trace named as a part pointed at where it was at "from".
+            if (c.has("at")) c.fail("at", "belongs to a trace", "\"trace\" instead of \"part\"");
+            k.at = k.from;
+        }
+    } else {
+        const std::vector<std::string> traces(part_names().begin() + static_cast<long>(Part::BitSpeed), part_names().end());
+        k.part = static_cast<Part>(static_cast<std::size_t>(Part::BitSpeed) +
+                                   pick(c.require("trace", "a trace"), traces, "trace"));
+        if (const auto a = c.get("at")) k.at = read_anchor(*a);
+    }
+    if (part && !is_trace(k.part) && c.has("at")) c.fail("at", "belongs to a trace; a rig part is pointed at where it is drawn", "leave at out");
+    k.element = static_cast<int>(c.optional_integer("element", 1, 100000).value_or(0));
+    if (k.element && k.part != Part::Pipe) c.fail("element", "only a pipe callout names an element", "part \"pipe\"");
+    k.controller = controller_of(c);
+    k.label = text(c, "label");
+    k.path = v.path();
+    c.finish();
+    return k;
+}
+
 void read_clip(Object& o, Shot& s, const fs::path& dir) {
     o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "speed", "slow", "freezes", "captions",
                   "callouts"});
@@ -146,19 +181,7 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
         f.finish();
     }
     for (const Value& v : o.optional_array("callouts", max_items).value_or(std::vector<Value>{})) {
-        Object c = v.object();
-        c.allow_only({"from", "to", "part", "element", "controller", "label"});
-        Callout k;
-        k.from = read_anchor(c.require("from", "a time"));
-        k.to = read_anchor(c.require("to", "a time"));
-        k.part = static_cast<Part>(pick(c.require("part", "a part of the view"), part_names(), "part"));
-        k.element = static_cast<int>(c.optional_integer("element", 1, 100000).value_or(0));
-        if (k.element && k.part != Part::Pipe) c.fail("element", "only a pipe callout names an element", "part \"pipe\"");
-        k.controller = controller_of(c);
-        k.label = text(c, "label");
-        k.path = v.path();
-        s.callouts.push_back(k);
-        c.finish();
+        s.callouts.push_back(read_callout(v));
     }
 }
 

@@ -76,15 +76,21 @@ struct Freeze {
     std::string path;
 };
 
-/// The parts of a view a callout can point at.
+/// What a callout can point at: a part of the rig, or a trace on its plot.
 enum class Part { Bit, TopDrive, Pipe, BitSpeed, TopDriveSpeed, TopDriveTorque, BitTorque };
 const std::vector<std::string>& part_names();  ///< "bit", "top_drive", "pipe", "omega_b", "omega_r", "T_m", "T_f"
+/// Whether a callout on `part` points at a trace of a plot (omega_b ... T_f), not the rig.
+inline bool is_trace(Part p) { return p >= Part::BitSpeed; }
 
-/// An arrow and a label on a part, over [from, to]; it follows the part as it moves.
+/// An arrow and a label over [from, to], named in data terms: a rig part ("part": the bit, the
+/// top drive, the pipe or one of its elements, where the scene draws it), or a trace ("trace")
+/// at a time or an event ("at": the point the plot drew then) or, without "at", the trace's
+/// head as the clip plays. The tool places the label where it covers nothing.
 struct Callout {
     Anchor from, to;
     Part part = Part::Bit;
     int element = 0;         ///< Pipe on a string: element 1..N (0: the middle of the pipe)
+    std::optional<Anchor> at;  ///< a trace: the point at this time; none: the head at "now"
     std::string controller;  ///< the tile (compare, quad); empty: the first
     std::string label;
     std::string path;

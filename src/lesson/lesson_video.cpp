@@ -53,32 +53,30 @@ private:
     void draw(std::size_t s, std::size_t j, Image& out) {
         const Shot& shot = lesson_.shots[s];
         const PlannedShot& p = plan_.shots[s];
-        const int caption = p.caption[j];
+        const render::View* view = shot.kind == Shot::Kind::Clip ? sources_.views[s] : nullptr;
+        if (layout_shot_ != s) {
+            // What the shot's texts must not cover and where its callouts go: once per shot.
+            frame_plan_.reset();
+            if (view) frame_plan_ = render::plan_frame(canvas_, *view);
+            layout_ = view ? clip_layout(canvas_, lesson_, *view, *frame_plan_, p.callouts)
+                      : shot.kind == Shot::Kind::Card ? card_layout(canvas_, lesson_, shot)
+                                                      : page_layout(canvas_);
+            layout_shot_ = s;
+        }
+        const Overlay overlay = overlay_at(canvas_, plan_, s, j, layout_, view, frame_plan_ ? &*frame_plan_ : nullptr);
         canvas_.clear();
         switch (shot.kind) {
             case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s], p.still_s >= 0); break;
             case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
             case Shot::Kind::Clip: {
-                const render::View& view = *sources_.views[s];
-                if (plan_shot_ != s) {
-                    frame_plan_ = render::plan_frame(canvas_, view);
-                    plan_shot_ = s;
-                }
-                const int sample = sample_at(view, p.times[j]);
-                draw_callouts(canvas_, view, *frame_plan_, p.callouts, p.times[j]);
+                draw_callouts(canvas_, p, overlay);
                 if (p.frozen[j]) draw_freeze_mark(canvas_);
-                // A single string view's lower third is the depth-time plot: its captions go on top;
-                // a bit that cuts rock has plots under and over it: they go in the header band.
-                const bool single = view.layout == render::Layout::Single;
-                const CaptionBand band = single && frame_plan_->axial.coupled ? CaptionBand::Header
-                                         : single && !frame_plan_->depth_plots.empty() ? CaptionBand::Top
-                                                                                       : CaptionBand::Bottom;
-                if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)], band);
-                renderer_.render(view, sample, canvas_, out);
+                if (overlay.caption) draw_caption(canvas_, *overlay.caption);
+                renderer_.render(*view, sample_at(*view, p.times[j]), canvas_, out);
                 return;
             }
         }
-        if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
+        if (overlay.caption) draw_caption(canvas_, *overlay.caption);
         renderer_.render(canvas_, out);
         if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
             const render::Rect area = card_picture_area(canvas_);
@@ -117,7 +115,8 @@ private:
     render::FrameRenderer& renderer_;
     Canvas canvas_;
     std::optional<render::FramePlan> frame_plan_;
-    std::size_t plan_shot_ = kNone;
+    ShotLayout layout_;
+    std::size_t layout_shot_ = kNone;
     Image current_, previous_, still_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
     std::size_t still_for_ = kNone;     // the card whose frame still `still_` is
@@ -141,6 +140,8 @@ void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSourc
     settings.chapters = plan.chapters;
     settings.subtitles = plan.cues;
     video::Mp4Writer::validate(settings);
+    // Text that would cover what a shot shows is refused before anything is written.
+    check_layout(lesson, plan, sources, settings.width, settings.height);
     render::FrameRenderer renderer(settings.width, settings.height);
     Painter painter(lesson, plan, sources, renderer);
     const std::size_t poster = poster_frame(plan);

@@ -24,7 +24,7 @@ struct ShotSources {
 /// The poster: the first shot's middle frame (a title card, faded in).
 std::size_t poster_frame(const LessonPlan& plan);
 
-/// Renders every frame of the plan. `settings` gives size, fps and x264 settings (its chapters
+/// Renders every frame of the plan (after check_layout). `settings` gives size, fps and x264 settings (its chapters
 /// and subtitles are the plan's). Writes `out` (MP4), out with .vtt and with .png, each
 /// complete or not at all. Throws as video::encode_video does (Interrupted on `cancel`).
 void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,

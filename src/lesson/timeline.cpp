@@ -155,8 +155,18 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
 
     for (const Callout& c : shot.callouts) {
         PlannedCallout p{runs.time(c.from), runs.time(c.to), c.part, c.element, runs.tile(c.controller, c.path + ".controller"), c.label};
+        p.path = c.path;
         std::vector<Span> one{{p.from_s, p.to_s, c.path}};
         check_spans(lesson, one, from, to, "the callout", "the clip's window");
+        if (c.at) {
+            // The plot draws a trace up to "now": the point must be drawn when the arrow appears.
+            p.at_s = runs.time(*c.at);
+            if (p.at_s > p.from_s + 1e-9)
+                json::fail_at(lesson.file, c.path + ".at",
+                              "the callout points at " + seconds(p.at_s) + ", which the plot has not drawn when it appears (" +
+                                  seconds(p.from_s) + ")",
+                              "a from at or after its at");
+        }
         const Trace& trace = view.runs[p.tile]->trace;
         if (c.element > 0 && trace.string.elements == 0)
             json::fail_at(lesson.file, c.path + ".element",

@@ -19,6 +19,8 @@ struct PlannedCallout {
     int element = 0;
     std::size_t tile = 0;             ///< index into the view's runs
     std::string label;
+    double at_s = -1.0;               ///< a trace: the point at this simulated time; < 0: its head, now
+    std::string path;                 ///< JSON path, for messages
 };
 
 struct PlannedShot {

@@ -40,6 +40,7 @@ void Canvas::clear() {
     list_.reveals.clear();
     list_.scenes.clear();
     list_.texts.clear();
+    list_.fills.clear();
     clip_stack_.clear();
     command_start_ = 0;
 }
@@ -107,8 +108,26 @@ void Canvas::fill_convex_aa(std::span<const Vec2> pts, Color c) {
     }
 }
 
+void Canvas::record_fill(const Rect& r, Color c) {
+    if (record_text_ && c.a > 0) list_.fills.push_back({r, c});
+}
+
+Color Canvas::background_at(Vec2 p) const {
+    // Every fill under p in drawing order, blended as the GL back end blends them.
+    Color out = Color::hex(0x000000);
+    for (const DrawList::Fill& f : list_.fills) {
+        if (!f.rect.contains(p)) continue;
+        const float a = f.color.a / 255.0f;
+        out = {static_cast<std::uint8_t>(std::lround(out.r + (f.color.r - out.r) * a)),
+               static_cast<std::uint8_t>(std::lround(out.g + (f.color.g - out.g) * a)),
+               static_cast<std::uint8_t>(std::lround(out.b + (f.color.b - out.b) * a)), 255};
+    }
+    return out;
+}
+
 void Canvas::fill_rect(const Rect& r, Color c) {
     if (r.w <= 0 || r.h <= 0) return;
+    record_fill(r, c);
     const Vec2 pts[4] = {{r.x, r.y}, {r.right(), r.y}, {r.right(), r.bottom()}, {r.x, r.bottom()}};
     fill_convex_aa(pts, c);
 }
@@ -149,6 +168,7 @@ void Canvas::rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& o
 
 void Canvas::fill_rounded_rect(const Rect& r, float radius, Color c) {
     if (r.w <= 0 || r.h <= 0) return;
+    record_fill(r, c);
     std::vector<Vec2>& path = path_;
     rounded_rect_path(r, radius, path);
     fill_convex_aa(path, c);
@@ -383,7 +403,7 @@ float Canvas::text(Vec2 at, std::string_view utf8, const TextStyle& style) {
         triangle(i, i + 1, i + 2);
         triangle(i, i + 2, i + 3);
     }
-    if (record_text_) list_.texts.push_back({box, std::string(utf8)});
+    if (record_text_) list_.texts.push_back({box, std::string(utf8), style.size, c, background_at(box.center())});
     return advance;
 }
 
@@ -415,6 +435,7 @@ void Canvas::pop_clip() {
 }
 
 void Canvas::scene(const Rect& viewport, const SceneState& state, const SceneStyle& style) {
+    record_fill(viewport, style.background);
     flush_command();
     list_.scenes.push_back({viewport, state, style});
     DrawList::Command cmd;
@@ -464,8 +485,14 @@ void Canvas::append(const DrawList& other, float scale, Vec2 offset) {
         }
         list_.commands.push_back(cmd);
     }
-    for (const DrawList::TextRun& t : other.texts)
-        if (record_text_) list_.texts.push_back({place(t.bounds), t.text});
+    if (record_text_) {
+        for (const DrawList::Fill& f : other.fills) list_.fills.push_back({place(f.rect), f.color});
+        for (DrawList::TextRun t : other.texts) {
+            t.bounds = place(t.bounds);
+            t.size *= scale;
+            list_.texts.push_back(std::move(t));
+        }
+    }
     command_start_ = static_cast<std::uint32_t>(list_.indices.size());
     // The appended clips end with the recording: this canvas's own clip applies again.
     if (outer || std::any_of(other.commands.begin(), other.commands.end(),

@@ -77,10 +77,20 @@ struct DrawList {
         /// Indices to draw for a key (0 before the first mark).
         std::uint32_t count_at(float key) const;
     };
-    /// Where a string was drawn, for layout tests (overlap, clipping).
+    /// Where a string was drawn, how large and in which colour on what, for layout and
+    /// legibility checks (overlap, clipping, size, contrast).
     struct TextRun {
         Rect bounds;
         std::string text;
+        float size = 0;      ///< em size, px
+        Color color;
+        Color background;    ///< the recorded fills under the text's centre, composited
+    };
+    /// An area filled (rects, rounded rects by their bounds, scene backgrounds), recorded with
+    /// the texts: what a text is drawn on.
+    struct Fill {
+        Rect rect;
+        Color color;
     };
 
     std::vector<DrawVertex> vertices;
@@ -89,6 +99,7 @@ struct DrawList {
     std::vector<Reveal> reveals;
     std::vector<SceneItem> scenes;
     std::vector<TextRun> texts;
+    std::vector<Fill> fills;
 };
 
 class Canvas {
@@ -105,7 +116,8 @@ public:
 
     /// Empties the recording, keeping its storage (no allocation when a frame is redrawn).
     void clear();
-    /// Whether text runs are recorded in the DrawList (for tests); on by default.
+    /// Whether text runs (and the fills under them) are recorded in the DrawList (for tests and
+    /// layout checks); on by default.
     void set_record_text(bool on) { record_text_ = on; }
 
     // Shapes. Fills with straight edges on whole pixels stay crisp.
@@ -161,6 +173,8 @@ private:
     void rounded_rect_path(const Rect& r, float radius, std::vector<Vec2>& out) const;
     std::vector<Vec2>& circle_path(Vec2 centre, float radius);
     void set_clip_command();
+    void record_fill(const Rect& r, Color c);
+    Color background_at(Vec2 p) const;
 
     float width_, height_;
     FontAtlas* fonts_;

@@ -101,7 +101,7 @@ TileLayout narrow_quad_tile(const Rect& c, float u, bool bit) {
     t.title_at = {c.x + 10 * u, c.y + 21 * u};
     t.badge_anchor = round_rect({c.x, c.y + 6 * u, c.w - 8 * u, 20 * u});
     t.readouts = round_rect({c.x + 10 * u, c.y + 28 * u, c.w - 18 * u, 18 * u});
-    const float body = c.y + 48 * u;
+    const float body = c.y + 50 * u;
     t.scene = round_rect({c.x + 4 * u, body, 78 * u, c.bottom() - 4 * u - body});
     const float px = t.scene.right() + 2 * u;
     const float pw = c.right() - 6 * u - px;
@@ -229,13 +229,18 @@ FrameScales frame_scales(const View& view) {
     return s;
 }
 
-FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel, bool bit_panels) {
+FrameLayout frame_layout(Layout layout, float width, float height_with_band, int tiles, bool depth_panel,
+                         bool bit_panels, float caption_band) {
     FrameLayout L;
     L.layout = layout;
     L.width = width;
-    L.height = height;
-    const float u = std::min(width / kDesignWidth, height / kDesignHeight);
+    L.height = height_with_band;
+    const float u = std::min(width / kDesignWidth, height_with_band / kDesignHeight);
     L.unit = u;
+    // The tiles end above the caption band, as if the frame were that much shorter.
+    const float band = std::round(caption_band * u);
+    const float height = height_with_band - band;
+    if (band > 0) L.caption_band = {0, height, width, band};
     const float m = std::round(16 * u);
     L.title_size = std::round(15 * u);
     if (layout == Layout::Single) {
@@ -340,7 +345,7 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     plan.axial = axial_view(sc, traces);
     const bool bit = plan.axial.coupled;
     plan.layout = frame_layout(view.layout, canvas.width(), canvas.height(), static_cast<int>(view.runs.size()),
-                               depth_panel, bit);
+                               depth_panel, bit, view.caption_band);
     const float u = plan.layout.unit;
     plan.title = sc.title.empty() ? sc.name : sc.title;
     // "W_ob 97.5 kN" as the pages draw it, W with the subscript ob.
@@ -391,9 +396,10 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
 
     PlotStyle style;
     const bool quad = is_tiled(view.layout);
-    style.tick_font_size = std::round((quad ? 11.0f : 12.0f) * u * 2) / 2;
+    style.tick_font_size = std::round(theme::small_text * u * 2) / 2;
     style.label_font_size = style.tick_font_size;
-    style.tick_length = std::round(4 * u);
+    style.tick_length = std::round(6 * u);  // time labels clear of the rpm column's lowest
+    style.muted = theme::text_secondary;  // the inline time unit: text, so it must read
     style.line_width = std::max(1.0f, std::round(u));
     style.margin_top = std::round((quad ? 16 : 20) * u);
     style.margin_right = std::round((quad ? 22 : 10) * u);
@@ -429,6 +435,18 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
         left = std::max({left, Plot::left_margin_for(canvas, wob_axis, style), Plot::left_margin_for(canvas, rop_axis, style)});
     }
     style.margin_left = left;
+    // A short plot gets fewer, rounder y ticks, so that its labels keep apart.
+    const auto fitted = [&](const AxisSpec& y, const Rect& frame, const PlotStyle& st) {
+        const float font = st.tick_font_size;
+        const float bottom = st.margin_bottom >= 0 ? st.margin_bottom : st.tick_length + 3 + 2.4f * font;
+        const float area_h = frame.h - st.margin_top - bottom;
+        AxisSpec a = y;
+        for (int target = 4; target >= 1 && a.range.ticks.size() > 2 &&
+                             area_h / float(a.range.ticks.size() - 1) < 1.35f * font;
+             --target)
+            a.range = nice_axis(y.range.min, y.range.max, target);
+        return a;
+    };
     for (const TileLayout& t : plan.layout.tiles) {
         // The string's depth-time plot, on the tile's lowest time axis, and its colour map.
         const auto add_depth_plot = [&] {
@@ -445,18 +463,18 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
             PlotStyle upper = style;
             upper.margin_top = std::round(16 * u);
             upper.margin_bottom = std::round(6 * u);
-            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, speed, upper);
-            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, torque, upper);
+            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, fitted(speed, t.speed_plot, upper), upper);
+            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, fitted(torque, t.torque_plot, upper), upper);
             if (quad) {
                 PlotStyle lowest = upper;
                 lowest.margin_bottom = style.margin_bottom;
-                plan.wob_plots.emplace_back(canvas, t.wob_plot, time, wob_axis, lowest);
+                plan.wob_plots.emplace_back(canvas, t.wob_plot, time, fitted(wob_axis, t.wob_plot, lowest), lowest);
                 continue;
             }
-            plan.wob_plots.emplace_back(canvas, t.wob_plot, time_hidden, wob_axis, upper);
+            plan.wob_plots.emplace_back(canvas, t.wob_plot, time_hidden, fitted(wob_axis, t.wob_plot, upper), upper);
             PlotStyle rop_style = upper;
             if (!depth_panel) rop_style.margin_bottom = style.margin_bottom;
-            plan.rop_plots.emplace_back(canvas, t.rop_plot, depth_panel ? time_hidden : time, rop_axis, rop_style);
+            plan.rop_plots.emplace_back(canvas, t.rop_plot, depth_panel ? time_hidden : time, fitted(rop_axis, t.rop_plot, rop_style), rop_style);
         }
         if (bit && !depth_panel) continue;
         if (bit) {
@@ -467,13 +485,13 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
             // The three plots share the depth plot's time axis below: no time labels here.
             speed_style.margin_top = torque_style.margin_top = std::round(16 * u);
             speed_style.margin_bottom = torque_style.margin_bottom = std::round(6 * u);
-            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, speed, speed_style);
-            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, torque, torque_style);
+            plan.speed_plots.emplace_back(canvas, t.speed_plot, time_hidden, fitted(speed, t.speed_plot, speed_style), speed_style);
+            plan.torque_plots.emplace_back(canvas, t.torque_plot, time_hidden, fitted(torque, t.torque_plot, torque_style), torque_style);
             add_depth_plot();
             continue;
         }
-        plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, speed, speed_style);
-        plan.torque_plots.emplace_back(canvas, t.torque_plot, time, torque, torque_style);
+        plan.speed_plots.emplace_back(canvas, t.speed_plot, quad ? time_hidden : time, fitted(speed, t.speed_plot, speed_style), speed_style);
+        plan.torque_plots.emplace_back(canvas, t.torque_plot, time, fitted(torque, t.torque_plot, torque_style), torque_style);
     }
     plan.torque_excursions.resize(plan.torque_plots.size());
     if (plan.scales.torque_clipped)
@@ -562,7 +580,7 @@ void draw_header(Canvas& c, const FramePlan& plan, bool quad) {
     const float x = std::round(16 * u) + std::round(8 * u);
     c.text({x, L.header.y + std::round((quad ? 23 : 27) * u)}, plan.title, title);
     TextStyle sub;
-    sub.size = std::round(13 * u);
+    sub.size = std::round(theme::small_text * u);
     sub.color = theme::header_muted;
     sub.subscripts = plan.subtitle_subscripts;
     c.text({x, L.header.y + std::round((quad ? 42 : 48) * u)}, plan.subtitle, sub);
@@ -595,7 +613,7 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
     }
     c.stroke_rect(r.inset(-1), 1, theme::card_border);
     TextStyle ts;
-    ts.size = std::round(11 * u * 2) / 2;
+    ts.size = std::round(theme::small_text * u * 2) / 2;
     ts.color = theme::text_secondary;
     ts.valign = VAlign::Middle;
     const double scale = plan.scales.torque_scale;
@@ -612,10 +630,10 @@ void draw_colorbar_vertical(Canvas& c, const FramePlan& plan, const TileLayout& 
     title.color = theme::text_secondary;
     title.subscripts = true;
     const float cx = r.x + r.w * 0.5f + 6 * u;
-    c.text({cx, r.y - 24 * u}, "String", title);
-    c.text({cx, r.y - 11 * u}, "torque", title);
-    title.color = theme::muted;
-    c.text({cx, r.bottom() + 20 * u}, plan.scales.torque_unit, title);
+    c.text({cx, r.y - 29 * u}, "String", title);
+    c.text({cx, r.y - 12 * u}, "torque", title);
+    title.color = theme::text_secondary;
+    c.text({cx, r.bottom() + 26 * u}, plan.scales.torque_unit, title);
 }
 
 // A horizontal colour bar at r: min and max (with the unit) at its ends, `label` (if any)
@@ -635,7 +653,7 @@ void draw_colorbar_horizontal(Canvas& c, const FramePlan& plan, const Rect& r, c
     }
     c.stroke_rect(r.inset(-1), 1, theme::card_border);
     TextStyle ts;
-    ts.size = std::round(11 * u * 2) / 2;
+    ts.size = std::round(theme::small_text * u * 2) / 2;
     ts.color = theme::text_secondary;
     ts.valign = VAlign::Middle;
     const double scale = plan.scales.torque_scale;
@@ -660,8 +678,8 @@ void draw_depth_card(Canvas& c, const FramePlan& plan, const TileLayout& t, cons
     c.text(at, title, card_title);
     TextStyle note = card_title;
     note.face = FontFace::Regular;
-    note.size = std::round(12 * u);
-    note.color = theme::muted;
+    note.size = std::round(theme::small_text * u);
+    note.color = theme::text_secondary;
     note.subscripts = true;
     c.text({at.x + c.text_width(title, card_title) + 8 * u, at.y}, "T_i by depth and time", note);
     draw_colorbar_horizontal(c, plan, t.depth_colorbar, nullptr);
@@ -680,7 +698,7 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
     card_title.size = std::round(15 * u);
     card_title.face = FontFace::Bold;
     card_title.color = theme::text;
-    const float legend_font = std::round(12 * u * 2) / 2;
+    const float legend_font = std::round(theme::small_text * u * 2) / 2;
     if (!quad) {
         const TileLayout& t = L.tiles[0];
         draw_card(c, t.card, u);
@@ -689,13 +707,13 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
         c.text(t.title_at, "Rig", card_title);
         TextStyle note = card_title;
         note.face = FontFace::Regular;
-        note.size = std::round(12 * u);
-        note.color = theme::muted;
+        note.size = std::round(theme::small_text * u);
+        note.color = theme::text_secondary;
         c.text({t.title_at.x + c.text_width("Rig", card_title) + 8 * u, t.title_at.y}, "schematic", note);
         draw_colorbar_vertical(c, plan, t);
         // Readout labels (values are dynamic).
         TextStyle label;
-        label.size = std::round(12 * u);
+        label.size = std::round(theme::small_text * u);
         label.color = theme::text_secondary;
         label.subscripts = true;
         const Rect& r = t.readouts;
@@ -707,8 +725,8 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
             c.text({at.x + 12 * u, at.y + 15 * u}, cells[i].label, label);
         }
         TextStyle caption;
-        caption.size = std::round(11 * u * 2) / 2;
-        caption.color = theme::muted;
+        caption.size = std::round(theme::small_text * u * 2) / 2;
+        caption.color = theme::text_secondary;
         const bool depth_panel = !plan.depth_plots.empty();
         const bool bit = plan.axial.coupled;
         if (bit) {
@@ -716,19 +734,19 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
             const std::string g = exaggeration_text(plan.axial.exaggeration);
             char line[160];
             if (depth_panel)
-                std::snprintf(line, sizeof line, "Schematic: %g m in %d elements, shortened; axial motion %s.",
+                std::snprintf(line, sizeof line, "Schematic: %g m in %d elements; axial %s.",
                               plan.node_depth_m.back(), static_cast<int>(plan.node_depth_m.size()) - 1, g.c_str());
             else
-                std::snprintf(line, sizeof line, "Schematic: axial motion drawn %s; rock layers to scale.", g.c_str());
+                std::snprintf(line, sizeof line, "Schematic: axial motion drawn %s; rock to scale.", g.c_str());
             c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u}, line, caption);
         } else if (depth_panel) {
             char line[160];
-            std::snprintf(line, sizeof line, "Schematic: %g m of pipe in %d elements, drawn shortened.",
+            std::snprintf(line, sizeof line, "Schematic: %g m in %d elements, shortened.",
                           plan.node_depth_m.back(), static_cast<int>(plan.node_depth_m.size()) - 1);
             c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u}, line, caption);
         } else {
             c.text({t.card.x + 16 * u, t.card.bottom() - 12 * u},
-                   "Schematic: string shortened (real ones are km long); twist to scale.", caption);
+                   "Schematic: string shortened; twist to scale.", caption);
         }
         // Compact cards (string runs) put their titles higher.
         const bool compact = depth_panel || bit;
@@ -792,8 +810,8 @@ void draw_static_layer(Canvas& c, const View& view, const FramePlan& plan) {
     // cut after a start off bottom): a line across the plots.
     const double tag = view.scenario->W_ob_schedule.empty() ? -1.0 : view.scenario->W_ob_schedule.first_rise_from_zero();
     TextStyle note;
-    note.size = std::round(10 * u);
-    note.color = theme::muted;
+    note.size = std::round(theme::small_text * u);
+    note.color = theme::text_secondary;
     for (std::size_t i = 0; i < L.tiles.size(); ++i) {
         double at = tag;
         std::vector<const Plot*> plots = {&plan.speed_plots[i], &plan.torque_plots[i]};
@@ -965,7 +983,7 @@ float draw_gap(Canvas& c, const Rect& scene, const std::array<float, 16>& camera
         for (float dy : {-3 * u, 3 * u}) c.line({x - 5 * u, mid + dy + 2 * u}, {x + 5 * u, mid + dy - 2 * u}, pen);
     }
     TextStyle words;
-    words.size = std::round(12 * u);
+    words.size = std::round(theme::small_text * u);
     words.face = FontFace::Bold;
     words.color = palette::off_bottom;
     words.valign = VAlign::Middle;
@@ -1017,7 +1035,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
     const float num_w = c.text({right - unit_w, time_y}, format_into(buf, now, 1), time_style);
     c.text({right - unit_w - num_w - std::round(6 * u), time_y}, "t =", time_style);
     TextStyle of = time_style;
-    of.size = std::round(12 * u);
+    of.size = std::round(theme::small_text * u);
     of.face = FontFace::Regular;
     of.color = theme::header_muted;
     char total[48];
@@ -1037,12 +1055,12 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
         if (bit) draw_bit_heads(c, plan, i, t, k, u, quad);
         plan.torque_plots[i].draw_excursions(c, plan.torque_excursions[i], t.t_s[k], plan.scales.torque_scale,
-                                             plan.scales.torque_unit, std::round(10 * u));
+                                             plan.scales.torque_unit, std::round(theme::small_text * u));
         if (i < plan.depth_plots.size()) {
             cover_depth_map_after(c, plan.depth_plots[i], plan.depth_map, static_cast<float>(t.t_s[k]));
             plan.depth_plots[i].draw_cursor(c, t.t_s[k], theme::cursor, std::max(1.0f, u));
         }
-        draw_badge(c, tile.badge_anchor, state, bit, u, std::round((quad ? 11 : 12) * u));
+        draw_badge(c, tile.badge_anchor, state, bit, u, std::round(theme::small_text * u));
         const double tscale = plan.scales.torque_scale;
         if (!quad) {
             // Readout values under their labels.
@@ -1051,8 +1069,8 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             value.face = FontFace::Bold;
             value.color = theme::text;
             TextStyle unit_style;
-            unit_style.size = std::round(12 * u);
-            unit_style.color = theme::muted;
+            unit_style.size = std::round(theme::small_text * u);
+            unit_style.color = theme::text_secondary;
             const Rect& r = tile.readouts;
             struct Value {
                 double v;
@@ -1084,7 +1102,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             // Part labels with leader lines, over the scene.
             const auto cam = rig_camera(tile.scene.w / tile.scene.h, plan.scene_style.zoom);
             TextStyle part;
-            part.size = std::round(12 * u);
+            part.size = std::round(theme::small_text * u);
             part.color = theme::text_secondary;
             part.valign = VAlign::Middle;
             struct Label {
@@ -1113,7 +1131,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             }
         } else {
             TextStyle ts;
-            ts.size = std::round(12 * u);
+            ts.size = std::round(theme::small_text * u);
             ts.color = theme::text_secondary;
             ts.valign = VAlign::Middle;
             ts.halign = HAlign::Right;

@@ -64,6 +64,7 @@ struct FrameLayout {
     Rect legend;        ///< quad only: shared legend strip
     Rect colorbar;      ///< quad only: horizontal colour bar in the legend strip
     float title_size = 0;  ///< px: the tiles' run titles (bold); set by frame_layout
+    Rect caption_band;  ///< the strip at the bottom kept for a lesson's captions (empty: none)
     std::vector<TileLayout> tiles;
 };
 
@@ -71,8 +72,9 @@ struct FrameLayout {
 /// row by row). `depth_panel` (single only): a third plot card, the depth-time plot of a
 /// string run, under the speeds and torques. `bit_panels`: a bit that cuts rock, whose weight on
 /// bit (and in the single view its rate of penetration) is plotted under the torques.
+/// `caption_band` (design px): a strip at the bottom the tiles leave empty (View::caption_band).
 FrameLayout frame_layout(Layout layout, float width, float height, int tiles, bool depth_panel = false,
-                         bool bit_panels = false);
+                         bool bit_panels = false, float caption_band = 0.0f);
 
 /// Whether a run has per-element samples (a string plant, docs/model.md §8).
 bool is_string_run(const Trace& trace);

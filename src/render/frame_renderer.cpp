@@ -20,6 +20,7 @@ namespace stickslip::render {
 struct ViewKey {
     const Scenario* scenario = nullptr;
     Layout layout = Layout::Single;
+    float caption_band = 0.0f;
     std::vector<const void*> pointers;
     std::vector<double> values;
 
@@ -27,6 +28,7 @@ struct ViewKey {
         ViewKey k;
         k.scenario = v.scenario;
         k.layout = v.layout;
+        k.caption_band = v.caption_band;
         for (const RunResult* r : v.runs) {
             k.pointers.push_back(r);
             if (!r) continue;
@@ -44,7 +46,7 @@ struct ViewKey {
     }
     /// Same as of(v) == *this, without building a key (no allocation per frame).
     bool matches(const View& v) const {
-        if (v.scenario != scenario || v.layout != layout) return false;
+        if (v.scenario != scenario || v.layout != layout || v.caption_band != caption_band) return false;
         std::size_t p = 0, q = 0;
         for (const RunResult* r : v.runs) {
             if (p >= pointers.size() || pointers[p++] != r) return false;

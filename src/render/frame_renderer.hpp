@@ -38,6 +38,9 @@ struct View {
     const Scenario* scenario = nullptr;
     std::vector<const RunResult*> runs;  ///< Single: exactly one; Quad: one to eight (kMaxQuadRuns); Compare: two
     Layout layout = Layout::Single;
+    /// Design px (of 720) at the bottom kept empty for a lesson's captions: the cards end above
+    /// it, so a caption there covers nothing (FrameLayout::caption_band).
+    float caption_band = 0.0f;
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each

@@ -7,6 +7,8 @@
 namespace stickslip::render {
 
 namespace theme {
+/// The smallest text of a video frame, px at 720 lines (legibility.hpp): ticks, legends, units.
+inline constexpr float small_text = 14.0f;
 inline constexpr Color page = Color::hex(0xEEF1F5);
 inline constexpr Color card = Color::hex(0xFFFFFF);
 inline constexpr Color card_border = Color::hex(0xD8DEE6);
@@ -44,7 +46,7 @@ namespace palette {
 inline constexpr Color top_drive = Color::hex(0xD9731F);
 inline constexpr Color bit = Color::hex(0x1F5FA8);
 inline constexpr Color stick = Color::hex(0xC0392B);
-inline constexpr Color slip = Color::hex(0x2E8B57);
+inline constexpr Color slip = Color::hex(0x2A8050);  ///< white on it 4.9:1 (WCAG AA)
 inline constexpr Color off_bottom = Color::hex(0x6C3FA0);  ///< a bit that cuts rock, off bottom: bit bounce
 inline constexpr Color rop = Color::hex(0x8A5A2B);         ///< rate of penetration: the rock's brown
 }  // namespace palette

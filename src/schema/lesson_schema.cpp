@@ -102,14 +102,22 @@ Json clip() {
                                .build(),
                            max_items));
     o.key("captions", captions());
-    o.key("callouts", array("Arrows and labels on parts of the view",
-                            ObjectSchema("A callout over [from, to]")
+    const std::vector<std::string> traces(lesson::part_names().begin() + static_cast<long>(lesson::Part::BitSpeed),
+                                          lesson::part_names().end());
+    o.key("callouts", array("Arrows and labels on what the view shows, placed by the tool where they cover nothing",
+                            ObjectSchema("A callout over [from, to]: a part of the rig, or a trace")
                                 .required("from", anchor("Start"))
                                 .required("to", anchor("End"))
-                                .required("part", name_of("The part", lesson::part_names()))
+                                .key("part", name_of("A part of the rig (omega_b ... T_f: the older form of a trace "
+                                                     "with at = from)",
+                                                     lesson::part_names()))
+                                .key("trace", name_of("A trace on its plot", traces))
+                                .key("at", anchor("A trace's point the arrow ends on (drawn by from); without it the "
+                                                  "trace's head as the clip plays"))
                                 .key("element", integer("A string's pipe element (part pipe only)", 1, kMaxCount))
                                 .key("controller", string("The tile (default: the first)", 64))
                                 .required("label", text("The label"))
+                                .rule("oneOf", Json::array({{{"required", {"part"}}}, {{"required", {"trace"}}}}))
                                 .rule("if", {{"required", {"element"}}})
                                 .rule("then", {{"properties", {{"part", {{"const", "pipe"}}}}}})
                                 .build(),

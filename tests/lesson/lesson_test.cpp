@@ -332,22 +332,7 @@ TEST(LessonLook, TextIsReadableOnAPhone) {
     for (const Ink& ink : lesson_inks())
         EXPECT_GE(contrast_ratio(ink.text, ink.background), kMinContrast) << ink.use;
     EXPECT_NEAR(contrast_ratio(render::Color::hex(0x000000), render::Color::hex(0xFFFFFF)), 21.0, 1e-9);
-    // Every text a lesson draws at 1280 x 720: a card, a caption, a freeze mark, callouts.
-    const Clip clip("low-speed.json", {"pid", "tf-smc-pid"});
-    render::Canvas c(1280, 720);
-    const Lesson l = parse(R"({"kind": "card", "title": "A title", "lines": ["one line", "another line"], "duration_s": 2})");
-    draw_card(c, l, l.shots[0], nullptr);
-    draw_caption(c, "A caption long enough to be wrapped onto a second line of the lower third, as captions often are");
-    draw_freeze_mark(c);
-    const render::FramePlan plan = render::plan_frame(c, clip.view);
-    const std::vector<PlannedCallout> callouts = {{0, 60, Part::Bit, 0, 0, "bit"}, {0, 60, Part::BitSpeed, 0, 1, "bit speed"}};
-    draw_callouts(c, clip.view, plan, callouts, 10.0);
-    ASSERT_GE(c.list().texts.size(), 8u);
-    for (const auto& t : c.list().texts) {
-        // The box from ascent to descent of a font at kMinTextPx is ~1.16 times that.
-        EXPECT_GE(t.bounds.h, kMinTextPx * 1.1f) << t.text;
-        EXPECT_TRUE(c.bounds().contains(t.bounds)) << t.text;
-    }
+    // Every text a lesson draws, and where: lesson_layout_test.cpp, on every shipped lesson's frames.
 }
 
 }  // namespace

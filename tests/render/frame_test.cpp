@@ -1,6 +1,7 @@
 // Frame layouts and layers as data: validation, fixed scales, no overlapping or clipped text
 // (no GL).
 #include "render/frame.hpp"
+#include "render/legibility.hpp"
 
 #include <gtest/gtest.h>
 
@@ -98,6 +99,8 @@ TEST_P(FrameText, NoOverlapsAndNothingOutside) {
     draw_static_layer(c, view, plan);
     draw_dynamic_layer(c, view, plan, 1400);
     expect_clean_text(c);
+    // Legible: no text under 14 px at 720 lines, none under 4.5:1 against what it is on.
+    for (const std::string& problem : legibility_problems(c.list(), float(h))) ADD_FAILURE() << problem;
     ASSERT_EQ(plan.layout.tiles.size(), view.runs.size());
     // Scenes and plots sit inside their cards; cards inside the frame, apart.
     for (std::size_t i = 0; i < plan.layout.tiles.size(); ++i) {
@@ -126,6 +129,25 @@ INSTANTIATE_TEST_SUITE_P(Layouts, FrameText,
                                            std::make_tuple(Layout::Quad, 7, 1920, 1080),
                                            std::make_tuple(Layout::Quad, 8, 1920, 1080),
                                            std::make_tuple(Layout::Quad, 8, 640, 360)));
+
+// A lesson's view keeps its caption band empty: every card ends above it, and what it draws
+// still fits without overlaps.
+TEST_P(FrameText, TheCaptionBandIsLeftEmpty) {
+    Fixture f;
+    const auto [layout, tiles, w, h] = GetParam();
+    View view = layout == Layout::Single ? f.single() : f.quad(tiles);
+    view.caption_band = 84;
+    Canvas c{float(w), float(h)};
+    const FramePlan plan = plan_frame(c, view);
+    const Rect band = plan.layout.caption_band;
+    EXPECT_NEAR(band.h, std::round(84 * plan.layout.unit), 0.5);
+    EXPECT_EQ(band.bottom(), float(h));
+    for (const TileLayout& t : plan.layout.tiles) EXPECT_LE(t.card.bottom(), band.y) << "a card reaches into the band";
+    draw_static_layer(c, view, plan);
+    draw_dynamic_layer(c, view, plan, 1400);
+    expect_clean_text(c);
+    for (const auto& t : c.list().texts) EXPECT_FALSE(t.bounds.intersects(band)) << "'" << t.text << "' is in the band";
+}
 
 // Up to four: the 2 x 2 grid; five to eight: 4 x 2, filled row by row, the same outer
 // margins (the legend strip's), every tile the same size to a pixel.

@@ -1,0 +1,68 @@
+#include "render/frame_boxes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::render {
+namespace {
+
+Rect united(const Rect& a, const Rect& b) {
+    const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    return {x0, y0, std::max(a.right(), b.right()) - x0, std::max(a.bottom(), b.bottom()) - y0};
+}
+
+void add_plot(std::vector<Box>& out, const std::vector<Plot>& plots, const char* name) {
+    for (std::size_t i = 0; i < plots.size(); ++i)
+        out.push_back({plots[i].area(), "data area of tile " + std::to_string(i + 1) + "'s " + name + " plot"});
+}
+
+}  // namespace
+
+std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const FramePlan& plan) {
+    const FrameLayout& L = plan.layout;
+    const float u = L.unit;
+    std::vector<Box> out;
+    out.push_back({united(L.header, L.progress), "header"});
+    if (L.legend.w > 0) out.push_back({L.legend, "legend"});
+    add_plot(out, plan.speed_plots, "speed");
+    add_plot(out, plan.torque_plots, "torque");
+    add_plot(out, plan.depth_plots, "depth-time");
+    add_plot(out, plan.wob_plots, "weight-on-bit");
+    add_plot(out, plan.rop_plots, "rate-of-penetration");
+    const bool single = !is_tiled(view.layout);
+    for (std::size_t i = 0; i < L.tiles.size(); ++i) {
+        const TileLayout& t = L.tiles[i];
+        const std::string tile = "tile " + std::to_string(i + 1) + "'s ";
+        // The badge's widest label ("OFF BOTTOM", "ROTATING") fits this, right-aligned on its anchor.
+        const float badge_w = std::round(150 * u);
+        out.push_back({{t.badge_anchor.right() - badge_w, t.badge_anchor.y, badge_w, t.badge_anchor.h}, tile + "badge"});
+        out.push_back({t.readouts, tile + "readouts"});
+        if (t.colorbar.w > 0) out.push_back({t.colorbar, tile + "colour bar"});
+        if (t.depth_colorbar.w > 0) out.push_back({t.depth_colorbar, tile + "colour bar"});
+        // The rig as drawn (raised by a bit that cuts rock as far as it goes) and, in the single
+        // view, its part labels and leader lines right of it.
+        const auto camera = rig_camera(t.scene.w / t.scene.h, plan.scene_style.zoom);
+        const float lift = plan.axial.coupled ? kMaxAxialLift : 0.0f;
+        const auto parts = rig_screen_rects(camera, t.scene.w, t.scene.h, lift);
+        Rect rig = united(parts[0], parts[1]);
+        rig = {t.scene.x + rig.x, t.scene.y + rig.y, rig.w, rig.h};
+        if (single) rig = united(rig, {rig.x, t.scene.y, t.scene.right() - rig.x, t.scene.h});
+        out.push_back({rig, tile + "rig"});
+    }
+    if (L.colorbar.w > 0) out.push_back({L.colorbar, "colour bar"});
+    // Every text the frame draws: the static layer's, and the dynamic layer's at a few samples.
+    Canvas c(measure.width(), measure.height(), measure.fonts());
+    draw_static_layer(c, view, plan);
+    const std::size_t n = view.runs.front()->trace.size();
+    for (std::size_t k : {std::size_t{0}, n / 2, n - 1}) draw_dynamic_layer(c, view, plan, k);
+    for (const DrawList::TextRun& t : c.list().texts) out.push_back({t.bounds, "text '" + t.text + "'"});
+    return out;
+}
+
+const Box* first_overlap(const Rect& r, const std::vector<Box>& boxes) {
+    for (const Box& b : boxes)
+        if (r.intersects(b.rect)) return &b;
+    return nullptr;
+}
+
+}  // namespace stickslip::render
