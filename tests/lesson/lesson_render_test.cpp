@@ -6,6 +6,7 @@
 
 #include "../render/golden_util.hpp"
 #include "../report/report_test_util.hpp"
+#include "lesson/lesson_draw.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
@@ -56,7 +57,9 @@ TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
     // The card shows that frame, shrunk onto its mat.
     const render::Image card = frame_at(p, r, 4, 10);
     const render::Image frame = render::shrink(r.render(view, int(k)), 333, 187);
-    const int x0 = 640 - 333 - 24, y0 = (360 - 187 + 1) / 2;
+    // At the right, centred in the height above the caption band.
+    const int x0 = 640 - 333 - 24, y0 = (360 - 42 - 187 + 1) / 2;
+    EXPECT_EQ(card_picture_area(render::Canvas(640, 360)).y, float(y0));
     double diff = 0;
     for (int y = 0; y < frame.height; ++y)
         for (int x = 0; x < frame.width; ++x)
