@@ -36,7 +36,9 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
         // The badge's widest label ("OFF BOTTOM", "ROTATING") fits this, right-aligned on its anchor.
         const float badge_w = std::round(150 * u);
         out.push_back({{t.badge_anchor.right() - badge_w, t.badge_anchor.y, badge_w, t.badge_anchor.h}, tile + "badge"});
-        out.push_back({t.readouts, tile + "readouts"});
+        // The single view's readout grid is a block; a tile's header row holds its readouts
+        // right-aligned: their texts (below) are protected, grown for wider values.
+        if (single) out.push_back({t.readouts, tile + "readouts"});
         if (t.colorbar.w > 0) out.push_back({t.colorbar, tile + "colour bar"});
         if (t.depth_colorbar.w > 0) out.push_back({t.depth_colorbar, tile + "colour bar"});
         // The rig as drawn (raised by a bit that cuts rock as far as it goes) and, in the single
@@ -55,7 +57,13 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
     draw_static_layer(c, view, plan);
     const std::size_t n = view.runs.front()->trace.size();
     for (std::size_t k : {std::size_t{0}, n / 2, n - 1}) draw_dynamic_layer(c, view, plan, k);
-    for (const DrawList::TextRun& t : c.list().texts) out.push_back({t.bounds, "text '" + t.text + "'"});
+    const float wider = std::round(40 * u);  // a few more digits than the samples drawn
+    for (const DrawList::TextRun& t : c.list().texts) {
+        Rect r = t.bounds;
+        for (const TileLayout& tile : L.tiles)
+            if (!single && tile.readouts.intersects(r)) r = {r.x - wider, r.y, r.w + wider, r.h};
+        out.push_back({r, "text '" + t.text + "'"});
+    }
     return out;
 }
 
