@@ -88,7 +88,9 @@ void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sour
             ++n.arrows;
             if (const render::Box* b = render::first_overlap(arrow.box, layout.protect))
                 ADD_FAILURE() << where << ": the callout '" << k.label << "' covers " << b->what;
-            if (o.caption) EXPECT_FALSE(arrow.box.intersects(o.caption->box)) << where << " " << k.label;
+            if (o.caption) {
+                EXPECT_FALSE(arrow.box.intersects(o.caption->box)) << where << " " << k.label;
+            }
             for (std::size_t b = a + 1; b < o.callouts.size(); ++b)
                 EXPECT_FALSE(arrow.box.intersects(o.callouts[b].box)) << where << " " << k.label;
             const render::Plot* plot = callout_plot(*fp, k);
