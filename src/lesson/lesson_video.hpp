@@ -21,10 +21,14 @@ struct ShotSources {
     std::vector<const render::DrawList*> pages;
 };
 
+/// Clip s's view with its plots' time axis on the shot's window (PlannedShot::axis_from_s,
+/// axis_to_s): what the frames draw and what the layout checks. Clips of one run share a view.
+render::View clip_view(const ShotSources& sources, const PlannedShot& shot, std::size_t s);
+
 /// The poster: the first shot's middle frame (a title card, faded in).
 std::size_t poster_frame(const LessonPlan& plan);
 
-/// Renders every frame of the plan. `settings` gives size, fps and x264 settings (its chapters
+/// Renders every frame of the plan (after check_layout). `settings` gives size, fps and x264 settings (its chapters
 /// and subtitles are the plan's). Writes `out` (MP4), out with .vtt and with .png, each
 /// complete or not at all. Throws as video::encode_video does (Interrupted on `cancel`).
 void render_lesson(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,

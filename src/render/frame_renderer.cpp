@@ -20,6 +20,7 @@ namespace stickslip::render {
 struct ViewKey {
     const Scenario* scenario = nullptr;
     Layout layout = Layout::Single;
+    float caption_band = 0.0f;
     std::vector<const void*> pointers;
     std::vector<double> values;
 
@@ -28,6 +29,7 @@ struct ViewKey {
         k.scenario = v.scenario;
         k.layout = v.layout;
         k.values = {v.string_torque_min_Nm, v.string_torque_max_Nm, v.axis_from_s, v.axis_to_s};
+        k.caption_band = v.caption_band;
         for (const RunResult* r : v.runs) {
             k.pointers.push_back(r);
             if (!r) continue;
@@ -45,7 +47,7 @@ struct ViewKey {
     }
     /// Same as of(v) == *this, without building a key (no allocation per frame).
     bool matches(const View& v) const {
-        if (v.scenario != scenario || v.layout != layout) return false;
+        if (v.scenario != scenario || v.layout != layout || v.caption_band != caption_band) return false;
         if (values.size() < 4 || values[0] != v.string_torque_min_Nm || values[1] != v.string_torque_max_Nm ||
             values[2] != v.axis_from_s || values[3] != v.axis_to_s)
             return false;

@@ -44,6 +44,9 @@ struct View {
     /// The plots' time axis spans [axis_from_s, axis_to_s] with a margin (a lesson clip's
     /// window); axis_to_s <= axis_from_s: the whole run.
     double axis_from_s = 0.0, axis_to_s = -1.0;
+    /// Design px (of 720) at the bottom kept empty for a lesson's captions: the cards end above
+    /// it, so a caption there covers nothing (FrameLayout::caption_band).
+    float caption_band = 0.0f;
 };
 
 /// Owns a GL context and renders into it. Not thread-safe: use one renderer per thread (each
