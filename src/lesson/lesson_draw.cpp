@@ -45,12 +45,6 @@ double linear(std::uint8_t v) {
 }
 double luminance(Color c) { return 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b); }
 
-/// Eases 0..1 in and out (a camera move that starts and stops gently).
-double ease(double p) {
-    p = std::clamp(p, 0.0, 1.0);
-    return p * p * (3.0 - 2.0 * p);
-}
-
 /// Where a callout points, px: a rig part where the scene draws it (the rig turns about its
 /// axis, the parts stay put); a plot line at the callout's start (the point of the event it
 /// marks), which stays on the line as the plot runs on.
@@ -174,7 +168,7 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
         c.fill_rounded_rect(mat.inset(-6 * u), 10 * u, theme::card);
         if (picture) {
             c.push_clip(mat);
-            c.append(*picture, mat.w / W, {mat.x, mat.y});
+            c.append(*picture, 1.0f, {mat.x, mat.y});
             c.pop_clip();
         }
     }
@@ -270,23 +264,6 @@ void draw_callouts(Canvas& c, const View& view, const FramePlan& plan, const std
         centred.valign = VAlign::Middle;
         c.text(r.center(), k.label, centred);
     }
-}
-
-void draw_page(Canvas& c, const DrawList& page, const Shot& shot, double t) {
-    const float W = c.width(), H = c.height();
-    double scale = 1.0, cx = 0.5, cy = 0.5;
-    if (shot.zoom) {
-        const Zoom& z = *shot.zoom;
-        const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
-        scale = 1.0 + (z.scale - 1.0) * p;
-        cx = 0.5 + (z.center_x - 0.5) * p;
-        cy = 0.5 + (z.center_y - 0.5) * p;
-    }
-    // The region shown stays inside the page.
-    const double vw = 1.0 / scale;
-    const double left = std::clamp(cx - vw / 2, 0.0, 1.0 - vw), top = std::clamp(cy - vw / 2, 0.0, 1.0 - vw);
-    c.fill_rect(c.bounds(), theme::card);
-    c.append(page, float(scale), {float(-left * scale * W), float(-top * scale * H)});
 }
 
 }  // namespace stickslip::lesson

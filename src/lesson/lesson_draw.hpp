@@ -36,7 +36,7 @@ render::Rect card_picture_area(const render::Canvas& c);
 void check_cards(const Lesson& lesson, int width, int height);
 
 /// A title or text card: the lesson's title, the card's title and lines; beside them `picture`
-/// (a page recorded on a canvas of this canvas's size) when given, or with `still` an empty
+/// (a page recorded on a canvas of card_picture_area's size) when given, or with `still` an empty
 /// mat at card_picture_area, which the frame still is pasted into after rendering.
 void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture,
                bool still = false);
@@ -56,9 +56,5 @@ void draw_freeze_mark(render::Canvas& c);
 /// plot line at the callout's start.
 void draw_callouts(render::Canvas& c, const render::View& view, const render::FramePlan& plan,
                    const std::vector<PlannedCallout>& callouts, double t_s);
-
-/// `page` (recorded on a canvas of this canvas's size) filling the canvas, zoomed as the
-/// shot's zoom has it at `t_s` s from the shot's start.
-void draw_page(render::Canvas& c, const render::DrawList& page, const Shot& shot, double t_s);
 
 }  // namespace stickslip::lesson

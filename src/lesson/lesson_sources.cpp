@@ -4,8 +4,11 @@
 
 #include "base/input_error.hpp"
 #include "base/input_file.hpp"
+#include "base/names.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_json.hpp"
+#include "lesson/events.hpp"
+#include "render/frame.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/sampled.hpp"
 
@@ -41,11 +44,52 @@ std::vector<ControllerSpec> chosen(const Lesson& l, const Shot& shot, const Scen
     return out;
 }
 
+/// A wave clip's break-away and its front, or a refusal naming what the clip lacks: one run of
+/// a string plant, no callouts, a slip in its window whose front reaches the top within it.
+WaveFront wave_of(const Lesson& l, const Shot& shot, const Scenario& scenario, const std::vector<RunResult>& runs) {
+    const std::string file = shot.scenario.filename().string();
+    if (runs.size() != 1)
+        refuse_in(l, shot.run_path + ".controllers", "the wave view shows one run, and " + file + " gives " +
+                                                         std::to_string(runs.size()) + ": name one controller");
+    const Trace& trace = runs.front().trace;
+    if (!render::is_string_run(trace))
+        refuse_in(l, shot.path + ".view", "the wave view needs a string plant (\"model\": \"string\", N elements), and " + file +
+                                              " is a two-mass plant: its pipe is one spring, no wave travels along it");
+    if (!shot.callouts.empty())
+        refuse_in(l, shot.path + ".callouts", "the wave view marks the front itself; callouts belong to the run view");
+    const auto at = [&](const std::optional<Anchor>& a, double fallback) {
+        if (!a) return fallback;
+        const auto t = resolve(*a, scenario, trace);
+        if (!t) refuse_in(l, a->path, "the anchor '" + describe(*a) + "' does not occur in the " + scenario.name + " run");
+        return *t;
+    };
+    const double from = at(shot.from, 0.0), to = at(shot.to, trace.t_s.back());
+    constexpr double kMaxWindow = 10.0;
+    if (to - from > kMaxWindow)
+        refuse_in(l, shot.path + ".to", "the wave view shows a few seconds around a break-away (at most " +
+                                            shortest_number(kMaxWindow) + " s), and this window is " + shortest_number(to - from) + " s");
+    double slip = -1;
+    for (double t : event_times(Event::Slip, scenario, trace))
+        if (t >= from && t < to) {
+            slip = t;
+            break;
+        }
+    if (slip < 0)
+        refuse_in(l, shot.path, "the wave view needs a break-away (a slip event) between " + shortest_number(from) + " s and " +
+                                    shortest_number(to) + " s, and the " + scenario.name + " run has none there");
+    WaveFront w = measure_wave_front(scenario, trace, slip, to - slip);
+    if (!w.reached_top())
+        refuse_in(l, shot.path + ".to", "the wave of the break-away at " + shortest_number(slip) +
+                                            " s has not reached the top by " + shortest_number(to) + " s: end the window later");
+    return w;
+}
+
 }  // namespace
 
 LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
     shots_.views.assign(lesson.shots.size(), nullptr);
     shots_.pages.assign(lesson.shots.size(), nullptr);
+    shots_.waves.assign(lesson.shots.size(), nullptr);
     for (std::size_t i = 0; i < lesson.shots.size(); ++i) {
         Shot& shot = lesson.shots[i];
         if (shot.kind == Shot::Kind::Page && shot.chapter.empty())
@@ -80,6 +124,8 @@ LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
             for (const RunResult& r : clip->runs) clip->view.runs.push_back(&r);
         }
         shots_.views[i] = &clip->view;
+        if (shot.kind == Shot::Kind::Clip && shot.view == Shot::View::Wave)
+            shots_.waves[i] = &waves_.emplace(i, wave_of(lesson, shot, clip->scenario, clip->runs)).first->second;
     }
 }
 
@@ -99,6 +145,11 @@ void LessonSources::draw_pages(const Lesson& lesson, int width, int height, cons
         }
         shots_.pages[i] = &it->second;
     }
+    shots_.draw_page = [&lesson, draw, options](std::size_t i, render::Canvas& canvas) {
+        const Shot& shot = lesson.shots.at(i);
+        canvas.set_record_text(false);
+        draw(canvas, lesson, shot.kind == Shot::Kind::Page ? shot.page : shot.picture, options);
+    };
 }
 
 void refuse_page(const Lesson& lesson, const PageRef& ref, std::string_view key, const std::string& what) {

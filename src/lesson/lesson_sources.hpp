@@ -31,7 +31,10 @@ public:
     using PageFn = std::function<void(render::Canvas&, const Lesson&, const PageRef&, const run::Options&)>;
 
     /// Draws every page the lesson shows (page shots, card pictures) at this size with `draw`,
-    /// each once. Call after plan_lesson, so that bad anchors fail before the maps run.
+    /// each once (which reads and runs what they need, and refuses a bad one), and keeps `draw`
+    /// for ShotSources::draw_page, which lays a page out again at the size it is shown. Call
+    /// after plan_lesson, so that bad anchors fail before the maps run. `lesson` must outlive
+    /// the sources.
     void draw_pages(const Lesson& lesson, int width, int height, const PageFn& draw, const run::Options& options);
 
     const ShotSources& shots() const { return shots_; }
@@ -44,6 +47,7 @@ private:
     };
     std::map<std::pair<std::string, std::vector<std::string>>, std::unique_ptr<Clip>> clips_;
     std::map<std::pair<std::string, std::string>, render::DrawList> pages_;
+    std::map<std::size_t, WaveFront> waves_;  // by shot
     ShotSources shots_;
 };
 

@@ -121,9 +121,10 @@ void read_card(Object& o, Shot& s, const fs::path& dir) {
 }
 
 void read_clip(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "speed", "slow", "freezes", "captions",
+    o.allow_only({"kind", "chapter", "scenario", "controllers", "view", "from", "to", "speed", "slow", "freezes", "captions",
                   "callouts"});
     read_run(o, s, dir);
+    if (const auto v = o.get("view")) s.view = static_cast<Shot::View>(pick(*v, clip_view_names(), "view"));
     if (const auto v = o.get("from")) s.from = read_anchor(*v);
     if (const auto v = o.get("to")) s.to = read_anchor(*v);
     s.speed = o.number_or("speed", 1.0, Range::positive("simulated s per video s").at_most(max_speed));
@@ -214,6 +215,11 @@ Lesson read(const json::Document& doc, const fs::path& file) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& clip_view_names() {
+    static const std::vector<std::string> names = {"run", "wave"};
+    return names;
+}
 
 const std::vector<std::string>& shot_kind_names() {
     static const std::vector<std::string> names = {"card", "clip", "page"};

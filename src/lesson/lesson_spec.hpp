@@ -25,6 +25,9 @@ inline constexpr double max_offset_s = 600.0;  ///< an anchor's offset from its 
 /// The shot kinds' names in Shot::Kind order: "card", "clip", "page".
 const std::vector<std::string>& shot_kind_names();
 
+/// A clip's views in Shot::View order: "run" (the run's frames), "wave" (a break-away's wave).
+const std::vector<std::string>& clip_view_names();
+
 /// What a time in a clip can be anchored to (events of the run, docs/model.md §6).
 enum class Event {
     Time,          ///< no event: `offset_s` is the simulated time itself
@@ -123,7 +126,10 @@ struct Shot {
     std::optional<Anchor> still_at;  ///< a frame still beside the text
     double duration_s = 0.0;         ///< cards and pages
 
-    // Clip (and a card's still): a scenario's runs in the single, compare (two) or quad (more) view.
+    // Clip (and a card's still): a scenario's runs in the single, compare (two) or quad (more) view,
+    // or a string run's break-away wave (wave_view.hpp).
+    enum class View { Run, Wave };
+    View view = View::Run;
     std::filesystem::path scenario;        ///< empty: the shot shows no run
     std::vector<std::string> controllers;  ///< empty: the scenario's own set
     std::string run_path;                  ///< JSON path of the object naming the scenario

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <system_error>
 
@@ -9,9 +10,13 @@
 #include "base/input_error.hpp"
 #include "base/interrupt.hpp"
 #include "lesson/lesson_draw.hpp"
+#include "lesson/page_zoom.hpp"
+#include "lesson/rig_card.hpp"
+#include "lesson/wave_view.hpp"
 #include "lesson/webvtt.hpp"
 #include "render/frame.hpp"
 #include "render/image.hpp"
+#include "render/theme.hpp"
 #include "video/yuv420.hpp"
 
 namespace stickslip::lesson {
@@ -56,10 +61,21 @@ private:
         const int caption = p.caption[j];
         canvas_.clear();
         switch (shot.kind) {
-            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s], p.still_s >= 0); break;
-            case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
+            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s] ? &picture(s) : nullptr, p.still_s >= 0); break;
+            case Shot::Kind::Page: draw_zoomed_page(s, p.times[j]); break;
             case Shot::Kind::Clip: {
                 const render::View& view = *sources_.views[s];
+                if (shot.view == Shot::View::Wave) {
+                    if (wave_shot_ != s) {
+                        wave_plan_ = plan_wave(canvas_, view, p.times.front(), p.times.back(), *sources_.waves[s]);
+                        wave_shot_ = s;
+                    }
+                    draw_wave(canvas_, view, *wave_plan_, p.times[j], p.frozen[j] ? 0.0 : speed_at(p, j));
+                    if (p.frozen[j]) draw_freeze_mark(canvas_);
+                    if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
+                    renderer_.render(canvas_, out);
+                    return;
+                }
                 if (plan_shot_ != s) {
                     frame_plan_ = render::plan_frame(canvas_, view);
                     plan_shot_ = s;
@@ -78,31 +94,64 @@ private:
                 return;
             }
         }
+        if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
+            const render::View& view = *sources_.views[s];
+            if (plan_shot_ != s) {
+                frame_plan_ = render::plan_frame(canvas_, view);
+                plan_shot_ = s;
+            }
+            draw_rig_picture(canvas_, card_picture_area(canvas_), view, *frame_plan_, p.still_s);
+        }
         if (caption >= 0) draw_caption(canvas_, plan_.texts[std::size_t(caption)]);
         renderer_.render(canvas_, out);
-        if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
-            const render::Rect area = card_picture_area(canvas_);
-            render::paste(still(s), out, int(area.x), int(area.y));
+    }
+
+    /// Page shot s at t s from its start: the page laid out at the zoom level nearest the
+    /// zoom's scale now, scaled the rest of the way (1:1 at rest) and placed on whole pixels.
+    void draw_zoomed_page(std::size_t s, double t) {
+        const Shot& shot = lesson_.shots[s];
+        const PageZoom z = page_zoom(shot, t);
+        const std::vector<double> levels = zoom_levels(shot);
+        const std::size_t level = nearest_level(levels, z.scale);
+        const float W = canvas_.width(), H = canvas_.height();
+        const auto key = std::make_pair(s, level);
+        auto it = zoomed_.find(key);
+        if (it == zoomed_.end()) {
+            Canvas page(std::round(W * float(levels[level])), std::round(H * float(levels[level])), canvas_.fonts());
+            sources_.draw_page(s, page);
+            it = zoomed_.emplace(key, page.list()).first;
         }
+        const double r = z.scale / levels[level];
+        const double size = r * std::round(W * float(levels[level]));
+        canvas_.fill_rect(canvas_.bounds(), render::theme::card);
+        canvas_.push_clip(canvas_.bounds());
+        canvas_.append(it->second, float(r), {float(std::round(-z.left * size)), float(std::round(-z.top * size * H / W))});
+        canvas_.pop_clip();
+    }
+
+    /// Card s's page picture, laid out at its mat's size.
+    const render::DrawList& picture(std::size_t s) {
+        if (picture_for_ != s) {
+            const render::Rect area = card_picture_area(canvas_);
+            Canvas page(area.w, area.h, canvas_.fonts());
+            sources_.draw_page(s, page);
+            picture_ = page.list();
+            picture_for_ = s;
+        }
+        return picture_;
+    }
+
+    /// Simulated s per video s at frame j of a clip (from its neighbour's time).
+    double speed_at(const PlannedShot& p, std::size_t j) const {
+        if (p.frames() < 2) return 1.0;
+        const std::size_t a = j + 1 < p.frames() ? j : j - 1;
+        return (p.times[a + 1] - p.times[a]) * plan_.fps;
     }
 
     static int sample_at(const render::View& view, double t_s) {
         const Trace& trace = view.runs.front()->trace;
         const auto last = static_cast<long>(trace.size()) - 1;
         return static_cast<int>(std::clamp(std::lround(t_s * trace.rate_hz), 0L, last));
-    }
-
-    /// Card s's frame still, at its picture's size: rendered whole, then shrunk.
-    const Image& still(std::size_t s) {
-        if (still_for_ != s) {
-            const render::View& view = *sources_.views[s];
-            const render::Rect area = card_picture_area(canvas_);
-            Image whole;
-            renderer_.render(view, sample_at(view, plan_.shots[s].still_s), whole);
-            still_ = render::shrink(whole, int(area.w), int(area.h));
-            still_for_ = s;
-        }
-        return still_;
     }
 
     /// b = a + (b - a) * t, rounded: the cross-fade from the shot before.
@@ -118,9 +167,13 @@ private:
     Canvas canvas_;
     std::optional<render::FramePlan> frame_plan_;
     std::size_t plan_shot_ = kNone;
-    Image current_, previous_, still_;
+    std::optional<WavePlan> wave_plan_;
+    std::size_t wave_shot_ = kNone;
+    Image current_, previous_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
-    std::size_t still_for_ = kNone;     // the card whose frame still `still_` is
+    std::map<std::pair<std::size_t, std::size_t>, render::DrawList> zoomed_;  // by page shot and zoom level
+    render::DrawList picture_;
+    std::size_t picture_for_ = kNone;   // the card whose page `picture_` is
 };
 
 fs::path with_extension(fs::path p, const char* ext) { return p.replace_extension(ext); }

@@ -2,11 +2,13 @@
 // Renders a planned lesson into one MP4 (H.264, chapters, a mov_text caption track), its
 // WebVTT captions and its poster frame.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "lesson/lesson_spec.hpp"
 #include "lesson/timeline.hpp"
+#include "lesson/wave_front.hpp"
 #include "render/canvas.hpp"
 #include "render/frame_renderer.hpp"
 #include "video/mp4_writer.hpp"
@@ -19,6 +21,9 @@ namespace stickslip::lesson {
 struct ShotSources {
     std::vector<const render::View*> views;
     std::vector<const render::DrawList*> pages;
+    std::vector<const WaveFront*> waves;  ///< a wave clip's break-away front
+    /// Draws shot i's page (a page shot's, a card's picture) laid out for `canvas`'s size.
+    std::function<void(std::size_t shot, render::Canvas& canvas)> draw_page;
 };
 
 /// The poster: the first shot's middle frame (a title card, faded in).

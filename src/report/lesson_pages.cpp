@@ -22,6 +22,11 @@ struct LessonPages::LoadedReport {
     bool maps_run = false;
 };
 
+struct LessonPages::LoadedMap {
+    map::MapSpec spec;
+    std::vector<map::RunOutcome> runs;
+};
+
 namespace {
 
 /// "summary" from "pages/05-summary.png": the name a lesson gives a report page.
@@ -52,8 +57,14 @@ void draw_report_page(render::Canvas& canvas, const lesson::Lesson& lesson, cons
 void LessonPages::operator()(render::Canvas& canvas, const lesson::Lesson& lesson, const lesson::PageRef& ref,
                              const run::Options& options) {
     if (!ref.map.empty()) {
-        const map::MapSpec spec = read_named(lesson, ref, "map", ref.map, "map file", map::load_map);
-        draw_map_page_of(canvas, spec, map::run_map(spec, 0, spec.run_count(), options));
+        auto& loaded = (*maps_)[ref.map.lexically_normal().string()];
+        if (!loaded) {
+            auto m = std::make_shared<LoadedMap>();
+            m->spec = read_named(lesson, ref, "map", ref.map, "map file", map::load_map);
+            m->runs = map::run_map(m->spec, 0, m->spec.run_count(), options);
+            loaded = std::move(m);
+        }
+        draw_map_page_of(canvas, loaded->spec, loaded->runs);
         return;
     }
     auto& loaded = (*reports_)[ref.report.lexically_normal().string()];
@@ -78,14 +89,18 @@ void draw_report_page(render::Canvas& canvas, const lesson::Lesson& lesson, cons
     ctx.maps = &r.maps;
     ctx.envelopes = envelope_inputs(r.maps);
     ctx.claims = compute_claims(r.runs, ctx.envelopes);
-    const std::vector<PagePlan> pages = plan_pages(ctx);
+    // Maps not run are planned all the same (their pages are never drawn here), so that every
+    // page has the number and the file name the report gives it.
+    std::vector<MapRuns> unrun;
+    if (!r.maps_run)
+        for (const MapEntry& m : r.spec.maps) unrun.push_back({&m, {}});
+    ReportContext planned = ctx;
+    if (!r.maps_run) planned.maps = &unrun;
+    const std::vector<PagePlan> pages = plan_pages(planned);
     std::vector<std::string> slugs;
     for (const PagePlan& p : pages) slugs.push_back(slug_of(p));
-    const bool map_pages = std::find(r.spec.pages.begin(), r.spec.pages.end(), PageKind::Maps) != r.spec.pages.end();
-    if (!r.maps_run && map_pages)  // not planned without their runs, but there to be named
-        for (const MapEntry& m : r.spec.maps) slugs.push_back("map-" + m.spec.name);
     for (std::size_t i = 0; i < pages.size(); ++i)
-        if (slugs[i] == ref.page) return draw_page(canvas, ctx, pages, i);
+        if (slugs[i] == ref.page && (r.maps_run || pages[i].kind != PageKind::Maps)) return draw_page(canvas, ctx, pages, i);
     std::string list;
     for (const std::string& s : slugs) list += (list.empty() ? "" : ", ") + s;
     const auto near = nearest_name(ref.page, slugs);

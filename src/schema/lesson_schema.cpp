@@ -84,6 +84,10 @@ Json clip() {
     o.required("kind", {{"const", "clip"}});
     o.key("chapter", string("Chapter title (default: the scenario's title)", max_text));
     run_keys(o, "The clip's runs");
+    o.key("view", with_default(name_of("What the clip shows: the run's frames, or a string run's break-away wave "
+                                       "(one controller, a slip in the window; no callouts)",
+                                       lesson::clip_view_names()),
+                               "run"));
     o.key("from", anchor("Start of the window shown (default 0)"));
     o.key("to", anchor("End of the window shown (default: the run's end)"));
     o.key("speed", with_default(number("Simulated seconds per video second", Range::positive("s/s").at_most(max_speed)), 1));

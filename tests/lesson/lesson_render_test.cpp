@@ -8,7 +8,9 @@
 #include "../report/report_test_util.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
+#include "lesson/lesson_draw.hpp"
 #include "lesson/lesson_video.hpp"
+#include "lesson/rig_card.hpp"
 #include "lesson/timeline.hpp"
 #include "render/frame_renderer.hpp"
 #include "report/lesson_pages.hpp"
@@ -43,9 +45,8 @@ TEST(LessonGolden, Frames) {
     test::expect_golden("lesson_report_page", frame_at(p, r, 5, 10));  // a report's page
 }
 
-TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
+TEST(LessonGolden, CardStillIsTheRigAtItsAnchorDrawnForTheCard) {
     const Prepared p(640, 360);
-    render::FrameRenderer r(640, 360);
     const PlannedShot& still = p.plan.shots[4];
     const render::View& view = *p.sources.shots().views[4];
     // The PID run's first sample at or above the reference.
@@ -53,15 +54,19 @@ TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
     std::size_t k = 0;
     while (pid.trace.omega_b[k] < view.scenario->drive.omega_ref) ++k;
     EXPECT_NEAR(still.still_s, pid.trace.t_s[k], 1e-9);
-    // The card shows that frame, shrunk onto its mat.
-    const render::Image card = frame_at(p, r, 4, 10);
-    const render::Image frame = render::shrink(r.render(view, int(k)), 333, 187);
-    const int x0 = 640 - 333 - 24, y0 = (360 - 187 + 1) / 2;
-    double diff = 0;
-    for (int y = 0; y < frame.height; ++y)
-        for (int x = 0; x < frame.width; ++x)
-            for (int c = 0; c < 3; ++c) diff += std::abs(int(card.pixel(x0 + x, y0 + y)[c]) - int(frame.pixel(x, y)[c]));
-    EXPECT_LT(diff / (frame.width * frame.height * 3.0), 0.5);
+    // The card draws the rig at that instant on its mat, with its parts named at a size read
+    // at 720 lines (not the video's dashboard shrunk: its labels were 5 px high).
+    render::Canvas c(1280, 720);
+    const render::Rect mat = card_picture_area(c);
+    draw_rig_picture(c, mat, view, render::plan_frame(c, view), still.still_s);
+    ASSERT_EQ(c.list().scenes.size(), 1u);
+    EXPECT_NEAR(c.list().scenes[0].state.time_s, pid.trace.t_s[k], 1e-9);
+    EXPECT_TRUE(mat.contains(c.list().scenes[0].viewport));
+    ASSERT_GE(c.list().texts.size(), 9u);
+    for (const auto& t : c.list().texts) {
+        EXPECT_GE(t.bounds.h, kMinTextPx * 1.1f) << t.text;
+        EXPECT_TRUE(mat.contains(t.bounds)) << t.text;
+    }
 }
 
 TEST(LessonGolden, CrossFadeBlendsTheShotBefore) {

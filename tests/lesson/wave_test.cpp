@@ -1,0 +1,182 @@
+// The wave view: the front a break-away sends up a string, measured off the trace, against the
+// model's L/c; the view's refusals; what it draws (no text under 18 px, clear of the caption
+// band) and the page shots drawn at the size they are shown.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/input_error.hpp"
+#include "io/scenario_json.hpp"
+#include "lesson/events.hpp"
+#include "lesson/lesson_sources.hpp"
+#include "lesson/lesson_spec.hpp"
+#include "lesson/page_zoom.hpp"
+#include "lesson/wave_front.hpp"
+#include "lesson/wave_view.hpp"
+#include "plants/string/drill_string.hpp"
+#include "plants/string/string_plant.hpp"
+#include "sim/controller_spec.hpp"
+#include "sim/simulate.hpp"
+
+namespace stickslip::lesson {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
+
+std::string test_text(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct StringRun {
+    Scenario scenario;
+    RunResult run;
+    render::View view;
+    explicit StringRun(const fs::path& file) : scenario(load_scenario(kScenarios / file)) {
+        SimulateOptions o;
+        o.output_rate_hz = scenario.steps_per_second;  // as a lesson runs it
+        run = simulate(scenario, scenario.controllers.front(), o);
+        view.scenario = &scenario;
+        view.runs = {&run};
+    }
+};
+
+struct Transit {
+    double ratio;  ///< bit element to top element over L/c
+    double speed;  ///< up the lower two-thirds over c
+};
+
+/// The front of every break-away of the run's limit cycle (from the third on: the first two
+/// start from rest).
+std::vector<Transit> transits(const StringRun& r, double window_s) {
+    std::vector<Transit> out;
+    const std::vector<double> slips = event_times(Event::Slip, r.scenario, r.run.trace);
+    for (std::size_t n = 2; n < slips.size(); ++n) {
+        const WaveFront f = measure_wave_front(r.scenario, r.run.trace, slips[n], window_s);
+        EXPECT_TRUE(f.reached_top()) << "slip " << n + 1;
+        if (!f.reached_top()) continue;
+        for (std::size_t e = 0; e + 1 < f.arrival_s.size(); ++e) EXPECT_LE(f.arrival_s[e + 1], f.arrival_s[e]) << "element " << e + 1;
+        out.push_back({f.transit_s() / f.expected_s(), f.front_speed_m_s() / f.speed_m_s});
+    }
+    return out;
+}
+
+TEST(WaveFront, TheBreakAwaysFrontClimbsAtTheWaveSpeed) {
+    // The 20-element open-loop string: c = sqrt(G/rho) = 3178 m/s, L = 1991.5 m, L/c = 0.627 s.
+    // On every break-away of the limit cycle the front climbs the lower two-thirds of the
+    // string at c within 10 %, and reaches the top element (0.95 L above the bit element) in
+    // 0.8 +- 0.1 L/c: the top drive's end departs from its trend early (docs/lessons.md).
+    const StringRun r("string-open-loop.json");
+    const WaveFront f = measure_wave_front(r.scenario, r.run.trace, event_times(Event::Slip, r.scenario, r.run.trace)[2], 2.0);
+    EXPECT_NEAR(f.length_m, 1991.5, 1e-6);
+    EXPECT_NEAR(f.speed_m_s, std::sqrt(79.3e9 / 7850.0), 1e-9);
+    EXPECT_NEAR(f.expected_s(), 0.6266, 1e-4);
+    const std::vector<Transit> all = transits(r, 2.0);
+    ASSERT_GE(all.size(), 5u);
+    for (const Transit& t : all) {
+        EXPECT_NEAR(t.speed, 1.0, 0.1);
+        EXPECT_NEAR(t.ratio, 0.8, 0.1);
+    }
+}
+
+TEST(WaveFront, ALongerStringTakesLonger) {
+    // The same rig with 3000 m of pipe in 30 elements: the front climbs at c within 10 % (it is
+    // the string's wave, not the plot's), and takes longer to reach the top.
+    nlohmann::json j = nlohmann::json::parse(test_text(kScenarios / "string-open-loop.json"));
+    j["plant"]["sections"][0]["length_m"] = 3000;
+    j["plant"]["elements"] = 30;
+    const fs::path file = fs::path(STICKSLIP_BINARY_DIR) / "wave-3000m.json";
+    std::ofstream(file) << j.dump();
+    const StringRun r(file);
+    const std::vector<Transit> all = transits(r, 3.0);
+    ASSERT_GE(all.size(), 3u);
+    for (const Transit& t : all) {
+        EXPECT_NEAR(t.speed, 1.0, 0.1);
+        EXPECT_GT(t.ratio * 3000, 0.9 * 1991.5);
+    }
+}
+
+Lesson lesson_of(const std::string& clip, const std::string& view = R"("view": "wave", )") {
+    return parse_lesson(R"({"title": "t", "shots": [{"kind": "clip", )" + view + clip + "}]}", kScenarios / "lesson.json");
+}
+
+std::string refusal(const std::string& clip) {
+    try {
+        Lesson l = lesson_of(clip);
+        LessonSources sources(l, {});
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(WaveView, NeedsOneStringRunWithABreakAwayInAFewSeconds) {
+    EXPECT_NE(refusal(R"("scenario": "open-loop.json", "from": 1, "to": 4)").find("$.shots[0].view: the wave view needs a string plant"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 30)").find("at most 10 s"), std::string::npos);
+    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 0.5)").find("needs a break-away (a slip event) between 0 s and 0.5 s"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 0.3})")
+                  .find("has not reached the top by"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5},
+                         "callouts": [{"from": 0, "to": 1, "part": "bit", "label": "x"}])")
+                  .find("$.shots[0].callouts: the wave view marks the front itself"),
+              std::string::npos);
+    try {
+        lesson_of(R"("scenario": "string-open-loop.json", "view": "wav")", "");
+        ADD_FAILURE() << "a typo in the view was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown view 'wav'; did you mean 'wave'?"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5})"),
+              "");
+}
+
+TEST(WaveView, TextIsLargeAndClearOfTheCaptionBand) {
+    const StringRun r("string-open-loop.json");
+    const double slip = event_times(Event::Slip, r.scenario, r.run.trace)[1];
+    render::Canvas c(1280, 720);
+    const WavePlan plan = plan_wave(c, r.view, slip - 0.2, slip + 1.5, measure_wave_front(r.scenario, r.run.trace, slip, 1.7));
+    // The plot spans the window only: the transit is a good part of its width, not a sliver.
+    const float transit_px = plan.plot->to_px_x(slip + plan.front.expected_s()) - plan.plot->to_px_x(slip);
+    EXPECT_GT(transit_px / plan.plot->area().w, 0.3f);
+    for (double t : {slip - 0.1, slip + 0.3, slip + 1.4}) {
+        c.clear();
+        draw_wave(c, r.view, plan, t, 0.1);
+        ASSERT_GE(c.list().texts.size(), 10u);
+        for (const auto& text : c.list().texts) {
+            EXPECT_GE(text.bounds.h, kWaveMinTextPx * 1.1f) << text.text;
+            EXPECT_TRUE(c.bounds().contains(text.bounds)) << text.text;
+            EXPECT_LE(text.bounds.bottom(), 575.0f) << text.text << ": in the caption band";
+        }
+    }
+}
+
+TEST(PageZoom, LevelsAreFewAndTheRestIsDrawnOneToOne) {
+    Shot shot;
+    shot.kind = Shot::Kind::Page;
+    shot.zoom = Zoom{0.3, 0.6, 1.9, 4, 9};
+    const std::vector<double> levels = zoom_levels(shot);
+    ASSERT_EQ(levels.size(), 2u);
+    EXPECT_EQ(levels.back(), 1.9);
+    // At rest, before and after the move, the page is drawn at its level exactly.
+    EXPECT_EQ(page_zoom(shot, 2).scale, 1.0);
+    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 2).scale)], 1.0);
+    EXPECT_EQ(page_zoom(shot, 12).scale, 1.9);
+    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 12).scale)], 1.9);
+    shot.zoom->scale = 6;
+    const std::vector<double> more = zoom_levels(shot);
+    ASSERT_EQ(more.size(), 4u);
+    for (std::size_t i = 0; i + 1 < more.size(); ++i) EXPECT_LE(more[i + 1] / more[i], 2.0 + 1e-12);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
