@@ -194,3 +194,25 @@ TEST(LessonCommand, BadInputExitsTwoAndWritesNothing) {
 
 }  // namespace
 }  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+TEST(LessonPages, AReportPageKeepsTheReportsPageNumber) {
+    // paper.json has 14 pages, six of them maps; a lesson showing its low-speed page does not
+    // run the maps, and the page still reads "page 4 of 14" (it read "page 4 of 8").
+    const Lesson lesson = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "report": "paper.json", "page": "low-speed", "duration_s": 2}]})",
+                                       fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lesson.json");
+    render::Canvas c(1280, 720);
+    report::LessonPages{}(c, lesson, lesson.shots[0].page, {});
+    std::vector<std::string> numbers;
+    for (const auto& t : c.list().texts)
+        if (t.text.starts_with("page ")) numbers.push_back(t.text);
+    EXPECT_EQ(numbers, std::vector<std::string>{"page 4 of 14"});
+    bool footer = false;
+    for (const auto& t : c.list().texts) footer |= t.text.find("pages/04-low-speed.png") != std::string::npos;
+    EXPECT_TRUE(footer);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
