@@ -1,5 +1,6 @@
 #include "lesson/lesson_sources.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "base/input_error.hpp"
@@ -84,6 +85,25 @@ WaveFront wave_of(const Lesson& l, const Shot& shot, const Scenario& scenario, c
     return w;
 }
 
+/// Refuses a zoom region that cuts through a text of its page (a tick label, a title): the
+/// region shown whole must hold what it shows whole.
+void check_region(const Lesson& l, const Shot& shot, int width, int height, const LessonSources::PageFn& draw,
+                  const run::Options& options) {
+    render::Canvas canvas{float(width), float(height)};
+    draw(canvas, l, shot.page, options);
+    const std::vector<double>& g = shot.zoom->region;
+    const render::Rect region{float(g[0] * width), float(g[1] * height), float((g[2] - g[0]) * width), float((g[3] - g[1]) * height)};
+    for (const auto& t : canvas.list().texts) {
+        // A glyph's box reaches a little past its ink: half a pixel of slack.
+        if (!t.bounds.inset(0.5f).intersects(region) || region.contains(t.bounds.inset(0.5f))) continue;
+        char where[96];
+        std::snprintf(where, sizeof where, " (at x %.3f to %.3f, y %.3f to %.3f of the page)", t.bounds.x / width,
+                      t.bounds.right() / width, t.bounds.y / height, t.bounds.bottom() / height);
+        json::fail_at(l.file, shot.path + ".zoom.region", "cuts through the text '" + t.text + "'" + where,
+                      "a region that holds it whole or leaves it out");
+    }
+}
+
 }  // namespace
 
 LessonSources::LessonSources(Lesson& lesson, const run::Options& options) {
@@ -143,6 +163,7 @@ void LessonSources::draw_pages(const Lesson& lesson, int width, int height, cons
             draw(canvas, lesson, ref, options);
             it = pages_.emplace(key, canvas.list()).first;
         }
+        if (shot.zoom && !shot.zoom->region.empty()) check_region(lesson, shot, width, height, draw, options);
         shots_.pages[i] = &it->second;
     }
     shots_.draw_page = [&lesson, draw, options](std::size_t i, render::Canvas& canvas) {

@@ -1,5 +1,7 @@
 #include "lesson/lesson_spec.hpp"
 
+#include <algorithm>
+
 #include "io/json_reader.hpp"
 
 namespace stickslip::lesson {
@@ -168,13 +170,29 @@ void read_page(Object& o, Shot& s, const fs::path& dir) {
     s.page = read_page_ref(o, dir);
     s.duration_s = o.number("duration_s", Range::positive("s").at_most(max_shot_s));
     if (auto z = o.optional_object("zoom")) {
-        z->allow_only({"center", "scale", "from_s", "to_s"});
-        const auto c = z->array("center", 2);
-        if (c.size() != 2) z->fail("center", "needs two numbers", "[x, y] as fractions of the page, 0 to 1");
+        z->allow_only({"center", "scale", "region", "from_s", "to_s"});
         Zoom zoom;
-        zoom.center_x = c[0].number(Range::between(0, 1, ""));
-        zoom.center_y = c[1].number(Range::between(0, 1, ""));
-        zoom.scale = z->number("scale", Range::between(1, 8, "x"));
+        if (z->has("region")) {
+            for (const char* key : {"center", "scale"})
+                if (z->has(key)) z->fail(key, "comes from the region when a zoom has one", "leave it out, or the region");
+            const auto r = z->array("region", 4);
+            if (r.size() != 4) z->fail("region", "needs four numbers", "[x0, y0, x1, y1] as fractions of the page, 0 to 1");
+            for (const Value& v : r) zoom.region.push_back(v.number(Range::between(0, 1, "")));
+            if (!(zoom.region[2] > zoom.region[0]) || !(zoom.region[3] > zoom.region[1]))
+                z->fail("region", "must have x1 > x0 and y1 > y0", "[x0, y0, x1, y1], the top left corner first");
+            zoom.center_x = 0.5 * (zoom.region[0] + zoom.region[2]);
+            zoom.center_y = 0.5 * (zoom.region[1] + zoom.region[3]);
+            // The region whole, with a margin of 4 % of the frame.
+            zoom.scale = 0.96 / std::max(zoom.region[2] - zoom.region[0], zoom.region[3] - zoom.region[1]);
+            if (zoom.scale > 8) z->fail("region", "is too small: it would be magnified more than 8x", "a larger region");
+            zoom.scale = std::max(zoom.scale, 1.0);
+        } else {
+            const auto c = z->array("center", 2);
+            if (c.size() != 2) z->fail("center", "needs two numbers", "[x, y] as fractions of the page, 0 to 1");
+            zoom.center_x = c[0].number(Range::between(0, 1, ""));
+            zoom.center_y = c[1].number(Range::between(0, 1, ""));
+            zoom.scale = z->number("scale", Range::between(1, 8, "x"));
+        }
         zoom.from_s = z->number_or("from_s", 0.0, Range::non_negative("s"));
         zoom.to_s = z->number_or("to_s", s.duration_s, Range::non_negative("s"));
         if (!(zoom.to_s > zoom.from_s) || zoom.to_s > s.duration_s)

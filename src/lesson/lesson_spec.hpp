@@ -99,6 +99,10 @@ struct Zoom {
     double center_x = 0.5, center_y = 0.5;  ///< fractions of the page's width and height
     double scale = 2.0;                     ///< magnification at the end, > 1
     double from_s = 0.0, to_s = 0.0;        ///< s from the shot's start
+    /// Given instead of center and scale: the region [x0, y0, x1, y1] (fractions of the page)
+    /// shown whole at the end, all else faded out as the zoom goes in (so no part of a
+    /// neighbouring map shows at its edge). Empty: none.
+    std::vector<double> region;
 };
 
 /// A page shown as a still: a map file's page (`stickslip map`'s picture) or one page of a

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <system_error>
 
@@ -62,7 +63,13 @@ private:
         canvas_.clear();
         switch (shot.kind) {
             case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s] ? &picture(s) : nullptr, p.still_s >= 0); break;
-            case Shot::Kind::Page: draw_zoomed_page(s, p.times[j]); break;
+            case Shot::Kind::Page: {
+                PageShot& page = page_shot(s);
+                draw_zoomed_page(page, s, p.times[j]);
+                if (caption >= 0) draw_caption(*page.canvas, plan_.texts[std::size_t(caption)]);
+                page.renderer->render(*page.canvas, out);
+                return;
+            }
             case Shot::Kind::Clip: {
                 const render::View& view = *sources_.views[s];
                 if (shot.view == Shot::View::Wave) {
@@ -106,27 +113,65 @@ private:
         renderer_.render(canvas_, out);
     }
 
+    /// A page shot's own glyph atlas, renderer and canvas: its page is laid out at up to three
+    /// sizes, each a strike of every font size the page uses, and one atlas of the video's
+    /// would run out of room over a lesson's zooms.
+    struct PageShot {
+        std::unique_ptr<render::FontAtlas> fonts = std::make_unique<render::FontAtlas>();
+        std::unique_ptr<render::FrameRenderer> renderer;
+        std::unique_ptr<Canvas> canvas;
+        std::map<std::size_t, render::DrawList> levels;  // by zoom level
+    };
+
+    PageShot& page_shot(std::size_t s) {
+        // Only this shot's and the one before (whose last frame a cross-fade may still draw).
+        std::erase_if(page_shots_, [&](const auto& e) { return e.first != s && e.first + 1 != s; });
+        PageShot& page = page_shots_[s];
+        if (!page.renderer) {
+            page.renderer = std::make_unique<render::FrameRenderer>(renderer_.width(), renderer_.height(), *page.fonts);
+            page.canvas = std::make_unique<Canvas>(float(renderer_.width()), float(renderer_.height()), *page.fonts);
+            page.canvas->set_record_text(false);
+        }
+        return page;
+    }
+
     /// Page shot s at t s from its start: the page laid out at the zoom level nearest the
     /// zoom's scale now, scaled the rest of the way (1:1 at rest) and placed on whole pixels.
-    void draw_zoomed_page(std::size_t s, double t) {
+    void draw_zoomed_page(PageShot& page, std::size_t s, double t) {
         const Shot& shot = lesson_.shots[s];
-        const PageZoom z = page_zoom(shot, t);
-        const std::vector<double> levels = zoom_levels(shot);
+        Canvas& c = *page.canvas;
+        c.clear();
+        const float W = c.width(), H = c.height();
+        // A region ends above the caption band when the shot has captions.
+        const double reserved = shot.captions.empty() ? 0.0 : std::round(150.0 * H / 720.0);
+        const PageZoom z = page_zoom(shot, t, W, H, reserved);
+        const std::vector<double> levels = zoom_levels(shot, W, H, reserved);
         const std::size_t level = nearest_level(levels, z.scale);
-        const float W = canvas_.width(), H = canvas_.height();
-        const auto key = std::make_pair(s, level);
-        auto it = zoomed_.find(key);
-        if (it == zoomed_.end()) {
-            Canvas page(std::round(W * float(levels[level])), std::round(H * float(levels[level])), canvas_.fonts());
-            sources_.draw_page(s, page);
-            it = zoomed_.emplace(key, page.list()).first;
+        auto it = page.levels.find(level);
+        const float lw = std::round(W * float(levels[level])), lh = std::round(H * float(levels[level]));
+        if (it == page.levels.end()) {
+            Canvas laid(lw, lh, *page.fonts);
+            sources_.draw_page(s, laid);
+            it = page.levels.emplace(level, laid.list()).first;
         }
-        const double r = z.scale / levels[level];
-        const double size = r * std::round(W * float(levels[level]));
-        canvas_.fill_rect(canvas_.bounds(), render::theme::card);
-        canvas_.push_clip(canvas_.bounds());
-        canvas_.append(it->second, float(r), {float(std::round(-z.left * size)), float(std::round(-z.top * size * H / W))});
-        canvas_.pop_clip();
+        // The layout is lw px wide for a page W px wide at scale levels[level].
+        const double r = z.scale * W / lw;
+        const float dx = float(std::round(z.dx)), dy = float(std::round(z.dy));
+        c.fill_rect(c.bounds(), render::theme::card);
+        c.push_clip(c.bounds());
+        c.append(it->second, float(r), {dx, dy});
+        c.pop_clip();
+        if (!shot.zoom || shot.zoom->region.empty() || z.progress <= 0) return;
+        // A zoom onto a region fades out the rest of the page as it goes in.
+        const std::vector<double>& g = shot.zoom->region;
+        const float px = float(z.scale) * W, py = float(z.scale) * H;
+        const float x0 = std::round(dx + float(g[0]) * px), x1 = std::round(dx + float(g[2]) * px);
+        const float y0 = std::round(dy + float(g[1]) * py), y1 = std::round(dy + float(g[3]) * py);
+        const render::Color veil = render::theme::page.with_alpha(float(z.progress));
+        c.fill_rect({0, 0, W, std::max(0.0f, y0)}, veil);
+        c.fill_rect({0, y1, W, std::max(0.0f, H - y1)}, veil);
+        c.fill_rect({0, y0, std::max(0.0f, x0), y1 - y0}, veil);
+        c.fill_rect({x1, y0, std::max(0.0f, W - x1), y1 - y0}, veil);
     }
 
     /// Card s's page picture, laid out at its mat's size.
@@ -171,7 +216,7 @@ private:
     std::size_t wave_shot_ = kNone;
     Image current_, previous_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
-    std::map<std::pair<std::size_t, std::size_t>, render::DrawList> zoomed_;  // by page shot and zoom level
+    std::map<std::size_t, PageShot> page_shots_;  // by shot
     render::DrawList picture_;
     std::size_t picture_for_ = kNone;   // the card whose page `picture_` is
 };

@@ -12,34 +12,43 @@ double ease(double p) {
     return p * p * (3.0 - 2.0 * p);
 }
 
-}  // namespace
+/// The zoom's end: its scale and where the page's origin goes, frame pixels.
+/// A scale that makes the page a whole number of pixels wide: its layout then lands 1:1.
+double whole(double scale, double W) { return std::round(scale * W) / W; }
 
-PageZoom page_zoom(const Shot& shot, double t) {
-    PageZoom z;
-    double cx = 0.5, cy = 0.5;
-    if (shot.zoom) {
-        const Zoom& s = *shot.zoom;
-        const double p = ease((t - s.from_s) / (s.to_s - s.from_s));
-        z.scale = 1.0 + (s.scale - 1.0) * p;
-        cx = 0.5 + (s.center_x - 0.5) * p;
-        cy = 0.5 + (s.center_y - 0.5) * p;
+PageZoom end_of(const Zoom& z, double W, double H, double reserved) {
+    PageZoom e;
+    e.progress = 1.0;
+    if (!z.region.empty()) {
+        const double rw = (z.region[2] - z.region[0]) * W, rh = (z.region[3] - z.region[1]) * H;
+        const double aw = W, ah = std::max(1.0, H - reserved);
+        e.scale = whole(std::max(1.0, 0.96 * std::min(aw / rw, ah / rh)), W);
+        e.dx = aw / 2 - e.scale * z.center_x * W;
+        e.dy = ah / 2 - e.scale * z.center_y * H;
+        return e;
     }
-    const double w = 1.0 / z.scale;
-    z.left = std::clamp(cx - w / 2, 0.0, 1.0 - w);
-    z.top = std::clamp(cy - w / 2, 0.0, 1.0 - w);
-    return z;
+    e.scale = whole(z.scale, W);
+    const double w = 1.0 / e.scale;
+    e.dx = -std::clamp(z.center_x - w / 2, 0.0, 1.0 - w) * e.scale * W;
+    e.dy = -std::clamp(z.center_y - w / 2, 0.0, 1.0 - w) * e.scale * H;
+    return e;
 }
 
-std::vector<double> zoom_levels(const Shot& shot) {
-    const double end = shot.zoom ? shot.zoom->scale : 1.0;
+}  // namespace
+
+PageZoom page_zoom(const Shot& shot, double t, double W, double H, double reserved) {
+    if (!shot.zoom) return {};
+    const Zoom& z = *shot.zoom;
+    const PageZoom e = end_of(z, W, H, reserved);
+    const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
+    return {1.0 + (e.scale - 1.0) * p, e.dx * p, e.dy * p, p};
+}
+
+std::vector<double> zoom_levels(const Shot& shot, double W, double H, double reserved) {
+    const double end = shot.zoom ? end_of(*shot.zoom, W, H, reserved).scale : 1.0;
     if (end <= 1.0) return {1.0};
-    // The fewest levels at most 2x apart: each level is a strike of every font size the page
-    // uses, and the glyph atlas is finite.
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::log(end) / std::log(2.0) - 1e-9)));
-    std::vector<double> levels;
-    for (int i = 0; i <= steps; ++i) levels.push_back(std::pow(end, double(i) / steps));
-    levels.back() = end;
-    return levels;
+    // Two layouts at most (the shot's atlas holds a strike of every font size of each).
+    return {1.0, std::min(end, kMaxLayout)};
 }
 
 std::size_t nearest_level(const std::vector<double>& levels, double scale) {

@@ -1,26 +1,31 @@
 #pragma once
-// Where a page shot's zoom is at a time, and the few sizes its page is laid out at: a page is
-// drawn for the size it is shown at (text, lines and map cells on that size's pixels), never
-// blown up from another. At rest (before and after the move) it is drawn 1:1; during the move
-// the nearest of these sizes is scaled, by at most sqrt 2 either way.
+// Where a page shot's zoom is at a time, and the sizes its page is laid out at: a page is drawn
+// for the size it is shown at (text, lines and map cells on that size's pixels), never blown up
+// from another. At rest (before and after the move) it is drawn 1:1 up to a zoom of
+// kMaxLayout; during the move the nearer of its two layouts is scaled.
 #include <vector>
 
 #include "lesson/lesson_spec.hpp"
 
 namespace stickslip::lesson {
 
-/// The region of a page shown: magnification and its top-left corner, fractions of the page.
+/// The deepest magnification a page is laid out at (a glyph atlas holds its font sizes).
+inline constexpr double kMaxLayout = 2.5;
+
+/// The page on the frame: every page pixel p lands at p * scale + (dx, dy), frame pixels.
 struct PageZoom {
     double scale = 1.0;
-    double left = 0.0, top = 0.0;
+    double dx = 0.0, dy = 0.0;
+    double progress = 0.0;  ///< of the move, eased: 0 at the whole page, 1 at the end
 };
 
-/// The shot's zoom at `t_s` s from its start (eased in and out; the region stays on the page).
-PageZoom page_zoom(const Shot& shot, double t_s);
+/// The shot's zoom at `t_s` s from its start on a `width` x `height` frame (eased in and out).
+/// Center and scale: the region around center stays on the page. A region: it ends whole in
+/// the frame above `reserved_bottom` px (the caption band), centred, with a 4 % margin.
+PageZoom page_zoom(const Shot& shot, double t_s, double width, double height, double reserved_bottom);
 
-/// The magnifications the page is laid out at: 1 and the zoom's end, and between them steps
-/// at most 2x apart (for a zoom beyond 2x).
-std::vector<double> zoom_levels(const Shot& shot);
+/// The magnifications the page is laid out at: 1 and the zoom's end (at most kMaxLayout).
+std::vector<double> zoom_levels(const Shot& shot, double width, double height, double reserved_bottom);
 
 /// The level (index into zoom_levels) nearest `scale` on a log scale.
 std::size_t nearest_level(const std::vector<double>& levels, double scale);

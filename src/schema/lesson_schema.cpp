@@ -127,13 +127,22 @@ Json page() {
     o.key("chapter", string("Chapter title", max_text));
     page_ref_keys(o);
     o.required("duration_s", number("How long", Range::positive("s").at_most(max_shot_s)));
-    o.key("zoom", ObjectSchema("A slow zoom from the whole page to `scale` around `center`")
-                      .required("center", {{"type", "array"},
-                                           {"description", "[x, y], fractions of the page"},
-                                           {"prefixItems", {number("x", Range::between(0, 1, "")), number("y", Range::between(0, 1, ""))}},
-                                           {"minItems", 2},
-                                           {"maxItems", 2}})
-                      .required("scale", number("Magnification at the end", Range::between(1, 8, "")))
+    const Json fraction = number("A fraction of the page", Range::between(0, 1, ""));
+    o.key("zoom", ObjectSchema("A slow zoom from the whole page to `scale` around `center`, or onto `region`")
+                      .key("center", {{"type", "array"},
+                                      {"description", "[x, y], fractions of the page"},
+                                      {"prefixItems", {number("x", Range::between(0, 1, "")), number("y", Range::between(0, 1, ""))}},
+                                      {"minItems", 2},
+                                      {"maxItems", 2}})
+                      .key("scale", number("Magnification at the end", Range::between(1, 8, "")))
+                      .key("region", {{"type", "array"},
+                                      {"description", "[x0, y0, x1, y1], fractions of the page: shown whole at the end, the rest "
+                                                      "faded out (instead of center and scale)"},
+                                      {"items", fraction},
+                                      {"minItems", 4},
+                                      {"maxItems", 4}})
+                      .rule("oneOf", Json::array({{{"required", {"center", "scale"}}, {"not", {{"required", {"region"}}}}},
+                                                  {{"required", {"region"}}, {"not", {{"anyOf", {{{"required", {"center"}}}, {{"required", {"scale"}}}}}}}}}))
                       .key("from_s", with_default(number("Start, from the shot's start", Range::non_negative("s")), 0))
                       .key("to_s", number("End, after from_s and within the shot (default: its end)", Range::non_negative("s")))
                       .build());

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "../render/golden_util.hpp"
+#include "base/input_error.hpp"
 #include "../report/report_test_util.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
@@ -212,6 +213,33 @@ TEST(LessonPages, AReportPageKeepsTheReportsPageNumber) {
     bool footer = false;
     for (const auto& t : c.list().texts) footer |= t.text.find("pages/04-low-speed.png") != std::string::npos;
     EXPECT_TRUE(footer);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+std::string region_refusal(const std::string& region) {
+    try {
+        Lesson l = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "map.json", "duration_s": 4,
+                                     "zoom": {"region": )" + region + R"(, "from_s": 1, "to_s": 3}}]})",
+                                kLesson);
+        LessonSources sources(l, {});
+        sources.draw_pages(l, 640, 360, report::LessonPages{}, {});
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(LessonPages, AZoomRegionMayNotCutThroughText) {
+    // The whole left half of the map page holds its texts whole; a region whose left edge
+    // runs through the y tick labels is refused, the text named.
+    EXPECT_EQ(region_refusal("[0.0, 0.0, 0.5, 1.0]"), "");
+    const std::string m = region_refusal("[0.04, 0.1, 0.5, 0.95]");
+    EXPECT_NE(m.find("lesson.json: $.shots[0].zoom.region: cuts through the text '"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "io/scenario_json.hpp"
 #include "lesson/events.hpp"
 #include "lesson/lesson_draw.hpp"
+#include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
 #include "lesson/timeline.hpp"
@@ -30,6 +31,15 @@ namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
 
 /// A scenario's runs at the step rate, as `lesson` makes them, and their view.
+/// Every lesson file shipped in reports/lessons/, in name order.
+std::vector<fs::path> shipped_lessons() {
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons"))
+        if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 struct Clip {
     Scenario scenario;
     std::vector<RunResult> runs;
@@ -323,9 +333,25 @@ TEST(LessonLook, CardTextThatDoesNotFitIsRefused) {
         EXPECT_NE(std::string(e.what()).find("beside its picture"), std::string::npos) << e.what();
     }
     // The shipped lessons fit at their size and at a phone-sized 640 x 360.
-    for (const char* file : {"what-is-stick-slip.json", "industrial-controllers.json", "bit-bounce.json"})
-        for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}})
-            EXPECT_NO_THROW(check_cards(load_lesson(fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons" / file), w, h)) << file;
+    for (const fs::path& file : shipped_lessons())
+        for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) EXPECT_NO_THROW(check_cards(load_lesson(file), w, h)) << file;
+}
+
+TEST(LessonPlan, EveryShippedLessonRunsAndPlans) {
+    // Every lesson in reports/lessons/ (a new one is checked as soon as it is there): its
+    // scenarios run, its anchors resolve, its captions fit their shots.
+    const std::vector<fs::path> files = shipped_lessons();
+    ASSERT_GE(files.size(), 4u);
+    for (const fs::path& file : files) {
+        Lesson l = load_lesson(file);
+        try {
+            LessonSources sources(l, {});
+            const LessonPlan plan = plan_lesson(l, sources.shots().views, 25);
+            EXPECT_GT(plan.duration_s(), 30.0) << file;
+        } catch (const InputError& e) {
+            ADD_FAILURE() << e.what();
+        }
+    }
 }
 
 TEST(LessonLook, TextIsReadableOnAPhone) {

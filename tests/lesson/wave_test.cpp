@@ -163,19 +163,54 @@ TEST(WaveView, TextIsLargeAndClearOfTheCaptionBand) {
 TEST(PageZoom, LevelsAreFewAndTheRestIsDrawnOneToOne) {
     Shot shot;
     shot.kind = Shot::Kind::Page;
-    shot.zoom = Zoom{0.3, 0.6, 1.9, 4, 9};
-    const std::vector<double> levels = zoom_levels(shot);
+    shot.zoom = Zoom{0.3, 0.6, 1.9, 4, 9, {}};
+    const std::vector<double> levels = zoom_levels(shot, 1280, 720, 0);
     ASSERT_EQ(levels.size(), 2u);
     EXPECT_EQ(levels.back(), 1.9);
     // At rest, before and after the move, the page is drawn at its level exactly.
-    EXPECT_EQ(page_zoom(shot, 2).scale, 1.0);
-    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 2).scale)], 1.0);
-    EXPECT_EQ(page_zoom(shot, 12).scale, 1.9);
-    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 12).scale)], 1.9);
+    EXPECT_EQ(page_zoom(shot, 2, 1280, 720, 0).scale, 1.0);
+    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 2, 1280, 720, 0).scale)], 1.0);
+    EXPECT_EQ(page_zoom(shot, 12, 1280, 720, 0).scale, 1.9);
+    EXPECT_EQ(levels[nearest_level(levels, page_zoom(shot, 12, 1280, 720, 0).scale)], 1.9);
+    // A deeper zoom is laid out at kMaxLayout and scaled from there.
     shot.zoom->scale = 6;
-    const std::vector<double> more = zoom_levels(shot);
-    ASSERT_EQ(more.size(), 4u);
-    for (std::size_t i = 0; i + 1 < more.size(); ++i) EXPECT_LE(more[i + 1] / more[i], 2.0 + 1e-12);
+    EXPECT_EQ(zoom_levels(shot, 1280, 720, 0), (std::vector<double>{1.0, kMaxLayout}));
+    // A region ends whole above the caption band, centred in what is left of the frame.
+    shot.zoom = Zoom{0.3, 0.4, 1, 4, 9, {0.1, 0.2, 0.5, 0.6}};
+    const PageZoom end = page_zoom(shot, 12, 1280, 720, 150);
+    EXPECT_NEAR(end.scale, 0.96 * 570.0 / (0.4 * 720), 0.5 / 1280);
+    EXPECT_EQ(end.scale * 1280, std::round(end.scale * 1280));  // a whole number of pixels wide: 1:1
+    EXPECT_NEAR(0.1 * 1280 * end.scale + end.dx + 0.5 * 0.4 * 1280 * end.scale, 640.0, 1e-6);
+    EXPECT_NEAR(0.2 * 720 * end.scale + end.dy + 0.5 * 0.4 * 720 * end.scale, 285.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+TEST(PageZoom, ARegionGivesTheCentreAndTheScale) {
+    const auto page = [](const std::string& zoom) {
+        return parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "m.json", "duration_s": 4, "zoom": )" + zoom + "}]}",
+                            kScenarios / "lesson.json");
+    };
+    const Lesson l = page(R"({"region": [0.1, 0.2, 0.5, 0.6], "from_s": 1, "to_s": 3})");
+    const Zoom& z = *l.shots[0].zoom;
+    EXPECT_DOUBLE_EQ(z.center_x, 0.3);
+    EXPECT_DOUBLE_EQ(z.center_y, 0.4);
+    EXPECT_DOUBLE_EQ(z.scale, 0.96 / 0.4);  // the region whole, with a 4 % margin
+    for (const auto& [zoom, message] :
+         {std::pair{R"({"region": [0.1, 0.2, 0.5, 0.6], "scale": 2})", "$.shots[0].zoom.scale: comes from the region"},
+          std::pair{R"({"region": [0.5, 0.2, 0.1, 0.6]})", "$.shots[0].zoom.region: must have x1 > x0 and y1 > y0"},
+          std::pair{R"({"region": [0.1, 0.2, 0.11, 0.21]})", "is too small: it would be magnified more than 8x"}}) {
+        try {
+            page(zoom);
+            ADD_FAILURE() << zoom << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace
