@@ -12,10 +12,10 @@ namespace {
 
 using namespace render;
 
-constexpr float kDesignHeight = 720;
+constexpr float kWaveDesignHeight = 720;
 constexpr Color kFront = Color::hex(0xF2A541);  // the lesson's callout amber: the front is what it points at
 
-TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
+TextStyle wave_style(float size, Color color, FontFace face = FontFace::Regular) {
     TextStyle t;
     t.size = std::round(size);
     t.color = color;
@@ -23,7 +23,7 @@ TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
     return t;
 }
 
-void card(Canvas& c, const Rect& r, float u) {
+void wave_card(Canvas& c, const Rect& r, float u) {
     c.fill_rounded_rect({r.x, r.y + 1, r.w, r.h}, 8 * u, theme::card_shadow);
     c.fill_rounded_rect(r, 8 * u, theme::card_border);
     c.fill_rounded_rect(r.inset(1), 8 * u - 1, theme::card);
@@ -45,7 +45,7 @@ Trace window_of(const Trace& t, double from_s, double to_s) {
 }
 
 /// "0.61 s" with two decimals.
-std::string seconds(double s) { return format_number(s, 2) + " s"; }
+std::string wave_seconds(double s) { return format_number(s, 2) + " s"; }
 
 }  // namespace
 
@@ -55,7 +55,7 @@ WavePlan plan_wave(const Canvas& c, const View& view, double from_s, double to_s
     p.front = std::move(front);
     p.from_s = from_s;
     p.to_s = to_s;
-    const float u = c.height() / kDesignHeight, W = c.width();
+    const float u = c.height() / kWaveDesignHeight, W = c.width();
     p.header = {0, 0, W, std::round(60 * u)};
     // Clear of the lesson's lower-third caption band (its top is at most 150 design px up).
     const float top = std::round(74 * u), bottom = std::round(570 * u);
@@ -102,7 +102,7 @@ WavePlan plan_wave(const Canvas& c, const View& view, double from_s, double to_s
 }
 
 void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double speed) {
-    const float u = c.height() / kDesignHeight;
+    const float u = c.height() / kWaveDesignHeight;
     const float min_text = std::round(kWaveMinTextPx * u);
     const Trace& trace = view.runs.front()->trace;
     const auto k = static_cast<std::size_t>(std::clamp(std::lround(t * trace.rate_hz), 0L, long(trace.size()) - 1));
@@ -112,27 +112,27 @@ void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double 
     // Header: what is shown, and the clock (left of it the lesson's PAUSED mark has room).
     c.fill_rect(p.header, theme::header);
     const float x0 = std::round(24 * u);
-    c.text({x0, std::round(28 * u)}, "The torsional wave, bit to top", style(24 * u, theme::header_text, FontFace::Bold));
-    c.text({x0, std::round(50 * u)}, p.frame.title, style(min_text, theme::header_muted));
+    c.text({x0, std::round(28 * u)}, "The torsional wave, bit to top", wave_style(24 * u, theme::header_text, FontFace::Bold));
+    c.text({x0, std::round(50 * u)}, p.frame.title, wave_style(min_text, theme::header_muted));
     char buf[64];
-    TextStyle clock = style(24 * u, theme::header_text, FontFace::Bold);
+    TextStyle clock = wave_style(24 * u, theme::header_text, FontFace::Bold);
     clock.halign = HAlign::Right;
     std::snprintf(buf, sizeof buf, "t = %.2f s", trace.t_s[k]);
     c.text({c.width() - std::round(24 * u), std::round(28 * u)}, buf, clock);
     if (speed > 0 && speed < 0.999) {
-        TextStyle slow = style(min_text, theme::header_muted);
+        TextStyle slow = wave_style(min_text, theme::header_muted);
         slow.halign = HAlign::Right;
         std::snprintf(buf, sizeof buf, "slowed %.0f\xC3\x97", 1.0 / speed);
         c.text({c.width() - std::round(24 * u), std::round(50 * u)}, buf, slow);
     }
 
     // The rig, its pipe coloured by each element's torque at this instant.
-    card(c, p.rig_card, u);
-    const TextStyle card_title = style(min_text, theme::text, FontFace::Bold);
+    wave_card(c, p.rig_card, u);
+    const TextStyle card_title = wave_style(min_text, theme::text, FontFace::Bold);
     c.text({p.rig_card.x + 16 * u, p.rig_card.y + 28 * u}, "The string now", card_title);
     c.scene(p.scene, string_scene_state(trace, k), p.style);
     const auto camera = rig_camera(p.scene.w / p.scene.h, p.frame.scene_style.zoom);
-    TextStyle part = style(min_text, theme::text_secondary);
+    TextStyle part = wave_style(min_text, theme::text_secondary);
     part.halign = HAlign::Right;
     part.valign = VAlign::Middle;
     for (const auto& [name, at] : {std::pair{"Top drive", rig_points::top_drive}, std::pair{"Bit", rig_points::bit}}) {
@@ -141,7 +141,7 @@ void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double 
     }
 
     // The depth-time plot over the window, up to now.
-    card(c, p.plot_card, u);
+    wave_card(c, p.plot_card, u);
     c.text({p.plot_card.x + 16 * u, p.plot_card.y + 28 * u}, "String torque by depth and time", card_title);
     const int levels = int(std::lround((p.style.torque_max_Nm - p.style.torque_min_Nm) / p.style.torque_level_Nm));
     const Rect& cb = p.colorbar;
@@ -153,7 +153,7 @@ void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double 
     const NiceAxis& range = p.torque;
     const double scale = p.frame.scales.torque_scale;
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(range.step / scale) + 1e-9)));
-    TextStyle bar = style(min_text, theme::text_secondary);
+    TextStyle bar = wave_style(min_text, theme::text_secondary);
     bar.valign = VAlign::Middle;
     bar.halign = HAlign::Right;
     c.text({cb.x - 6 * u, cb.y + cb.h / 2}, format_number(range.min / scale, decimals), bar);
@@ -173,7 +173,7 @@ void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double 
 
     // The front as it climbs: through each element's arrival so far, to where it is now.
     const double now = trace.t_s[k];
-    TextStyle readout = style(min_text, theme::text);
+    TextStyle readout = wave_style(min_text, theme::text);
     if (now >= f.slip_s && !f.arrival_s.empty()) {
         std::vector<Vec2> path = {{plot.to_px_x(f.slip_s), plot.to_px_y(f.length_m)}};
         for (std::size_t e = f.arrival_s.size(); e-- > 0;)
@@ -192,22 +192,22 @@ void draw_wave(Canvas& c, const View& view, const WavePlan& p, double t, double 
         const float tip = q.x - std::round(14 * u);
         const Vec2 tri[3] = {{tip, q.y}, {tip - 18 * u, q.y - 11 * u}, {tip - 18 * u, q.y + 11 * u}};
         c.fill_convex(tri, kFront);
-        TextStyle front = style(min_text, theme::text, FontFace::Bold);
+        TextStyle front = wave_style(min_text, theme::text, FontFace::Bold);
         front.valign = VAlign::Middle;
         front.halign = HAlign::Right;
         c.text({tip - 24 * u, q.y}, "front", front);
         if (arrived)
-            std::snprintf(buf, sizeof buf, "Front, bit to top: %s, climbing at %.0f m/s", seconds(f.transit_s()).c_str(),
+            std::snprintf(buf, sizeof buf, "Front, bit to top: %s, climbing at %.0f m/s", wave_seconds(f.transit_s()).c_str(),
                           f.front_speed_m_s());
         else
-            std::snprintf(buf, sizeof buf, "Front %.0f m below the top, %s after break-away", depth, seconds(now - f.slip_s).c_str());
+            std::snprintf(buf, sizeof buf, "Front %.0f m below the top, %s after break-away", depth, wave_seconds(now - f.slip_s).c_str());
     } else {
-        std::snprintf(buf, sizeof buf, "Before the break-away at %s", seconds(f.slip_s).c_str());
+        std::snprintf(buf, sizeof buf, "Before the break-away at %s", wave_seconds(f.slip_s).c_str());
     }
     const float w = c.text({p.plot_card.x + 16 * u, p.readout_y}, buf, readout);
     if (f.expected_s() > 0) {
         char expected[96];
-        std::snprintf(expected, sizeof expected, "c = %.0f m/s, L/c = %s", f.speed_m_s, seconds(f.expected_s()).c_str());
+        std::snprintf(expected, sizeof expected, "c = %.0f m/s, L/c = %s", f.speed_m_s, wave_seconds(f.expected_s()).c_str());
         TextStyle e = readout;
         e.color = theme::text_secondary;
         e.halign = HAlign::Right;

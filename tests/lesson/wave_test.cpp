@@ -26,7 +26,7 @@ namespace stickslip::lesson {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
+const fs::path kWaveScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
 
 std::string test_text(const fs::path& p) {
     std::ifstream in(p);
@@ -39,7 +39,7 @@ struct StringRun {
     Scenario scenario;
     RunResult run;
     render::View view;
-    explicit StringRun(const fs::path& file) : scenario(load_scenario(kScenarios / file)) {
+    explicit StringRun(const fs::path& file) : scenario(load_scenario(kWaveScenarios / file)) {
         SimulateOptions o;
         o.output_rate_hz = scenario.steps_per_second;  // as a lesson runs it
         run = simulate(scenario, scenario.controllers.front(), o);
@@ -89,7 +89,7 @@ TEST(WaveFront, TheBreakAwaysFrontClimbsAtTheWaveSpeed) {
 TEST(WaveFront, ALongerStringTakesLonger) {
     // The same rig with 3000 m of pipe in 30 elements: the front climbs at c within 10 % (it is
     // the string's wave, not the plot's), and takes longer to reach the top.
-    nlohmann::json j = nlohmann::json::parse(test_text(kScenarios / "string-open-loop.json"));
+    nlohmann::json j = nlohmann::json::parse(test_text(kWaveScenarios / "string-open-loop.json"));
     j["plant"]["sections"][0]["length_m"] = 3000;
     j["plant"]["elements"] = 30;
     const fs::path file = fs::path(STICKSLIP_BINARY_DIR) / "wave-3000m.json";
@@ -103,13 +103,13 @@ TEST(WaveFront, ALongerStringTakesLonger) {
     }
 }
 
-Lesson lesson_of(const std::string& clip, const std::string& view = R"("view": "wave", )") {
-    return parse_lesson(R"({"title": "t", "shots": [{"kind": "clip", )" + view + clip + "}]}", kScenarios / "lesson.json");
+Lesson wave_lesson(const std::string& clip, const std::string& view = R"("view": "wave", )") {
+    return parse_lesson(R"({"title": "t", "shots": [{"kind": "clip", )" + view + clip + "}]}", kWaveScenarios / "lesson.json");
 }
 
-std::string refusal(const std::string& clip) {
+std::string wave_refusal(const std::string& clip) {
     try {
-        Lesson l = lesson_of(clip);
+        Lesson l = wave_lesson(clip);
         LessonSources sources(l, {});
     } catch (const InputError& e) {
         return e.what();
@@ -118,25 +118,25 @@ std::string refusal(const std::string& clip) {
 }
 
 TEST(WaveView, NeedsOneStringRunWithABreakAwayInAFewSeconds) {
-    EXPECT_NE(refusal(R"("scenario": "open-loop.json", "from": 1, "to": 4)").find("$.shots[0].view: the wave view needs a string plant"),
+    EXPECT_NE(wave_refusal(R"("scenario": "open-loop.json", "from": 1, "to": 4)").find("$.shots[0].view: the wave view needs a string plant"),
               std::string::npos);
-    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 30)").find("at most 10 s"), std::string::npos);
-    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 0.5)").find("needs a break-away (a slip event) between 0 s and 0.5 s"),
+    EXPECT_NE(wave_refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 30)").find("at most 10 s"), std::string::npos);
+    EXPECT_NE(wave_refusal(R"("scenario": "string-open-loop.json", "from": 0, "to": 0.5)").find("needs a break-away (a slip event) between 0 s and 0.5 s"),
               std::string::npos);
-    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 0.3})")
+    EXPECT_NE(wave_refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 0.3})")
                   .find("has not reached the top by"),
               std::string::npos);
-    EXPECT_NE(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5},
+    EXPECT_NE(wave_refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5},
                          "callouts": [{"from": 0, "to": 1, "part": "bit", "label": "x"}])")
                   .find("$.shots[0].callouts: the wave view marks the front itself"),
               std::string::npos);
     try {
-        lesson_of(R"("scenario": "string-open-loop.json", "view": "wav")", "");
+        wave_lesson(R"("scenario": "string-open-loop.json", "view": "wav")", "");
         ADD_FAILURE() << "a typo in the view was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("unknown view 'wav'; did you mean 'wave'?"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5})"),
+    EXPECT_EQ(wave_refusal(R"("scenario": "string-open-loop.json", "from": {"event": "slip", "n": 2, "offset_s": -0.2}, "to": {"event": "slip", "n": 2, "offset_s": 1.5})"),
               "");
 }
 
@@ -193,7 +193,7 @@ namespace {
 TEST(PageZoom, ARegionGivesTheCentreAndTheScale) {
     const auto page = [](const std::string& zoom) {
         return parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "m.json", "duration_s": 4, "zoom": )" + zoom + "}]}",
-                            kScenarios / "lesson.json");
+                            kWaveScenarios / "lesson.json");
     };
     const Lesson l = page(R"({"region": [0.1, 0.2, 0.5, 0.6], "from_s": 1, "to_s": 3})");
     const Zoom& z = *l.shots[0].zoom;
