@@ -41,12 +41,6 @@ TextStyle style(float size, Color color, FontFace face = FontFace::Regular) {
     return t;
 }
 
-/// Eases 0..1 in and out (a camera move that starts and stops gently).
-double ease(double p) {
-    p = std::clamp(p, 0.0, 1.0);
-    return p * p * (3.0 - 2.0 * p);
-}
-
 void arrow(Canvas& c, Vec2 from, Vec2 to, float u) {
     const float dx = to.x - from.x, dy = to.y - from.y, len = std::hypot(dx, dy);
     if (len < 1) return;
@@ -134,7 +128,7 @@ void draw_card(Canvas& c, const Lesson& lesson, const Shot& shot, const DrawList
         c.fill_rounded_rect(mat.inset(-6 * u), 10 * u, theme::card);
         if (picture) {
             c.push_clip(mat);
-            c.append(*picture, mat.w / W, {mat.x, mat.y});
+            c.append(*picture, 1.0f, {mat.x, mat.y});
             c.pop_clip();
         }
     }
@@ -372,28 +366,6 @@ void draw_callouts(Canvas& c, const PlannedShot& shot, const Overlay& overlay) {
         c.stroke_rounded_rect(r, 8 * u, std::max(1.5f, 2 * u), kCallout);
         c.text(r.center(), shot.callouts[a.callout].label, s);
     }
-}
-
-void draw_page(Canvas& c, const DrawList& page, const Shot& shot, double t) {
-    const float W = c.width(), H = c.height();
-    double scale = 1.0, cx = 0.5, cy = 0.5;
-    if (shot.zoom) {
-        const Zoom& z = *shot.zoom;
-        const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
-        scale = 1.0 + (z.scale - 1.0) * p;
-        cx = 0.5 + (z.center_x - 0.5) * p;
-        cy = 0.5 + (z.center_y - 0.5) * p;
-    }
-    // The region shown stays inside the page.
-    const double vw = 1.0 / scale;
-    const double left = std::clamp(cx - vw / 2, 0.0, 1.0 - vw), top = std::clamp(cy - vw / 2, 0.0, 1.0 - vw);
-    c.fill_rect(c.bounds(), theme::card);
-    // The page, shrunk to the height above the caption band, centred.
-    const double fit = caption_band(c).y / H;
-    const Rect area{float(std::round(W * (1 - fit) * 0.5)), 0, float(std::round(W * fit)), caption_band(c).y};
-    c.push_clip(area);
-    c.append(page, float(scale * fit), {float(area.x - left * scale * fit * W), float(-top * scale * fit * H)});
-    c.pop_clip();
 }
 
 }  // namespace stickslip::lesson

@@ -94,7 +94,7 @@ const render::Plot* callout_plot(const render::FramePlan& plan, const PlannedCal
 void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources, int width, int height);
 
 /// A title or text card: the lesson's title, the card's title and lines; beside them `picture`
-/// (a page recorded on a canvas of this canvas's size) when given, or with `still` an empty
+/// (a page recorded on a canvas of card_picture_area's size) when given, or with `still` an empty
 /// mat at card_picture_area, which the frame still is pasted into after rendering.
 void draw_card(render::Canvas& c, const Lesson& lesson, const Shot& shot, const render::DrawList* picture,
                bool still = false);
@@ -107,9 +107,5 @@ void draw_freeze_mark(render::Canvas& c);
 
 /// The overlay's callouts: an arrow from each label box to its tip.
 void draw_callouts(render::Canvas& c, const PlannedShot& shot, const Overlay& overlay);
-
-/// `page` (recorded on a canvas of this canvas's size) filling the canvas above the caption band, zoomed as the
-/// shot's zoom has it at `t_s` s from the shot's start.
-void draw_page(render::Canvas& c, const render::DrawList& page, const Shot& shot, double t_s);
 
 }  // namespace stickslip::lesson

@@ -1,5 +1,6 @@
 #include "lesson/lesson_spec.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "io/json_reader.hpp"
@@ -202,9 +203,10 @@ Callout read_callout(const Value& v) {
 }
 
 void read_clip(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "scenario", "controllers", "from", "to", "time_axis", "speed", "slow", "freezes",
+    o.allow_only({"kind", "chapter", "scenario", "controllers", "view", "from", "to", "time_axis", "speed", "slow", "freezes",
                   "captions", "callouts"});
     read_run(o, s, dir);
+    if (const auto v = o.get("view")) s.view = static_cast<Shot::View>(pick(*v, clip_view_names(), "view"));
     if (const auto v = o.get("from")) s.from = read_anchor(*v);
     if (const auto v = o.get("to")) s.to = read_anchor(*v);
     if (const auto v = o.get("time_axis")) s.whole_run_axis = pick(*v, {"window", "run"}, "time axis") == 1;
@@ -240,13 +242,29 @@ void read_page(Object& o, Shot& s, const fs::path& dir) {
     s.page = read_page_ref(o, dir);
     s.duration_s = o.number("duration_s", Range::positive("s").at_most(max_shot_s));
     if (auto z = o.optional_object("zoom")) {
-        z->allow_only({"center", "scale", "from_s", "to_s"});
-        const auto c = z->array("center", 2);
-        if (c.size() != 2) z->fail("center", "needs two numbers", "[x, y] as fractions of the page, 0 to 1");
+        z->allow_only({"center", "scale", "region", "from_s", "to_s"});
         Zoom zoom;
-        zoom.center_x = c[0].number(Range::between(0, 1, ""));
-        zoom.center_y = c[1].number(Range::between(0, 1, ""));
-        zoom.scale = z->number("scale", Range::between(1, 8, "x"));
+        if (z->has("region")) {
+            for (const char* key : {"center", "scale"})
+                if (z->has(key)) z->fail(key, "comes from the region when a zoom has one", "leave it out, or the region");
+            const auto r = z->array("region", 4);
+            if (r.size() != 4) z->fail("region", "needs four numbers", "[x0, y0, x1, y1] as fractions of the page, 0 to 1");
+            for (const Value& v : r) zoom.region.push_back(v.number(Range::between(0, 1, "")));
+            if (!(zoom.region[2] > zoom.region[0]) || !(zoom.region[3] > zoom.region[1]))
+                z->fail("region", "must have x1 > x0 and y1 > y0", "[x0, y0, x1, y1], the top left corner first");
+            zoom.center_x = 0.5 * (zoom.region[0] + zoom.region[2]);
+            zoom.center_y = 0.5 * (zoom.region[1] + zoom.region[3]);
+            // The region whole, with a margin of 4 % of the frame.
+            zoom.scale = 0.96 / std::max(zoom.region[2] - zoom.region[0], zoom.region[3] - zoom.region[1]);
+            if (zoom.scale > 8) z->fail("region", "is too small: it would be magnified more than 8x", "a larger region");
+            zoom.scale = std::max(zoom.scale, 1.0);
+        } else {
+            const auto c = z->array("center", 2);
+            if (c.size() != 2) z->fail("center", "needs two numbers", "[x, y] as fractions of the page, 0 to 1");
+            zoom.center_x = c[0].number(Range::between(0, 1, ""));
+            zoom.center_y = c[1].number(Range::between(0, 1, ""));
+            zoom.scale = z->number("scale", Range::between(1, 8, "x"));
+        }
         zoom.from_s = z->number_or("from_s", 0.0, Range::non_negative("s"));
         zoom.to_s = z->number_or("to_s", s.duration_s, Range::non_negative("s"));
         if (!(zoom.to_s > zoom.from_s) || zoom.to_s > s.duration_s)
@@ -287,6 +305,11 @@ Lesson read(const json::Document& doc, const fs::path& file) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& clip_view_names() {
+    static const std::vector<std::string> names = {"run", "wave"};
+    return names;
+}
 
 const std::vector<std::string>& shot_kind_names() {
     static const std::vector<std::string> names = {"card", "clip", "page"};

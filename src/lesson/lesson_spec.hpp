@@ -27,6 +27,9 @@ inline constexpr double max_offset_s = 600.0;  ///< an anchor's offset from its 
 /// The shot kinds' names in Shot::Kind order: "card", "clip", "page".
 const std::vector<std::string>& shot_kind_names();
 
+/// A clip's views in Shot::View order: "run" (the run's frames), "wave" (a break-away's wave).
+const std::vector<std::string>& clip_view_names();
+
 /// What a time in a clip can be anchored to (events of the run, docs/model.md §6).
 enum class Event {
     Time,          ///< no event: `offset_s` is the simulated time itself
@@ -137,6 +140,10 @@ struct Zoom {
     double center_x = 0.5, center_y = 0.5;  ///< fractions of the page's width and height
     double scale = 2.0;                     ///< magnification at the end, > 1
     double from_s = 0.0, to_s = 0.0;        ///< s from the shot's start
+    /// Given instead of center and scale: the region [x0, y0, x1, y1] (fractions of the page)
+    /// shown whole at the end, all else faded out as the zoom goes in (so no part of a
+    /// neighbouring map shows at its edge). Empty: none.
+    std::vector<double> region;
 };
 
 /// A page shown as a still: a map file's page (`stickslip map`'s picture) or one page of a
@@ -164,7 +171,10 @@ struct Shot {
     std::optional<Anchor> still_at;  ///< a frame still beside the text
     double duration_s = 0.0;         ///< cards and pages
 
-    // Clip (and a card's still): a scenario's runs in the single, compare (two) or quad (more) view.
+    // Clip (and a card's still): a scenario's runs in the single, compare (two) or quad (more) view,
+    // or a string run's break-away wave (wave_view.hpp).
+    enum class View { Run, Wave };
+    View view = View::Run;
     std::filesystem::path scenario;        ///< empty: the shot shows no run
     std::vector<std::string> controllers;  ///< empty: the scenario's own set
     std::string run_path;                  ///< JSON path of the object naming the scenario

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <optional>
 #include <system_error>
 
@@ -9,9 +11,13 @@
 #include "base/input_error.hpp"
 #include "base/interrupt.hpp"
 #include "lesson/lesson_draw.hpp"
+#include "lesson/page_zoom.hpp"
+#include "lesson/rig_card.hpp"
+#include "lesson/wave_view.hpp"
 #include "lesson/webvtt.hpp"
 #include "render/frame.hpp"
 #include "render/image.hpp"
+#include "render/theme.hpp"
 #include "video/yuv420.hpp"
 
 namespace stickslip::lesson {
@@ -65,43 +71,133 @@ private:
             layout_shot_ = s;
         }
         const Overlay overlay = overlay_at(canvas_, plan_, s, j, layout_, view, frame_plan_ ? &*frame_plan_ : nullptr);
+        const bool caption = overlay.caption && plan_.burn_in;
         canvas_.clear();
         switch (shot.kind) {
-            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s], p.still_s >= 0); break;
-            case Shot::Kind::Page: draw_page(canvas_, *sources_.pages[s], shot, p.times[j]); break;
+            case Shot::Kind::Card: draw_card(canvas_, lesson_, shot, sources_.pages[s] ? &picture(s) : nullptr, p.still_s >= 0); break;
+            case Shot::Kind::Page: {
+                PageShot& page = page_shot(s);
+                draw_zoomed_page(page, s, p.times[j]);
+                if (caption) draw_caption(*page.canvas, *overlay.caption);
+                page.renderer->render(*page.canvas, out);
+                return;
+            }
             case Shot::Kind::Clip: {
+                if (shot.view == Shot::View::Wave) {
+                    if (wave_shot_ != s) {
+                        wave_plan_ = plan_wave(canvas_, *view, p.times.front(), p.times.back(), *sources_.waves[s]);
+                        wave_shot_ = s;
+                    }
+                    draw_wave(canvas_, *view, *wave_plan_, p.times[j], p.frozen[j] ? 0.0 : speed_at(p, j));
+                    if (p.frozen[j]) draw_freeze_mark(canvas_);
+                    if (caption) draw_caption(canvas_, *overlay.caption);
+                    renderer_.render(canvas_, out);
+                    return;
+                }
                 draw_callouts(canvas_, p, overlay);
                 if (p.frozen[j]) draw_freeze_mark(canvas_);
-                if (overlay.caption && plan_.burn_in) draw_caption(canvas_, *overlay.caption);
+                if (caption) draw_caption(canvas_, *overlay.caption);
                 renderer_.render(*view, sample_at(*view, p.times[j]), canvas_, out);
                 return;
             }
         }
-        if (overlay.caption && plan_.burn_in) draw_caption(canvas_, *overlay.caption);
-        renderer_.render(canvas_, out);
         if (shot.kind == Shot::Kind::Card && p.still_s >= 0) {
-            const render::Rect area = card_picture_area(canvas_);
-            render::paste(still(s), out, int(area.x), int(area.y));
+            // The card's picture: the rig of its run, drawn for the card.
+            const render::View& still = *sources_.views[s];
+            if (card_plan_for_ != s) {
+                card_plan_ = render::plan_frame(canvas_, still);
+                card_plan_for_ = s;
+            }
+            draw_rig_picture(canvas_, card_picture_area(canvas_), still, *card_plan_, p.still_s);
         }
+        if (caption) draw_caption(canvas_, *overlay.caption);
+        renderer_.render(canvas_, out);
+    }
+
+    /// A page shot's own glyph atlas, renderer and canvas: its page is laid out at up to three
+    /// sizes, each a strike of every font size the page uses, and one atlas of the video's
+    /// would run out of room over a lesson's zooms.
+    struct PageShot {
+        std::unique_ptr<render::FontAtlas> fonts = std::make_unique<render::FontAtlas>();
+        std::unique_ptr<render::FrameRenderer> renderer;
+        std::unique_ptr<Canvas> canvas;
+        std::map<std::size_t, render::DrawList> levels;  // by zoom level
+    };
+
+    PageShot& page_shot(std::size_t s) {
+        // Only this shot's and the one before (whose last frame a cross-fade may still draw).
+        std::erase_if(page_shots_, [&](const auto& e) { return e.first != s && e.first + 1 != s; });
+        PageShot& page = page_shots_[s];
+        if (!page.renderer) {
+            page.renderer = std::make_unique<render::FrameRenderer>(renderer_.width(), renderer_.height(), *page.fonts);
+            page.canvas = std::make_unique<Canvas>(float(renderer_.width()), float(renderer_.height()), *page.fonts);
+            page.canvas->set_record_text(false);
+        }
+        return page;
+    }
+
+    /// Page shot s at t s from its start: the page laid out at the zoom level nearest the
+    /// zoom's scale now, scaled the rest of the way (1:1 at rest) and placed on whole pixels.
+    void draw_zoomed_page(PageShot& page, std::size_t s, double t) {
+        const Shot& shot = lesson_.shots[s];
+        Canvas& c = *page.canvas;
+        c.clear();
+        const float W = c.width(), H = c.height();
+        // A region ends above the caption band when the shot has captions.
+        const double reserved = shot.captions.empty() ? 0.0 : std::round(150.0 * H / 720.0);
+        const PageZoom z = page_zoom(shot, t, W, H, reserved);
+        const std::vector<double> levels = zoom_levels(shot, W, H, reserved);
+        const std::size_t level = nearest_level(levels, z.scale);
+        auto it = page.levels.find(level);
+        const float lw = std::round(W * float(levels[level])), lh = std::round(H * float(levels[level]));
+        if (it == page.levels.end()) {
+            Canvas laid(lw, lh, *page.fonts);
+            sources_.draw_page(s, laid);
+            it = page.levels.emplace(level, laid.list()).first;
+        }
+        // The layout is lw px wide for a page W px wide at scale levels[level].
+        const double r = z.scale * W / lw;
+        const float dx = float(std::round(z.dx)), dy = float(std::round(z.dy));
+        c.fill_rect(c.bounds(), render::theme::card);
+        c.push_clip(c.bounds());
+        c.append(it->second, float(r), {dx, dy});
+        c.pop_clip();
+        if (!shot.zoom || shot.zoom->region.empty() || z.progress <= 0) return;
+        // A zoom onto a region fades out the rest of the page as it goes in.
+        const std::vector<double>& g = shot.zoom->region;
+        const float px = float(z.scale) * W, py = float(z.scale) * H;
+        const float x0 = std::round(dx + float(g[0]) * px), x1 = std::round(dx + float(g[2]) * px);
+        const float y0 = std::round(dy + float(g[1]) * py), y1 = std::round(dy + float(g[3]) * py);
+        const render::Color veil = render::theme::page.with_alpha(float(z.progress));
+        c.fill_rect({0, 0, W, std::max(0.0f, y0)}, veil);
+        c.fill_rect({0, y1, W, std::max(0.0f, H - y1)}, veil);
+        c.fill_rect({0, y0, std::max(0.0f, x0), y1 - y0}, veil);
+        c.fill_rect({x1, y0, std::max(0.0f, W - x1), y1 - y0}, veil);
+    }
+
+    /// Card s's page picture, laid out at its mat's size.
+    const render::DrawList& picture(std::size_t s) {
+        if (picture_for_ != s) {
+            const render::Rect area = card_picture_area(canvas_);
+            Canvas page(area.w, area.h, canvas_.fonts());
+            sources_.draw_page(s, page);
+            picture_ = page.list();
+            picture_for_ = s;
+        }
+        return picture_;
+    }
+
+    /// Simulated s per video s at frame j of a clip (from its neighbour's time).
+    double speed_at(const PlannedShot& p, std::size_t j) const {
+        if (p.frames() < 2) return 1.0;
+        const std::size_t a = j + 1 < p.frames() ? j : j - 1;
+        return (p.times[a + 1] - p.times[a]) * plan_.fps;
     }
 
     static int sample_at(const render::View& view, double t_s) {
         const Trace& trace = view.runs.front()->trace;
         const auto last = static_cast<long>(trace.size()) - 1;
         return static_cast<int>(std::clamp(std::lround(t_s * trace.rate_hz), 0L, last));
-    }
-
-    /// Card s's frame still, at its picture's size: rendered whole, then shrunk.
-    const Image& still(std::size_t s) {
-        if (still_for_ != s) {
-            const render::View& view = *sources_.views[s];
-            const render::Rect area = card_picture_area(canvas_);
-            Image whole;
-            renderer_.render(view, sample_at(view, plan_.shots[s].still_s), whole);
-            still_ = render::shrink(whole, int(area.w), int(area.h));
-            still_for_ = s;
-        }
-        return still_;
     }
 
     /// b = a + (b - a) * t, rounded: the cross-fade from the shot before.
@@ -119,9 +215,15 @@ private:
     ShotLayout layout_;
     std::size_t layout_shot_ = kNone;
     render::View view_;  // the clip's view, on its window (clip_view)
-    Image current_, previous_, still_;
+    std::optional<render::FramePlan> card_plan_;  // a card still's view's frame plan
+    std::size_t card_plan_for_ = kNone;
+    std::optional<WavePlan> wave_plan_;
+    std::size_t wave_shot_ = kNone;
+    Image current_, previous_;
     std::size_t previous_for_ = kNone;  // the shot whose fade `previous_` serves
-    std::size_t still_for_ = kNone;     // the card whose frame still `still_` is
+    std::map<std::size_t, PageShot> page_shots_;  // by shot
+    render::DrawList picture_;
+    std::size_t picture_for_ = kNone;   // the card whose page `picture_` is
 };
 
 }  // namespace

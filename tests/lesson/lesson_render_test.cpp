@@ -5,11 +5,13 @@
 #include <regex>
 
 #include "../render/golden_util.hpp"
+#include "base/input_error.hpp"
 #include "../report/report_test_util.hpp"
 #include "lesson/lesson_draw.hpp"
 #include "lesson/lesson_sources.hpp"
 #include "lesson/lesson_spec.hpp"
 #include "lesson/lesson_video.hpp"
+#include "lesson/rig_card.hpp"
 #include "lesson/timeline.hpp"
 #include "render/frame_renderer.hpp"
 #include "report/lesson_pages.hpp"
@@ -45,9 +47,8 @@ TEST(LessonGolden, Frames) {
     test::expect_golden("lesson_report_page", frame_at(p, r, 5, 10));  // a report's page
 }
 
-TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
+TEST(LessonGolden, CardStillIsTheRigAtItsAnchorDrawnForTheCard) {
     const Prepared p(640, 360);
-    render::FrameRenderer r(640, 360);
     const PlannedShot& still = p.plan.shots[4];
     const render::View& view = *p.sources.shots().views[4];
     // The PID run's first sample at or above the reference.
@@ -55,17 +56,19 @@ TEST(LessonGolden, CardStillIsTheFrameAtItsAnchor) {
     std::size_t k = 0;
     while (pid.trace.omega_b[k] < view.scenario->drive.omega_ref) ++k;
     EXPECT_NEAR(still.still_s, pid.trace.t_s[k], 1e-9);
-    // The card shows that frame, shrunk onto its mat.
-    const render::Image card = frame_at(p, r, 4, 10);
-    const render::Image frame = render::shrink(r.render(view, int(k)), 333, 187);
-    // At the right, centred in the height above the caption band.
-    const int x0 = 640 - 333 - 24, y0 = (360 - 42 - 187 + 1) / 2;
-    EXPECT_EQ(card_picture_area(render::Canvas(640, 360)).y, float(y0));
-    double diff = 0;
-    for (int y = 0; y < frame.height; ++y)
-        for (int x = 0; x < frame.width; ++x)
-            for (int c = 0; c < 3; ++c) diff += std::abs(int(card.pixel(x0 + x, y0 + y)[c]) - int(frame.pixel(x, y)[c]));
-    EXPECT_LT(diff / (frame.width * frame.height * 3.0), 0.5);
+    // The card draws the rig at that instant on its mat, with its parts named at a size read
+    // at 720 lines (not the video's dashboard shrunk: its labels were 5 px high).
+    render::Canvas c(1280, 720);
+    const render::Rect mat = card_picture_area(c);
+    draw_rig_picture(c, mat, view, render::plan_frame(c, view), still.still_s);
+    ASSERT_EQ(c.list().scenes.size(), 1u);
+    EXPECT_NEAR(c.list().scenes[0].state.time_s, pid.trace.t_s[k], 1e-9);
+    EXPECT_TRUE(mat.contains(c.list().scenes[0].viewport));
+    ASSERT_GE(c.list().texts.size(), 9u);
+    for (const auto& t : c.list().texts) {
+        EXPECT_GE(t.bounds.h, kMinTextPx * 1.1f) << t.text;
+        EXPECT_TRUE(mat.contains(t.bounds)) << t.text;
+    }
 }
 
 TEST(LessonGolden, CrossFadeBlendsTheShotBefore) {
@@ -242,6 +245,55 @@ TEST(LessonCommand, BadInputExitsTwoAndWritesNothing) {
     const auto r = test::run_cli({"lesson", kLesson.string(), "--out", (dir / "out.webm").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("expected a file name ending in .mp4"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+TEST(LessonPages, AReportPageKeepsTheReportsPageNumber) {
+    // paper.json has 14 pages, six of them maps; a lesson showing its low-speed page does not
+    // run the maps, and the page still reads "page 4 of 14" (it read "page 4 of 8").
+    const Lesson lesson = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "report": "paper.json", "page": "low-speed", "duration_s": 2}]})",
+                                       fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lesson.json");
+    render::Canvas c(1280, 720);
+    report::LessonPages{}(c, lesson, lesson.shots[0].page, {});
+    std::vector<std::string> numbers;
+    for (const auto& t : c.list().texts)
+        if (t.text.starts_with("page ")) numbers.push_back(t.text);
+    EXPECT_EQ(numbers, std::vector<std::string>{"page 4 of 14"});
+    bool footer = false;
+    for (const auto& t : c.list().texts) footer |= t.text.find("pages/04-low-speed.png") != std::string::npos;
+    EXPECT_TRUE(footer);
+}
+
+}  // namespace
+}  // namespace stickslip::lesson
+
+namespace stickslip::lesson {
+namespace {
+
+std::string region_refusal(const std::string& region) {
+    try {
+        Lesson l = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "map.json", "duration_s": 4,
+                                     "zoom": {"region": )" + region + R"(, "from_s": 1, "to_s": 3}}]})",
+                                kLesson);
+        LessonSources sources(l, {});
+        sources.draw_pages(l, 640, 360, report::LessonPages{}, {});
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(LessonPages, AZoomRegionMayNotCutThroughText) {
+    // The whole left half of the map page holds its texts whole; a region whose left edge
+    // runs through the y tick labels is refused, the text named.
+    EXPECT_EQ(region_refusal("[0.0, 0.0, 0.5, 1.0]"), "");
+    const std::string m = region_refusal("[0.04, 0.1, 0.5, 0.95]");
+    EXPECT_NE(m.find("lesson.json: $.shots[0].zoom.region: cuts through the text '"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "lesson/page_zoom.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stickslip::lesson {
+namespace {
+
+/// Eases 0..1 in and out (a camera move that starts and stops gently).
+double ease(double p) {
+    p = std::clamp(p, 0.0, 1.0);
+    return p * p * (3.0 - 2.0 * p);
+}
+
+/// The zoom's end: its scale and where the page's origin goes, frame pixels.
+/// A scale that makes the page a whole number of pixels wide: its layout then lands 1:1.
+double whole(double scale, double W) { return std::round(scale * W) / W; }
+
+PageZoom end_of(const Zoom& z, double W, double H, double reserved) {
+    PageZoom e;
+    e.progress = 1.0;
+    if (!z.region.empty()) {
+        const double rw = (z.region[2] - z.region[0]) * W, rh = (z.region[3] - z.region[1]) * H;
+        const double aw = W, ah = std::max(1.0, H - reserved);
+        e.scale = whole(std::max(1.0, 0.96 * std::min(aw / rw, ah / rh)), W);
+        e.dx = aw / 2 - e.scale * z.center_x * W;
+        e.dy = ah / 2 - e.scale * z.center_y * H;
+        return e;
+    }
+    e.scale = whole(z.scale, W);
+    const double w = 1.0 / e.scale;
+    e.dx = -std::clamp(z.center_x - w / 2, 0.0, 1.0 - w) * e.scale * W;
+    e.dy = -std::clamp(z.center_y - w / 2, 0.0, 1.0 - w) * e.scale * H;
+    return e;
+}
+
+}  // namespace
+
+PageZoom page_zoom(const Shot& shot, double t, double W, double H, double reserved) {
+    if (!shot.zoom) return {};
+    const Zoom& z = *shot.zoom;
+    const PageZoom e = end_of(z, W, H, reserved);
+    const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
+    return {1.0 + (e.scale - 1.0) * p, e.dx * p, e.dy * p, p};
+}
+
+std::vector<double> zoom_levels(const Shot& shot, double W, double H, double reserved) {
+    const double end = shot.zoom ? end_of(*shot.zoom, W, H, reserved).scale : 1.0;
+    if (end <= 1.0) return {1.0};
+    // Two layouts at most (the shot's atlas holds a strike of every font size of each).
+    return {1.0, std::min(end, kMaxLayout)};
+}
+
+std::size_t nearest_level(const std::vector<double>& levels, double scale) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < levels.size(); ++i)
+        if (std::abs(std::log(scale / levels[i])) < std::abs(std::log(scale / levels[best]))) best = i;
+    return best;
+}
+
+}  // namespace stickslip::lesson
