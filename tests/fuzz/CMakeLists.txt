@@ -4,13 +4,13 @@
 
 # The map loader alone (not the sweep, the shards or the figures).
 # map_run: find_axis, for the report loader; map_uncertainty and map_draws: an uncertain plant's
-# block and its draws (Random123, header only).
+# block and its draws (Random123, header only); map_lanes: the map's runs in SIMD lanes (sim/batch).
 add_library(stickslip_fuzz_map_spec STATIC ${PROJECT_SOURCE_DIR}/src/map/map_spec.cpp
             ${PROJECT_SOURCE_DIR}/src/map/map_run.cpp ${PROJECT_SOURCE_DIR}/src/map/map_uncertainty.cpp
-            ${PROJECT_SOURCE_DIR}/src/map/map_draws.cpp)
+            ${PROJECT_SOURCE_DIR}/src/map/map_draws.cpp ${PROJECT_SOURCE_DIR}/src/map/map_lanes.cpp)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 target_include_directories(stickslip_fuzz_map_spec PRIVATE ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io stickslip_run)
+target_link_libraries(stickslip_fuzz_map_spec PUBLIC stickslip_io stickslip_run stickslip_batch)
 # The report loader without the renderer and encoder: only their size and settings checks
 # (and the lesson loader, for a report's "lessons").
 add_library(stickslip_fuzz_report_spec STATIC
