@@ -60,7 +60,16 @@ WaveFront measure_wave_front(const Scenario& scenario, const Trace& trace, doubl
     for (std::size_t e = 0; e < n; ++e) w.element_mid_m.push_back(0.5 * (s.node_depth_m[e] + s.node_depth_m[e + 1]));
     w.arrival_s.assign(n, std::numeric_limits<double>::quiet_NaN());
     const auto trend_n = static_cast<std::size_t>(std::lround(kTrendS * trace.rate_hz));
-    const std::size_t i0 = static_cast<std::size_t>(std::max(0L, std::lround(slip_s * trace.rate_hz)));
+    std::size_t i0 = static_cast<std::size_t>(std::max(0L, std::lround(slip_s * trace.rate_hz)));
+    // The slip event is the bit leaving the stick band (|omega_b| > D_v); the front leaves at
+    // the break-away itself, the integrator's last stuck sample before it, which the trend
+    // must end at (fitted past it, it bends with the front and the front reads late).
+    // Looked for over the trend's span only: a bit that never stuck keeps the event's time.
+    for (std::size_t k = i0; k < trace.stuck.size() && k + trend_n > i0 && k > 0; --k)
+        if (trace.stuck[k]) {
+            i0 = k;
+            break;
+        }
     if (n == 0 || i0 < trend_n || i0 >= trace.size()) return w;
     const std::size_t i1 = std::min(trace.size(), i0 + static_cast<std::size_t>(std::lround(window_s * trace.rate_hz)) + 1);
     const auto torque = [&](std::size_t k, std::size_t e) { return s.element_torque[k * n + e]; };

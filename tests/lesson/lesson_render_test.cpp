@@ -66,7 +66,7 @@ TEST(LessonGolden, CardStillIsTheRigAtItsAnchorDrawnForTheCard) {
     EXPECT_TRUE(mat.contains(c.list().scenes[0].viewport));
     ASSERT_GE(c.list().texts.size(), 9u);
     for (const auto& t : c.list().texts) {
-        EXPECT_GE(t.bounds.h, kMinTextPx * 1.1f) << t.text;
+        EXPECT_GE(t.bounds.h, render::kMinTextPx * 1.1f) << t.text;
         EXPECT_TRUE(mat.contains(t.bounds)) << t.text;
     }
 }

@@ -499,8 +499,10 @@ TEST(ShippedLessons, CaptionsAreReadableAndTheirAssertionsHold) {
         for (const Shot& s : l.shots) {
             if (s.kind != Shot::Kind::Clip) continue;
             for (const Caption& c : s.captions) EXPECT_FALSE(c.asserts.empty()) << name << " " << c.path << ": " << c.text;
-            for (const Freeze& f : s.freezes)
-                if (!f.caption.empty()) EXPECT_FALSE(f.asserts.empty()) << name << " " << f.path << ": " << f.caption;
+            for (const Freeze& f : s.freezes) {
+                if (f.caption.empty()) continue;
+                EXPECT_FALSE(f.asserts.empty()) << name << " " << f.path << ": " << f.caption;
+            }
         }
     }
     EXPECT_GE(lessons, 3u);
