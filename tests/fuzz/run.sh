@@ -37,6 +37,9 @@ fuzz() {
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   echo "fuzz_$t: $runs executions in ${seconds} s, corpus $inputs -> $(ls "$corpus" | wc -l) inputs, $result" \
     > "$build/fuzz_$t.result"
+  # What was found, in the result itself: a CI log may be all a reader has.
+  [ "$result" = "no finding" ] || grep -m1 -E "fuzz finding|ERROR: |SUMMARY: " "$log" | cut -c1-300 | sed 's/^/    /' \
+    >> "$build/fuzz_$t.result" || true
 }
 
 for ((i = 0; i < ${#targets[@]}; i += jobs)); do

@@ -105,6 +105,14 @@ TEST(StringPlant, MasslessPipeIsOneElementOnly) {
             {"$.plant.material:", "no inertia"});
 }
 
+TEST(StringPlant, AModulusSoSmallTheStiffnessUnderflowsIsRefused) {
+    // Found by fuzz_dict: G_Pa 1.3e-303 is positive, but G I_p / l is subnormal, its compliance
+    // infinite and the equivalent plant's k 0; the simulator would divide by it.
+    string_refused(string_doc(paper_string(R"("material": {"G_Pa": 1.3e-303})")),
+                   {"$.plant.material:", "element 1 of", "no torsional stiffness"});
+    EXPECT_NO_THROW(parse_scenario(string_doc(paper_string(R"("material": {"G_Pa": 1e6})")), kStringFile));
+}
+
 TEST(StringPlant, BadGeometryIsRefusedWithItsPath) {
     string_refused(string_doc(R"("bha": {"J": 312.1})"), {"$.plant.sections:", "required key 'sections'", "top to bottom"});
     string_refused(string_doc(R"("sections": [], "bha": {"J": 312.1})"), {"$.plant.sections:", "no sections"});

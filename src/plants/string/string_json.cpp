@@ -140,6 +140,14 @@ void read_string(Object& obj, Scenario& s) {
                      "pipe of density rho_kg_m3 > 0, or massless pipe as a single element (elements: 1) with a BHA "
                      "of J > 0");
         }
+    // Every element must have a stiffness whose compliance is a number: G I_p / l underflows
+    // for a modulus or a diameter so small that no pipe has it, which the ranges let through.
+    for (std::size_t i = 0; i < chain.stiffness.size(); ++i)
+        if (!(std::isfinite(1.0 / chain.stiffness[i]) && std::isfinite(chain.stiffness[i])))
+            obj.fail(obj.has("material") ? "material" : "sections",
+                     "element " + std::to_string(i + 1) + " of " + std::to_string(chain.elements()) +
+                         " has no torsional stiffness (G I_p / l = " + shortest_number(chain.stiffness[i]) + " N m/rad)",
+                     "a shear modulus G_Pa and pipe diameters that give each element a stiffness > 0 (steel: G_Pa 79.3e9)");
     s.plant = p;
     use_string_plant(s, sp);
 }
