@@ -319,6 +319,21 @@ Overlay overlay_at(const Canvas& c, const LessonPlan& plan, std::size_t s, std::
     return o;
 }
 
+LaidOutShot lay_out_shot(const Canvas& c, const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources,
+                         std::size_t s) {
+    const Shot& shot = lesson.shots[s];
+    const PlannedShot& p = plan.shots[s];
+    LaidOutShot out;
+    if (shot.kind == Shot::Kind::Clip) {
+        out.view = clip_view(sources, p, s);
+        out.plan = plan_frame(c, *out.view);
+        out.layout = clip_layout(c, lesson, *out.view, *out.plan, p.callouts);
+    } else {
+        out.layout = shot.kind == Shot::Kind::Card ? card_layout(c, lesson, shot) : page_layout(c);
+    }
+    return out;
+}
+
 void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSources& sources, int width, int height) {
     const Canvas c{float(width), float(height)};
     for (std::size_t s = 0; s < lesson.shots.size(); ++s) {
@@ -335,9 +350,9 @@ void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSource
                               "a shorter caption");
         }
         if (shot.kind != Shot::Kind::Clip || p.callouts.empty()) continue;
-        const View view = clip_view(sources, p, s);
-        const FramePlan frame_plan = plan_frame(c, view);
-        clip_layout(c, lesson, view, frame_plan, p.callouts);
+        const LaidOutShot laid = lay_out_shot(c, lesson, plan, sources, s);  // refuses a label with no room
+        const View& view = *laid.view;
+        const FramePlan& frame_plan = *laid.plan;
         for (std::size_t j = 0; j < p.frames(); ++j)
             for (const PlannedCallout& k : p.callouts) {
                 const double t = p.times[j];

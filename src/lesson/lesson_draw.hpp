@@ -78,6 +78,19 @@ ShotLayout clip_layout(const render::Canvas& c, const Lesson& lesson, const rend
 ShotLayout card_layout(const render::Canvas& c, const Lesson& lesson, const Shot& shot);
 ShotLayout page_layout(const render::Canvas& c);
 
+/// Shot s laid out once for all its frames: a clip's windowed view (clip_view) and its frame
+/// plan, and the shot's layout. The one selection the painter, check_layout and the layout
+/// tests share, so that what is checked is what is drawn.
+struct LaidOutShot {
+    std::optional<render::View> view;        ///< clips only
+    std::optional<render::FramePlan> plan;   ///< clips only
+    ShotLayout layout;
+    const render::View* view_or_null() const { return view ? &*view : nullptr; }
+    const render::FramePlan* plan_or_null() const { return plan ? &*plan : nullptr; }
+};
+LaidOutShot lay_out_shot(const render::Canvas& c, const Lesson& lesson, const LessonPlan& plan,
+                         const ShotSources& sources, std::size_t s);
+
 /// The overlay of frame j of shot s (`view`, `plan`: the shot's view and frame plan, clips only).
 Overlay overlay_at(const render::Canvas& c, const LessonPlan& plan, std::size_t s, std::size_t j,
                    const ShotLayout& layout, const render::View* view, const render::FramePlan* frame_plan);

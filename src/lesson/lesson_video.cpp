@@ -59,18 +59,13 @@ private:
     void draw(std::size_t s, std::size_t j, Image& out) {
         const Shot& shot = lesson_.shots[s];
         const PlannedShot& p = plan_.shots[s];
-        const render::View* view = shot.kind == Shot::Kind::Clip ? &view_ : nullptr;
         if (layout_shot_ != s) {
-            if (view) view_ = clip_view(sources_, p, s);
             // What the shot's texts must not cover and where its callouts go: once per shot.
-            frame_plan_.reset();
-            if (view) frame_plan_ = render::plan_frame(canvas_, *view);
-            layout_ = view ? clip_layout(canvas_, lesson_, *view, *frame_plan_, p.callouts)
-                      : shot.kind == Shot::Kind::Card ? card_layout(canvas_, lesson_, shot)
-                                                      : page_layout(canvas_);
+            laid_ = lay_out_shot(canvas_, lesson_, plan_, sources_, s);
             layout_shot_ = s;
         }
-        const Overlay overlay = overlay_at(canvas_, plan_, s, j, layout_, view, frame_plan_ ? &*frame_plan_ : nullptr);
+        const render::View* view = laid_.view_or_null();
+        const Overlay overlay = overlay_at(canvas_, plan_, s, j, laid_.layout, view, laid_.plan_or_null());
         const bool caption = overlay.caption && plan_.burn_in;
         canvas_.clear();
         switch (shot.kind) {
@@ -211,10 +206,8 @@ private:
     const ShotSources& sources_;
     render::FrameRenderer& renderer_;
     Canvas canvas_;
-    std::optional<render::FramePlan> frame_plan_;
-    ShotLayout layout_;
+    LaidOutShot laid_;  // the shot being drawn: its view, frame plan and layout
     std::size_t layout_shot_ = kNone;
-    render::View view_;  // the clip's view, on its window (clip_view)
     std::optional<render::FramePlan> card_plan_;  // a card still's view's frame plan
     std::size_t card_plan_for_ = kNone;
     std::optional<WavePlan> wave_plan_;

@@ -64,14 +64,10 @@ void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sour
     const render::Canvas c(kW, kH);
     const Shot& shot = l.shots[s];
     const PlannedShot& p = plan.shots[s];
-    std::optional<render::View> clip;
-    if (shot.kind == Shot::Kind::Clip) clip = clip_view(sources, p, s);
-    const render::View* view = clip ? &*clip : nullptr;
-    std::optional<render::FramePlan> fp;
-    if (view) fp = render::plan_frame(c, *view);
-    const ShotLayout layout = view ? clip_layout(c, l, *view, *fp, p.callouts)
-                              : shot.kind == Shot::Kind::Card ? card_layout(c, l, shot)
-                                                              : page_layout(c);
+    const LaidOutShot laid = lay_out_shot(c, l, plan, sources, s);  // as the painter lays it out
+    const render::View* view = laid.view_or_null();
+    const std::optional<render::FramePlan>& fp = laid.plan;
+    const ShotLayout& layout = laid.layout;
     const Rect band = caption_band(c);
     for (std::size_t j = 0; j < p.frames(); ++j) {
         ++n.frames;
@@ -116,14 +112,10 @@ void check_legible(const Lesson& l, const LessonPlan& plan, const ShotSources& s
     render::Canvas c(kW, kH);
     const Shot& shot = l.shots[s];
     const PlannedShot& p = plan.shots[s];
-    std::optional<render::View> clip;
-    if (shot.kind == Shot::Kind::Clip) clip = clip_view(sources, p, s);
-    const render::View* view = clip ? &*clip : nullptr;
-    std::optional<render::FramePlan> fp;
-    if (view) fp = render::plan_frame(c, *view);
-    const ShotLayout layout = view ? clip_layout(c, l, *view, *fp, p.callouts)
-                              : shot.kind == Shot::Kind::Card ? card_layout(c, l, shot)
-                                                              : page_layout(c);
+    const LaidOutShot laid = lay_out_shot(c, l, plan, sources, s);
+    const render::View* view = laid.view_or_null();
+    const std::optional<render::FramePlan>& fp = laid.plan;
+    const ShotLayout& layout = laid.layout;
     std::set<std::size_t> frames = {0, p.frames() / 2, p.frames() - 1};
     for (std::size_t j = 1; j < p.frames(); ++j)
         if (p.caption[j] != p.caption[j - 1] || (view && p.frozen[j])) frames.insert(j);
