@@ -138,8 +138,8 @@ private:
         Canvas& c = *page.canvas;
         c.clear();
         const float W = c.width(), H = c.height();
-        // A region ends above the caption band when the shot has captions.
-        const double reserved = shot.captions.empty() ? 0.0 : std::round(150.0 * H / 720.0);
+        // With captions, the page (whole, or a zoom's region) stays above the caption band.
+        const double reserved = shot.captions.empty() ? 0.0 : double(H - caption_band(c).y);
         const PageZoom z = page_zoom(shot, t, W, H, reserved);
         const std::vector<double> levels = zoom_levels(shot, W, H, reserved);
         const std::size_t level = nearest_level(levels, z.scale);

@@ -34,21 +34,34 @@ PageZoom end_of(const Zoom& z, double W, double H, double reserved) {
     return e;
 }
 
+/// The whole page at rest: the full frame, or with captions the frame above the band (the
+/// page scaled to its height, centred across), so that no caption covers any of it.
+PageZoom rest_of(double W, double H, double reserved) {
+    PageZoom r;
+    if (reserved <= 0) return r;
+    r.scale = std::floor(std::max(1.0, H - reserved) / H * W) / W;  // whole pixels wide, never into the band
+    r.dx = std::round((W - r.scale * W) / 2);
+    return r;
+}
+
 }  // namespace
 
 PageZoom page_zoom(const Shot& shot, double t, double W, double H, double reserved) {
-    if (!shot.zoom) return {};
+    const PageZoom r = rest_of(W, H, reserved);
+    if (!shot.zoom) return r;
     const Zoom& z = *shot.zoom;
     const PageZoom e = end_of(z, W, H, reserved);
     const double p = ease((t - z.from_s) / (z.to_s - z.from_s));
-    return {1.0 + (e.scale - 1.0) * p, e.dx * p, e.dy * p, p};
+    if (p <= 0) return r;
+    return {r.scale + (e.scale - r.scale) * p, r.dx + (e.dx - r.dx) * p, r.dy + (e.dy - r.dy) * p, p};
 }
 
 std::vector<double> zoom_levels(const Shot& shot, double W, double H, double reserved) {
-    const double end = shot.zoom ? end_of(*shot.zoom, W, H, reserved).scale : 1.0;
-    if (end <= 1.0) return {1.0};
+    const double rest = rest_of(W, H, reserved).scale;
+    const double end = shot.zoom ? end_of(*shot.zoom, W, H, reserved).scale : rest;
+    if (end <= rest) return {rest};
     // Two layouts at most (the shot's atlas holds a strike of every font size of each).
-    return {1.0, std::min(end, kMaxLayout)};
+    return {rest, std::min(end, kMaxLayout)};
 }
 
 std::size_t nearest_level(const std::vector<double>& levels, double scale) {

@@ -20,6 +20,7 @@ struct PageZoom {
 };
 
 /// The shot's zoom at `t_s` s from its start on a `width` x `height` frame (eased in and out).
+/// At rest the whole page fills the frame above `reserved_bottom` px, centred across.
 /// Center and scale: the region around center stays on the page. A region: it ends whole in
 /// the frame above `reserved_bottom` px (the caption band), centred, with a 4 % margin.
 PageZoom page_zoom(const Shot& shot, double t_s, double width, double height, double reserved_bottom);

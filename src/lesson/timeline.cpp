@@ -280,8 +280,8 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
     std::stable_sort(holds.begin(), holds.end(), [](const Hold& a, const Hold& b) { return a.t < b.t; });
 
     for (const Callout& c : shot.callouts) {
-        PlannedCallout p{runs.time(c.from), runs.time(c.to), c.part, c.element, runs.tile(c.controller, c.path + ".controller"), c.label};
-        p.path = c.path;
+        PlannedCallout p{.from_s = runs.time(c.from), .to_s = runs.time(c.to), .part = c.part, .element = c.element,
+                         .tile = runs.tile(c.controller, c.path + ".controller"), .label = c.label, .path = c.path};
         std::vector<Span> one{{p.from_s, p.to_s, c.path}};
         check_spans(lesson, one, from, to, "the callout", "the clip's window");
         if (c.at) {

@@ -182,6 +182,15 @@ TEST(PageZoom, LevelsAreFewAndTheRestIsDrawnOneToOne) {
     EXPECT_EQ(end.scale * 1280, std::round(end.scale * 1280));  // a whole number of pixels wide: 1:1
     EXPECT_NEAR(0.1 * 1280 * end.scale + end.dx + 0.5 * 0.4 * 1280 * end.scale, 640.0, 1e-6);
     EXPECT_NEAR(0.2 * 720 * end.scale + end.dy + 0.5 * 0.4 * 720 * end.scale, 285.0, 1e-6);
+    // At rest with captions the whole page stands above the band (84 px), centred across.
+    for (const double t : {0.0, 4.0}) {
+        const PageZoom rest = page_zoom(shot, t, 1280, 720, 84);
+        EXPECT_EQ(rest.scale * 1280, std::round(rest.scale * 1280)) << t;
+        EXPECT_LE(rest.dy + std::round(rest.scale * 720), 636.0) << t;  // the page is laid out that tall
+        EXPECT_GT(rest.dy + rest.scale * 720, 634.0) << t;
+        EXPECT_NEAR(rest.dx + rest.scale * 1280 / 2, 640.0, 0.5) << t;
+    }
+    EXPECT_EQ(zoom_levels(shot, 1280, 720, 84).front(), page_zoom(shot, 0, 1280, 720, 84).scale);
 }
 
 }  // namespace
