@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "io/json_reader.hpp"
+#include "lesson/page_zoom.hpp"
 #include "render/scene.hpp"
 #include "render/theme.hpp"
 
@@ -298,9 +299,83 @@ ShotLayout card_layout(const Canvas& c, const Lesson& lesson, const Shot& shot) 
     return out;
 }
 
-ShotLayout page_layout(const Canvas& c) {
+float page_reserved(const Canvas& c, const Shot& shot) { return shot.captions.empty() ? 0.0f : c.height() - caption_band(c).y; }
+
+ShotLayout page_layout(const Canvas& c, const Lesson& lesson, const Shot& shot, const PlannedShot& planned,
+                       const ShotSources& sources, std::size_t s) {
     ShotLayout out;
-    out.protect.push_back({{0, 0, c.width(), caption_band(c).y}, "page"});
+    const Rect above = {0, 0, c.width(), caption_band(c).y};
+    if (planned.callouts.empty()) {
+        out.protect.push_back({above, "page"});
+        return out;
+    }
+    // At rest after the zoom, as the painter draws it: the level's layout and its marks.
+    const PagePlacement at = place_page(shot, shot.zoom ? shot.zoom->to_s : 0.0, c.width(), c.height(), page_reserved(c, shot));
+    const Rect shown{at.x0, at.y0, at.x1 - at.x0, at.y1 - at.y0};
+    const float top = std::max(shown.y, 0.0f), bottom = std::min(shown.bottom(), above.bottom());
+    out.protect.push_back({{std::max(shown.x, 0.0f), top, std::min(shown.right(), c.width()) - std::max(shown.x, 0.0f), bottom - top}, "page"});
+    Canvas laid(at.layout_w, at.layout_h, c.fonts());
+    laid.set_record_text(false);
+    sources.draw_page(s, laid);
+    const float u = unit(c);
+    const TextStyle style = callout_style(c);
+    const float h = std::round(28 * u), step = std::max(2.0f, std::round(4 * u)), clear = std::round(3 * u);
+    for (std::size_t i = 0; i < planned.callouts.size(); ++i) {
+        const PlannedCallout& k = planned.callouts[i];
+        const CellRef& want = *k.cell;
+        const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+        const render::DrawList::Mark* found = nullptr;
+        std::vector<std::string> panels;
+        for (const auto& m : laid.list().marks) {
+            if (m.kind != "map cell") continue;
+            if (std::find(panels.begin(), panels.end(), m.series) == panels.end()) panels.push_back(m.series);
+            if (m.series == want.controller && same(m.x, want.x) && same(m.y, want.y)) found = &m;
+        }
+        if (!found) {
+            std::string list;
+            for (const std::string& p : panels) list += (list.empty() ? "" : ", ") + p;
+            json::fail_at(lesson.file, k.path + ".cell",
+                          "the page has no map cell of " + want.controller + " at x = " + shortest_number(want.x) +
+                              ", y = " + shortest_number(want.y) + (panels.empty() ? " (it shows no map)" : " (its panels: " + list + ")"),
+                          "a panel's controller and the cell's axis values as the map file's grid gives them");
+        }
+        const Rect cell{found->box.x * at.scale + at.dx, found->box.y * at.scale + at.dy, found->box.w * at.scale,
+                        found->box.h * at.scale};
+        if (!shown.contains(cell))
+            json::fail_at(lesson.file, k.path + ".cell", "the cell lies outside what the page shows at the zoom's end",
+                          "a cell inside the zoom's region");
+        // The label: the free place nearest the cell, off the page shown, the band and the others.
+        const float w = std::round(c.text_width(k.label, style) + 20 * u);
+        const Vec2 aim = cell.center();
+        float best = std::numeric_limits<float>::infinity();
+        Rect chosen{};
+        for (float y = std::round(8 * u); y + h <= above.bottom(); y += step)
+            for (float x = std::round(8 * u); x + w <= c.width() - std::round(8 * u); x += step) {
+                const Rect r{x, y, w, h};
+                const float d = distance(r, aim);
+                if (d >= best) continue;
+                const Rect margin = grown(r, clear);
+                if (first_overlap(margin, out.protect)) continue;
+                bool clash = false;
+                for (std::size_t j = 0; j < i; ++j)
+                    clash |= planned.callouts[j].from_s <= k.to_s && k.from_s <= planned.callouts[j].to_s &&
+                             margin.intersects(out.callout_boxes[j]);
+                if (clash) continue;
+                best = d;
+                chosen = r;
+            }
+        if (!std::isfinite(best))
+            json::fail_at(lesson.file, k.path + ".label",
+                          "no room beside the page for the label '" + k.label + "' (" + std::to_string(int(w)) + " px at " +
+                              std::to_string(int(c.width())) + "x" + std::to_string(int(c.height())) +
+                              ") that covers none of what the page shows",
+                          "a shorter label, or a zoom onto a region that leaves the frame's sides free");
+        out.callout_boxes.push_back(chosen);
+        out.cells.push_back(cell);
+        // The arrow ends on the cell's edge, towards its label.
+        const Vec2 from = chosen.center();
+        out.cell_tips.push_back({std::clamp(from.x, cell.x, cell.right()), std::clamp(from.y, cell.y, cell.bottom())});
+    }
     return out;
 }
 
@@ -309,8 +384,14 @@ Overlay overlay_at(const Canvas& c, const LessonPlan& plan, std::size_t s, std::
     Overlay o;
     const PlannedShot& p = plan.shots[s];
     if (p.caption[j] >= 0) o.caption = caption_layout(c, plan.texts[std::size_t(p.caption[j])]);
-    if (!view || !frame_plan) return o;
     const double t = p.times[j];
+    if (!layout.cells.empty()) {  // a page's callouts, which stand still
+        for (std::size_t i = 0; i < p.callouts.size(); ++i)
+            if (t >= p.callouts[i].from_s - 1e-9 && t <= p.callouts[i].to_s + 1e-9)
+                o.callouts.push_back({i, layout.callout_boxes[i], layout.cell_tips[i], layout.cells[i]});
+        return o;
+    }
+    if (!view || !frame_plan) return o;
     for (std::size_t i = 0; i < p.callouts.size(); ++i) {
         const PlannedCallout& k = p.callouts[i];
         if (t < k.from_s - 1e-9 || t > k.to_s + 1e-9) continue;
@@ -329,7 +410,7 @@ LaidOutShot lay_out_shot(const Canvas& c, const Lesson& lesson, const LessonPlan
         out.plan = plan_frame(c, *out.view);
         out.layout = clip_layout(c, lesson, *out.view, *out.plan, p.callouts);
     } else {
-        out.layout = shot.kind == Shot::Kind::Card ? card_layout(c, lesson, shot) : page_layout(c);
+        out.layout = shot.kind == Shot::Kind::Card ? card_layout(c, lesson, shot) : page_layout(c, lesson, shot, p, sources, s);
     }
     return out;
 }
@@ -349,7 +430,11 @@ void check_layout(const Lesson& lesson, const LessonPlan& plan, const ShotSource
                                   "x" + std::to_string(height),
                               "a shorter caption");
         }
-        if (shot.kind != Shot::Kind::Clip || p.callouts.empty()) continue;
+        if (p.callouts.empty() || shot.kind == Shot::Kind::Card) continue;
+        if (shot.kind == Shot::Kind::Page) {
+            lay_out_shot(c, lesson, plan, sources, s);  // refuses a cell not on the page, a label with no room
+            continue;
+        }
         const LaidOutShot laid = lay_out_shot(c, lesson, plan, sources, s);  // refuses a label with no room
         const View& view = *laid.view;
         const FramePlan& frame_plan = *laid.plan;
@@ -376,6 +461,7 @@ void draw_callouts(Canvas& c, const PlannedShot& shot, const Overlay& overlay) {
         const Rect& r = a.box;
         // From the box's edge nearest the tip.
         const Vec2 from{std::clamp(a.tip.x, r.x, r.right()), std::clamp(a.tip.y, r.y, r.bottom())};
+        if (a.ring) c.stroke_rounded_rect(grown(*a.ring, std::round(2 * u)), 3 * u, std::max(2.0f, 3 * u), kCallout);
         arrow(c, from, a.tip, u);
         c.fill_rounded_rect(r, 8 * u, kCaptionBack);
         c.stroke_rounded_rect(r, 8 * u, std::max(1.5f, 2 * u), kCallout);

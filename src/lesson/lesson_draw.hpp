@@ -56,6 +56,10 @@ CaptionLayout caption_layout(const render::Canvas& c, std::string_view text);
 struct ShotLayout {
     std::vector<render::Box> protect;
     std::vector<render::Rect> callout_boxes;  ///< per PlannedCallout of the shot
+    /// A page's callouts, which stand still (shown at rest after the zoom): per PlannedCallout,
+    /// the cell's box on the frame (ringed) and where the arrow ends on it.
+    std::vector<render::Rect> cells;
+    std::vector<render::Vec2> cell_tips;
 };
 
 /// What the lesson draws over frame j of a shot: the caption and the callouts shown, each
@@ -66,6 +70,7 @@ struct Overlay {
         std::size_t callout;  ///< index into the shot's PlannedCallouts
         render::Rect box;
         render::Vec2 tip;
+        std::optional<render::Rect> ring;  ///< a page's map cell, ringed
     };
     std::vector<Arrow> callouts;
 };
@@ -74,9 +79,15 @@ struct Overlay {
 /// label finds no place that covers nothing.
 ShotLayout clip_layout(const render::Canvas& c, const Lesson& lesson, const render::View& view,
                        const render::FramePlan& plan, const std::vector<PlannedCallout>& callouts);
-/// A card's or a page's layout (no callouts).
+/// A card's layout (no callouts).
 ShotLayout card_layout(const render::Canvas& c, const Lesson& lesson, const Shot& shot);
-ShotLayout page_layout(const render::Canvas& c);
+/// A page's: what the page shows at the zoom's end is protected; each callout's map cell is
+/// found among the page's marks (InputError naming the callout when it is not there) and its
+/// label placed clear of the page, the band and the other labels.
+ShotLayout page_layout(const render::Canvas& c, const Lesson& lesson, const Shot& shot, const PlannedShot& planned,
+                       const ShotSources& sources, std::size_t s);
+/// The frame's height a page shot keeps clear at the bottom: the caption band when it has captions.
+float page_reserved(const render::Canvas& c, const Shot& shot);
 
 /// Shot s laid out once for all its frames: a clip's windowed view (clip_view) and its frame
 /// plan, and the shot's layout. The one selection the painter, check_layout and the layout

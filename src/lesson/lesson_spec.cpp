@@ -237,8 +237,36 @@ void read_clip(Object& o, Shot& s, const fs::path& dir) {
     }
 }
 
+/// A page's callout: a map cell, shown once the page is at rest at the zoom's end.
+Callout read_page_callout(const Value& v, const Shot& shot) {
+    Object c = v.object();
+    c.allow_only({"from", "to", "cell", "label"});
+    Callout k;
+    k.path = v.path();
+    const Range shot_time = Range::non_negative("s").at_most(shot.duration_s);
+    k.from.offset_s = c.number("from", shot_time);
+    k.from.path = k.path + ".from";
+    k.to.offset_s = c.number("to", shot_time);
+    k.to.path = k.path + ".to";
+    if (!(k.to.offset_s > k.from.offset_s)) c.fail("to", "is not after from", "a time in s from the shot's start, after from");
+    if (shot.zoom && k.from.offset_s < shot.zoom->to_s - 1e-9)
+        c.fail("from", "is before the zoom ends (" + shortest_number(shot.zoom->to_s) + " s): the cell is still moving",
+               "from >= the zoom's to_s");
+    Object cell = c.object("cell");
+    cell.allow_only({"controller", "x", "y"});
+    CellRef r;
+    r.controller = cell.string("controller", 64);
+    r.x = cell.number("x", Range::any(""));
+    r.y = cell.number_or("y", 0.0, Range::any(""));
+    cell.finish();
+    k.cell = r;
+    k.label = text(c, "label");
+    c.finish();
+    return k;
+}
+
 void read_page(Object& o, Shot& s, const fs::path& dir) {
-    o.allow_only({"kind", "chapter", "map", "report", "page", "duration_s", "zoom", "captions"});
+    o.allow_only({"kind", "chapter", "map", "report", "page", "duration_s", "zoom", "captions", "callouts"});
     s.page = read_page_ref(o, dir);
     s.duration_s = o.number("duration_s", Range::positive("s").at_most(max_shot_s));
     if (auto z = o.optional_object("zoom")) {
@@ -272,6 +300,8 @@ void read_page(Object& o, Shot& s, const fs::path& dir) {
         s.zoom = zoom;
         z->finish();
     }
+    for (const Value& v : o.optional_array("callouts", max_items).value_or(std::vector<Value>{}))
+        s.callouts.push_back(read_page_callout(v, s));
 }
 
 Lesson read(const json::Document& doc, const fs::path& file) {

@@ -124,8 +124,16 @@ inline bool is_trace(Part p) { return p >= Part::BitSpeed; }
 /// top drive, the pipe or one of its elements, where the scene draws it), or a trace ("trace")
 /// at a time or an event ("at": the point the plot drew then) or, without "at", the trace's
 /// head as the clip plays. The tool places the label where it covers nothing.
+/// A map cell a page callout points at: the controller's panel and the cell's values on the
+/// map's axes (SI units, as the map file gives them; y unused on a one-axis map).
+struct CellRef {
+    std::string controller;
+    double x = 0, y = 0;
+};
+
 struct Callout {
     Anchor from, to;
+    std::optional<CellRef> cell;  ///< a page's callout: the map cell it points at (then no part)
     Part part = Part::Bit;
     int element = 0;         ///< Pipe on a string: element 1..N (0: the middle of the pipe)
     std::optional<Anchor> at;  ///< a trace: the point at this time; none: the head at "now"

@@ -73,6 +73,7 @@ private:
             case Shot::Kind::Page: {
                 PageShot& page = page_shot(s);
                 draw_zoomed_page(page, s, p.times[j]);
+                draw_callouts(*page.canvas, p, overlay);
                 if (caption) draw_caption(*page.canvas, *overlay.caption);
                 page.renderer->render(*page.canvas, out);
                 return;
@@ -138,36 +139,24 @@ private:
         Canvas& c = *page.canvas;
         c.clear();
         const float W = c.width(), H = c.height();
-        // With captions, the page (whole, or a zoom's region) stays above the caption band.
-        const double reserved = shot.captions.empty() ? 0.0 : double(H - caption_band(c).y);
-        const PageZoom z = page_zoom(shot, t, W, H, reserved);
-        const std::vector<double> levels = zoom_levels(shot, W, H, reserved);
-        const std::size_t level = nearest_level(levels, z.scale);
-        auto it = page.levels.find(level);
-        const float lw = std::round(W * float(levels[level])), lh = std::round(H * float(levels[level]));
+        const PagePlacement at = place_page(shot, t, W, H, page_reserved(c, shot));
+        auto it = page.levels.find(at.level);
         if (it == page.levels.end()) {
-            Canvas laid(lw, lh, *page.fonts);
+            Canvas laid(at.layout_w, at.layout_h, *page.fonts);
             sources_.draw_page(s, laid);
-            it = page.levels.emplace(level, laid.list()).first;
+            it = page.levels.emplace(at.level, laid.list()).first;
         }
-        // The layout is lw px wide for a page W px wide at scale levels[level].
-        const double r = z.scale * W / lw;
-        const float dx = float(std::round(z.dx)), dy = float(std::round(z.dy));
         c.fill_rect(c.bounds(), render::theme::card);
         c.push_clip(c.bounds());
-        c.append(it->second, float(r), {dx, dy});
+        c.append(it->second, at.scale, {at.dx, at.dy});
         c.pop_clip();
-        if (!shot.zoom || shot.zoom->region.empty() || z.progress <= 0) return;
+        if (!shot.zoom || shot.zoom->region.empty() || at.zoom.progress <= 0) return;
         // A zoom onto a region fades out the rest of the page as it goes in.
-        const std::vector<double>& g = shot.zoom->region;
-        const float px = float(z.scale) * W, py = float(z.scale) * H;
-        const float x0 = std::round(dx + float(g[0]) * px), x1 = std::round(dx + float(g[2]) * px);
-        const float y0 = std::round(dy + float(g[1]) * py), y1 = std::round(dy + float(g[3]) * py);
-        const render::Color veil = render::theme::page.with_alpha(float(z.progress));
-        c.fill_rect({0, 0, W, std::max(0.0f, y0)}, veil);
-        c.fill_rect({0, y1, W, std::max(0.0f, H - y1)}, veil);
-        c.fill_rect({0, y0, std::max(0.0f, x0), y1 - y0}, veil);
-        c.fill_rect({x1, y0, std::max(0.0f, W - x1), y1 - y0}, veil);
+        const render::Color veil = render::theme::page.with_alpha(float(at.zoom.progress));
+        c.fill_rect({0, 0, W, std::max(0.0f, at.y0)}, veil);
+        c.fill_rect({0, at.y1, W, std::max(0.0f, H - at.y1)}, veil);
+        c.fill_rect({0, at.y0, std::max(0.0f, at.x0), at.y1 - at.y0}, veil);
+        c.fill_rect({at.x1, at.y0, std::max(0.0f, W - at.x1), at.y1 - at.y0}, veil);
     }
 
     /// Card s's page picture, laid out at its mat's size.

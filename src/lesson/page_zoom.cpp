@@ -64,6 +64,26 @@ std::vector<double> zoom_levels(const Shot& shot, double W, double H, double res
     return {rest, std::min(end, kMaxLayout)};
 }
 
+PagePlacement place_page(const Shot& shot, double t, double W, double H, double reserved) {
+    PagePlacement p;
+    p.zoom = page_zoom(shot, t, W, H, reserved);
+    const std::vector<double> levels = zoom_levels(shot, W, H, reserved);
+    p.level = nearest_level(levels, p.zoom.scale);
+    p.layout_w = float(std::round(W * levels[p.level]));
+    p.layout_h = float(std::round(H * levels[p.level]));
+    p.scale = float(p.zoom.scale * W / p.layout_w);  // the layout is layout_w px wide for a page W px wide
+    p.dx = float(std::round(p.zoom.dx));
+    p.dy = float(std::round(p.zoom.dy));
+    const double px = p.zoom.scale * W, py = p.zoom.scale * H;
+    std::vector<double> g = {0, 0, 1, 1};
+    if (shot.zoom && !shot.zoom->region.empty()) g = shot.zoom->region;
+    p.x0 = float(std::round(p.dx + g[0] * px));
+    p.x1 = float(std::round(p.dx + g[2] * px));
+    p.y0 = float(std::round(p.dy + g[1] * py));
+    p.y1 = float(std::round(p.dy + g[3] * py));
+    return p;
+}
+
 std::size_t nearest_level(const std::vector<double>& levels, double scale) {
     std::size_t best = 0;
     for (std::size_t i = 1; i < levels.size(); ++i)

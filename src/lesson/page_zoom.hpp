@@ -31,4 +31,16 @@ std::vector<double> zoom_levels(const Shot& shot, double width, double height, d
 /// The level (index into zoom_levels) nearest `scale` on a log scale.
 std::size_t nearest_level(const std::vector<double>& levels, double scale);
 
+/// How page shot `shot` goes on a W x H frame at t s: the size its page is laid out at (the
+/// level nearest the zoom now), the scale and whole-pixel offset that layout is drawn at, and
+/// the part of the frame it shows (a zoom's region, else the whole page), frame px.
+struct PagePlacement {
+    PageZoom zoom;
+    std::size_t level = 0;
+    float layout_w = 0, layout_h = 0;
+    float scale = 1, dx = 0, dy = 0;
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+PagePlacement place_page(const Shot& shot, double t_s, double width, double height, double reserved_bottom);
+
 }  // namespace stickslip::lesson

@@ -212,6 +212,8 @@ void plan_still(const Lesson& lesson, const Shot& shot, LessonPlan& plan, Planne
         spans.push_back({c.from.offset_s, c.to.offset_s, c.path, text_index(plan, c.text)});
     }
     check_spans(lesson, spans, 0.0, shot.duration_s, "the caption", "the shot");
+    for (const Callout& k : shot.callouts)  // a page's, on a map cell
+        out.callouts.push_back({.from_s = k.from.offset_s, .to_s = k.to.offset_s, .label = k.label, .path = k.path, .cell = k.cell});
     std::vector<std::size_t> frames(spans.size(), 0);
     for (int j = 0; j < n; ++j) {
         const double t = double(j) / plan.fps;

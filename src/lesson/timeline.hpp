@@ -3,6 +3,7 @@
 // caption over it, the callouts of each clip, and the chapters and subtitle cues, with every
 // anchor resolved against the clip's runs. Pure: no drawing.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct PlannedCallout {
     std::string label;
     double at_s = -1.0;               ///< a trace: the point at this simulated time; < 0: its head, now
     std::string path;                 ///< JSON path, for messages
+    std::optional<CellRef> cell;      ///< a page's callout (from_s, to_s: s from the shot's start)
 };
 
 struct PlannedShot {

@@ -41,6 +41,7 @@ void Canvas::clear() {
     list_.scenes.clear();
     list_.texts.clear();
     list_.fills.clear();
+    list_.marks.clear();
     clip_stack_.clear();
     command_start_ = 0;
 }
@@ -484,6 +485,10 @@ void Canvas::append(const DrawList& other, float scale, Vec2 offset) {
             }
         }
         list_.commands.push_back(cmd);
+    }
+    for (DrawList::Mark m : other.marks) {
+        m.box = place(m.box);
+        list_.marks.push_back(std::move(m));
     }
     if (record_text_) {
         for (const DrawList::Fill& f : other.fills) list_.fills.push_back({place(f.rect), f.color});

@@ -92,6 +92,14 @@ struct DrawList {
         Rect rect;
         Color color;
     };
+    /// A box the drawing names for whoever lays text over the picture (a lesson's callout on a
+    /// map cell): its kind (e.g. "map cell"), the series it belongs to (a controller) and its
+    /// data coordinates. Recorded always; placed by append as the picture is.
+    struct Mark {
+        std::string kind, series;
+        double x = 0, y = 0;
+        Rect box;
+    };
 
     std::vector<DrawVertex> vertices;
     std::vector<std::uint32_t> indices;
@@ -100,6 +108,7 @@ struct DrawList {
     std::vector<SceneItem> scenes;
     std::vector<TextRun> texts;
     std::vector<Fill> fills;
+    std::vector<Mark> marks;
 };
 
 class Canvas {
@@ -119,6 +128,8 @@ public:
     /// Whether text runs (and the fills under them) are recorded in the DrawList (for tests and
     /// layout checks); on by default.
     void set_record_text(bool on) { record_text_ = on; }
+    /// Names a box of the picture (DrawList::Mark).
+    void mark(DrawList::Mark m) { list_.marks.push_back(std::move(m)); }
 
     // Shapes. Fills with straight edges on whole pixels stay crisp.
     void fill_rect(const Rect& r, Color c);

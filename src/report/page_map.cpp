@@ -182,6 +182,9 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     for (int ix = 0; ix < g.nx; ++ix)
         for (int iy = 0; iy < g.ny; ++iy) {
             const Rect r = g.cell(ix, iy);
+            // Named, so that a lesson's callout can point at a cell by its controller and values.
+            c.mark({"map cell", controller_name(spec.controllers[ctrl].kind), ax.values[std::size_t(ix)],
+                    two ? ay->values[std::size_t(iy)] : 0.0, r});
             if (ensemble) {
                 const double p = share_of(run_at(ix, iy));
                 c.fill_rect(r, p == p ? probability_color(p) : kDiverged);  // no sample with a verdict

@@ -185,6 +185,19 @@ Json page() {
                       .key("to_s", number("End, after from_s and within the shot (default: its end)", Range::non_negative("s")))
                       .build());
     o.key("captions", captions());
+    o.key("callouts", array("Arrows and labels on map cells of the page, shown at rest after the zoom, placed by the tool "
+                            "where they cover nothing",
+                            ObjectSchema("A callout over [from, to] on a map cell")
+                                .required("from", number("Start, s from the shot's start (after the zoom's end)", Range::non_negative("s")))
+                                .required("to", number("End, s from the shot's start", Range::non_negative("s")))
+                                .required("cell", ObjectSchema("The map cell: the controller's panel and the cell's axis values")
+                                                      .required("controller", string("The panel's controller", 64))
+                                                      .required("x", number("The first axis' value (SI)", Range::any("")))
+                                                      .key("y", number("The second axis' value (SI)", Range::any("")))
+                                                      .build())
+                                .required("label", text("The label"))
+                                .build(),
+                            max_items));
     o.rule("oneOf", page_ref_rule());
     return o.build();
 }

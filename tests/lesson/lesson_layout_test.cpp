@@ -15,6 +15,7 @@
 #include "lesson/timeline.hpp"
 #include "render/frame_boxes.hpp"
 #include "render/legibility.hpp"
+#include "report/lesson_pages.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -56,8 +57,10 @@ const std::vector<double>& named_trace(const Trace& t, Part p) {
 }
 
 struct Counts {
-    std::size_t frames = 0, captions = 0, arrows = 0, texts = 0;
+    std::size_t frames = 0, captions = 0, arrows = 0, texts = 0, cells = 0;
 };
+
+Rect grown_by(const Rect& r, float d) { return {r.x - d, r.y - d, r.w + 2 * d, r.h + 2 * d}; }
 
 /// Every frame of shot s: its caption and callouts against the shot's protected boxes.
 void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sources, std::size_t s, Counts& n) {
@@ -91,6 +94,13 @@ void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sour
             }
             for (std::size_t b = a + 1; b < o.callouts.size(); ++b)
                 EXPECT_FALSE(arrow.box.intersects(o.callouts[b].box)) << where << " " << k.label;
+            if (!fp) {  // a page's callout: on its map cell's ring, the cell within what the page shows
+                ASSERT_TRUE(arrow.ring.has_value()) << where << " " << k.label;
+                EXPECT_TRUE(grown_by(*arrow.ring, 0.5f).contains(arrow.tip)) << where << " " << k.label;
+                EXPECT_TRUE(layout.protect.front().rect.contains(*arrow.ring)) << where << " " << k.label;
+                ++n.cells;
+                continue;
+            }
             const render::Plot* plot = callout_plot(*fp, k);
             if (!plot) continue;
             // On the named trace, at its time (or "now"), inside the data area.
@@ -167,6 +177,7 @@ TEST(LessonLayout, NoTextCoversWhatTheShippedLessonsShow) {
         check_cards(l, kW, kH);
         LessonSources sources(l, {});
         const LessonPlan plan = plan_lesson(l, sources.shots().views, 25);
+        sources.draw_pages(l, kW, kH, report::LessonPages{}, {});  // a page's callouts find their cells on it
         EXPECT_NO_THROW(check_layout(l, plan, sources.shots(), kW, kH));
         for (std::size_t s = 0; s < l.shots.size(); ++s) {
             check_shot(l, plan, sources.shots(), s, n);
@@ -179,8 +190,47 @@ TEST(LessonLayout, NoTextCoversWhatTheShippedLessonsShow) {
     EXPECT_GT(n.captions, 2000u);
     EXPECT_GT(n.arrows, 500u);
     EXPECT_GT(n.texts, 1000u);
+    EXPECT_GT(n.cells, 100u);  // frames with a callout on a map page's cell
     std::printf("checked %zu frames, %zu with a caption, %zu callout arrows, %zu texts\n", n.frames, n.captions, n.arrows,
                 n.texts);
+}
+
+/// A one-page lesson on the shipped map, with `callout` on the zoomed page.
+std::string page_callout_refusal(const std::string& callout, const std::string& zoom = R"("region": [0.03, 0.47, 0.4, 0.872], "to_s": 2)") {
+    const fs::path file = fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons" / "page-callout.json";
+    try {
+        Lesson l = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "maps/pid-and-tf-smc-pid.json", "duration_s": 6,
+            "zoom": {)" + zoom + R"(}, "captions": [{"from": 0, "to": 6, "text": "a cell"}], "callouts": [)" + callout + "]}]}",
+                                file);
+        LessonSources sources(l, {});
+        const LessonPlan plan = plan_lesson(l, sources.shots().views, 25);
+        sources.draw_pages(l, kW, kH, report::LessonPages{}, {});
+        check_layout(l, plan, sources.shots(), kW, kH);
+        const LaidOutShot laid = lay_out_shot(render::Canvas(kW, kH), l, plan, sources.shots(), 0);
+        EXPECT_EQ(laid.layout.cells.size(), 1u);
+        return "";
+    } catch (const InputError& e) {
+        return e.what();
+    }
+}
+
+TEST(LessonLayout, APageCalloutFindsItsMapCellOrIsRefused) {
+    EXPECT_EQ(page_callout_refusal(R"({"from": 2, "to": 6, "cell": {"controller": "pid", "x": 5.5, "y": 100000}, "label": "here"})"), "");
+    std::string m = page_callout_refusal(R"({"from": 2, "to": 6, "cell": {"controller": "pid", "x": 5.25, "y": 100000}, "label": "here"})");
+    EXPECT_NE(m.find("$.shots[0].callouts[0].cell: the page has no map cell of pid at x = 5.25, y = 100000 (its panels: pid, tf-smc-pid)"),
+              std::string::npos) << m;
+    m = page_callout_refusal(R"({"from": 2, "to": 6, "cell": {"controller": "smc", "x": 5.5, "y": 100000}, "label": "here"})");
+    EXPECT_NE(m.find("no map cell of smc"), std::string::npos) << m;
+    m = page_callout_refusal(R"({"from": 1, "to": 6, "cell": {"controller": "pid", "x": 5.5, "y": 100000}, "label": "here"})");
+    EXPECT_NE(m.find("$.shots[0].callouts[0].from: is before the zoom ends (2 s)"), std::string::npos) << m;
+    // Outside the zoom's region: TF-SMC-PID's panel is faded out.
+    m = page_callout_refusal(R"({"from": 2, "to": 6, "cell": {"controller": "tf-smc-pid", "x": 5.5, "y": 100000}, "label": "here"})");
+    EXPECT_NE(m.find("the cell lies outside what the page shows"), std::string::npos) << m;
+    // The whole page leaves no room beside it for a long label.
+    m = page_callout_refusal(
+        R"({"from": 2, "to": 6, "cell": {"controller": "pid", "x": 5.5, "y": 100000}, "label": "a label far too long to stand beside the page"})",
+        R"("center": [0.5, 0.5], "scale": 1, "to_s": 2)");
+    EXPECT_NE(m.find("no room beside the page for the label"), std::string::npos) << m;
 }
 
 TEST(LessonLayout, ALabelWithNoRoomIsRefused) {
