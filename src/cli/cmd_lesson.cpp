@@ -51,7 +51,11 @@ int run_lesson(const LessonArgs& a) {
         run::Options options;
         options.cancel = &interrupt_flag();
         lesson::LessonSources sources(lesson, options);
-        return report_check(lesson, lesson::plan_lesson(lesson, sources.shots().views, a.fps));
+        const lesson::LessonPlan plan = lesson::plan_lesson(lesson, sources.shots().views, a.fps);
+        // The layout at the video's size, as rendering would check it (pages recorded, not drawn).
+        sources.draw_pages(lesson, width, height, report::LessonPages{}, options);
+        lesson::check_layout(lesson, plan, sources.shots(), width, height);
+        return report_check(lesson, plan);
     }
     if (a.out.empty()) throw InputError("--out is required (or --check, to check the lesson without a video)");
     check_output_path(a.out, "--out");

@@ -51,8 +51,9 @@ void add_lesson_command(CLI::App& app, std::function<int()>& action) {
                     "Output video (.mp4); its captions go beside it as .vtt and its poster frame as .png (required "
                     "but with --check)");
     cmd->add_flag("--check", a->check,
-                  "Check the lesson only: run its scenarios, plan every frame, check anchors, reading speed and "
-                  "caption assertions; print each caption's reading speed; write nothing");
+                  "Check the lesson only: run its scenarios (and maps), plan every frame, check anchors, reading speed, "
+                  "caption assertions and the layout of captions and callouts at --size; print each caption's reading "
+                  "speed; write nothing");
     cmd->add_flag("--no-burn-in", a->no_burn_in,
                   "Leave the captions out of the picture: the subtitle track (flagged default) and the .vtt carry them");
     cmd->add_option("--size", a->size, size_help(SizeFor::Video));

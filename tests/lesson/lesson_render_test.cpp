@@ -209,6 +209,13 @@ TEST(LessonCommand, CheckPlansWithoutAVideoAndRefusesAFalseCaption) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find(lesson.string() + ": $.shots[0].captions[0].assert[0]: the caption says the bit is SLIP from "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("run shows STICK"), std::string::npos) << r.err;
+    // The layout too: a label with no room beside its page.
+    const fs::path map = fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons" / "maps" / "pid-and-tf-smc-pid.json";
+    test::write_text(dir / "no-room.json", R"({"title": "t", "shots": [{"kind": "page", "map": ")" + map.string() + R"(", "duration_s": 4,
+        "callouts": [{"from": 1, "to": 4, "cell": {"controller": "pid", "x": 5.5, "y": 100000}, "label": "a label far too long to stand beside the page"}]}]})");
+    r = test::run_cli({"lesson", (dir / "no-room.json").string(), "--check"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("$.shots[0].callouts[0].label: no room beside the page"), std::string::npos) << r.err;
     r = test::run_cli({"lesson", kLesson.string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--out is required (or --check"), std::string::npos) << r.err;
