@@ -1,9 +1,10 @@
-// stickslip tune SCENARIO.json... [--controller NAME]... [--budget N] [--jobs N] [--out FILE.json]
+// stickslip tune SCENARIO.json... [--controller NAME]... [--budget N] [--jobs N] [--robust FILE.json] [--out FILE.json]
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "sim/controller_registry.hpp"
 #include "sim/sampled.hpp"
 #include "tune/report.hpp"
+#include "tune/robust.hpp"
 #include "tune/search.hpp"
 
 namespace stickslip::cli {
@@ -33,6 +35,7 @@ struct TuneArgs {
     std::vector<std::string> controllers;
     int budget = kDefaultBudget;
     int threads = 0;
+    std::string robust;  ///< a robust-tune file (tune/robust.hpp), or "": the nominal objective
     std::string out;
 };
 
@@ -180,9 +183,12 @@ int run_tune(const TuneArgs& a) {
     if (!a.out.empty()) check_output_path(a.out, "--out");
     const auto chosen = chosen_controllers(a.controllers, scenarios);
     const auto runnable = runnable_controllers(chosen, scenarios, a.scenarios, !a.controllers.empty());
+    std::optional<tune::RobustObjective> robust;
+    if (!a.robust.empty()) robust = tune::load_robust(a.robust, scenarios, a.scenarios);
 
     tune::SearchOptions options;
     options.budget = a.budget;
+    options.robust = robust ? &*robust : nullptr;
     options.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const bool show = stderr_is_terminal();
     if (show)
@@ -202,10 +208,17 @@ int run_tune(const TuneArgs& a) {
 
     std::string header = "Scenarios:";
     for (const auto& s : scenarios) header += " " + s.name;
-    std::printf("%s; budget %d evaluations per controller (each runs every scenario); %.1f s on %d threads\n\n",
-                header.c_str(), a.budget, seconds, options.threads);
-    std::fputs(tune::results_text(results).c_str(), stdout);
-    const std::string snippet = dump_json(tune::gain_set_json(results, scenarios, a.budget));
+    if (robust)
+        std::printf("%s; budget %d evaluations per controller (each runs every scenario on the nominal plant and on "
+                    "%d sampled plants); robust objective: the %s of the cost over the samples of %s; %.1f s on %d "
+                    "threads\n\n",
+                    header.c_str(), a.budget, robust->uncertainty.samples, tune::describe(robust->statistic).c_str(),
+                    a.robust.c_str(), seconds, options.threads);
+    else
+        std::printf("%s; budget %d evaluations per controller (each runs every scenario); %.1f s on %d threads\n\n",
+                    header.c_str(), a.budget, seconds, options.threads);
+    std::fputs(tune::results_text(results, options.robust).c_str(), stdout);
+    const std::string snippet = dump_json(tune::gain_set_json(results, scenarios, a.budget, options.robust));
     std::printf("\n%s", snippet.c_str());
     if (!a.out.empty()) write_file_atomically(a.out, snippet);
     return 0;
@@ -222,7 +235,11 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
         "box (" + tune_boxes() + "; the other gains fixed at their defaults), then compass search in log space "
         "from the 3 best well-separated points, halving the step down to 0.01 decade. Gains are rounded to 3 "
         "significant digits before they are run. The scenarios' own gains are ignored. Prints the winners' "
-        "objective terms and a gain-set file (which --out writes), for scenarios to name in \"controllers\".";
+        "objective terms and a gain-set file (which --out writes), for scenarios to name in \"controllers\"."
+        "\n\nRobust objective (--robust FILE): every gain set also runs the scenarios on the plants FILE's "
+        "\"uncertainty\" draws (a map's block; the same plants for every gain set; the controllers and the observer "
+        "designed on the nominal plant), and the search minimises the \"statistic\" of the per-sample costs: "
+        "\"mean\" (the default) or {\"quantile\": q}. The result gives the winners' robust and nominal costs.";
     CLI::App* cmd = app.add_subcommand(
         "tune", "Search one gain set per controller for all the scenarios given (same objective and budget for each)");
     cmd->footer(details);
@@ -236,6 +253,9 @@ void add_tune_command(CLI::App& app, std::function<int()>& action) {
                     "Distinct gain sets scored per controller (default " + std::to_string(kDefaultBudget) + ")");
     cmd->add_option("--jobs,--threads", args->threads,
                     "Worker threads (default 0: all cores); results do not depend on it (--threads: the same, its former name)");
+    cmd->add_option("--robust", args->robust,
+                    "Score every gain set over an uncertain plant: a robust-tune file (JSON) with \"uncertainty\" "
+                    "(as a map's) and \"statistic\" (\"mean\", the default, or {\"quantile\": q})");
     cmd->add_option("--out", args->out, "Write the winning gains to FILE as a gain-set file (JSON) that scenarios refer to by path in \"controllers\"");
     cmd->callback([args, &action] { action = [args] { return run_tune(*args); }; });
 }

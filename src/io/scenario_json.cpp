@@ -352,8 +352,9 @@ std::vector<ControllerSpec> read_gain_set(const json::Document& doc, const Desig
                                           const Scenario* scenario, std::vector<PluginBlock>& plugins) {
     Object root = doc.root();
     root.optional_string("$schema", lim::max_path_length);  // for editors (docs/schemas.md); ignored
-    root.allow_only({"description", "tuned_on", "budget", "controllers"});
+    root.allow_only({"description", "tuned_on", "budget", "objective", "controllers"});
     root.optional_string("description", gain_set_limits::max_description_length);
+    root.optional_object("objective");  // a robust tune's record of its objective and costs: a note, not read
     if (auto names = root.optional_array("tuned_on", gain_set_limits::max_tuned_on))
         for (const auto& v : *names) v.string(lim::max_name_length);
     root.optional_integer("budget", 1, gain_set_limits::max_budget);

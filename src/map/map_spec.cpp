@@ -228,6 +228,11 @@ std::string key_label(const std::string& key) {
     return k ? k->label : key;
 }
 
+double key_value(const Scenario& scenario, const std::string& key) {
+    const KeyInfo* k = find_key(key);
+    return k ? k->value(scenario) : NAN;
+}
+
 const std::vector<std::string>& axis_spacings() {
     static const std::vector<std::string> names = {"linear", "log"};
     return names;

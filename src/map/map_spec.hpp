@@ -77,6 +77,10 @@ const std::vector<std::string>& axis_keys();
 /// A key's display label ("μ_{sb}" for plant.mu_sb, with _{} subscripts), or the key itself.
 std::string key_label(const std::string& key);
 
+/// A key's value in a scenario (of axis_keys(), in its unit); NaN for another key or one the
+/// scenario lacks (an axial key without a bit that cuts rock).
+double key_value(const Scenario& scenario, const std::string& key);
+
 /// An axis's "spacing" values, the default first ("linear", "log").
 const std::vector<std::string>& axis_spacings();
 

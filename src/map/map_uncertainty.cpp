@@ -101,6 +101,11 @@ std::pair<double, double> support(const UncertainParameter& p) {
 
 Uncertainty read_uncertainty(Object o, const std::vector<std::string>& axis_keys_in_use, const std::string& scenario_text,
                              const std::filesystem::path& scenario_file) {
+    return read_uncertainty(std::move(o), axis_keys_in_use, {ScenarioSource{scenario_text, scenario_file}});
+}
+
+Uncertainty read_uncertainty(Object o, const std::vector<std::string>& axis_keys_in_use,
+                             const std::vector<ScenarioSource>& scenarios) {
     o.allow_only({"samples", "seed", "parameters"});
     Uncertainty u;
     u.samples = static_cast<int>(o.integer("samples", 1, uncertainty_limits::max_samples, "samples per cell"));
@@ -127,15 +132,17 @@ Uncertainty read_uncertainty(Object o, const std::vector<std::string>& axis_keys
         UncertainParameter p = read_parameter(params.object(key), key);
         // Every draw must make a valid scenario: the loader itself judges both ends.
         const auto [lowest, highest] = support(p);
-        for (const double end : {lowest, highest}) {
-            try {
-                parse_scenario(scenario_with_keys(scenario_text, {{key, end}}), scenario_file.string(),
-                               {.warnings = false, .announce_plugins = false});
-            } catch (const InputError& e) {
-                params.fail(key, "its draws reach " + shortest_number(end) + ", where the scenario is invalid: " + e.what(),
-                            "a distribution inside the key's allowed range");
-            } catch (const std::domain_error& e) {
-                params.fail(key, e.what(), "a key the base scenario sets as a number");
+        for (const ScenarioSource& base : scenarios) {
+            for (const double end : {lowest, highest}) {
+                try {
+                    parse_scenario(scenario_with_keys(base.text, {{key, end}}), base.file.string(),
+                                   {.warnings = false, .announce_plugins = false});
+                } catch (const InputError& e) {
+                    params.fail(key, "its draws reach " + shortest_number(end) + ", where the scenario is invalid: " + e.what(),
+                                "a distribution inside the key's allowed range");
+                } catch (const std::domain_error& e) {
+                    params.fail(key, e.what(), "a key the base scenario sets as a number");
+                }
             }
         }
         u.parameters.push_back(std::move(p));

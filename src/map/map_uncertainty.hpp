@@ -60,6 +60,15 @@ std::pair<double, double> support(const UncertainParameter& p);
 Uncertainty read_uncertainty(json::Object o, const std::vector<std::string>& axis_keys_in_use,
                              const std::string& scenario_text, const std::filesystem::path& scenario_file);
 
+/// A scenario file's text and path, which every draw must leave valid.
+struct ScenarioSource {
+    std::string text;
+    std::filesystem::path file;
+};
+/// The same with several base scenarios (a tune's): each is loaded at both ends of each support.
+Uncertainty read_uncertainty(json::Object o, const std::vector<std::string>& axis_keys_in_use,
+                             const std::vector<ScenarioSource>& scenarios);
+
 /// The value of `parameter` in `sample` of `cell`: Philox4x32-10 (Random123) keyed by the seed,
 /// its counter (cell, sample, parameter, attempt). std::runtime_error when a truncated draw
 /// misses its bounds max_attempts times (the read refuses bounds that keep so little).

@@ -1,8 +1,8 @@
 # JSON Schemas of the input files, for editors (`stickslip schema KIND`, docs/schemas.md), made
 # from the loaders' limits and tables and the controller registry.
 # stickslip_schema: the formats the executable reads itself (scenario, gains,
-# map); in the executable, shared with the modules.
-add_library(stickslip_schema STATIC schema_kinds.cpp scenario_schema.cpp map_schema.cpp)
+# map, tune); in the executable, shared with the modules.
+add_library(stickslip_schema STATIC schema_kinds.cpp scenario_schema.cpp map_schema.cpp tune_schema.cpp)
 target_include_directories(stickslip_schema PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(stickslip_schema PUBLIC stickslip_io stickslip_map)
 stickslip_precompile_json(stickslip_schema)

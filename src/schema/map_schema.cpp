@@ -57,7 +57,9 @@ Json uncertain_parameter() {
     return {{"description", "A distribution of the key's absolute value"}, {"oneOf", Json::array({uniform, normal, lognormal})}};
 }
 
-Json uncertainty() {
+}  // namespace
+
+Json uncertainty_schema() {
     namespace ul = map::uncertainty_limits;
     // One distribution schema for every key (not one copy per key): the names as propertyNames.
     std::vector<std::string> plant_keys;
@@ -72,8 +74,6 @@ Json uncertainty() {
         .required("parameters", params.rule("minProperties", 1).rule("maxProperties", ul::max_parameters).build())
         .build();
 }
-
-}  // namespace
 
 /// A controller's name: one the registry knows, or one of the user's.
 Json controller_name_schema(std::string_view what) {
@@ -92,7 +92,7 @@ Json map_schema() {
                                          controller_name_schema("A controller"), ml::max_controllers, 1));
     root.required("axes", array("One or two axes; two different keys, the first varying slowest", axis(), ml::max_axes, 1));
     root.key("marks", array("Points drawn on the map", mark(), ml::max_marks));
-    root.key("uncertainty", uncertainty());
+    root.key("uncertainty", uncertainty_schema());
     return document("stickslip map file", "docs/maps.md", root);
 }
 

@@ -192,6 +192,9 @@ Json gains_schema() {
     root.key("tuned_on", array("The scenarios the gains were tuned on (names)",
                                string("A scenario name", lim::max_name_length), gl::max_tuned_on));
     root.key("budget", integer("The tuning budget (runs)", 1, gl::max_budget));
+    root.key("objective", {{"type", "object"},
+                           {"description", "A robust tune's objective: its statistic, uncertainty and the winners' "
+                                           "robust and nominal costs (a note, not read)"}});
     Json controllers = closed_loop_controllers();
     root.required("controllers", controllers);
     return document("stickslip gain-set file", "docs/scenario-files.md#gain-set-files", root);

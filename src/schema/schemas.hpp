@@ -11,10 +11,12 @@
 
 namespace stickslip::schema {
 
-/// The formats this executable builds the schema of itself (scenario, gains, map).
+/// The formats this executable builds the schema of itself (scenario, gains, map, tune).
 Json scenario_schema();
 Json gains_schema();
 Json map_schema();
+/// A robust-tune file (`stickslip tune --robust`): a map's "uncertainty" and a statistic.
+Json tune_schema();
 
 /// The formats the drawing commands read: built in stickslip-video.so, where their loaders
 /// are (report_schema.cpp, check_schema.cpp, lesson_schema.cpp).
@@ -35,6 +37,9 @@ inline constexpr const char* kUserControllerNamePattern = "^[a-z0-9][a-z0-9-]{0,
 /// The "controllers" object of a scenario or gain-set file: the registry's closed-loop
 /// controllers and the user's plugin blocks.
 Json closed_loop_controllers();
+/// The "uncertainty" object of a map file (and of a robust-tune file): one schema for both.
+Json uncertainty_schema();
+
 /// A controller's name in a list: one of the registry's closed-loop names, or a user controller's.
 Json controller_name_schema(std::string_view what);
 

@@ -5,7 +5,9 @@
 #include <cstdio>
 
 #include "run/runner.hpp"
+#include "sim/batch/lanes.hpp"
 #include "sim/sampled.hpp"
+#include "tune/robust.hpp"
 
 namespace stickslip::tune {
 
@@ -60,6 +62,41 @@ ScenarioScore run_one(const ControllerSpec& spec, const Scenario& scenario, cons
     return s;
 }
 
+/// Samples [first, end) of scenario k for one gain set: those that can go in a lane in one
+/// batch (simulate's bytes), the others, or all without lanes, by run_one.
+std::vector<ScenarioScore> run_samples(const ControllerSpec& spec, const RobustObjective& robust, std::size_t k,
+                                       std::size_t first, std::size_t end, const ObjectiveWeights& w, bool lanes) {
+    std::vector<std::optional<ScenarioScore>> done(end - first);
+    std::vector<batch::LaneRun> runs;
+    std::vector<std::size_t> slots;
+    for (std::size_t s = first; lanes && s < end; ++s) {
+        const batch::LaneRun run{&robust.samples[s][k], &spec};
+        if (!batch::batchable(*run.scenario, spec) || (!runs.empty() && !batch::same_batch(runs[0], run))) continue;
+        runs.push_back(run);
+        slots.push_back(s - first);
+    }
+    if (!runs.empty()) {
+        std::vector<batch::LaneOutcome> outcomes = batch::simulate_lanes(runs);
+        for (std::size_t i = 0; i < slots.size(); ++i) {
+            const Scenario& scenario = *runs[i].scenario;
+            ScenarioScore& part = done[slots[i]].emplace();
+            part.scenario = scenario.name;
+            if (outcomes[i].metrics) {
+                part.metrics = std::move(outcomes[i].metrics);
+                part.terms = score_metrics(*part.metrics, scenario, w);
+            } else {  // as run_one scores a SimulationError
+                part.error = std::move(outcomes[i].error);
+                part.terms = score_diverged(w);
+            }
+        }
+    }
+    std::vector<ScenarioScore> out;
+    out.reserve(done.size());
+    for (std::size_t i = 0; i < done.size(); ++i)
+        out.push_back(done[i] ? std::move(*done[i]) : run_one(spec, robust.samples[first + i][k], w));
+    return out;
+}
+
 Evaluation assemble(const ControllerSpec& spec, std::vector<ScenarioScore> parts) {
     Evaluation e;
     e.spec = spec;
@@ -77,17 +114,52 @@ Evaluation evaluate(const ControllerSpec& spec, const std::vector<Scenario>& sce
 }
 
 std::vector<Evaluation> evaluate_all(const std::vector<ControllerSpec>& specs, const std::vector<Scenario>& scenarios,
-                                     int threads, const ObjectiveWeights& w) {
+                                     int threads, const ObjectiveWeights& w, const RobustObjective* robust, bool lanes) {
     const std::size_t n_s = scenarios.size();
-    // Each (gain set, scenario) run is independent and deterministic: threads change only the wall time.
-    const std::vector<ScenarioScore> parts = run::map_jobs<ScenarioScore>(
-        specs.size() * n_s, [&](std::size_t i) { return run_one(specs[i / n_s], scenarios[i % n_s], w); },
+    const std::size_t n_samples = robust ? robust->samples.size() : 0;
+    const std::size_t block = lanes ? batch::lane_count() : 1;
+    const std::size_t n_b = (n_samples + block - 1) / block;  // sample blocks per scenario
+    const std::size_t per_spec = n_s * (1 + n_b);
+    // Job j of a gain set: the nominal scenario j (j < n_s), then the sample blocks of each
+    // scenario. Each is independent and deterministic: threads change only the wall time.
+    const std::vector<std::vector<ScenarioScore>> parts = run::map_jobs<std::vector<ScenarioScore>>(
+        specs.size() * per_spec,
+        [&](std::size_t i) {
+            const ControllerSpec& spec = specs[i / per_spec];
+            const std::size_t j = i % per_spec;
+            if (j < n_s) return std::vector<ScenarioScore>{run_one(spec, scenarios[j], w)};
+            const std::size_t k = (j - n_s) / n_b, first = (j - n_s) % n_b * block;
+            return run_samples(spec, *robust, k, first, std::min(n_samples, first + block), w, lanes);
+        },
         {.threads = threads});
     std::vector<Evaluation> out;
     out.reserve(specs.size());
-    for (std::size_t i = 0; i < specs.size(); ++i)
-        out.push_back(assemble(specs[i], {parts.begin() + static_cast<long>(i * n_s),
-                                          parts.begin() + static_cast<long>((i + 1) * n_s)}));
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const auto at = [&](std::size_t j) -> const std::vector<ScenarioScore>& { return parts[i * per_spec + j]; };
+        std::vector<ScenarioScore> nominal;
+        for (std::size_t j = 0; j < n_s; ++j) nominal.push_back(at(j).front());
+        out.push_back(assemble(specs[i], std::move(nominal)));
+        if (!robust) continue;
+        // sample s of scenario k: block k * n_b + s / block, its (s % block)-th score
+        const auto score = [&](std::size_t k, std::size_t s) -> const ScenarioScore& {
+            return at(n_s + k * n_b + s / block)[s % block];
+        };
+        RobustScore r;
+        r.suppressed.assign(n_s, 0);
+        r.diverged.assign(n_s, 0);
+        for (std::size_t s = 0; s < n_samples; ++s) {
+            ObjectiveTerms t;  // summed as assemble sums: the cost evaluate() gives that sample's scenarios
+            for (std::size_t k = 0; k < n_s; ++k) {
+                const ScenarioScore& part = score(k, s);
+                t += part.terms;
+                r.suppressed[k] += part.metrics && part.metrics->suppressed;
+                r.diverged[k] += !part.metrics;
+            }
+            r.sample_costs.push_back(t.total());
+        }
+        r.value = statistic_value(robust->statistic, r.sample_costs);
+        out.back().robust = std::move(r);
+    }
     return out;
 }
 

@@ -47,12 +47,26 @@ struct ScenarioScore {
     ObjectiveTerms terms;
 };
 
+struct RobustObjective;  // tune/robust.hpp
+
+/// A gain set scored on the samples of a robust objective (tune/robust.hpp).
+struct RobustScore {
+    std::vector<double> sample_costs;  ///< per sample: its terms summed over the scenarios, total()
+    std::vector<int> suppressed;       ///< per scenario: samples that suppress stick-slip
+    std::vector<int> diverged;         ///< per scenario: samples that blew up (or a plugin refused)
+    double value = 0.0;                ///< the statistic of sample_costs
+};
+
 /// A gain set scored on every scenario.
 struct Evaluation {
     ControllerSpec spec;
-    ObjectiveTerms terms;               ///< summed over scenarios
+    ObjectiveTerms terms;               ///< summed over scenarios (the nominal plant)
     std::vector<ScenarioScore> scenarios;
+    std::optional<RobustScore> robust;  ///< under a robust objective
+    /// The nominal cost: the terms summed over the scenarios.
     double total() const { return terms.total(); }
+    /// What the search minimises: the robust value under a robust objective, else total().
+    double objective() const { return robust ? robust->value : total(); }
 };
 
 /// The terms for one run's metrics on a scenario (not for a diverged run).
@@ -67,8 +81,12 @@ Evaluation evaluate(const ControllerSpec& spec, const std::vector<Scenario>& sce
 
 /// Several gain sets on every scenario over `threads` worker threads. Each (gain set,
 /// scenario) run is independent and deterministic, so the result does not depend on threads.
+/// With `robust`, each gain set also runs every sample's scenarios (the same samples for every
+/// gain set); the samples of the built-in laws in SIMD lanes unless `lanes` is false (the
+/// same bytes: sim/batch/lanes.hpp), the others one by one.
 std::vector<Evaluation> evaluate_all(const std::vector<ControllerSpec>& specs, const std::vector<Scenario>& scenarios,
-                                     int threads, const ObjectiveWeights& w = {});
+                                     int threads, const ObjectiveWeights& w = {}, const RobustObjective* robust = nullptr,
+                                     bool lanes = true);
 
 /// Multi-line description of the objective (for --help and docs).
 std::string describe_objective(const ObjectiveWeights& w = {});

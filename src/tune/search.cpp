@@ -64,19 +64,19 @@ public:
             fresh.push_back(make_spec(base_, points[i].values));
             fresh_of.push_back(i);
         }
-        auto results = evaluate_all(fresh, scenarios_, o_.threads, o_.weights);
+        auto results = evaluate_all(fresh, scenarios_, o_.threads, o_.weights, o_.robust);
         for (std::size_t j = 0; j < results.size(); ++j) {
             const std::size_t at = evals_.size();
             seen_[points[fresh_of[j]].values] = at;
             evals_.push_back({points[fresh_of[j]], std::move(results[j])});
-            if (best_ < 0 || evals_[at].second.total() < evals_[static_cast<std::size_t>(best_)].second.total())
+            if (best_ < 0 || evals_[at].second.objective() < evals_[static_cast<std::size_t>(best_)].second.objective())
                 best_ = static_cast<long>(at);
         }
         for (std::size_t i = 0; i < points.size(); ++i)
             if (index[i] < 0)
                 if (auto it = seen_.find(points[i].values); it != seen_.end()) index[i] = static_cast<long>(it->second);
         if (o_.progress && !fresh.empty())
-            o_.progress({kind_, static_cast<int>(evals_.size()), o_.budget, evals_[static_cast<std::size_t>(best_)].second.total(), phase});
+            o_.progress({kind_, static_cast<int>(evals_.size()), o_.budget, evals_[static_cast<std::size_t>(best_)].second.objective(), phase});
         return index;
     }
 
@@ -105,7 +105,7 @@ public:
         std::vector<std::size_t> order(evals_.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return evals_[a].second.total() < evals_[b].second.total();
+            return evals_[a].second.objective() < evals_[b].second.objective();
         });
         std::vector<std::size_t> starts;
         for (std::size_t i : order) {
@@ -175,7 +175,7 @@ private:
             allowance -= static_cast<int>(evals_.size()) - before;
             std::size_t next = at;
             for (const long i : index)
-                if (i >= 0 && evals_[static_cast<std::size_t>(i)].second.total() < evals_[next].second.total())
+                if (i >= 0 && evals_[static_cast<std::size_t>(i)].second.objective() < evals_[next].second.objective())
                     next = static_cast<std::size_t>(i);
             if (next != at) {
                 at = next;

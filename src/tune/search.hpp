@@ -5,6 +5,7 @@
 //      well-separated global points, halving the step on failure.
 // Every gain is snapped to 3 significant digits before it is run, so the winner is exactly
 // the number written to the scenario file. No randomness; threads change only the wall time.
+// Under a robust objective (tune/robust.hpp) the same search minimises Evaluation::objective().
 #include <functional>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ struct Progress {
     ControllerKind kind;
     int evaluations = 0;  ///< distinct gain sets scored so far
     int budget = 0;
-    double best = 0.0;    ///< best objective so far
+    double best = 0.0;    ///< best objective so far (the robust one under a robust objective)
     const char* phase = "";
 };
 
@@ -60,6 +61,9 @@ struct SearchOptions {
     double min_step_decades = 0.01; ///< local search stops below this step, decades
     int threads = 2;
     ObjectiveWeights weights;
+    /// The robust objective (tune/robust.hpp): each gain set also runs its samples and the search
+    /// minimises their statistic; nullptr: the nominal objective.
+    const RobustObjective* robust = nullptr;
     std::function<void(const Progress&)> progress;  ///< called after each batch
 };
 

@@ -182,3 +182,69 @@ TEST_F(Cli, TuneWritesAGainSetFileScenariosCanName) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A robust-tune file: J_b uniform ±10 % about the paper's 374 kg m².
+std::string robust_file(const std::string& statistic) {
+    return "{\"uncertainty\": {\"samples\": 6, \"seed\": 3, \"parameters\": {\"plant.J_b\": {\"dist\": \"uniform\", "
+           "\"low\": 337, \"high\": 411}}}, \"statistic\": " + statistic + "}";
+}
+
+// `tune --robust`: the objective is named, the robust and the nominal cost both given, the same
+// bytes for any --jobs, and the gain-set file (with its "objective") loads as any other.
+TEST_F(Cli, TuneRobustNamesItsObjectiveAndGivesTheSameBytesForAnyJobs) {
+    const std::string robust = write("robust.json", robust_file("{\"quantile\": 0.9}"));
+    const std::string base = "tune " + kScenarios + "nominal.json --controller pid --budget 12 --robust " + robust;
+    const Outcome one = run_cli(base + " --jobs 1 --out " + file("one.json"));
+    ASSERT_EQ(one.exit_code, 0) << one.out;
+    const Outcome two = run_cli(base + " --jobs 2 --out " + file("two.json"));
+    ASSERT_EQ(two.exit_code, 0) << two.out;
+    EXPECT_EQ(slurp(dir / "one.json"), slurp(dir / "two.json"));
+    // stdout past its first line (the wall time and the thread count) is the same too.
+    EXPECT_EQ(one.out.substr(one.out.find('\n')), two.out.substr(two.out.find('\n')));
+    EXPECT_NE(one.out.find("robust objective: the 0.9 quantile of the cost over the samples"), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find("pid: robust objective "), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find("(0.9 quantile over 6 samples), nominal "), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find("sampled plants that suppress stick-slip: nominal "), std::string::npos) << one.out;
+    const auto j = nlohmann::json::parse(slurp(dir / "one.json"));
+    EXPECT_EQ(j["objective"]["kind"], "robust");
+    EXPECT_EQ(j["objective"]["statistic"]["quantile"], 0.9);
+    EXPECT_EQ(j["objective"]["uncertainty"]["samples"], 6);
+    EXPECT_TRUE(j["objective"]["cost"]["pid"]["robust"].is_number());
+    EXPECT_TRUE(j["objective"]["cost"]["pid"]["nominal"].is_number());
+    EXPECT_NE(j["objective"]["cost"]["pid"]["robust"], j["objective"]["cost"]["pid"]["nominal"]);
+    EXPECT_EQ(stickslip::load_gain_set(dir / "one.json").size(), 1u);
+    // The nominal tune's file has no "objective": its bytes are as before.
+    const Outcome nominal = run_cli("tune " + kScenarios + "nominal.json --controller pid --budget 12 --jobs 1 --out " +
+                                    file("nominal.json"));
+    ASSERT_EQ(nominal.exit_code, 0) << nominal.out;
+    EXPECT_FALSE(nlohmann::json::parse(slurp(dir / "nominal.json")).contains("objective"));
+}
+
+TEST_F(Cli, TuneRobustRefusesABadFileWithItsPath) {
+    const std::string scenarios = kScenarios + "nominal.json " + kScenarios + "high-wob.json";
+    const struct {
+        std::string text, expected;
+    } cases[] = {
+        {robust_file("{\"quantile\": 1}"), "$.statistic.quantile"},
+        {robust_file("\"median\""), "$.statistic"},
+        {"{\"uncertainty\": {\"samples\": 0, \"seed\": 1, \"parameters\": {}}}", "$.uncertainty.samples"},
+        {"{\"uncertainty\": {\"samples\": 4, \"seed\": 1, \"parameters\": {\"plant.W_ob\": {\"dist\": \"uniform\", "
+         "\"low\": 90000, \"high\": 100000}}}}",
+         "$.uncertainty.parameters[\"plant.W_ob\"]: 'plant.W_ob' differs among the scenarios"},
+        {robust_file("\"mean\"").replace(0, 1, "{\"budget\": 3, "), "$.budget: unknown key 'budget'"},
+    };
+    for (const auto& c : cases) {
+        const std::string robust = write("bad.json", c.text);
+        const Outcome o = run_cli("tune " + scenarios + " --controller pid --budget 10 --robust " + robust +
+                                  " --out " + file("g.json"));
+        EXPECT_EQ(o.exit_code, 2) << c.text << "\n" << o.out;
+        EXPECT_NE(o.out.find("bad.json: "), std::string::npos) << o.out;
+        EXPECT_NE(o.out.find(c.expected), std::string::npos) << o.out;
+        EXPECT_FALSE(fs::exists(dir / "g.json"));
+    }
+    EXPECT_EQ(run_cli("tune " + scenarios + " --robust " + file("missing.json")).exit_code, 2);
+}
+
+}  // namespace
