@@ -59,7 +59,7 @@ Json uncertain_parameter() {
 
 }  // namespace
 
-Json uncertainty_schema() {
+Json uncertainty_schema(std::string_view what, std::string_view samples_what) {
     namespace ul = map::uncertainty_limits;
     // One distribution schema for every key (not one copy per key): the names as propertyNames.
     std::vector<std::string> plant_keys;
@@ -67,9 +67,8 @@ Json uncertainty_schema() {
         if (key.rfind("plant.", 0) == 0) plant_keys.push_back(key);
     ObjectSchema params("The uncertain plant keys (none an axis of the map), each with its distribution");
     params.others(uncertain_parameter()).rule("propertyNames", {{"enum", plant_keys}});
-    return ObjectSchema("An uncertain plant: every cell and controller also runs `samples` plants drawn from these "
-                        "distributions, with the controllers and the observer of the nominal one")
-        .required("samples", integer("Samples per cell", 1, ul::max_samples))
+    return ObjectSchema(what)
+        .required("samples", integer(samples_what, 1, ul::max_samples))
         .required("seed", integer("Seed of the draws", 0, (std::int64_t{1} << 53) - 1))
         .required("parameters", params.rule("minProperties", 1).rule("maxProperties", ul::max_parameters).build())
         .build();
@@ -92,7 +91,10 @@ Json map_schema() {
                                          controller_name_schema("A controller"), ml::max_controllers, 1));
     root.required("axes", array("One or two axes; two different keys, the first varying slowest", axis(), ml::max_axes, 1));
     root.key("marks", array("Points drawn on the map", mark(), ml::max_marks));
-    root.key("uncertainty", uncertainty_schema());
+    root.key("uncertainty", uncertainty_schema("An uncertain plant: every cell and controller also runs `samples` plants "
+                                              "drawn from these distributions, with the controllers and the observer of "
+                                              "the nominal one",
+                                              "Samples per cell"));
     return document("stickslip map file", "docs/maps.md", root);
 }
 

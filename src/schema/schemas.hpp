@@ -5,6 +5,7 @@
 // only the loader checks; docs/schemas.md lists it.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/schema_builder.hpp"
@@ -37,8 +38,9 @@ inline constexpr const char* kUserControllerNamePattern = "^[a-z0-9][a-z0-9-]{0,
 /// The "controllers" object of a scenario or gain-set file: the registry's closed-loop
 /// controllers and the user's plugin blocks.
 Json closed_loop_controllers();
-/// The "uncertainty" object of a map file (and of a robust-tune file): one schema for both.
-Json uncertainty_schema();
+/// The "uncertainty" object of a map file and of a robust-tune file: one schema for both, with
+/// the block's and its "samples"' descriptions.
+Json uncertainty_schema(std::string_view what, std::string_view samples_what);
 
 /// A controller's name in a list: one of the registry's closed-loop names, or a user controller's.
 Json controller_name_schema(std::string_view what);

@@ -12,7 +12,9 @@ Json tune_schema() {
                       {"anyOf", Json::array({{{"const", "mean"}}, quantile})}};
     ObjectSchema root("A robust objective for stickslip tune: every gain set is scored on the same plants drawn from "
                       "these distributions, with the controllers and the observer of the nominal scenario");
-    root.required("uncertainty", uncertainty_schema());
+    root.required("uncertainty", uncertainty_schema("An uncertain plant, as a map's: every gain set also runs the "
+                                                    "scenarios on `samples` plants drawn from these distributions",
+                                                    "Sampled plants (each runs every scenario)"));
     root.key("statistic", statistic);
     return document("stickslip robust-tune file", "docs/commands/tune.md#robust-objective", root);
 }
