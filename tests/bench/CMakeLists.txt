@@ -36,3 +36,8 @@ target_link_libraries(bench_load PRIVATE stickslip_io benchmark::benchmark_main)
 add_executable(bench_map_lanes bench_map_lanes.cpp)
 target_link_libraries(bench_map_lanes PRIVATE stickslip_map benchmark::benchmark_main)
 target_compile_definitions(bench_map_lanes PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A robust tune's evaluations, the samples in SIMD lanes beside one by one (tune --robust).
+add_executable(bench_tune bench_tune.cpp)
+target_link_libraries(bench_tune PRIVATE stickslip_tune benchmark::benchmark_main)
+target_compile_definitions(bench_tune PRIVATE STICKSLIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
