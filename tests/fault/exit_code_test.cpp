@@ -39,6 +39,9 @@ protected:
         write_text(root / "wild.json", R"({"name": "wild", "drive": {"omega_ref": 9.32},
             "controllers": {"pid": {"K_p": 1e9, "K_i": 0, "K_d": 0}}})");
         write_text(root / "typo.json", R"({"name": "t", "drive": {"omega_rf": 5}, "controllers": {"pid": {"K_p": 1, "K_i": 1, "K_d": 0}}})");
+        const std::string uncertainty = R"("uncertainty": {"samples": 2, "seed": 1, "parameters": {"plant.J_b": {"dist": "uniform", "low": 337, "high": 411}}})";
+        write_text(root / "robust.json", "{" + uncertainty + "}");
+        write_text(root / "robust-q1.json", "{" + uncertainty + R"(, "statistic": {"quantile": 1}})");
         write_text(root / "typo-report.json", "{\"scenarios\": [\"" + kSmall + "nominal.json\"], \"pages\": [\"sumary\"]}");
         fs::create_directories(work / "not-a-report");
         write_text(work / "not-a-report" / "keep.txt", "mine");
@@ -82,6 +85,11 @@ TEST_F(ExitCodes, Tune) {
         {"budget too small", {"tune", nominal, "--budget", "5"}, 2, "--budget"},
         {"open-loop scenario", {"tune", kScenarios + "open-loop.json"}, 2, "open loop"},
         {"bad scenario key", {"tune", (root / "typo.json").string()}, 2, "omega_ref"},
+        {"robust done", {"tune", nominal, "--controller", "pid", "--budget", "10", "--robust", (root / "robust.json").string(),
+                         "--out", "g.json"}, 0, ""},
+        {"robust quantile 1", {"tune", nominal, "--robust", (root / "robust-q1.json").string(), "--out", "g.json"}, 2,
+         "robust-q1.json: $.statistic.quantile"},
+        {"robust file missing", {"tune", nominal, "--robust", (root / "none.json").string()}, 2, "none.json"},
     });
 }
 
