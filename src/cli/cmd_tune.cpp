@@ -215,7 +215,8 @@ int run_tune(const TuneArgs& a) {
                     header.c_str(), a.budget, robust->uncertainty.samples, tune::describe(robust->statistic).c_str(),
                     a.robust.c_str(), seconds, options.threads);
     else
-        std::printf("%s; budget %d evaluations per controller (each runs every scenario); %.1f s on %d threads\n\n",
+        std::printf("%s; budget %d evaluations per controller (each runs every scenario); nominal objective (the "
+                    "scenarios' own plant; --robust for an uncertain one); %.1f s on %d threads\n\n",
                     header.c_str(), a.budget, seconds, options.threads);
     std::fputs(tune::results_text(results, options.robust).c_str(), stdout);
     const std::string snippet = dump_json(tune::gain_set_json(results, scenarios, a.budget, options.robust));

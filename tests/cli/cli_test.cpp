@@ -220,6 +220,7 @@ TEST_F(Cli, TuneRobustNamesItsObjectiveAndGivesTheSameBytesForAnyJobs) {
                                     file("nominal.json"));
     ASSERT_EQ(nominal.exit_code, 0) << nominal.out;
     EXPECT_FALSE(nlohmann::json::parse(slurp(dir / "nominal.json")).contains("objective"));
+    EXPECT_NE(nominal.out.find("; nominal objective ("), std::string::npos) << nominal.out;
 }
 
 TEST_F(Cli, TuneRobustRefusesABadFileWithItsPath) {
