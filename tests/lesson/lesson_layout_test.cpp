@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <cstdio>
 #include <set>
 
@@ -195,11 +196,17 @@ TEST(LessonLayout, NoTextCoversWhatTheShippedLessonsShow) {
                 n.texts);
 }
 
-/// A one-page lesson on the shipped map, with `callout` on the zoomed page.
-std::string page_callout_refusal(const std::string& callout, const std::string& zoom = R"("region": [0.03, 0.47, 0.4, 0.872], "to_s": 2)") {
-    const fs::path file = fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons" / "page-callout.json";
+/// A one-page lesson on a small map of PID and TF-SMC-PID (7 x 5 cells), with `callout` on the
+/// page zoomed onto PID's panel.
+std::string page_callout_refusal(const std::string& callout, const std::string& zoom = R"("region": [0.02, 0.1, 0.49, 0.9], "to_s": 2)") {
+    const fs::path dir = fs::path(STICKSLIP_BINARY_DIR) / "page-callout";
+    fs::create_directories(dir);
+    std::ofstream(dir / "map.json") << R"({"title": "t", "scenario": ")" STICKSLIP_SOURCE_DIR R"(/scenarios/nominal.json",
+        "controllers": ["pid", "tf-smc-pid"], "axes": [{"key": "drive.omega_ref", "from": 4, "to": 7, "count": 7},
+        {"key": "plant.W_ob", "from": 80000, "to": 120000, "count": 5}]})";
+    const fs::path file = dir / "lesson.json";
     try {
-        Lesson l = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "maps/pid-and-tf-smc-pid.json", "duration_s": 6,
+        Lesson l = parse_lesson(R"({"title": "t", "shots": [{"kind": "page", "map": "map.json", "duration_s": 6,
             "zoom": {)" + zoom + R"(}, "captions": [{"from": 0, "to": 6, "text": "a cell"}], "callouts": [)" + callout + "]}]}",
                                 file);
         LessonSources sources(l, {});
