@@ -314,7 +314,8 @@ ShotLayout page_layout(const Canvas& c, const Lesson& lesson, const Shot& shot, 
     const Rect shown{at.x0, at.y0, at.x1 - at.x0, at.y1 - at.y0};
     const float top = std::max(shown.y, 0.0f), bottom = std::min(shown.bottom(), above.bottom());
     out.protect.push_back({{std::max(shown.x, 0.0f), top, std::min(shown.right(), c.width()) - std::max(shown.x, 0.0f), bottom - top}, "page"});
-    Canvas laid(at.layout_w, at.layout_h, c.fonts());
+    render::FontAtlas fonts;  // the page's own, as the painter's: its sizes would fill the video's atlas
+    Canvas laid(at.layout_w, at.layout_h, fonts);
     laid.set_record_text(false);
     sources.draw_page(s, laid);
     const float u = unit(c);
