@@ -70,7 +70,7 @@ struct Overlay {
         std::size_t callout;  ///< index into the shot's PlannedCallouts
         render::Rect box;
         render::Vec2 tip;
-        std::optional<render::Rect> ring;  ///< a page's map cell, ringed
+        std::optional<render::Rect> ring = {};  ///< a page's map cell, ringed
     };
     std::vector<Arrow> callouts;
 };

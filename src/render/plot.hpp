@@ -14,7 +14,7 @@ namespace stickslip::render {
 /// Round axis limits and ticks covering [lo, hi].
 struct NiceAxis {
     double min = 0.0, max = 1.0, step = 0.2;
-    std::vector<double> ticks;
+    std::vector<double> ticks = {};
     int decimals = 1;  ///< for tick labels
 };
 /// About `target_ticks` intervals with steps of 1, 2, 2.5 or 5 times a power of ten. An empty
@@ -36,7 +36,7 @@ struct AxisSpec {
     /// rad/s: 60 / 2π), with round ticks of its own (secondary_ticks); leave room with
     /// PlotStyle::margin_right.
     double secondary_factor = 0.0;
-    std::string secondary_unit;
+    std::string secondary_unit = {};
 };
 
 /// A secondary axis's own round ticks: `primary` (value units) times `factor`, ticked at about

@@ -26,7 +26,7 @@ struct Options {
     int threads = 0;                            ///< 0: every core
     const std::atomic<bool>* cancel = nullptr;  ///< polled between jobs; long jobs poll it too
     /// Called after each finished job with (done, total), one call at a time.
-    std::function<void(std::size_t, std::size_t)> progress;
+    std::function<void(std::size_t, std::size_t)> progress = {};
 };
 
 /// The thread count `threads` stands for: itself, or every core for 0.
