@@ -48,6 +48,8 @@ EnsembleCounts run_samples(const MapSpec& spec, std::size_t cell, const Controll
             r.failed_at_s = 0.0;
             r.error = e.what();
         }
+        if (spec.keep_sample_verdicts)
+            counts.sample_verdicts.push_back(r.metrics ? std::optional<Vibration>(vibration_of(*r.metrics)) : std::nullopt);
         if (r.metrics) {
             const Vibration v = vibration_of(*r.metrics);
             counts.stick_slip += v == Vibration::StickSlip;
@@ -70,6 +72,12 @@ double EnsembleCounts::p_stick_slip() const {
 
 bool robust(const EnsembleCounts& c) {
     return c.verdicts() > 0 && c.p_stick_slip() <= kRobustShare && wilson_interval(c.stick_slip, c.verdicts()).high < kRobustUpper;
+}
+
+int robust_min_samples() {
+    int n = 1;
+    while (wilson_interval(0, n).high >= kRobustUpper) ++n;
+    return n;
 }
 
 Scenario sample_scenario(const MapSpec& spec, std::size_t cell, std::size_t sample) {

@@ -7,6 +7,7 @@
 
 #include "map/map_spec.hpp"
 #include "run/runner.hpp"
+#include "sim/metrics.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip::map {
@@ -26,6 +27,9 @@ struct EnsembleCounts {
     int diverged = 0;
     int failed = 0;
     std::string first_failure;  ///< "sample I: MESSAGE" of the first failed sample, or ""
+    /// With MapSpec::keep_sample_verdicts: sample s's verdict (nullopt: diverged or failed),
+    /// one per sample; else empty.
+    std::vector<std::optional<Vibration>> sample_verdicts;
 
     int verdicts() const { return samples - diverged - failed; }
     /// stick_slip / verdicts, NaN without a verdict.
@@ -36,6 +40,9 @@ struct EnsembleCounts {
 /// its 95 % Wilson interval below 10 % (so at least 35 samples with a verdict).
 inline constexpr double kRobustShare = 0.05, kRobustUpper = 0.10;
 bool robust(const EnsembleCounts& c);
+/// The fewest samples with a verdict a robust cell needs: none in stick-slip has its upper
+/// end 3.84 / (N + 3.84), below 10 % from N = 35.
+int robust_min_samples();
 
 struct RunOutcome {
     std::optional<Metrics> metrics;       ///< nullopt when the run diverged or failed

@@ -59,6 +59,9 @@ struct MapSpec {
     /// An uncertain plant (docs/maps.md): every run then adds its samples; nullopt: none.
     std::optional<Uncertainty> uncertainty;
     std::string scenario_text;            ///< the base scenario file's text: a sample's scenario is built from it
+    /// Keep every sample's verdict (EnsembleCounts::sample_verdicts): a report's envelope map, whose
+    /// claims compare the controllers sample by sample. Off, a map keeps only the counts.
+    bool keep_sample_verdicts = false;
 
     std::size_t cell_count() const { return cells.size(); }
     /// Runs: one per cell and controller; job j is cell j / controllers, controller j % controllers.

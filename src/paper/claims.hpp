@@ -129,6 +129,7 @@ enum class GapKind {
     NoEnvelope,            ///< no envelope map for the protocol
     NoEnvelopeController,  ///< the protocol's envelopes lack `controller`
     NoGridStep,            ///< the map's grid step along the claim's axis is not > 0
+    TooFewSamples,         ///< a robust claim: `count` samples per cell, too few for a robust envelope
 };
 
 struct Gap {
@@ -137,13 +138,39 @@ struct Gap {
     int count = 0;
 };
 
+/// How often a claim's ranking holds in one cell: among the samples where every controller of
+/// the claim has a verdict, those where each subject is out of stick-slip and each other in it.
+struct CellRanking {
+    int samples = 0;       ///< samples with a verdict for every controller of the claim
+    int holds = 0;         ///< of those, samples where the ranking holds
+    bool nominal = false;  ///< the nominal plant's runs rank them so
+    double p() const;      ///< holds / samples; NaN without samples
+};
+
+/// The share P at which a cell's ranking counts as likely.
+inline constexpr double kRankingLikely = 0.95;
+
+/// Where a claim's ranking holds with what probability, over a map's cells.
+struct RankingOdds {
+    std::vector<ControllerKind> subjects, others;  ///< out of stick-slip, in it
+    std::vector<CellRanking> cells;                ///< in map order
+    int nominal_cells = 0;         ///< cells where the nominal plant ranks them so
+    int nominal_cells_likely = 0;  ///< of those, cells with P >= kRankingLikely
+    int cells_likely = 0;          ///< cells of the whole map with P >= kRankingLikely
+    std::optional<double> lowest_nominal;  ///< lowest P over the nominal cells; nullopt: none
+};
+
 struct ClaimResult {
     std::string id;        ///< "C1" .. "C4", "C3e", "C4e"
     std::string scenario;  ///< scenario tested on (C1-C4); "" for the envelope claims
     std::string protocol;  ///< gain protocol (C3e, C4e: "joint", "design-point"); "" for C1-C4
+    bool robust = false;   ///< C3e, C4e read on the robust envelope of an uncertain plant
     Verdict verdict = Verdict::NotEvaluated;
     std::vector<Gap> gaps;  ///< why it was not evaluated; empty otherwise
     std::vector<ClaimCheck> checks;
+    /// A robust claim: where its ranking holds with what probability (kept when not evaluated;
+    /// a figure beside the verdict, not a check).
+    std::optional<RankingOdds> ranking;
 };
 
 /// Results per scenario name (the names of kClaimScenarios), each with its controllers' runs.

@@ -8,7 +8,8 @@ std::string claims_dump(const std::vector<ClaimResult>& claims) {
     std::string out;
     char num[32];
     for (const ClaimResult& c : claims) {
-        out += c.id + " " + (c.protocol.empty() ? c.scenario : c.protocol) + ": " + verdict_name(c.verdict) + "\n";
+        out += c.id + (c.robust ? " robust" : "") + " " + (c.protocol.empty() ? c.scenario : c.protocol) + ": " +
+               verdict_name(c.verdict) + "\n";
         for (const Gap& g : c.gaps)
             out += "  gap " + std::to_string(static_cast<int>(g.kind)) +
                    (g.controller ? std::string(" ") + controller_name(*g.controller) : "") + "\n";
@@ -31,6 +32,13 @@ std::string claims_dump(const std::vector<ClaimResult>& claims) {
                 out += ";";
             }
             out += "\n";
+        }
+        if (c.ranking) {
+            std::snprintf(num, sizeof num, "%.6g", c.ranking->lowest_nominal.value_or(-1.0));
+            out += "  ranking: " + std::to_string(c.ranking->nominal_cells_likely) + " of " +
+                   std::to_string(c.ranking->nominal_cells) + " nominal cells likely, lowest " + num + "; " +
+                   std::to_string(c.ranking->cells_likely) + " of " + std::to_string(c.ranking->cells.size()) +
+                   " cells likely\n";
         }
     }
     return out;

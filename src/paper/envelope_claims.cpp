@@ -1,5 +1,6 @@
 #include "paper/envelope_claims.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace stickslip::paper {
@@ -8,6 +9,21 @@ namespace {
 constexpr double kNoFigure = std::numeric_limits<double>::infinity();  // scores as the worst
 // Grid values come from a linspace: "one step apart" tolerates the last bits of rounding.
 constexpr double kStepTolerance = 1e-9;
+
+/// A claim's two sides: the controllers it says do better, and those they beat.
+struct Sides {
+    std::vector<ControllerKind> subjects, others;
+};
+// C3e: the TF variants reach lower speeds than SMC and PID.
+const Sides& c3e_sides() {
+    static const Sides s{{ControllerKind::TfSmc, ControllerKind::TfSmcPid}, {ControllerKind::Smc, ControllerKind::Pid}};
+    return s;
+}
+// C4e is "PID reaches lower": read as each SMC variant reaching higher than PID.
+const Sides& c4e_sides() {
+    static const Sides s{{ControllerKind::Smc, ControllerKind::TfSmc, ControllerKind::TfSmcPid}, {ControllerKind::Pid}};
+    return s;
+}
 
 /// Looks up every controller's envelope; records the missing ones in c.gaps.
 std::vector<const ControllerEnvelope*> find(const EnvelopeInputs& in, ClaimResult& c,
@@ -60,18 +76,92 @@ ClaimResult reach_claim(const std::string& id, const EnvelopeInputs& in, Rule ru
     return finish(c);
 }
 
+bool in_stick_slip(const RunVerdict& v) { return v && *v == Vibration::StickSlip; }
+bool out_of_stick_slip(const RunVerdict& v) { return v && *v != Vibration::StickSlip; }
+
+/// The subjects out of stick-slip and the others in it, for verdicts picked by `of(kind)`.
+template <class Of>
+bool ranks(const std::vector<ControllerKind>& subjects, const std::vector<ControllerKind>& others, const Of& of) {
+    for (ControllerKind k : subjects)
+        if (!out_of_stick_slip(of(k))) return false;
+    for (ControllerKind k : others)
+        if (!in_stick_slip(of(k))) return false;
+    return true;
+}
+
 }  // namespace
+
+double CellRanking::p() const {
+    return samples > 0 ? static_cast<double>(holds) / samples : std::numeric_limits<double>::quiet_NaN();
+}
+
+RankingOdds ranking_odds(const RobustInputs& in, const std::vector<ControllerKind>& subjects,
+                         const std::vector<ControllerKind>& others) {
+    RankingOdds odds;
+    odds.subjects = subjects;
+    odds.others = others;
+    std::vector<const std::vector<CellVerdicts>*> per;  // subjects then others
+    std::size_t cells = std::numeric_limits<std::size_t>::max();
+    for (const auto* kinds : {&subjects, &others})
+        for (ControllerKind k : *kinds) {
+            const auto it = in.cells.find(k);
+            if (it == in.cells.end()) return odds;  // a controller the map lacks: no cells
+            per.push_back(&it->second);
+            cells = std::min(cells, it->second.size());
+        }
+    if (per.empty()) return odds;
+    std::vector<ControllerKind> all = subjects;
+    all.insert(all.end(), others.begin(), others.end());
+    const auto index = [&](ControllerKind k) { return static_cast<std::size_t>(std::find(all.begin(), all.end(), k) - all.begin()); };
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+        CellRanking r;
+        r.nominal = ranks(subjects, others, [&](ControllerKind k) { return (*per[index(k)])[cell].nominal; });
+        std::size_t samples = std::numeric_limits<std::size_t>::max();
+        for (const auto* p : per) samples = std::min(samples, (*p)[cell].samples.size());
+        for (std::size_t s = 0; s < samples; ++s) {
+            // Sample s of every controller met the same plant: the draw depends on (cell, s) alone.
+            bool every_verdict = true;
+            for (const auto* p : per) every_verdict = every_verdict && (*p)[cell].samples[s].has_value();
+            if (!every_verdict) continue;
+            ++r.samples;
+            r.holds += ranks(subjects, others, [&](ControllerKind k) { return (*per[index(k)])[cell].samples[s]; });
+        }
+        const bool likely = r.samples > 0 && r.p() >= kRankingLikely;
+        odds.cells_likely += likely;
+        if (r.nominal) {
+            ++odds.nominal_cells;
+            odds.nominal_cells_likely += likely;
+            const double p = r.samples > 0 ? r.p() : 0.0;  // no sample with verdicts: no evidence it holds
+            odds.lowest_nominal = odds.lowest_nominal ? std::min(*odds.lowest_nominal, p) : p;
+        }
+        odds.cells.push_back(r);
+    }
+    return odds;
+}
+
+ClaimResult evaluate_robust(const ClaimResult& nominal, const EnvelopeInputs& in) {
+    EnvelopeInputs robust = in;
+    robust.controllers = in.robust->controllers;
+    robust.robust.reset();
+    ClaimResult c = nominal.id == "C3e" ? evaluate_c3e(robust) : evaluate_c4e(robust);
+    c.robust = true;
+    const Sides& sides = nominal.id == "C3e" ? c3e_sides() : c4e_sides();
+    if (in.robust->samples < in.robust->samples_needed) {
+        c.gaps.push_back({GapKind::TooFewSamples, std::nullopt, in.robust->samples});
+        c = finish(c);
+    }
+    c.ranking = ranking_odds(*in.robust, sides.subjects, sides.others);
+    return c;
+}
 
 ClaimResult evaluate_c3e(const EnvelopeInputs& in) {
     return reach_claim("C3e", in, Rule::ReachLowerOmegaRef, Quantity::ReachLowOmegaRef, "rad/s",
-                       in.omega_ref_step_rad_s, true, {ControllerKind::TfSmc, ControllerKind::TfSmcPid},
-                       {ControllerKind::Smc, ControllerKind::Pid});
+                       in.omega_ref_step_rad_s, true, c3e_sides().subjects, c3e_sides().others);
 }
 
 ClaimResult evaluate_c4e(const EnvelopeInputs& in) {
-    // C4e is "PID reaches lower": read as each SMC variant reaching higher than PID.
     return reach_claim("C4e", in, Rule::ReachHigherWob, Quantity::ReachHighWob, "N", in.W_ob_step_N, false,
-                       {ControllerKind::Smc, ControllerKind::TfSmc, ControllerKind::TfSmcPid}, {ControllerKind::Pid});
+                       c4e_sides().subjects, c4e_sides().others);
 }
 
 std::vector<ClaimResult> evaluate_envelope_claims(const std::vector<EnvelopeInputs>& envelopes) {
@@ -92,6 +182,10 @@ std::vector<ClaimResult> evaluate_envelope_claims(const std::vector<EnvelopeInpu
             out.push_back(finish(c));
         }
     }
+    const std::size_t nominal = out.size();
+    for (std::size_t i = 0; i < nominal; ++i)
+        for (const EnvelopeInputs& e : envelopes)
+            if (e.protocol == out[i].protocol && e.robust) out.push_back(evaluate_robust(out[i], e));
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "map/map_run.hpp"
 #include "render/frame.hpp"
 #include "sim/metrics.hpp"
 #include "report/page_kit.hpp"
@@ -66,6 +67,12 @@ std::string claim_statement(const ClaimResult& c) {
     if (c.id == "C4")
         return "At high WOB PID no longer suppresses stick-slip; TF-SMC-PID, TF-SMC and SMC do; the two TF variants "
                "respond faster with lower peak-to-peak than SMC.";
+    if (c.robust && c.id == "C3e")
+        return "C3 as a robust envelope: with the plant uncertain, TF-SMC and TF-SMC-PID keep P(stick-slip) " +
+               std::string(kLe) + " 5 % down to a lower \xCF\x89_{ref} than SMC and PID (controllers designed on the nominal plant).";
+    if (c.robust && c.id == "C4e")
+        return "C4 as a robust envelope: with the plant uncertain, PID loses P(stick-slip) " + std::string(kLe) +
+               " 5 % at a lower W_{ob} than SMC, TF-SMC and TF-SMC-PID (controllers designed on the nominal plant).";
     if (c.id == "C3e")
         return "C3 as an envelope: at fixed gains, TF-SMC and TF-SMC-PID keep the bit out of stick-slip down to a "
                "lower \xCF\x89_{ref} than SMC and PID.";
@@ -76,7 +83,7 @@ std::string claim_statement(const ClaimResult& c) {
 }
 
 std::string claim_context(const ClaimResult& c) {
-    if (!c.protocol.empty()) return "map, " + c.protocol + " gains";
+    if (!c.protocol.empty()) return "map, " + c.protocol + " gains" + (c.robust ? ", robust" : "");
     return "on " + c.scenario;
 }
 
@@ -97,15 +104,25 @@ std::string claim_reason(const ClaimResult& c) {
                 break;
             case GapKind::NoEnvelopeController: out += "the " + c.protocol + " envelope map has no " + who + " runs"; break;
             case GapKind::NoGridStep: out += "the envelope map has no grid step along the claim's axis"; break;
+            case GapKind::TooFewSamples:
+                out += std::to_string(g.count) + " samples per cell: a robust envelope needs " + std::to_string(map::robust_min_samples()) +
+                       " (none in stick-slip has its 95 % upper end below 10 % only from there on)";
+                break;
         }
     }
     return out;
 }
 
 std::string claims_summary(const std::vector<ClaimResult>& claims) {
-    int held = 0, evaluated = 0;
+    int held = 0, evaluated = 0, count = 0, robust = 0, robust_held = 0;
     bool only_missing_inputs = true;  // every gap is a missing scenario or envelope map
     for (const ClaimResult& c : claims) {
+        if (c.robust) {  // stated beside their nominal twins
+            ++robust;
+            robust_held += c.verdict == Verdict::Holds;
+            continue;
+        }
+        ++count;
         held += c.verdict == Verdict::Holds;
         evaluated += c.verdict != Verdict::NotEvaluated;
         for (const paper::Gap& g : c.gaps)
@@ -116,8 +133,10 @@ std::string claims_summary(const std::vector<ClaimResult>& claims) {
         for (const paper::ClaimScenario& s : paper::kClaimScenarios) names += (names.empty() ? "" : ", ") + std::string(s.scenario);
         return "Not evaluated: this report has none of the paper's scenarios (" + names + ")";
     }
-    return std::to_string(held) + " of " + std::to_string(claims.size()) + " claims reproduced (" +
-           std::to_string(evaluated) + " evaluated)";
+    std::string out = std::to_string(held) + " of " + std::to_string(count) + " claims reproduced (" +
+                      std::to_string(evaluated) + " evaluated)";
+    if (robust) out += "; " + std::to_string(robust_held) + " of " + std::to_string(robust) + " robust envelope claims hold";
+    return out;
 }
 
 std::string check_title(const ClaimCheck& k) {
@@ -144,7 +163,9 @@ std::string check_title(const ClaimCheck& k) {
     return paper::rule_key(k.rule);
 }
 
-std::string check_rule(const ClaimCheck& k) {
+std::string check_rule(const ClaimCheck& k, bool robust) {
+    // A robust claim reads the same figures on the robust envelope instead of the suppressed cells.
+    const std::string inside = robust ? "robust (P(stick-slip) " + std::string(kLe) + " 5 %, upper end < 10 %)" : "suppressed";
     const std::string tol = num(100 * rules::period_tolerance) + " %";
     switch (k.rule) {
         case Rule::StickSlipPresent:
@@ -186,13 +207,13 @@ std::string check_rule(const ClaimCheck& k) {
             return "settling time of each below " + list(k.others, "'s") + " by more than " +
                    with_unit(k.threshold, "s") + " (never settling counts as latest)";
         case Rule::ReachLowerOmegaRef:
-            return std::string("lowest \xCF\x89_{ref} suppressed all the way up to the design point: each ") + kLe +
+            return std::string("lowest \xCF\x89_{ref} ") + inside + " all the way up to the design point: each " + kLe +
                    " each other's " + kMinus + " " + with_unit(k.threshold, k.threshold_unit) +
-                   " (one grid step); stick-slip at the design point counts as the highest";
+                   " (one grid step); " + (robust ? "a design point not robust" : "stick-slip at the design point") + " counts as the highest";
         case Rule::ReachHigherWob:
-            return std::string("highest W_{ob} suppressed all the way from the design point: each ") + kGe + " " +
+            return std::string("highest W_{ob} ") + inside + " all the way from the design point: each " + kGe + " " +
                    list(k.others, "'s") + " + " + with_unit(k.threshold, k.threshold_unit) +
-                   " (one grid step); stick-slip at the design point counts as the lowest";
+                   " (one grid step); " + (robust ? "a design point not robust" : "stick-slip at the design point") + " counts as the lowest";
     }
     return "";
 }
@@ -238,6 +259,22 @@ std::string measured_value(const Measured& m) {
         case Quantity::ReachHighWob: return "none (stick-slip at the design point)";
         default: return "none";
     }
+}
+
+std::string ranking_title(const paper::RankingOdds& r) {
+    const auto pct = [](double p) { return sig_trimmed(100 * p) + " %"; };
+    std::string out = "The ranking holds with P " + std::string(kGe) + " " + pct(paper::kRankingLikely) + " on " +
+                      std::to_string(r.nominal_cells_likely) + " of the " + std::to_string(r.nominal_cells) +
+                      " cells where the nominal plant ranks them so";
+    if (r.lowest_nominal) out += " (lowest P there " + pct(*r.lowest_nominal) + ")";
+    return out + "; on " + std::to_string(r.cells_likely) + " of the map's " + std::to_string(r.cells.size()) + " cells";
+}
+
+std::string ranking_rule(const paper::RankingOdds& r) {
+    return "the ranking in one sample: " + list(r.subjects) + " out of stick-slip and " + list(r.others) +
+           " in it, each on the same drawn plant (sample s of a cell is one draw for every controller); P = its share "
+           "of the cell's samples with a verdict for all " + std::to_string(r.subjects.size() + r.others.size()) +
+           "; the nominal plant ranks them so when its runs do";
 }
 
 }  // namespace stickslip::report

@@ -100,6 +100,33 @@ std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; 
 std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
 std::string lesson_file(const lesson::Lesson& l) { return "lessons/" + std::filesystem::path(l.file).stem().string() + ".mp4"; }
 
+/// A robust claim's ranking odds: the summary, then per cell (the envelope map's cell order,
+/// its first axis slowest) the samples with a verdict for every controller, those where the
+/// ranking holds, and whether the nominal plant ranks them so.
+ordered_json ranking_to_json(const paper::RankingOdds& r) {
+    ordered_json j;
+    const auto names = [](const std::vector<ControllerKind>& kinds) {
+        ordered_json a = ordered_json::array();
+        for (ControllerKind k : kinds) a.push_back(controller_name(k));
+        return a;
+    };
+    j["out_of_stick_slip"] = names(r.subjects);
+    j["in_stick_slip"] = names(r.others);
+    j["likely"] = paper::kRankingLikely;
+    j["nominal_cells"] = r.nominal_cells;
+    j["nominal_cells_likely"] = r.nominal_cells_likely;
+    j["lowest_p_nominal"] = number_or_null(r.lowest_nominal);
+    j["cells_likely"] = r.cells_likely;
+    ordered_json samples = ordered_json::array(), holds = ordered_json::array(), nominal = ordered_json::array();
+    for (const paper::CellRanking& c : r.cells) {
+        samples.push_back(c.samples);
+        holds.push_back(c.holds);
+        nominal.push_back(c.nominal);
+    }
+    j["cells"] = {{"samples", samples}, {"holds", holds}, {"nominal", nominal}};
+    return j;
+}
+
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
     const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json(nullptr) : ordered_json(v); };
     const auto names = [](const std::vector<ControllerKind>& kinds) {
@@ -138,6 +165,10 @@ ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
                 cj["measured"].push_back(std::move(mj));
             }
             j["checks"].push_back(std::move(cj));
+        }
+        if (c.robust) {  // only on robust claims: a report without an uncertain plant keeps its bytes
+            j["robust"] = true;
+            if (c.ranking) j["ranking"] = ranking_to_json(*c.ranking);
         }
         out.push_back(std::move(j));
     }

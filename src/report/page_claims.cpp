@@ -43,8 +43,10 @@ void draw_mark(Canvas& c, Vec2 p, float r, bool passed) {
     }
 }
 
-/// Lays out (and with `draw`, draws) one claim card at font scale f; returns its height.
-float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bool with_statement, bool draw) {
+/// Lays out (and with `draw`, draws) one claim card at font scale f; returns its height. A
+/// robust twin (the same claim on the robust envelope) is stated in the same card, below.
+float claim_card(Canvas& c, const ClaimResult& cl, const ClaimResult* robust, const Rect& card, float f,
+                 bool with_statement, bool draw) {
     const float u = unit_of(c);
     const float pad = 24 * u;
     const float w = card.w - 2 * pad;
@@ -72,34 +74,55 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
             y += lh_body;
         }
     }
-    if (cl.verdict == Verdict::NotEvaluated && !cl.gaps.empty()) {
-        for (const auto& l : wrap_text(c, "Not evaluated: " + claim_reason(cl), check, w)) {
-            if (draw) c.text({card.x + pad, y}, l, check);
-            y += lh_body;
-        }
-    }
-    y += 2 * u * f;
     const float mark_r = 10 * u * f;
     const float tx = card.x + pad + 2 * mark_r + 12 * u;
     const float tw = card.right() - pad - tx;
-    for (const ClaimCheck& k : cl.checks) {
-        if (draw) c.fill_rect({card.x + pad, std::round(y - 4 * u), w, std::max(1.0f, std::round(u))}, theme::rule);
-        y += 22 * u * f;
-        if (draw) draw_mark(c, {card.x + pad + mark_r, y - 6 * u * f}, mark_r, k.passed);
-        for (const auto& l : wrap_text(c, check_title(k), check, tw)) {
-            if (draw) c.text({tx, y}, l, check);
-            y += lh_body;
+    const auto lines = [&](const std::string& text, const TextStyle& style, float x, float width, float lh) {
+        for (const auto& l : wrap_text(c, text, style, width)) {
+            if (draw) c.text({x, y}, l, style);
+            y += lh;
         }
-        for (const auto& l : wrap_text(c, measured_text(k.measured), measured, tw)) {
-            if (draw) c.text({tx, y}, l, measured);
-            y += lh_small;
+    };
+    // A claim's reason for "not evaluated", then its checks: mark, title, numbers, rule.
+    const auto checks = [&](const ClaimResult& r) {
+        if (r.verdict == Verdict::NotEvaluated && !r.gaps.empty())
+            lines("Not evaluated: " + claim_reason(r), check, card.x + pad, w, lh_body);
+        y += 2 * u * f;
+        for (const ClaimCheck& k : r.checks) {
+            if (draw) c.fill_rect({card.x + pad, std::round(y - 4 * u), w, std::max(1.0f, std::round(u))}, theme::rule);
+            y += 22 * u * f;
+            if (draw) draw_mark(c, {card.x + pad + mark_r, y - 6 * u * f}, mark_r, k.passed);
+            lines(check_title(k), check, tx, tw, lh_body);
+            lines(measured_text(k.measured), measured, tx, tw, lh_small);
+            lines("rule: " + check_rule(k, r.robust), rule, tx, tw, lh_small);
         }
-        for (const auto& l : wrap_text(c, "rule: " + check_rule(k), rule, tw)) {
-            if (draw) c.text({tx, y}, l, rule);
-            y += lh_small;
+    };
+    checks(cl);
+    if (robust) {
+        // The robust twin: its own verdict badge, its check, and where the ranking holds.
+        if (draw) c.fill_rect({card.x + pad, std::round(y + 2 * u), w, std::max(2.0f, std::round(2 * u))}, theme::rule);
+        y += 30 * u * f;
+        TextStyle head = text_style(c, type::body * f, theme::text, render::FontFace::Bold);
+        if (draw) draw_badge(c, card.right() - pad, y - 7 * u * f, verdict_label(robust->verdict), verdict_color(robust->verdict),
+                             type::small * f);
+        lines("Robust envelope, the plant sampled", head, card.x + pad, w * 0.55f, lh_body);
+        if (with_statement) lines(claim_statement(*robust), statement, card.x + pad, w, lh_body);
+        checks(*robust);
+        if (robust->ranking) {
+            if (draw) c.fill_rect({card.x + pad, std::round(y - 4 * u), w, std::max(1.0f, std::round(u))}, theme::rule);
+            y += 22 * u * f;
+            lines(ranking_title(*robust->ranking), measured, card.x + pad, w, lh_small);
+            lines("rule: " + ranking_rule(*robust->ranking), rule, card.x + pad, w, lh_small);
         }
     }
     return y - card.y + 4 * u * f;
+}
+
+/// The robust twin of claim i (the same id and protocol), or nullptr.
+const ClaimResult* robust_twin(const std::vector<ClaimResult>& claims, std::size_t i) {
+    for (const ClaimResult& r : claims)
+        if (r.robust && r.id == claims[i].id && r.protocol == claims[i].protocol) return &r;
+    return nullptr;
 }
 
 }  // namespace
@@ -114,6 +137,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     std::vector<std::vector<std::size_t>> columns(2);
     std::size_t point = 0;
     for (std::size_t i = 0; i < claims.size(); ++i) {
+        if (claims[i].robust) continue;  // drawn in its nominal twin's card
         if (!claims[i].protocol.empty()) {
             if (columns.size() < 3) columns.emplace_back();
             columns[2].push_back(i);
@@ -140,7 +164,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         for (std::size_t ci = 0; ci < columns.size(); ++ci) {
             float total = 0;
             for (std::size_t i : columns[ci]) {
-                needed[i] = claim_card(c, claims[i], {0, 0, col_rect[ci].w, 0}, scale, statements, false);
+                needed[i] = claim_card(c, claims[i], robust_twin(claims, i), {0, 0, col_rect[ci].w, 0}, scale, statements, false);
                 total += needed[i];
             }
             total += gap * float(columns[ci].size() > 0 ? columns[ci].size() - 1 : 0);
@@ -167,7 +191,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
             const std::size_t i = col[k];
             // Spread the spare height over the cards so every column ends on the same line.
             const float h = k + 1 == col.size() ? content.bottom() - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
-            claim_card(c, claims[i], {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, true);
+            claim_card(c, claims[i], robust_twin(claims, i), {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, true);
             y += h + gap;
         }
     }

@@ -245,6 +245,8 @@ void read_maps(Object& root, const fs::path& base_dir, ReportSpec& spec) {
         } catch (const InputError& err) {  // name the report file and path too, as for scenarios
             item.fail(std::string("bad map: ") + err.what());
         }
+        // An envelope map's robust claims compare the controllers sample by sample.
+        e.spec.keep_sample_verdicts = !e.protocol.empty() && e.spec.uncertainty.has_value();
         if (!e.protocol.empty())
             for (const char* key : {"drive.omega_ref", "plant.W_ob"}) {
                 const int a = map::find_axis(e.spec, key);

@@ -95,6 +95,32 @@ std::vector<MapRuns> run_report_maps(const ReportSpec& spec, const run::Options&
     return all;
 }
 
+namespace {
+
+/// The robust envelope's figures and every run's verdict, per controller and cell.
+paper::RobustInputs robust_inputs(const map::MapSpec& spec, const std::vector<map::RunOutcome>& runs, int omega, int wob) {
+    paper::RobustInputs in;
+    in.samples = spec.uncertainty->samples;
+    in.samples_needed = map::robust_min_samples();
+    const std::size_t n_c = spec.controllers.size();
+    for (std::size_t c = 0; c < n_c; ++c) {
+        const map::Envelope e = map::envelope(spec, runs, c);
+        const double robust_share = static_cast<double>(e.robust_cells.value_or(0)) / std::max<std::size_t>(1, spec.cell_count());
+        in.controllers[spec.controllers[c].kind] = {e.robust_reach[omega].low, e.robust_reach[wob].high, robust_share};
+        std::vector<paper::CellVerdicts>& cells = in.cells[spec.controllers[c].kind];
+        for (std::size_t cell = 0; cell < spec.cell_count(); ++cell) {
+            const map::RunOutcome& r = runs[cell * n_c + c];
+            paper::CellVerdicts v;
+            if (r.metrics) v.nominal = vibration_of(*r.metrics);
+            if (r.ensemble) v.samples = r.ensemble->sample_verdicts;  // the loader asked for them (keep_sample_verdicts)
+            cells.push_back(std::move(v));
+        }
+    }
+    return in;
+}
+
+}  // namespace
+
 std::vector<paper::EnvelopeInputs> envelope_inputs(const std::vector<MapRuns>& maps) {
     std::vector<paper::EnvelopeInputs> all;
     for (const MapRuns& m : maps) {
@@ -111,6 +137,7 @@ std::vector<paper::EnvelopeInputs> envelope_inputs(const std::vector<MapRuns>& m
             const map::Envelope e = map::envelope(spec, m.runs, c);
             in.controllers[spec.controllers[c].kind] = {e.reach[omega].low, e.reach[wob].high, e.suppressed_fraction};
         }
+        if (spec.uncertainty) in.robust = robust_inputs(spec, m.runs, omega, wob);
         all.push_back(std::move(in));
     }
     return all;
