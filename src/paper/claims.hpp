@@ -153,11 +153,12 @@ inline constexpr double kRankingLikely = 0.95;
 /// Where a claim's ranking holds with what probability, over a map's cells.
 struct RankingOdds {
     std::vector<ControllerKind> subjects, others;  ///< out of stick-slip, in it
+    int samples = 0;                               ///< drawn per cell
     std::vector<CellRanking> cells;                ///< in map order
     int nominal_cells = 0;         ///< cells where the nominal plant ranks them so
     int nominal_cells_likely = 0;  ///< of those, cells with P >= kRankingLikely
     int cells_likely = 0;          ///< cells of the whole map with P >= kRankingLikely
-    std::optional<double> lowest_nominal;  ///< lowest P over the nominal cells; nullopt: none
+    std::optional<double> lowest_nominal, highest_nominal;  ///< P over the nominal cells; nullopt: none
 };
 
 struct ClaimResult {

@@ -36,7 +36,8 @@ std::string claims_dump(const std::vector<ClaimResult>& claims) {
         if (c.ranking) {
             std::snprintf(num, sizeof num, "%.6g", c.ranking->lowest_nominal.value_or(-1.0));
             out += "  ranking: " + std::to_string(c.ranking->nominal_cells_likely) + " of " +
-                   std::to_string(c.ranking->nominal_cells) + " nominal cells likely, lowest " + num + "; " +
+                   std::to_string(c.ranking->nominal_cells) + " nominal cells likely, lowest " + num + ", highest " +
+                   std::to_string(c.ranking->highest_nominal.value_or(-1.0)) + "; " +
                    std::to_string(c.ranking->cells_likely) + " of " + std::to_string(c.ranking->cells.size()) +
                    " cells likely\n";
         }

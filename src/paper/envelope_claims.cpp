@@ -100,6 +100,7 @@ RankingOdds ranking_odds(const RobustInputs& in, const std::vector<ControllerKin
     RankingOdds odds;
     odds.subjects = subjects;
     odds.others = others;
+    odds.samples = in.samples;
     std::vector<const std::vector<CellVerdicts>*> per;  // subjects then others
     std::size_t cells = std::numeric_limits<std::size_t>::max();
     for (const auto* kinds : {&subjects, &others})
@@ -133,6 +134,7 @@ RankingOdds ranking_odds(const RobustInputs& in, const std::vector<ControllerKin
             odds.nominal_cells_likely += likely;
             const double p = r.samples > 0 ? r.p() : 0.0;  // no sample with verdicts: no evidence it holds
             odds.lowest_nominal = odds.lowest_nominal ? std::min(*odds.lowest_nominal, p) : p;
+            odds.highest_nominal = odds.highest_nominal ? std::max(*odds.highest_nominal, p) : p;
         }
         odds.cells.push_back(r);
     }

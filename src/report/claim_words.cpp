@@ -135,7 +135,7 @@ std::string claims_summary(const std::vector<ClaimResult>& claims) {
     }
     std::string out = std::to_string(held) + " of " + std::to_string(count) + " claims reproduced (" +
                       std::to_string(evaluated) + " evaluated)";
-    if (robust) out += "; " + std::to_string(robust_held) + " of " + std::to_string(robust) + " robust envelope claims hold";
+    if (robust) out += "; robust: " + std::to_string(robust_held) + " of " + std::to_string(robust) + " hold";
     return out;
 }
 
@@ -262,19 +262,20 @@ std::string measured_value(const Measured& m) {
 }
 
 std::string ranking_title(const paper::RankingOdds& r) {
-    const auto pct = [](double p) { return sig_trimmed(100 * p) + " %"; };
-    std::string out = "The ranking holds with P " + std::string(kGe) + " " + pct(paper::kRankingLikely) + " on " +
+    const auto pct = [](double p) { return sig_trimmed(100 * p, 2); };
+    std::string out = "Ranking holds with P " + std::string(kGe) + " " + pct(paper::kRankingLikely) + " % on " +
                       std::to_string(r.nominal_cells_likely) + " of the " + std::to_string(r.nominal_cells) +
                       " cells where the nominal plant ranks them so";
-    if (r.lowest_nominal) out += " (lowest P there " + pct(*r.lowest_nominal) + ")";
-    return out + "; on " + std::to_string(r.cells_likely) + " of the map's " + std::to_string(r.cells.size()) + " cells";
+    if (r.lowest_nominal && r.highest_nominal)
+        out += *r.lowest_nominal == *r.highest_nominal ? " (P there " + pct(*r.lowest_nominal) + " %)"
+                                                       : " (P there " + pct(*r.lowest_nominal) + "\xE2\x80\x93" +
+                                                             pct(*r.highest_nominal) + " %)";
+    return out + "; on " + std::to_string(r.cells_likely) + " of the map's " + std::to_string(r.cells.size()) + " in all";
 }
 
 std::string ranking_rule(const paper::RankingOdds& r) {
-    return "the ranking in one sample: " + list(r.subjects) + " out of stick-slip and " + list(r.others) +
-           " in it, each on the same drawn plant (sample s of a cell is one draw for every controller); P = its share "
-           "of the cell's samples with a verdict for all " + std::to_string(r.subjects.size() + r.others.size()) +
-           "; the nominal plant ranks them so when its runs do";
+    return "ranking in a sample: " + list(r.subjects) + " out of stick-slip, " + list(r.others) +
+           " in it, on the same drawn plant; P: its share of the cell's samples";
 }
 
 }  // namespace stickslip::report

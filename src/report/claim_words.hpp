@@ -20,8 +20,7 @@ std::string claim_context(const ClaimResult& claim);
 /// Why it was not evaluated (its gaps), or "".
 std::string claim_reason(const ClaimResult& claim);
 /// The claims in one line, for the page's subtitle, its caption and index.html: "3 of 8 claims
-/// reproduced (8 evaluated)" (robust claims counted apart: "; 1 of 4 robust envelope claims
-/// hold"), or, for a report with none of the paper's scenarios and no
+/// reproduced (8 evaluated)" (robust claims counted apart: "; robust: 1 of 4 hold"), or, for a report with none of the paper's scenarios and no
 /// envelope map (nothing to test a claim on), "Not evaluated: this report has none of the
 /// paper's scenarios (open-loop, nominal, low-speed, high-wob)".
 std::string claims_summary(const std::vector<ClaimResult>& claims);
@@ -36,8 +35,8 @@ std::string measured_label(const Measured& m);
 /// "0.0019", "23.32 s", "150 kN", or the text for a missing value ("never").
 std::string measured_value(const Measured& m);
 
-/// A robust claim's ranking odds in one line: "The ranking holds with P ≥ 95 % on 12 of the 40
-/// cells where the nominal plant ranks them so (lowest P there 31 %); on 15 of the map's 1189 cells".
+/// A robust claim's ranking odds in one line: "Ranking holds with P ≥ 95 % on 12 of the 40 cells
+/// where the nominal plant ranks them so (P there 31–100 %); on 15 of the map's 1189 in all".
 std::string ranking_title(const paper::RankingOdds& ranking);
 /// What "the ranking holds" means, for the line under it.
 std::string ranking_rule(const paper::RankingOdds& ranking);

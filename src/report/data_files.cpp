@@ -115,7 +115,9 @@ ordered_json ranking_to_json(const paper::RankingOdds& r) {
     j["likely"] = paper::kRankingLikely;
     j["nominal_cells"] = r.nominal_cells;
     j["nominal_cells_likely"] = r.nominal_cells_likely;
+    j["samples"] = r.samples;
     j["lowest_p_nominal"] = number_or_null(r.lowest_nominal);
+    j["highest_p_nominal"] = number_or_null(r.highest_nominal);
     j["cells_likely"] = r.cells_likely;
     ordered_json samples = ordered_json::array(), holds = ordered_json::array(), nominal = ordered_json::array();
     for (const paper::CellRanking& c : r.cells) {

@@ -105,8 +105,8 @@ float claim_card(Canvas& c, const ClaimResult& cl, const ClaimResult* robust, co
         TextStyle head = text_style(c, type::body * f, theme::text, render::FontFace::Bold);
         if (draw) draw_badge(c, card.right() - pad, y - 7 * u * f, verdict_label(robust->verdict), verdict_color(robust->verdict),
                              type::small * f);
-        lines("Robust envelope, the plant sampled", head, card.x + pad, w * 0.55f, lh_body);
-        if (with_statement) lines(claim_statement(*robust), statement, card.x + pad, w, lh_body);
+        const int samples = robust->ranking ? robust->ranking->samples : 0;
+        lines("Robust envelope, " + std::to_string(samples) + " sampled plants a cell", head, card.x + pad, w * 0.62f, lh_body);
         checks(*robust);
         if (robust->ranking) {
             if (draw) c.fill_rect({card.x + pad, std::round(y - 4 * u), w, std::max(1.0f, std::round(u))}, theme::rule);
@@ -147,6 +147,9 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     }
     std::vector<float> weight(columns.size(), 1.0f);
     if (columns.size() == 3) weight[2] = 0.78f;
+    // Robust twins double the envelope cards: their column takes the point claims' spare width.
+    const bool twins = std::any_of(claims.begin(), claims.end(), [](const ClaimResult& cl) { return cl.robust; });
+    if (columns.size() == 3 && twins) weight[2] = 1.3f;
     float weights = 0;
     for (float w : weight) weights += w;
     const float usable = content.w - gap * float(columns.size() - 1);
