@@ -165,7 +165,10 @@ std::string check_title(const ClaimCheck& k) {
 
 std::string check_rule(const ClaimCheck& k, bool robust) {
     // A robust claim reads the same figures on the robust envelope instead of the suppressed cells.
-    const std::string inside = robust ? "robust (P(stick-slip) " + std::string(kLe) + " 5 %, upper end < 10 %)" : "suppressed";
+    if (robust && (k.rule == Rule::ReachLowerOmegaRef || k.rule == Rule::ReachHigherWob))
+        return "the same, on the robust envelope: cells with P(stick-slip) " + std::string(kLe) +
+               " 5 % and its 95 % upper end < 10 %";
+    const std::string inside = "suppressed";
     const std::string tol = num(100 * rules::period_tolerance) + " %";
     switch (k.rule) {
         case Rule::StickSlipPresent:
@@ -209,11 +212,11 @@ std::string check_rule(const ClaimCheck& k, bool robust) {
         case Rule::ReachLowerOmegaRef:
             return std::string("lowest \xCF\x89_{ref} ") + inside + " all the way up to the design point: each " + kLe +
                    " each other's " + kMinus + " " + with_unit(k.threshold, k.threshold_unit) +
-                   " (one grid step); " + (robust ? "a design point not robust" : "stick-slip at the design point") + " counts as the highest";
+                   " (one grid step); stick-slip at the design point counts as the highest";
         case Rule::ReachHigherWob:
             return std::string("highest W_{ob} ") + inside + " all the way from the design point: each " + kGe + " " +
                    list(k.others, "'s") + " + " + with_unit(k.threshold, k.threshold_unit) +
-                   " (one grid step); " + (robust ? "a design point not robust" : "stick-slip at the design point") + " counts as the lowest";
+                   " (one grid step); stick-slip at the design point counts as the lowest";
     }
     return "";
 }
@@ -249,8 +252,10 @@ std::string measured_label(const Measured& m) {
     return paper::quantity_key(m.quantity);
 }
 
-std::string measured_value(const Measured& m) {
+std::string measured_value(const Measured& m, bool robust) {
     if (m.value) return with_unit(*m.value, m.unit);
+    if (robust && (m.quantity == Quantity::ReachLowOmegaRef || m.quantity == Quantity::ReachHighWob))
+        return "none (the design point not robust)";
     switch (m.quantity) {
         case Quantity::Ssi: return "NaN (the bit never turns)";
         case Quantity::SettlingTime: return "never";
@@ -275,7 +280,7 @@ std::string ranking_title(const paper::RankingOdds& r) {
 
 std::string ranking_rule(const paper::RankingOdds& r) {
     return "ranking in a sample: " + list(r.subjects) + " out of stick-slip, " + list(r.others) +
-           " in it, on the same drawn plant; P: its share of the cell's samples";
+           " in it, on the same drawn plant";
 }
 
 }  // namespace stickslip::report

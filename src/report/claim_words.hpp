@@ -32,8 +32,9 @@ std::string check_title(const ClaimCheck& check);
 std::string check_rule(const ClaimCheck& check, bool robust = false);
 /// "PID SSI", "limit-cycle period".
 std::string measured_label(const Measured& m);
-/// "0.0019", "23.32 s", "150 kN", or the text for a missing value ("never").
-std::string measured_value(const Measured& m);
+/// "0.0019", "23.32 s", "150 kN", or the text for a missing value ("never"); `robust`: of a
+/// robust claim (a missing reach: the design point not robust).
+std::string measured_value(const Measured& m, bool robust = false);
 
 /// A robust claim's ranking odds in one line: "Ranking holds with P ≥ 95 % on 12 of the 40 cells
 /// where the nominal plant ranks them so (P there 31–100 %); on 15 of the map's 1189 in all".

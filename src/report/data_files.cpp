@@ -155,7 +155,7 @@ ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
             cj["threshold_unit"] = k.threshold_unit;
             cj["passed"] = k.passed;
             cj["title"] = plain_text(check_title(k));
-            cj["rule"] = plain_text(check_rule(k));
+            cj["rule"] = plain_text(check_rule(k, c.robust));
             cj["measured"] = ordered_json::array();
             for (const Measured& m : k.measured) {
                 ordered_json mj;
@@ -163,7 +163,7 @@ ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
                 mj["controller"] = m.controller ? ordered_json(controller_name(*m.controller)) : ordered_json(nullptr);
                 mj["value"] = number_or_null(m.value);
                 mj["unit"] = m.unit;
-                if (!m.value) mj["absent"] = plain_text(measured_value(m));
+                if (!m.value) mj["absent"] = plain_text(measured_value(m, c.robust));
                 cj["measured"].push_back(std::move(mj));
             }
             j["checks"].push_back(std::move(cj));

@@ -19,11 +19,11 @@ Color verdict_color(Verdict v) {
     return theme::not_evaluated;
 }
 
-std::string measured_text(const std::vector<Measured>& ms) {
+std::string measured_text(const std::vector<Measured>& ms, bool robust) {
     std::string out;
     for (const Measured& m : ms) {
         if (!out.empty()) out += kMiddleDot;
-        out += measured_label(m) + " " + measured_value(m);
+        out += measured_label(m) + " " + measured_value(m, robust);
     }
     return out;
 }
@@ -93,7 +93,7 @@ float claim_card(Canvas& c, const ClaimResult& cl, const ClaimResult* robust, co
             y += 22 * u * f;
             if (draw) draw_mark(c, {card.x + pad + mark_r, y - 6 * u * f}, mark_r, k.passed);
             lines(check_title(k), check, tx, tw, lh_body);
-            lines(measured_text(k.measured), measured, tx, tw, lh_small);
+            lines(measured_text(k.measured, r.robust), measured, tx, tw, lh_small);
             lines("rule: " + check_rule(k, r.robust), rule, tx, tw, lh_small);
         }
     };
@@ -149,7 +149,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     if (columns.size() == 3) weight[2] = 0.78f;
     // Robust twins double the envelope cards: their column takes the point claims' spare width.
     const bool twins = std::any_of(claims.begin(), claims.end(), [](const ClaimResult& cl) { return cl.robust; });
-    if (columns.size() == 3 && twins) weight[2] = 1.3f;
+    if (columns.size() == 3 && twins) weight[2] = 1.5f;
     float weights = 0;
     for (float w : weight) weights += w;
     const float usable = content.w - gap * float(columns.size() - 1);
