@@ -311,12 +311,14 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
             const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
             h += "<li data-claim=\"" + html_escape(c.id) + "\"";
             if (!c.protocol.empty()) h += " data-protocol=\"" + html_escape(c.protocol) + "\"";
+            if (c.robust) h += " data-robust=\"true\"";
             h += " data-verdict=\"" + std::string(paper::verdict_name(c.verdict)) + "\"><span class=\"badge " + cls +
                  "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) + "</b> (" +
                  html_escape(c.protocol.empty() ? c.scenario : claim_context(c)) +
                  "): " + html_subscripts(html_escape(plain_text(claim_statement(c))));
             if (c.verdict == Verdict::NotEvaluated && !c.gaps.empty())
                 h += " <i>Not evaluated: " + html_escape(claim_reason(c)) + ".</i>";
+            if (c.ranking) h += " " + html_subscripts(html_escape(plain_text(ranking_title(*c.ranking)))) + ".";
             h += "</li>\n";
         }
         h += "</ul>\n";
