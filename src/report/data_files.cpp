@@ -100,6 +100,35 @@ std::string video_file(const Scenario& s) { return "videos/" + s.name + ".mp4"; 
 std::string poster_file(const Scenario& s) { return "videos/" + s.name + ".png"; }
 std::string lesson_file(const lesson::Lesson& l) { return "lessons/" + std::filesystem::path(l.file).stem().string() + ".mp4"; }
 
+/// A robust claim's ranking odds: the summary, then per cell (the envelope map's cell order,
+/// its first axis slowest) the samples with a verdict for every controller, those where the
+/// ranking holds, and whether the nominal plant ranks them so.
+ordered_json ranking_to_json(const paper::RankingOdds& r) {
+    ordered_json j;
+    const auto names = [](const std::vector<ControllerKind>& kinds) {
+        ordered_json a = ordered_json::array();
+        for (ControllerKind k : kinds) a.push_back(controller_name(k));
+        return a;
+    };
+    j["out_of_stick_slip"] = names(r.subjects);
+    j["in_stick_slip"] = names(r.others);
+    j["likely"] = paper::kRankingLikely;
+    j["nominal_cells"] = r.nominal_cells;
+    j["nominal_cells_likely"] = r.nominal_cells_likely;
+    j["samples"] = r.samples;
+    j["lowest_p_nominal"] = number_or_null(r.lowest_nominal);
+    j["highest_p_nominal"] = number_or_null(r.highest_nominal);
+    j["cells_likely"] = r.cells_likely;
+    ordered_json samples = ordered_json::array(), holds = ordered_json::array(), nominal = ordered_json::array();
+    for (const paper::CellRanking& c : r.cells) {
+        samples.push_back(c.samples);
+        holds.push_back(c.holds);
+        nominal.push_back(c.nominal);
+    }
+    j["cells"] = {{"samples", samples}, {"holds", holds}, {"nominal", nominal}};
+    return j;
+}
+
 ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
     const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json(nullptr) : ordered_json(v); };
     const auto names = [](const std::vector<ControllerKind>& kinds) {
@@ -126,7 +155,7 @@ ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
             cj["threshold_unit"] = k.threshold_unit;
             cj["passed"] = k.passed;
             cj["title"] = plain_text(check_title(k));
-            cj["rule"] = plain_text(check_rule(k));
+            cj["rule"] = plain_text(check_rule(k, c.robust));
             cj["measured"] = ordered_json::array();
             for (const Measured& m : k.measured) {
                 ordered_json mj;
@@ -134,10 +163,14 @@ ordered_json claims_to_json(const std::vector<ClaimResult>& claims) {
                 mj["controller"] = m.controller ? ordered_json(controller_name(*m.controller)) : ordered_json(nullptr);
                 mj["value"] = number_or_null(m.value);
                 mj["unit"] = m.unit;
-                if (!m.value) mj["absent"] = plain_text(measured_value(m));
+                if (!m.value) mj["absent"] = plain_text(measured_value(m, c.robust));
                 cj["measured"].push_back(std::move(mj));
             }
             j["checks"].push_back(std::move(cj));
+        }
+        if (c.robust) {  // only on robust claims: a report without an uncertain plant keeps its bytes
+            j["robust"] = true;
+            if (c.ranking) j["ranking"] = ranking_to_json(*c.ranking);
         }
         out.push_back(std::move(j));
     }
@@ -278,12 +311,14 @@ footer { color: var(--muted); font-size: 14px; padding: 0 40px 32px; max-width: 
             const char* cls = c.verdict == Verdict::Holds ? "holds" : (c.verdict == Verdict::DoesNotHold ? "fails" : "na");
             h += "<li data-claim=\"" + html_escape(c.id) + "\"";
             if (!c.protocol.empty()) h += " data-protocol=\"" + html_escape(c.protocol) + "\"";
+            if (c.robust) h += " data-robust=\"true\"";
             h += " data-verdict=\"" + std::string(paper::verdict_name(c.verdict)) + "\"><span class=\"badge " + cls +
                  "\">" + verdict_label(c.verdict) + "</span><b>" + html_escape(c.id) + "</b> (" +
                  html_escape(c.protocol.empty() ? c.scenario : claim_context(c)) +
                  "): " + html_subscripts(html_escape(plain_text(claim_statement(c))));
             if (c.verdict == Verdict::NotEvaluated && !c.gaps.empty())
                 h += " <i>Not evaluated: " + html_escape(claim_reason(c)) + ".</i>";
+            if (c.ranking) h += " " + html_subscripts(html_escape(plain_text(ranking_title(*c.ranking)))) + ".";
             h += "</li>\n";
         }
         h += "</ul>\n";
