@@ -411,6 +411,9 @@ FramePlan plan_frame(const Canvas& canvas, const View& view) {
     }
     for (const RunResult* run : view.runs) plan.run_titles.emplace_back(controller_display_name(run->controller));
     for (const RunResult* run : view.runs) plan.bit_states.push_back(bit_states(sc, *run));
+    if (!bit)
+        for (std::size_t i = 0; i < view.runs.size(); ++i)
+            plan.off_bottom_lift.push_back(off_bottom_lifts(plan.bit_states[i], view.runs[i]->trace.t_s));
 
     plan.scene_style.torque_min_Nm = plan.scales.string_torque.min;
     plan.scene_style.torque_max_Nm = plan.scales.string_torque.max;
@@ -572,23 +575,29 @@ std::vector<double> wob_set_point_kN(const Scenario& sc, const Trace& t) {
     return out;
 }
 
-// The single view's readouts: two rows of two (the friction law) or three (a bit that cuts rock).
+// The single view's readouts in two rows of three: the speeds and the weight on bit, then the
+// torques (and a bit that cuts rock's rate of penetration).
 struct Readout {
     const char* label;
     Color chip;
 };
 std::vector<Readout> readouts(bool bit) {
     if (!bit)
-        return {{"Bit speed \xCF\x89_b", palette::bit},
-                {"Top-drive speed \xCF\x89_r", palette::top_drive},
-                {"String torque T_t", torque_colormap(0.8f)},
+        return {{"Bit speed \xCF\x89_b", palette::bit},     {"Top drive \xCF\x89_r", palette::top_drive},
+                {"Weight on bit W_ob", palette::bit},      {"String torque T_t", torque_colormap(0.8f)},
                 {"Bit friction torque T_f", palette::bit}};
     return {{"Bit speed \xCF\x89_b", palette::bit},        {"Top drive \xCF\x89_r", palette::top_drive},
             {"Weight on bit W_b", palette::bit},         {"String torque T_t", torque_colormap(0.8f)},
             {"Torque on bit T_b", palette::bit},         {"ROP, last second", palette::rop}};
 }
-// Top left of readout j of `count` in r.
+// Top left of readout j of `count` in r: two rows of count / 2, or the friction law's five, the
+// speeds and the weight on bit (its label the longest, so its column the widest) over the torques.
 Vec2 readout_at(const Rect& r, int j, int count) {
+    if (count == 5) {
+        static constexpr float kUpper[] = {0.0f, 0.31f, 0.62f};
+        if (j < 3) return {r.x + kUpper[j] * r.w, r.y};
+        return {r.x + float(j - 3) * 0.5f * r.w, r.y + r.h * 0.5f};
+    }
     const int columns = count / 2;
     return {r.x + float(j % columns) * (r.w / float(columns)), r.y + float(j / columns) * (r.h * 0.5f)};
 }
@@ -941,25 +950,35 @@ float reveal_key(const View& view, std::size_t sample) {
 
 namespace {
 
-// What the bit does (sim/bit_state.hpp's rule, shared with the verdicts): OFF BOTTOM, STICK,
-// SLIP (only in the slip phase of a stick-slip cycle) or DRILLING.
-void draw_badge(Canvas& c, const Rect& anchor, BitState state, float u, float font) {
+TextStyle badge_style(float font) {
     TextStyle ts;
     ts.size = font;
     ts.face = FontFace::Bold;
     ts.color = theme::on_fill;
     ts.valign = VAlign::Middle;
     ts.halign = HAlign::Center;
-    const char* label = bit_state_label(state);
-    // Fixed width (that of the widest label) so the badge does not jump.
-    const float w = std::round(c.text_width("OFF BOTTOM", ts) + 20 * u);
+    return ts;
+}
+
+// Where the badge is drawn: right-aligned on its anchor, as wide as its widest label so that it
+// does not jump.
+Rect badge_rect(const Canvas& c, const Rect& anchor, float u, float font) {
+    const float w = std::round(c.text_width("OFF BOTTOM", badge_style(font)) + 20 * u);
     const float h = std::round(font * 1.6f);
-    const Rect r{anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
+    return {anchor.right() - w, std::round(anchor.y + (anchor.h - h) * 0.5f), w, h};
+}
+
+// What the bit does (sim/bit_state.hpp's rule, shared with the verdicts): OFF BOTTOM, STICK,
+// SLIP (only in the slip phase of a stick-slip cycle) or DRILLING.
+void draw_badge(Canvas& c, const Rect& anchor, BitState state, float u, float font) {
+    const TextStyle ts = badge_style(font);
+    const char* label = bit_state_label(state);
+    const Rect r = badge_rect(c, anchor, u, font);
     const Color fill = state == BitState::OffBottom ? palette::off_bottom
                        : state == BitState::Stick   ? palette::stick
                        : state == BitState::Slip    ? palette::slip
                                                     : palette::drilling;
-    c.fill_rounded_rect(r, h * 0.5f, fill);
+    c.fill_rounded_rect(r, r.h * 0.5f, fill);
     c.text({r.x + r.w * 0.5f, r.y + r.h * 0.5f}, label, ts);
 }
 
@@ -1083,6 +1102,9 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         SceneState state = string_scene_state(t, k);
         const bool bit = plan.axial.coupled;
         if (bit) state.axial = scene_axial(plan.axial, i, k);
+        else if (!plan.off_bottom_lift[i].empty()) state.axial.bit_lift = plan.off_bottom_lift[i][k];
+        // The friction law's weight on bit, kN (a bit that cuts rock has its W_b instead).
+        const double W_ob_kN = bit ? 0.0 : friction_W_ob(*view.scenario, t.t_s[k]) / 1000.0;
         c.scene(tile.scene, state, plan.scene_style);
         draw_heads(c, plan.speed_plots[i], plan.torque_plots[i], t, k, u, quad);
         if (bit) draw_bit_heads(c, plan, i, t, k, u, quad);
@@ -1119,6 +1141,8 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
                 const AxialSeries& a = plan.axial.runs[i];
                 values.insert(values.begin() + 2, {value_at(a.W_b_kN, k), "kN", 1});
                 values.push_back({value_at(a.rop_m_per_h, k), "m/h", 1});
+            } else {
+                values.insert(values.begin() + 2, {W_ob_kN, "kN", 1});
             }
             for (std::size_t j = 0; j < values.size(); ++j) {
                 const Vec2 at = readout_at(r, int(j), int(values.size()));
@@ -1171,19 +1195,20 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
             ts.subscripts = true;
             const Rect& r = tile.readouts;
             const float cy = r.y + r.h * 0.5f;
-            // Right to left: the weight on bit (a bit that cuts rock), torque, then bit speed.
+            // Right to left: the weight on bit, torque, then bit speed.
             char line[96];
-            float right = r.right();
-            if (bit) {
-                std::snprintf(line, sizeof line, "W_b %s kN",
-                              std::string(format_into(buf, value_at(plan.axial.runs[i].W_b_kN, k), 0)).c_str());
-                right -= c.text({right, cy}, line, ts) + 14 * u;
-            }
+            // Clear of the badge at its widest when they share the header row (not the 4 x 2 tiles').
+            const Rect badge = badge_rect(c, tile.badge_anchor, u, std::round(theme::small_text * u));
+            const bool beside = badge.y < r.bottom() && r.y < badge.bottom();
+            float right = beside ? std::min(r.right(), badge.x - std::round(12 * u)) : r.right();
+            std::snprintf(line, sizeof line, bit ? "W_b %s kN" : "W_ob %s kN",
+                          std::string(format_into(buf, bit ? value_at(plan.axial.runs[i].W_b_kN, k) : W_ob_kN, 0)).c_str());
+            right -= c.text({right, cy}, line, ts) + 14 * u;
             std::snprintf(line, sizeof line, "T_m %s %s", std::string(format_into(buf, state.top_torque_Nm / tscale, 1)).c_str(),
                           plan.scales.torque_unit);
-            const float w1 = c.text({right, cy}, line, ts) + (r.right() - right);
+            right -= c.text({right, cy}, line, ts) + 14 * u;
             std::snprintf(line, sizeof line, "\xCF\x89_b %s rad/s", std::string(format_into(buf, state.omega_b, 2)).c_str());
-            c.text({r.right() - w1 - 14 * u, cy}, line, ts);
+            c.text({right, cy}, line, ts);
         }
     }
 }

@@ -110,6 +110,9 @@ struct FramePlan {
     std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
     DepthTimeMap depth_map;                       ///< single string run: the depth-time plot's cells
     std::vector<std::vector<BitState>> bit_states;  ///< per tile, per sample: the badge (sim/bit_state.hpp)
+    /// The friction law: per tile, per sample, how high the bit hangs above the rock off bottom
+    /// (off_bottom_lifts); a tile's is empty when its bit is on bottom throughout.
+    std::vector<std::vector<float>> off_bottom_lift;
     SceneStyle scene_style;
     std::string title, subtitle;
     bool title_subscripts = false;                ///< the title's "W_ob"-style symbols drawn as subscripts

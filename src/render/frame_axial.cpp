@@ -110,6 +110,33 @@ SceneAxial scene_axial(const AxialView& v, std::size_t run, std::size_t sample) 
     return a;
 }
 
+std::vector<float> off_bottom_lifts(const std::vector<BitState>& states, const std::vector<double>& t_s) {
+    const std::size_t n = std::min(states.size(), t_s.size());
+    const auto off = [&](std::size_t i) { return states[i] == BitState::OffBottom; };
+    bool any = false;
+    for (std::size_t i = 0; i < n && !any; ++i) any = off(i);
+    if (!any) return {};
+    // Each off-bottom sample's time to the nearest on-bottom one, before or after it.
+    constexpr double kNever = std::numeric_limits<double>::infinity();
+    std::vector<double> away(n, 0.0);
+    double on = -kNever;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!off(i)) on = t_s[i];
+        else away[i] = t_s[i] - on;
+    }
+    on = kNever;
+    std::vector<float> lift(n, 0.0f);
+    for (std::size_t i = n; i-- > 0;) {
+        if (!off(i)) {
+            on = t_s[i];
+            continue;
+        }
+        const double d = std::min(away[i], on - t_s[i]);
+        lift[i] = static_cast<float>(kOffBottomLift * std::min(1.0, d / kBitLowering_s));
+    }
+    return lift;
+}
+
 std::string coupled_load_text(const Scenario& sc) {
     const BitRock& b = *sc.bit_rock;
     if (!sc.model->distributed()) return "W_0 " + load_words(b.axial.W_0_N, b.axial.W_0_schedule);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/scene.hpp"
+#include "sim/bit_state.hpp"
 #include "sim/scenario.hpp"
 #include "sim/trace.hpp"
 
@@ -47,6 +48,16 @@ AxialView axial_view(const Scenario& scenario, const std::vector<const Trace*>& 
 
 /// The scene's axial state of run `run` at `sample`.
 SceneAxial scene_axial(const AxialView& view, std::size_t run, std::size_t sample);
+
+/// The friction law's rig has no axial motion, but off bottom (no weight on the bit,
+/// sim/bit_state.hpp) its bit hangs kOffBottomLift above the rock, where a driller holds it
+/// before tagging bottom. It is lowered over the last kBitLowering_s before it tags bottom (and
+/// raised as long after it leaves), so a tag shows the bit landing, at the sample it does.
+inline constexpr float kOffBottomLift = 0.8f;  ///< scene units: the hole rim's radius, a gap plain in a tile
+inline constexpr double kBitLowering_s = 2.0;  ///< s of the run
+/// The lift per sample of `t_s`, from each sample's state; empty when the bit is never off
+/// bottom (nothing to draw).
+std::vector<float> off_bottom_lifts(const std::vector<BitState>& states, const std::vector<double>& t_s);
 
 /// The axial load in words for a frame's subtitle: "W_0 100 kN", "hook load 343 kN", "autodriller:
 /// WOB set point 100 kN", "block lowered at 0.01 m/s" (W_0 with a subscript mark).

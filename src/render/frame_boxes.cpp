@@ -41,10 +41,11 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
         if (single) out.push_back({t.readouts, tile + "readouts"});
         if (t.colorbar.w > 0) out.push_back({t.colorbar, tile + "colour bar"});
         if (t.depth_colorbar.w > 0) out.push_back({t.depth_colorbar, tile + "colour bar"});
-        // The rig as drawn (raised by a bit that cuts rock as far as it goes) and, in the single
-        // view, its part labels and leader lines right of it.
+        // The rig as drawn (raised by a bit that cuts rock as far as it goes, or hanging off
+        // bottom) and, in the single view, its part labels and leader lines right of it.
         const auto camera = rig_camera(t.scene.w / t.scene.h, plan.scene_style.zoom);
-        const float lift = plan.axial.coupled ? kMaxAxialLift : 0.0f;
+        const bool hangs = i < plan.off_bottom_lift.size() && !plan.off_bottom_lift[i].empty();
+        const float lift = plan.axial.coupled ? kMaxAxialLift : hangs ? kOffBottomLift : 0.0f;
         const auto parts = rig_screen_rects(camera, t.scene.w, t.scene.h, lift);
         Rect rig = united(parts[0], parts[1]);
         rig = {t.scene.x + rig.x, t.scene.y + rig.y, rig.w, rig.h};

@@ -28,8 +28,7 @@ std::vector<BitState> bit_states(const Scenario& sc, const RunResult& run) {
     const bool cuts_rock = sc.bit_rock.has_value();
     const auto off_bottom = [&](std::size_t i) {
         if (cuts_rock) return i < t.off_bottom.size() && t.off_bottom[i] != 0.0;
-        const double w = sc.W_ob_schedule.empty() ? sc.plant.W_ob : sc.W_ob_schedule.at(t.t_s[i]);
-        return w <= 0.0;
+        return friction_W_ob(sc, t.t_s[i]) <= 0.0;
     };
     const bool stick_slip_run = vibration_of(run.metrics) == Vibration::StickSlip;
     std::vector<BitState> out(n, BitState::Drilling);

@@ -15,6 +15,12 @@ namespace stickslip {
 /// plant's D_v). The metrics' stick fraction and stick events count these samples.
 inline bool bit_stuck(double omega_b, double stick_band) { return std::abs(omega_b) < stick_band; }
 
+/// The friction law's weight on bit at time t, N: the scenario's schedule ("W_ob": [[t, N],
+/// ...]), else the plant's constant W_ob. 0 is off bottom.
+inline double friction_W_ob(const Scenario& sc, double t_s) {
+    return sc.W_ob_schedule.empty() ? sc.plant.W_ob : sc.W_ob_schedule.at(t_s);
+}
+
 enum class BitState { OffBottom, Stick, Slip, Drilling };
 /// "off_bottom", "stick", "slip", "drilling" (lesson files name them so).
 const std::vector<std::string>& bit_state_names();
