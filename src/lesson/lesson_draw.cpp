@@ -243,7 +243,11 @@ Vec2 callout_tip(const View& view, const FramePlan& plan, const PlannedCallout& 
             }
             return on_rig(pipe_point(along));
         }
-        default: return on_rig({rig_points::bit[0], rig_points::bit[1], rig_points::bit[2]});
+        default: {
+            // Where the scene draws the bit: raised off bottom.
+            const float lift = tile_axial(plan, k.tile, sample_of(trace, t_s)).bit_lift;
+            return on_rig({rig_points::bit[0], rig_points::bit[1] + lift, rig_points::bit[2]});
+        }
     }
 }
 

@@ -943,6 +943,14 @@ void draw_series_layer(Canvas& c, const View& view, const FramePlan& plan) {
     }
 }
 
+SceneAxial tile_axial(const FramePlan& plan, std::size_t tile, std::size_t sample) {
+    if (plan.axial.coupled) return scene_axial(plan.axial, tile, sample);
+    SceneAxial a;
+    if (tile < plan.off_bottom_lift.size() && !plan.off_bottom_lift[tile].empty())
+        a.bit_lift = plan.off_bottom_lift[tile][std::min(sample, plan.off_bottom_lift[tile].size() - 1)];
+    return a;
+}
+
 float reveal_key(const View& view, std::size_t sample) {
     const Trace& t = view.runs.front()->trace;
     return static_cast<float>(t.t_s[std::min(sample, t.size() - 1)]);
@@ -1101,8 +1109,7 @@ void draw_dynamic_layer(Canvas& c, const View& view, const FramePlan& plan, std:
         const std::size_t k = std::min(sample, t.size() - 1);
         SceneState state = string_scene_state(t, k);
         const bool bit = plan.axial.coupled;
-        if (bit) state.axial = scene_axial(plan.axial, i, k);
-        else if (!plan.off_bottom_lift[i].empty()) state.axial.bit_lift = plan.off_bottom_lift[i][k];
+        state.axial = tile_axial(plan, i, k);
         // The friction law's weight on bit, kN (a bit that cuts rock has its W_b instead).
         const double W_ob_kN = bit ? 0.0 : friction_W_ob(*view.scenario, t.t_s[k]) / 1000.0;
         c.scene(tile.scene, state, plan.scene_style);

@@ -130,6 +130,10 @@ void draw_series_layer(Canvas& canvas, const View& view, const FramePlan& plan);
 /// Scenes, STICK/SLIP badges, cursors, series heads, readouts, time and progress at `sample`.
 void draw_dynamic_layer(Canvas& canvas, const View& view, const FramePlan& plan, std::size_t sample);
 
+/// The rig's axial state of tile `tile` at `sample` as the scene draws it: a bit that cuts rock's
+/// (scene_axial), or the friction law's bit hanging off bottom (FramePlan::off_bottom_lift).
+SceneAxial tile_axial(const FramePlan& plan, std::size_t tile, std::size_t sample);
+
 /// Time of a sample, s (the series layer's reveal key for that frame).
 float reveal_key(const View& view, std::size_t sample);
 
