@@ -594,7 +594,7 @@ std::vector<Readout> readouts(bool bit) {
 // speeds and the weight on bit (its label the longest, so its column the widest) over the torques.
 Vec2 readout_at(const Rect& r, int j, int count) {
     if (count == 5) {
-        static constexpr float kUpper[] = {0.0f, 0.31f, 0.62f};
+        static constexpr float kUpper[] = {0.0f, 0.325f, 0.648f};  // "19.99 rad/s" fits each speed's
         if (j < 3) return {r.x + kUpper[j] * r.w, r.y};
         return {r.x + float(j - 3) * 0.5f * r.w, r.y + r.h * 0.5f};
     }
