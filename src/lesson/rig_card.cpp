@@ -16,7 +16,8 @@ void draw_rig_picture(Canvas& c, const Rect& area, const View& view, const Frame
     const float u = c.height() / 720.0f;
     const Trace& trace = view.runs.front()->trace;
     const auto k = static_cast<std::size_t>(std::clamp(std::lround(t * trace.rate_hz), 0L, long(trace.size()) - 1));
-    const SceneState state = string_scene_state(trace, k);
+    SceneState state = string_scene_state(trace, k);
+    state.axial = tile_axial(plan, 0, k);  // off bottom, the bit above the rock as in the clips
     // The rig is tall and narrow: it gets the left of the mat, its names the right.
     const Rect scene{area.x, area.y, std::round(area.w * 0.42f), area.h - std::round(44 * u)};
     c.scene(scene, state, plan.scene_style);
