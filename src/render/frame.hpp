@@ -110,6 +110,9 @@ struct FramePlan {
     std::vector<double> node_depth_m;             ///< string runs: depth of each node, m
     DepthTimeMap depth_map;                       ///< single string run: the depth-time plot's cells
     std::vector<std::vector<BitState>> bit_states;  ///< per tile, per sample: the badge (sim/bit_state.hpp)
+    /// The friction law: per tile, per sample, how high the bit hangs above the rock off bottom
+    /// (off_bottom_lifts); a tile's is empty when its bit is on bottom throughout.
+    std::vector<std::vector<float>> off_bottom_lift;
     SceneStyle scene_style;
     std::string title, subtitle;
     bool title_subscripts = false;                ///< the title's "W_ob"-style symbols drawn as subscripts
@@ -126,6 +129,10 @@ void draw_static_layer(Canvas& canvas, const View& view, const FramePlan& plan);
 void draw_series_layer(Canvas& canvas, const View& view, const FramePlan& plan);
 /// Scenes, STICK/SLIP badges, cursors, series heads, readouts, time and progress at `sample`.
 void draw_dynamic_layer(Canvas& canvas, const View& view, const FramePlan& plan, std::size_t sample);
+
+/// The rig's axial state of tile `tile` at `sample` as the scene draws it: a bit that cuts rock's
+/// (scene_axial), or the friction law's bit hanging off bottom (FramePlan::off_bottom_lift).
+SceneAxial tile_axial(const FramePlan& plan, std::size_t tile, std::size_t sample);
 
 /// Time of a sample, s (the series layer's reveal key for that frame).
 float reveal_key(const View& view, std::size_t sample);
