@@ -42,6 +42,7 @@ void Canvas::clear() {
     list_.texts.clear();
     list_.fills.clear();
     list_.marks.clear();
+    list_.plots.clear();
     clip_stack_.clear();
     command_start_ = 0;
 }
@@ -404,8 +405,13 @@ float Canvas::text(Vec2 at, std::string_view utf8, const TextStyle& style) {
         triangle(i, i + 1, i + 2);
         triangle(i, i + 2, i + 3);
     }
-    if (record_text_) list_.texts.push_back({box, std::string(utf8), style.size, c, background_at(box.center())});
+    if (record_text_)
+        list_.texts.push_back({box, std::string(utf8), style.size, c, background_at(box.center()), style.in_plot});
     return advance;
+}
+
+void Canvas::record_plot(const DrawList::PlotArea& plot) {
+    if (record_text_) list_.plots.push_back(plot);
 }
 
 void Canvas::set_clip_command() {
@@ -496,6 +502,11 @@ void Canvas::append(const DrawList& other, float scale, Vec2 offset) {
             t.bounds = place(t.bounds);
             t.size *= scale;
             list_.texts.push_back(std::move(t));
+        }
+        for (DrawList::PlotArea p : other.plots) {
+            p.area = place(p.area);
+            p.frame = place(p.frame);
+            list_.plots.push_back(std::move(p));
         }
     }
     command_start_ = static_cast<std::uint32_t>(list_.indices.size());

@@ -34,6 +34,9 @@ struct TextStyle {
     HAlign halign = HAlign::Left;
     VAlign valign = VAlign::Baseline;
     bool subscripts = false;                  ///< "T_m", "ω_{ref}" draw the part after '_' lowered and smaller
+    /// A label a plot draws on its own data area on purpose (a threshold's name, a marked peak):
+    /// the page check lets it lie there, inside that one area (report/page_check.hpp).
+    bool in_plot = false;
 };
 
 struct Stroke {
@@ -85,6 +88,7 @@ struct DrawList {
         float size = 0;      ///< em size, px
         Color color;
         Color background;    ///< the recorded fills under the text's centre, composited
+        bool in_plot = false;  ///< TextStyle::in_plot
     };
     /// An area filled (rects, rounded rects by their bounds, scene backgrounds), recorded with
     /// the texts: what a text is drawn on.
@@ -101,6 +105,15 @@ struct DrawList {
         Rect box;
     };
 
+    /// A plot's data area and its frame (the area with its axes' labels), recorded with the
+    /// texts by Plot::draw_axes and the report's heatmaps: what texts must leave visible, and
+    /// whose x axis needs its unit.
+    struct PlotArea {
+        Rect area, frame;
+        std::string x_unit, x_label;  ///< the x axis's, "s" and "time" for a time axis
+        bool x_tick_labels = true;    ///< false: a stacked plot's x axis, labelled on the plot below
+    };
+
     std::vector<DrawVertex> vertices;
     std::vector<std::uint32_t> indices;
     std::vector<Command> commands;
@@ -109,6 +122,7 @@ struct DrawList {
     std::vector<TextRun> texts;
     std::vector<Fill> fills;
     std::vector<Mark> marks;
+    std::vector<PlotArea> plots;
 };
 
 class Canvas {
@@ -130,6 +144,8 @@ public:
     void set_record_text(bool on) { record_text_ = on; }
     /// Names a box of the picture (DrawList::Mark).
     void mark(DrawList::Mark m) { list_.marks.push_back(std::move(m)); }
+    /// Records a plot's data area with the texts (Plot::draw_axes does for its plots).
+    void record_plot(const DrawList::PlotArea& plot);
 
     // Shapes. Fills with straight edges on whole pixels stay crisp.
     void fill_rect(const Rect& r, Color c);

@@ -20,14 +20,14 @@ double contrast_ratio(Color a, Color b) {
     return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
-std::vector<std::string> legibility_problems(const DrawList& list, float height) {
+std::vector<std::string> legibility_problems(const DrawList& list, float height, float min_px, float lines) {
     std::vector<std::string> out;
     char buf[96];
     for (const DrawList::TextRun& t : list.texts) {
-        const float px = t.size * 720.0f / height;
+        const float px = t.size * lines / height;
         // Text drawn at a fraction of a pixel under the floor is rounding, not a smaller face.
-        if (px < kMinTextPx - 0.01f) {
-            std::snprintf(buf, sizeof buf, "' %.1f px at 720 lines", px);
+        if (px < min_px - 0.01f) {
+            std::snprintf(buf, sizeof buf, "' %.1f px at %.0f lines", px, lines);
             out.push_back("'" + t.text + buf);
         }
         // Translucent text is drawn over its background: judge the colour it blends to.

@@ -18,7 +18,9 @@ inline constexpr double kMinContrast = 4.5;  ///< WCAG 2 AA for body text
 double contrast_ratio(Color a, Color b);
 
 /// What is wrong with the texts `list` recorded on a canvas `height` px high: one line each,
-/// "'T_m' 11.0 px at 720 lines" or "'rad/s' contrast 3.6:1". Empty: all legible.
-std::vector<std::string> legibility_problems(const DrawList& list, float height);
+/// "'T_m' 11.0 px at 720 lines" or "'rad/s' contrast 3.6:1". Empty: all legible. A report page
+/// has a floor of its own: `min_px` at `lines` (report/page_check.hpp).
+std::vector<std::string> legibility_problems(const DrawList& list, float height, float min_px = kMinTextPx,
+                                             float lines = 720.0f);
 
 }  // namespace stickslip::render

@@ -160,6 +160,7 @@ float secondary_margin(const Canvas& canvas, float font_size, int digits) {
 }
 
 void Plot::draw_axes(Canvas& canvas) const {
+    canvas.record_plot({area_, frame_, x_.categorical ? "" : x_.unit, x_.label, x_.tick_labels && !x_.categorical});
     const float lw = style_.line_width;
     TextStyle tick;
     tick.size = style_.tick_font_size;
@@ -401,6 +402,7 @@ void Plot::draw_excursions(Canvas& c, const std::vector<Excursion>& all, double 
     TextStyle label;
     label.size = font_size;
     label.color = theme::text_secondary;
+    label.in_plot = true;  // names the mark on the area's edge
     const bool up = largest->peak > 0;
     const float x = std::clamp(to_px_x(largest->x), a.x + 4 * s, a.right() - 4 * s);
     c.text({x + 7 * s, up ? a.y + 9 * s : a.bottom() - 3 * s},

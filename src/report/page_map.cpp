@@ -246,9 +246,11 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
             }
     }
     c.stroke_rect(g.area, std::max(1.0f, u), theme::card_border);
+    c.record_plot({g.area, inner, display_unit(ax), ax.label, true});
     // Critical rotary speeds, labelled in rpm as a driller reads them.
     TextStyle crit = text_style(c, type::tick, kCritical, render::FontFace::Bold);
     crit.halign = HAlign::Center;
+    crit.in_plot = true;  // names the line it sits on
     for (const double v : critical_speeds(spec, ax)) {
         const float x = g.area.x + static_cast<float>(grid_position(ax, v) + 0.5) * g.cw;
         c.line({x, g.area.y}, {x, g.area.bottom()}, critical_stroke(u));
@@ -283,6 +285,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     // Marked operating points.
     TextStyle ml = text_style(c, type::small, theme::text, render::FontFace::Bold);
     ml.valign = VAlign::Middle;
+    ml.in_plot = true;  // names the mark beside it
     std::vector<Vec2> at;  // the marks on the map, then their labels (a label must not hide a mark)
     std::vector<const map::Mark*> shown;
     for (const map::Mark& m : spec.marks) {

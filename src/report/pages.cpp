@@ -115,6 +115,7 @@ void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, b
     TextStyle ts = text_style(c, type::small - 1, theme::muted);
     ts.halign = HAlign::Right;
     ts.valign = VAlign::Top;
+    ts.in_plot = true;  // names the band it sits in
     char buf[64];
     std::snprintf(buf, sizeof buf, "metrics window W: last %g s", window_s);
     c.text({x1 - 8 * u, a.y + 6 * u}, buf, ts);
@@ -130,6 +131,7 @@ void draw_tag_bottom(Canvas& c, const Plot& p, const Scenario& s, bool label) {
     if (!label) return;
     TextStyle ts = text_style(c, type::small - 1, theme::muted);
     ts.valign = VAlign::Top;
+    ts.in_plot = true;  // names the line beside it
     c.text({x + 6 * u, a.y + 6 * u}, "tag bottom", ts);
 }
 

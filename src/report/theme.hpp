@@ -45,4 +45,9 @@ inline constexpr float legend = 16;
 
 inline constexpr float kDesignWidth = 1920, kDesignHeight = 1080;
 
+/// The smallest text of a page, em px at 1080 lines (report/page_check.hpp): 7 pt when the page
+/// is printed 277 mm wide (landscape A4 with 10 mm margins, 176 px per inch), the smallest type a
+/// journal's figure guide allows. Every size in `type` is at least this.
+inline constexpr float kMinPageTextPx = 17;
+
 }  // namespace stickslip::report
