@@ -201,10 +201,24 @@ void Plot::draw_axes(Canvas& canvas) const {
         right.halign = HAlign::Left;
         // Its own round ticks (0, 20, 40 rpm), not the left's converted (48, 95, 143).
         const NiceAxis second = secondary_ticks(y_.range, y_.secondary_factor / y_.scale);
+        // The x axis's last tick label sits under the lowest of them: where they would touch,
+        // that one keeps its tick mark only.
+        Rect last_x{};
+        if (!x_.categorical && x_.tick_labels && !x_.range.ticks.empty()) {
+            TextStyle xt = tick;
+            xt.halign = HAlign::Center;
+            xt.valign = VAlign::Top;
+            const double t = x_.range.ticks.back();
+            last_x = canvas.text_bounds({crisp(to_px_x(t)), area_.bottom() + style_.tick_length + 3},
+                                        format_number(t / x_.scale, tick_decimals(x_)), xt);
+        }
         for (double t : second.ticks) {
             const float py = crisp(to_px_y(t / (y_.secondary_factor / y_.scale)));
             canvas.line({area_.right(), py}, {area_.right() + style_.tick_length, py}, {lw, style_.axis});
-            canvas.text({area_.right() + style_.tick_length + 3, py}, format_number(t, second.decimals), right);
+            const Vec2 at{area_.right() + style_.tick_length + 3, py};
+            const std::string label = format_number(t, second.decimals);
+            if (last_x.w > 0 && canvas.text_bounds(at, label, right).inset(1).intersects(last_x.inset(1))) continue;
+            canvas.text(at, label, right);
         }
         // The unit above the plot's right end, clear of the labels' column (as the left's is).
         right.valign = VAlign::Baseline;

@@ -35,10 +35,11 @@ inline constexpr Color rule = Color::hex(0xE4E8EE);
 inline constexpr Color zebra = Color::hex(0xF7F9FB);
 inline constexpr Color best_fill = Color::hex(0xE3F4EA);
 inline constexpr Color best_text = Color::hex(0x1E7A46);
-inline constexpr Color pass = Color::hex(0x2E8B57);
+// As text on white and white on them, at least 4.5:1 (WCAG AA): 5.3, 5.4, 5.8 and 6.5:1.
+inline constexpr Color pass = Color::hex(0x1E7A46);
 inline constexpr Color fail = Color::hex(0xC0392B);
-inline constexpr Color partial = Color::hex(0xC98A00);
-inline constexpr Color not_evaluated = Color::hex(0x7B8794);
+inline constexpr Color partial = Color::hex(0x8A5C00);
+inline constexpr Color not_evaluated = Color::hex(0x52606D);
 }  // namespace theme
 
 /// Signal colours: the rig's bodies, the plot lines that belong to them, the badges.

@@ -12,6 +12,10 @@ using render::DrawList;
 using render::Rect;
 
 std::string quoted(const DrawList::TextRun& t) { return "'" + t.text + "'"; }
+// Where a text is, for the messages that say what it is drawn over: "at (812, 478)".
+std::string at(const DrawList::TextRun& t) {
+    return " at (" + std::to_string(static_cast<int>(t.bounds.x)) + ", " + std::to_string(static_cast<int>(t.bounds.y)) + ")";
+}
 
 bool is_time_axis(const DrawList::PlotArea& p) { return p.x_unit == "s" || p.x_label == "time"; }
 
@@ -30,12 +34,12 @@ std::vector<std::string> page_layout_problems(const DrawList& list, float width,
         const Rect box = texts[a].bounds.inset(1);
         if (!page.contains(texts[a].bounds)) out.push_back(quoted(texts[a]) + " runs off the page");
         for (std::size_t b = a + 1; b < texts.size(); ++b)
-            if (box.intersects(texts[b].bounds.inset(1))) out.push_back(quoted(texts[a]) + " overlaps " + quoted(texts[b]));
+            if (box.intersects(texts[b].bounds.inset(1))) out.push_back(quoted(texts[a]) + at(texts[a]) + " overlaps " + quoted(texts[b]) + at(texts[b]));
         for (std::size_t p = 0; p < plots.size(); ++p) {
             if (!box.intersects(plots[p].area)) continue;
             // A declared in-plot label stays inside its own plot, so it covers no other.
             if (texts[a].in_plot && plots[p].area.inset(-1).contains(texts[a].bounds)) continue;
-            out.push_back(quoted(texts[a]) + (texts[a].in_plot ? " crosses the edge of" : " lies on") +
+            out.push_back(quoted(texts[a]) + at(texts[a]) + (texts[a].in_plot ? " crosses the edge of" : " lies on") +
                           " the data area of plot " + std::to_string(p + 1));
         }
     }

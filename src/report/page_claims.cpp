@@ -1,5 +1,5 @@
 // Claims C1-C4 and the envelope claims C3e/C4e: each claim's verdict with the checks and
-// numbers behind it. Point claims fill two columns, the envelope claims a third.
+// numbers behind it, in three columns that end level.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,18 +44,21 @@ void draw_mark(Canvas& c, Vec2 p, float r, bool passed) {
 }
 
 /// Lays out (and with `draw`, draws) one claim card at font scale f; returns its height.
-float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bool with_statement, bool draw) {
+float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bool with_statement, bool with_rules,
+                 bool draw) {
     const float u = unit_of(c);
     const float pad = 24 * u;
     const float w = card.w - 2 * pad;
     TextStyle id = text_style(c, 28 * f, theme::text, render::FontFace::Bold);
-    TextStyle scen = text_style(c, type::body * f, theme::muted);
+    TextStyle scen = text_style(c, type::body * f, theme::text_secondary);
     scen.subscripts = false;
     TextStyle statement = text_style(c, type::body * f, theme::text_secondary);
     TextStyle check = text_style(c, (type::body - 1) * f, theme::text, render::FontFace::Bold);
     TextStyle measured = text_style(c, type::small * f, theme::text);
-    TextStyle rule = text_style(c, (type::small - 1) * f, theme::muted);
-    const float lh_body = 23 * u * f, lh_small = 19 * u * f;
+    TextStyle rule = text_style(c, (type::small) * f, theme::text_secondary);
+    // Lines as far apart as their type needs: the small type stays at the page's floor however
+    // far f shrinks the rest.
+    const float lh_body = std::max(23 * u * f, 1.25f * check.size), lh_small = std::max(19 * u * f, 1.2f * measured.size);
     if (draw) draw_card(c, card);
     float y = card.y + 42 * u * f;
     if (draw) {
@@ -94,6 +97,7 @@ float claim_card(Canvas& c, const ClaimResult& cl, const Rect& card, float f, bo
             if (draw) c.text({tx, y}, l, measured);
             y += lh_small;
         }
+        if (!with_rules) continue;
         for (const auto& l : wrap_text(c, "rule: " + check_rule(k), rule, tw)) {
             if (draw) c.text({tx, y}, l, rule);
             y += lh_small;
@@ -109,44 +113,29 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     const float gap = std::round(24 * u);
     const auto& claims = ctx.claims;
     if (claims.empty()) return;
-    // Point claims alternate between two columns (C1 C3 | C2 C4); envelope claims (those with
-    // a protocol) stack in a narrower third column.
-    std::vector<std::vector<std::size_t>> columns(2);
-    std::size_t point = 0;
-    for (std::size_t i = 0; i < claims.size(); ++i) {
-        if (!claims[i].protocol.empty()) {
-            if (columns.size() < 3) columns.emplace_back();
-            columns[2].push_back(i);
-        } else {
-            columns[point++ % 2].push_back(i);
-        }
-    }
-    std::vector<float> weight(columns.size(), 1.0f);
-    if (columns.size() == 3) weight[2] = 0.78f;
-    float weights = 0;
-    for (float w : weight) weights += w;
-    const float usable = content.w - gap * float(columns.size() - 1);
+    // Three columns of one width; each card goes to the column that is shortest so far, in
+    // claim order, so the columns end level (at the page's smallest type the checks and their
+    // rules need every line of the page).
+    constexpr std::size_t kColumns = 3;
+    const float col_w = std::floor((content.w - gap * float(kColumns - 1)) / float(kColumns));
     std::vector<Rect> col_rect;
-    float x = content.x;
-    for (std::size_t ci = 0; ci < columns.size(); ++ci) {
-        const float w = ci + 1 == columns.size() ? content.right() - x : std::floor(usable * weight[ci] / weights);
-        col_rect.push_back({x, content.y, w, content.h});
-        x += w + gap;
-    }
+    for (std::size_t ci = 0; ci < kColumns; ++ci)
+        col_rect.push_back({content.x + float(ci) * (col_w + gap), content.y,
+                            ci + 1 == kColumns ? content.right() - (content.x + float(ci) * (col_w + gap)) : col_w, content.h});
+    std::vector<std::vector<std::size_t>> columns(kColumns);
     // The largest type that fits: first with the claims' statements, then without them.
     std::vector<float> needed(claims.size());
+    bool rules = true;
     const auto fits = [&](float scale, bool statements) {
-        bool ok = true;
-        for (std::size_t ci = 0; ci < columns.size(); ++ci) {
-            float total = 0;
-            for (std::size_t i : columns[ci]) {
-                needed[i] = claim_card(c, claims[i], {0, 0, col_rect[ci].w, 0}, scale, statements, false);
-                total += needed[i];
-            }
-            total += gap * float(columns[ci].size() > 0 ? columns[ci].size() - 1 : 0);
-            ok = ok && total <= content.h;
+        for (auto& col : columns) col.clear();
+        std::vector<float> total(kColumns, 0.0f);
+        for (std::size_t i = 0; i < claims.size(); ++i) {
+            const std::size_t ci = static_cast<std::size_t>(std::min_element(total.begin(), total.end()) - total.begin());
+            needed[i] = claim_card(c, claims[i], {0, 0, col_rect[ci].w, 0}, scale, statements, rules, false);
+            total[ci] += needed[i] + (columns[ci].empty() ? 0 : gap);
+            columns[ci].push_back(i);
         }
-        return ok;
+        return *std::max_element(total.begin(), total.end()) <= content.h;
     };
     float scale = 1.0f;
     bool statements = true;
@@ -156,8 +145,15 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         scale = 1.0f;
         while (scale > 0.6f && !fits(scale, false)) scale -= 0.02f;
     }
+    // Still too long at the page's smallest type: the checks without their rules, which
+    // data/metrics.json gives with each check (its threshold) and docs/model.md states.
+    if (!fits(scale, statements)) {
+        rules = false;
+        scale = 1.0f;
+        while (scale > 0.6f && !fits(scale, false)) scale -= 0.02f;
+    }
     fits(scale, statements);
-    for (std::size_t ci = 0; ci < columns.size(); ++ci) {
+    for (std::size_t ci = 0; ci < kColumns; ++ci) {
         const auto& col = columns[ci];
         float total = 0;
         for (std::size_t i : col) total += needed[i];
@@ -167,7 +163,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
             const std::size_t i = col[k];
             // Spread the spare height over the cards so every column ends on the same line.
             const float h = k + 1 == col.size() ? content.bottom() - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
-            claim_card(c, claims[i], {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, true);
+            claim_card(c, claims[i], {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, rules, true);
             y += h + gap;
         }
     }

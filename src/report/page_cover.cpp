@@ -65,7 +65,7 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     // The rig on the left, its labels right of it.
     TextStyle part = text_style(c, type::body, theme::text_secondary);
     part.valign = VAlign::Middle;
-    TextStyle detail = text_style(c, type::small, theme::muted);
+    TextStyle detail = text_style(c, type::small, theme::text_secondary);
     detail.valign = VAlign::Middle;
     struct Label {
         const char* text;
@@ -111,7 +111,7 @@ void draw_rig(Canvas& c, const ReportContext& ctx, const Rect& card) {
     }
     TextStyle bt = text_style(c, type::small, theme::text_secondary);
     c.text({bar.x, bar.y - 8 * u}, "String torque T_t (kN m): the pipe's colour", bt);
-    TextStyle cap = text_style(c, type::small, theme::muted);
+    TextStyle cap = text_style(c, type::small, theme::text_secondary);
     cap.subscripts = false;
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -291,8 +291,8 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
     const auto layout = [&](float f, bool draw) {
         TextStyle name = text_style(c, (compact ? type::body : type::body + 2) * f, theme::text, render::FontFace::Bold);
         TextStyle blurb = text_style(c, (compact ? type::small : type::body) * f, theme::text_secondary);
-        TextStyle gains = text_style(c, (compact ? type::small - 1 : type::small) * f, theme::muted);
-        TextStyle measures = text_style(c, type::small * f, theme::muted);
+        TextStyle gains = text_style(c, (compact ? type::small : type::small) * f, theme::text_secondary);
+        TextStyle measures = text_style(c, type::small * f, theme::text_secondary);
         float y = inner.y + (compact ? 8 : 14) * u * f;
         const float text_x = inner.x + 28 * u;
         const float step = std::round((compact ? 24 : 30) * u * f);

@@ -16,9 +16,14 @@ Rect round_rect(Rect r) {
 }
 }  // namespace
 
+float text_px(const Canvas& c, float size) {
+    const float u = unit_of(c);
+    return std::max(std::round(size * u * 2) / 2, std::ceil(kMinPageTextPx * u * 2) / 2);
+}
+
 TextStyle text_style(const Canvas& c, float size, Color color, render::FontFace face) {
     TextStyle ts;
-    ts.size = std::round(size * unit_of(c) * 2) / 2;
+    ts.size = text_px(c, size);
     ts.color = color;
     ts.face = face;
     ts.subscripts = true;
@@ -47,7 +52,7 @@ Rect draw_page_frame(Canvas& c, const PageHeader& h) {
     std::snprintf(page, sizeof page, "page %d of %d", h.number, h.count);
     c.text({rx, std::round(84 * u)}, page, right);
 
-    TextStyle foot = text_style(c, type::small - 1, theme::muted);
+    TextStyle foot = text_style(c, type::small, theme::text_secondary);
     foot.subscripts = false;
     const float fy = c.height() - std::round(18 * u);
     c.text({x, fy}, h.footer, foot);
@@ -68,7 +73,7 @@ Rect draw_card(Canvas& c, const Rect& r0, std::string_view title, std::string_vi
     const Vec2 at{r.x + 24 * u, r.y + 40 * u};
     const float w = c.text(at, title, ts);
     if (!note.empty()) {
-        TextStyle ns = text_style(c, type::small, theme::muted);
+        TextStyle ns = text_style(c, type::small, theme::text_secondary);
         c.text({at.x + w + 12 * u, at.y}, note, ns);
     }
     return round_rect({r.x + 24 * u, r.y + 58 * u, r.w - 48 * u, r.h - 58 * u - 18 * u});
@@ -103,8 +108,8 @@ float draw_table(Canvas& c, Vec2 top_left, float width, const std::vector<TableC
     const float u = unit_of(c);
     const TextStyle body = text_style(c, style.font, theme::text);
     const TextStyle bold = text_style(c, style.font, theme::text, render::FontFace::Bold);
-    const TextStyle head = text_style(c, style.font - 1, theme::text_secondary, render::FontFace::Bold);
-    const TextStyle unit = text_style(c, style.font - 2, theme::muted);
+    const TextStyle head = text_style(c, style.font, theme::text_secondary, render::FontFace::Bold);
+    const TextStyle unit = text_style(c, style.font, theme::text_secondary);
     const float pad = style.padding * u, chip = 12 * u;
     const std::size_t n = columns.size();
 

@@ -46,7 +46,11 @@ Rect draw_card(Canvas& c, const Rect& r, std::string_view title = {}, std::strin
 /// tagging bottom at 20 s" when its weight-on-bit schedule starts at 0.
 std::string run_start_words(const Scenario& s);
 
-/// A text style at design size `size` (scaled by u).
+/// Text px for design size `size` on this canvas: scaled by u, to half pixels, and never under
+/// the page's floor (kMinPageTextPx scaled), so no page draws smaller type.
+float text_px(const Canvas& c, float size);
+
+/// A text style at design size `size` (text_px).
 TextStyle text_style(const Canvas& c, float size, Color color = theme::text,
                      render::FontFace face = render::FontFace::Regular);
 

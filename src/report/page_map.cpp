@@ -559,7 +559,7 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
         Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), narrow ? "" : summary);
         c.fill_rect({card.x + 1, card.y + 8 * u, 5 * u, 40 * u}, controller_color(spec.controllers[i].kind));
         if (narrow) {
-            const float below = draw_wrapped(c, {inner.x, inner.y - 2 * u}, summary, text_style(c, type::small, theme::muted),
+            const float below = draw_wrapped(c, {inner.x, inner.y - 2 * u}, summary, text_style(c, type::small, theme::text_secondary),
                                              inner.w, 20 * u);
             inner = {inner.x, below, inner.w, inner.bottom() - below};
         }

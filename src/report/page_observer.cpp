@@ -187,7 +187,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
     rs.header_height = across ? 54 : 46;
     rs.font = type::table - (across ? 1 : 2);
     const float th = draw_table(c, {tin.x, tin.y}, tin.w, rc, rr, rs);
-    TextStyle note2 = text_style(c, type::small, theme::muted);
+    TextStyle note2 = text_style(c, type::small, theme::text_secondary);
     draw_wrapped(c, {tin.x, tin.y + th + 30 * u}, "Outlined: the run plotted on the left. The open loop's observer sees the same plant without feedback.",
                  note2, tin.w, 22 * u);
 }

@@ -69,7 +69,7 @@ void draw_torque_peaks(Canvas& c, const Plot& tq, const ScenarioRuns& r, double 
         tq.draw_marker(c, p.t_s, p.torque_Nm, theme::card, 6.5f * u);
         tq.draw_marker(c, p.t_s, p.torque_Nm, controller_color(p.controller), 4.5f * u);
     }
-    if (!outside.empty()) tq.draw_excursions(c, outside, duration_s, 1000.0, "kN m", std::round((type::small - 1) * u));
+    if (!outside.empty()) tq.draw_excursions(c, outside, duration_s, 1000.0, "kN m", text_px(c, type::small));
 }
 
 }  // namespace

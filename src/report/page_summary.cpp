@@ -103,6 +103,7 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, std::vector<cons
     TextStyle mark = text_style(c, type::small, theme::text_secondary, render::FontFace::Bold);
     mark.halign = HAlign::Center;
     mark.valign = VAlign::Bottom;
+    mark.in_plot = true;  // a bar's own mark
     for (std::size_t gi = 0; gi < groups.size(); ++gi) {
         const float x0 = p.to_px_x(double(gi) + (1.0 - group_fill) * 0.5);
         const float x1 = p.to_px_x(double(gi) + 1.0 - (1.0 - group_fill) * 0.5);
@@ -129,6 +130,7 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, std::vector<cons
         TextStyle tl = text_style(c, type::small, theme::pass, render::FontFace::Bold);
         tl.halign = HAlign::Right;
         tl.valign = VAlign::Top;
+        tl.in_plot = true;  // the threshold's note, in the chart it speaks of
         char buf[96];
         std::snprintf(buf, sizeof buf, "every run below %g: all suppressed", chart.threshold);
         c.text({p.area().right() - 4 * u, p.area().y + 4 * u}, buf, tl);
@@ -139,6 +141,7 @@ void bar_chart(Canvas& c, const Rect& card, const Chart& chart, std::vector<cons
         TextStyle tl = text_style(c, type::small, theme::fail);
         tl.halign = HAlign::Right;
         tl.valign = VAlign::Bottom;
+        tl.in_plot = true;  // names the threshold line under it
         c.text({p.area().right() - 4 * u, ty - 5 * u}, chart.threshold_label, tl);
     }
 }
@@ -184,7 +187,7 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
         if (i < 5) {
             if (groups.empty()) {
                 const Rect in = draw_card(c, card, charts[i].title);
-                c.text({in.x, in.y + 30 * u}, "no closed-loop scenario in this report", text_style(c, type::body, theme::muted));
+                c.text({in.x, in.y + 30 * u}, "no closed-loop scenario in this report", text_style(c, type::body, theme::text_secondary));
             } else {
                 bar_chart(c, card, charts[i], groups, controllers);
             }

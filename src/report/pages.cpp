@@ -21,13 +21,14 @@ namespace detail {
 PlotStyle plot_style(const Canvas& c) {
     const float u = unit_of(c);
     PlotStyle s;
-    s.tick_font_size = std::round(type::tick * u * 2) / 2;
+    s.tick_font_size = text_px(c, type::tick);
     s.label_font_size = s.tick_font_size;
     s.tick_length = std::round(5 * u);
     s.line_width = std::max(1.0f, std::round(u));
     s.margin_top = std::round(26 * u);
     s.margin_right = std::round(16 * u);
     s.text = theme::text_secondary;
+    s.muted = theme::text_secondary;  // tick labels: grey under 4.5:1 is not for a page
     return s;
 }
 
@@ -54,11 +55,11 @@ Plot plot_card(Canvas& c, const Rect& card, const std::string& title, const std:
                const AxisSpec& y, const std::vector<LegendEntry>& legend, float margin_left) {
     const float u = unit_of(c);
     const Rect inner = draw_card(c, card, title, note);
-    const float font = std::round(type::legend * u * 2) / 2;
+    const float font = text_px(c, type::legend);
     float top = inner.y;  // of the plot
     if (!legend.empty()) {
         float title_w = c.text_width(title, text_style(c, type::card_title, theme::text, render::FontFace::Bold));
-        if (!note.empty()) title_w += 12 * u + c.text_width(note, text_style(c, type::small, theme::muted));
+        if (!note.empty()) title_w += 12 * u + c.text_width(note, text_style(c, type::small, theme::text_secondary));
         if (Plot::legend_width(c, legend, font) <= card.w - 48 * u - title_w - 24 * u) {
             Plot::draw_legend(c, {card.right() - 24 * u, card.y + 33 * u}, legend, font, theme::text_secondary, HAlign::Right);
         } else {
@@ -112,7 +113,7 @@ void draw_window_band(Canvas& c, const Plot& p, double end_s, double window_s, b
     c.fill_rect({x0, a.y, x1 - x0, a.h}, Color::hex(0xF1F4F8));
     c.line({x0 + 0.5f, a.y}, {x0 + 0.5f, a.bottom()}, {std::max(1.0f, u), Color::hex(0xC3CCD6), 4 * u, 4 * u});
     if (!label) return;
-    TextStyle ts = text_style(c, type::small - 1, theme::muted);
+    TextStyle ts = text_style(c, type::small, theme::text_secondary);
     ts.halign = HAlign::Right;
     ts.valign = VAlign::Top;
     ts.in_plot = true;  // names the band it sits in
@@ -129,7 +130,7 @@ void draw_tag_bottom(Canvas& c, const Plot& p, const Scenario& s, bool label) {
     const float x = std::round(p.to_px_x(tag)) + 0.5f;
     c.line({x, a.y}, {x, a.bottom()}, {std::max(1.0f, u), theme::leader, 5 * u, 4 * u});
     if (!label) return;
-    TextStyle ts = text_style(c, type::small - 1, theme::muted);
+    TextStyle ts = text_style(c, type::small, theme::text_secondary);
     ts.valign = VAlign::Top;
     ts.in_plot = true;  // names the line beside it
     c.text({x + 6 * u, a.y + 6 * u}, "tag bottom", ts);

@@ -31,16 +31,16 @@ inline constexpr Color best_text = Color::hex(0x1E3A8A);
 inline constexpr Color shown_outline = Color::hex(0x1F2937);
 }  // namespace highlight
 
-/// Type sizes at the 1920 x 1080 design size, px.
+/// Type sizes at the 1920 x 1080 design size, px (none under kMinPageTextPx, below).
 namespace type {
 inline constexpr float page_title = 38;
 inline constexpr float page_subtitle = 20;
 inline constexpr float card_title = 22;
 inline constexpr float body = 18;
-inline constexpr float small = 15;
+inline constexpr float small = 17;  ///< the floor, kMinPageTextPx
 inline constexpr float table = 17;
-inline constexpr float tick = 15;
-inline constexpr float legend = 16;
+inline constexpr float tick = 17;
+inline constexpr float legend = 17;
 }  // namespace type
 
 inline constexpr float kDesignWidth = 1920, kDesignHeight = 1080;
