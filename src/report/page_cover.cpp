@@ -296,7 +296,9 @@ void draw_controllers(Canvas& c, const ReportContext& ctx, const Rect& card) {
         float y = inner.y + (compact ? 8 : 14) * u * f;
         const float text_x = inner.x + 28 * u;
         const float step = std::round((compact ? 24 : 30) * u * f);
-        const float blurb_line = (compact ? 21 : 26) * u * f, gain_line = (compact ? 19 : 24) * u * f;
+        // Lines never closer than their type (which keeps to the page's floor as f shrinks).
+        const float blurb_line = std::max((compact ? 21 : 26) * u * f, 1.2f * blurb.size);
+        const float gain_line = std::max((compact ? 19 : 24) * u * f, 1.15f * gains.size);
         TextStyle law = gains;
         law.subscripts = false;
         // Wrapped text from its first baseline; returns the baseline after it.
