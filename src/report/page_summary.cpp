@@ -161,12 +161,12 @@ void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content) {
     }
     const auto& controllers = ctx.spec->controllers;
     const Chart paper[] = {
-        {"Stick-slip severity SSI", "dimensionless, over the metrics window", "", 1, ssi_of, kSuppressedSsi,
+        {"Stick-slip severity SSI", "over the metrics window", "", 1, ssi_of, kSuppressedSsi,
          "suppressed below " + compact(kSuppressedSsi)},
         {"Settling time", "5 % band, to the end", "s", 1, settling_of, 0, ""},
         {"Bit-speed overshoot", "over \xCF\x89_{ref}", "%", 1, overshoot_of, 0, ""},
         {"Bit-speed peak-to-peak", "over the metrics window", "rad/s", 1, p2p_of, 0, ""},
-        {"Peak top-drive torque", "max |T_m| over the run, t = 0 included", "kN m", 1000, torque_of, 0, ""},
+        {"Peak top-drive torque", "max |T_m|, t = 0 included", "kN m", 1000, torque_of, 0, ""},
     };
     // Scenarios whose bit cuts rock: the drillers' figures of those scenarios (the friction
     // law's have none), and the RMS torque (an ideal speed source's start-up peak is meganewton
