@@ -35,6 +35,14 @@ std::vector<std::string> page_layout_problems(const DrawList& list, float width,
         if (!page.contains(texts[a].bounds)) out.push_back(quoted(texts[a]) + " runs off the page");
         for (std::size_t b = a + 1; b < texts.size(); ++b)
             if (box.intersects(texts[b].bounds.inset(1))) out.push_back(quoted(texts[a]) + at(texts[a]) + " overlaps " + quoted(texts[b]) + at(texts[b]));
+        // On one background: the fill under its centre, which its contrast is judged against,
+        // holds the whole text (a card's note must not run past the card's edge).
+        const render::Vec2 centre = texts[a].bounds.center();
+        const DrawList::Fill* under = nullptr;
+        for (const DrawList::Fill& f : list.fills)
+            if (f.rect.contains(centre) && f.color.a >= 200) under = &f;
+        if (under && !under->rect.inset(-1).contains(texts[a].bounds))
+            out.push_back(quoted(texts[a]) + at(texts[a]) + " runs past the edge of what it is drawn on");
         for (std::size_t p = 0; p < plots.size(); ++p) {
             if (!box.intersects(plots[p].area)) continue;
             // A declared in-plot label stays inside its own plot, so it covers no other.

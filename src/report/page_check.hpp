@@ -2,7 +2,8 @@
 // The layout rules of a report page (docs/report.md, "Page rules"), checked on what a Canvas
 // recorded while the page was drawn (its texts with their boxes, sizes, colours and the fills
 // under them, and its plots' data areas), so every page is checked as drawn, without GL:
-//   1. every text on the page, none on another;
+//   1. every text on the page, none on another, each wholly on the fill it is drawn on (a card,
+//      a table row, a badge);
 //   2. none on a plot's data area, but a label the plot draws in it on purpose (declared with
 //      TextStyle::in_plot: a threshold's name, a marked peak, a map's operating points) and
 //      then wholly inside that one data area;

@@ -140,7 +140,7 @@ void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content) {
 
     // RMSE of every run: scenarios down, controllers across; past four controllers the other
     // way round (the columns would not fit the card's width).
-    const Rect tin = draw_card(c, table, "Estimation error of every run", "RMS of estimate \xE2\x88\x92 true bit speed, rad/s");
+    const Rect tin = draw_card(c, table, "Estimation error of every run", "RMS of estimate \xE2\x88\x92 true bit speed");
     std::vector<ControllerKind> kinds;
     bool any_open = false;
     for (const ScenarioRuns& r : *ctx.runs) any_open |= r.scenario().drive.open_loop;

@@ -174,6 +174,16 @@ TEST(PaperPageRules, APlantedTextOnTheDataIsFound) {
               1u);
 }
 
+// A card's note too long for its card (as the summary's and the observer's were).
+TEST(PaperPageRules, APlantedTextRunningPastItsCardIsFound) {
+    EXPECT_EQ(planted(
+                  [](render::Canvas& c) {
+                      draw_card(c, {600, 900, 300, 100}, "Planted card", "a note far too long for the card it is in");
+                  },
+                  "runs past the edge of what it is drawn on"),
+              1u);
+}
+
 TEST(PaperPageRules, APlantedSmallOrPaleTextIsFound) {
     EXPECT_EQ(planted(
                   [](render::Canvas& c) {  // 16 px: 6.5 pt printed on a landscape A4 page
