@@ -126,6 +126,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
     // The largest type that fits: first with the claims' statements, then without them.
     std::vector<float> needed(claims.size());
     bool rules = true;
+    float bottom = content.bottom();  // of the cards
     const auto fits = [&](float scale, bool statements) {
         for (auto& col : columns) col.clear();
         std::vector<float> total(kColumns, 0.0f);
@@ -135,7 +136,7 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
             total[ci] += needed[i] + (columns[ci].empty() ? 0 : gap);
             columns[ci].push_back(i);
         }
-        return *std::max_element(total.begin(), total.end()) <= content.h;
+        return *std::max_element(total.begin(), total.end()) <= bottom - content.y;
     };
     float scale = 1.0f;
     bool statements = true;
@@ -145,10 +146,16 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         scale = 1.0f;
         while (scale > 0.6f && !fits(scale, false)) scale -= 0.02f;
     }
-    // Still too long at the page's smallest type: the checks without their rules, which
-    // data/metrics.json gives with each check (its threshold) and docs/model.md states.
+    // Still too long at the page's smallest type: the checks without their rules, and a line
+    // under the cards that says where each check's rule is.
+    TextStyle where = text_style(c, type::small, theme::text_secondary);
     if (!fits(scale, statements)) {
         rules = false;
+        bottom = content.bottom() - std::round(30 * u);
+        c.text({content.x, content.bottom() - 6 * u},
+               "Each check's rule, its threshold and how it is measured: data/metrics.json (\"rule\") and "
+               "docs/model.md.",
+               where);
         scale = 1.0f;
         while (scale > 0.6f && !fits(scale, false)) scale -= 0.02f;
     }
@@ -157,12 +164,12 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         const auto& col = columns[ci];
         float total = 0;
         for (std::size_t i : col) total += needed[i];
-        const float spare = content.h - total - gap * float(col.empty() ? 0 : col.size() - 1);
+        const float spare = bottom - content.y - total - gap * float(col.empty() ? 0 : col.size() - 1);
         float y = content.y;
         for (std::size_t k = 0; k < col.size(); ++k) {
             const std::size_t i = col[k];
             // Spread the spare height over the cards so every column ends on the same line.
-            const float h = k + 1 == col.size() ? content.bottom() - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
+            const float h = k + 1 == col.size() ? bottom - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
             claim_card(c, claims[i], {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, rules, true);
             y += h + gap;
         }
