@@ -13,7 +13,7 @@ using render::Rect;
 
 std::string quoted(const DrawList::TextRun& t) { return "'" + t.text + "'"; }
 // Where a text is, for the messages that say what it is drawn over: "at (812, 478)".
-std::string at(const DrawList::TextRun& t) {
+std::string placed_at(const DrawList::TextRun& t) {
     return " at (" + std::to_string(static_cast<int>(t.bounds.x)) + ", " + std::to_string(static_cast<int>(t.bounds.y)) + ")";
 }
 
@@ -34,7 +34,7 @@ std::vector<std::string> page_layout_problems(const DrawList& list, float width,
         const Rect box = texts[a].bounds.inset(1);
         if (!page.contains(texts[a].bounds)) out.push_back(quoted(texts[a]) + " runs off the page");
         for (std::size_t b = a + 1; b < texts.size(); ++b)
-            if (box.intersects(texts[b].bounds.inset(1))) out.push_back(quoted(texts[a]) + at(texts[a]) + " overlaps " + quoted(texts[b]) + at(texts[b]));
+            if (box.intersects(texts[b].bounds.inset(1))) out.push_back(quoted(texts[a]) + placed_at(texts[a]) + " overlaps " + quoted(texts[b]) + placed_at(texts[b]));
         // On one background: the fill under its centre, which its contrast is judged against,
         // holds the whole text (a card's note must not run past the card's edge).
         const render::Vec2 centre = texts[a].bounds.center();
@@ -42,12 +42,12 @@ std::vector<std::string> page_layout_problems(const DrawList& list, float width,
         for (const DrawList::Fill& f : list.fills)
             if (f.rect.contains(centre) && f.color.a >= 200) under = &f;
         if (under && !under->rect.inset(-1).contains(texts[a].bounds))
-            out.push_back(quoted(texts[a]) + at(texts[a]) + " runs past the edge of what it is drawn on");
+            out.push_back(quoted(texts[a]) + placed_at(texts[a]) + " runs past the edge of what it is drawn on");
         for (std::size_t p = 0; p < plots.size(); ++p) {
             if (!box.intersects(plots[p].area)) continue;
             // A declared in-plot label stays inside its own plot, so it covers no other.
             if (texts[a].in_plot && plots[p].area.inset(-1).contains(texts[a].bounds)) continue;
-            out.push_back(quoted(texts[a]) + at(texts[a]) + (texts[a].in_plot ? " crosses the edge of" : " lies on") +
+            out.push_back(quoted(texts[a]) + placed_at(texts[a]) + (texts[a].in_plot ? " crosses the edge of" : " lies on") +
                           " the data area of plot " + std::to_string(p + 1));
         }
     }
