@@ -270,7 +270,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     }
     TextStyle title = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
     title.halign = HAlign::Center;
-    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 42 * u}, axis_title(ax), title);
+    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 44 * u}, axis_title(ax), title);
     if (two) {
         tick.halign = HAlign::Right;
         tick.valign = VAlign::Middle;
@@ -338,7 +338,9 @@ void draw_scale(Canvas& c, const Rect& r, bool critical, bool theory, bool faile
     float x = r.x;
     x += c.text({x, r.y + 22 * u}, "Stick-slip severity SSI (shared scale):", bold) + 16 * u;
     // The legend keeps 420 px (at 1920 wide) right of the bar, and 130 more for failed runs.
-    const float bar_w = std::min(560 * u, r.right() - x - (failed ? 550 : 420) * u), bar_h = 16 * u, top = r.y + 8 * u;
+    // 480 px: the legend after it ends where it did at the smaller type it had (a lesson's zoom
+    // onto the key keeps "boundary" whole).
+    const float bar_w = std::min(480 * u, r.right() - x - (failed ? 550 : 420) * u), bar_h = 16 * u, top = r.y + 8 * u;
     const int steps = 140;
     for (int i = 0; i < steps; ++i) {
         const double t = static_cast<double>(i) / steps;
