@@ -246,9 +246,11 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
             }
     }
     c.stroke_rect(g.area, std::max(1.0f, u), theme::card_border);
+    c.record_plot({g.area, inner, display_unit(ax), ax.label, true});
     // Critical rotary speeds, labelled in rpm as a driller reads them.
     TextStyle crit = text_style(c, type::tick, kCritical, render::FontFace::Bold);
     crit.halign = HAlign::Center;
+    crit.in_plot = true;  // names the line it sits on
     for (const double v : critical_speeds(spec, ax)) {
         const float x = g.area.x + static_cast<float>(grid_position(ax, v) + 0.5) * g.cw;
         c.line({x, g.area.y}, {x, g.area.bottom()}, critical_stroke(u));
@@ -268,7 +270,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     }
     TextStyle title = text_style(c, type::tick, theme::text_secondary, render::FontFace::Bold);
     title.halign = HAlign::Center;
-    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 42 * u}, axis_title(ax), title);
+    c.text({g.area.x + g.area.w / 2, g.area.bottom() + 44 * u}, axis_title(ax), title);
     if (two) {
         tick.halign = HAlign::Right;
         tick.valign = VAlign::Middle;
@@ -283,6 +285,7 @@ void draw_heatmap(Canvas& c, const map::MapSpec& spec, const std::vector<map::Ru
     // Marked operating points.
     TextStyle ml = text_style(c, type::small, theme::text, render::FontFace::Bold);
     ml.valign = VAlign::Middle;
+    ml.in_plot = true;  // names the mark beside it
     std::vector<Vec2> at;  // the marks on the map, then their labels (a label must not hide a mark)
     std::vector<const map::Mark*> shown;
     for (const map::Mark& m : spec.marks) {
@@ -335,7 +338,9 @@ void draw_scale(Canvas& c, const Rect& r, bool critical, bool theory, bool faile
     float x = r.x;
     x += c.text({x, r.y + 22 * u}, "Stick-slip severity SSI (shared scale):", bold) + 16 * u;
     // The legend keeps 420 px (at 1920 wide) right of the bar, and 130 more for failed runs.
-    const float bar_w = std::min(560 * u, r.right() - x - (failed ? 550 : 420) * u), bar_h = 16 * u, top = r.y + 8 * u;
+    // 480 px: the legend after it ends where it did at the smaller type it had (a lesson's zoom
+    // onto the key keeps "boundary" whole).
+    const float bar_w = std::min(480 * u, r.right() - x - (failed ? 550 : 420) * u), bar_h = 16 * u, top = r.y + 8 * u;
     const int steps = 140;
     for (int i = 0; i < steps; ++i) {
         const double t = static_cast<double>(i) / steps;
@@ -556,7 +561,7 @@ void draw_map_page(Canvas& c, const map::MapSpec& spec, const std::vector<map::R
         Rect inner = draw_card(c, card, detail::display_name(spec.controllers[i].kind), narrow ? "" : summary);
         c.fill_rect({card.x + 1, card.y + 8 * u, 5 * u, 40 * u}, controller_color(spec.controllers[i].kind));
         if (narrow) {
-            const float below = draw_wrapped(c, {inner.x, inner.y - 2 * u}, summary, text_style(c, type::small, theme::muted),
+            const float below = draw_wrapped(c, {inner.x, inner.y - 2 * u}, summary, text_style(c, type::small, theme::text_secondary),
                                              inner.w, 20 * u);
             inner = {inner.x, below, inner.w, inner.bottom() - below};
         }
