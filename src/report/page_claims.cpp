@@ -129,7 +129,7 @@ const ClaimResult* robust_twin(const std::vector<ClaimResult>& claims, std::size
 
 }  // namespace
 
-void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
+void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content, bool robust_page) {
     const float u = unit_of(c);
     const float gap = std::round(24 * u);
     const auto& claims = ctx.claims;
@@ -152,9 +152,11 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
         for (auto& col : columns) col.clear();
         std::vector<float> total(kColumns, 0.0f);
         for (std::size_t i = 0; i < claims.size(); ++i) {
-            if (claims[i].robust) continue;  // drawn in its nominal twin's card
+            // The robust twins are drawn in their nominal claim's card, on the robust page only.
+            if (claims[i].robust || (robust_page && !robust_twin(claims, i))) continue;
             const std::size_t ci = static_cast<std::size_t>(std::min_element(total.begin(), total.end()) - total.begin());
-            needed[i] = claim_card(c, claims[i], robust_twin(claims, i), {0, 0, col_rect[ci].w, 0}, scale, statements, rules, false);
+            needed[i] = claim_card(c, claims[i], robust_page ? robust_twin(claims, i) : nullptr, {0, 0, col_rect[ci].w, 0}, scale, statements,
+                                   rules, false);
             total[ci] += needed[i] + (columns[ci].empty() ? 0 : gap);
             columns[ci].push_back(i);
         }
@@ -192,7 +194,8 @@ void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content) {
             const std::size_t i = col[k];
             // Spread the spare height over the cards so every column ends on the same line.
             const float h = k + 1 == col.size() ? bottom - y : std::round(needed[i] + spare * needed[i] / std::max(total, 1.0f));
-            claim_card(c, claims[i], robust_twin(claims, i), {col_rect[ci].x, y, col_rect[ci].w, h}, scale, statements, rules, true);
+            claim_card(c, claims[i], robust_page ? robust_twin(claims, i) : nullptr, {col_rect[ci].x, y, col_rect[ci].w, h}, scale,
+                       statements, rules, true);
             y += h + gap;
         }
     }

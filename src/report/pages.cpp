@@ -352,6 +352,12 @@ std::vector<PagePlan> plan_pages(const ReportContext& ctx) {
                 add(kind, -1, "claims", "Claims",
                     "The paper's claims C1\xE2\x80\x93" "C4 and their envelope forms C3e, C4e per gain protocol, tested "
                     "against the metrics: " + claims_summary(ctx.claims) + ".");
+                if (std::any_of(ctx.claims.begin(), ctx.claims.end(), [](const ClaimResult& cl) { return cl.robust; })) {
+                    add(kind, -1, "claims-robust", "Robust envelope claims",
+                        "The envelope claims C3e, C4e read on the robust envelopes of the uncertain maps (P(stick-slip) "
+                        "â¤ 5 %, the interval's upper end below 10 %), and where the controllers' ranking holds.");
+                    pages.back().robust = true;
+                }
                 break;
             case PageKind::Observer:
                 add(kind, -1, "observer", "Observer",
@@ -436,8 +442,9 @@ void draw_page(Canvas& c, const ReportContext& ctx, const std::vector<PagePlan>&
             if (any)  // what the verdicts assume, when there are any
                 h.subtitle += kMiddleDot + std::string("every run starts from rest on bottom, \xCF\x89_{ref} stepped, as "
                                                        "the paper's") + kMiddleDot + "verdicts computed, not written";
+            if (p.robust) h.title = "The envelope claims under an uncertain plant";
             const Rect content = draw_page_frame(c, h);
-            draw_claims(c, ctx, content);
+            draw_claims(c, ctx, content, p.robust);
             break;
         }
         case PageKind::BitLaw: {

@@ -35,6 +35,7 @@ struct PagePlan {
     PageKind kind = PageKind::Cover;
     int scenario = -1;        ///< Scenarios: index into the runs
     int map = -1;             ///< Maps: index into the maps
+    bool robust = false;      ///< Claims: the page of the envelope claims read on the robust envelope
     std::string file;         ///< "pages/01-cover.png"
     std::string title;        ///< page heading
     std::string caption;      ///< one line for index.html

@@ -22,7 +22,10 @@ void draw_cover(Canvas& c, const ReportContext& ctx, const Rect& content);
 void draw_scenario(Canvas& c, const ReportContext& ctx, const ScenarioRuns& runs, const Rect& content);
 void draw_open_loop(Canvas& c, const ReportContext& ctx, const ScenarioRuns& runs, const Rect& content);
 void draw_summary(Canvas& c, const ReportContext& ctx, const Rect& content);
-void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content);
+/// The claims page: every nominal claim; with `robust`, the page of each envelope claim that
+/// has a robust twin, drawn in one card with it (a page of its own: at the page's smallest
+/// type the twelve do not fit on one).
+void draw_claims(Canvas& c, const ReportContext& ctx, const Rect& content, bool robust = false);
 void draw_observer(Canvas& c, const ReportContext& ctx, const Rect& content);
 void draw_bit_law(Canvas& c, const ReportContext& ctx, const Rect& content);
 

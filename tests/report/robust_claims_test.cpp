@@ -13,6 +13,7 @@
 #include "render/canvas.hpp"
 #include "report/claim_words.hpp"
 #include "report/data_files.hpp"
+#include "report/page_check.hpp"
 #include "report/pages.hpp"
 #include "report/report_spec.hpp"
 #include "report/runs.hpp"
@@ -154,25 +155,35 @@ TEST(RobustReport, TheClaimsPageStatesThemCleanly) {
     EXPECT_NE(claims_summary(r.ctx.claims).find("; robust: "), std::string::npos) << claims_summary(r.ctx.claims);
     EXPECT_EQ(claims_summary(r.ctx.claims).find("of 12 claims"), std::string::npos);  // the robust ones counted apart
     const std::vector<PagePlan> pages = plan_pages(r.ctx);
-    std::size_t claims = pages.size();
+    // The nominal claims' page, then the robust envelope claims' own page.
+    std::vector<std::size_t> claim_pages;
     for (std::size_t i = 0; i < pages.size(); ++i)
-        if (pages[i].kind == PageKind::Claims) claims = i;
-    ASSERT_LT(claims, pages.size());
-    for (const float width : {1920.0f, 960.0f}) {
-        render::Canvas canvas(width, width * 9 / 16);
-        draw_page(canvas, r.ctx, pages, claims);
-        const auto& texts = canvas.list().texts;
-        int robust_heads = 0, ranking_lines = 0;
-        for (std::size_t a = 0; a < texts.size(); ++a) {
-            robust_heads += texts[a].text.find("Robust envelope") != std::string::npos;
-            ranking_lines += texts[a].text.find("Ranking holds with P") != std::string::npos;
-            EXPECT_TRUE(canvas.bounds().contains(texts[a].bounds)) << width << ": '" << texts[a].text << "' off the page";
-            for (std::size_t b = a + 1; b < texts.size(); ++b)
-                EXPECT_FALSE(texts[a].bounds.inset(1).intersects(texts[b].bounds.inset(1)))
-                    << width << ": '" << texts[a].text << "' overlaps '" << texts[b].text << "'";
+        if (pages[i].kind == PageKind::Claims) claim_pages.push_back(i);
+    ASSERT_EQ(claim_pages.size(), 2u);
+    EXPECT_FALSE(pages[claim_pages[0]].robust);
+    EXPECT_TRUE(pages[claim_pages[1]].robust);
+    EXPECT_NE(pages[claim_pages[1]].file.find("-claims-robust.png"), std::string::npos) << pages[claim_pages[1]].file;
+    for (const std::size_t claims : claim_pages) {
+        for (const float width : {1920.0f, 960.0f}) {
+            const bool robust_page = pages[claims].robust;
+            render::Canvas canvas(width, width * 9 / 16);
+            draw_page(canvas, r.ctx, pages, claims);
+            const auto& texts = canvas.list().texts;
+            int robust_heads = 0, ranking_lines = 0;
+            for (std::size_t a = 0; a < texts.size(); ++a) {
+                robust_heads += texts[a].text.find("Robust envelope") != std::string::npos;
+                ranking_lines += texts[a].text.find("Ranking holds with P") != std::string::npos;
+                EXPECT_TRUE(canvas.bounds().contains(texts[a].bounds)) << width << ": '" << texts[a].text << "' off the page";
+                for (std::size_t b = a + 1; b < texts.size(); ++b)
+                    EXPECT_FALSE(texts[a].bounds.inset(1).intersects(texts[b].bounds.inset(1)))
+                        << width << ": '" << texts[a].text << "' overlaps '" << texts[b].text << "'";
+            }
+            if (width == 1920.0f)  // the pages' rules (docs/report.md), at the size pages are written
+                for (const std::string& problem : page_layout_problems(canvas.list(), width, width * 9 / 16))
+                    ADD_FAILURE() << pages[claims].file << ": " << problem;
+            EXPECT_EQ(robust_heads, robust_page ? 4 : 0) << width;   // one per envelope card
+            EXPECT_EQ(ranking_lines, robust_page ? 4 : 0) << width;  // each with its ranking odds
         }
-        EXPECT_EQ(robust_heads, 4) << width;   // one per envelope card
-        EXPECT_EQ(ranking_lines, 4) << width;  // each with its ranking odds
     }
 }
 
