@@ -6,6 +6,7 @@
 #include "base/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "lesson/events.hpp"
+#include "sim/bit_state.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/trace.hpp"
 
@@ -103,8 +104,13 @@ double quantity_at(const ClipRuns& runs, std::size_t k, const Assertion& a, std:
     const Trace& trace = runs.view.runs[k]->trace;
     const Scenario& sc = *runs.view.scenario;
     if (a.quantity == "W_ob") {
+        // A bit that cuts rock carries the load it measures (W_b); the friction law's W_ob is not it.
+        if (trace.W_b.size() == trace.size())
+            json::fail_at(runs.lesson.file, a.path + ".quantity",
+                          "the bit cuts rock: its weight on bit is the measured W_b, not the friction law's W_ob",
+                          "\"quantity\": \"W_b\"");
         unit = "N";
-        return sc.W_ob_schedule.empty() ? sc.plant.W_ob : sc.W_ob_schedule.at(trace.t_s[i]);
+        return friction_W_ob(sc, trace.t_s[i]);
     }
     for (const TraceColumn& c : kTraceColumns)
         if (a.quantity == c.name) {

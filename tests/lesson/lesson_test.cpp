@@ -476,6 +476,13 @@ TEST(LessonAssert, WhatACaptionSaysIsCheckedAgainstTheRun) {
     EXPECT_NE(m.find("did you mean 'omega_b'?"), std::string::npos) << m;
     m = refusal(caption(R"({"quantity": "W_b", "at_least": 1})"), &open);
     EXPECT_NE(m.find("run has no W_b column"), std::string::npos) << m;
+    // A bit that cuts rock: the weight on it is W_b; the friction law's W_ob would read its default.
+    const Clip rock("coupled-bounce.json", {"fixed-speed"});
+    m = refusal(R"({"kind": "clip", "scenario": "coupled-bounce.json", "controllers": ["fixed-speed"], "to": 5, "captions": [{"from": 0, "to": 5,
+                   "text": "The weight on bit", "assert": [{"quantity": "W_ob", "at_least": 1}]}]})",
+                &rock);
+    EXPECT_NE(m.find("$.shots[0].captions[0].assert[0].quantity: the bit cuts rock: its weight on bit is the measured W_b"),
+              std::string::npos) << m;
     m = refusal(R"({"kind": "card", "title": "a", "duration_s": 5, "captions": [{"from": 0, "to": 3, "text": "x", "assert": [{"state": "stick"}]}]})");
     EXPECT_NE(m.find("$.shots[0].captions[0].assert[0]: a card or page has no run"), std::string::npos) << m;
 }
