@@ -38,7 +38,7 @@ struct TuneInput {
     std::vector<Scenario> scenarios;
 };
 
-TuneInput two_scenarios() {
+TuneInput robust_input() {
     TuneInput s;
     s.files = {write_scenario("nominal", 9.32, 97533.0), write_scenario("low-speed", 5.5, 97533.0)};
     for (const auto& f : s.files) s.scenarios.push_back(load_scenario(f));
@@ -65,7 +65,7 @@ std::vector<ControllerSpec> pid_specs() {
 }
 
 TEST(Robust, SamplesAreThePlantsOfTheDrawsDesignedOnTheNominalScenario) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 10);
     ASSERT_EQ(r.samples.size(), 10u);
     for (std::size_t i = 0; i < r.samples.size(); ++i) {
@@ -86,7 +86,7 @@ TEST(Robust, SamplesAreThePlantsOfTheDrawsDesignedOnTheNominalScenario) {
 }
 
 TEST(Robust, ValueIsTheMeanOfPerSampleCostsComputedOneByOne) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 10);
     const std::vector<ControllerSpec> specs = pid_specs();
     const std::vector<Evaluation> evals = evaluate_all(specs, s.scenarios, 2, {}, &r);
@@ -107,7 +107,7 @@ TEST(Robust, ValueIsTheMeanOfPerSampleCostsComputedOneByOne) {
 }
 
 TEST(Robust, QuantileIsTheOrderStatisticOfPerSampleCosts) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 10, "{\"quantile\": 0.9}");
     ASSERT_TRUE(r.statistic.quantile);
     const std::vector<ControllerSpec> specs = pid_specs();
@@ -131,7 +131,7 @@ TEST(Robust, QuantileIsTheOrderStatisticOfPerSampleCosts) {
 }
 
 TEST(Robust, LanesAndScalarGiveTheSameBytes) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 9);  // not a whole number of lanes
     const auto lanes = evaluate_all(pid_specs(), s.scenarios, 2, {}, &r, true);
     const auto scalar = evaluate_all(pid_specs(), s.scenarios, 2, {}, &r, false);
@@ -141,7 +141,7 @@ TEST(Robust, LanesAndScalarGiveTheSameBytes) {
     }
 }
 
-SearchOptions small(int budget, int threads, const RobustObjective* robust) {
+SearchOptions robust_search(int budget, int threads, const RobustObjective* robust) {
     SearchOptions o;
     o.budget = budget;
     o.threads = threads;
@@ -150,11 +150,11 @@ SearchOptions small(int budget, int threads, const RobustObjective* robust) {
 }
 
 TEST(Robust, SearchGivesTheSameResultForAnyThreadCount) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 6, "{\"quantile\": 0.75}");
-    const SearchResult one = search_gains(ControllerKind::Pid, s.scenarios, small(16, 1, &r));
+    const SearchResult one = search_gains(ControllerKind::Pid, s.scenarios, robust_search(16, 1, &r));
     for (int threads : {2, 5}) {
-        const SearchResult many = search_gains(ControllerKind::Pid, s.scenarios, small(16, threads, &r));
+        const SearchResult many = search_gains(ControllerKind::Pid, s.scenarios, robust_search(16, threads, &r));
         EXPECT_EQ(many.best_values, one.best_values) << threads;
         EXPECT_EQ(many.best.objective(), one.best.objective()) << threads;
         EXPECT_EQ(many.best.total(), one.best.total()) << threads;
@@ -165,7 +165,7 @@ TEST(Robust, SearchGivesTheSameResultForAnyThreadCount) {
 // What robustness costs: among the same gain sets, the one with the best 0.9 quantile over the
 // samples is not the one best on the nominal plant; the searches keep other gains too.
 TEST(Robust, RobustOptimumDiffersFromTheNominalOne) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const RobustObjective r = robust_of(s, 8, "{\"quantile\": 0.9}");
     std::vector<ControllerSpec> grid;
     for (double kp : {100.0, 316.0, 1000.0, 3160.0})
@@ -181,8 +181,8 @@ TEST(Robust, RobustOptimumDiffersFromTheNominalOne) {
     EXPECT_GT(evals[best_robust].total(), evals[best_nominal].total());          // worse on the nominal plant
     EXPECT_LT(evals[best_robust].objective(), evals[best_nominal].objective());  // better over the samples
 
-    const SearchResult nominal = search_gains(ControllerKind::Pid, s.scenarios, small(48, 2, nullptr));
-    const SearchResult robust = search_gains(ControllerKind::Pid, s.scenarios, small(48, 2, &r));
+    const SearchResult nominal = search_gains(ControllerKind::Pid, s.scenarios, robust_search(48, 2, nullptr));
+    const SearchResult robust = search_gains(ControllerKind::Pid, s.scenarios, robust_search(48, 2, &r));
     EXPECT_FALSE(nominal.best.robust);
     ASSERT_TRUE(robust.best.robust);
     EXPECT_NE(robust.best_values, nominal.best_values);
@@ -200,7 +200,7 @@ std::string refusal(const TuneInput& s, const std::string& text) {
 }
 
 TEST(Robust, BadFilesAreRefusedWithTheirJsonPath) {
-    const TuneInput s = two_scenarios();
+    const TuneInput s = robust_input();
     const std::string u = "\"uncertainty\": {\"samples\": 4, \"seed\": 1, \"parameters\": "
                           "{\"plant.J_b\": {\"dist\": \"uniform\", \"low\": 337, \"high\": 411}}}";
     const struct {
@@ -238,7 +238,7 @@ TEST(Robust, BadFilesAreRefusedWithTheirJsonPath) {
 }
 
 TEST(Robust, AKeyTheScenariosSetApartIsRefused) {
-    TuneInput s = two_scenarios();
+    TuneInput s = robust_input();
     s.files.push_back(write_scenario("high-wob", 9.32, 150000.0));
     s.scenarios.push_back(load_scenario(s.files.back()));
     const std::string text = "{\"uncertainty\": {\"samples\": 4, \"seed\": 1, \"parameters\": {\"plant.W_ob\": "
