@@ -17,6 +17,7 @@
 #include "render/frame_boxes.hpp"
 #include "render/legibility.hpp"
 #include "report/lesson_pages.hpp"
+#include "shipped_lessons.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -27,13 +28,6 @@ using render::Vec2;
 
 constexpr int kW = 1280, kH = 720;
 
-std::vector<fs::path> shipped_lessons() {
-    std::vector<fs::path> out;
-    for (const auto& e : fs::directory_iterator(fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons"))
-        if (e.path().extension() == ".json") out.push_back(e.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
 
 /// How far p lies from the polyline through points a..b of the trace as its plot maps them, px.
 float distance_to_trace(const render::Plot& plot, const Trace& t, const std::vector<double>& v, std::size_t a,

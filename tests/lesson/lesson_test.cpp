@@ -23,6 +23,7 @@
 #include "sim/controller_registry.hpp"
 #include "sim/controller_spec.hpp"
 #include "sim/simulate.hpp"
+#include "shipped_lessons.hpp"
 
 namespace stickslip::lesson {
 namespace {
@@ -32,15 +33,6 @@ namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(STICKSLIP_SOURCE_DIR) / "scenarios";
 
 /// A scenario's runs at the step rate, as `lesson` makes them, and their view.
-/// Every lesson file shipped in reports/lessons/, in name order.
-std::vector<fs::path> shipped_lessons() {
-    std::vector<fs::path> out;
-    for (const auto& e : fs::directory_iterator(fs::path(STICKSLIP_SOURCE_DIR) / "reports" / "lessons"))
-        if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 struct Clip {
     Scenario scenario;
     std::vector<RunResult> runs;
