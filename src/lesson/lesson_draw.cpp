@@ -212,6 +212,26 @@ std::size_t sample_of(const Trace& t, double time) {
     return static_cast<std::size_t>(std::clamp(std::lround(time * t.rate_hz), 0L, last));
 }
 
+/// The free place for a w x h label nearest `aim` within `room` (scanned on a `step` grid),
+/// `clear` px off every protected box and every label in `others`; none if there is none.
+std::optional<Rect> place_label(const Rect& room, float w, float h, float step, float clear, Vec2 aim,
+                                const std::vector<Box>& protect, const std::vector<Rect>& others) {
+    float best = std::numeric_limits<float>::infinity();
+    std::optional<Rect> chosen;
+    for (float y = room.y; y + h <= room.bottom(); y += step)
+        for (float x = room.x; x + w <= room.right(); x += step) {
+            const Rect r{x, y, w, h};
+            const float d = distance(r, aim);
+            if (d >= best) continue;
+            const Rect margin = grown(r, clear);
+            if (first_overlap(margin, protect)) continue;
+            if (std::any_of(others.begin(), others.end(), [&](const Rect& o) { return margin.intersects(o); })) continue;
+            best = d;
+            chosen = r;
+        }
+    return chosen;
+}
+
 }  // namespace
 
 const Plot* callout_plot(const FramePlan& plan, const PlannedCallout& k) {
@@ -269,26 +289,14 @@ ShotLayout clip_layout(const Canvas& c, const Lesson& lesson, const View& view, 
         std::vector<Rect> others;
         for (std::size_t j = 0; j < i; ++j)
             if (callouts[j].from_s <= k.to_s && k.from_s <= callouts[j].to_s) others.push_back(out.callout_boxes[j]);
-        float best = std::numeric_limits<float>::infinity();
-        Rect chosen{};
-        for (float y = room.y; y + h <= room.bottom(); y += step)
-            for (float x = room.x; x + w <= room.right(); x += step) {
-                const Rect r{x, y, w, h};
-                const float d = distance(r, aim);
-                if (d >= best) continue;
-                const Rect margin = grown(r, clear);
-                if (first_overlap(margin, out.protect)) continue;
-                if (std::any_of(others.begin(), others.end(), [&](const Rect& o) { return margin.intersects(o); })) continue;
-                best = d;
-                chosen = r;
-            }
-        if (!std::isfinite(best))
+        const std::optional<Rect> chosen = place_label(room, w, h, step, clear, aim, out.protect, others);
+        if (!chosen)
             json::fail_at(lesson.file, k.path + ".label",
                           "no room in the view for the label '" + k.label + "' (" + std::to_string(int(w)) + " px at " +
                               std::to_string(int(c.width())) + "x" + std::to_string(int(c.height())) +
                               ") that covers neither data, axes, legend, badge, colour bar, readouts, the rig nor another callout",
                           "a shorter label, or fewer callouts at once");
-        out.callout_boxes.push_back(chosen);
+        out.callout_boxes.push_back(*chosen);
     }
     return out;
 }
@@ -352,33 +360,22 @@ ShotLayout page_layout(const Canvas& c, const Lesson& lesson, const Shot& shot, 
         // The label: the free place nearest the cell, off the page shown, the band and the others.
         const float w = std::round(c.text_width(k.label, style) + 20 * u);
         const Vec2 aim = cell.center();
-        float best = std::numeric_limits<float>::infinity();
-        Rect chosen{};
-        for (float y = std::round(8 * u); y + h <= above.bottom(); y += step)
-            for (float x = std::round(8 * u); x + w <= c.width() - std::round(8 * u); x += step) {
-                const Rect r{x, y, w, h};
-                const float d = distance(r, aim);
-                if (d >= best) continue;
-                const Rect margin = grown(r, clear);
-                if (first_overlap(margin, out.protect)) continue;
-                bool clash = false;
-                for (std::size_t j = 0; j < i; ++j)
-                    clash |= planned.callouts[j].from_s <= k.to_s && k.from_s <= planned.callouts[j].to_s &&
-                             margin.intersects(out.callout_boxes[j]);
-                if (clash) continue;
-                best = d;
-                chosen = r;
-            }
-        if (!std::isfinite(best))
+        std::vector<Rect> others;  // the labels shown with it
+        for (std::size_t j = 0; j < i; ++j)
+            if (planned.callouts[j].from_s <= k.to_s && k.from_s <= planned.callouts[j].to_s) others.push_back(out.callout_boxes[j]);
+        const float edge = std::round(8 * u);
+        const Rect room{edge, edge, c.width() - 2 * edge, above.bottom() - edge};
+        const std::optional<Rect> chosen = place_label(room, w, h, step, clear, aim, out.protect, others);
+        if (!chosen)
             json::fail_at(lesson.file, k.path + ".label",
                           "no room beside the page for the label '" + k.label + "' (" + std::to_string(int(w)) + " px at " +
                               std::to_string(int(c.width())) + "x" + std::to_string(int(c.height())) +
                               ") that covers none of what the page shows",
                           "a shorter label, or a zoom onto a region that leaves the frame's sides free");
-        out.callout_boxes.push_back(chosen);
+        out.callout_boxes.push_back(*chosen);
         out.cells.push_back(cell);
         // The arrow ends on the cell's edge, towards its label.
-        const Vec2 from = chosen.center();
+        const Vec2 from = chosen->center();
         out.cell_tips.push_back({std::clamp(from.x, cell.x, cell.right()), std::clamp(from.y, cell.y, cell.bottom())});
     }
     return out;
