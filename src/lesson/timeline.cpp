@@ -289,7 +289,7 @@ void plan_clip(const Lesson& lesson, const Shot& shot, const render::View& view,
 
     for (const Callout& c : shot.callouts) {
         PlannedCallout p{.from_s = runs.time(c.from), .to_s = runs.time(c.to), .part = c.part, .element = c.element,
-                         .tile = runs.tile(c.controller, c.path + ".controller"), .label = c.label, .path = c.path};
+                         .tile = runs.tile(c.controller, c.path + ".controller"), .label = c.label, .path = c.path, .cell = std::nullopt};
         std::vector<Span> one{{p.from_s, p.to_s, c.path}};
         check_spans(lesson, one, from, to, "the callout", "the clip's window");
         if (c.at) {

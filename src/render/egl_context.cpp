@@ -157,6 +157,7 @@ public:
     /// `display` is initialised here and never terminated: terminating it would end every
     /// other context on it, and EGL gives the same display to every caller.
     EglContext(EGLDisplay display, std::string backend) : GlContext(release_egl), display_(display) {
+        const auto turn = lifecycle_turn();
         const EglApi& api = egl();
         if (display_ == EGL_NO_DISPLAY) throw GlError("eglGetPlatformDisplayEXT failed: " + api.error());
         EGLint major = 0, minor = 0;
@@ -192,6 +193,7 @@ public:
         }
     }
     ~EglContext() override {
+        const auto turn = lifecycle_turn();
         forget();
         const EglApi& api = egl();
         api.DestroyContext(display_, context_);

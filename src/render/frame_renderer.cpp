@@ -107,6 +107,7 @@ struct FrameRenderer::Impl {
           dynamic_canvas(float(w), float(h), atlas),
           fonts(atlas) {
         context = create_gl_context(request);
+        const auto turn = context->software_turn();
         gl = std::make_unique<GlRenderer>(*context, fonts);
         frame = gl->create_target(w, h);
         clean = gl->create_target(w, h);
@@ -117,6 +118,7 @@ struct FrameRenderer::Impl {
         dynamic_canvas.set_record_text(false);
     }
     ~Impl() {
+        const auto turn = context->software_turn();  // let go before the context's own
         context->make_current();
         gl->destroy_target(frame);
         gl->destroy_target(clean);
@@ -193,11 +195,13 @@ void FrameRenderer::render(const View& view, int sample_index, Image& out) {
 }
 
 void FrameRenderer::render_rgb(const View& view, int sample_index, std::uint8_t* rgb) {
+    const auto turn = impl_->context->software_turn();
     impl_->draw_frame(view, sample_index);
     impl_->gl->read(impl_->frame, rgb);
 }
 
 void FrameRenderer::render_rows(const View& view, int sample_index, const RowSink& sink) {
+    const auto turn = impl_->context->software_turn();
     impl_->draw_frame(view, sample_index);
     impl_->gl->read_rows(impl_->frame, sink);
 }
@@ -205,9 +209,11 @@ void FrameRenderer::render_rows(const View& view, int sample_index, const RowSin
 void FrameRenderer::render_rows_ahead(const View& view, int sample_index, std::optional<int> next_sample,
                                       const RowSink& sink) {
     Impl& m = *impl_;
+    const auto turn = m.context->software_turn();
     if (read_back_ == ReadBack::AtOnce || (read_back_ == ReadBack::Auto && m.context->info().software)) {
         m.in_flight.clear();
-        return render_rows(view, sample_index, sink);
+        m.draw_frame(view, sample_index);
+        return m.gl->read_rows(m.frame, sink);
     }
     m.context->make_current();
     const auto queue = [&](int sample) {
@@ -236,6 +242,7 @@ void FrameRenderer::render(const View& view, int sample_index, const Canvas& ove
     out.width = width_;
     out.height = height_;
     out.rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+    const auto turn = impl_->context->software_turn();
     impl_->draw_frame(view, sample_index, &overlay);
     impl_->gl->read(impl_->frame, out.rgb.data());
 }
@@ -309,6 +316,7 @@ void FrameRenderer::render(const Canvas& canvas, Image& out) {
     }
     if (&canvas.fonts() != &impl_->fonts) throw std::invalid_argument("canvas font atlas differs from the renderer's");
     Impl& m = *impl_;
+    const auto turn = m.context->software_turn();
     m.context->make_current();
     m.frame_valid = false;  // the page replaces the video frame's pixels
     m.gl->clear(m.frame, Color::hex(0xFFFFFF));

@@ -25,6 +25,7 @@ struct Current {
 };
 thread_local Current current;
 std::atomic<std::uint64_t> next_serial{1};
+std::mutex turn_mutex;  // see GlContext::software_turn
 
 bool is_software(const std::string& renderer) {
     return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
@@ -171,6 +172,12 @@ void GlContext::start(std::string backend) {
     info_.version = text(0x1F02);   // GL_VERSION
     info_.software = is_software(info_.renderer);
 }
+
+std::unique_lock<std::mutex> GlContext::software_turn() const {
+    return info_.software ? std::unique_lock(turn_mutex) : std::unique_lock<std::mutex>();
+}
+
+std::unique_lock<std::mutex> GlContext::lifecycle_turn() { return std::unique_lock(turn_mutex); }
 
 void GlContext::forget() {
     if (current.serial != serial_) return;

@@ -6,6 +6,7 @@
 // unless asked to.
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,12 @@ public:
     /// e.g. "EGL surfaceless: llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6"
     std::string description() const;
 
+    /// Held by a thread while it draws with this context, when the context is software (a
+    /// GPU driver's contexts draw at once; the lock is then empty). Mesa 22.3's llvmpipe
+    /// crashed inside its draws when contexts of one process drew on several threads at
+    /// once: 5 `report --jobs 4` runs in 165 on 2 loaded cores. Its contexts take turns.
+    [[nodiscard]] std::unique_lock<std::mutex> software_turn() const;
+
 protected:
     /// `release` lets go of whatever context of this back end is current on the calling
     /// thread (the API's make-current with no context); it must not throw.
@@ -84,6 +91,9 @@ protected:
     void start(std::string backend);
     /// Derived destructors call this first, while they can still unbind.
     void forget();
+    /// Held while a context is created or destroyed: the turn of every context, software
+    /// or not (it is not known before the context exists).
+    [[nodiscard]] static std::unique_lock<std::mutex> lifecycle_turn();
 
 private:
     GlInfo info_;

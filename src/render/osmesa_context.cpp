@@ -48,6 +48,7 @@ void release_osmesa() { osmesa().MakeCurrent(nullptr, nullptr, 0, 0, 0); }
 class OsMesaContext final : public GlContext {
 public:
     OsMesaContext(int major, int minor) : GlContext(release_osmesa) {
+        const auto turn = lifecycle_turn();
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
@@ -59,6 +60,7 @@ public:
         start("OSMesa");
     }
     ~OsMesaContext() override {
+        const auto turn = lifecycle_turn();
         forget();
         osmesa().DestroyContext(context_);
     }

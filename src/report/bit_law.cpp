@@ -42,8 +42,6 @@ std::string num(double v, int decimals) {
     return buf;
 }
 
-std::string percent(double share) { return num(100.0 * share, 1) + " %"; }
-
 // "1 scenario", "3 scenarios".
 std::string count(std::size_t n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 

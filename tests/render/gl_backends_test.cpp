@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "render/frame_renderer.hpp"
 #include "render/gl_context.hpp"
@@ -112,6 +115,55 @@ TEST(GlBackends, ContextsOfBothBackEndsTakeTurnsOnOneThread) {
         EXPECT_TRUE(compare_images(other.render(view, 500), before).passed);
     }
     EXPECT_TRUE(first.render(view, 500) == before);  // after the other context is gone
+}
+
+// Mesa 22.3's llvmpipe crashed inside its draws when two threads drew with contexts of one
+// process at once (5 `report --jobs 4` in 165 on 2 loaded cores): software contexts take
+// turns, a GPU's do not.
+TEST(GlBackends, SoftwareContextsTakeTurnsAcrossThreads) {
+    const std::unique_ptr<GlContext> a = create_gl_context();
+    const std::unique_ptr<GlContext> b = create_gl_context();
+    if (!a->info().software) GTEST_SKIP() << "a GPU's contexts draw at once: " << a->description();
+    std::atomic<bool> b_drew{false};
+    std::thread other;
+    {
+        const auto turn = a->software_turn();
+        other = std::thread([&] {
+            const auto own = b->software_turn();
+            b_drew = true;
+        });
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        EXPECT_FALSE(b_drew.load()) << "a second software context drew while the first held its turn";
+    }
+    other.join();
+    EXPECT_TRUE(b_drew.load());
+}
+
+// Renderers on four threads at once draw what one draws alone.
+TEST(GlBackends, RenderersOnSeveralThreadsDrawTheSameFrames) {
+    const Scenario sc = test::synthetic_scenario(10.0);
+    const RunResult run = test::synthetic_run(sc, ControllerKind::Pid);
+    const View view{&sc, {&run}, Layout::Single};
+    const std::vector<int> samples = {100, 200, 300, 400, 500, 600, 700, 800};
+    std::vector<Image> alone;
+    {
+        FontAtlas fonts;
+        FrameRenderer r(320, 180, fonts);
+        for (int s : samples) alone.push_back(r.render(view, s));
+    }
+    std::vector<std::vector<Image>> drawn(4);
+    std::vector<std::thread> threads;
+    for (auto& out : drawn)
+        threads.emplace_back([&] {
+            FontAtlas fonts;  // each its own, as a report's video pipelines
+            FrameRenderer r(320, 180, fonts);
+            for (int s : samples) out.push_back(r.render(view, s));
+        });
+    for (std::thread& t : threads) t.join();
+    for (const auto& out : drawn) {
+        ASSERT_EQ(out.size(), alone.size());
+        for (std::size_t i = 0; i < out.size(); ++i) EXPECT_TRUE(out[i] == alone[i]) << "sample " << samples[i];
+    }
 }
 
 TEST(GlBackends, RequestFromTheEnvironment) {

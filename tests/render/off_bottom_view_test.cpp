@@ -73,9 +73,10 @@ TEST(FrictionLawView, EveryTileReadsTheWeightOnBitBesideItsBadge) {
         for (const DrawList::Fill& fill : c.list().fills)
             if (fill.color == palette::off_bottom) badges.push_back(fill.rect);
         ASSERT_EQ(badges.size(), view.runs.size());
-        for (const DrawList::TextRun& t : c.list().texts)
-            for (const Rect& b : badges)
-                if (t.text != "OFF BOTTOM") EXPECT_FALSE(t.bounds.intersects(b)) << "'" << t.text << "' under the badge";
+        for (const DrawList::TextRun& t : c.list().texts) {
+            if (t.text == "OFF BOTTOM") continue;
+            for (const Rect& b : badges) EXPECT_FALSE(t.bounds.intersects(b)) << "'" << t.text << "' under the badge";
+        }
     }
 }
 
