@@ -5,6 +5,11 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE OFF)
 # The test code itself at -O1 (it comes after -O3 and wins): it checks, the libraries it links
 # do the work. Measured: sim/modes_test.cpp 10.7 s -> 8.7 s, plugin/plugin_test.cpp 3.8 s both.
 add_compile_options($<$<CONFIG:Release>:-O1>)
+# Under the sanitizers the test code at -O0: it compiles 2.6 times faster (test_map's unity
+# batch 56 s -> 21 s), and the sanitized libraries it links stay at the tree's -O1.
+if(STICKSLIP_SANITIZE)
+  add_compile_options(-O0)
+endif()
 function(stickslip_test_dir dir)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT test_sources)
