@@ -108,7 +108,7 @@ Uncertainty read_uncertainty(Object o, const std::vector<std::string>& axis_keys
                              const std::vector<ScenarioSource>& scenarios) {
     o.allow_only({"samples", "seed", "parameters"});
     Uncertainty u;
-    u.samples = static_cast<int>(o.integer("samples", 1, uncertainty_limits::max_samples, "samples per cell"));
+    u.samples = static_cast<int>(o.integer("samples", 1, uncertainty_limits::max_samples, "samples"));
     u.seed = static_cast<std::uint64_t>(o.integer("seed", 0, (std::int64_t{1} << 53) - 1));
     Object params = o.object("parameters");
     const std::vector<std::string> keys = params.keys();

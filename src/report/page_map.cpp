@@ -10,6 +10,7 @@
 #include "io/json_reader.hpp"
 #include "io/modes_json.hpp"
 #include "map/map_files.hpp"
+#include "map/map_run.hpp"
 #include "report/pages_detail.hpp"
 #include "sim/metrics.hpp"
 #include "sim/modes.hpp"
@@ -504,8 +505,8 @@ std::string envelope_summary(const map::MapSpec& spec, const map::Envelope& e) {
     if (e.robust_cells) {
         char robust[96];
         // 0 of N samples has its upper end 3.84 / (N + 3.84): under 10 % from N = 35 on
-        if (*e.robust_cells == 0 && spec.uncertainty->samples < 35)
-            std::snprintf(robust, sizeof robust, "; no robust envelope: %d samples, 35 needed", spec.uncertainty->samples);
+        if (const int needed = map::robust_min_samples(); *e.robust_cells == 0 && spec.uncertainty->samples < needed)
+            std::snprintf(robust, sizeof robust, "; no robust envelope: %d samples, %d needed", spec.uncertainty->samples, needed);
         else std::snprintf(robust, sizeof robust, "; robust envelope %.0f %%", 100.0 * *e.robust_cells / spec.cell_count());
         s += robust;
     }

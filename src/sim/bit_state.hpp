@@ -33,8 +33,9 @@ const char* bit_state_label(BitState s);
 /// - stick: bit_stuck(ω_b, D_v);
 /// - slip: moving between two sticks: the slip phase of a cycle; after the last stick too
 ///   when the run has stuck twice or more and its metrics say stick-slip (vibration_of), as
-///   the end cuts its last slip short. A bit that breaks away from rest and never sticks
-///   again is not slipping: it has started to drill;
+///   the end cuts its last slip short. Not when the bit turned steadily in between (2 s or
+///   more within 10 % of ω_r): it drilled. A bit that breaks away from rest and never sticks
+///   again is not slipping either: it has started to drill;
 /// - drilling: otherwise (on bottom, turning: every on-bottom bit of the models cuts rock).
 std::vector<BitState> bit_states(const Scenario& scenario, const RunResult& run);
 

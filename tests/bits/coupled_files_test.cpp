@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/scenario_json.hpp"
+#include "sim/bit_state.hpp"
 #include "sim/simulate.hpp"
 
 namespace stickslip {
@@ -46,6 +47,31 @@ TEST(CoupledFiles, TheAutodrillerFindsTheBottom) {
     EXPECT_LT(t.t_s[tag], 20.0);
     for (std::size_t i = 0; i < tag; ++i) EXPECT_EQ(t.W_b[i], 0.0);
     EXPECT_GT(t.U_b.back(), 0.2);  // it drilled below where the hole bottom was
+}
+
+// The weight ramp of the bit-bounce lesson: the bit sticks at the start and again once the
+// weight is high, and drills steadily in between. That spell is drilling, not the slip of a
+// cycle (the badge said SLIP under "At 80 kN: steady drilling").
+TEST(CoupledFiles, SteadyDrillingBetweenTwoSticksIsNotSlip) {
+    const Scenario s = shipped("coupled-wob-ramp");
+    const auto soft = std::find_if(s.controllers.begin(), s.controllers.end(),
+                                   [](const ControllerSpec& c) { return std::string(controller_name(c.kind)) == "soft-torque"; });
+    ASSERT_NE(soft, s.controllers.end());
+    const RunResult r = simulate(s, *soft);
+    const std::vector<BitState> states = bit_states(s, r);
+    std::size_t late_sticks = 0, late_slips = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        const double t = r.trace.t_s[i];
+        if (t >= 20.0 && t <= 30.0) {
+            EXPECT_EQ(states[i], BitState::Drilling) << "t = " << t;
+        }
+        if (t > 60.0) {
+            late_sticks += states[i] == BitState::Stick;
+            late_slips += states[i] == BitState::Slip;
+        }
+    }
+    EXPECT_GT(late_sticks, 0u);  // the rule still sees the cycles the weight brings
+    EXPECT_GT(late_slips, 0u);
 }
 
 }  // namespace
