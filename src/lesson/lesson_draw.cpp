@@ -212,10 +212,15 @@ std::size_t sample_of(const Trace& t, double time) {
     return static_cast<std::size_t>(std::clamp(std::lround(time * t.rate_hz), 0L, last));
 }
 
+/// Where the arrow from label `r` to `tip` starts: the label's edge nearest the tip.
+Vec2 arrow_start(const Rect& r, Vec2 tip) { return {std::clamp(tip.x, r.x, r.right()), std::clamp(tip.y, r.y, r.bottom())}; }
+
 /// The free place for a w x h label nearest `aim` within `room` (scanned on a `step` grid),
-/// `clear` px off every protected box and every label in `others`; none if there is none.
+/// `clear` px off every protected box and every label in `others`, with its arrow to each of
+/// `tips` crossing no protected box but the one the tip is in; none if there is none.
 std::optional<Rect> place_label(const Rect& room, float w, float h, float step, float clear, Vec2 aim,
-                                const std::vector<Box>& protect, const std::vector<Rect>& others) {
+                                const std::vector<Box>& protect, const std::vector<Rect>& others,
+                                const std::vector<Vec2>& tips = {}) {
     float best = std::numeric_limits<float>::infinity();
     std::optional<Rect> chosen;
     for (float y = room.y; y + h <= room.bottom(); y += step)
@@ -226,6 +231,8 @@ std::optional<Rect> place_label(const Rect& room, float w, float h, float step, 
             const Rect margin = grown(r, clear);
             if (first_overlap(margin, protect)) continue;
             if (std::any_of(others.begin(), others.end(), [&](const Rect& o) { return margin.intersects(o); })) continue;
+            if (std::any_of(tips.begin(), tips.end(), [&](Vec2 tip) { return first_crossed(arrow_start(r, tip), tip, protect); }))
+                continue;
             best = d;
             chosen = r;
         }
@@ -271,6 +278,23 @@ Vec2 callout_tip(const View& view, const FramePlan& plan, const PlannedCallout& 
     }
 }
 
+namespace {
+
+/// Every place the callout's tip takes while it is shown: its point at each of the trace's
+/// samples over that time, less those within a pixel of the one before.
+std::vector<Vec2> callout_tips(const View& view, const FramePlan& plan, const PlannedCallout& k) {
+    const double rate = view.runs[k.tile]->trace.rate_hz;
+    std::vector<Vec2> tips;
+    const auto add = [&](Vec2 p) {
+        if (tips.empty() || std::abs(p.x - tips.back().x) > 1 || std::abs(p.y - tips.back().y) > 1) tips.push_back(p);
+    };
+    for (double t = k.from_s; t < k.to_s; t += 1.0 / rate) add(callout_tip(view, plan, k, t));
+    add(callout_tip(view, plan, k, k.to_s));
+    return tips;
+}
+
+}  // namespace
+
 ShotLayout clip_layout(const Canvas& c, const Lesson& lesson, const View& view, const FramePlan& plan,
                        const std::vector<PlannedCallout>& callouts) {
     const float u = unit(c);
@@ -281,22 +305,41 @@ ShotLayout clip_layout(const Canvas& c, const Lesson& lesson, const View& view, 
     // Between the header and the caption band, which is the caption's.
     const Rect room = {std::round(8 * u), plan.layout.progress.bottom(), c.width() - 2 * std::round(8 * u),
                        caption_band(c).y - plan.layout.progress.bottom()};
-    for (std::size_t i = 0; i < callouts.size(); ++i) {
+    // The rig's parts first: the places their arrows can come from are few, beside the rig;
+    // a trace's label has the gaps around its plot.
+    std::vector<std::size_t> order(callouts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return !is_trace(callouts[i].part); });
+    out.callout_boxes.resize(callouts.size());
+    std::vector<bool> placed(callouts.size(), false);
+    for (const std::size_t i : order) {
         const PlannedCallout& k = callouts[i];
         const float w = std::round(c.text_width(k.label, s) + 20 * u);
         // Near where the arrow ends in the middle of its time: the label stays put, the tip moves.
         const Vec2 aim = callout_tip(view, plan, k, 0.5 * (k.from_s + k.to_s));
         std::vector<Rect> others;
-        for (std::size_t j = 0; j < i; ++j)
-            if (callouts[j].from_s <= k.to_s && k.from_s <= callouts[j].to_s) others.push_back(out.callout_boxes[j]);
-        const std::optional<Rect> chosen = place_label(room, w, h, step, clear, aim, out.protect, others);
-        if (!chosen)
+        for (std::size_t j = 0; j < callouts.size(); ++j)
+            if (placed[j] && callouts[j].from_s <= k.to_s && k.from_s <= callouts[j].to_s) others.push_back(out.callout_boxes[j]);
+        const std::vector<Vec2> tips = callout_tips(view, plan, k);
+        const std::optional<Rect> chosen = place_label(room, w, h, step, clear, aim, out.protect, others, tips);
+        if (!chosen) {
+            // What the arrow from the nearest place for the label alone would cross.
+            std::string crossed;
+            if (const std::optional<Rect> near = place_label(room, w, h, step, clear, aim, out.protect, others))
+                for (Vec2 tip : tips)
+                    if (const Box* b = first_crossed(arrow_start(*near, tip), tip, out.protect)) {
+                        crossed = "; from the nearest free place its arrow would cross " + b->what;
+                        break;
+                    }
             json::fail_at(lesson.file, k.path + ".label",
                           "no room in the view for the label '" + k.label + "' (" + std::to_string(int(w)) + " px at " +
                               std::to_string(int(c.width())) + "x" + std::to_string(int(c.height())) +
-                              ") that covers neither data, axes, legend, badge, colour bar, readouts, the rig nor another callout",
+                              ") that covers neither data, axes, legend, badge, colour bar, readouts, the rig nor another "
+                              "callout, with an arrow that crosses none of them" + crossed,
                           "a shorter label, or fewer callouts at once");
-        out.callout_boxes.push_back(*chosen);
+        }
+        out.callout_boxes[i] = *chosen;
+        placed[i] = true;
     }
     return out;
 }
@@ -461,8 +504,7 @@ void draw_callouts(Canvas& c, const PlannedShot& shot, const Overlay& overlay) {
     s.valign = VAlign::Middle;
     for (const Overlay::Arrow& a : overlay.callouts) {
         const Rect& r = a.box;
-        // From the box's edge nearest the tip.
-        const Vec2 from{std::clamp(a.tip.x, r.x, r.right()), std::clamp(a.tip.y, r.y, r.bottom())};
+        const Vec2 from = arrow_start(r, a.tip);
         if (a.ring) c.stroke_rounded_rect(grown(*a.ring, std::round(2 * u)), 3 * u, std::max(2.0f, 3 * u), kCallout);
         arrow(c, from, a.tip, u);
         c.fill_rounded_rect(r, 8 * u, kCaptionBack);

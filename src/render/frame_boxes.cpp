@@ -46,11 +46,17 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
         const auto camera = rig_camera(t.scene.w / t.scene.h, plan.scene_style.zoom);
         const bool hangs = i < plan.off_bottom_lift.size() && !plan.off_bottom_lift[i].empty();
         const float lift = plan.axial.coupled ? kMaxAxialLift : hangs ? kOffBottomLift : 0.0f;
+        // Each part on its own: a callout's label may stand beside the pipe, above the rock,
+        // and point at the bit without its arrow crossing the readouts.
         const auto parts = rig_screen_rects(camera, t.scene.w, t.scene.h, lift);
-        Rect rig = united(parts[0], parts[1]);
-        rig = {t.scene.x + rig.x, t.scene.y + rig.y, rig.w, rig.h};
-        if (single) rig = united(rig, {rig.x, t.scene.y, t.scene.right() - rig.x, t.scene.h});
-        out.push_back({rig, tile + "rig"});
+        const auto on_screen = [&](const Rect& r) { return Rect{t.scene.x + r.x, t.scene.y + r.y, r.w, r.h}; };
+        const Rect rock = on_screen(parts[0]), pipe = on_screen(parts[1]);
+        out.push_back({rock, tile + "rig (rock and bit)"});
+        out.push_back({pipe, tile + "rig (top drive and pipe)"});
+        if (single) {
+            const float x = std::min(rock.right(), pipe.right());
+            out.push_back({{x, t.scene.y, t.scene.right() - x, t.scene.h}, tile + "rig's part labels"});
+        }
     }
     if (L.colorbar.w > 0) out.push_back({L.colorbar, "colour bar"});
     // Every text the frame draws: the static layer's, and the dynamic layer's at a few samples.
@@ -71,6 +77,35 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
 const Box* first_overlap(const Rect& r, const std::vector<Box>& boxes) {
     for (const Box& b : boxes)
         if (r.intersects(b.rect)) return &b;
+    return nullptr;
+}
+
+namespace {
+
+/// Whether the segment a-b runs through the inside of r (Liang-Barsky clipping), not only
+/// along or at its edge.
+bool passes_through(Vec2 a, Vec2 b, const Rect& r) {
+    float t0 = 0, t1 = 1;
+    const float d[2] = {b.x - a.x, b.y - a.y};
+    const float lo[2] = {r.x - a.x, r.y - a.y}, hi[2] = {r.right() - a.x, r.bottom() - a.y};
+    for (int k = 0; k < 2; ++k) {
+        if (d[k] == 0) {
+            if (lo[k] >= 0 || hi[k] <= 0) return false;
+            continue;
+        }
+        float e0 = lo[k] / d[k], e1 = hi[k] / d[k];
+        if (e0 > e1) std::swap(e0, e1);
+        t0 = std::max(t0, e0);
+        t1 = std::min(t1, e1);
+    }
+    return t1 - t0 > 1e-4f;
+}
+
+}  // namespace
+
+const Box* first_crossed(Vec2 from, Vec2 tip, const std::vector<Box>& boxes) {
+    for (const Box& b : boxes)
+        if (!b.rect.contains(tip) && passes_through(from, tip, b.rect)) return &b;
     return nullptr;
 }
 

@@ -23,4 +23,8 @@ std::vector<Box> protected_boxes(const Canvas& measure, const View& view, const 
 /// The first box of `boxes` that `r` overlaps, or nullptr.
 const Box* first_overlap(const Rect& r, const std::vector<Box>& boxes);
 
+/// The first box of `boxes` that the line from `from` to `tip` passes through, leaving out the
+/// boxes `tip` lies in (what an arrow points into), or nullptr.
+const Box* first_crossed(Vec2 from, Vec2 tip, const std::vector<Box>& boxes);
+
 }  // namespace stickslip::render

@@ -1,7 +1,7 @@
 // The layout of every frame of every shipped lesson at 1280 x 720, computed without GL or an
-// encoder: captions and callouts cover nothing a shot shows, each callout's arrow ends on the
-// trace it names inside the plot's data area, every text is legible and every time axis says
-// its unit.
+// encoder: captions and callouts cover nothing a shot shows, each callout's arrow crosses
+// nothing but what it points into and ends on the trace it names inside the plot's data area,
+// every text is legible and every time axis says its unit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,6 +89,11 @@ void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sour
             }
             for (std::size_t b = a + 1; b < o.callouts.size(); ++b)
                 EXPECT_FALSE(arrow.box.intersects(o.callouts[b].box)) << where << " " << k.label;
+            // The arrow, from the label's edge nearest the tip, crosses nothing but what it points into.
+            const Vec2 from{std::clamp(arrow.tip.x, arrow.box.x, arrow.box.right()),
+                            std::clamp(arrow.tip.y, arrow.box.y, arrow.box.bottom())};
+            if (const render::Box* b = render::first_crossed(from, arrow.tip, layout.protect))
+                ADD_FAILURE() << where << ": the arrow of '" << k.label << "' crosses " << b->what;
             if (!fp) {  // a page's callout: on its map cell's ring, the cell within what the page shows
                 ASSERT_TRUE(arrow.ring.has_value()) << where << " " << k.label;
                 EXPECT_TRUE(grown_by(*arrow.ring, 0.5f).contains(arrow.tip)) << where << " " << k.label;
