@@ -212,9 +212,6 @@ std::size_t sample_of(const Trace& t, double time) {
     return static_cast<std::size_t>(std::clamp(std::lround(time * t.rate_hz), 0L, last));
 }
 
-/// Where the arrow from label `r` to `tip` starts: the label's edge nearest the tip.
-Vec2 arrow_start(const Rect& r, Vec2 tip) { return {std::clamp(tip.x, r.x, r.right()), std::clamp(tip.y, r.y, r.bottom())}; }
-
 /// The free place for a w x h label nearest `aim` within `room` (scanned on a `step` grid),
 /// `clear` px off every protected box and every label in `others`, with its arrow to each of
 /// `tips` crossing no protected box but the one the tip is in; none if there is none.
@@ -240,6 +237,8 @@ std::optional<Rect> place_label(const Rect& room, float w, float h, float step, 
 }
 
 }  // namespace
+
+Vec2 arrow_start(const Rect& r, Vec2 tip) { return {std::clamp(tip.x, r.x, r.right()), std::clamp(tip.y, r.y, r.bottom())}; }
 
 const Plot* callout_plot(const FramePlan& plan, const PlannedCallout& k) {
     if (!is_trace(k.part)) return nullptr;

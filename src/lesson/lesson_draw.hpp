@@ -109,6 +109,8 @@ Overlay overlay_at(const render::Canvas& c, const LessonPlan& plan, std::size_t 
 /// Where a callout's arrow ends at simulated time `t_s`: a rig part where the scene draws it, a
 /// trace's point at its `at` time or, without one, at t_s.
 render::Vec2 callout_tip(const render::View& view, const render::FramePlan& plan, const PlannedCallout& k, double t_s);
+/// Where a callout's arrow from its label box `r` to `tip` starts: the box's edge nearest the tip.
+render::Vec2 arrow_start(const render::Rect& r, render::Vec2 tip);
 /// The data area a trace callout points into (nullptr: a rig part).
 const render::Plot* callout_plot(const render::FramePlan& plan, const PlannedCallout& k);
 

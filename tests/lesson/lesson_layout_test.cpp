@@ -90,9 +90,7 @@ void check_shot(const Lesson& l, const LessonPlan& plan, const ShotSources& sour
             for (std::size_t b = a + 1; b < o.callouts.size(); ++b)
                 EXPECT_FALSE(arrow.box.intersects(o.callouts[b].box)) << where << " " << k.label;
             // The arrow, from the label's edge nearest the tip, crosses nothing but what it points into.
-            const Vec2 from{std::clamp(arrow.tip.x, arrow.box.x, arrow.box.right()),
-                            std::clamp(arrow.tip.y, arrow.box.y, arrow.box.bottom())};
-            if (const render::Box* b = render::first_crossed(from, arrow.tip, layout.protect))
+            if (const render::Box* b = render::first_crossed(arrow_start(arrow.box, arrow.tip), arrow.tip, layout.protect))
                 ADD_FAILURE() << where << ": the arrow of '" << k.label << "' crosses " << b->what;
             if (!fp) {  // a page's callout: on its map cell's ring, the cell within what the page shows
                 ASSERT_TRUE(arrow.ring.has_value()) << where << " " << k.label;
